@@ -1,0 +1,52 @@
+# RiverCover: `make demo` and `make test` set up everything they need on a fresh Debian 12 machine.
+SHELL := /bin/bash
+VENV ?= .venv
+PY := $(VENV)/bin/python
+SYS_PYTHON ?= /usr/bin/python3
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+APT := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
+export QT_QPA_PLATFORM ?= offscreen
+export MPLBACKEND ?= Agg
+DEMO_DIR ?= out/demo
+
+.PHONY: all venv qgis demo test fuzz bench package clean
+
+all: test
+
+# Debian's python3 without venv/pip support gets python3-venv first.
+$(VENV)/.installed: requirements.txt requirements-dev.txt pyproject.toml
+	@$(SYS_PYTHON) -c "import ensurepip, venv" 2>/dev/null || { $(APT) update -qq && $(APT) install -y -qq python3-venv python3-pip; }
+	$(SYS_PYTHON) -m venv --system-site-packages $(VENV)
+	$(PY) -m pip install -q --upgrade "pip>=23"
+	$(PY) -m pip install -q -r requirements-dev.txt
+	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
+	touch $@
+
+venv: $(VENV)/.installed
+
+# QGIS 3.22 LTR from Debian, for the plugin tests; Xvfb for the desktop test.
+qgis:
+	@$(SYS_PYTHON) -c "import qgis.core" 2>/dev/null && command -v Xvfb >/dev/null && command -v qgis_process.bin >/dev/null || { \
+	  $(APT) update -qq && $(APT) install -y -qq --no-install-recommends qgis python3-qgis qgis-providers xvfb xauth; }
+
+demo: venv
+	$(VENV)/bin/rivercover synth -o $(DEMO_DIR) --seed 7
+	$(VENV)/bin/rivercover plan $(DEMO_DIR)/river_mask.tif \
+	  --upstream "$$(cat $(DEMO_DIR)/upstream.txt)" --downstream "$$(cat $(DEMO_DIR)/downstream.txt)" \
+	  --spacing 20 --method mcover -o $(DEMO_DIR)/mission.waypoints --png $(DEMO_DIR)/plan.png
+	@echo "demo: mission $(DEMO_DIR)/mission.waypoints, picture $(DEMO_DIR)/plan.png"
+
+test: venv qgis
+	$(PY) -m pytest -q -p no:cacheprovider tests
+
+fuzz: venv
+	RIVERCOVER_FUZZ=1 $(PY) -m pytest -q -p no:cacheprovider tests/test_properties.py
+
+bench: venv
+	$(PY) bench/run_all.py
+
+package: venv
+	$(PY) tools/package_plugin.py dist/rivercover.zip
+
+clean:
+	rm -rf $(VENV) dist out .pytest_cache
