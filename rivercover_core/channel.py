@@ -29,7 +29,7 @@ from .progress import ProgressFn, report
 from .river import River, polygons_of
 
 MAX_GRID_CELLS = 60_000_000
-ISLAND_SPAN_FACTOR = 25.0  # islands smaller than this x width^2 are spanned by the cross-sections
+ISLAND_SPAN_FACTOR = 3.0  # islands smaller than this x width^2 (mid-channel bars) are spanned by the sections
 SMOOTHING = 0.15  # Gaussian sigma of the centreline, in widths: removes the grid steps, keeps the bends
 
 

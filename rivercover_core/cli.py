@@ -41,7 +41,7 @@ def _glue_negative_points(argv: list[str]) -> list[str]:
     out, i = [], 0
     while i < len(argv):
         a = argv[i]
-        if a in POINT_OPTIONS and i + 1 < len(argv) and _POINT.match(argv[i + 1]):
+        if a in POINT_OPTIONS and i + 1 < len(argv) and re.match(r"^-\d", argv[i + 1]):
             out.append(f"{a}={argv[i + 1]}")
             i += 2
             continue
@@ -85,6 +85,8 @@ def main(argv: list[str] | None = None) -> int:
     except RiverCoverError as exc:
         print(f"rivercover: error: {exc}", file=sys.stderr)
         return exc.exit_code
+    except BrokenPipeError:  # output piped into head and the like
+        return 0
     except KeyboardInterrupt:
         print("rivercover: interrupted; nothing was written", file=sys.stderr)
         return 130

@@ -14,6 +14,7 @@ import shapely
 from pyproj import Transformer
 
 from .errors import RiverCoverError
+from .river import transform_points
 
 SURVEY, TRANSIT = "survey", "transit"
 UP, DOWN = "up", "down"
@@ -87,8 +88,7 @@ class Plan:
 
     def to_lonlat(self, xy) -> np.ndarray:
         xy = np.asarray(xy, dtype=float)
-        lon, lat = self._to_wgs84.transform(xy[..., 0], xy[..., 1])
-        return np.stack([lon, lat], axis=-1)
+        return transform_points(self._to_wgs84, xy)
 
     def swath(self, resolution: int = 4) -> shapely.Geometry:
         """The ground the sensor sees: the route buffered by spacing / 2."""

@@ -47,17 +47,24 @@ class River:
 
     def to_lonlat(self, xy) -> np.ndarray:
         xy = np.asarray(xy, dtype=float)
-        lon, lat = self._to_wgs84.transform(xy[..., 0], xy[..., 1])
-        return np.stack([lon, lat], axis=-1)
+        return transform_points(self._to_wgs84, xy)
 
     def from_lonlat(self, lonlat) -> np.ndarray:
         lonlat = np.asarray(lonlat, dtype=float)
-        x, y = self._from_wgs84.transform(lonlat[..., 0], lonlat[..., 1])
-        return np.stack([x, y], axis=-1)
+        return transform_points(self._from_wgs84, lonlat)
 
     @property
     def islands(self) -> int:
         return sum(len(p.interiors) for p in polygons_of(self.water))
+
+
+def transform_points(transformer: Transformer, xy: np.ndarray) -> np.ndarray:
+    """Points (..., 2) through a pyproj transformer, any shape."""
+    flat = xy.reshape(-1, 2)
+    if len(flat) == 1:  # pyproj's scalar path wants plain floats
+        return np.asarray(transformer.transform(float(flat[0, 0]), float(flat[0, 1])), float).reshape(xy.shape)
+    x, y = transformer.transform(flat[:, 0], flat[:, 1])
+    return np.column_stack([x, y]).reshape(xy.shape)
 
 
 def polygons_of(geom) -> list[Polygon]:

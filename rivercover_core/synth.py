@@ -87,15 +87,16 @@ def _finish(p, rng, s_all, xy, width, curv, theta, epsg) -> SynthRiver:
     islands = []
     if p.islands:
         inner = np.flatnonzero((s_all > 0.1 * p.length) & (s_all < 0.9 * p.length))
-        picks = np.sort(rng.choice(inner, size=p.islands, replace=False))
-        for i in picks:
+        for i in rng.permutation(inner)[: 50 * p.islands]:
+            if len(islands) == p.islands:
+                break
             w = width[i]
-            ell = shapely.Point(0, 0).buffer(1.0, quad_segs=16)
-            ell = shapely.affinity.scale(ell, rng.uniform(0.8, 1.5) * w, rng.uniform(0.1, 0.18) * w)
-            ell = shapely.affinity.rotate(ell, np.degrees(theta[i]), origin=(0, 0))
-            off = rng.uniform(-0.1, 0.1) * w
-            ell = shapely.affinity.translate(ell, *(xy[i] + normal[i] * off))
-            if water.buffer(-0.2 * w).contains(ell):
+            ell = shapely.affinity.scale(shapely.Point(0, 0).buffer(1.0, quad_segs=16),
+                                         rng.uniform(0.4, 0.8) * w, rng.uniform(0.08, 0.15) * w)
+            ell = shapely.affinity.rotate(ell, np.degrees(theta[i]), origin=(0, 0), use_radians=False)
+            ell = shapely.affinity.translate(ell, *(xy[i] + normal[i] * rng.uniform(-0.1, 0.1) * w))
+            apart = all(ell.distance(other) > 2 * w for other in islands)
+            if apart and water.buffer(-0.25 * w).contains(ell):
                 islands.append(ell)
                 water = water.difference(ell)
     water = shapely.union_all(polygons_of(water))

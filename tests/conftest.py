@@ -1,0 +1,74 @@
+"""Shared fixtures: the real rivers in ../shared/rivers (skipped when absent) and their channels."""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from functools import lru_cache
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SHARED_RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(ROOT, "..", "shared", "rivers"))
+ARTIFACTS = os.path.join(ROOT, "test-artifacts")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+
+def shared_file(name: str) -> str:
+    path = os.path.join(SHARED_RIVERS, name)
+    if not os.path.exists(path):
+        pytest.skip(f"real river data not found at {path} (../shared/rivers beside the checkout)")
+    return path
+
+
+@lru_cache(maxsize=None)
+def cases() -> dict:
+    return json.load(open(shared_file("cases.json")))
+
+
+def reach_cases() -> list[str]:
+    """Names of the cases with ends (all but the Colville stress mask), long ones excluded."""
+    path = os.path.join(SHARED_RIVERS, "cases.json")
+    if not os.path.exists(path):
+        return ["congaree_long"]
+    data = json.load(open(path))
+    return [k for k, v in data.items() if "upstream" in v and k != "jurua_2017_full"]
+
+
+@lru_cache(maxsize=None)
+def river_of(name: str):
+    from rivercover_core.river import load_river
+
+    return load_river(shared_file(cases()[name]["file"]))
+
+
+@lru_cache(maxsize=None)
+def channel_of(name: str):
+    from rivercover_core.channel import build_channel
+
+    c = cases()[name]
+    return build_channel(river_of(name), c["upstream"], c["downstream"])
+
+
+@lru_cache(maxsize=None)
+def plan_of(name: str, method: str):
+    from rivercover_core.planners import make_plan
+
+    c = cases()[name]
+    return make_plan(channel_of(name), method, c["spacing_m"], start_lonlat=c.get("start"))
+
+
+@pytest.fixture(scope="session")
+def artifacts() -> str:
+    os.makedirs(ARTIFACTS, exist_ok=True)
+    return ARTIFACTS
+
+
+def run_cli(*argv) -> tuple[int, str, str]:
+    """The CLI in a subprocess: exit code, stdout, stderr."""
+    import subprocess
+
+    exe = os.path.join(os.path.dirname(sys.executable), "rivercover")
+    cmd = [exe, *argv] if os.path.exists(exe) else [sys.executable, "-m", "rivercover_core.cli", *argv]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    return proc.returncode, proc.stdout, proc.stderr

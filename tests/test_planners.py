@@ -1,0 +1,179 @@
+"""Coverage planners on the real rivers and on 50 synthetic ones: water only, clearance, coverage."""
+import json
+import os
+
+import numpy as np
+import pytest
+import shapely
+
+from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_file
+from rivercover_core.channel import build_channel
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.passes import length_outside, reach_coverage
+from rivercover_core.planners import make_plan
+from rivercover_core.plan import read_plan
+from rivercover_core.render import plot_plan
+from rivercover_core.segments import bank_vertices, meander_segments, width_clusters
+from rivercover_core.synth import SynthParams, make_synth
+
+COMPLETE = ["tcover", "lcover", "mcover", "lmcover"]
+ALL = ["zcover", *COMPLETE]
+
+
+def check_plan(plan, channel, clearance=5.0, label=""):
+    """The properties every plan must have; returns its coverage."""
+    path = plan.path
+    on_land = length_outside(path, channel.river.water, tolerance=0.5)
+    # survey legs keep the clearance (up to the 1 m thinning deviation)
+    keep_off = channel.water.buffer(-(clearance - plan_deviation(plan)) + 0.01)
+    too_close = sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes)
+    coverage = reach_coverage(path, channel.water, plan.spacing)
+    print(f"{label} {plan.method}: {plan.length / 1000:.2f} km, coverage {coverage:.3f}, "
+          f"on land {on_land:.2f} m, inside clearance {too_close:.2f} m")
+    assert on_land == 0.0
+    assert too_close < 0.01
+    assert np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01 if plan.closed else True
+    return coverage
+
+
+def plan_deviation(plan):
+    return 1.0
+
+
+@pytest.mark.parametrize("name", reach_cases())
+@pytest.mark.parametrize("method", ALL)
+def test_real_rivers(name, method):
+    coverage = check_plan(plan_of(name, method), channel_of(name), label=name)
+    if method in COMPLETE:
+        assert coverage >= 0.97
+
+
+def test_congaree_lcover_and_mcover_against_the_paper(artifacts):
+    ch = channel_of("congaree_long")
+    lc, mc = plan_of("congaree_long", "lcover"), plan_of("congaree_long", "mcover")
+    clusters = lc.info["clusters"]
+    four = sum(c["s1"] - c["s0"] for c in clusters if c["k"] == 4)
+    print(f"L-cover clusters {[c['k'] for c in clusters]}, 4 passes over {four / ch.length:.0%}; "
+          f"L {lc.length / 1000:.2f} km, M {mc.length / 1000:.2f} km (paper 16.3 / 16.6 km)")
+    assert four / ch.length > 0.5  # four passes over most of the reach
+    # 97% coverage of 0.447 km^2 at 28 m needs >= 15.5 km of swath; width changes cost more
+    assert 15.5e3 <= lc.length <= 21e3
+    assert 15.5e3 <= mc.length <= 25e3
+    assert mc.closed and np.hypot(*(np.asarray(mc.end) - mc.start)) < 0.01
+    assert all(seg["k"] % 2 == 0 for seg in mc.info["segments"])
+
+
+def test_congaree_pictures(artifacts):
+    ch = channel_of("congaree_long")
+    for method in ALL:
+        path = os.path.join(artifacts, f"plan_congaree_{method}.png")
+        plot_plan(plan_of("congaree_long", method), ch.river.water, path, reach=ch.water)
+        assert os.path.getsize(path) > 20_000
+
+
+def test_mcover_directions_follow_the_bends():
+    """Up passes keep to the inner bank, down passes to the outer."""
+    ch = channel_of("congaree_long")
+    plan = plan_of("congaree_long", "mcover")
+    segs = plan.info["segments"]
+    for leg in plan.passes:
+        if leg.bend in ("inner", "outer"):
+            mid = np.asarray(leg.coords)[len(leg.coords) // 2]
+            s, n = ch.to_sn(mid)
+            seg = next(x for x in segs if x["s0"] <= s[0] <= x["s1"])
+            inner_sign = 1 if seg["inner"] == "left" else -1
+            assert np.sign(n[0]) == (inner_sign if leg.direction == "up" else -inner_sign)
+
+
+def synthetic(seed):
+    rng = np.random.default_rng(1000 + seed)
+    width = float(rng.uniform(15, 400))
+    p = SynthParams(seed=seed, width=width, length=float(rng.uniform(15, 30)) * width,
+                    theta0=float(rng.uniform(0.4, 1.4)), islands=int(rng.integers(0, 3)),
+                    width_variation=float(rng.uniform(0, 0.35)), heading=float(rng.uniform(-3, 3)),
+                    lon=float(rng.uniform(-170, 170)), lat=float(rng.uniform(-60, 60)))
+    spacing = width / float(rng.uniform(2.2, 6.0))
+    return make_synth(p), spacing
+
+
+@pytest.mark.parametrize("seed", range(50))
+def test_fifty_synthetic_rivers(seed):
+    sr, spacing = synthetic(seed)
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    clearance = min(5.0, spacing / 4)
+    for method in ALL:
+        plan = make_plan(ch, method, spacing, clearance=clearance)
+        coverage = check_plan(plan, ch, clearance=clearance, label=f"synth {seed} W={sr.params.width:.0f}")
+        if method in COMPLETE:
+            assert coverage >= 0.97
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_meander_labels_agree_with_true_curvature(seed):
+    rng = np.random.default_rng(seed)
+    width = float(rng.uniform(30, 300))
+    sr = make_synth(SynthParams(seed=seed, width=width, length=40 * width, theta0=float(rng.uniform(0.7, 1.4))))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    agree = total = 0
+    for bank in bank_vertices(ch):
+        c = np.interp(bank.s / ch.length, sr.s / sr.length, sr.curvature)
+        in_bend = (np.abs(c) > 0.3 * np.abs(sr.curvature).max()) & (bank.label != "straight")
+        # a left turn (c > 0) has its inner bank on the left
+        expect_inner = (c > 0) if bank.side == "left" else (c < 0)
+        agree += int(np.sum((bank.label == "inner")[in_bend] == expect_inner[in_bend]))
+        total += int(in_bend.sum())
+    print(f"seed {seed}: {agree}/{total} bank vertices labelled as the true curvature says")
+    assert total > 20 and agree / total >= 0.9
+    segments = meander_segments(ch)
+    assert len(segments) >= 4 and all(s.side != 0 for s in segments)
+
+
+def test_width_clusters_do_not_flicker():
+    ch = channel_of("tarauaca_2017_20km")
+    clusters = width_clusters(ch, 25.0)
+    assert min(c.length for c in clusters[1:-1]) >= 5 * np.mean(ch.width) * 0.99
+    assert all(a.k != b.k for a, b in zip(clusters, clusters[1:]))
+
+
+def test_plan_command_and_saved_plan_round_trip(tmp_path):
+    c = cases()["congaree_long"]
+    out = tmp_path / "plan.geojson"
+    code, stdout, stderr = run_cli("plan", shared_file(c["file"]), "--upstream", "-80.66495,33.76968",
+                                   "--downstream", "-80.6456,33.7529", "--start", "-80.6455708,33.7533536",
+                                   "--spacing", "28", "--method", "lcover", "-o", str(out), "--quiet")
+    assert code == 0, stderr
+    summary = json.loads(stdout)
+    plan = read_plan(str(out))
+    assert plan.method == "lcover" and plan.closed
+    assert plan.length == pytest.approx(summary["path_length_m"], abs=1.0)
+    assert summary["coverage"] >= 0.97 and summary["metres_on_land"] == 0
+
+
+def test_spacing_wider_than_the_river_plans_one_centre_pass():
+    ch = channel_of("congaree_long")
+    plan = make_plan(ch, "lcover", 400.0)
+    assert any("wider than the river" in w for w in plan.info["warnings"])
+    s, n = ch.to_sn(np.concatenate([leg.coords for leg in plan.passes]))
+    assert np.percentile(np.abs(n), 95) < 0.1 * ch.median_width
+
+
+@pytest.mark.parametrize("argv, expect", [
+    (["--spacing", "0"], "positive line spacing"),
+    (["--spacing", "-5"], "positive line spacing"),
+    (["--spacing", "28", "--start", "-80.62,33.74"], "launch point is on land"),
+    (["--spacing", "28", "--clearance", "80"], "leaves no water"),
+    (["--spacing", "28", "--method", "wiggle"], "invalid choice"),
+])
+def test_bad_plan_inputs_exit_2_nothing_written(tmp_path, argv, expect):
+    out = tmp_path / "p.waypoints"
+    code, _, stderr = run_cli("plan", shared_file("congaree_long_mask.tif"), "--upstream=-80.66495,33.76968",
+                              "--downstream=-80.6456,33.7529", *argv, "-o", str(out))
+    assert code == 2 and expect in stderr and "Traceback" not in stderr
+    assert not out.exists() and os.listdir(tmp_path) == []
+
+
+def test_spacing_wider_than_river_is_said_on_the_terminal(tmp_path):
+    out = tmp_path / "p.geojson"
+    code, _, stderr = run_cli("plan", shared_file("congaree_long_mask.tif"), "--upstream=-80.66495,33.76968",
+                              "--downstream=-80.6456,33.7529", "--spacing", "500", "-o", str(out), "-q")
+    assert code == 0 and "wider than the river" in stderr and out.exists()
