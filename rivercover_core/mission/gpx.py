@@ -1,0 +1,52 @@
+"""GPX 1.1: one <rte> per survey pass (its thinned waypoints) and the whole route as one <trk>."""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+from ..plan import Plan
+from .thin import Route, survey_legs
+
+GPX_NS = "http://www.topografix.com/GPX/1/1"
+_XSI = "http://www.w3.org/2001/XMLSchema-instance"
+_SCHEMA = f"{GPX_NS} http://www.topografix.com/GPX/1/1/gpx.xsd"
+
+
+def _tag(name: str) -> str:
+    return f"{{{GPX_NS}}}{name}"
+
+
+def format_gpx(plan: Plan, route: Route) -> str:
+    ET.register_namespace("", GPX_NS)
+    root = ET.Element(_tag("gpx"), {"version": "1.1", "creator": "RiverCover", f"{{{_XSI}}}schemaLocation": _SCHEMA})
+    metadata = ET.SubElement(root, _tag("metadata"))
+    ET.SubElement(metadata, _tag("name")).text = f"RiverCover {plan.method} plan"
+    ET.SubElement(metadata, _tag("desc")).text = (
+        f"{len(plan.passes)} survey passes, spacing {plan.spacing:g} m, {plan.length / 1000:.3f} km")
+    for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
+        _add_route(root, plan, index, xy, number)
+    _add_track(root, plan, route)
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int) -> None:
+    leg = plan.legs[index]
+    rte = ET.SubElement(root, _tag("rte"))
+    pass_id = leg.pass_id if leg.pass_id is not None else number
+    ET.SubElement(rte, _tag("name")).text = f"pass {pass_id}"
+    labels = ", ".join(f"{k} {v}" for k, v in (("cluster", leg.cluster), ("direction", leg.direction),
+                                                ("bend", leg.bend)) if v is not None)
+    if labels:
+        ET.SubElement(rte, _tag("desc")).text = labels
+    ET.SubElement(rte, _tag("number")).text = str(pass_id)
+    ET.SubElement(rte, _tag("type")).text = leg.direction or "survey"
+    for lon, lat in plan.to_lonlat(xy):
+        ET.SubElement(rte, _tag("rtept"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})
+
+
+def _add_track(root: ET.Element, plan: Plan, route: Route) -> None:
+    trk = ET.SubElement(root, _tag("trk"))
+    ET.SubElement(trk, _tag("name")).text = f"RiverCover {plan.method} route"
+    seg = ET.SubElement(trk, _tag("trkseg"))
+    for lon, lat in plan.to_lonlat(route.xy):
+        ET.SubElement(seg, _tag("trkpt"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})

@@ -1,0 +1,138 @@
+"""Mission items: the MAVLink commands a RiverCover mission is made of, and how a route becomes them.
+
+A mission is a list of `MissionItem`; item 0 is the planned home (the launch point), item 1 sets the
+speed, then one NAV_WAYPOINT per route waypoint, with DO_CHANGE_SPEED items where the route changes
+between survey and transit legs (only when a transit speed is given) and an optional RTL at the end.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+# MAV_FRAME
+FRAME_GLOBAL = 0
+FRAME_MISSION = 2
+FRAME_GLOBAL_RELATIVE_ALT = 3
+
+# MAV_CMD
+CMD_NAV_WAYPOINT = 16
+CMD_NAV_RETURN_TO_LAUNCH = 20
+CMD_DO_CHANGE_SPEED = 178
+
+# Commands whose x / y / z are a position (compared and converted to degrees x 1e7).
+LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT})
+
+SPEED_TYPE_GROUND = 1.0
+THROTTLE_NO_CHANGE = -1.0
+
+# home + first speed + the first waypoint of a mission: what every mission (or split piece) carries.
+MISSION_HEAD_ITEMS = 3
+
+
+@dataclass(frozen=True)
+class MissionItem:
+    """One MAVLink mission item (MISSION_ITEM_INT without the transport fields)."""
+
+    command: int
+    frame: int
+    params: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    lat: float = 0.0  # x: latitude in degrees for location commands
+    lon: float = 0.0  # y: longitude in degrees
+    alt: float = 0.0  # z: metres (relative to home in frame 3)
+    autocontinue: bool = True
+
+    @property
+    def has_location(self) -> bool:
+        return self.command in LOCATION_COMMANDS
+
+    @property
+    def lat_e7(self) -> int:
+        return degrees_to_e7(self.lat)
+
+    @property
+    def lon_e7(self) -> int:
+        return degrees_to_e7(self.lon)
+
+
+def degrees_to_e7(value: float) -> int:
+    """Degrees as the int32 MAVLink carries (degrees x 1e7, rounded)."""
+    return int(round(float(value) * 1e7))
+
+
+def on_e7_grid(value: float) -> float:
+    """Degrees rounded to the 1e-7 grid the vehicle stores, so files and MAVLink agree exactly."""
+    return degrees_to_e7(value) / 1e7
+
+
+def home_item(lat: float, lon: float) -> MissionItem:
+    return MissionItem(CMD_NAV_WAYPOINT, FRAME_GLOBAL, lat=on_e7_grid(lat), lon=on_e7_grid(lon))
+
+
+def speed_item(speed: float) -> MissionItem:
+    return MissionItem(CMD_DO_CHANGE_SPEED, FRAME_MISSION,
+                       params=(SPEED_TYPE_GROUND, float(speed), THROTTLE_NO_CHANGE, 0.0))
+
+
+def waypoint_item(lat: float, lon: float) -> MissionItem:
+    return MissionItem(CMD_NAV_WAYPOINT, FRAME_GLOBAL_RELATIVE_ALT, lat=on_e7_grid(lat), lon=on_e7_grid(lon))
+
+
+def rtl_item() -> MissionItem:
+    return MissionItem(CMD_NAV_RETURN_TO_LAUNCH, FRAME_MISSION)
+
+
+@dataclass(frozen=True)
+class SpeedPlan:
+    """Which speed the vehicle drives: survey legs at `survey`, transit legs at `transit` (or survey)."""
+
+    survey: float
+    transit: float | None = None
+
+    def for_kinds(self, is_transit: np.ndarray) -> np.ndarray:
+        transit = self.survey if self.transit is None else self.transit
+        return np.where(np.asarray(is_transit, bool), transit, self.survey)
+
+    def changes(self, is_transit: np.ndarray) -> np.ndarray:
+        """(N,) bool: a DO_CHANGE_SPEED goes before waypoint j (j >= 1) where the speed changes."""
+        speeds = self.for_kinds(is_transit)
+        out = np.zeros(len(speeds), dtype=bool)
+        out[1:] = speeds[1:] != speeds[:-1]
+        return out
+
+
+def assemble_mission(home_latlon, waypoints_latlon: np.ndarray, is_transit: np.ndarray,
+                     speeds: SpeedPlan, rtl: bool) -> list[MissionItem]:
+    """Home, the speed of the first waypoint's leg, the waypoints (with speed changes), RTL if asked.
+
+    `is_transit[j]` says whether waypoint j ends a transit leg (the leg driven to reach it).
+    """
+    latlon = np.asarray(waypoints_latlon, dtype=float)
+    per_waypoint = speeds.for_kinds(is_transit)
+    change_before = speeds.changes(is_transit)
+    items = [home_item(*home_latlon), speed_item(per_waypoint[0])]
+    for j, (lat, lon) in enumerate(latlon):
+        if change_before[j]:
+            items.append(speed_item(per_waypoint[j]))
+        items.append(waypoint_item(lat, lon))
+    if rtl:
+        items.append(rtl_item())
+    return items
+
+
+def items_equal(a: MissionItem, b: MissionItem) -> bool:
+    """Equal as the vehicle stores them: positions to 1e-7 degrees, the rest as float32."""
+    if (a.command, a.frame, bool(a.autocontinue)) != (b.command, b.frame, bool(b.autocontinue)):
+        return False
+    if a.has_location and (a.lat_e7, a.lon_e7) != (b.lat_e7, b.lon_e7):
+        return False
+    values_a = (*a.params, a.alt) + (() if a.has_location else (a.lat, a.lon))
+    values_b = (*b.params, b.alt) + (() if b.has_location else (b.lat, b.lon))
+    return all(float32_equal(x, y) for x, y in zip(values_a, values_b))
+
+
+def float32_equal(x: float, y: float) -> bool:
+    if math.isnan(x) or math.isnan(y):
+        return math.isnan(x) and math.isnan(y)
+    return float(np.float32(x)) == float(np.float32(y))

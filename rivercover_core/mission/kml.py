@@ -1,0 +1,91 @@
+"""KML 2.2: the launch point, a "Survey" folder with one styled LineString per pass (coloured by
+direction) and a "Transit" folder with the transit legs, each with its labels as ExtendedData."""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+
+from ..plan import SURVEY, TRANSIT, Plan
+from .thin import Route
+
+KML_NS = "http://www.opengis.net/kml/2.2"
+
+# KML colours are aabbggrr.
+STYLES = {
+    "survey-up": ("ffd77800", 3.0),  # blue: against the flow
+    "survey-down": ("ff3caa28", 3.0),  # green: with the flow
+    "survey-across": ("ff0080ff", 3.0),  # orange: across the channel
+    "transit": ("b4a0a0a0", 1.5),  # translucent grey
+}
+
+
+def _tag(name: str) -> str:
+    return f"{{{KML_NS}}}{name}"
+
+
+def _text(parent: ET.Element, name: str, value) -> ET.Element:
+    element = ET.SubElement(parent, _tag(name))
+    element.text = str(value)
+    return element
+
+
+def format_kml(plan: Plan, route: Route) -> str:
+    ET.register_namespace("", KML_NS)
+    root = ET.Element(_tag("kml"))
+    doc = ET.SubElement(root, _tag("Document"))
+    _text(doc, "name", f"RiverCover {plan.method} plan")
+    _text(doc, "description", f"{len(plan.passes)} survey passes, spacing {plan.spacing:g} m, "
+                              f"{plan.length / 1000:.3f} km, EPSG:{plan.epsg}")
+    for style_id, (colour, width) in STYLES.items():
+        _add_line_style(doc, style_id, colour, width)
+    _add_launch_point(doc, plan)
+    folders = {SURVEY: _folder(doc, "Survey"), TRANSIT: _folder(doc, "Transit")}
+    transit_number = 0
+    for index, leg in enumerate(plan.legs):
+        if leg.kind == TRANSIT:
+            transit_number += 1
+        name = f"pass {leg.pass_id}" if leg.kind == SURVEY else f"transit {transit_number}"
+        _add_leg(folders[leg.kind], plan, index, route.legs_xy[index], name)
+    ET.indent(root)
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _add_line_style(doc: ET.Element, style_id: str, colour: str, width: float) -> None:
+    style = ET.SubElement(doc, _tag("Style"), {"id": style_id})
+    line = ET.SubElement(style, _tag("LineStyle"))
+    _text(line, "color", colour)
+    _text(line, "width", f"{width:g}")
+
+
+def _folder(doc: ET.Element, name: str) -> ET.Element:
+    folder = ET.SubElement(doc, _tag("Folder"))
+    _text(folder, "name", name)
+    return folder
+
+
+def _add_launch_point(doc: ET.Element, plan: Plan) -> None:
+    lon, lat = plan.to_lonlat(plan.start)
+    placemark = ET.SubElement(doc, _tag("Placemark"))
+    _text(placemark, "name", "launch")
+    point = ET.SubElement(placemark, _tag("Point"))
+    _text(point, "coordinates", f"{lon:.9f},{lat:.9f},0")
+
+
+def _style_of(leg) -> str:
+    if leg.kind == TRANSIT:
+        return "transit"
+    return {"up": "survey-up", "down": "survey-down"}.get(leg.direction, "survey-across")
+
+
+def _add_leg(folder: ET.Element, plan: Plan, index: int, xy, name: str) -> None:
+    leg = plan.legs[index]
+    placemark = ET.SubElement(folder, _tag("Placemark"))
+    _text(placemark, "name", name)
+    _text(placemark, "styleUrl", f"#{_style_of(leg)}")
+    data = ET.SubElement(placemark, _tag("ExtendedData"))
+    for key, value in {"seq": index, **leg.attributes(), "length_m": round(leg.length, 3)}.items():
+        if value is not None:
+            field = ET.SubElement(data, _tag("Data"), {"name": key})
+            _text(field, "value", value)
+    line = ET.SubElement(placemark, _tag("LineString"))
+    _text(line, "tessellate", 1)
+    _text(line, "coordinates", " ".join(f"{lon:.9f},{lat:.9f},0" for lon, lat in plan.to_lonlat(xy)))

@@ -1,0 +1,99 @@
+"""QGroundControl `.plan` (JSON): the mission as SimpleItems, for ArduPilot on a surface boat.
+
+Layout from QGroundControl's documented plan file format (docs/en/qgc-dev-guide/file_formats/plan.md):
+top level fileType "Plan", version 1, groundStation, mission, geoFence, rallyPoints; the mission
+object needs version 2, firmwareType (MAV_AUTOPILOT), globalPlanAltitudeMode, vehicleType (MAV_TYPE),
+cruiseSpeed, hoverSpeed, items and plannedHomePosition [lat, lon, AMSL alt]. Item 0 of our missions
+(home) is the plannedHomePosition, not an item.
+"""
+from __future__ import annotations
+
+import json
+
+from ..errors import RiverCoverError
+from .items import MissionItem, home_item
+
+FIRMWARE_ARDUPILOT = 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
+VEHICLE_SURFACE_BOAT = 11  # MAV_TYPE_SURFACE_BOAT
+ALTITUDE_MODE_RELATIVE = 1  # QGC: altitude relative to launch
+
+REQUIRED_TOP_KEYS = ("fileType", "version", "groundStation", "mission")
+REQUIRED_MISSION_KEYS = ("version", "firmwareType", "globalPlanAltitudeMode", "vehicleType", "cruiseSpeed",
+                         "hoverSpeed", "items", "plannedHomePosition")
+REQUIRED_ITEM_KEYS = ("autoContinue", "command", "doJumpId", "frame", "params", "type")
+
+
+def plan_document(items: list[MissionItem], speed: float) -> dict:
+    home, rest = items[0], items[1:]
+    return {
+        "fileType": "Plan",
+        "version": 1,
+        "groundStation": "RiverCover",
+        "mission": {
+            "version": 2,
+            "firmwareType": FIRMWARE_ARDUPILOT,
+            "vehicleType": VEHICLE_SURFACE_BOAT,
+            "globalPlanAltitudeMode": ALTITUDE_MODE_RELATIVE,
+            "cruiseSpeed": float(speed),
+            "hoverSpeed": float(speed),
+            "plannedHomePosition": [home.lat, home.lon, home.alt],
+            "items": [_simple_item(item, jump_id) for jump_id, item in enumerate(rest, start=1)],
+        },
+        "geoFence": {"circles": [], "polygons": [], "version": 2},
+        "rallyPoints": {"points": [], "version": 2},
+    }
+
+
+def format_plan(items: list[MissionItem], speed: float) -> str:
+    return json.dumps(plan_document(items, speed), indent=4) + "\n"
+
+
+def _simple_item(item: MissionItem, jump_id: int) -> dict:
+    return {
+        "AMSLAltAboveTerrain": None,
+        "Altitude": item.alt,
+        "AltitudeMode": ALTITUDE_MODE_RELATIVE,
+        "autoContinue": bool(item.autocontinue),
+        "command": item.command,
+        "doJumpId": jump_id,
+        "frame": item.frame,
+        "params": [*item.params, item.lat, item.lon, item.alt],
+        "type": "SimpleItem",
+    }
+
+
+def read_qgc_plan(path: str) -> list[MissionItem]:
+    """The mission of a .plan file as items, home first (the plannedHomePosition)."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            doc = json.load(fh)
+    except FileNotFoundError:
+        raise RiverCoverError(f"mission file not found: {path!r}") from None
+    except ValueError as exc:
+        raise RiverCoverError(f"{path!r} is not valid JSON ({exc}); give a QGroundControl .plan file") from None
+    return plan_items(doc, source=repr(path))
+
+
+def plan_items(doc: dict, source: str = "plan") -> list[MissionItem]:
+    if not isinstance(doc, dict) or doc.get("fileType") != "Plan" or not isinstance(doc.get("mission"), dict):
+        raise RiverCoverError(f"{source} is not a QGroundControl plan (needs fileType 'Plan' and a mission)")
+    mission = doc["mission"]
+    missing = [k for k in ("items", "plannedHomePosition") if k not in mission]
+    if missing:
+        raise RiverCoverError(f"{source}: the mission has no {', '.join(missing)}")
+    lat, lon, *_ = mission["plannedHomePosition"]
+    items = [home_item(lat, lon)]
+    for n, entry in enumerate(mission["items"], start=1):
+        items.append(_item_from_json(entry, n, source))
+    return items
+
+
+def _item_from_json(entry: dict, n: int, source: str) -> MissionItem:
+    if entry.get("type") != "SimpleItem":
+        raise RiverCoverError(f"{source}: item {n} is a {entry.get('type')!r}; only SimpleItem missions can be "
+                              "read (save complex items as waypoints in QGroundControl first)")
+    params = [float("nan") if v is None else float(v) for v in entry["params"]]
+    if len(params) != 7:
+        raise RiverCoverError(f"{source}: item {n} has {len(params)} params; a SimpleItem has 7")
+    return MissionItem(command=int(entry["command"]), frame=int(entry["frame"]), params=tuple(params[:4]),
+                       lat=params[4], lon=params[5], alt=params[6], autocontinue=bool(entry["autoContinue"]))

@@ -1,0 +1,490 @@
+"""Upload a mission to an ArduPilot vehicle over MAVLink (pymavlink) and read it back to check it.
+
+Protocol (MAVLink mission protocol, as ArduPilot speaks it):
+    GCS MISSION_COUNT -> vehicle MISSION_REQUEST_INT(seq) or legacy MISSION_REQUEST(seq)
+    -> GCS MISSION_ITEM_INT(seq) ... -> vehicle MISSION_ACK(result)
+then MISSION_REQUEST_LIST -> MISSION_COUNT -> MISSION_REQUEST_INT(seq) -> MISSION_ITEM_INT, each item
+compared with what was sent (item 0 only by command: ArduPilot keeps its own home there).
+
+Every wait is bounded: a silent vehicle gets `retries` resends of `item_timeout` seconds each, and a
+whole transfer has an overall budget. ArduPilot answers a repeated item with MISSION_ACK
+INVALID_SEQUENCE and asks again by itself a second later, so that ACK is not an error here.
+"""
+from __future__ import annotations
+
+import re
+import socket
+import time
+from dataclasses import dataclass
+
+from pymavlink import mavutil
+from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+from ..errors import RiverCoverError
+from ..progress import ProgressFn, report
+from .items import MissionItem, float32_equal
+from .qgcplan import read_qgc_plan
+from .waypoints import read_waypoints
+
+GCS_SYSTEM = 255
+GCS_COMPONENT = mavlink2.MAV_COMP_ID_MISSIONPLANNER
+MISSION = mavlink2.MAV_MISSION_TYPE_MISSION
+ACCEPTED = mavlink2.MAV_MISSION_ACCEPTED
+NO_SPACE = mavlink2.MAV_MISSION_NO_SPACE
+INVALID_SEQUENCE = mavlink2.MAV_MISSION_INVALID_SEQUENCE
+DEFAULT_BAUD = 115200
+GCS_HEARTBEAT_PERIOD = 0.5
+
+CONNECTION_FORMS = ("udpout:HOST:PORT", "udpin:HOST:PORT", "tcp:HOST:PORT", "serial:DEVICE:BAUD")
+_NETWORK_PREFIXES = ("udpout:", "udpin:", "udp:", "udpbcast:", "tcp:", "tcpin:")
+
+_ACK_HINTS = {
+    mavlink2.MAV_MISSION_DENIED: "; another ground station may be transferring a mission, try again when it is done",
+    mavlink2.MAV_MISSION_OPERATION_CANCELLED: "; the vehicle gave up waiting (slow or lossy link), try again, "
+                                              "perhaps with a larger --item-timeout",
+    mavlink2.MAV_MISSION_ERROR: "; the vehicle is not accepting missions now (is it running one?)",
+}
+
+
+@dataclass(frozen=True)
+class LinkTimeouts:
+    heartbeat: float = 10.0  # seconds to wait for the vehicle's first heartbeat
+    item: float = 1.5  # seconds to wait for each reply before resending
+    retries: int = 5  # resends after silence before giving up
+
+
+@dataclass(frozen=True)
+class UploadReport:
+    connection: str
+    target_system: int
+    target_component: int
+    items: int
+    verified: bool
+    notes: tuple[str, ...] = ()
+
+    def summary(self) -> str:
+        checked = "read back and verified" if self.verified else "not read back (--no-verify)"
+        return (f"uploaded {self.items} items to vehicle {self.target_system}/{self.target_component} "
+                f"over {self.connection}; {checked}")
+
+
+def load_mission(path: str) -> list[MissionItem]:
+    """A mission file written by RiverCover (or any GCS): .waypoints (QGC WPL 110) or .plan."""
+    lowered = str(path).lower()
+    if lowered.endswith(".waypoints") or lowered.endswith(".txt"):
+        return read_waypoints(path)
+    if lowered.endswith(".plan"):
+        return read_qgc_plan(path)
+    raise RiverCoverError(f"cannot upload {path!r}: give a .waypoints or .plan mission "
+                          "(write one with 'rivercover export PLAN -o mission.waypoints')")
+
+
+def upload_mission(items: list[MissionItem], connection: str, timeouts: LinkTimeouts = LinkTimeouts(),
+                   clear: bool = False, verify: bool = True, progress: ProgressFn = None) -> UploadReport:
+    """Send `items` (item 0 = home) to the vehicle on `connection` and, if verify, read them back."""
+    if not items:
+        raise RiverCoverError("the mission is empty; nothing to upload")
+    _check_timeouts(timeouts)
+    conn = open_connection(connection, timeouts)
+    try:
+        return _upload_over(conn, items, connection, timeouts, clear, verify, progress)
+    except OSError as exc:
+        raise RiverCoverError(f"the link to the vehicle on {connection} failed: {exc}") from None
+    finally:
+        conn.close()
+
+
+def _upload_over(conn, items, connection, timeouts, clear, verify, progress) -> UploadReport:
+    link = MissionLink.connect(conn, connection, timeouts, progress)
+    if clear:
+        clear_mission(link, progress)
+    acknowledged = send_mission(link, items, progress)
+    notes = () if acknowledged else ("the vehicle never acknowledged the upload; the read-back decided",)
+    if not acknowledged and not verify:
+        raise RiverCoverError("the vehicle took every item but never acknowledged the mission; "
+                              "upload again without --no-verify to check what it stored")
+    if verify:
+        stored, tolerance_e7 = download_mission(link, progress)
+        _raise_on_differences(compare_missions(items, stored, tolerance_e7))
+        report(progress, 1.0, f"read back {len(stored)} items; they match")
+    return UploadReport(connection, link.target_system, link.target_component, len(items), verify, notes)
+
+
+# ---------------------------------------------------------------- connection
+
+def parse_connection(text: str) -> tuple[str, dict]:
+    """(pymavlink device string, options) for udpout:/udpin:/udp:/tcp:HOST:PORT or serial:DEVICE[:BAUD]."""
+    text = str(text).strip()
+    for prefix in _NETWORK_PREFIXES:
+        if text.startswith(prefix):
+            host, sep, port = text[len(prefix):].rpartition(":")
+            if not sep or not host or ":" in host or not port.isdigit() or not 0 < int(port) < 65536:
+                raise RiverCoverError(_bad_connection(text))
+            return text, {}
+    if text.startswith("serial:"):
+        device, _, baud = text[len("serial:"):].rpartition(":")
+        if not baud.isdigit():
+            device, baud = text[len("serial:"):], str(DEFAULT_BAUD)
+        if not device:
+            raise RiverCoverError(_bad_connection(text))
+        return device, {"baud": int(baud)}
+    if text.startswith("/dev/") or re.fullmatch(r"COM\d+", text, re.IGNORECASE):
+        return text, {"baud": DEFAULT_BAUD}
+    raise RiverCoverError(_bad_connection(text))
+
+
+def _bad_connection(text: str) -> str:
+    return (f"connection {text!r} is not one of {', '.join(CONNECTION_FORMS)} "
+            "(e.g. udpin:0.0.0.0:14550, tcp:127.0.0.1:5760, serial:/dev/ttyACM0:115200)")
+
+
+def open_connection(connection: str, timeouts: LinkTimeouts):
+    """A pymavlink connection that speaks MAVLink 2 (ArduPilot's default)."""
+    device, options = parse_connection(connection)
+    if device.startswith("tcp:"):
+        _check_tcp_reachable(device, timeouts.heartbeat)
+    try:
+        conn = mavutil.mavlink_connection(device, source_system=GCS_SYSTEM, source_component=GCS_COMPONENT,
+                                          retries=0, **options)
+    except ImportError as exc:
+        raise RiverCoverError(f"cannot open {connection!r}: {exc}; serial links need pyserial "
+                              "(pip install pyserial)") from None
+    except (OSError, ValueError) as exc:
+        raise RiverCoverError(f"cannot open {connection!r}: {exc}") from None
+    speak_mavlink2(conn)
+    return conn
+
+
+def speak_mavlink2(conn) -> None:
+    """Give the connection its own MAVLink 2 parser/encoder, whatever pymavlink's global dialect is."""
+    conn.mav = mavlink2.MAVLink(conn, srcSystem=conn.source_system, srcComponent=conn.source_component)
+    conn.mav.robust_parsing = True
+    conn.WIRE_PROTOCOL_VERSION = mavlink2.WIRE_PROTOCOL_VERSION
+    conn.first_byte = False  # no auto-switching of pymavlink's global dialect
+
+
+def _check_tcp_reachable(device: str, timeout: float) -> None:
+    host, _, port = device[len("tcp:"):].rpartition(":")
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout).close()
+    except OSError as exc:
+        raise RiverCoverError(f"cannot reach {device}: {exc}; is the vehicle (or SITL) running?") from None
+
+
+def _check_timeouts(timeouts: LinkTimeouts) -> None:
+    if not (timeouts.heartbeat > 0 and timeouts.item > 0):
+        raise RiverCoverError("timeouts must be positive numbers of seconds")
+    if timeouts.retries < 0:
+        raise RiverCoverError("retries must be 0 or more")
+
+
+class MissionLink:
+    """The connection to one vehicle: sends mission messages, receives the ones meant for us."""
+
+    def __init__(self, conn, target_system: int, target_component: int, timeouts: LinkTimeouts):
+        self.conn = conn
+        self.target_system = target_system
+        self.target_component = target_component
+        self.timeouts = timeouts
+
+    @classmethod
+    def connect(cls, conn, connection: str, timeouts: LinkTimeouts, progress: ProgressFn) -> "MissionLink":
+        report(progress, 0.0, f"waiting for a vehicle heartbeat on {connection}")
+        heartbeat = wait_for_vehicle(conn, connection, timeouts.heartbeat)
+        link = cls(conn, heartbeat.get_srcSystem(), heartbeat.get_srcComponent(), timeouts)
+        report(progress, 0.02, f"vehicle {link.target_system}/{link.target_component} "
+                               f"({_enum_name('MAV_TYPE', heartbeat.type)}) is there")
+        return link
+
+    def receive(self, types: tuple[str, ...], timeout: float):
+        deadline = time.monotonic() + timeout
+        while (remaining := deadline - time.monotonic()) > 0:
+            msg = self.conn.recv_match(type=list(types), blocking=True, timeout=remaining)
+            if msg is not None and self._meant_for_us(msg):
+                return msg
+        return None
+
+    def _meant_for_us(self, msg) -> bool:
+        return (msg.get_srcSystem() == self.target_system
+                and getattr(msg, "target_system", GCS_SYSTEM) in (0, GCS_SYSTEM)
+                and getattr(msg, "mission_type", MISSION) == MISSION)
+
+    def send_count(self, count: int) -> None:
+        self.conn.mav.mission_count_send(self.target_system, self.target_component, count, MISSION)
+
+    def send_item(self, seq: int, item: MissionItem) -> None:
+        x, y = (item.lat_e7, item.lon_e7) if item.has_location else (int(round(item.lat)), int(round(item.lon)))
+        self.conn.mav.mission_item_int_send(
+            self.target_system, self.target_component, seq, item.frame, item.command, int(seq == 0),
+            int(item.autocontinue), *item.params, x, y, item.alt, MISSION)
+
+    def send_clear_all(self) -> None:
+        self.conn.mav.mission_clear_all_send(self.target_system, self.target_component, MISSION)
+
+    def send_request_list(self) -> None:
+        self.conn.mav.mission_request_list_send(self.target_system, self.target_component, MISSION)
+
+    def send_request(self, seq: int) -> None:
+        self.conn.mav.mission_request_int_send(self.target_system, self.target_component, seq, MISSION)
+
+    def send_ack(self, result: int) -> None:
+        self.conn.mav.mission_ack_send(self.target_system, self.target_component, result, MISSION)
+
+
+def wait_for_vehicle(conn, connection: str, timeout: float):
+    """The first heartbeat of an autopilot (not a GCS, not a peripheral); ours go out meanwhile, so
+    that a vehicle on a udpout/tcp link learns where to answer."""
+    deadline = time.monotonic() + timeout
+    next_beat = 0.0
+    while (now := time.monotonic()) < deadline:
+        if now >= next_beat:
+            conn.mav.heartbeat_send(mavlink2.MAV_TYPE_GCS, mavlink2.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+            next_beat = now + GCS_HEARTBEAT_PERIOD
+        msg = conn.recv_match(type="HEARTBEAT", blocking=True, timeout=min(0.25, deadline - now))
+        if msg is not None and msg.type != mavlink2.MAV_TYPE_GCS and msg.autopilot != mavlink2.MAV_AUTOPILOT_INVALID:
+            return msg
+    raise RiverCoverError(f"no vehicle heartbeat on {connection} within {timeout:g} s; check the connection "
+                          "(udpin:0.0.0.0:14550 to listen for telemetry, tcp:127.0.0.1:5760 for SITL, "
+                          "serial:/dev/ttyACM0:115200 for USB), the link and that the vehicle is powered")
+
+
+# ---------------------------------------------------------------- upload
+
+UPLOAD_REPLIES = ("MISSION_REQUEST_INT", "MISSION_REQUEST", "MISSION_ACK")
+
+
+def send_mission(link: MissionLink, items: list[MissionItem], progress: ProgressFn) -> bool:
+    """Answer the vehicle's requests until it accepts. False: every item went out but no final ACK came."""
+    accepted = _MissionSender(link, items, progress).run()
+    if accepted:
+        report(progress, 0.6, f"vehicle accepted {len(items)} items")
+    return accepted
+
+
+class _MissionSender:
+    """One upload. After a silence the last message goes again. A vehicle that answers that repeat
+    with INVALID_SEQUENCE already holds the item, so its request for the next one was lost: the next
+    item is offered unasked (ArduPilot takes an item whose seq is the one it expects)."""
+
+    def __init__(self, link: MissionLink, items: list[MissionItem], progress: ProgressFn):
+        self.link, self.items, self.n = link, items, len(items)
+        self.steps = _Steps(progress, self.n, "sent {done}/{total} items", 0.05, 0.6)
+        self.progress = progress
+        self.sent: set[int] = set()
+        self.last_sent: int | None = None
+        self.silences = 0
+        self.repeated = False  # the last thing sent was a repeat after a silence
+
+    def run(self) -> bool:
+        t = self.link.timeouts
+        report(self.progress, 0.04, f"sending {self.n} items")
+        self.link.send_count(self.n)
+        deadline = time.monotonic() + _transfer_budget(t, self.n)
+        while time.monotonic() < deadline:
+            msg = self.link.receive(UPLOAD_REPLIES, t.item)
+            if msg is None:
+                outcome = self._after_silence()
+            elif msg.get_type() == "MISSION_ACK":
+                outcome = self._after_ack(msg.type)
+            else:
+                outcome = self._send(msg.seq)
+            if outcome is not None:
+                return outcome
+        raise RiverCoverError(f"the upload of {self.n} items did not finish within "
+                              f"{_transfer_budget(t, self.n):.0f} s; the link is too lossy or the vehicle "
+                              "keeps asking for the same items")
+
+    def _after_silence(self) -> bool | None:
+        self.silences += 1
+        if self.silences > self.link.timeouts.retries:
+            if len(self.sent) == self.n:
+                return False
+            raise RiverCoverError(_silence_message(self.last_sent, self.n, self.link.timeouts))
+        if self.last_sent is None:
+            self.link.send_count(self.n)
+        else:
+            self.link.send_item(self.last_sent, self.items[self.last_sent])
+        self.repeated = True
+        return None
+
+    def _after_ack(self, result: int) -> bool | None:
+        if result == ACCEPTED and len(self.sent) == self.n:
+            return True
+        if result == INVALID_SEQUENCE and self.repeated and self.last_sent is not None:
+            return self._send(self.last_sent + 1)
+        if result in (ACCEPTED, INVALID_SEQUENCE):  # a stale ACK, or a duplicate item: it will ask again
+            return None
+        raise RiverCoverError(ack_error(result, self.n, self.last_sent))
+
+    def _send(self, seq: int) -> None:
+        self.repeated = False
+        if 0 <= seq < self.n:
+            self.link.send_item(seq, self.items[seq])
+            self.sent.add(seq)
+            self.last_sent, self.silences = seq, 0
+            self.steps.update(len(self.sent))
+        return None
+
+
+def _transfer_budget(t: LinkTimeouts, n: int) -> float:
+    return (n + 2) * t.item * (t.retries + 1)
+
+
+def _silence_message(last_sent: int | None, n: int, t: LinkTimeouts) -> str:
+    waited = f"{t.retries + 1} waits of {t.item:g} s"
+    if last_sent is None:
+        return (f"the vehicle never asked for the {n} mission items ({waited} after MISSION_COUNT); "
+                "another ground station may be busy with it, or the link only works one way")
+    return f"the vehicle stopped asking for items after item {last_sent} of {n} ({waited}); the link was lost"
+
+
+def ack_error(result: int, n: int, last_sent: int | None) -> str:
+    name = _enum_name("MAV_MISSION_RESULT", result)
+    if result == NO_SPACE:
+        return (f"the vehicle has no room for {n} mission items ({name}); split the mission with "
+                "'rivercover export PLAN -o OUT.waypoints --max-items N' (N within the vehicle's limit, about 700 "
+                "on a Pixhawk) and upload the pieces in turn, or set BRD_SD_MISSION to keep missions on the SD card")
+    where = "" if last_sent is None else f" after item {last_sent}"
+    description = _enum_description("MAV_MISSION_RESULT", result)
+    return f"the vehicle refused the mission{where}: {name} ({description}){_ACK_HINTS.get(result, '')}"
+
+
+def clear_mission(link: MissionLink, progress: ProgressFn) -> None:
+    report(progress, 0.03, "clearing the vehicle's mission")
+    for _ in range(link.timeouts.retries + 1):
+        link.send_clear_all()
+        msg = link.receive(("MISSION_ACK",), link.timeouts.item)
+        if msg is None:
+            continue
+        if msg.type != ACCEPTED:
+            raise RiverCoverError(f"the vehicle did not clear its mission: {ack_error(msg.type, 0, None)}")
+        return
+    raise RiverCoverError(f"the vehicle never acknowledged MISSION_CLEAR_ALL "
+                          f"({link.timeouts.retries + 1} waits of {link.timeouts.item:g} s)")
+
+
+# ---------------------------------------------------------------- read back
+
+def download_mission(link: MissionLink, progress: ProgressFn) -> tuple[list[MissionItem], int]:
+    """The vehicle's mission, and the position tolerance (degrees x 1e7) its messages allow."""
+    report(progress, 0.6, "reading the mission back")
+    count = _request_count(link)
+    steps = _Steps(progress, max(count, 1), "read {done}/{total} items", 0.6, 1.0)
+    items, tolerance_e7 = [], 0
+    for seq in range(count):
+        msg = _request_item(link, seq)
+        items.append(item_from_message(msg))
+        if msg.get_type() == "MISSION_ITEM":  # float32 degrees: about 1e-6 deg at these latitudes
+            tolerance_e7 = max(tolerance_e7, 100)
+        steps.update(seq + 1)
+    link.send_ack(ACCEPTED)
+    return items, tolerance_e7
+
+
+def _request_count(link: MissionLink) -> int:
+    for _ in range(link.timeouts.retries + 1):
+        link.send_request_list()
+        msg = link.receive(("MISSION_COUNT", "MISSION_ACK"), link.timeouts.item)
+        if msg is None:
+            continue
+        if msg.get_type() == "MISSION_ACK":
+            if msg.type == ACCEPTED:
+                continue
+            raise RiverCoverError(f"the vehicle would not send its mission back: {ack_error(msg.type, 0, None)}")
+        return int(msg.count)
+    raise RiverCoverError(f"the vehicle did not answer MISSION_REQUEST_LIST "
+                          f"({link.timeouts.retries + 1} waits of {link.timeouts.item:g} s)")
+
+
+def _request_item(link: MissionLink, seq: int):
+    for _ in range(link.timeouts.retries + 1):
+        link.send_request(seq)
+        deadline = time.monotonic() + link.timeouts.item
+        while (remaining := deadline - time.monotonic()) > 0:
+            msg = link.receive(("MISSION_ITEM_INT", "MISSION_ITEM", "MISSION_ACK"), remaining)
+            if msg is None:
+                break
+            if msg.get_type() == "MISSION_ACK":
+                if msg.type in (ACCEPTED, INVALID_SEQUENCE):
+                    continue
+                raise RiverCoverError(f"the vehicle would not send item {seq} back: {ack_error(msg.type, 0, None)}")
+            if msg.seq == seq:
+                return msg
+    raise RiverCoverError(f"the vehicle did not send item {seq} back "
+                          f"({link.timeouts.retries + 1} waits of {link.timeouts.item:g} s)")
+
+
+def item_from_message(msg) -> MissionItem:
+    """A MISSION_ITEM_INT (x, y in degrees x 1e7) or legacy MISSION_ITEM (float degrees) as an item."""
+    is_int = msg.get_type() == "MISSION_ITEM_INT"
+    probe = MissionItem(msg.command, msg.frame)
+    scale = 1e-7 if is_int and probe.has_location else 1.0
+    return MissionItem(command=msg.command, frame=msg.frame,
+                       params=(msg.param1, msg.param2, msg.param3, msg.param4),
+                       lat=msg.x * scale, lon=msg.y * scale, alt=msg.z, autocontinue=bool(msg.autocontinue))
+
+
+def compare_missions(sent: list[MissionItem], stored: list[MissionItem], tolerance_e7: int = 0) -> list[str]:
+    """What differs between the mission sent and the one read back (empty: they match).
+
+    Item 0 is compared by command only: ArduPilot replaces the home position with its own. Frames
+    and positions are compared for location items; ArduPilot reports its own frame for others.
+    """
+    if len(stored) != len(sent):
+        return [f"the vehicle holds {len(stored)} items, {len(sent)} were sent"]
+    problems = []
+    for seq, (a, b) in enumerate(zip(sent, stored)):
+        if a.command != b.command:
+            problems.append(f"item {seq} is command {b.command}, sent {a.command}")
+        elif seq > 0:
+            problems.extend(f"item {seq}: {p}" for p in _item_differences(a, b, tolerance_e7))
+    return problems
+
+
+def _item_differences(a: MissionItem, b: MissionItem, tolerance_e7: int) -> list[str]:
+    out = []
+    if a.has_location:
+        if a.frame != b.frame:
+            out.append(f"frame {b.frame}, sent {a.frame}")
+        if abs(a.lat_e7 - b.lat_e7) > tolerance_e7 or abs(a.lon_e7 - b.lon_e7) > tolerance_e7:
+            out.append(f"position {b.lat:.7f},{b.lon:.7f}, sent {a.lat:.7f},{a.lon:.7f}")
+        if abs(a.alt - b.alt) > 0.01:
+            out.append(f"altitude {b.alt:g}, sent {a.alt:g}")
+    for k, (pa, pb) in enumerate(zip(a.params, b.params), start=1):
+        if not float32_equal(pa, pb):
+            out.append(f"param{k} {pb:g}, sent {pa:g}")
+    return out
+
+
+def _raise_on_differences(problems: list[str]) -> None:
+    if problems:
+        shown = "; ".join(problems[:5]) + (f"; and {len(problems) - 5} more" if len(problems) > 5 else "")
+        raise RiverCoverError(f"the mission read back from the vehicle differs from the one sent: {shown}; "
+                              "upload it again")
+
+
+# ---------------------------------------------------------------- small helpers
+
+class _Steps:
+    """Report progress at every tenth of a count."""
+
+    def __init__(self, progress: ProgressFn, total: int, message: str, lo: float, hi: float):
+        self.progress, self.total, self.message, self.lo, self.hi = progress, total, message, lo, hi
+        self.tenths = 0
+
+    def update(self, done: int) -> None:
+        tenths = done * 10 // self.total
+        if tenths > self.tenths:
+            self.tenths = tenths
+            report(self.progress, self.lo + (self.hi - self.lo) * done / self.total,
+                   self.message.format(done=done, total=self.total))
+
+
+def _enum_name(enum: str, value: int) -> str:
+    entry = mavlink2.enums.get(enum, {}).get(value)
+    return entry.name if entry is not None else f"{enum} {value}"
+
+
+def _enum_description(enum: str, value: int) -> str:
+    entry = mavlink2.enums.get(enum, {}).get(value)
+    return entry.description.rstrip(".") if entry is not None and entry.description else "unknown result"

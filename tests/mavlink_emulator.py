@@ -1,0 +1,236 @@
+"""A MAVLink vehicle on UDP loopback that speaks the mission protocol the way ArduPilot does, with faults.
+
+    with VehicleEmulator(Faults(drop_requests={3})) as vehicle:
+        upload_mission(items, vehicle.connection_string, ...)
+        vehicle.stored  # what the vehicle keeps, as StoredItem
+
+Like ArduPilot it answers an item it did not ask for with MISSION_ACK INVALID_SEQUENCE, re-sends its
+pending request when no item arrives for `rerequest_after` seconds, and (by default) replaces item 0
+with its own home position when a mission is stored. It runs in a thread on 127.0.0.1 and an
+OS-chosen free port.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, field
+
+from pymavlink import mavutil
+from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+ARDUPILOT_HOME = (33.7712345, -80.6654321)  # where "the vehicle" believes it is
+
+
+@dataclass
+class Faults:
+    drop_requests: set = field(default_factory=set)  # the first request for these seqs is lost
+    repeat_requests: set = field(default_factory=set)  # requests for these seqs are sent twice
+    out_of_order: bool = False  # ask for items in swapped pairs: 1, 0, 3, 2, ...
+    legacy_requests: bool = False  # MISSION_REQUEST (float) instead of MISSION_REQUEST_INT
+    capacity: int | None = None  # more items than this -> MISSION_ACK NO_SPACE
+    silent: bool = False  # heartbeats, but no answer to any mission message
+    silent_after_item: int | None = None  # stops answering once this item has arrived (a link lost mid-upload)
+    no_heartbeat: bool = False  # sends nothing at all
+    reject_item: tuple | None = None  # (seq, MAV_MISSION_RESULT): answer that item with this ACK
+    drop_final_ack: bool = False  # the ACK that ends the upload is lost (once)
+    drop_readback_items: set = field(default_factory=set)  # first read-back reply for these seqs is lost
+    corrupt_item: int | None = None  # store this item with its latitude moved by 1e-5 degrees
+    overwrite_home: bool = True  # ArduPilot keeps its own home in item 0
+    rerequest_after: float | None = 0.3  # ArduPilot re-sends its request after 1 s of silence
+
+
+@dataclass(frozen=True)
+class StoredItem:
+    seq: int
+    frame: int
+    command: int
+    params: tuple
+    x: int
+    y: int
+    z: float
+
+
+class VehicleEmulator:
+    def __init__(self, faults: Faults | None = None, heartbeat_interval: float = 0.2,
+                 system: int = 1, component: int = 1, gcs_port: int | None = None):
+        """gcs_port None: listen on a free port (the GCS connects with udpout:); else send to a GCS
+        listening on 127.0.0.1:gcs_port (the GCS connects with udpin:), as SITL's --out does."""
+        self.faults = faults or Faults()
+        self.heartbeat_interval = heartbeat_interval
+        self.gcs_port = gcs_port
+        device = "udpin:127.0.0.1:0" if gcs_port is None else f"udpout:127.0.0.1:{gcs_port}"
+        self.conn = mavutil.mavlink_connection(device, source_system=system, source_component=component)
+        self.conn.mav = mavlink2.MAVLink(self.conn, srcSystem=system, srcComponent=component)
+        self.conn.mav.robust_parsing = True
+        self.conn.first_byte = False
+        self.port = self.conn.port.getsockname()[1]
+        self.stored: list[StoredItem] = []
+        self.received: list[str] = []  # types of the mission messages that arrived, in order
+        self.uploads_completed = 0
+        self._incoming: dict[int, StoredItem] = {}
+        self._order: list[int] = []  # seqs still to request during an upload, next first
+        self._expected: int | None = None
+        self._last_request = 0.0
+        self._dropped: set = set()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="vehicle-emulator", daemon=True)
+
+    @property
+    def connection_string(self) -> str:
+        """What the GCS passes as --connection to reach this vehicle."""
+        if self.gcs_port is not None:
+            return f"udpin:127.0.0.1:{self.gcs_port}"
+        return f"udpout:127.0.0.1:{self.port}"
+
+    def __enter__(self) -> "VehicleEmulator":
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5)
+        self.conn.close()
+
+    # ------------------------------------------------------------ loop
+
+    def _run(self) -> None:
+        next_heartbeat = 0.0
+        while not self._stop.is_set():
+            now = time.monotonic()
+            if not self.faults.no_heartbeat and now >= next_heartbeat:
+                self.conn.mav.heartbeat_send(mavlink2.MAV_TYPE_SURFACE_BOAT, mavlink2.MAV_AUTOPILOT_ARDUPILOTMEGA,
+                                             0, 0, mavlink2.MAV_STATE_STANDBY)
+                next_heartbeat = now + self.heartbeat_interval
+            msg = self.conn.recv_match(blocking=True, timeout=0.02)
+            if msg is not None and msg.get_type().startswith("MISSION_"):
+                self.received.append(msg.get_type())
+                if not (self.faults.silent or self.faults.no_heartbeat):
+                    self._handle(msg)
+            if not self.faults.silent:
+                self._rerequest_if_due()
+
+    def _handle(self, msg) -> None:
+        handler = {
+            "MISSION_COUNT": self._on_count,
+            "MISSION_ITEM_INT": self._on_item,
+            "MISSION_ITEM": self._on_item,
+            "MISSION_REQUEST_LIST": self._on_request_list,
+            "MISSION_REQUEST_INT": self._on_readback_request,
+            "MISSION_REQUEST": self._on_readback_request,
+            "MISSION_CLEAR_ALL": self._on_clear_all,
+        }.get(msg.get_type())
+        if handler is not None:
+            handler(msg)
+
+    def _ack(self, result: int) -> None:
+        self.conn.mav.mission_ack_send(255, 0, result, mavlink2.MAV_MISSION_TYPE_MISSION)
+
+    # ------------------------------------------------------------ upload
+
+    def _on_count(self, msg) -> None:
+        if self.faults.capacity is not None and msg.count > self.faults.capacity:
+            self._ack(mavlink2.MAV_MISSION_NO_SPACE)
+            return
+        self._incoming = {}
+        order = list(range(msg.count))
+        if self.faults.out_of_order:
+            order = [s for pair in zip(order[1::2], order[0::2]) for s in pair] + order[len(order) // 2 * 2:]
+        self._order = order
+        self._request_next(first_time=True)
+
+    def _request_next(self, first_time: bool) -> None:
+        if not self._order:
+            self._expected = None
+            return
+        seq = self._order[0]
+        self._expected = seq
+        self._last_request = time.monotonic()
+        if first_time and seq in self.faults.drop_requests and seq not in self._dropped:
+            self._dropped.add(seq)
+            return
+        copies = 2 if first_time and seq in self.faults.repeat_requests else 1
+        for _ in range(copies):
+            if self.faults.legacy_requests:
+                self.conn.mav.mission_request_send(255, 0, seq, mavlink2.MAV_MISSION_TYPE_MISSION)
+            else:
+                self.conn.mav.mission_request_int_send(255, 0, seq, mavlink2.MAV_MISSION_TYPE_MISSION)
+
+    def _rerequest_if_due(self) -> None:
+        after = self.faults.rerequest_after
+        if self._expected is not None and after is not None and time.monotonic() - self._last_request > after:
+            self._request_next(first_time=False)
+
+    def _on_item(self, msg) -> None:
+        if self._expected is None:
+            return
+        if msg.seq != self._expected:
+            self._ack(mavlink2.MAV_MISSION_INVALID_SEQUENCE)
+            return
+        if self.faults.reject_item is not None and msg.seq == self.faults.reject_item[0]:
+            self._expected, self._order = None, []
+            self._ack(self.faults.reject_item[1])
+            return
+        self._incoming[msg.seq] = _stored_from(msg)
+        self._order.pop(0)
+        if msg.seq == self.faults.silent_after_item:
+            self.faults.silent = True
+            return
+        if self._order:
+            self._request_next(first_time=True)
+            return
+        self._expected = None
+        self._store(self._incoming)
+
+    def _store(self, incoming: dict) -> None:
+        items = [incoming[s] for s in sorted(incoming)]
+        if self.faults.overwrite_home and items:
+            lat, lon = ARDUPILOT_HOME
+            h = items[0]
+            items[0] = StoredItem(0, h.frame, h.command, h.params, round(lat * 1e7), round(lon * 1e7), 12.5)
+        k = self.faults.corrupt_item
+        if k is not None and k < len(items):
+            c = items[k]
+            items[k] = StoredItem(c.seq, c.frame, c.command, c.params, c.x + 100, c.y, c.z)
+        self.stored = items
+        self.uploads_completed += 1
+        if self.faults.drop_final_ack:
+            self.faults.drop_final_ack = False
+            return
+        self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+
+    def _on_clear_all(self, _msg) -> None:
+        self.stored = []
+        self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+
+    # ------------------------------------------------------------ read back
+
+    def _on_request_list(self, _msg) -> None:
+        self.conn.mav.mission_count_send(255, 0, len(self.stored), mavlink2.MAV_MISSION_TYPE_MISSION)
+
+    def _on_readback_request(self, msg) -> None:
+        if not 0 <= msg.seq < len(self.stored):
+            self._ack(mavlink2.MAV_MISSION_INVALID_SEQUENCE)
+            return
+        key = ("readback", msg.seq)
+        if msg.seq in self.faults.drop_readback_items and key not in self._dropped:
+            self._dropped.add(key)
+            return
+        s = self.stored[msg.seq]
+        mission = mavlink2.MAV_MISSION_TYPE_MISSION
+        if msg.get_type() == "MISSION_REQUEST_INT":
+            self.conn.mav.mission_item_int_send(255, 0, s.seq, s.frame, s.command, int(s.seq == 0), 1,
+                                                *s.params, s.x, s.y, s.z, mission)
+        else:
+            scale = 1e-7 if s.command == mavlink2.MAV_CMD_NAV_WAYPOINT else 1.0
+            self.conn.mav.mission_item_send(255, 0, s.seq, s.frame, s.command, int(s.seq == 0), 1,
+                                            *s.params, s.x * scale, s.y * scale, s.z, mission)
+
+
+def _stored_from(msg) -> StoredItem:
+    if msg.get_type() == "MISSION_ITEM_INT":
+        x, y = msg.x, msg.y
+    elif msg.command == mavlink2.MAV_CMD_NAV_WAYPOINT:
+        x, y = round(msg.x * 1e7), round(msg.y * 1e7)
+    else:
+        x, y = round(msg.x), round(msg.y)
+    return StoredItem(msg.seq, msg.frame, msg.command, (msg.param1, msg.param2, msg.param3, msg.param4), x, y, msg.z)

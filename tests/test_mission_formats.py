@@ -1,0 +1,482 @@
+"""Mission and survey-line writers: each format read back by an independent parser (pymavlink's
+MAVWPLoader, json, lxml, csv) or by our reader, thinning bounds, splitting, and bad input."""
+from __future__ import annotations
+
+import csv
+import json
+import os
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from lxml import etree
+from pymavlink import mavwp
+from pyproj import Transformer
+
+from rivercover_core import cli
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.mission import FORMATS, plan_missions, route_from_plan, thin_polyline, write_output
+from rivercover_core.mission import output as output_module
+from rivercover_core.mission.hypack import parse_lnw, read_lnw
+from rivercover_core.mission.items import items_equal
+from rivercover_core.mission.output import ExportSettings, unsplit_item_count
+from rivercover_core.mission.qgcplan import (REQUIRED_ITEM_KEYS, REQUIRED_MISSION_KEYS, REQUIRED_TOP_KEYS,
+                                             read_qgc_plan)
+from rivercover_core.mission.waypoints import read_waypoints
+from rivercover_core.plan import SURVEY, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
+
+EPSG = 32617  # UTM 17N (the Congaree)
+X0, Y0 = 500_000.0, 3_740_000.0
+GPX = "{http://www.topografix.com/GPX/1/1}"
+KML = "{http://www.opengis.net/kml/2.2}"
+
+
+# ---------------------------------------------------------------- plans built directly
+
+def wiggly_pass(x_start: float, x_end: float, y: float, amplitude: float, wavelength: float, step: float = 2.0):
+    x = np.arange(x_start, x_end, step if x_end > x_start else -step)
+    x = np.append(x, x_end)
+    return np.c_[x, y + amplitude * np.sin(2 * np.pi * (x - x_start) / wavelength)]
+
+
+def build_plan(n_passes: int, pass_length: float, amplitude: float = 15.0, wavelength: float = 120.0,
+               spacing: float = 20.0) -> Plan:
+    """Passes up and down a wiggly reach, joined by short transit legs; starts and ends at launch."""
+    start = np.array([X0, Y0 - 30.0])
+    legs, here = [], start
+    for k in range(n_passes):
+        y = Y0 + k * spacing
+        forward = k % 2 == 0
+        xy = wiggly_pass(X0, X0 + pass_length, y, amplitude, wavelength)
+        xy = xy if forward else xy[::-1]
+        legs.append(Leg(TRANSIT, np.array([here, xy[0]])))
+        legs.append(Leg(SURVEY, xy, pass_id=k + 1, cluster=k // 3, direction="up" if forward else "down",
+                        bend="inner" if k % 3 == 0 else None))
+        here = xy[-1]
+    legs.append(Leg(TRANSIT, np.array([here, start])))
+    return Plan(method="test", legs=tuple(legs), epsg=EPSG, spacing=spacing, start=tuple(start), closed=True)
+
+
+@pytest.fixture(scope="module")
+def small_plan() -> Plan:
+    return build_plan(n_passes=3, pass_length=600.0)
+
+
+@pytest.fixture(scope="module")
+def long_plan() -> Plan:
+    """8 wiggly passes along 5 km each (40 km of reach, 66 km driven): thinned at 1 m it still needs
+    about 5000 items, far above 700."""
+    return build_plan(n_passes=8, pass_length=5_000.0, amplitude=25.0, wavelength=80.0)
+
+
+def to_metres(lonlat) -> np.ndarray:
+    fwd = Transformer.from_crs(4326, EPSG, always_xy=True)
+    a = np.asarray(lonlat, dtype=float)
+    return np.stack(fwd.transform(a[..., 0], a[..., 1]), axis=-1)
+
+
+def load_with_pymavlink(path: str) -> list:
+    loader = mavwp.MAVWPLoader()
+    loader.load(path)
+    return [loader.wp(i) for i in range(loader.count())]
+
+
+def nav_latlon(wps) -> np.ndarray:
+    return np.array([(w.x, w.y) for w in wps[1:] if w.command == 16])
+
+
+# ---------------------------------------------------------------- .waypoints
+
+def test_waypoints_load_in_mavwploader_with_the_route_coordinates(small_plan, tmp_path):
+    path = str(tmp_path / "mission.waypoints")
+    assert write_output(small_plan, path, speed=1.8) == [path]
+    wps = load_with_pymavlink(path)
+    route = route_from_plan(small_plan, 1.0)
+
+    home = wps[0]
+    start_lon, start_lat = small_plan.to_lonlat(np.asarray(small_plan.start))
+    assert (home.seq, home.current, home.frame, home.command) == (0, 1, 0, 16)
+    assert abs(home.x - start_lat) < 1e-7 and abs(home.y - start_lon) < 1e-7
+    assert (wps[1].command, wps[1].param2) == (178, 1.8)
+    assert all(w.command == 16 and w.frame == 3 and w.current == 0 and w.autocontinue == 1 for w in wps[2:])
+    expected = small_plan.to_lonlat(route.xy)[:, ::-1]
+    np.testing.assert_allclose(nav_latlon(wps), expected, atol=1e-7, rtol=0)
+    assert len(wps) == 2 + len(route)
+
+
+def test_waypoints_file_layout(small_plan, tmp_path):
+    path = str(tmp_path / "mission.waypoints")
+    write_output(small_plan, path)
+    lines = open(path, encoding="utf-8").read().splitlines()
+    assert lines[0] == "QGC WPL 110"
+    for seq, line in enumerate(lines[1:]):
+        fields = line.split("\t")
+        assert len(fields) == 12 and int(fields[0]) == seq
+        assert len(fields[8].split(".")[1]) >= 8 and len(fields[9].split(".")[1]) >= 8
+
+
+def test_waypoints_stay_within_the_deviation_of_the_plan(small_plan, tmp_path):
+    path = str(tmp_path / "mission.waypoints")
+    write_output(small_plan, path, max_deviation=1.0)
+    mission_line = shapely.LineString(to_metres(nav_latlon(load_with_pymavlink(path))[:, ::-1]))
+    for leg in small_plan.legs:
+        distances = shapely.distance(shapely.points(np.asarray(leg.coords)), mission_line)
+        assert distances.max() <= 1.0
+
+
+def test_transit_speed_and_rtl(small_plan, tmp_path):
+    path = str(tmp_path / "mission.waypoints")
+    write_output(small_plan, path, speed=1.2, transit_speed=3.0, rtl=True)
+    wps = load_with_pymavlink(path)
+    route = route_from_plan(small_plan, 1.0)
+    expected_speed = np.where(route.is_transit(small_plan), 3.0, 1.2)
+    assert wps[-1].command == 20
+    speed, driven = None, []
+    for w in wps[1:-1]:
+        if w.command == 178:
+            speed = w.param2
+        else:
+            driven.append(speed)
+    np.testing.assert_array_equal(driven, expected_speed)
+    n_changes = sum(w.command == 178 for w in wps)
+    assert n_changes == 1 + np.count_nonzero(np.diff(expected_speed))
+
+
+def test_waypoints_reader_round_trip(small_plan, tmp_path):
+    path = str(tmp_path / "mission.waypoints")
+    write_output(small_plan, path, transit_speed=2.0, rtl=True)
+    expected = plan_missions(small_plan, route_from_plan(small_plan, 1.0),
+                             ExportSettings(transit_speed=2.0, rtl=True))[0]
+    read = read_waypoints(path)
+    assert len(read) == len(expected)
+    assert all(items_equal(a, b) for a, b in zip(expected, read))
+
+
+# ---------------------------------------------------------------- .plan
+
+def test_qgc_plan_has_the_documented_keys_and_round_trips(small_plan, tmp_path):
+    path = str(tmp_path / "mission.plan")
+    write_output(small_plan, path, speed=2.0, transit_speed=2.5)
+    doc = json.load(open(path, encoding="utf-8"))
+    assert set(REQUIRED_TOP_KEYS) <= doc.keys()
+    assert (doc["fileType"], doc["version"], doc["groundStation"]) == ("Plan", 1, "RiverCover")
+    mission = doc["mission"]
+    assert set(REQUIRED_MISSION_KEYS) <= mission.keys()
+    assert (mission["version"], mission["firmwareType"], mission["vehicleType"]) == (2, 3, 11)
+    assert mission["cruiseSpeed"] == 2.0 and len(mission["plannedHomePosition"]) == 3
+    assert doc["geoFence"] == {"circles": [], "polygons": [], "version": 2}
+    assert doc["rallyPoints"] == {"points": [], "version": 2}
+    for jump_id, item in enumerate(mission["items"], start=1):
+        assert set(REQUIRED_ITEM_KEYS) | {"AMSLAltAboveTerrain", "Altitude"} <= item.keys()
+        assert item["type"] == "SimpleItem" and item["doJumpId"] == jump_id and len(item["params"]) == 7
+        assert item["AMSLAltAboveTerrain"] is None
+
+    expected = plan_missions(small_plan, route_from_plan(small_plan, 1.0),
+                             ExportSettings(speed=2.0, transit_speed=2.5))[0]
+    assert read_qgc_plan(path) == expected
+    assert len(mission["items"]) == len(expected) - 1  # home is the plannedHomePosition
+
+
+# ---------------------------------------------------------------- GPX, KML
+
+def test_gpx_parses_with_a_route_per_pass_and_one_track(small_plan, tmp_path):
+    path = str(tmp_path / "plan.gpx")
+    write_output(small_plan, path)
+    root = etree.parse(path).getroot()
+    route = route_from_plan(small_plan, 1.0)
+    assert root.tag == f"{GPX}gpx" and root.get("version") == "1.1"
+    routes = root.findall(f"{GPX}rte")
+    survey = [i for i, leg in enumerate(small_plan.legs) if leg.kind == SURVEY]
+    assert len(routes) == len(small_plan.passes) == 3
+    for rte, leg_index in zip(routes, survey):
+        points = rte.findall(f"{GPX}rtept")
+        assert len(points) == len(route.legs_xy[leg_index])
+        assert rte.findtext(f"{GPX}number") == str(small_plan.legs[leg_index].pass_id)
+        first = to_metres([float(points[0].get("lon")), float(points[0].get("lat"))])
+        np.testing.assert_allclose(first, small_plan.legs[leg_index].coords[0], atol=1e-3)
+    tracks = root.findall(f"{GPX}trk")
+    assert len(tracks) == 1
+    assert len(tracks[0].findall(f"{GPX}trkseg/{GPX}trkpt")) == len(route)
+
+
+def test_kml_parses_with_styled_lines_in_survey_and_transit_folders(small_plan, tmp_path):
+    path = str(tmp_path / "plan.kml")
+    write_output(small_plan, path)
+    doc = etree.parse(path).getroot().find(f"{KML}Document")
+    folders = {f.findtext(f"{KML}name"): f for f in doc.findall(f"{KML}Folder")}
+    assert set(folders) == {"Survey", "Transit"}
+    survey = folders["Survey"].findall(f"{KML}Placemark")
+    transit = folders["Transit"].findall(f"{KML}Placemark")
+    assert len(survey) == len(small_plan.passes)
+    assert len(transit) == sum(leg.kind == TRANSIT for leg in small_plan.legs)
+    styles = {s.get("id") for s in doc.findall(f"{KML}Style")}
+    route = route_from_plan(small_plan, 1.0)
+    survey_legs = [i for i, leg in enumerate(small_plan.legs) if leg.kind == SURVEY]
+    for placemark, leg_index in zip(survey, survey_legs):
+        assert placemark.findtext(f"{KML}styleUrl").lstrip("#") in styles
+        coords = placemark.findtext(f"{KML}LineString/{KML}coordinates").split()
+        assert len(coords) == len(route.legs_xy[leg_index])
+    assert {p.findtext(f"{KML}styleUrl") for p in survey} == {"#survey-up", "#survey-down"}
+
+
+# ---------------------------------------------------------------- GeoJSON, CSV
+
+def test_geojson_is_a_saved_plan_with_waypoints(small_plan, tmp_path):
+    path = str(tmp_path / "plan.geojson")
+    write_output(small_plan, path)
+    loaded = read_plan(path)
+    assert [leg.kind for leg in loaded.legs] == [leg.kind for leg in small_plan.legs]
+    assert [leg.pass_id for leg in loaded.legs] == [leg.pass_id for leg in small_plan.legs]
+    for a, b in zip(loaded.legs, small_plan.legs):
+        np.testing.assert_allclose(a.coords, b.coords, atol=1e-3)
+    doc = json.load(open(path, encoding="utf-8"))
+    points = [f for f in doc["features"] if f["properties"]["kind"] == "waypoint"]
+    assert len(points) == len(route_from_plan(small_plan, 1.0))
+    assert all(f["geometry"]["type"] == "Point" for f in points)
+    assert {f["properties"]["leg_kind"] for f in points} == {SURVEY, TRANSIT}
+
+
+def test_geojson_without_waypoints_still_loads(small_plan, tmp_path):
+    path = tmp_path / "plain.geojson"
+    path.write_text(json.dumps(plan_to_geojson(small_plan)), encoding="utf-8")
+    assert len(read_plan(str(path)).legs) == len(small_plan.legs)
+
+
+def test_csv_has_a_row_per_waypoint(small_plan, tmp_path):
+    path = str(tmp_path / "waypoints.csv")
+    write_output(small_plan, path)
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    assert rows[0] == ["seq", "lat", "lon", "pass", "kind", "direction"]
+    route = route_from_plan(small_plan, 1.0)
+    assert len(rows) - 1 == len(route)
+    expected_pass = [small_plan.legs[i].pass_id for i in route.leg]
+    assert [r[3] for r in rows[1:]] == ["" if p is None else str(p) for p in expected_pass]
+    lat_lon = np.array([(float(r[1]), float(r[2])) for r in rows[1:]])
+    np.testing.assert_allclose(lat_lon, small_plan.to_lonlat(route.xy)[:, ::-1], atol=1e-8)
+
+
+# ---------------------------------------------------------------- HYPACK .lnw
+
+def test_lnw_round_trips_through_the_reader(small_plan, tmp_path):
+    path = str(tmp_path / "lines.lnw")
+    written = write_output(small_plan, path)
+    assert written == [path, str(tmp_path / "lines.prj")]
+    text = open(path, encoding="utf-8").read().splitlines()
+    assert text[0] == "LNS 3" and text[1].startswith("LIN ") and text[-1] == "EOL"
+    lines = read_lnw(path)
+    assert lines.epsg == EPSG
+    route = route_from_plan(small_plan, 1.0)
+    survey = [i for i, leg in enumerate(small_plan.legs) if leg.kind == SURVEY]
+    assert [line.name for line in lines.lines] == [str(small_plan.legs[i].pass_id) for i in survey]
+    for line, leg_index in zip(lines.lines, survey):
+        np.testing.assert_allclose(line.xy, route.legs_xy[leg_index], atol=5e-4)
+
+
+def test_lnw_reader_skips_unknown_records_and_rejects_broken_files():
+    text = "LNS 1\nLIN 2\nPTS 1.5 2.5\nLLN 4\nPTS 3.5 4.5\nLNN 7\nEOL\n"
+    [line] = parse_lnw(text)
+    assert line.name == "7"
+    np.testing.assert_array_equal(line.xy, [[1.5, 2.5], [3.5, 4.5]])
+    with pytest.raises(RiverCoverError, match="declares 3 points"):
+        parse_lnw("LNS 1\nLIN 3\nPTS 1 2\nPTS 3 4\nLNN 1\nEOL\n")
+    with pytest.raises(RiverCoverError, match="LNS says 2"):
+        parse_lnw("LNS 2\nLIN 1\nPTS 1 2\nLNN 1\nEOL\n")
+    with pytest.raises(RiverCoverError, match="no EOL"):
+        parse_lnw("LNS 1\nLIN 1\nPTS 1 2\nLNN 1\n")
+    with pytest.raises(RiverCoverError, match="not a HYPACK"):
+        parse_lnw("QGC WPL 110\n")
+
+
+# ---------------------------------------------------------------- thinning
+
+centimetres = st.integers(-50_000, 50_000).map(lambda v: v / 100)
+polylines = st.lists(st.tuples(centimetres, centimetres), min_size=2, max_size=60)
+
+
+@settings(max_examples=150, deadline=None)
+@given(polylines, st.floats(0.01, 20.0))
+def test_thinning_keeps_ends_and_bounds_the_deviation(points, tolerance):
+    pts = np.array(points) + [X0, Y0]
+    thinned = thin_polyline(pts, tolerance)
+    np.testing.assert_array_equal(thinned[[0, -1]], pts[[0, -1]])
+    assert np.all(np.isin(thinned.view([("", float)] * 2), pts.view([("", float)] * 2)))
+    if len(thinned) >= 2:
+        deviation = shapely.distance(shapely.points(pts), shapely.LineString(thinned))
+        assert deviation.max() <= tolerance * (1 + 1e-9) + 1e-9
+
+
+def test_thinning_is_per_leg_so_joints_stay(long_plan):
+    route = route_from_plan(long_plan, 1.0)
+    for leg, xy in zip(long_plan.legs, route.legs_xy):
+        np.testing.assert_array_equal(xy[[0, -1]], np.asarray(leg.coords)[[0, -1]])
+    assert len(route) < sum(len(leg.coords) for leg in long_plan.legs) / 3
+
+
+def test_zero_deviation_keeps_every_vertex(small_plan):
+    route = route_from_plan(small_plan, 0.0)
+    assert sum(len(c) for c in route.legs_xy) == sum(len(leg.coords) for leg in small_plan.legs)
+
+
+# ---------------------------------------------------------------- splitting a 40 km plan
+
+@pytest.mark.parametrize("extension", [".waypoints", ".plan"])
+def test_a_40_km_plan_is_split_into_numbered_missions(long_plan, tmp_path, extension):
+    assert long_plan.length > 40_000
+    route = route_from_plan(long_plan, 1.0)
+    settings_ = ExportSettings(rtl=True)
+    needed = unsplit_item_count(long_plan, route, settings_)
+    assert needed > 700
+    requested = str(tmp_path / f"mission{extension}")
+    notes = []
+    paths = write_output(long_plan, requested, rtl=True, log=notes.append)
+    expected_count = int(np.ceil((needed - 3) / (700 - 3)))
+    assert len(paths) >= expected_count >= 2
+    assert paths == [str(tmp_path / f"mission_{k:02d}{extension}") for k in range(1, len(paths) + 1)]
+    assert not os.path.exists(requested)
+    assert "split into" in notes[0] and os.path.basename(paths[-1]) in notes[0]
+
+    pieces = [read_waypoints(p) if extension == ".waypoints" else read_qgc_plan(p) for p in paths]
+    for k, items in enumerate(pieces):
+        assert 6 <= len(items) <= 700
+        assert items[0].command == 16 and items[0].frame == 0
+        assert items[1].command == 178 and items[1].params[1] == 1.5
+        assert (items[-1].command == 20) == (k == len(pieces) - 1)
+    navs = [np.array([(i.lat, i.lon) for i in items[1:] if i.command == 16]) for items in pieces]
+    for before, after in zip(navs, navs[1:]):
+        np.testing.assert_array_equal(before[-1], after[0])  # consecutive pieces share the joint
+    joined = np.concatenate([navs[0]] + [n[1:] for n in navs[1:]])
+    np.testing.assert_allclose(joined, long_plan.to_lonlat(route.xy)[:, ::-1], atol=1e-7, rtol=0)
+
+    mission_line = shapely.LineString(to_metres(joined[:, ::-1]))
+    for leg in long_plan.passes:
+        assert shapely.distance(shapely.points(np.asarray(leg.coords)), mission_line).max() <= 1.0
+
+
+def test_split_missions_load_in_mavwploader(long_plan, tmp_path):
+    paths = write_output(long_plan, str(tmp_path / "m.waypoints"), max_items=300)
+    total_nav = 0
+    for path in paths:
+        wps = load_with_pymavlink(path)
+        assert len(wps) <= 300 and wps[0].frame == 0 and wps[1].command == 178
+        total_nav += len(nav_latlon(wps))
+    assert total_nav == len(route_from_plan(long_plan, 1.0)) + len(paths) - 1
+
+
+def test_split_prefers_the_end_of_a_leg(small_plan, tmp_path):
+    route = route_from_plan(small_plan, 1.0)
+    joints = {tuple(np.round(small_plan.to_lonlat(xy[-1])[::-1] * 1e7).astype(int)) for xy in route.legs_xy}
+    paths = write_output(small_plan, str(tmp_path / "m.waypoints"), max_items=60)
+    assert len(paths) > 1
+    for path in paths[:-1]:
+        last = read_waypoints(path)[-1]
+        assert (last.lat_e7, last.lon_e7) in joints
+
+
+# ---------------------------------------------------------------- bad input
+
+def _leftovers(folder) -> list[str]:
+    return sorted(os.listdir(folder))
+
+
+@pytest.mark.parametrize("name", ["plan.shp", "plan", "plan.txt", "plan.WAYPOINT"])
+def test_unknown_extension_names_the_supported_ones(small_plan, tmp_path, name):
+    with pytest.raises(RiverCoverError, match=r"\.waypoints.*\.lnw"):
+        write_output(small_plan, str(tmp_path / name))
+    assert _leftovers(tmp_path) == []
+
+
+def test_extension_is_case_insensitive(small_plan, tmp_path):
+    path = str(tmp_path / "MISSION.WAYPOINTS")
+    assert write_output(small_plan, path) == [path]
+
+
+def test_empty_plan_is_refused(tmp_path):
+    empty = Plan(method="test", legs=(), epsg=EPSG, spacing=20, start=(X0, Y0), closed=True)
+    for extension in FORMATS:
+        with pytest.raises(RiverCoverError, match="no legs"):
+            write_output(empty, str(tmp_path / f"out{extension}"))
+    assert _leftovers(tmp_path) == []
+
+
+@pytest.mark.parametrize("options", [dict(speed=0), dict(speed=-1.0), dict(speed=float("nan")), dict(speed="2"),
+                                     dict(transit_speed=0.0), dict(max_items=5), dict(max_items=700.5),
+                                     dict(max_deviation=-1.0), dict(max_deviation=float("inf"))])
+def test_bad_options_are_refused_and_nothing_is_written(small_plan, tmp_path, options):
+    with pytest.raises(RiverCoverError):
+        write_output(small_plan, str(tmp_path / "mission.waypoints"), **options)
+    assert _leftovers(tmp_path) == []
+
+
+def test_non_finite_coordinates_are_refused(tmp_path):
+    bad = Plan(method="test", legs=(Leg(SURVEY, np.array([[X0, Y0], [np.nan, Y0]]), pass_id=1),),
+               epsg=EPSG, spacing=20, start=(X0, Y0))
+    with pytest.raises(RiverCoverError, match="finite"):
+        write_output(bad, str(tmp_path / "m.gpx"))
+    assert _leftovers(tmp_path) == []
+
+
+def test_a_failure_while_writing_split_missions_leaves_no_file(long_plan, tmp_path, monkeypatch):
+    calls = []
+
+    def failing_render(items):
+        calls.append(len(items))
+        if len(calls) == 2:
+            raise OSError("disk full")
+        return "QGC WPL 110\n"
+
+    monkeypatch.setattr(output_module.waypoints, "format_waypoints", failing_render)
+    with pytest.raises(OSError):
+        write_output(long_plan, str(tmp_path / "mission.waypoints"))
+    assert len(calls) == 2 and _leftovers(tmp_path) == []
+
+
+def test_an_existing_file_is_kept_when_writing_fails(small_plan, tmp_path, monkeypatch):
+    path = tmp_path / "plan.kml"
+    path.write_text("old", encoding="utf-8")
+    monkeypatch.setattr(output_module.kml, "format_kml", lambda plan, route: 1 / 0)
+    with pytest.raises(ZeroDivisionError):
+        write_output(small_plan, str(path))
+    assert path.read_text(encoding="utf-8") == "old" and _leftovers(tmp_path) == ["plan.kml"]
+
+
+# ---------------------------------------------------------------- rivercover export
+
+def _saved_plan(plan: Plan, folder) -> str:
+    path = folder / "plan.geojson"
+    path.write_text(json.dumps(plan_to_geojson(plan)), encoding="utf-8")
+    return str(path)
+
+
+def test_cli_export_writes_by_extension(small_plan, tmp_path, capsys):
+    plan_path = _saved_plan(small_plan, tmp_path)
+    out = str(tmp_path / "out" / "mission.waypoints")
+    assert cli.main(["export", plan_path, "-o", out, "--speed", "2.5", "--rtl", "--transit-speed", "3"]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.strip() == out and "waypoints from" in captured.err
+    items = read_waypoints(out)
+    assert items[1].params[1] in (2.5, 3.0) and items[-1].command == 20
+    assert {i.params[1] for i in items if i.command == 178} == {2.5, 3.0}
+
+
+def test_cli_export_splits_and_is_quiet_on_request(long_plan, tmp_path, capsys):
+    plan_path = _saved_plan(long_plan, tmp_path)
+    out = str(tmp_path / "m.plan")
+    assert cli.main(["--quiet", "export", plan_path, "-o", out, "--max-items", "500"]) == 0
+    captured = capsys.readouterr()
+    written = captured.out.split()
+    assert len(written) > 1 and all(os.path.exists(p) for p in written) and captured.err == ""
+
+
+def test_cli_export_errors_exit_2_without_output(small_plan, tmp_path, capsys):
+    plan_path = _saved_plan(small_plan, tmp_path)
+    assert cli.main(["export", plan_path, "-o", str(tmp_path / "m.shp")]) == 2
+    assert "unknown extension" in capsys.readouterr().err
+    assert cli.main(["export", str(tmp_path / "missing.geojson"), "-o", str(tmp_path / "m.csv")]) == 2
+    assert cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), "--max-items", "2"]) == 2
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), "--speed", "0"])
+    assert exc.value.code == 2
+    assert _leftovers(tmp_path) == ["plan.geojson"]

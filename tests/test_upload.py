@@ -1,0 +1,298 @@
+"""Mission upload against an emulated vehicle on UDP loopback (tests/mavlink_emulator.py): every
+fault ends with the mission stored exactly, or with a clear error (exit 2), in bounded time."""
+from __future__ import annotations
+
+import socket
+import time
+
+import numpy as np
+import pytest
+from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+from mavlink_emulator import ARDUPILOT_HOME, Faults, VehicleEmulator
+from rivercover_core import cli
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.mission import plan_missions, route_from_plan, write_output
+from rivercover_core.mission.items import float32_equal
+from rivercover_core.mission.output import ExportSettings
+from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, parse_connection,
+                                            upload_mission)
+from rivercover_core.plan import SURVEY, TRANSIT, Leg, Plan
+
+FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
+SILENCE_BOUND = FAST.item * (FAST.retries + 1)  # how long a silent vehicle is waited for
+SLACK = 1.5
+
+
+def small_plan(n_passes: int = 2, points_per_pass: int = 12) -> Plan:
+    x0, y0 = 500_000.0, 3_740_000.0
+    legs, here = [], np.array([x0, y0 - 20])
+    for k in range(n_passes):
+        x = np.linspace(x0, x0 + 400, points_per_pass)
+        xy = np.c_[x, y0 + 20 * k + 30 * np.sin(x / 40)]
+        xy = xy if k % 2 == 0 else xy[::-1]
+        legs += [Leg(TRANSIT, np.array([here, xy[0]])), Leg(SURVEY, xy, pass_id=k + 1, direction="up")]
+        here = xy[-1]
+    return Plan(method="test", legs=tuple(legs), epsg=32617, spacing=20, start=(x0, y0 - 20), closed=False)
+
+
+@pytest.fixture(scope="module")
+def items():
+    plan = small_plan()
+    mission = plan_missions(plan, route_from_plan(plan, 0.0), ExportSettings(transit_speed=2.5, rtl=True))[0]
+    assert 25 <= len(mission) <= 40
+    return mission
+
+
+@pytest.fixture
+def mission_file(tmp_path):
+    return write_output(small_plan(), str(tmp_path / "mission.waypoints"), max_deviation=0.0)[0]
+
+
+def assert_stored_exactly(vehicle: VehicleEmulator, items) -> None:
+    stored = vehicle.stored
+    assert len(stored) == len(items)
+    home = ARDUPILOT_HOME if vehicle.faults.overwrite_home else (items[0].lat, items[0].lon)
+    assert (stored[0].x, stored[0].y) == (round(home[0] * 1e7), round(home[1] * 1e7))
+    for seq, (sent, kept) in enumerate(zip(items, stored)):
+        assert (kept.seq, kept.command, kept.frame) == (seq, sent.command, sent.frame)
+        assert all(float32_equal(a, b) for a, b in zip(sent.params, kept.params))
+        if seq > 0 and sent.has_location:
+            assert (kept.x, kept.y) == (sent.lat_e7, sent.lon_e7)
+            assert (kept.x, kept.y) == (round(sent.lat * 1e7), round(sent.lon * 1e7))
+
+
+def timed_upload(items, vehicle, **options):
+    start = time.monotonic()
+    try:
+        return upload_mission(items, vehicle.connection_string, timeouts=options.pop("timeouts", FAST), **options)
+    finally:
+        timed_upload.elapsed = time.monotonic() - start
+
+
+# ---------------------------------------------------------------- faults that the upload survives
+
+RECOVERABLE = {  # Faults(**options)
+    "clean": {},
+    "drop a request": dict(drop_requests={0, 7}),
+    "drop a request, vehicle never re-asks": dict(drop_requests={0, 7}, rerequest_after=None),
+    "repeat a request": dict(repeat_requests={2, 9}),
+    "ask out of order": dict(out_of_order=True),
+    "legacy MISSION_REQUEST": dict(legacy_requests=True),
+    "final ACK lost": dict(drop_final_ack=True),
+    "read-back reply lost": dict(drop_readback_items={0, 5}),
+    "keeps the home it was sent": dict(overwrite_home=False),
+    "everything at once": dict(drop_requests={3}, repeat_requests={5}, out_of_order=True, legacy_requests=True,
+                               drop_readback_items={1}),
+}
+
+
+@pytest.mark.parametrize("name", list(RECOVERABLE))
+def test_upload_stores_the_mission_exactly(items, name):
+    faults = Faults(**RECOVERABLE[name])
+    with VehicleEmulator(faults) as vehicle:
+        result = timed_upload(items, vehicle)
+    assert result.verified and result.items == len(items)
+    assert_stored_exactly(vehicle, items)
+    assert vehicle.uploads_completed == 1
+    assert timed_upload.elapsed < 5.0
+    if faults.repeat_requests or faults.drop_requests:
+        assert vehicle.received.count("MISSION_ITEM_INT") > len(items)  # something was sent twice
+    if faults.drop_final_ack:
+        assert result.notes and "acknowledged" in result.notes[0]
+
+
+def test_lost_requests_without_re_requests_recover_from_the_gcs_side(items):
+    """The first request lost: MISSION_COUNT goes again. A later one lost: the repeat of the previous
+    item earns INVALID_SEQUENCE, and the next item is offered unasked."""
+    with VehicleEmulator(Faults(drop_requests={0, 7}, rerequest_after=None)) as vehicle:
+        timed_upload(items, vehicle)
+    assert vehicle.received.count("MISSION_COUNT") >= 2
+    assert vehicle.received.count("MISSION_ITEM_INT") > len(items)
+    assert_stored_exactly(vehicle, items)
+
+
+def test_legacy_requests_are_answered_with_mission_item_int(items):
+    with VehicleEmulator(Faults(legacy_requests=True)) as vehicle:
+        timed_upload(items, vehicle)
+    assert "MISSION_ITEM" not in vehicle.received and vehicle.received.count("MISSION_ITEM_INT") == len(items)
+
+
+def test_clear_all_goes_first_when_asked(items):
+    with VehicleEmulator() as vehicle:
+        timed_upload(items, vehicle, clear=True)
+    assert vehicle.received.index("MISSION_CLEAR_ALL") < vehicle.received.index("MISSION_COUNT")
+    assert_stored_exactly(vehicle, items)
+
+
+def test_a_full_size_mission_uploads_quickly():
+    plan = small_plan(n_passes=4, points_per_pass=250)
+    mission = plan_missions(plan, route_from_plan(plan, 0.0), ExportSettings(max_items=2000))[0][:700]
+    assert len(mission) == 700
+    with VehicleEmulator() as vehicle:
+        timed_upload(mission, vehicle)
+    assert_stored_exactly(vehicle, mission)
+    assert timed_upload.elapsed < 10.0
+
+
+def test_udpin_link_where_the_vehicle_sends_first(items):
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    with VehicleEmulator(gcs_port=port) as vehicle:
+        assert vehicle.connection_string == f"udpin:127.0.0.1:{port}"
+        timed_upload(items, vehicle)
+    assert_stored_exactly(vehicle, items)
+
+
+# ---------------------------------------------------------------- faults that end in a clear error
+
+def test_no_space_suggests_splitting(items):
+    with VehicleEmulator(Faults(capacity=10)) as vehicle:
+        with pytest.raises(RiverCoverError, match=r"MAV_MISSION_NO_SPACE.*--max-items.*BRD_SD_MISSION"):
+            timed_upload(items, vehicle)
+    assert vehicle.stored == [] and timed_upload.elapsed < 2.0
+
+
+def test_a_vehicle_that_never_answers_is_given_up_on(items):
+    with VehicleEmulator(Faults(silent=True)) as vehicle:
+        with pytest.raises(RiverCoverError, match="never asked for the"):
+            timed_upload(items, vehicle)
+    assert vehicle.received.count("MISSION_COUNT") == FAST.retries + 1
+    assert timed_upload.elapsed < SILENCE_BOUND + SLACK
+
+
+def test_no_heartbeat_is_a_clear_error_within_the_timeout(items):
+    with VehicleEmulator(Faults(no_heartbeat=True)) as vehicle:
+        with pytest.raises(RiverCoverError, match="no vehicle heartbeat .* within 1 s"):
+            timed_upload(items, vehicle, timeouts=LinkTimeouts(heartbeat=1.0, item=0.2, retries=2))
+    assert 1.0 <= timed_upload.elapsed < 1.0 + SLACK
+
+
+def test_a_vehicle_that_stops_asking_mid_upload(items):
+    faults = Faults(silent_after_item=5)
+    with VehicleEmulator(faults) as vehicle:
+        with pytest.raises(RiverCoverError, match="stopped asking for items after item 5"):
+            timed_upload(items, vehicle)
+    assert timed_upload.elapsed < SILENCE_BOUND + SLACK
+
+
+MISSION_RESULTS = [r for r in mavlink2.enums["MAV_MISSION_RESULT"]
+                   if r not in (mavlink2.MAV_MISSION_ACCEPTED, mavlink2.MAV_MISSION_INVALID_SEQUENCE,
+                                mavlink2.MAV_MISSION_RESULT_ENUM_END)]
+
+
+@pytest.mark.parametrize("result", MISSION_RESULTS, ids=lambda r: mavlink2.enums["MAV_MISSION_RESULT"][r].name)
+def test_every_refusal_is_named(items, result):
+    name = mavlink2.enums["MAV_MISSION_RESULT"][result].name
+    with VehicleEmulator(Faults(reject_item=(4, result))) as vehicle:
+        with pytest.raises(RiverCoverError, match=name) as error:
+            timed_upload(items, vehicle)
+    if result != mavlink2.MAV_MISSION_NO_SPACE:
+        assert "after item 4" in str(error.value)
+    assert timed_upload.elapsed < 2.0
+
+
+def test_invalid_sequence_as_a_refusal_ends_in_bounded_time(items):
+    with VehicleEmulator(Faults(reject_item=(4, mavlink2.MAV_MISSION_INVALID_SEQUENCE))) as vehicle:
+        with pytest.raises(RiverCoverError, match="stopped asking"):
+            timed_upload(items, vehicle)
+    assert timed_upload.elapsed < SILENCE_BOUND + SLACK
+
+
+def test_a_read_back_that_differs_is_an_error(items):
+    with VehicleEmulator(Faults(corrupt_item=5)) as vehicle:
+        with pytest.raises(RiverCoverError, match="differs from the one sent: item 5: position"):
+            timed_upload(items, vehicle)
+
+
+def test_without_verify_a_missing_final_ack_is_an_error(items):
+    with VehicleEmulator(Faults(drop_final_ack=True)) as vehicle:
+        with pytest.raises(RiverCoverError, match="never acknowledged"):
+            timed_upload(items, vehicle, verify=False)
+    assert "MISSION_REQUEST_LIST" not in vehicle.received
+
+
+def test_compare_ignores_home_position_but_not_commands(items):
+    moved_home = [type(items[0])(16, 0, lat=1.0, lon=2.0)] + list(items[1:])
+    assert compare_missions(items, moved_home) == []
+    assert compare_missions(items, items[:-1]) == [f"the vehicle holds {len(items) - 1} items, {len(items)} were sent"]
+    swapped = list(items)
+    swapped[1] = items[2]
+    assert compare_missions(items, swapped)[0].startswith("item 1 is command 16")
+
+
+# ---------------------------------------------------------------- connections and files
+
+@pytest.mark.parametrize("text, expected", [
+    ("udpout:127.0.0.1:14550", ("udpout:127.0.0.1:14550", {})),
+    ("udpin:0.0.0.0:14550", ("udpin:0.0.0.0:14550", {})),
+    ("tcp:localhost:5760", ("tcp:localhost:5760", {})),
+    ("serial:/dev/ttyUSB0:57600", ("/dev/ttyUSB0", {"baud": 57600})),
+    ("serial:/dev/ttyACM0", ("/dev/ttyACM0", {"baud": 115200})),
+    ("serial:COM3:57600", ("COM3", {"baud": 57600})),
+    ("/dev/ttyACM0", ("/dev/ttyACM0", {"baud": 115200})),
+])
+def test_connection_strings(text, expected):
+    assert parse_connection(text) == expected
+
+
+@pytest.mark.parametrize("text", ["udpout:127.0.0.1", "udpin::14550", "tcp:host:port", "udpout:h:70000",
+                                  "localhost:14550", "bluetooth:x", "", "serial:"])
+def test_bad_connection_strings_are_refused_not_exited(text):
+    with pytest.raises(RiverCoverError, match="udpout:HOST:PORT"):
+        parse_connection(text)
+
+
+def test_unreachable_tcp_is_a_clear_error(items):
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    with pytest.raises(RiverCoverError, match="cannot reach"):
+        upload_mission(items, f"tcp:127.0.0.1:{port}", timeouts=FAST)
+
+
+def test_load_mission_reads_waypoints_and_plan(tmp_path, items):
+    plan = small_plan()
+    for extension in (".waypoints", ".plan"):
+        path = write_output(plan, str(tmp_path / f"m{extension}"), max_deviation=0.0, transit_speed=2.5, rtl=True)[0]
+        assert compare_missions(items, load_mission(path)) == []
+    with pytest.raises(RiverCoverError, match=r"\.waypoints or \.plan"):
+        load_mission(str(tmp_path / "m.gpx"))
+    with pytest.raises(RiverCoverError, match="not found"):
+        load_mission(str(tmp_path / "missing.waypoints"))
+
+
+# ---------------------------------------------------------------- rivercover upload
+
+def _cli_args(mission_file, vehicle, *extra):
+    return ["upload", mission_file, "--connection", vehicle.connection_string, "--timeout", "2",
+            "--item-timeout", "0.2", "--retries", "3", *extra]
+
+
+def test_cli_upload_succeeds_with_progress_on_stderr(mission_file, capsys):
+    with VehicleEmulator(Faults(drop_requests={3})) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle)) == 0
+    out, err = capsys.readouterr()
+    assert "read back and verified" in out
+    assert "waiting for a vehicle heartbeat" in err and "they match" in err
+    assert_stored_exactly(vehicle, load_mission(mission_file))
+
+
+def test_cli_upload_quiet(mission_file, capsys):
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--quiet")) == 0
+    out, err = capsys.readouterr()
+    assert err == "" and out.startswith("uploaded")
+
+
+def test_cli_upload_failure_exits_2_with_the_reason(mission_file, capsys):
+    with VehicleEmulator(Faults(capacity=5)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle)) == 2
+    err = capsys.readouterr().err
+    assert "rivercover: error:" in err and "BRD_SD_MISSION" in err
+
+
+def test_cli_upload_bad_connection_exits_2(mission_file, capsys):
+    assert cli.main(["upload", mission_file, "--connection", "udpout:nowhere"]) == 2
+    assert "is not one of" in capsys.readouterr().err
