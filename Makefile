@@ -33,8 +33,8 @@ demo: venv
 	$(VENV)/bin/rivercover synth -o $(DEMO_DIR) --seed 7
 	$(VENV)/bin/rivercover plan $(DEMO_DIR)/river_mask.tif \
 	  --upstream "$$(cat $(DEMO_DIR)/upstream.txt)" --downstream "$$(cat $(DEMO_DIR)/downstream.txt)" \
-	  --spacing 20 --method mcover -o $(DEMO_DIR)/mission.waypoints --png $(DEMO_DIR)/plan.png
-	@echo "demo: mission $(DEMO_DIR)/mission.waypoints, picture $(DEMO_DIR)/plan.png"
+	  --spacing 25 --method mcover -o $(DEMO_DIR)/mission.waypoints --png $(DEMO_DIR)/plan.png
+	@echo "demo: mission $$(ls $(DEMO_DIR)/mission*.waypoints | tr "\n" " "), picture $(DEMO_DIR)/plan.png"
 
 test: venv qgis
 	$(PY) -m pytest -q -p no:cacheprovider tests
