@@ -33,7 +33,7 @@ def cmd_plan(args) -> int:
     for note in plan.info.get("warnings", []):
         print(f"rivercover: warning: {note}", file=sys.stderr)
     written = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                           max_deviation=args.max_deviation, rtl=args.rtl, transit_speed=args.transit_speed,
+                           max_deviation=plan.info["max_deviation_m"], rtl=args.rtl, transit_speed=args.transit_speed,
                            log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
     summary = _summary(plan, channel, args, options)
     if args.png:

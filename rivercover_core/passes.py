@@ -47,7 +47,7 @@ class PassGeometry:
         rp, lp = ch.right_points, ch.left_points
         right = np.column_stack([np.interp(s, ch.s, rp[:, 0]), np.interp(s, ch.s, rp[:, 1])])
         left = np.column_stack([np.interp(s, ch.s, lp[:, 0]), np.interp(s, ch.s, lp[:, 1])])
-        margin = np.minimum(self.clearance + self.max_deviation, w / 2)
+        margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` below takes the rest
         d = np.clip(fraction * w, margin, w - margin)
         return right + (left - right) * (d / np.maximum(w, 1e-9))[:, None]
 

@@ -109,29 +109,56 @@ def _finish(p, rng, s_all, xy, width, curv, theta, epsg) -> SynthRiver:
                       upstream=tuple(map(float, up)), downstream=tuple(map(float, dn)), islands=islands)
 
 
-def write_synth(river: SynthRiver, folder: str) -> dict:
-    """Write river_mask.tif, river.geojson, truth.json, upstream.txt, downstream.txt into folder."""
-    import rasterio
+def mask_raster(river: SynthRiver, geographic: bool = False, pixel: float | None = None, speckle: float = 0.0,
+                seed: int = 0):
+    """The river as a 0/1 mask: (array, affine transform, CRS string).
+
+    geographic: in EPSG:4326 degrees instead of the river's UTM metres. speckle: the share of
+    pixels flipped at random (salt-and-pepper noise of a classified satellite image).
+    """
     from rasterio.features import rasterize
     from rasterio.transform import from_origin
 
+    px = pixel or river.params.width / 20.0
+    water = river.river.water
+    crs = f"EPSG:{river.river.epsg}"
+    if geographic:
+        water = shapely.transform(water, lambda xy: river.river.to_lonlat(xy))
+        lat = water.centroid.y
+        px = (px / 111_320.0, px / (111_320.0 * np.cos(np.radians(lat))))  # (dy, dx) degrees
+        crs = "EPSG:4326"
+    dy, dx = (px, px) if np.isscalar(px) else px
+    x0, y0, x1, y1 = water.bounds
+    x0, y0, x1, y1 = x0 - 5 * dx, y0 - 5 * dy, x1 + 5 * dx, y1 + 5 * dy
+    cols, rows = int(np.ceil((x1 - x0) / dx)), int(np.ceil((y1 - y0) / dy))
+    transform = from_origin(x0, y1, dx, dy)
+    mask = rasterize([water], out_shape=(rows, cols), transform=transform, fill=0, default_value=1, dtype="uint8")
+    if speckle > 0:
+        flip = np.random.default_rng(seed).random(mask.shape) < speckle
+        mask = np.where(flip, 1 - mask, mask).astype("uint8")
+    return mask, transform, crs
+
+
+def write_mask(river: SynthRiver, path: str, **kwargs) -> str:
+    """mask_raster to a GeoTIFF, atomically."""
+    import rasterio
+
+    mask, transform, crs = mask_raster(river, **kwargs)
+    with atomic_path(path) as tmp:
+        with rasterio.open(tmp, "w", driver="GTiff", width=mask.shape[1], height=mask.shape[0], count=1,
+                           dtype="uint8", crs=crs, transform=transform, compress="deflate") as ds:
+            ds.write(mask, 1)
+    return path
+
+
+def write_synth(river: SynthRiver, folder: str) -> dict:
+    """Write river_mask.tif, river.geojson, truth.json, upstream.txt, downstream.txt into folder."""
     os.makedirs(folder, exist_ok=True)
     p = river.params
-    px = p.pixel or p.width / 20.0
-    x0, y0, x1, y1 = river.river.water.bounds
-    pad = 5 * px
-    x0, y0, x1, y1 = x0 - pad, y0 - pad, x1 + pad, y1 + pad
-    cols, rows = int(np.ceil((x1 - x0) / px)), int(np.ceil((y1 - y0) / px))
-    transform = from_origin(x0, y1, px, px)
-    mask = rasterize([river.river.water], out_shape=(rows, cols), transform=transform, fill=0,
-                     default_value=1, dtype="uint8")
     paths = {k: os.path.join(folder, v) for k, v in
              dict(mask="river_mask.tif", polygon="river.geojson", truth="truth.json",
                   upstream="upstream.txt", downstream="downstream.txt").items()}
-    with atomic_path(paths["mask"]) as tmp:
-        with rasterio.open(tmp, "w", driver="GTiff", width=cols, height=rows, count=1, dtype="uint8",
-                           crs=f"EPSG:{river.river.epsg}", transform=transform, compress="deflate") as ds:
-            ds.write(mask, 1)
+    write_mask(river, paths["mask"])
     to_ll = river.river.to_lonlat
     polys = []
     for poly in polygons_of(river.river.water):

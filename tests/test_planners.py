@@ -37,7 +37,7 @@ def check_plan(plan, channel, clearance=5.0, label=""):
 
 
 def plan_deviation(plan):
-    return 1.0
+    return plan.info["max_deviation_m"]
 
 
 @pytest.mark.parametrize("name", reach_cases())

@@ -48,7 +48,8 @@ class PlanRequest:
         return RouteBuilder(self.router, self.start)
 
     def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
-        info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance}
+        info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
+                "max_deviation_m": self.max_deviation}
         return Plan(method=method, legs=tuple(builder.legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, info=info)
 
@@ -94,6 +95,8 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
             f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
             f"wide; lower it below {np.median(channel.width) / 4:.0f} m"
         )
+    # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
+    max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
     start = snap_launch(channel, start)
     request = PlanRequest(channel=channel, spacing=float(spacing), start=start, clearance=float(clearance),

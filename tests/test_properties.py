@@ -1,0 +1,93 @@
+"""Property tests over generated rivers (hypothesis): every planner, every kind of mask.
+
+Rivers: Kinoshita parameters, widths 10-500 m, varying width, islands, speckled masks, masks in
+geographic and projected CRSs, both hemispheres, reaches across a UTM zone boundary. Each plan must
+raise nothing, keep off the land, keep its clearance, cover its documented share of the water,
+close its tour, and give a mission that reloads identically. `make test` runs a bounded,
+derandomised set; `make fuzz` (RIVERCOVER_FUZZ=1) a long random one.
+"""
+import os
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
+from pymavlink import mavwp
+
+from rivercover_core.channel import build_channel
+from rivercover_core.mission import write_output
+from rivercover_core.mission.waypoints import format_waypoints, read_waypoints
+from rivercover_core.passes import length_outside, reach_coverage
+from rivercover_core.planners import make_plan
+from rivercover_core.river import load_river
+from rivercover_core.synth import SynthParams, make_synth, write_mask
+
+FUZZ = bool(os.environ.get("RIVERCOVER_FUZZ"))
+PROFILE = settings(max_examples=400 if FUZZ else 12, deadline=None, derandomize=not FUZZ,
+                   suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+COVERAGE = {"zcover": 0.0, "tcover": 0.97, "lcover": 0.97, "mcover": 0.97, "lmcover": 0.97}
+ZONE_EDGES = [-84.0, -78.0, -72.0, 6.0, 12.0, 144.0]
+
+
+@st.composite
+def rivers(draw):
+    width = draw(st.floats(10, 500))
+    near_zone_edge = draw(st.booleans())
+    if near_zone_edge:
+        lon = draw(st.sampled_from(ZONE_EDGES)) - width * 8 / 111_000.0
+        heading = draw(st.floats(-0.3, 0.3))  # running east, across the zone edge
+    else:
+        lon, heading = draw(st.floats(-170, 170)), draw(st.floats(-3.1, 3.1))
+    params = SynthParams(
+        seed=draw(st.integers(0, 10_000)), width=width, length=draw(st.floats(12, 25)) * width,
+        width_variation=draw(st.floats(0.0, 0.35)), theta0=draw(st.floats(0.3, 1.35)),
+        skewness=draw(st.floats(0.0, 0.03)), flatness=draw(st.floats(0.0, 0.03)),
+        islands=draw(st.integers(0, 2)), heading=heading, lon=lon, lat=draw(st.floats(-60, 60)))
+    mask = draw(st.sampled_from(["polygon", "utm", "geographic"]))
+    speckle = draw(st.sampled_from([0.0, 0.0, 0.005, 0.02])) if mask != "polygon" else 0.0
+    spacing = width / draw(st.floats(2.2, 6.0))
+    return params, mask, speckle, spacing
+
+
+def water_of(sr, mask, speckle, folder):
+    if mask == "polygon":
+        return sr.river
+    path = write_mask(sr, os.path.join(folder, "mask.tif"), geographic=mask == "geographic", speckle=speckle,
+                      seed=sr.params.seed)
+    return load_river(path)
+
+
+def check_every_planner(case, folder):
+    params, mask, speckle, spacing = case
+    sr = make_synth(params)
+    river = water_of(sr, mask, speckle, folder)
+    channel = build_channel(river, sr.upstream, sr.downstream)
+    clearance = min(5.0, spacing / 4)
+    for method, needed in COVERAGE.items():
+        plan = make_plan(channel, method, spacing, clearance=clearance)
+        path = plan.path
+        assert length_outside(path, river.water, tolerance=0.5) == 0.0, method
+        keep_off = channel.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
+        assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01, method
+        coverage = reach_coverage(path, channel.water, spacing)
+        assert coverage >= needed, f"{method} covers {coverage:.3f}"
+        assert plan.closed and np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01, method
+        if method == "mcover":
+            out = os.path.join(folder, "m.waypoints")
+            written = write_output(plan, out, max_items=10_000)
+            items = read_waypoints(written[0])
+            assert format_waypoints(items) == open(written[0]).read()  # reloads identically
+            loader = mavwp.MAVWPLoader()
+            assert loader.load(written[0]) == len(items)
+            assert np.allclose([[w.x, w.y] for w in loader.wpoints], [[i.lat, i.lon] for i in items], atol=1e-7)
+
+
+@pytest.mark.slow
+@PROFILE
+@given(case=rivers())
+@example(case=(SynthParams(seed=4, width=15.3, length=260.0, islands=2, theta0=0.7), "polygon", 0.0, 4.73))
+@example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
+@example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
+def test_every_planner_on_generated_rivers(case, tmp_path_factory):
+    check_every_planner(case, str(tmp_path_factory.mktemp("river")))
