@@ -7,6 +7,8 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
 export QT_QPA_PLATFORM ?= offscreen
 export MPLBACKEND ?= Agg
+# Two BLAS threads on two shared cores fight each other (the GP fit slowed 4-12x under load).
+export OPENBLAS_NUM_THREADS ?= 1
 DEMO_DIR ?= out/demo
 
 .PHONY: all venv qgis demo test fuzz bench package clean
