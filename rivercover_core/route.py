@@ -133,6 +133,11 @@ class Router:
             return self.thin(np.vstack([a, centres[chain[::-1]], b]))
         return np.array([a, b])
 
+    def onto_open_water(self, xy: np.ndarray) -> np.ndarray:
+        """Points moved across their sections to the nearest open water where they are not on it."""
+        s, f = self.fraction(xy)
+        return self._into_open_water(s, f, np.asarray(xy, float))
+
     def _into_open_water(self, s, f, xy):
         bad = ~shapely.contains_xy(self.zone, xy[:, 0], xy[:, 1])
         if not bad.any():
@@ -181,6 +186,7 @@ class RouteBuilder:
         coords = np.asarray(coords, float)
         if len(coords) < 2:
             return
+        coords = self.router.onto_open_water(coords)
         self.goto(coords[0])
         self.legs.append(Leg(kind=TRANSIT, coords=self.router.thin(self.router.repair(coords))))
         self.position = coords[-1]

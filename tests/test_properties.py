@@ -43,7 +43,9 @@ def rivers(draw):
         seed=draw(st.integers(0, 10_000)), width=width, length=draw(st.floats(12, 25)) * width,
         width_variation=draw(st.floats(0.0, 0.35)), theta0=draw(st.floats(0.3, 1.35)),
         skewness=draw(st.floats(0.0, 0.03)), flatness=draw(st.floats(0.0, 0.03)),
-        islands=draw(st.integers(0, 2)), heading=heading, lon=lon, lat=draw(st.floats(-60, 60)))
+        # islands only where the channel beside them is wider than twice the clearance: in a river
+        # under 30 m an island leaves strips the clearance rule keeps the boat out of
+        islands=draw(st.integers(0, 2)) if width >= 30 else 0, heading=heading, lon=lon, lat=draw(st.floats(-60, 60)))
     mask = draw(st.sampled_from(["polygon", "utm", "geographic"]))
     speckle = draw(st.sampled_from([0.0, 0.0, 0.005, 0.02])) if mask != "polygon" else 0.0
     spacing = width / draw(st.floats(2.2, 6.0))
@@ -87,6 +89,8 @@ def check_every_planner(case, folder):
 @PROFILE
 @given(case=rivers())
 @example(case=(SynthParams(seed=4, width=15.3, length=260.0, islands=2, theta0=0.7), "polygon", 0.0, 4.73))
+@example(case=(SynthParams(seed=2196, length=400.0, width=16.0, width_variation=0.1875, theta0=1.0, islands=2,
+                           heading=-0.28125, lon=-84.00115315315315, lat=0.0), "polygon", 0.0, 3.0476190476190474))
 @example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
 @example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
