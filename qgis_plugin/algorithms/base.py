@@ -1,0 +1,267 @@
+"""What every RiverCover algorithm shares: names and help, the dependency check, the water /
+ends parameters, the core's progress and errors mapped onto QGIS's feedback and exceptions."""
+from __future__ import annotations
+
+import os
+import re
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterMapLayer,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPoint,
+    QgsProcessingParameterString,
+)
+from qgis.PyQt.QtGui import QIcon
+
+from .. import bootstrap
+from ..feedback import CoreProgress, cancel_watch
+from ..qgis_io import SNAP_TOLERANCE_M, WGS84, is_polygon_layer, is_raster, point_outside_layer, river_from_layer
+from ..styles import style_on_load
+
+ICON = bootstrap.resource("icon.svg")
+
+
+class RiverCoverAlgorithm(QgsProcessingAlgorithm):
+    """Subclasses set NAME, DISPLAY, GROUP, HELP and implement define() and perform()."""
+
+    NAME = ""
+    DISPLAY = ""
+    GROUP = "Coverage planning"
+    GROUP_ID = "planning"
+    HELP = ""
+
+    # ------------------------------------------------------------ QGIS boilerplate
+
+    def name(self):
+        return self.NAME
+
+    def displayName(self):  # noqa: N802
+        return self.DISPLAY
+
+    def group(self):
+        return self.GROUP
+
+    def groupId(self):  # noqa: N802
+        return self.GROUP_ID
+
+    def shortHelpString(self):  # noqa: N802
+        problem = bootstrap.dependency_problem()
+        warning = f"<p><b>Not ready:</b> {problem}</p>".replace("\n", "<br>") if problem else ""
+        return warning + self.HELP
+
+    def icon(self):
+        return QIcon(ICON)
+
+    def createInstance(self):  # noqa: N802
+        return type(self)()
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.define()
+
+    def define(self) -> None:
+        raise NotImplementedError
+
+    # ------------------------------------------------------------ checks and running
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        ok, message = super().checkParameterValues(parameters, context)
+        if not ok:
+            return ok, message
+        problem = bootstrap.dependency_problem()
+        if problem:
+            return False, problem
+        try:
+            message = self.check(parameters, context)
+        except QgsProcessingException as exc:
+            message = str(exc)
+        return (False, message) if message else (True, "")
+
+    def check(self, parameters, context) -> str | None:
+        """Further checks of the parameter values: None if fine, else the message for the user."""
+        return None
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        problem = bootstrap.dependency_problem()
+        if problem:
+            raise QgsProcessingException(problem)
+        from rivercover_core.errors import RiverCoverError
+        from rivercover_core.progress import Cancelled
+
+        try:
+            return self.perform(parameters, context, feedback)
+        except Cancelled:
+            raise QgsProcessingException("Cancelled by the user; nothing was written") from None
+        except RiverCoverError as exc:
+            if feedback is not None and feedback.isCanceled():
+                raise QgsProcessingException("Cancelled by the user; nothing was written") from None
+            raise QgsProcessingException(str(exc)) from None
+
+    def perform(self, parameters, context, feedback) -> dict:
+        raise NotImplementedError
+
+    # ------------------------------------------------------------ helpers
+
+    @staticmethod
+    def progress(feedback, lo=0.0, hi=1.0) -> CoreProgress:
+        return CoreProgress(feedback, lo, hi)
+
+    @staticmethod
+    def cancellable(feedback):
+        return cancel_watch(feedback)
+
+    @staticmethod
+    def decimals(param, places: int = 2):
+        """A number parameter shown with `places` decimals (QGIS shows 6 by default)."""
+        meta = dict(param.metadata() or {})
+        meta["widget_wrapper"] = {**meta.get("widget_wrapper", {}), "decimals": places}
+        param.setMetadata(meta)
+        return param
+
+    def addParameter(self, param, createOutput=True):  # noqa: N802
+        from qgis.core import QgsProcessingParameterNumber as Number
+
+        if isinstance(param, Number) and param.dataType() == Number.Double:
+            self.decimals(param)
+        return super().addParameter(param, createOutput)
+
+    @staticmethod
+    def advanced(param):
+        param.setFlags(param.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        return param
+
+    def sink(self, parameters, name, context, fields, wkb_type, crs, style, layer_name=None):
+        """(sink, destination id) of an output layer; (None, None) when that optional output was not asked for."""
+        value = parameters.get(name)
+        if value is None or (isinstance(value, str) and not value.strip()):
+            return None, None
+        sink, dest_id = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
+        if sink is None:
+            if not self.parameterDefinition(name).flags() & QgsProcessingParameterDefinition.FlagOptional:
+                raise QgsProcessingException(self.invalidSinkError(parameters, name))
+            return None, None
+        style_on_load(context, dest_id, style, layer_name)
+        return sink, dest_id
+
+    @staticmethod
+    def add_features(sink, features, feedback=None) -> int:
+        from qgis.core import QgsFeatureSink
+
+        if sink is None:
+            return 0
+        features = list(features)
+        if features and not sink.addFeatures(features, QgsFeatureSink.FastInsert):
+            raise QgsProcessingException(f"could not write {len(features)} features to the output layer")
+        return len(features)
+
+    # ------------------------------------------------------------ water and ends
+
+    def add_water_parameters(self, with_ends: bool = True, optional: bool = False, ends_optional: bool = False) -> None:
+        water = QgsProcessingParameterMapLayer(
+            "WATER", "Water (mask raster or river polygons)", defaultValue=None, optional=optional,
+            types=[QgsProcessing.TypeRaster, QgsProcessing.TypeVectorPolygon])
+        water.setHelp("A water-mask raster (non-zero = water, or the WATER_VALUES) or a polygon layer of the river; "
+                      "on the command line a file path (.tif, .geojson, .gpkg, .shp).")
+        self.addParameter(water)
+        if with_ends:
+            ends = (("UPSTREAM", "Upstream end of the reach"), ("DOWNSTREAM", "Downstream end of the reach"))
+            for key, label in ends:
+                self.addParameter(QgsProcessingParameterPoint(key, label, optional=ends_optional))
+        self.addParameter(self.advanced(QgsProcessingParameterString(
+            "WATER_VALUES", "Raster values that mean water (comma separated; default: any non-zero value)",
+            optional=True)))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "MIN_AREA", "Smallest water body or land hole kept (m², raster only; default 9 pixels)",
+            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0)))
+        if with_ends:
+            self.addParameter(self.advanced(QgsProcessingParameterNumber(
+                "SNAP_TOLERANCE", "Ends this close to the water are moved onto it (m)",
+                QgsProcessingParameterNumber.Double, SNAP_TOLERANCE_M, minValue=0.0)))
+
+    def water_layer(self, parameters, context):
+        layer = self.parameterAsLayer(parameters, "WATER", context)
+        if layer is None or not layer.isValid():
+            raise QgsProcessingException(
+                f"WATER: cannot open {parameters.get('WATER')!r} as a raster or polygon layer; give a water-mask "
+                f"GeoTIFF or a polygon file")
+        if not (is_raster(layer) or is_polygon_layer(layer)):
+            raise QgsProcessingException(f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer")
+        return layer
+
+    def water_values(self, parameters, context):
+        text = (self.parameterAsString(parameters, "WATER_VALUES", context) or "").strip()
+        if not text:
+            return None
+        values = []
+        for part in re.split(r"[,;\s]+", text):
+            if not part:
+                continue
+            try:
+                values.append(float(part))
+            except ValueError:
+                raise QgsProcessingException(
+                    f"WATER_VALUES: {part!r} is not a number; give raster values like '1' or '1,2'") from None
+        return values or None
+
+    def min_area(self, parameters, context):
+        if parameters.get("MIN_AREA") in (None, ""):
+            return None
+        return self.parameterAsDouble(parameters, "MIN_AREA", context)
+
+    def lonlat(self, parameters, name, context):
+        """The point parameter in WGS84 (lon, lat), or None when not given."""
+        if parameters.get(name) in (None, ""):
+            return None
+        p = self.parameterAsPoint(parameters, name, context, WGS84)
+        return (p.x(), p.y())
+
+    def check_ends(self, parameters, context, names=("UPSTREAM", "DOWNSTREAM", "START")) -> str | None:
+        from qgis.core import QgsPointXY
+
+        layer = self.parameterAsLayer(parameters, "WATER", context)
+        if layer is None or not layer.isValid():
+            return (f"WATER: cannot open {parameters.get('WATER')!r} as a raster or polygon layer; give a "
+                    f"water-mask GeoTIFF or a polygon file")
+        if not (is_raster(layer) or is_polygon_layer(layer)):
+            return f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer"
+        tolerance = SNAP_TOLERANCE_M
+        if parameters.get("SNAP_TOLERANCE") not in (None, ""):
+            tolerance = self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
+        for name in names:
+            if name not in {p.name() for p in self.parameterDefinitions()}:
+                continue
+            ll = self.lonlat(parameters, name, context)
+            if ll is None:
+                continue
+            if not (-180 <= ll[0] <= 180 and -90 <= ll[1] <= 90):
+                return (f"{name} ({ll[0]:g}, {ll[1]:g}) is not a position on Earth; give it as 'x,y [CRS]', "
+                        f"e.g. '-80.66,33.77 [EPSG:4326]'")
+            why = point_outside_layer(QgsPointXY(*ll), layer, context, tolerance)
+            if why:
+                return f"{name} {why}"
+        return None
+
+    def river(self, parameters, context, feedback, progress: CoreProgress, epsg=None):
+        layer = self.water_layer(parameters, context)
+        progress(0.0, f"reading the water of {layer.name()}")
+        river = river_from_layer(layer, self.water_values(parameters, context), self.min_area(parameters, context),
+                                 feedback, epsg=epsg)
+        for note in river.warnings:
+            feedback.reportError(note, False)
+        feedback.pushInfo(f"water: {river.water.area / 1e6:.3f} km², {river.islands} islands, EPSG:{river.epsg}")
+        progress(1.0, "water read")
+        return river
+
+    def channel(self, parameters, context, feedback, river, progress: CoreProgress):
+        from rivercover_core.channel import build_channel
+
+        up = self.lonlat(parameters, "UPSTREAM", context)
+        dn = self.lonlat(parameters, "DOWNSTREAM", context)
+        tolerance = self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
+        channel = build_channel(river, up, dn, snap_tolerance=tolerance, progress=progress)
+        feedback.pushInfo(f"channel: {channel.length:,.0f} m long, median width {channel.median_width:.1f} m, "
+                          f"{len(channel.s)} stations")
+        return channel

@@ -1,0 +1,92 @@
+"""rivercover:depthmap: a depth map (mean and standard deviation) of the soundings over the water."""
+from __future__ import annotations
+
+import os
+
+from qgis.core import (
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterRasterDestination,
+)
+
+from .base import RiverCoverAlgorithm
+from .logoptions import add_log_parameters, log_options
+
+FIT_SOUNDINGS = 800  # the core's default subsample for fitting the kernel (bathymetry.depth_map n_fit)
+
+
+class DepthMapAlgorithm(RiverCoverAlgorithm):
+    NAME = "depthmap"
+    DISPLAY = "Depth map from soundings"
+    GROUP = "Survey results"
+    GROUP_ID = "survey"
+    HELP = (
+        "<p>Gaussian-process regression of the soundings of a survey log (or a sounding CSV: lon, lat, depth"
+        "[, time]) over the river's water: band 1 the mean depth (m, positive down), band 2 its standard "
+        "deviation, float32, nodata outside the water.</p>"
+        "<p>The kernel is aligned with the channel when <b>UPSTREAM</b> and <b>DOWNSTREAM</b> are given (along "
+        "and across the centreline), else with the soundings' principal axis. A share <b>HOLDOUT</b> of the "
+        "soundings is held out to measure the error (HOLDOUT_RMSE_M). <b>RESOLUTION</b>: grid cell size (m).</p>"
+    )
+
+    def define(self):
+        add_log_parameters(self, with_csv=True)
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "CSV_EPSG", "EPSG code of a CSV's x/y columns when they are not lon/lat degrees",
+            QgsProcessingParameterNumber.Integer, optional=True, minValue=1024)))
+        self.add_water_parameters(with_ends=True, ends_optional=True)
+        self.addParameter(QgsProcessingParameterNumber(
+            "RESOLUTION", "Grid cell size (m)", QgsProcessingParameterNumber.Double, 2.0, minValue=0.05))
+        self.addParameter(QgsProcessingParameterNumber(
+            "HOLDOUT", "Share of soundings held out to measure the error", QgsProcessingParameterNumber.Double,
+            0.1, minValue=0.0, maxValue=0.5))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "SEED", "Seed of the hold-out draw", QgsProcessingParameterNumber.Integer, 0, minValue=0)))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "FIT_SOUNDINGS", "Soundings the kernel is fitted on (a subsample; fewer is faster)",
+            QgsProcessingParameterNumber.Integer, FIT_SOUNDINGS, minValue=50)))
+        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Depth map (GeoTIFF)"))
+        for name, label in (("HOLDOUT_RMSE_M", "Hold-out RMSE (m)"), ("SOUNDINGS_USED", "Soundings used"),
+                            ("DEPTH_MIN_M", "Shallowest (m)"), ("DEPTH_MAX_M", "Deepest (m)"),
+                            ("WATER_CELLS", "Cells in the water")):
+            self.addOutput(QgsProcessingOutputNumber(name, label))
+
+    def check(self, parameters, context):
+        given = [parameters.get(k) not in (None, "") for k in ("UPSTREAM", "DOWNSTREAM")]
+        if any(given) and not all(given):
+            return "give both UPSTREAM and DOWNSTREAM (the channel's ends), or neither"
+        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        if out and os.path.splitext(out)[1].lower() not in (".tif", ".tiff"):
+            return f"OUTPUT {out!r}: the depth map is written as GeoTIFF; give a .tif file"
+        return self.check_ends(parameters, context, names=("UPSTREAM", "DOWNSTREAM"))
+
+    def perform(self, parameters, context, feedback):
+        from rivercover_core.bathymetry import depth_map_from_soundings, write_depth_geotiff
+        from rivercover_core.logs import read_soundings
+
+        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
+        options = log_options(self, parameters, context)
+        csv_epsg = self.parameterAsInt(parameters, "CSV_EPSG", context) if parameters.get("CSV_EPSG") else None
+        progress = self.progress(feedback)
+        with self.cancellable(feedback):
+            progress(0.0, "reading the soundings")
+            soundings, notes = read_soundings(self.parameterAsFile(parameters, "LOG", context), csv_epsg=csv_epsg,
+                                              **options)
+            river = self.river(parameters, context, feedback, progress.part(0.05, 0.1))
+            to_sn = None
+            if parameters.get("UPSTREAM") not in (None, ""):
+                to_sn = self.channel(parameters, context, feedback, river, progress.part(0.1, 0.2)).to_sn
+            dmap = depth_map_from_soundings(
+                soundings, river, to_sn=to_sn, resolution=self.parameterAsDouble(parameters, "RESOLUTION", context),
+                holdout=self.parameterAsDouble(parameters, "HOLDOUT", context),
+                seed=self.parameterAsInt(parameters, "SEED", context),
+                n_fit=self.parameterAsInt(parameters, "FIT_SOUNDINGS", context), progress=progress.part(0.2, 0.95))
+        for note in notes:
+            feedback.pushInfo(note)
+        write_depth_geotiff(dmap, out)
+        s = dmap.summary()
+        feedback.pushInfo(f"{s['rows']} x {s['cols']} cells of {s['resolution_m']:g} m, {s['soundings_used']} "
+                          f"soundings, hold-out RMSE {s['holdout_rmse_m']} m ({s['frame']} frame)")
+        feedback.setProgress(100)
+        return {"OUTPUT": out, "HOLDOUT_RMSE_M": s["holdout_rmse_m"], "SOUNDINGS_USED": s["soundings_used"],
+                "DEPTH_MIN_M": s["depth_min_m"], "DEPTH_MAX_M": s["depth_max_m"], "WATER_CELLS": s["water_cells"]}

@@ -1,0 +1,91 @@
+"""rivercover:simulate: the time to drive a saved plan, leg by leg, under the core's current model."""
+from __future__ import annotations
+
+import numpy as np
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingOutputBoolean,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsWkbTypes,
+)
+
+from ..qgis_io import BOOL, DOUBLE, INT, STRING, feature, fields, polyline, utm_crs
+from .base import RiverCoverAlgorithm
+from .plan import models
+
+
+class SimulateAlgorithm(RiverCoverAlgorithm):
+    NAME = "simulate"
+    DISPLAY = "Simulate a saved plan"
+    GROUP = "Coverage planning"
+    GROUP_ID = "planning"
+    HELP = (
+        "<p>Drives a saved plan in simulation: the vehicle holds its track at <b>SPEED</b> through the water "
+        "and crabs into the cross-current of the core's current model (the geometric bend-flow model of the "
+        "reach, mean speed <b>CURRENT_SPEED</b>); heading changes at the waypoints cost time at "
+        "<b>TURN_RATE</b>. Where the current beats the vehicle a leg is infeasible.</p>"
+        "<p>The reach (<b>WATER</b>, <b>UPSTREAM</b>, <b>DOWNSTREAM</b>) gives the current model and the "
+        "coverage. <b>LEGS</b>: each leg with its length, travel and turn time and whether it can be driven. "
+        "Results: TIME_S (total), TRAVEL_S, TURN_S, FEASIBLE, COVERAGE, ON_LAND_M.</p>"
+    )
+
+    def define(self):
+        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
+                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_water_parameters(with_ends=True)
+        self.addParameter(QgsProcessingParameterNumber(
+            "SPEED", "Vehicle speed through the water (m/s)", QgsProcessingParameterNumber.Double, 1.5,
+            minValue=0.01, maxValue=50.0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "CURRENT_SPEED", "Mean current speed (m/s; default: the core's model)",
+            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0, maxValue=20.0))
+        self.addParameter(QgsProcessingParameterNumber(
+            "TURN_RATE", "Vehicle turn rate (deg/s; default: the core's)", QgsProcessingParameterNumber.Double,
+            optional=True, minValue=0.1, maxValue=360.0))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "LEGS", "Simulated legs", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
+        for name, label in (("TIME_S", "Total time (s)"), ("TRAVEL_S", "Travel time (s)"), ("TURN_S", "Turn time (s)"),
+                            ("COVERAGE", "Coverage of the reach"), ("ON_LAND_M", "Metres on land"),
+                            ("LENGTH_M", "Path length (m)")):
+            self.addOutput(QgsProcessingOutputNumber(name, label))
+        self.addOutput(QgsProcessingOutputBoolean("FEASIBLE", "Every leg can be driven"))
+
+    def check(self, parameters, context):
+        return self.check_ends(parameters, context)
+
+    def perform(self, parameters, context, feedback):
+        from rivercover_core.plan import read_plan
+        from rivercover_core.simulate import summary
+
+        plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
+        speed = self.parameterAsDouble(parameters, "SPEED", context)
+        optional = {k: (self.parameterAsDouble(parameters, k, context) if parameters.get(k) not in (None, "") else None)
+                    for k in ("CURRENT_SPEED", "TURN_RATE")}
+        progress = self.progress(feedback)
+        with self.cancellable(feedback):
+            river = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg)
+            channel = self.channel(parameters, context, feedback, river, progress.part(0.2, 0.6))
+            current, vehicle = models(channel, speed, optional["CURRENT_SPEED"], optional["TURN_RATE"])
+            progress(0.6, "simulating")
+            sim = summary(plan, channel, current, vehicle, legs=True)
+        for note in sim.get("warnings", []):
+            feedback.reportError(f"warning: {note}", False)
+        spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE),
+                      ("time_s", DOUBLE), ("turn_s", DOUBLE), ("feasible", BOOL))
+        sink, legs_id = self.sink(parameters, "LEGS", context, spec, QgsWkbTypes.LineString, utm_crs(plan.epsg),
+                                  "passes", "Simulated legs")
+        self.add_features(sink, [
+            feature(spec, polyline(plan.legs[r["seq"]].coords),
+                    [r["seq"], r["kind"], r["pass_id"], r["direction"], r["length_m"], r["time_s"], r["turn_s"],
+                     bool(r["feasible"])])
+            for r in sim["legs"] if len(plan.legs[r["seq"]].coords) >= 2])
+        feedback.pushInfo(f"{plan.method}: {sim['time']} for {sim['length_m']:,.0f} m "
+                          f"({'feasible' if sim['feasible'] else 'NOT feasible'}), coverage {sim['coverage']:.1%}")
+        feedback.setProgress(100)
+        total = sim.get("time_s")
+        return {"LEGS": legs_id, "TIME_S": total, "TRAVEL_S": sim.get("travel_s"), "TURN_S": sim.get("turn_s"),
+                "COVERAGE": sim.get("coverage"), "ON_LAND_M": sim.get("on_land_m"), "LENGTH_M": sim.get("length_m"),
+                "FEASIBLE": bool(sim.get("feasible")) and total is not None and bool(np.isfinite(total))}

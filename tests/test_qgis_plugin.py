@@ -1,0 +1,710 @@
+"""The QGIS plugin in-process: every rivercover: algorithm through processing.run against QGIS 3.22,
+memory-layer outputs, styles, parameter errors, cancellation, the dependency check.
+
+The plugin is loaded from the repository (qgis_plugin/ beside rivercover_core/); the installed-zip
+layout is tested through qgis_process in test_qgis_process.py.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+import zipfile
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.qgis
+
+try:
+    from qgis.core import (
+        QgsApplication,
+        QgsProcessingContext,
+        QgsProcessingException,
+        QgsProcessingFeedback,
+        QgsProject,
+        QgsRasterLayer,
+        QgsVectorLayer,
+        QgsWkbTypes,
+    )
+except ImportError as exc:  # pragma: no cover - depends on the machine
+    pytest.skip(f"QGIS Python bindings are not importable ({exc}); install python3-qgis (make qgis) and run "
+                f"from a venv made with --system-site-packages", allow_module_level=True)
+
+from conftest import ROOT, cases, shared_file  # noqa: E402
+
+QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
+ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")  # when the core has their modules
+
+
+# ---------------------------------------------------------------- fixtures
+
+
+@pytest.fixture(scope="session")
+def qgis_app():
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    from qgis.testing import start_app
+
+    app = start_app()
+    if QGIS_PLUGINS not in sys.path:
+        sys.path.append(QGIS_PLUGINS)
+    from processing.core.Processing import Processing
+
+    Processing.initialize()
+    return app
+
+
+@pytest.fixture(scope="session")
+def plugin(qgis_app):
+    if ROOT not in sys.path:
+        sys.path.insert(0, ROOT)
+    import qgis_plugin
+
+    instance = qgis_plugin.classFactory(None)  # as qgis_process does: no iface
+    instance.initProcessing()
+    yield instance
+    instance.unload()
+
+
+@pytest.fixture(scope="session")
+def congaree(plugin):
+    c = dict(cases()["congaree_long"])
+    c["path"] = shared_file(c["file"])
+    return c
+
+
+def point(lonlat) -> str:
+    return f"{lonlat[0]},{lonlat[1]} [EPSG:4326]"
+
+
+def run(alg: str, params: dict, feedback=None, context=None):
+    import processing
+
+    return processing.run(f"rivercover:{alg}", params, feedback=feedback or QgsProcessingFeedback(),
+                          context=context)
+
+
+def layer_of(value, context=None):
+    if isinstance(value, (QgsVectorLayer, QgsRasterLayer)):
+        return value
+    if context is not None:
+        found = context.getMapLayer(value)
+        if found is not None:
+            return found
+    return QgsVectorLayer(value, "out", "ogr")
+
+
+def rows(layer) -> list[dict]:
+    names = layer.fields().names()
+    return [dict(zip(names, f.attributes())) for f in layer.getFeatures()]
+
+
+def plan_params(c, tmp_path, **extra) -> dict:
+    params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
+              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": 3, "SPEED": 1.5,
+              "MISSION": str(tmp_path / "mission.waypoints"), "PASSES": "memory:", "WAYPOINTS": "memory:"}
+    params.update(extra)
+    return params
+
+
+@pytest.fixture(scope="session")
+def core_congaree(congaree):
+    """The same reach through the core directly, to compare the algorithms' numbers with."""
+    from rivercover_core.channel import build_channel
+    from rivercover_core.river import load_river
+
+    river = load_river(congaree["path"])
+    return river, build_channel(river, congaree["upstream"], congaree["downstream"])
+
+
+# ---------------------------------------------------------------- the provider
+
+
+def test_provider_lists_every_algorithm_with_help(plugin):
+    registry = QgsApplication.processingRegistry()
+    provider = registry.providerById("rivercover")
+    assert provider is not None and provider.name() == "RiverCover"
+    assert provider.warningMessage() == ""  # every dependency imports in this venv
+    ids = {a.id() for a in provider.algorithms()}
+    assert {f"rivercover:{name}" for name in ALGORITHMS} <= ids
+    from qgis_plugin.algorithms import OPTIONAL, _core_has
+
+    for module, _cls, needs in OPTIONAL:  # the survey-side ones, exactly when the core has their modules
+        assert (f"rivercover:{module}" in ids) == all(_core_has(m) for m in needs), module
+    for alg in provider.algorithms():
+        assert len(alg.shortHelpString()) > 100, alg.id()
+        assert not alg.icon().isNull()
+
+
+def test_plan_parameters_are_named_and_ordered_as_specified(plugin):
+    from qgis_plugin.algorithms.plan import METHOD_NAMES
+    from rivercover_core.planners import METHODS
+
+    alg = QgsApplication.processingRegistry().algorithmById("rivercover:plan")
+    names = [p.name() for p in alg.parameterDefinitions()]
+    for required in ("WATER", "UPSTREAM", "DOWNSTREAM", "START", "SPACING", "CLEARANCE", "METHOD", "SPEED",
+                     "MISSION", "PASSES", "WAYPOINTS"):
+        assert required in names
+    assert alg.parameterDefinition("START").flags() & alg.parameterDefinition("START").FlagOptional
+    assert list(METHOD_NAMES) == list(METHODS)  # the enum's indices are the core's public order
+    options = alg.parameterDefinition("METHOD").options()
+    assert [o.split(":")[0] for o in options] == list(METHODS)
+    outputs = {o.name() for o in alg.outputDefinitions()}
+    assert {"PATH_LENGTH_M", "SURVEY_TIME_S", "COVERAGE", "MISSION", "PASSES", "WAYPOINTS"} <= outputs
+
+
+# ---------------------------------------------------------------- algorithms
+
+
+def test_watermask_matches_the_core_and_reads_through_qgis(plugin, congaree, core_congaree):
+    river, _ = core_congaree
+    result = run("watermask", {"WATER": congaree["path"], "OUTPUT": "memory:"})
+    layer = layer_of(result["OUTPUT"])
+    assert layer.featureCount() == 1
+    assert layer.crs().authid() == f"EPSG:{river.epsg}"
+    (row,) = rows(layer)
+    assert row["area_m2"] == pytest.approx(river.water.area, abs=0.051)  # stored to 0.1 m²
+    assert row["islands"] == river.islands
+    assert result["AREA_M2"] == pytest.approx(river.water.area, rel=1e-9)
+    geom = next(layer.getFeatures()).geometry()
+    assert QgsWkbTypes.geometryType(geom.wkbType()) == QgsWkbTypes.PolygonGeometry
+    assert geom.area() == pytest.approx(river.water.area, rel=1e-6)
+
+
+def test_watermask_of_a_polygon_layer(plugin):
+    from rivercover_core.river import load_river
+
+    path = shared_file(cases()["tarauaca_2017_20km"]["file"])
+    river = load_river(path)
+    result = run("watermask", {"WATER": path, "OUTPUT": "memory:"})
+    assert result["AREA_M2"] == pytest.approx(river.water.area, rel=1e-6)
+    assert result["EPSG"] == river.epsg
+
+
+def test_channel_layers(plugin, congaree, core_congaree):
+    from rivercover_core.segments import bank_vertices, width_clusters
+
+    _, channel = core_congaree
+    result = run("channel", {"WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
+                             "DOWNSTREAM": point(congaree["downstream"]), "SPACING": congaree["spacing_m"],
+                             "CENTRELINE": "memory:", "BANKS": "memory:", "CLUSTERS": "memory:",
+                             "VERTICES": "memory:"})
+    assert result["LENGTH_M"] == pytest.approx(channel.length, rel=1e-9)
+    assert result["MEDIAN_WIDTH_M"] == pytest.approx(channel.median_width, rel=1e-9)
+    centre = rows(layer_of(result["CENTRELINE"]))
+    assert len(centre) == len(channel.s) - 1
+    s = np.array([r["s"] for r in centre])
+    assert np.all(np.diff(s) > 0) and s[0] == pytest.approx(0.0, abs=1e-6)
+    assert all(r["width"] > 0 and r["left"] > 0 and r["right"] > 0 for r in centre)
+    assert any(r["curvature"] > 0 for r in centre) and any(r["curvature"] < 0 for r in centre)
+    banks = rows(layer_of(result["BANKS"]))
+    assert sorted(r["side"] for r in banks) == ["left", "right"]
+    clusters = rows(layer_of(result["CLUSTERS"]))
+    expected = width_clusters(channel, congaree["spacing_m"])
+    assert len(clusters) == len(expected) == result["CLUSTER_COUNT"]
+    assert [r["passes"] for r in clusters] == [c.k for c in expected]
+    vertices = rows(layer_of(result["VERTICES"]))
+    assert len(vertices) == sum(len(b.label) for b in bank_vertices(channel))
+    labels = {r["label"] for r in vertices}
+    assert {"inner", "outer"} <= labels <= {"inner", "outer", "straight"}
+
+
+def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree, tmp_path):
+    from pymavlink import mavwp
+
+    from rivercover_core.passes import reach_coverage
+    from rivercover_core.planners import make_plan
+
+    _, channel = core_congaree
+    expected = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
+    result = run("plan", plan_params(congaree, tmp_path, MAX_ITEMS=2000))
+    assert result["METHOD_NAME"] == "mcover"
+    assert result["PATH_LENGTH_M"] == pytest.approx(expected.length, rel=1e-9)
+    assert result["SURVEY_LENGTH_M"] == pytest.approx(expected.survey_length, rel=1e-9)
+    assert result["COVERAGE"] == pytest.approx(reach_coverage(expected.path, channel.water, congaree["spacing_m"]))
+    assert result["COVERAGE"] > 0.95
+    from qgis_plugin.algorithms.plan import models, simulator_available
+
+    if simulator_available():  # the core's simulator, with its default current, at SPEED
+        from rivercover_core.simulate import summary
+
+        current, vehicle = models(channel, 1.5)
+        sim = summary(expected, channel, current, vehicle)
+        assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
+        assert result["FEASIBLE"] is sim["feasible"]
+    else:
+        assert result["SURVEY_TIME_S"] == pytest.approx(expected.length / 1.5, rel=1e-9)
+    assert result["SURVEY_TIME_S"] > expected.length / 3.0
+    assert result["PASS_COUNT"] == len(expected.passes)
+
+    passes = rows(layer_of(result["PASSES"]))
+    assert len(passes) == len(expected.legs)
+    assert {r["kind"] for r in passes} == {"survey", "transit"}
+    assert {r["direction"] for r in passes if r["kind"] == "survey"} >= {"up", "down"}
+    assert sum(r["length_m"] for r in passes) == pytest.approx(expected.length, rel=1e-6)
+    assert layer_of(result["PASSES"]).crs().authid() == f"EPSG:{expected.epsg}"
+
+    waypoints = rows(layer_of(result["WAYPOINTS"]))
+    assert len(waypoints) == result["WAYPOINT_COUNT"] > 10
+    assert [r["seq"] for r in waypoints] == list(range(1, len(waypoints) + 1))
+
+    assert result["MISSION"] == str(tmp_path / "mission.waypoints")
+    loader = mavwp.MAVWPLoader()
+    assert loader.load(result["MISSION"]) == loader.count() > len(waypoints)
+    nav = [loader.wp(i) for i in range(1, loader.count()) if loader.wp(i).command == 16]
+    assert len(nav) == len(waypoints)
+    assert nav[0].x == pytest.approx(waypoints[0]["lat"], abs=1e-6)
+    assert nav[0].y == pytest.approx(waypoints[0]["lon"], abs=1e-6)
+
+
+@pytest.mark.parametrize("method", ["zcover", "tcover", "lcover", "mcover", "lmcover", "optimal"])
+def test_every_method(plugin, congaree, tmp_path, method):
+    from qgis_plugin.algorithms.plan import METHOD_NAMES
+    from rivercover_core.planners import available_methods
+
+    params = plan_params(congaree, tmp_path, METHOD=METHOD_NAMES.index(method),
+                         MISSION=str(tmp_path / f"{method}.plan"))
+    if method not in available_methods():
+        with pytest.raises(QgsProcessingException, match=f"METHOD '{method}' is not available"):
+            run("plan", params)
+        assert not os.listdir(tmp_path)
+        return
+    result = run("plan", params)
+    assert result["PATH_LENGTH_M"] > 4000
+    assert result["COVERAGE"] > (0.4 if method == "zcover" else 0.95)
+    assert json.load(open(result["MISSION"]))["fileType"] == "Plan"
+
+
+def test_plan_without_start_or_mission(plugin, congaree, tmp_path):
+    params = plan_params(congaree, tmp_path, METHOD=2)
+    del params["START"]
+    params["MISSION"] = None
+    result = run("plan", params)
+    assert result["MISSION_FILES"] == ""
+    assert not os.listdir(tmp_path)
+    assert layer_of(result["PASSES"]).featureCount() > 5
+
+
+def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path):
+    from pymavlink import mavwp
+
+    result = run("plan", plan_params(congaree, tmp_path, MAX_ITEMS=300))
+    files = result["MISSION_FILES"].split(";")
+    assert len(files) >= 2 and result["MISSION"] == files[0]
+    assert [os.path.basename(f) for f in files] == [f"mission_{k:02d}.waypoints" for k in range(1, len(files) + 1)]
+    for f in files:
+        loader = mavwp.MAVWPLoader()
+        assert 3 <= loader.load(f) <= 300
+
+
+def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
+    from pymavlink import mavwp
+
+    from rivercover_core.plan import read_plan
+
+    saved = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
+    plan = read_plan(saved["MISSION"])
+    assert plan.length == pytest.approx(saved["PATH_LENGTH_M"], rel=1e-6)
+    for ext in (".waypoints", ".plan", ".gpx", ".kml", ".csv", ".lnw", ".geojson"):
+        out = str(tmp_path / f"export{ext}")
+        result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "SPEED": 2.0, "MAX_ITEMS": 5000})
+        files = result["FILES"].split(";")
+        assert files[0] == out and os.path.getsize(out) > 100, ext
+        assert files[1:] == ([out[:-4] + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it
+    loader = mavwp.MAVWPLoader()
+    assert loader.load(str(tmp_path / "export.waypoints")) > 10
+    speeds = [loader.wp(i).param2 for i in range(loader.count()) if loader.wp(i).command == 178]
+    assert speeds and speeds[0] == pytest.approx(2.0)
+
+
+def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
+    from mavlink_emulator import VehicleEmulator
+
+    from rivercover_core.mission.upload import load_mission
+
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD=2, MISSION=str(tmp_path / "m.waypoints")))
+    items = load_mission(mission["MISSION"])
+    with VehicleEmulator() as vehicle:
+        result = run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": vehicle.connection_string,
+                                       "TIMEOUT": 5, "ITEM_TIMEOUT": 0.3, "RETRIES": 3})
+    assert result["ITEMS"] == len(items) == len(vehicle.stored)
+    assert result["VERIFIED"] is True
+    assert "verified" in result["SUMMARY"]
+
+
+def test_uploadmission_to_nobody_is_a_clear_error(plugin, congaree, tmp_path):
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD=2, MISSION=str(tmp_path / "m.waypoints")))
+    t0 = time.monotonic()
+    with pytest.raises(QgsProcessingException) as err:
+        run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": "udpout:127.0.0.1:9", "TIMEOUT": 1})
+    assert time.monotonic() - t0 < 10
+    assert "heartbeat" in str(err.value).lower() or "vehicle" in str(err.value).lower()
+    assert "Traceback" not in str(err.value)
+
+
+# ---------------------------------------------------------------- invalid parameters
+
+
+def check(alg_id: str, params: dict) -> tuple[bool, str]:
+    alg = QgsApplication.processingRegistry().createAlgorithmById(alg_id)
+    context = QgsProcessingContext()
+    return alg.checkParameterValues(params, context)
+
+
+@pytest.mark.parametrize("change, words", [
+    ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
+    ({"SPACING": 0}, ["Incorrect parameter value for SPACING"]),
+    ({"SPEED": -1}, ["Incorrect parameter value for SPEED"]),
+    ({"METHOD": 17}, ["Incorrect parameter value for METHOD"]),
+    ({"UPSTREAM": point((-81.2, 33.76968))}, ["UPSTREAM (-81.200000, 33.769680 in EPSG:4326) is outside the water "
+                                              "layer 'congaree_long_mask'", "pick a point on the river"]),
+    ({"START": point((-80.0, 34.5))}, ["START (-80.000000, 34.500000 in EPSG:4326) is outside the water layer"]),
+    ({"DOWNSTREAM": point((-80.6456, 95.0))}, ["DOWNSTREAM (-80.6456, 95) is not a position on Earth"]),
+    ({"MISSION": "/tmp/mission.docx"}, ["MISSION '/tmp/mission.docx': unknown format '.docx'; give a file ending in "
+                                        ".waypoints, .plan"]),
+    ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
+    ({"WATER_VALUES": "one"}, ["WATER_VALUES: 'one' is not a number"]),
+])
+def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_path, change, words):
+    params = plan_params(congaree, tmp_path)
+    params.update(change)
+    ok, message = check("rivercover:plan", params)
+    if ok:  # QGIS's own checks (ranges, enum, layer) run in processing.run before checkParameterValues
+        pytest.fail(f"{change} passed checkParameterValues")
+    for word in words:
+        assert word in message, message
+    with pytest.raises(QgsProcessingException) as err:
+        run("plan", params)
+    text = str(err.value)
+    assert "Traceback" not in text
+    assert all(word in text for word in words), text
+    assert not os.path.exists(tmp_path / "mission.waypoints")
+
+
+def test_an_end_far_from_the_water_but_inside_the_raster(plugin, congaree, tmp_path):
+    # inside the raster's extent, but on land: the core's snapping message comes through as is
+    params = plan_params(congaree, tmp_path, UPSTREAM=point((-80.6455, 33.7700)))
+    with pytest.raises(QgsProcessingException, match="upstream end is .* m from the water"):
+        run("plan", params)
+
+
+# ---------------------------------------------------------------- cancellation
+
+
+def _cancel_after(feedback, seconds: float, stamp: list):
+    def go():
+        stamp.append(time.monotonic())
+        feedback.cancel()
+
+    timer = threading.Timer(seconds, go)
+    timer.start()
+    return timer
+
+
+@pytest.fixture(scope="session")
+def jurua_full(plugin):
+    c = dict(cases()["jurua_2017_full"])
+    c["path"] = shared_file(c["file"])
+    return c
+
+
+# The cancel lands between two Python bytecodes of the core: inside one long C call (scipy's Dijkstra
+# over the 517-km reach, about 1-2 s here) it waits for that call to return.
+PROMPT_S = 2.5
+
+
+@pytest.mark.parametrize("after", [0.8, 5.0])
+def test_cancelling_a_long_plan_stops_promptly_and_writes_nothing(plugin, jurua_full, tmp_path, after):
+    # 517 km of the Jurua: about 4 s for the channel and 13 s for the M-cover plan, which reports no
+    # progress in between; 0.8 s cancels in the channel stage, 5 s in the planner.
+    params = plan_params(jurua_full, tmp_path, PASSES=str(tmp_path / "passes.gpkg"),
+                         WAYPOINTS=str(tmp_path / "waypoints.gpkg"))
+    feedback = QgsProcessingFeedback()
+    stamp: list = []
+    timer = _cancel_after(feedback, after, stamp)
+    t0 = time.monotonic()
+    try:
+        with pytest.raises(QgsProcessingException, match="Cancelled"):
+            run("plan", params, feedback=feedback)
+    finally:
+        timer.cancel()
+    done = time.monotonic()
+    assert stamp, "the plan finished before the cancel"
+    assert done - stamp[0] < PROMPT_S, f"stopped {done - stamp[0]:.1f} s after the cancel"
+    assert done - t0 < after + PROMPT_S
+    assert os.listdir(tmp_path) == []
+
+
+def test_cancelling_in_a_worker_thread(plugin, jurua_full, tmp_path):
+    # the algorithm dialog runs algorithms in a background thread: the cancel must reach that thread
+    import processing
+
+    params = plan_params(jurua_full, tmp_path)
+    feedback = QgsProcessingFeedback()
+    outcome: dict = {}
+
+    def work():
+        try:
+            context = QgsProcessingContext()
+            processing.run("rivercover:plan", params, feedback=feedback, context=context)
+            outcome["result"] = "finished"
+        except QgsProcessingException as exc:
+            outcome["result"] = str(exc)
+        outcome["t"] = time.monotonic()
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    time.sleep(6.0)  # in the planner, which reports no progress for about 13 s
+    cancelled_at = time.monotonic()
+    feedback.cancel()
+    worker.join(timeout=20)
+    assert not worker.is_alive()
+    assert "Cancelled" in outcome["result"]
+    assert outcome["t"] - cancelled_at < PROMPT_S
+    assert os.listdir(tmp_path) == []
+
+
+def test_cancelled_before_it_starts(plugin, congaree, tmp_path):
+    feedback = QgsProcessingFeedback()
+    feedback.cancel()
+    with pytest.raises(QgsProcessingException, match="Cancelled"):
+        run("plan", plan_params(congaree, tmp_path), feedback=feedback)
+    assert os.listdir(tmp_path) == []
+
+
+def test_progress_is_reported(plugin, congaree, tmp_path):
+    feedback = QgsProcessingFeedback()
+    seen: list = []
+    feedback.progressChanged.connect(seen.append)
+    run("plan", plan_params(congaree, tmp_path), feedback=feedback)
+    assert len(seen) >= 5 and seen == sorted(seen) and seen[-1] == 100
+
+
+# ---------------------------------------------------------------- styles
+
+
+def test_loaded_outputs_get_the_plugin_styles(plugin, congaree, tmp_path):
+    import processing
+
+    project = QgsProject.instance()
+    before = set(project.mapLayers())
+    processing.runAndLoadResults("rivercover:plan", plan_params(congaree, tmp_path, PASSES="TEMPORARY_OUTPUT",
+                                                                 WAYPOINTS="TEMPORARY_OUTPUT"))
+    processing.runAndLoadResults("rivercover:channel", {
+        "WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
+        "SPACING": congaree["spacing_m"], "CENTRELINE": "TEMPORARY_OUTPUT", "BANKS": "TEMPORARY_OUTPUT",
+        "CLUSTERS": "TEMPORARY_OUTPUT", "VERTICES": "TEMPORARY_OUTPUT"})
+    new = {layer.name(): layer for lid, layer in project.mapLayers().items() if lid not in before}
+    try:
+        assert {"Passes (mcover)", "Waypoints (mcover)", "Centreline", "Banks", "Width clusters",
+                "Meander vertices"} <= set(new)
+        passes = new["Passes (mcover)"].renderer()
+        assert passes.type() == "RuleRenderer"
+        expressions = " ".join(rule.filterExpression() for rule in passes.rootRule().children())
+        assert "'up'" in expressions and "'down'" in expressions and "'transit'" in expressions
+        waypoints = new["Waypoints (mcover)"]
+        assert waypoints.labelsEnabled() and waypoints.labeling().settings().fieldName == "seq"
+        centre = new["Centreline"].renderer().symbol().symbolLayer(0)
+        assert '"width"' in centre.dataDefinedProperties().property(centre.PropertyStrokeColor).expressionString()
+        assert new["Meander vertices"].renderer().type() == "categorizedSymbol"
+    finally:
+        project.removeMapLayers(list(set(project.mapLayers()) - before))
+
+
+def test_every_style_file_loads(plugin):
+    from qgis_plugin.styles import STYLES, style_path
+
+    geometry = {"passes": "LineString", "waypoints": "Point", "centreline": "LineString", "banks": "LineString",
+                "clusters": "MultiPolygon", "vertices": "Point", "water": "MultiPolygon", "track": "LineString",
+                "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon"}
+    for name in STYLES:
+        layer = QgsVectorLayer(f"{geometry[name]}?crs=EPSG:32617&field=kind:string", name, "memory")
+        message, ok = layer.loadNamedStyle(style_path(name))
+        assert ok, (name, message)
+
+
+# ---------------------------------------------------------------- dependencies and layout
+
+
+def test_dependency_check_names_what_is_missing_and_how_to_install(plugin, monkeypatch):
+    from qgis_plugin import bootstrap
+
+    assert bootstrap.missing_dependencies() == []
+    fake = bootstrap.REQUIREMENTS + (("rivercover_no_such_module", "no-such-wheel>=1", None, "a test"),)
+    monkeypatch.setattr(bootstrap, "REQUIREMENTS", fake)
+    message = bootstrap.dependency_problem(refresh=True)
+    try:
+        assert "rivercover_no_such_module is not importable" in message
+        assert 'python -m pip install "no-such-wheel>=1" "numpy<2"' in message  # OSGeo4W shell
+        assert '-m pip install --user --break-system-packages "no-such-wheel>=1"' in message  # Debian
+        provider = QgsApplication.processingRegistry().providerById("rivercover")
+        assert "no-such-wheel" in provider.warningMessage()
+        ok, why = check("rivercover:watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
+        assert not ok and "pip install" in why
+        with pytest.raises(QgsProcessingException, match="no-such-wheel"):
+            run("watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
+    finally:
+        monkeypatch.undo()
+        assert bootstrap.dependency_problem(refresh=True) is None
+
+
+def test_shapely_1_is_reported_as_too_old(plugin, monkeypatch):
+    import shapely
+
+    from qgis_plugin import bootstrap
+
+    monkeypatch.setattr(shapely, "__version__", "1.8.5")
+    try:
+        missing = bootstrap.missing_dependencies()
+        assert [m[0] for m in missing] == ["shapely"] and "too old" in missing[0][2]
+    finally:
+        monkeypatch.undo()
+
+
+def test_the_zip_layout_imports_its_vendored_core(tmp_path):
+    """Unzipped dist/rivercover.zip imports rivercover_core from inside itself, not from the repo."""
+    zip_path = tmp_path / "rivercover.zip"
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "package_plugin.py"), str(zip_path)], check=True,
+                   capture_output=True, timeout=60)
+    with zipfile.ZipFile(zip_path) as zf:
+        names = zf.namelist()
+        zf.extractall(tmp_path / "plugins")
+    assert all(n.startswith("rivercover/") for n in names)
+    for required in ("rivercover/__init__.py", "rivercover/metadata.txt", "rivercover/resources/icon.svg",
+                     "rivercover/resources/styles/passes.qml", "rivercover/algorithms/plan.py",
+                     "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/planners/mcover.py",
+                     "rivercover/rivercover_core/mission/waypoints.py"):
+        assert required in names
+    assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); import rivercover; from rivercover import bootstrap; "
+            "core = bootstrap.import_core(); import rivercover_core.planners as p; "
+            "print(core.__file__); print(p.__file__)")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    out = subprocess.run([sys.executable, "-I", "-c", code, str(tmp_path / "plugins")], capture_output=True,
+                         text=True, timeout=60, cwd=str(tmp_path), env=env)
+    assert out.returncode == 0, out.stderr
+    vendored = str(tmp_path / "plugins" / "rivercover" / "rivercover_core")
+    assert all(line.startswith(vendored) for line in out.stdout.split()), out.stdout
+
+
+# ---------------------------------------------------------------- survey side (when the core has it)
+
+
+def _needs(*modules):
+    import importlib.util
+
+    missing = [m for m in modules if importlib.util.find_spec(f"rivercover_core.{m}") is None]
+    if missing:
+        pytest.skip(f"this build of the core has no {', '.join(missing)}; the plugin offers no such algorithm")
+
+
+@pytest.fixture(scope="module")
+def survey(tmp_path_factory):
+    """A synthetic reach, a plan of it, and the .tlog of a simulated run (tests/simulated_survey.py)."""
+    _needs("logs")
+    from simulated_survey import boustrophedon_plan, make_reach, simulate_run, write_tlog
+
+    from rivercover_core.layers import feature_collection, water_feature
+    from rivercover_core.plan import plan_to_geojson
+
+    folder = tmp_path_factory.mktemp("survey")
+    reach = make_reach()
+    plan = boustrophedon_plan(reach)
+    run_ = simulate_run(plan, reach, sonar_hz=1.0)
+    paths = {"tlog": str(folder / "run.tlog"), "plan": str(folder / "plan.geojson"),
+             "water": str(folder / "water.geojson")}
+    write_tlog(run_, paths["tlog"])
+    with open(paths["plan"], "w") as fh:
+        json.dump(plan_to_geojson(plan), fh)
+    with open(paths["water"], "w") as fh:
+        json.dump(feature_collection([water_feature(reach.river)]), fh)
+    ends = reach.river.to_lonlat(np.array([reach.to_xy(5.0, 0.0), reach.to_xy(reach.length - 5.0, 0.0)]))
+    return {"reach": reach, "plan_obj": plan, "run": run_, "upstream": ends[0], "downstream": ends[1], **paths}
+
+
+def test_importlog_track_and_soundings(plugin, survey):
+    from rivercover_core.logs import read_log
+
+    expected = read_log(survey["tlog"])
+    result = run("importlog", {"LOG": survey["tlog"], "TRACK": "memory:", "SOUNDINGS": "memory:"})
+    assert result["TRACK_POINTS"] == len(expected.track) and result["SOUNDING_COUNT"] == len(expected.soundings)
+    track = layer_of(result["TRACK"])
+    assert track.featureCount() >= 1 and track.crs().authid() == "EPSG:4326"
+    assert sum(r["points"] for r in rows(track)) == len(expected.track)
+    depths = [r["depth_m"] for r in rows(layer_of(result["SOUNDINGS"]))]
+    assert len(depths) == len(expected.soundings)
+    assert min(depths) == pytest.approx(result["DEPTH_MIN_M"], abs=1e-3)
+
+
+def test_report_planned_versus_flown(plugin, survey):
+    _needs("report")
+    result = run("report", {"PLAN": survey["plan"], "LOG": survey["tlog"], "WATER": survey["water"],
+                            "PASSES": "memory:", "SWATH": "memory:", "GAPS": "memory:"})
+    assert result["PASSES_PLANNED"] == len(survey["plan_obj"].passes) == result["PASSES_FLOWN"]
+    assert result["COVERAGE"] > 0.9 and 0 < result["WATER_COVERAGE"] <= 1
+    sigma = survey["run"].gps_sigma  # GPS noise: |cross-track error| is half-normal, 95% below 1.96 sigma
+    assert result["CROSS_TRACK_P95_M"] == pytest.approx(1.96 * sigma, rel=0.2)
+    passes = rows(layer_of(result["PASSES"]))
+    assert len(passes) == result["PASSES_PLANNED"] and all(r["completion"] > 0.95 for r in passes)
+    assert all(r["cross_track_rms_m"] == pytest.approx(sigma, rel=0.2) for r in passes)
+    assert layer_of(result["SWATH"]).featureCount() == 1
+    assert sum(r["area_m2"] for r in rows(layer_of(result["GAPS"]))) == pytest.approx(result["GAP_AREA_M2"], abs=1)
+
+
+def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):
+    _needs("bathymetry")
+    out = str(tmp_path / "depth.tif")
+    result = run("depthmap", {"LOG": survey["tlog"], "WATER": survey["water"], "DRAFT": survey["run"].draft,
+                              "RESOLUTION": 4.0, "FIT_SOUNDINGS": 200, "OUTPUT": out})
+    assert result["OUTPUT"] == out
+    layer = QgsRasterLayer(out, "depth")
+    assert layer.isValid() and layer.bandCount() == 2 and layer.crs().authid() == "EPSG:32617"
+    assert result["SOUNDINGS_USED"] > 500 and result["WATER_CELLS"] > 100
+    assert result["HOLDOUT_RMSE_M"] < 0.5
+    true_depth = survey["run"].sonar_true_depth
+    assert result["DEPTH_MAX_M"] == pytest.approx(true_depth.max(), abs=0.6)
+
+
+def test_cancelling_a_depth_map_during_the_kernel_fit(plugin, survey, tmp_path):
+    _needs("bathymetry")  # the kernel fit runs for seconds without a progress call
+    feedback = QgsProcessingFeedback()
+    stamp: list = []
+    timer = _cancel_after(feedback, 2.0, stamp)
+    try:
+        with pytest.raises(QgsProcessingException, match="Cancelled"):
+            run("depthmap", {"LOG": survey["tlog"], "WATER": survey["water"], "OUTPUT": str(tmp_path / "d.tif")},
+                feedback=feedback)
+    finally:
+        timer.cancel()
+    assert stamp and time.monotonic() - stamp[0] < PROMPT_S
+    assert not os.listdir(tmp_path)
+
+
+def test_depthmap_needs_both_ends_or_neither(plugin, survey, tmp_path):
+    _needs("bathymetry")
+    params = {"LOG": survey["tlog"], "WATER": survey["water"], "UPSTREAM": point(survey["upstream"]),
+              "OUTPUT": str(tmp_path / "depth.tif")}
+    with pytest.raises(QgsProcessingException, match="give both UPSTREAM and DOWNSTREAM"):
+        run("depthmap", params)
+    assert not os.listdir(tmp_path)
+
+
+def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
+    _needs("simulate", "currents", "vehicle")
+    planned = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
+    result = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
+                              "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
+                              "SPEED": 1.5, "LEGS": "memory:"})
+    assert result["TIME_S"] == pytest.approx(planned["SURVEY_TIME_S"], rel=1e-3)
+    assert result["FEASIBLE"] is planned["FEASIBLE"]
+    assert result["TRAVEL_S"] + result["TURN_S"] == pytest.approx(result["TIME_S"], rel=1e-3)
+    legs = rows(layer_of(result["LEGS"]))
+    assert len(legs) == planned["PASS_COUNT"] + sum(1 for r in legs if r["kind"] == "transit")
+    faster = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
+                              "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
+                              "SPEED": 3.0})
+    assert faster["TIME_S"] < result["TIME_S"]

@@ -1,0 +1,219 @@
+"""The installed plugin zip through qgis_process (QGIS 3.22 from Debian): enable, list, run.
+
+dist/rivercover.zip is built, unzipped into a temporary plugins folder (QGIS_PLUGINPATH) with a
+temporary HOME, enabled with `qgis_process.bin plugins enable rivercover`, then run on the command
+line. Debian's /usr/bin/qgis_process wrapper passes --noversioncheck, which 3.22 rejects, so the
+binary is called directly.
+
+QGIS embeds Debian's /usr/bin/python3, which has no shapely 2, OpenCV or pymavlink; the venv's
+site-packages provide them through PYTHONPATH -- all but pip's pyproj, whose bundled PROJ aborts a
+QGIS executable (std::bad_alloc) because QGIS's own libproj is already loaded: Debian's
+python3-pyproj is used inside QGIS instead (see bootstrap.pyproj_clash and the test below).
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import zipfile
+from dataclasses import dataclass
+
+import pytest
+
+pytestmark = pytest.mark.qgis
+
+from conftest import ROOT, cases, shared_file  # noqa: E402
+
+QGIS_PROCESS = "/usr/bin/qgis_process.bin"
+ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
+SURVEY_ALGORITHMS = {"simulate": ("simulate", "currents", "vehicle"), "importlog": ("logs",),
+                     "report": ("logs", "report"), "depthmap": ("logs", "bathymetry")}
+RUN_TIMEOUT = 120
+
+if not os.path.exists(QGIS_PROCESS):  # pragma: no cover - depends on the machine
+    pytest.skip(f"{QGIS_PROCESS} not found; install QGIS 3.22 (make qgis: apt-get install qgis python3-qgis "
+                f"qgis-providers)", allow_module_level=True)
+
+
+def venv_site_packages() -> str:
+    import sysconfig
+
+    return sysconfig.get_paths()["purelib"]
+
+
+def qgis_pythonpath(folder: str) -> str:
+    """A folder of links to the venv's packages without pip's pyproj (Debian's is used inside QGIS)."""
+    os.makedirs(folder, exist_ok=True)
+    site = venv_site_packages()
+    for name in sorted(os.listdir(site)):
+        if name.split("-")[0].split(".")[0] in ("pyproj", "__editable__", "_distutils_hack", "__pycache__") \
+                or name.endswith(".pth"):
+            continue
+        link = os.path.join(folder, name)
+        if not os.path.lexists(link):
+            os.symlink(os.path.join(site, name), link)
+    return folder
+
+
+@dataclass
+class Installed:
+    root: str
+    plugins: str
+    env: dict
+
+    def run(self, *args, env: dict | None = None, timeout: float = RUN_TIMEOUT) -> subprocess.CompletedProcess:
+        return subprocess.run([QGIS_PROCESS, *args], capture_output=True, text=True, timeout=timeout,
+                              env=env or self.env, cwd=self.root)
+
+    def env_with(self, **changes) -> dict:
+        env = dict(self.env)
+        for key, value in changes.items():
+            if value is None:
+                env.pop(key, None)
+            else:
+                env[key] = value
+        return env
+
+
+def install(root: str) -> Installed:
+    """Build dist/rivercover.zip into root, unzip it as QGIS's "Install from ZIP" would, enable it."""
+    zip_path = os.path.join(root, "dist", "rivercover.zip")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "package_plugin.py"), zip_path], check=True,
+                   capture_output=True, timeout=60)
+    plugins = os.path.join(root, "plugins")
+    with zipfile.ZipFile(zip_path) as zf:
+        zf.extractall(plugins)
+    home, runtime = os.path.join(root, "home"), os.path.join(root, "xdg-runtime")
+    os.makedirs(home, exist_ok=True)
+    os.makedirs(runtime, mode=0o700, exist_ok=True)
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("QGIS", "PYTHON"))}
+    env.update(HOME=home, XDG_RUNTIME_DIR=runtime, QT_QPA_PLATFORM="offscreen", QGIS_PLUGINPATH=plugins,
+               PYTHONPATH=qgis_pythonpath(os.path.join(root, "qgis-pythonpath")), PYTHONDONTWRITEBYTECODE="1")
+    installed = Installed(root=root, plugins=plugins, env=env)
+    out = installed.run("plugins", "enable", "rivercover")
+    assert out.returncode == 0 and "Enabled rivercover" in out.stdout, out.stdout + out.stderr
+    return installed
+
+
+@pytest.fixture(scope="module")
+def installed(tmp_path_factory) -> Installed:
+    return install(str(tmp_path_factory.mktemp("qgis-process")))
+
+
+@pytest.fixture(scope="module")
+def congaree():
+    c = dict(cases()["congaree_long"])
+    c["path"] = shared_file(c["file"])
+    return c
+
+
+def point(lonlat) -> str:
+    return f"{lonlat[0]},{lonlat[1]} [EPSG:4326]"
+
+
+def plan_args(c, folder: str, **changes) -> list[str]:
+    params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
+              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": 3, "SPEED": 1.5, "MAX_ITEMS": 1000,
+              "MISSION": os.path.join(folder, "mission.waypoints"), "PASSES": os.path.join(folder, "passes.gpkg"),
+              "WAYPOINTS": os.path.join(folder, "waypoints.gpkg")}
+    params.update(changes)
+    return [f"{k}={v}" for k, v in params.items()]
+
+
+# ---------------------------------------------------------------- tests
+
+
+def test_plugins_enable_and_list_show_every_algorithm(installed):
+    listed = installed.run("plugins")
+    assert "* rivercover" in listed.stdout, listed.stdout  # enabled, with a Processing provider
+    out = installed.run("list")
+    assert out.returncode == 0, out.stderr
+    assert "RiverCover" in out.stdout
+    for name in ALGORITHMS:
+        assert f"rivercover:{name}" in out.stdout, name
+    import importlib.util
+
+    for name, needs in SURVEY_ALGORITHMS.items():  # offered when the core has what they wrap
+        if all(importlib.util.find_spec(f"rivercover_core.{m}") for m in needs):
+            assert f"rivercover:{name}" in out.stdout, name
+    assert "cannot run" not in out.stdout + out.stderr  # every dependency imports
+
+
+def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
+    import pyogrio
+    from pymavlink import mavwp
+
+    from rivercover_core.channel import build_channel
+    from rivercover_core.planners import make_plan
+    from rivercover_core.river import load_river
+
+    out = installed.run("run", "rivercover:plan", "--json", "--", *plan_args(congaree, str(tmp_path)))
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    doc = json.loads(out.stdout)
+    results = doc["results"]
+    for key in ("PATH_LENGTH_M", "SURVEY_TIME_S", "COVERAGE", "PASS_COUNT", "WAYPOINT_COUNT"):
+        assert isinstance(results[key], (int, float)), key
+    assert results["METHOD_NAME"] == "mcover"
+    assert 0.95 < results["COVERAGE"] <= 1.0
+
+    # the same numbers as the core in this (pip pyproj) Python: QGIS's Debian pyproj transforms alike
+    river = load_river(congaree["path"])
+    channel = build_channel(river, congaree["upstream"], congaree["downstream"])
+    plan = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
+    assert results["PATH_LENGTH_M"] == pytest.approx(plan.length, rel=1e-6)
+    assert results["PASS_COUNT"] == len(plan.passes)
+
+    mission = results["MISSION"]
+    assert mission == str(tmp_path / "mission.waypoints") and results["MISSION_FILES"] == mission
+    loader = mavwp.MAVWPLoader()
+    count = loader.load(mission)
+    assert count == loader.count() > results["WAYPOINT_COUNT"]
+    lat, lon = congaree["start"][1], congaree["start"][0]
+    assert abs(loader.wp(0).x - lat) < 1e-3 and abs(loader.wp(0).y - lon) < 1e-3  # home: the launch point
+    assert pyogrio.read_info(results["PASSES"])["features"] == len(plan.legs)
+    assert pyogrio.read_info(results["WAYPOINTS"])["features"] == results["WAYPOINT_COUNT"]
+
+
+@pytest.mark.parametrize("change, words", [
+    ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
+    ({"UPSTREAM": point((-81.3, 33.7))}, ["UPSTREAM (-81.300000, 33.700000 in EPSG:4326) is outside the water layer"]),
+    ({"METHOD": 9}, ["Incorrect parameter value for METHOD"]),
+    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; give a file ending in .waypoints"]),
+    ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
+])
+def test_invalid_parameters_are_qgis_parameter_errors(installed, congaree, tmp_path, change, words):
+    out = installed.run("run", "rivercover:plan", "--", *plan_args(congaree, str(tmp_path), **change))
+    text = out.stdout + out.stderr
+    assert out.returncode != 0
+    assert "An error was encountered while checking parameter values" in text, text
+    assert "Traceback" not in text, text
+    for word in words:
+        assert word in text, text
+    assert not (tmp_path / "mission.waypoints").exists()
+
+
+def test_missing_dependencies_are_reported_and_the_provider_still_loads(installed, congaree, tmp_path):
+    # Debian's own python3 alone: no shapely 2, cv2 or pymavlink
+    env = installed.env_with(PYTHONPATH=None)
+    listed = installed.run("list", env=env)
+    assert listed.returncode == 0
+    for name in ALGORITHMS:
+        assert f"rivercover:{name}" in listed.stdout
+    out = installed.run("run", "rivercover:watermask", "--", f"WATER={congaree['path']}",
+                        f"OUTPUT={tmp_path / 'w.gpkg'}", env=env)
+    text = out.stdout + out.stderr
+    assert out.returncode != 0 and "Traceback" not in text
+    assert "shapely" in text and "pymavlink" in text
+    assert 'python -m pip install "shapely>=2"' in text  # OSGeo4W shell
+    assert "--break-system-packages" in text  # Debian's externally managed Python
+    assert not (tmp_path / "w.gpkg").exists()
+
+
+def test_a_pip_pyproj_inside_qgis_is_reported_instead_of_aborting_qgis(installed):
+    env = installed.env_with(PYTHONPATH=venv_site_packages())  # pip's pyproj first on the path
+    out = installed.run("list", env=env)
+    assert out.returncode == 0, out.stderr[-2000:]  # without the check: SIGABRT, std::bad_alloc
+    text = out.stdout + out.stderr
+    assert "rivercover:plan" in out.stdout
+    assert "pyproj" in text and "its own PROJ" in text and "python3-pyproj" in text

@@ -1,0 +1,204 @@
+"""Write the QML styles of the QGIS plugin's output layers (resources/styles/*.qml).
+
+Run with a Python that imports QGIS: QT_QPA_PLATFORM=offscreen .venv/bin/python tools/make_qgis_styles.py
+The QML files are committed; this script is how they were made (and how to change them).
+"""
+from __future__ import annotations
+
+import os
+import sys
+
+from qgis.core import (
+    QgsCategorizedSymbolRenderer,
+    QgsFillSymbol,
+    QgsLineSymbol,
+    QgsMarkerLineSymbolLayer,
+    QgsMarkerSymbol,
+    QgsPalLayerSettings,
+    QgsProperty,
+    QgsRendererCategory,
+    QgsRuleBasedRenderer,
+    QgsSingleSymbolRenderer,
+    QgsSymbolLayer,
+    QgsTextBufferSettings,
+    QgsTextFormat,
+    QgsVectorLayer,
+    QgsVectorLayerSimpleLabeling,
+)
+from qgis.PyQt.QtGui import QColor, QFont
+
+OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "resources", "styles")
+
+UP_COLOUR, DOWN_COLOUR, ACROSS_COLOUR, TRANSIT_COLOUR = "#1d4ed8", "#dc2626", "#7c3aed", "#6b7280"
+
+
+def arrow_line(colour: str, width: float, dashed: bool = False) -> QgsLineSymbol:
+    """A line with an arrowhead at its middle pointing the way the boat drives it."""
+    line = QgsLineSymbol.createSimple({"color": colour, "width": str(width), "width_unit": "MM",
+                                       "capstyle": "round", "joinstyle": "round",
+                                       "line_style": "dash" if dashed else "solid"})
+    head = QgsMarkerSymbol.createSimple({"name": "filled_arrowhead", "color": colour, "size": str(2.8 + width),
+                                         "outline_style": "no"})
+    arrows = QgsMarkerLineSymbolLayer(True, 25.0)
+    arrows.setPlacement(QgsMarkerLineSymbolLayer.Interval)
+    arrows.setIntervalUnit(0)  # millimetres
+    arrows.setInterval(25.0)
+    arrows.setOffsetAlongLine(12.0)
+    arrows.setSubSymbol(head)
+    line.appendSymbolLayer(arrows)
+    return line
+
+
+def passes_renderer():
+    root = QgsRuleBasedRenderer.Rule(None)
+    rules = [
+        ("survey, upstream", "\"kind\" = 'survey' AND \"direction\" = 'up'", arrow_line(UP_COLOUR, 0.7)),
+        ("survey, downstream", "\"kind\" = 'survey' AND \"direction\" = 'down'", arrow_line(DOWN_COLOUR, 0.7)),
+        ("survey, across", "\"kind\" = 'survey' AND (\"direction\" IS NULL OR \"direction\" NOT IN ('up', 'down'))",
+         arrow_line(ACROSS_COLOUR, 0.6)),
+        ("transit", "\"kind\" = 'transit'", arrow_line(TRANSIT_COLOUR, 0.4, dashed=True)),
+    ]
+    for label, expression, symbol in rules:
+        root.appendChild(QgsRuleBasedRenderer.Rule(symbol, 0, 0, expression, label))
+    return QgsRuleBasedRenderer(root)
+
+
+def text_format(size: float, colour: str = "#111111") -> QgsTextFormat:
+    fmt = QgsTextFormat()
+    fmt.setFont(QFont("Sans Serif"))
+    fmt.setSize(size)
+    fmt.setColor(QColor(colour))
+    buffer = QgsTextBufferSettings()
+    buffer.setEnabled(True)
+    buffer.setSize(0.8)
+    buffer.setColor(QColor("white"))
+    fmt.setBuffer(buffer)
+    return fmt
+
+
+def labels(expression: str, size: float, is_expression: bool = False, placement=None, distance: float = 1.2):
+    s = QgsPalLayerSettings()
+    s.fieldName = expression
+    s.isExpression = is_expression
+    s.setFormat(text_format(size))
+    s.placement = QgsPalLayerSettings.OrderedPositionsAroundPoint if placement is None else placement
+    s.dist = distance
+    s.enabled = True
+    return QgsVectorLayerSimpleLabeling(s)
+
+
+def categorized(field: str, cats) -> QgsCategorizedSymbolRenderer:
+    return QgsCategorizedSymbolRenderer(field, [QgsRendererCategory(v, sym, label) for v, sym, label in cats])
+
+
+def layer(geometry: str, fields: str) -> QgsVectorLayer:
+    lyr = QgsVectorLayer(f"{geometry}?crs=EPSG:32617&{fields}", "style", "memory")
+    assert lyr.isValid()
+    return lyr
+
+
+def save(lyr: QgsVectorLayer, name: str) -> None:
+    path = os.path.join(OUT, f"{name}.qml")
+    message, ok = lyr.saveNamedStyle(path)
+    if not ok:
+        raise SystemExit(f"cannot write {path}: {message}")
+    print(path)
+
+
+def main() -> int:
+    from qgis.testing import start_app
+
+    start_app()
+    os.makedirs(OUT, exist_ok=True)
+
+    lyr = layer("LineString", "field=seq:integer&field=kind:string&field=direction:string&field=pass_id:integer")
+    lyr.setRenderer(passes_renderer())
+    save(lyr, "passes")
+
+    lyr = layer("Point", "field=seq:integer&field=kind:string")
+    marker = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#fde047", "outline_color": "#1f2937",
+                                           "size": "1.8", "outline_width": "0.3"})
+    lyr.setRenderer(QgsSingleSymbolRenderer(marker))
+    lyr.setLabeling(labels("seq", 7.0))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "waypoints")
+
+    # centreline: colour and width from the river's width, scaled to this layer's own range
+    lyr = layer("LineString", "field=s:double&field=width:double&field=curvature:double")
+    line = QgsLineSymbol.createSimple({"color": "#2563eb", "width": "0.8", "capstyle": "round"})
+    sl = line.symbolLayer(0)
+    sl.setDataDefinedProperty(QgsSymbolLayer.PropertyStrokeColor, QgsProperty.fromExpression(
+        "ramp_color('Spectral', scale_linear(\"width\", minimum(\"width\"), maximum(\"width\"), 0, 1))"))
+    sl.setDataDefinedProperty(QgsSymbolLayer.PropertyStrokeWidth, QgsProperty.fromExpression(
+        "scale_linear(\"width\", minimum(\"width\"), maximum(\"width\"), 0.4, 2.0)"))
+    lyr.setRenderer(QgsSingleSymbolRenderer(line))
+    save(lyr, "centreline")
+
+    lyr = layer("LineString", "field=side:string")
+    lyr.setRenderer(categorized("side", [
+        ("left", QgsLineSymbol.createSimple({"color": "#15803d", "width": "0.6"}), "left bank"),
+        ("right", QgsLineSymbol.createSimple({"color": "#92400e", "width": "0.6"}), "right bank"),
+    ]))
+    save(lyr, "banks")
+
+    lyr = layer("MultiPolygon", "field=cluster:integer&field=passes:integer&field=width_m:double")
+    fill = QgsFillSymbol.createSimple({"color": "#93c5fd", "outline_color": "#1e3a8a", "outline_width": "0.3"})
+    fill.setOpacity(0.55)
+    fill.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyFillColor, QgsProperty.fromExpression(
+        "ramp_color('Blues', scale_linear(\"passes\", minimum(\"passes\"), maximum(\"passes\") + 1, 0.2, 0.9))"))
+    lyr.setRenderer(QgsSingleSymbolRenderer(fill))
+    lyr.setLabeling(labels("'cluster ' || \"cluster\" || ': ' || \"passes\" || ' passes'", 8.0, True,
+                           QgsPalLayerSettings.OverPoint, 0.0))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "clusters")
+
+    lyr = layer("Point", "field=side:string&field=s:double&field=label:string")
+    lyr.setRenderer(categorized("label", [
+        ("inner", QgsMarkerSymbol.createSimple({"name": "triangle", "color": "#f97316", "size": "2.6"}), "inner bend"),
+        ("outer", QgsMarkerSymbol.createSimple({"name": "square", "color": "#7c3aed", "size": "2.2"}), "outer bend"),
+        ("straight", QgsMarkerSymbol.createSimple({"name": "circle", "color": "#9ca3af", "size": "1.4"}), "straight"),
+    ]))
+    save(lyr, "vertices")
+
+    lyr = layer("MultiPolygon", "field=area_m2:double&field=islands:integer")
+    lyr.setRenderer(QgsSingleSymbolRenderer(QgsFillSymbol.createSimple(
+        {"color": "#a5d8ff", "outline_color": "#1c7ed6", "outline_width": "0.4"})))
+    save(lyr, "water")
+
+    # survey results: the track, the soundings by depth, the passes by cross-track error, swath and gaps
+    lyr = layer("LineString", "field=piece:integer")
+    lyr.setRenderer(QgsSingleSymbolRenderer(QgsLineSymbol.createSimple({"color": "#111827", "width": "0.35"})))
+    save(lyr, "track")
+
+    lyr = layer("Point", "field=depth_m:double&field=time:double")
+    dot = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#2563eb", "size": "1.2", "outline_style": "no"})
+    dot.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyFillColor, QgsProperty.fromExpression(
+        "ramp_color('Viridis', scale_linear(\"depth_m\", minimum(\"depth_m\"), maximum(\"depth_m\"), 1, 0))"))
+    lyr.setRenderer(QgsSingleSymbolRenderer(dot))
+    save(lyr, "soundings")
+
+    lyr = layer("LineString", "field=pass_id:integer&field=cross_track_p95_m:double&field=completion:double")
+    line = QgsLineSymbol.createSimple({"color": "#16a34a", "width": "1.0", "capstyle": "round"})
+    line.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyStrokeColor, QgsProperty.fromExpression(
+        "ramp_color('RdYlGn', 1 - scale_linear(coalesce(\"cross_track_p95_m\", 1e9), 0, 5, 0, 1))"))
+    lyr.setRenderer(QgsSingleSymbolRenderer(line))
+    lyr.setLabeling(labels("'pass ' || \"pass_id\" || ': ' || format_number(100 * coalesce(\"completion\", 0), 0) "
+                           "|| '%'", 7.0, True, QgsPalLayerSettings.Line, 1.0))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "report_passes")
+
+    lyr = layer("MultiPolygon", "field=area_m2:double")
+    fill = QgsFillSymbol.createSimple({"color": "#86efac", "outline_style": "no"})
+    fill.setOpacity(0.45)
+    lyr.setRenderer(QgsSingleSymbolRenderer(fill))
+    save(lyr, "swath")
+
+    lyr = layer("MultiPolygon", "field=rank:integer&field=area_m2:double")
+    lyr.setRenderer(QgsSingleSymbolRenderer(QgsFillSymbol.createSimple(
+        {"color": "#ef4444", "outline_color": "#7f1d1d", "outline_width": "0.3"})))
+    save(lyr, "gaps")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
