@@ -12,6 +12,7 @@ import numpy as np
 import shapely
 
 from .plan import SURVEY, TRANSIT, Leg
+from .progress import ProgressFn, report
 from .passes import PassGeometry
 
 CANDIDATE_FRACTIONS = np.linspace(0.02, 0.98, 49)
@@ -158,11 +159,14 @@ class Router:
 class RouteBuilder:
     """Accumulates legs from the launch point; every gap is bridged by a transit on the water."""
 
-    def __init__(self, router: Router, start):
+    def __init__(self, router: Router, start, progress: ProgressFn = None, expected_survey: float = 0.0):
         self.router = router
         self.start = np.asarray(start, float)
         self.position = self.start
         self.legs: list[Leg] = []
+        self.progress = progress
+        self.expected_survey = expected_survey  # metres of survey line the plan will need, about
+        self.surveyed = 0.0
 
     def goto(self, xy) -> None:
         xy = np.asarray(xy, float)
@@ -178,8 +182,12 @@ class RouteBuilder:
         if len(coords) < 2:
             return
         self.goto(coords[0])
-        self.legs.append(Leg(kind=SURVEY, coords=coords, **labels))
+        leg = Leg(kind=SURVEY, coords=coords, **labels)
+        self.legs.append(leg)
         self.position = coords[-1]
+        self.surveyed += leg.length
+        if self.expected_survey > 0:  # also where a cancel (QGIS) is noticed
+            report(self.progress, min(0.99, self.surveyed / self.expected_survey), "laying survey lines")
 
     def transit(self, coords) -> None:
         """Drive along a given line without surveying, kept on the water."""

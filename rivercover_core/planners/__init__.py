@@ -45,7 +45,9 @@ class PlanRequest:
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
-        return RouteBuilder(self.router, self.start)
+        # full coverage needs about area / spacing metres of line: the progress scale
+        return RouteBuilder(self.router, self.start, progress=self.progress,
+                            expected_survey=self.channel.water.area / self.spacing)
 
     def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
         info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
