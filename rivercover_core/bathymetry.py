@@ -148,8 +148,11 @@ def fitting_subsample(s: np.ndarray, size: int, rng: np.random.Generator, levels
     return np.sort(np.fromiter(chosen, dtype=np.int64, count=len(chosen)))
 
 
-def fit_kernel(sn: np.ndarray, depth: np.ndarray, *, n_fit: int = 800, seed: int = 0) -> Kernel:
-    """Kernel parameters maximising the marginal likelihood of n_fit soundings (fitting_subsample)."""
+def fit_kernel(sn: np.ndarray, depth: np.ndarray, *, n_fit: int = 800, seed: int = 0,
+               progress: ProgressFn = None) -> Kernel:
+    """Kernel parameters maximising the marginal likelihood of n_fit soundings (fitting_subsample).
+
+    progress is called after every optimiser iteration (where a cancel is noticed)."""
     sn = np.asarray(sn, float)
     depth = np.asarray(depth, float)
     rng = np.random.default_rng(seed)
@@ -166,11 +169,17 @@ def fit_kernel(sn: np.ndarray, depth: np.ndarray, *, n_fit: int = 800, seed: int
         (max(1e-6 * var, 1e-8), 2.0 * var),
     ])
     best = None
-    for along_share in (0.02, 0.1):
+    for attempt, along_share in enumerate((0.02, 0.1)):
+        iteration = [0]
+
+        def step(_x, attempt=attempt, iteration=iteration):
+            iteration[0] += 1
+            report(progress, (attempt + min(iteration[0] / 60.0, 1.0)) / 2.0, "fitting the depth model")
+
         start = np.log([max(along_share * extent[0], 1.0), max(0.2 * extent[1], 0.5), var, 0.1 * var])
         start = np.clip(start, bounds[:, 0], bounds[:, 1])
         res = minimize(negative_log_likelihood, start, args=(ds2, dn2, y), jac=True, method="L-BFGS-B",
-                       bounds=bounds, options={"maxiter": 200})
+                       bounds=bounds, options={"maxiter": 200}, callback=step)
         if best is None or res.fun < best.fun:
             best = res
     ls, ln, v, noise = np.exp(best.x)
@@ -422,7 +431,7 @@ def depth_map(
     n_hold = int(round(holdout * len(depth))) if holdout > 0 else 0
     held = np.zeros(len(depth), dtype=bool)
     held[rng.permutation(len(depth))[:n_hold]] = True
-    kernel = fit_kernel(sn[~held], depth[~held], n_fit=n_fit, seed=seed)
+    kernel = fit_kernel(sn[~held], depth[~held], n_fit=n_fit, seed=seed, progress=scaled(progress, 0.0, 0.15))
     opts = dict(local_options or {})
 
     rmse = z_rms = float("nan")

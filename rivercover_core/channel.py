@@ -65,11 +65,11 @@ class Channel:
     def centreline(self) -> LineString:
         return LineString(self.xy)
 
-    @property
+    @cached_property
     def left_points(self) -> np.ndarray:
         return self.xy + self.normal * self.left[:, None]
 
-    @property
+    @cached_property
     def right_points(self) -> np.ndarray:
         return self.xy - self.normal * self.right[:, None]
 
@@ -349,8 +349,13 @@ def trim_to_end_sections(xy, up, dn, outline, width, ds):
 
 
 def drop_outside_ends(s, xy, tangent, normal, left, right, outline, reach):
-    """Stations at the ends whose section is not closed by banks (outside the water) are dropped."""
-    good = shapely.contains_xy(outline, xy[:, 0], xy[:, 1]) & (left < reach) & (right < reach)
+    """Stations at the ends whose section is not closed by banks (outside the water), or that run
+    along the edge where the water ends (a polygon's or raster's end, far narrower than the river),
+    are dropped."""
+    closed = (left < reach) & (right < reach)
+    width = left + right
+    typical = float(np.median(width[closed])) if closed.any() else 0.0
+    good = shapely.contains_xy(outline, xy[:, 0], xy[:, 1]) & closed & (width >= 0.5 * typical)
     if not good.any():
         raise RiverCoverError("no cross-section of the reach closes on both banks; check the ends and the water")
     i0 = int(np.argmax(good))

@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "rivercover_core.cli_plan",
     "rivercover_core.cli_mission",
     "rivercover_core.cli_survey",
+    "rivercover_core.cli_simulate",
 ]
 
 POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at")

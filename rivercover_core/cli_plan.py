@@ -11,7 +11,6 @@ def cmd_plan(args) -> int:
     from .cli import print_json
     from .cli_river import channel_from_args, check_output
     from .mission import FORMATS, write_output
-    from .passes import length_outside, reach_coverage
     from .planners import make_plan
 
     ext = os.path.splitext(args.output)[1].lower()
@@ -41,9 +40,7 @@ def cmd_plan(args) -> int:
 
         plot_plan(plan, channel.river.water, args.png, reach=channel.water)
         written.append(args.png)
-    summary.update({"coverage": round(reach_coverage(plan.path, channel.water, plan.spacing), 4),
-                    "metres_on_land": round(length_outside(plan.path, channel.river.water), 2),
-                    "files": written})
+    summary["files"] = written
     print_json(summary)
     return 0
 
@@ -57,8 +54,6 @@ def _summary(plan, channel, args, options) -> dict:
     for key in ("clusters", "segments"):
         if key in plan.info:
             base[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
-    if options.get("current") is None:
-        return base
     from .simulate import summary as simulate_summary
 
     sim = simulate_summary(plan, channel, options.get("current"), options.get("vehicle"))
@@ -67,13 +62,10 @@ def _summary(plan, channel, args, options) -> dict:
 
 
 def _current_options(args, channel) -> dict:
-    """The current and vehicle models, when the simulator is installed."""
-    try:
-        from .cli_simulate import models_from_args
-    except ImportError:
-        return {}
-    current, vehicle = models_from_args(args, channel)
-    return {"current": current, "vehicle": vehicle}
+    """The current and vehicle models: the optimal planner plans with them, every plan is timed."""
+    from .cli_simulate import current_from_args, vehicle_from_args
+
+    return {"current": current_from_args(args, channel), "vehicle": vehicle_from_args(args, speed=args.speed)}
 
 
 def _terminal_progress():
@@ -113,12 +105,10 @@ def register(sub) -> None:
     p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")
     p.add_argument("--max-items", type=int, default=700, help="vehicle mission item limit; longer missions are split (default 700)")
     p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
-    try:
-        from .cli_simulate import add_model_args
-    except ImportError:
-        pass
-    else:
-        add_model_args(p)
+    from .cli_simulate import add_current_args, add_vehicle_args
+
+    add_current_args(p)
+    add_vehicle_args(p, speed=False)
     p.add_argument("-o", "--output", required=True, help="output file; its extension picks the format")
     p.add_argument("--png", help="also draw the plan to this PNG")
     p.set_defaults(func=cmd_plan)

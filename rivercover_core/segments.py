@@ -121,28 +121,24 @@ class BankVertices:
 def bank_vertices(channel, scale: float | None = None, min_turn_deg: float = 4.0) -> list[BankVertices]:
     """The paper's meander test on both banks.
 
-    Each bank is sampled every `scale` (default half the median width) after smoothing over a quarter
-    of it (so bank noise makes no meanders, and the smoothed bank moves less than the tangents'
-    intersection lies off it); the tangents at consecutive vertices intersect inside the water at
-    an inner bend and on land at an outer bend. Turns under min_turn_deg are straight.
+    Each bank (the directional contour) is smoothed at the meander scale, half the median width by
+    default, so that bank noise makes no meanders, and sampled at that spacing. The tangents at
+    consecutive vertices intersect on the water side of the bank at an inner bend and on the land
+    side at an outer bend. The side is judged against the smoothed bank itself (the chord between
+    the two vertices), so the smoothing, which pulls a bank towards its centre of curvature, cannot
+    flip it. Turns under min_turn_deg are straight.
     """
     scale = float(scale or channel.median_width / 2.0)
-    water = channel.water
-    shapely.prepare(water)
     out = []
     for side, pts in (("left", channel.left_points), ("right", channel.right_points)):
-        sigma = max(1.0, 0.25 * scale / channel.ds)
-        smooth = ndimage.gaussian_filter1d(pts, sigma, axis=0, mode="nearest")
-        seg = np.hypot(*np.diff(smooth, axis=0).T)
-        arc = np.r_[0.0, np.cumsum(seg)]
-        m = max(3, int(arc[-1] / scale) + 1)
-        at = np.linspace(0, arc[-1], m)
+        smooth = ndimage.gaussian_filter1d(pts, max(1.0, scale / channel.ds), axis=0, mode="nearest")
+        arc = np.r_[0.0, np.cumsum(np.hypot(*np.diff(smooth, axis=0).T))]
+        at = np.linspace(0, arc[-1], max(3, int(arc[-1] / scale) + 1))
         v = np.column_stack([np.interp(at, arc, smooth[:, 0]), np.interp(at, arc, smooth[:, 1])])
         station = np.interp(at, arc, channel.s)
         t = np.gradient(v, axis=0)
         t /= np.maximum(np.hypot(*t.T), 1e-12)[:, None]
-        p, q = v[:-1], v[1:]
-        tp, tq = t[:-1], t[1:]
+        p, q, tp, tq = v[:-1], v[1:], t[:-1], t[1:]
         cross = tp[:, 0] * tq[:, 1] - tp[:, 1] * tq[:, 0]
         w = q - p
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -150,12 +146,13 @@ def bank_vertices(channel, scale: float | None = None, min_turn_deg: float = 4.0
         apex = p + tp * lam[:, None]
         turn = np.degrees(np.abs(np.arcsin(np.clip(cross, -1, 1))))
         straight = (turn < min_turn_deg) | ~np.isfinite(lam)
-        inside = np.zeros(len(apex), bool)
-        ok = ~straight
-        inside[ok] = shapely.contains_xy(water, apex[ok, 0], apex[ok, 1])
-        label = np.where(straight, "straight", np.where(inside, "inner", "outer"))
-        mid_s = 0.5 * (station[:-1] + station[1:])
-        out.append(BankVertices(side=side, xy=0.5 * (p + q), s=mid_s, label=label, apex=apex))
+        # which side of the chord p -> q the apex lies: left of it (> 0) or right (< 0)
+        chord_side = np.sign(w[:, 0] * (apex - p)[:, 1] - w[:, 1] * (apex - p)[:, 0])
+        water_side = -1.0 if side == "left" else 1.0  # looking downstream, the water is right of the left bank
+        inner = chord_side == water_side
+        label = np.where(straight, "straight", np.where(inner, "inner", "outer"))
+        out.append(BankVertices(side=side, xy=0.5 * (p + q), s=0.5 * (station[:-1] + station[1:]), label=label,
+                                apex=apex))
     return out
 
 

@@ -146,7 +146,7 @@ def test_plan_command_and_saved_plan_round_trip(tmp_path):
     plan = read_plan(str(out))
     assert plan.method == "lcover" and plan.closed
     assert plan.length == pytest.approx(summary["path_length_m"], abs=1.0)
-    assert summary["coverage"] >= 0.97 and summary["metres_on_land"] == 0
+    assert summary["coverage"] >= 0.97 and summary["on_land_m"] == 0 and summary["time_s"] > plan.length / 2.5
 
 
 def test_spacing_wider_than_the_river_plans_one_centre_pass():

@@ -670,17 +670,32 @@ def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):
 
 
 def test_cancelling_a_depth_map_during_the_kernel_fit(plugin, survey, tmp_path):
-    _needs("bathymetry")  # the kernel fit runs for seconds without a progress call
-    feedback = QgsProcessingFeedback()
-    stamp: list = []
-    timer = _cancel_after(feedback, 2.0, stamp)
-    try:
-        with pytest.raises(QgsProcessingException, match="Cancelled"):
-            run("depthmap", {"LOG": survey["tlog"], "WATER": survey["water"], "OUTPUT": str(tmp_path / "d.tif")},
-                feedback=feedback)
-    finally:
-        timer.cancel()
-    assert stamp and time.monotonic() - stamp[0] < PROMPT_S
+    _needs("bathymetry")
+
+    class CancelInsideTheFit(QgsProcessingFeedback):
+        """Cancels at the third optimiser step of the depth model's fit."""
+
+        def __init__(self):
+            super().__init__()
+            self.fitting, self.steps, self.stamp = False, 0, []
+
+        def setProgressText(self, text):
+            super().setProgressText(text)
+            self.fitting = "fitting the depth model" in text
+
+        def setProgress(self, value):
+            super().setProgress(value)
+            if self.fitting:
+                self.steps += 1
+                if self.steps == 3:
+                    self.stamp.append(time.monotonic())
+                    self.cancel()
+
+    feedback = CancelInsideTheFit()
+    with pytest.raises(QgsProcessingException, match="Cancelled"):
+        run("depthmap", {"LOG": survey["tlog"], "WATER": survey["water"], "OUTPUT": str(tmp_path / "d.tif")},
+            feedback=feedback)
+    assert feedback.stamp and time.monotonic() - feedback.stamp[0] < PROMPT_S
     assert not os.listdir(tmp_path)
 
 

@@ -1,0 +1,278 @@
+"""The optimal planner: exact on brute-forced instances (the model of a tour's time is the simulator's
+time of the plan built from it, and the dynamic program finds the least of every tour), never slower
+than L-, M- or LM-cover on the real reaches, and a current faster than the vehicle avoided and named."""
+from __future__ import annotations
+
+import itertools
+import json
+import os
+
+import numpy as np
+import pytest
+
+from rivercover_core.currents import CurrentModel, GeometricCurrent, UniformCurrent
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.planners import PlanRequest, make_plan
+from rivercover_core.planners import optimal as op
+from rivercover_core.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
+from rivercover_core.simulate import simulate, summary
+from rivercover_core.vehicle import Vehicle
+from test_simulate import RIVERS, X0, Y0, sine_channel, straight_channel
+
+VEHICLE = Vehicle(speed=1.5)
+
+
+# ---------------------------------------------------------------- the tour's structure
+
+
+@pytest.mark.parametrize("rounds, through", [([1, 1, 1], [1, 1]), ([2, 3, 2], [1, 1]), ([2, 3, 2], [2, 2]),
+                                             ([3, 1, 3], [1, 1]), ([2, 2, 3, 3], [2, 1, 3])])
+def test_tour_drives_every_slot_once_from_and_back_to_the_launch(rounds, through):
+    seq = op.tour(rounds, through)
+    assert sorted(seq) == sorted((i, r, up) for i, R in enumerate(rounds) for r in range(R) for up in (True, False))
+    m = len(rounds)
+    assert seq[0] == (m - 1, rounds[-1] - 1, True) and seq[-1] == (m - 1, 0, False)
+    kinds = [k for k, _, _ in op.joins_of(seq)]
+    # at each boundary the first p rounds pass through, each way
+    for b, p in enumerate(through):
+        ups = sum(1 for k, a, c in op.joins_of(seq) if k == "up" and c[0] == b)
+        downs = sum(1 for k, a, c in op.joins_of(seq) if k == "down" and a[0] == b)
+        assert ups == downs == p
+    assert kinds[0] == "out" and kinds[-1] == "in"
+
+
+def test_one_pass_through_is_l_cover_order_and_the_most_is_m_cover_order():
+    local = op.tour([2, 2], [1])  # each piece's second round stays in it (L-cover)
+    assert local == [(1, 1, True), (1, 1, False), (1, 0, True), (0, 1, True), (0, 1, False), (0, 0, True),
+                     (0, 0, False), (1, 0, False)]
+    merged = op.tour([2, 2], [2])  # both rounds run the whole reach (M-cover)
+    assert merged == [(1, 1, True), (0, 1, True), (0, 1, False), (1, 1, False), (1, 0, True), (0, 0, True),
+                      (0, 0, False), (1, 0, False)]
+
+
+def test_states_hold_every_lane_once():
+    piece = op.Piece(index=0, s0=0, s1=100, h=10, cluster=0, ks=(5, 6), side=0,
+                     lines=tuple(sorted({(j + 0.5) / k for k in (5, 6) for j in range(k)})))
+    st = op.piece_states(piece)
+    assert st.count == 400 + 80 and not st.narrowed
+    for i in range(st.count):
+        k, R = int(st.k[i]), int(st.rounds[i])
+        lanes = set(piece.lanes(k))
+        drive = list(st.up[i, :R]) + list(st.down[i, :R])
+        if st.dead[i]:
+            dead = st.up[i, 0] if st.dead[i] > 0 else st.down[i, 0]
+            drive.remove(dead)
+            assert dead in lanes
+        assert sorted(drive) == sorted(lanes)
+
+
+# ---------------------------------------------------------------- exact on small instances
+
+
+def toy_problem(ks, current=None, cuts=None):
+    """A sine-shaped reach cut into len(ks) pieces, piece i with the pass counts ks[i]."""
+    ch = sine_channel()
+    current = current or GeometricCurrent(ch, mean_speed=0.5)
+    request = PlanRequest(channel=ch, spacing=20.0, start=np.asarray(ch.downstream),
+                          options={"current": current, "vehicle": VEHICLE})
+    cuts = np.linspace(0.0, ch.length, len(ks) + 1) if cuts is None else cuts
+    zone = op.ZONE_WIDTHS * ch.median_width
+    pieces = [op.Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))), cluster=0,
+                       ks=tuple(k), side=0, lines=tuple(sorted({(j + 0.5) / q for q in k for j in range(q)})))
+              for i, (a, b, k) in enumerate(zip(cuts[:-1], cuts[1:], ks))]
+    geo = op.Geometry(request, pieces)
+    tables = op.build_tables(geo, op.Timer(current, VEHICLE))
+    problem = op.Problem(pieces=pieces, states=[op.piece_states(p) for p in pieces], geometry=geo, tables=tables,
+                         current=current, vehicle=VEHICLE)
+    return problem, request
+
+
+def every_tour(problem):
+    """(choice, through) for every state of every piece and every pass-through count."""
+    for choice in itertools.product(*[range(s.count) for s in problem.states]):
+        rounds = [int(s.rounds[c]) for s, c in zip(problem.states, choice)]
+        options = [range(1, min(a, b) + 1) for a, b in zip(rounds[:-1], rounds[1:])]
+        for through in itertools.product(*options):
+            yield choice, through
+
+
+def plan_of(problem, request, choice, through) -> Plan:
+    legs = problem.legs(op.Solution(states=tuple(choice), through=tuple(through), cost=0.0))
+    return Plan(method="optimal", legs=tuple(legs), epsg=request.channel.river.epsg, spacing=request.spacing,
+                start=tuple(request.start))
+
+
+def test_brute_force_by_simulating_every_plan_of_a_small_instance():
+    problem, request = toy_problem([(2,), (2,), (2,)])
+    times = {key: simulate(plan_of(problem, request, *key), problem.current, VEHICLE).total_time
+             for key in every_tour(problem)}
+    assert len(times) == 8
+    best = op.solve(problem.states, problem.tables)
+    assert best.cost == pytest.approx(min(times.values()), rel=1e-9)
+    assert times[(best.states, best.through)] == pytest.approx(best.cost, rel=1e-9)
+    assert max(times.values()) > 1.02 * best.cost  # the choice matters
+
+
+@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(2,), (4,), (3,)], [(4,), (4,), (4,)]])
+def test_dynamic_program_finds_the_least_of_every_tour(ks):
+    problem, _ = toy_problem(ks)
+    costs = [(problem.cost(c, t), c, t) for c, t in every_tour(problem)]
+    best = op.solve(problem.states, problem.tables)
+    least = min(costs)[0]
+    assert best.cost == pytest.approx(least, rel=1e-12)
+    assert problem.cost(best.states, best.through) == pytest.approx(best.cost, rel=1e-12)
+    assert len(costs) > 1000
+
+
+def test_the_time_model_is_the_simulated_time_of_any_tour():
+    problem, request = toy_problem([(2,), (4,), (3,)])
+    tours = list(every_tour(problem))
+    rng = np.random.default_rng(3)
+    for i in rng.choice(len(tours), 25, replace=False):
+        choice, through = tours[i]
+        sim = simulate(plan_of(problem, request, choice, through), problem.current, VEHICLE)
+        assert sim.total_time == pytest.approx(problem.cost(choice, through), rel=1e-9)
+
+
+def test_planner_result_is_its_own_simulated_optimum_on_the_toy():
+    ch = sine_channel()
+    current = GeometricCurrent(ch)
+    plan = make_plan(ch, "optimal", 20.0, current=current, vehicle=VEHICLE)
+    sim = simulate(plan, current, VEHICLE)
+    assert sim.total_time == pytest.approx(plan.info["optimum_s"], abs=1e-3)
+    assert sim.feasible and plan.closed and plan.end == pytest.approx(plan.start)
+    assert {leg.direction for leg in plan.passes} == {UP, DOWN}
+    saved = plan_from_geojson(json.loads(json.dumps(plan_to_geojson(plan))))
+    assert simulate(saved, current, VEHICLE).total_time == pytest.approx(sim.total_time, rel=1e-4)  # WGS84, 9 decimals
+    assert saved.info["optimum_s"] == plan.info["optimum_s"]
+
+
+# ---------------------------------------------------------------- the real reaches
+
+REACHES = ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"]
+
+
+@pytest.fixture(scope="module", params=REACHES)
+def reach(request):
+    path = os.path.join(RIVERS, "cases.json")
+    if not os.path.exists(path):
+        pytest.skip("the real rivers (../shared/rivers beside the checkout) are missing")
+    from rivercover_core.channel import build_channel
+    from rivercover_core.river import load_river
+
+    case = json.load(open(path))[request.param]
+    ch = build_channel(load_river(os.path.join(RIVERS, case["file"])), case["upstream"], case["downstream"])
+    current = GeometricCurrent(ch)  # the Congaree defaults: 0.5 m/s, H 3 m, Cf 0.006, Gamma 2.5
+    results = {}
+    for method in ("tcover", "lcover", "mcover", "lmcover", "optimal"):
+        plan = make_plan(ch, method, case["spacing_m"], start_lonlat=case["start"], current=current, vehicle=VEHICLE)
+        results[method] = (plan, summary(plan, ch, current, VEHICLE))
+    return request.param, ch, results
+
+
+def test_optimal_is_never_slower_than_the_other_complete_methods(reach):
+    """Z-cover is left out: it does not cover the reach (about 45%) by design."""
+    name, ch, results = reach
+    best = results["optimal"][1]
+    others = ("tcover", "lcover", "mcover", "lmcover")
+    ratios = {m: round(best["time_s"] / results[m][1]["time_s"], 4) for m in others}
+    print(f"\n{name}: optimal / other = {ratios}")
+    assert best["feasible"]
+    for method in others:
+        assert best["time_s"] <= results[method][1]["time_s"], (method, ratios)
+    assert best["time_s"] < 0.95 * results["lcover"][1]["time_s"]  # the currents are worth at least 5%
+
+
+def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
+    _, _, results = reach
+    best = results["optimal"][1]
+    others = [results[m][1]["coverage"] for m in ("lcover", "mcover", "lmcover")]
+    assert best["coverage"] >= min(others) - 0.01 and best["coverage"] >= 0.97
+    assert best["on_land_m"] == 0.0
+
+
+def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
+    _, _, results = reach
+    plan, out = results["optimal"]
+    exact = simulate(plan, GeometricCurrent(reach[1]), VEHICLE).total_time
+    assert exact == pytest.approx(plan.info["optimum_s"], abs=2e-3)  # optimum_s is rounded to the ms
+    assert out["time_s"] == pytest.approx(exact, abs=0.05)
+    assert not plan.info["search"]["narrowed"]
+
+
+M_COVER_LOSES = ("M-cover plans more passes than L-cover here: each meander segment gets the passes its widest "
+                 "water needs, rounded up to an even count, so it drives 19% (Congaree) and 5% (Jurua) further; "
+                 "and under the Manning profile the slowest water runs along both banks, so its inner-half "
+                 "upstream lanes gain little; the optimal planner is the one that uses the current")
+
+
+@pytest.mark.parametrize("reach", [
+    pytest.param("congaree_long", marks=pytest.mark.xfail(strict=True, reason=M_COVER_LOSES)),
+    pytest.param("jurua_2017_30km", marks=pytest.mark.xfail(strict=True, reason=M_COVER_LOSES)),
+    "tarauaca_2017_20km"], indirect=True)
+def test_m_cover_is_faster_than_l_cover_under_the_geometric_current(reach):
+    name, _, results = reach
+    m, l_ = results["mcover"][1]["time_s"], results["lcover"][1]["time_s"]
+    print(f"\n{name}: M-cover / L-cover = {m / l_:.4f}")
+    assert m < l_
+
+
+# ---------------------------------------------------------------- currents faster than the vehicle
+
+
+class Rapid(CurrentModel):
+    """Downstream (+x) current of `base` m/s, with a rapid of `fast` m/s over x0..x1, |y - Y0| < half."""
+
+    def __init__(self, x0, x1, half, base=0.4, fast=1.8):
+        self.x0, self.x1, self.half, self.base, self.fast = x0, x1, half, base, fast
+
+    def velocity(self, xy):
+        p = np.asarray(xy, float).reshape(-1, 2)
+        inside = (p[:, 0] > self.x0) & (p[:, 0] < self.x1) & (np.abs(p[:, 1] - Y0) < self.half)
+        return np.column_stack([np.where(inside, self.fast, self.base), np.zeros(len(p))])
+
+    def describe(self):
+        return {"model": "rapid"}
+
+
+def test_a_rapid_faster_than_the_vehicle_is_run_downstream_only_and_named():
+    ch = straight_channel(length=1500.0, width=100.0)
+    rapid = Rapid(X0 + 500, X0 + 900, half=12.0)  # only the centre lane (k = 5) is in it
+    lcover = make_plan(ch, "lcover", 20.0)
+    assert not simulate(lcover, rapid, VEHICLE).feasible  # L-cover drives the centre lane upstream
+    plan = make_plan(ch, "optimal", 20.0, current=rapid, vehicle=VEHICLE)
+    sim = simulate(plan, rapid, VEHICLE)
+    assert sim.feasible and np.isfinite(sim.total_time)
+    notes = [w for w in plan.info["warnings"] if "beats the vehicle" in w]
+    assert len(notes) == 1 and "going upstream" in notes[0] and "downstream only" in notes[0]
+    named = [int(x) for x in notes[0].split("pass")[1].split("there")[0].strip(" es").split(", ")]
+    for leg in plan.passes:
+        if leg.pass_id in named:
+            assert leg.direction == DOWN
+    # the lanes in the rapid: surveyed, downstream
+    in_rapid = [leg for leg in plan.passes if (np.abs(leg.coords[:, 1] - Y0) < 12).any()
+                and ((leg.coords[:, 0] > X0 + 550) & (leg.coords[:, 0] < X0 + 850)).any()]
+    assert in_rapid and {leg.direction for leg in in_rapid} == {DOWN}
+    assert set(named) >= {leg.pass_id for leg in in_rapid}
+
+
+def test_a_rapid_across_the_whole_river_is_an_error():
+    ch = straight_channel(length=1500.0, width=100.0)
+    wall = Rapid(X0 + 500, X0 + 900, half=60.0)
+    with pytest.raises(RiverCoverError, match="no tour can cover the reach"):
+        make_plan(ch, "optimal", 20.0, current=wall, vehicle=VEHICLE)
+
+
+def test_options_pick_the_current_and_vehicle():
+    ch = straight_channel(length=1500.0, width=100.0)
+    still = make_plan(ch, "optimal", 20.0, current=UniformCurrent(), vehicle=Vehicle(speed=2.0))
+    assert still.info["current"]["model"] == "uniform" and still.info["vehicle"]["speed"] == 2.0
+    default = make_plan(ch, "optimal", 20.0)
+    assert default.info["current"]["model"] == "geometric" and default.info["current"]["mean_speed_m_s"] == 0.5
+    quick = make_plan(ch, "optimal", 20.0, current_speed=0.3, vehicle_speed=1.8)
+    assert quick.info["current"]["mean_speed_m_s"] == 0.3 and quick.info["vehicle"]["speed"] == 1.8
+    # with no current the tour is as short a drive as L-cover's, give or take the joins
+    lc = make_plan(ch, "lcover", 20.0)
+    t_opt = simulate(still, UniformCurrent(), Vehicle(speed=2.0)).total_time
+    t_l = simulate(lc, UniformCurrent(), Vehicle(speed=2.0)).total_time
+    assert t_opt <= t_l * 1.01
