@@ -84,34 +84,15 @@ def raster_band(layer, band: int = 1, feedback=None):
     return data, transform
 
 
-def pixel_area_m2(transform, crs: QgsCoordinateReferenceSystem, shape) -> float:
-    a = abs(transform.a * transform.e - transform.b * transform.d)
-    if not crs.isGeographic():
-        return a
-    lat = (transform * (shape[1] / 2, shape[0] / 2))[1]
-    return a * 111_320.0 ** 2 * np.cos(np.radians(lat))
-
-
 def river_from_raster(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None):
     """The core's River of a water-mask raster layer (any non-zero value is water unless water_values)."""
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.river import mask_to_polygons, project_to_utm
+    from rivercover_core.river import project_to_utm, water_from_array
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"raster {layer.name()!r} has no CRS; assign one (Layer Properties > Source) first")
     data, transform = raster_band(layer, 1, feedback)
-    if water_values:
-        water = np.isin(data, np.asarray(water_values, dtype=float))
-    else:
-        water = np.isfinite(data) & (data != 0)
-    if not water.any():
-        which = f"values {list(water_values)}" if water_values else "non-zero values"
-        raise RiverCoverError(f"raster {layer.name()!r} holds no water ({which}); check the mask or set WATER_VALUES")
-    px_area = pixel_area_m2(transform, layer.crs(), water.shape)
-    min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
-    geom = mask_to_polygons(water, transform, min_px)
-    if geom.is_empty:
-        raise RiverCoverError(f"raster {layer.name()!r}: no water body is larger than the minimum area; lower MIN_AREA")
+    geom = water_from_array(data, transform, crs_wkt(layer.crs()), water_values, min_area_m2, name=repr(layer.name()))
     return project_to_utm(geom, crs_wkt(layer.crs()), source=layer.source(), epsg=epsg)
 
 

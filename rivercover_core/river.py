@@ -154,28 +154,30 @@ def read_mask(path: str, water_values=None, min_area_m2=None):
     if transform.is_identity:
         raise RiverCoverError(f"raster {path!r} has no georeferencing; give a georeferenced GeoTIFF")
     data = np.ma.filled(band.astype(float), np.nan)
+    crs = CRS.from_user_input(crs.to_wkt())
+    return water_from_array(data, transform, crs, water_values, min_area_m2, name=repr(path)), crs
+
+
+def water_from_array(data: np.ndarray, transform, crs, water_values=None, min_area_m2=None, name: str = "the raster"):
+    """Water polygons, in the array's CRS, of a mask band (NaN = nodata) georeferenced by an affine."""
     if water_values:
         water = np.isin(data, np.asarray(water_values, dtype=float))
     else:
         water = np.isfinite(data) & (data != 0)
     if not water.any():
-        which = f"values {water_values}" if water_values else "non-zero values"
-        raise RiverCoverError(
-            f"raster {path!r} holds no water ({which}); check the mask or set --water-values"
-        )
-    px_area = _pixel_area_m2(transform, crs, water.shape)
+        which = f"values {list(water_values)}" if water_values else "non-zero values"
+        raise RiverCoverError(f"raster {name} holds no water ({which}); check the mask or choose the water values")
+    px_area = _pixel_area_m2(transform, CRS.from_user_input(crs), water.shape)
     min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
     geom = mask_to_polygons(water, transform, min_px)
     if geom.is_empty:
-        raise RiverCoverError(
-            f"raster {path!r}: no water body is larger than the minimum area; lower --min-area"
-        )
-    return geom, CRS.from_user_input(crs.to_wkt())
+        raise RiverCoverError(f"raster {name}: no water body is larger than the minimum area; lower the minimum area")
+    return geom
 
 
-def _pixel_area_m2(transform, crs, shape_) -> float:
+def _pixel_area_m2(transform, crs: CRS, shape_) -> float:
     a = abs(transform.a * transform.e - transform.b * transform.d)
-    if not CRS.from_user_input(crs.to_wkt()).is_geographic:
+    if not crs.is_geographic:
         return a
     lat = (transform * (shape_[1] / 2, shape_[0] / 2))[1]
     m_per_deg = 111_320.0
