@@ -276,3 +276,33 @@ def test_options_pick_the_current_and_vehicle():
     t_opt = simulate(still, UniformCurrent(), Vehicle(speed=2.0)).total_time
     t_l = simulate(lc, UniformCurrent(), Vehicle(speed=2.0)).total_time
     assert t_opt <= t_l * 1.01
+
+
+# ---------------------------------------------------------------- small rivers and islands
+
+
+@pytest.mark.parametrize("params, spacing", [
+    (dict(seed=4, width=15.3, length=260.0, islands=2, theta0=0.7), 4.73),
+    (dict(seed=2196, length=400.0, width=16.0, width_variation=0.1875, theta0=1.0, islands=2, heading=-0.28125,
+          lon=-84.00115315315315, lat=0.0), 3.0476190476190474)])
+def test_optimal_routes_around_islands_on_the_water(params, spacing):
+    """Joins are tested along their segments (not at their vertices) and lane ends over an island are
+    moved to open water, so no leg cuts across land; the stretches labelled survey keep the clearance;
+    and the plan is still timed on the geometry it is built from."""
+    import shapely
+
+    from rivercover_core.channel import build_channel
+    from rivercover_core.passes import length_outside
+    from rivercover_core.synth import SynthParams, make_synth
+
+    sr = make_synth(SynthParams(**params))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    clearance = min(5.0, spacing / 4)
+    current = GeometricCurrent(ch)
+    plan = make_plan(ch, "optimal", spacing, clearance=clearance, current=current, vehicle=VEHICLE)
+    assert length_outside(plan.path, sr.river.water, 0.5) == 0.0
+    for before, after in zip(plan.legs[:-1], plan.legs[1:]):
+        assert np.hypot(*(np.asarray(after.coords[0]) - before.coords[-1])) < 0.01
+    keep_off = ch.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
+    assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01
+    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)

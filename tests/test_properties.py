@@ -26,7 +26,9 @@ from rivercover_core.synth import SynthParams, make_synth, write_mask
 FUZZ = bool(os.environ.get("RIVERCOVER_FUZZ"))
 PROFILE = settings(max_examples=400 if FUZZ else 12, deadline=None, derandomize=not FUZZ,
                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
-COVERAGE = {"zcover": 0.0, "tcover": 0.97, "lcover": 0.97, "mcover": 0.97, "lmcover": 0.97}
+# the documented thresholds (README, Methods): T-cover's lines are a spacing apart everywhere; the
+# longitudinal planners give each cluster or segment the passes that span 96% of its water
+COVERAGE = {"zcover": 0.0, "tcover": 0.97, "lcover": 0.96, "mcover": 0.96, "lmcover": 0.96, "optimal": 0.96}
 ZONE_EDGES = [-84.0, -78.0, -72.0, 6.0, 12.0, 144.0]
 
 
@@ -91,6 +93,8 @@ def check_every_planner(case, folder):
 @example(case=(SynthParams(seed=4, width=15.3, length=260.0, islands=2, theta0=0.7), "polygon", 0.0, 4.73))
 @example(case=(SynthParams(seed=2196, length=400.0, width=16.0, width_variation=0.1875, theta0=1.0, islands=2,
                            heading=-0.28125, lon=-84.00115315315315, lat=0.0), "polygon", 0.0, 3.0476190476190474))
+@example(case=(SynthParams(seed=0, width=10.0, length=120.0, width_variation=0.0, theta0=1.0, skewness=0.0,
+                           flatness=0.0, lon=-84.00072072072072, lat=0.0), "polygon", 0.0, 1.927710843373494))
 @example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
 @example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):

@@ -225,7 +225,21 @@ class Geometry:
 
     def point(self, s: float, f) -> np.ndarray:
         f = np.atleast_1d(np.asarray(f, float))
-        return self.g.at_fraction(np.full(len(f), float(s)), f)
+        return self.node(self.g.at_fraction(np.full(len(f), float(s)), f))
+
+    def node(self, xy: np.ndarray) -> np.ndarray:
+        """Points where parts meet, moved across their sections to open water where they are not on the
+        water (a lane over an island): the transits routed from them then start and end on the water.
+        A pure function of each point, so the two parts that share a point get the same one."""
+        xy = np.asarray(xy, float)
+        if not len(xy):
+            return xy
+        off = ~shapely.contains_xy(self.router.water, xy[:, 0], xy[:, 1])
+        if not off.any():
+            return xy
+        out = xy.copy()
+        out[off] = self.router.onto_open_water(xy[off])
+        return out
 
     def sf_lines(self, s_from: float, f_from, s_to: float, f_to) -> np.ndarray:
         """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i])."""
@@ -233,8 +247,10 @@ class Geometry:
         ss = self.g.stations_between(s_from, s_to)
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
-        xy = self.g.at_fraction(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel())
-        return xy.reshape(len(f_from), len(ss), 2)
+        xy = self.g.at_fraction(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
+        xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
+        xy[:, -1] = self.node(xy[:, -1])
+        return xy
 
     # middles: a lane between its end zones, down the river; up is the same reversed
     def middle(self, piece: Piece, line: int) -> list[tuple[str, np.ndarray]]:
@@ -317,15 +333,19 @@ class Geometry:
 
     def launch_out(self, f: float) -> list[tuple[str, np.ndarray]]:
         last = self.pieces[-1]
-        end = self.point(self.length, f)[0]
-        hop = self.router.connect(np.asarray(self.request.start, float), end)
-        return [(TRANSIT, dedupe(hop)), ("zone", self.sf_lines(self.length, [f], last.s1 - last.h, [f])[0])]
+        zone = self.sf_lines(self.length, [f], last.s1 - last.h, [f])[0]
+        start = np.asarray(self.request.start, float)
+        if self.off_water(zone[None])[0]:  # the zone crosses land: one transit from the launch
+            return [(TRANSIT, dedupe(self.router.connect(start, zone[-1])))]
+        return [(TRANSIT, dedupe(self.router.connect(start, zone[0]))), ("zone", zone)]
 
     def launch_in(self, f: float) -> list[tuple[str, np.ndarray]]:
         last = self.pieces[-1]
-        end = self.point(self.length, f)[0]
-        hop = self.router.connect(end, np.asarray(self.request.start, float))
-        return [("zone", self.sf_lines(last.s1 - last.h, [f], self.length, [f])[0]), (TRANSIT, dedupe(hop))]
+        zone = self.sf_lines(last.s1 - last.h, [f], self.length, [f])[0]
+        start = np.asarray(self.request.start, float)
+        if self.off_water(zone[None])[0]:
+            return [(TRANSIT, dedupe(self.router.connect(zone[0], start)))]
+        return [("zone", zone), (TRANSIT, dedupe(self.router.connect(zone[-1], start)))]
 
     @cached_property
     def water(self):
@@ -338,10 +358,25 @@ class Geometry:
         return water
 
     def off_water(self, polylines: np.ndarray) -> np.ndarray:
-        """Which of the (P, n, 2) polylines have a point off the water (an island in the way)."""
-        pts = polylines.reshape(-1, 2)
-        inside = shapely.contains_xy(self.water, pts[:, 0], pts[:, 1]).reshape(polylines.shape[:2])
-        return ~inside.all(axis=1)
+        """Which of the (P, n, 2) polylines leave the water anywhere along them (an island or a bank
+        corner in the way): their segments, not only their vertices, are tested."""
+        polylines = np.asarray(polylines, float)
+        if polylines.shape[1] < 2:
+            return ~shapely.contains_xy(self.water, polylines[:, 0, 0], polylines[:, 0, 1])
+        return ~shapely.covers(self.water, shapely.linestrings(polylines))
+
+    @cached_property
+    def survey_water(self):
+        """Where a stretch may be labelled a survey line: the clearance kept, within half the maximum
+        deviation (the lane middles are cut to the safe water; the zones and crossings are not)."""
+        ch = self.request.channel
+        g = ch.water.buffer(-(self.g.clearance - 0.5 * self.g.max_deviation), quad_segs=4)
+        shapely.prepare(g)
+        return g
+
+    def surveyable(self, coords: np.ndarray) -> bool:
+        coords = dedupe(np.asarray(coords, float))
+        return len(coords) >= 2 and bool(self.survey_water.covers(shapely.LineString(coords)))
 
     def routed(self, coords: np.ndarray) -> np.ndarray:
         """A join that would cross land, replaced by a transit on the water between its ends."""
@@ -698,7 +733,9 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
     def kind_of(t):
         return TRANSIT if is_dead(t) else SURVEY
 
-    def along(t, coords):  # a stretch along traversal t's lane
+    def along(t, coords):  # a stretch along traversal t's lane (a transit where it comes near a bank)
+        if kind_of(t) == SURVEY and not geo.surveyable(coords):
+            return hop(coords)
         return Part(kind_of(t), coords, (kind_of(t), t[2], frac(t)), t)
 
     def hop(coords):
@@ -720,7 +757,7 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
             elif frac(a) == frac(b) and kind_of(a) == kind_of(b):  # straight on along one lane
                 parts.append(along(a, core))
             else:
-                surveyed = SURVEY in (kind_of(a), kind_of(b))
+                surveyed = SURVEY in (kind_of(a), kind_of(b)) and geo.surveyable(core)
                 parts.append(Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
                                   "crossing" if frac(a) != frac(b) else None))
         if b is not None:  # the middle of the next traversal, which runs the other way when up
