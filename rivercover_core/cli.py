@@ -11,6 +11,8 @@ import re
 import sys
 import warnings
 
+import numpy as np
+
 from .errors import RiverCoverError
 
 # Modules that add subcommands: each has register(subparsers) and sets func on its parsers.
@@ -35,6 +37,21 @@ def parse_lonlat(text: str) -> tuple[float, float]:
     if not (-180 <= lon <= 180 and -90 <= lat <= 90):
         raise argparse.ArgumentTypeError(f"{text!r} is outside WGS84 (lon -180..180, lat -90..90); give LON,LAT")
     return lon, lat
+
+
+def number_arg(kind: str, minimum: float | None = None, strict: bool = False, integer: bool = False):
+    """An argparse type: a finite number (or whole number) at or above `minimum` (above it if strict)."""
+    def parse(text: str):
+        try:
+            value = int(text) if integer else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if integer else ''}number") from None
+        low_ok = minimum is None or (value > minimum if strict else value >= minimum)
+        if not np.isfinite(value) or not low_ok:
+            bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
+            raise argparse.ArgumentTypeError(f"{text!r} must be a finite {kind}{bound}")
+        return value
+    return parse
 
 
 def _glue_negative_points(argv: list[str]) -> list[str]:

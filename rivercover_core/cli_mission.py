@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from .cli import number_arg
 from .mission import FORMATS, write_output
 from .plan import read_plan
 
@@ -12,36 +13,6 @@ from .plan import read_plan
 def register(subparsers) -> None:
     _register_export(subparsers)
     _register_upload(subparsers)
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not value > 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number")
-    return value
-
-
-def _non_negative_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not value >= 0 or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a number >= 0")
-    return value
-
-
-def _non_negative_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be 0 or more")
-    return value
 
 
 def _add_quiet(parser) -> None:
@@ -64,12 +35,12 @@ def _register_export(subparsers) -> None:
                                           f"chosen by its extension: {formats}.")
     p.add_argument("plan", metavar="PLAN", help="saved plan (.geojson written by rivercover)")
     p.add_argument("-o", "--output", required=True, metavar="OUT", help=f"output file: {', '.join(FORMATS)}")
-    p.add_argument("--speed", type=_positive_float, default=1.5, metavar="M/S", help="survey speed (default 1.5)")
-    p.add_argument("--transit-speed", type=_positive_float, default=None, metavar="M/S",
+    p.add_argument("--speed", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="M/S", help="survey speed (default 1.5)")
+    p.add_argument("--transit-speed", type=number_arg("number", 0.0, strict=True), default=None, metavar="M/S",
                    help="speed on transit legs (default: the survey speed)")
     p.add_argument("--max-items", type=int, default=700, metavar="N",
                    help="vehicle mission item limit; longer missions are split into OUT_01, OUT_02, ... (default 700)")
-    p.add_argument("--max-deviation", type=_non_negative_float, default=1.0, metavar="M",
+    p.add_argument("--max-deviation", type=number_arg("number", 0.0), default=1.0, metavar="M",
                    help="waypoint thinning: largest cross-track deviation from the plan in metres "
                         "(default 1; 0 keeps every vertex)")
     p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
@@ -97,11 +68,11 @@ def _register_upload(subparsers) -> None:
     p.add_argument("--connection", required=True, metavar="LINK",
                    help="udpout:HOST:PORT | udpin:HOST:PORT | tcp:HOST:PORT | serial:DEVICE:BAUD "
                         "(e.g. tcp:127.0.0.1:5760 for SITL, udpin:0.0.0.0:14550)")
-    p.add_argument("--timeout", type=_positive_float, default=10.0, metavar="S",
+    p.add_argument("--timeout", type=number_arg("number", 0.0, strict=True), default=10.0, metavar="S",
                    help="seconds to wait for the vehicle's heartbeat (default 10)")
-    p.add_argument("--item-timeout", type=_positive_float, default=1.5, metavar="S",
+    p.add_argument("--item-timeout", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="S",
                    help="seconds to wait for each reply before resending (default 1.5)")
-    p.add_argument("--retries", type=_non_negative_int, default=5, metavar="N",
+    p.add_argument("--retries", type=number_arg("count", 0, integer=True), default=5, metavar="N",
                    help="resends after silence before giving up (default 5)")
     p.add_argument("--clear", action="store_true", help="send MISSION_CLEAR_ALL before uploading")
     p.add_argument("--no-verify", action="store_true", help="do not read the mission back")

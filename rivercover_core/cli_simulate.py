@@ -2,7 +2,6 @@
 current model as JSON; plus the current and vehicle options other commands (`plan`) share."""
 from __future__ import annotations
 
-import argparse
 from dataclasses import replace
 
 import numpy as np
@@ -11,31 +10,18 @@ from pyproj import Transformer
 from .errors import RiverCoverError
 
 
-def _number(kind: str, minimum: float | None = None, strict: bool = False):
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-        low_ok = minimum is None or (value > minimum if strict else value >= minimum)
-        if not np.isfinite(value) or not low_ok:
-            bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
-            raise argparse.ArgumentTypeError(f"{text!r} must be a finite {kind}{bound}")
-        return value
-    return parse
-
-
 def add_current_args(p) -> None:
     from . import currents as cu
+    from .cli import number_arg
 
     g = p.add_argument_group("current (default: the geometric model from the channel)")
-    g.add_argument("--current-speed", type=_number("speed", 0.0), default=cu.MEAN_SPEED, metavar="M/S",
+    g.add_argument("--current-speed", type=number_arg("speed", 0.0), default=cu.MEAN_SPEED, metavar="M/S",
                    help=f"mean current speed of the reach (default {cu.MEAN_SPEED})")
-    g.add_argument("--depth", type=_number("depth", 0.0, strict=True), default=cu.DEPTH, metavar="M",
+    g.add_argument("--depth", type=number_arg("depth", 0.0, strict=True), default=cu.DEPTH, metavar="M",
                    help=f"mean flow depth H (default {cu.DEPTH})")
-    g.add_argument("--friction", type=_number("friction coefficient", 0.0, strict=True), default=cu.FRICTION,
+    g.add_argument("--friction", type=number_arg("friction coefficient", 0.0, strict=True), default=cu.FRICTION,
                    metavar="CF", help=f"bed friction coefficient Cf, typically 0.002-0.01 (default {cu.FRICTION})")
-    g.add_argument("--gamma", type=_number("number"), default=cu.GAMMA,
+    g.add_argument("--gamma", type=number_arg("number"), default=cu.GAMMA,
                    help=f"bend-flow coefficient Gamma = 1 + (A + F^2)/2 (default {cu.GAMMA})")
     g.add_argument("--current-raster", metavar="TIF",
                    help="current GeoTIFF: bands u, v (m/s east, north) or speed, direction (deg toward, from north)")
@@ -46,14 +32,15 @@ def add_current_args(p) -> None:
 def add_vehicle_args(p, speed: bool = True) -> None:
     """Vehicle options; speed=False where the command has its own speed option (plan's --speed)."""
     from . import vehicle as ve
+    from .cli import number_arg
 
     g = p.add_argument_group("vehicle")
     if speed:
-        g.add_argument("--vehicle-speed", type=_number("speed", 0.0, strict=True), default=ve.SPEED, metavar="M/S",
+        g.add_argument("--vehicle-speed", type=number_arg("speed", 0.0, strict=True), default=ve.SPEED, metavar="M/S",
                        help=f"speed through the water (default {ve.SPEED})")
-    g.add_argument("--turn-rate", type=_number("rate", 0.0, strict=True), default=ve.TURN_RATE, metavar="DEG/S",
+    g.add_argument("--turn-rate", type=number_arg("rate", 0.0, strict=True), default=ve.TURN_RATE, metavar="DEG/S",
                    help=f"fastest heading change (default {ve.TURN_RATE})")
-    g.add_argument("--min-turn-radius", type=_number("radius", 0.0), default=0.0, metavar="M",
+    g.add_argument("--min-turn-radius", type=number_arg("radius", 0.0), default=0.0, metavar="M",
                    help="smallest turn radius; caps the turn rate at speed / radius (default 0: no cap)")
 
 
