@@ -23,6 +23,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 from shapely.geometry import LineString, Point, Polygon
+from shapely.ops import nearest_points
 
 from .errors import RiverCoverError
 from .progress import ProgressFn, report
@@ -183,6 +184,7 @@ def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=500.0, 
 
 
 def snap_to_water(water, xy, tolerance: float, name: str) -> np.ndarray:
+    """The point itself when on the water, else the nearest water half a metre in from the bank."""
     p = Point(xy)
     if water.covers(p):
         return np.asarray(xy, float)
@@ -192,10 +194,15 @@ def snap_to_water(water, xy, tolerance: float, name: str) -> np.ndarray:
             f"the {name} end is {d:,.0f} m from the water (tolerance {tolerance:,.0f} m); "
             f"move it onto the river or raise --snap-tolerance"
         )
-    q = shapely.ops.nearest_points(water, p)[0]
-    # a hair inside so that later point-in-polygon tests agree
-    inward = shapely.ops.nearest_points(water.buffer(-min(0.5, d + 0.5)), p)[0] if d > 0 else q
-    return np.asarray(inward.coords[0] if not inward.is_empty else q.coords[0], float)
+    return step_inside(water, np.asarray(xy, float))
+
+
+def step_inside(water, xy: np.ndarray, step: float = 0.5) -> np.ndarray:
+    """The nearest point of the water to xy (outside it), moved `step` further in where possible."""
+    q = np.asarray(nearest_points(water, Point(xy))[0].coords[0], float)
+    away = q - xy
+    inward = q + away / max(float(np.hypot(*away)), 1e-12) * step
+    return inward if water.contains(Point(inward)) else q
 
 
 def water_body_holding(water, up, dn) -> Polygon:

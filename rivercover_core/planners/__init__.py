@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import shapely
 
+from ..channel import step_inside
 from ..errors import RiverCoverError
 from ..passes import PassGeometry
 from ..plan import Plan
@@ -78,8 +79,7 @@ def snap_launch(channel, start_xy) -> np.ndarray:
             f"the launch point is on land, {d:,.0f} m from the water; give --start on the river "
             f"(or within {LAUNCH_TOLERANCE:.0f} m of it)"
         )
-    q = shapely.ops.nearest_points(channel.water.buffer(-1.0), p)[0]
-    return np.asarray(q.coords[0], float)
+    return step_inside(channel.river.water, np.asarray(start_xy, float), step=1.0)
 
 
 def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance: float = 5.0,
