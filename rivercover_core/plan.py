@@ -90,10 +90,6 @@ class Plan:
         xy = np.asarray(xy, dtype=float)
         return transform_points(self._to_wgs84, xy)
 
-    def swath(self, resolution: int = 4) -> shapely.Geometry:
-        """The ground the sensor sees: the route buffered by spacing / 2."""
-        return shapely.buffer(shapely.LineString(self.path), self.spacing / 2, quad_segs=resolution)
-
 
 # ---------------------------------------------------------------- saved plans (GeoJSON, WGS84)
 
