@@ -95,6 +95,8 @@ def check_every_planner(case, folder):
                            heading=-0.28125, lon=-84.00115315315315, lat=0.0), "polygon", 0.0, 3.0476190476190474))
 @example(case=(SynthParams(seed=0, width=10.0, length=120.0, width_variation=0.0, theta0=1.0, skewness=0.0,
                            flatness=0.0, lon=-84.00072072072072, lat=0.0), "polygon", 0.0, 1.927710843373494))
+@example(case=(SynthParams(seed=0, length=547.5, width=30.0, width_variation=0.25, theta0=0.3046875, skewness=0.0,
+                           flatness=0.0, heading=0.25, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 5.0))
 @example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
 @example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
