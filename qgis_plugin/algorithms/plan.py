@@ -223,6 +223,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                              max_deviation=max_dev, progress=progress.part(0.4, 0.8), **extra)
             progress(0.8, "coverage, simulated time and waypoints")
             coverage = reach_coverage(plan.path, channel.water, spacing)
+            max_dev = plan.info["max_deviation_m"]  # the planner caps it at a tenth of the spacing
             route = route_from_plan(plan, max_dev)
             seconds, sim, how = survey_time(plan, channel, speed, current, vehicle)
         for note in list(plan.info.get("warnings", [])) + list((sim or {}).get("warnings", [])):
