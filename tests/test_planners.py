@@ -163,6 +163,9 @@ def test_spacing_wider_than_the_river_plans_one_centre_pass():
     (["--spacing", "28", "--start", "-80.62,33.74"], "launch point is on land"),
     (["--spacing", "28", "--clearance", "80"], "leaves no water"),
     (["--spacing", "28", "--method", "wiggle"], "invalid choice"),
+    (["--spacing", "28", "--turn-rate", "-1"], "must be a finite rate > 0"),
+    (["--spacing", "28", "--current-speed", "-0.5"], "must be a finite speed >= 0"),
+    (["--spacing", "28", "--speed", "0"], "positive vehicle speed"),
 ])
 def test_bad_plan_inputs_exit_2_nothing_written(tmp_path, argv, expect):
     out = tmp_path / "p.waypoints"
