@@ -99,13 +99,17 @@ class Router:
         from scipy.sparse.csgraph import dijkstra
 
         w = self.channel.median_width
-        res = float(np.clip(w / 40.0, 0.5, 10.0))
+        res = float(np.clip(min(w / 40.0, max(self.geometry.clearance, 1.0)), 0.5, 10.0))
         pad = max(2.0 * w, 0.5 * float(np.hypot(*(b - a))))
         x0, y0 = np.minimum(a, b) - pad
         x1, y1 = np.maximum(a, b) + pad
         cols, rows = int(np.ceil((x1 - x0) / res)), int(np.ceil((y1 - y0) / res))
         transform = from_origin(x0, y1, res, res)
         for area in (self.zone, self.water):
+            # cells whose centres keep most of a cell off the edge: a step between two of them stays on the water
+            area = shapely.clip_by_rect(area, x0, y0, x1, y1).buffer(-0.75 * res, quad_segs=2)
+            if area.is_empty:
+                continue
             mask = rasterize([area], out_shape=(rows, cols), transform=transform, fill=0, default_value=1,
                              dtype="uint8")
             ids = np.full(mask.shape, -1, np.int64)

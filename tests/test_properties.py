@@ -97,6 +97,8 @@ def check_every_planner(case, folder):
                            flatness=0.0, lon=-84.00072072072072, lat=0.0), "polygon", 0.0, 1.927710843373494))
 @example(case=(SynthParams(seed=0, length=547.5, width=30.0, width_variation=0.25, theta0=0.3046875, skewness=0.0,
                            flatness=0.0, heading=0.25, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 5.0))
+@example(case=(SynthParams(seed=1721, length=6000.0, width=500.0, width_variation=0.0, theta0=1.3046875, skewness=0.0,
+                           flatness=0.0, islands=1, lon=0.0, lat=0.0), "utm", 0.0, 166.66666666666666))
 @example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
 @example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
