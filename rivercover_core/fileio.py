@@ -2,8 +2,11 @@
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import tempfile
+
+from .errors import RiverCoverError
 
 
 def _umask() -> int:
@@ -47,3 +50,14 @@ def atomic_path(path: str):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+def read_json(path: str, name: str, hint: str):
+    """A JSON document; a missing or malformed file is one RiverCoverError naming `name` and the fix."""
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return json.load(fh)
+    except FileNotFoundError:
+        raise RiverCoverError(f"{name} file not found: {path!r}") from None
+    except ValueError as exc:
+        raise RiverCoverError(f"{name} {path!r} is not valid JSON ({exc}); {hint}") from None

@@ -5,7 +5,6 @@ plans are GeoJSON (WGS84) and load back to the same Plan.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass, field
 from functools import cached_property
 
@@ -14,6 +13,7 @@ import shapely
 from pyproj import Transformer
 
 from .errors import RiverCoverError
+from .fileio import read_json
 from .river import transform_points
 
 SURVEY, TRANSIT = "survey", "transit"
@@ -142,13 +142,7 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
 
 
 def read_plan(path: str) -> Plan:
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except FileNotFoundError:
-        raise RiverCoverError(f"plan file not found: {path!r}") from None
-    except ValueError as exc:
-        raise RiverCoverError(f"plan {path!r} is not valid JSON ({exc}); give a plan written by rivercover") from None
+    doc = read_json(path, "plan", "give a plan written by rivercover")
     return plan_from_geojson(doc, source=repr(path))
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 
 from ..errors import RiverCoverError
+from ..fileio import read_json
 from .items import MissionItem, home_item
 
 FIRMWARE_ARDUPILOT = 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
@@ -64,13 +65,7 @@ def _simple_item(item: MissionItem, jump_id: int) -> dict:
 
 def read_qgc_plan(path: str) -> list[MissionItem]:
     """The mission of a .plan file as items, home first (the plannedHomePosition)."""
-    try:
-        with open(path, encoding="utf-8") as fh:
-            doc = json.load(fh)
-    except FileNotFoundError:
-        raise RiverCoverError(f"mission file not found: {path!r}") from None
-    except ValueError as exc:
-        raise RiverCoverError(f"{path!r} is not valid JSON ({exc}); give a QGroundControl .plan file") from None
+    doc = read_json(path, "mission", "give a QGroundControl .plan file")
     return plan_items(doc, source=repr(path))
 
 
