@@ -1,4 +1,4 @@
-"""`make bench`: run every bench_*.py / paper_table.py here, each printing its own table."""
+"""`make bench`: run every bench_*.py, paper_table.py and mcover_vs_lcover.py here, each printing its own table."""
 import glob
 import os
 import subprocess
@@ -8,7 +8,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def main() -> int:
-    scripts = sorted(glob.glob(os.path.join(HERE, "bench_*.py"))) + sorted(glob.glob(os.path.join(HERE, "paper_table.py")))
+    scripts = sorted(glob.glob(os.path.join(HERE, "bench_*.py"))) + [os.path.join(HERE, "paper_table.py"), os.path.join(HERE, "mcover_vs_lcover.py")]
     failed = 0
     for script in scripts:
         print(f"\n## {os.path.basename(script)}\n", flush=True)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .passes import length_outside, reach_coverage
-from .plan import SURVEY
+from .plan import DOWN, SURVEY, UP
 
 STEP = 10.0  # m, longest sub-segment
 DUPLICATE = 1e-6  # m, consecutive points closer than this are one point
@@ -100,12 +100,14 @@ class Ragged:
 @dataclass(frozen=True)
 class Travel:
     """Per polyline: travel time (inf where the current beats the vehicle), length, metres where it
-    does, and the strongest current met there."""
+    does, the strongest current met there, and the length-weighted mean of the current's component
+    along the track (m/s, > 0 where it pushes the vehicle on)."""
 
     time: np.ndarray
     length: np.ndarray
     blocked: np.ndarray
     worst_current: np.ndarray
+    along_current: np.ndarray
 
     @property
     def feasible(self) -> np.ndarray:
@@ -135,8 +137,10 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     worst = np.zeros(k)
     if (~ok).any():
         np.maximum.at(worst, leg[~ok], np.hypot(*c[~ok].T))
-    return Travel(time=time, length=np.bincount(owner, weights=length, minlength=k), blocked=blocked,
-                  worst_current=worst)
+    total = np.bincount(owner, weights=length, minlength=k)
+    pushed = np.bincount(leg, weights=np.einsum("ij,ij->i", c, tangent[sub_owner]) * piece, minlength=k)
+    along = np.divide(pushed, total, out=np.zeros(k), where=total > 0)
+    return Travel(time=time, length=total, blocked=blocked, worst_current=worst, along_current=along)
 
 
 def heading_changes(lines: Ragged) -> tuple[np.ndarray, np.ndarray]:
@@ -170,6 +174,7 @@ class LegResult:
     turn_s: float  # turning at this leg's vertices (its first vertex included)
     blocked_m: float  # metres where the current beats the vehicle
     worst_current: float  # strongest current there, m/s
+    along_current: float = 0.0  # mean current along the track, m/s (> 0 pushing the vehicle on)
 
     @property
     def time_s(self) -> float:
@@ -252,12 +257,17 @@ def simulate(plan, current, vehicle, step: float = STEP) -> Simulation:
     results = tuple(
         LegResult(seq=i, kind=leg.kind, pass_id=leg.pass_id, direction=leg.direction,
                   length_m=float(moved.length[i]), travel_s=float(moved.time[i]), turn_s=float(turn_s[i]),
-                  blocked_m=float(moved.blocked[i]), worst_current=float(moved.worst_current[i]))
+                  blocked_m=float(moved.blocked[i]), worst_current=float(moved.worst_current[i]),
+                  along_current=float(moved.along_current[i]))
         for i, leg in enumerate(plan.legs))
     return Simulation(legs=results, gaps_m=gaps)
 
 
 # ---------------------------------------------------------------- reporting
+
+
+def _rounded(value: float | None, sign: float) -> float | None:
+    return None if value is None else round(sign * value, 3)
 
 
 def hms(seconds: float | None) -> str:
@@ -284,6 +294,13 @@ def blocked_warning(leg, result: LegResult, channel, vehicle) -> str:
             f"{vehicle.speed:.2f} m/s through the water); it cannot be driven this way")
 
 
+def mean_along(results, legs, direction: str) -> float | None:
+    """Length-weighted mean current along the track over the survey legs run `direction`."""
+    chosen = [r for r, leg in zip(results, legs) if leg.kind == SURVEY and leg.direction == direction and r.length_m > 0]
+    total = sum(r.length_m for r in chosen)
+    return sum(r.along_current * r.length_m for r in chosen) / total if total > 0 else None
+
+
 def summary(plan, channel, current, vehicle, legs: bool = False, step: float = STEP) -> dict:
     """Plain facts about driving the plan: time (total, travel, turning), distance, passes, coverage of
     the reach, metres on land, legs the current makes impossible; per-leg times if `legs`."""
@@ -306,6 +323,8 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
         "infeasible_legs": [{"seq": r.seq, "kind": r.kind, "pass_id": r.pass_id, "direction": r.direction,
                              "blocked_m": round(r.blocked_m, 1), "worst_current_m_s": round(r.worst_current, 3)}
                             for r in sim.infeasible],
+        "current_against_upstream_m_s": _rounded(mean_along(sim.legs, plan.legs, UP), -1.0),
+        "current_with_downstream_m_s": _rounded(mean_along(sim.legs, plan.legs, DOWN), 1.0),
         "coverage": round(reach_coverage(path, channel.water, plan.spacing), 4) if len(path) > 1 else 0.0,
         "on_land_m": round(length_outside(path, channel.river.water), 1) if len(path) > 1 else 0.0,
         "gaps_m": round(sim.gaps_m, 1),
@@ -317,5 +336,6 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
         out["legs"] = [{"seq": r.seq, "kind": r.kind, "pass_id": r.pass_id, "direction": r.direction,
                         "length_m": round(r.length_m, 1),
                         "time_s": round(r.time_s, 1) if np.isfinite(r.time_s) else None,
-                        "turn_s": round(r.turn_s, 1), "feasible": r.feasible} for r in sim.legs]
+                        "turn_s": round(r.turn_s, 1), "along_current_m_s": round(r.along_current, 3),
+                        "feasible": r.feasible} for r in sim.legs]
     return out

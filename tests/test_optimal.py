@@ -200,10 +200,37 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     assert not plan.info["search"]["narrowed"]
 
 
-M_COVER_LOSES = ("M-cover plans more passes than L-cover here: each meander segment gets the passes its widest "
-                 "water needs, rounded up to an even count, so it drives 19% (Congaree) and 5% (Jurua) further; "
-                 "and under the Manning profile the slowest water runs along both banks, so its inner-half "
-                 "upstream lanes gain little; the optimal planner is the one that uses the current")
+M_COVER_LOSES = ("the geometric model does not reproduce the paper's field result here (issue #4, README 'M-cover "
+                 "against L-cover', bench/mcover_vs_lcover.py): M-cover drives 19% (Congaree) and 5% (Jurua) "
+                 "further (even pass counts per meander segment, a crossing per inflection, round and direction), "
+                 "and the IPS bank excess is small (mean |e| 0.11) and trails the bends, so its inner-half upstream "
+                 "lanes meet no slower water than L-cover's; the optimal planner is the one that uses the current")
+
+
+def long_meanders(wavelength_widths: float):
+    from rivercover_core.channel import build_channel
+    from rivercover_core.synth import SynthParams, make_synth
+
+    synth = make_synth(SynthParams(seed=3, length=5000.0, width=100.0, width_variation=0.0,
+                                   wavelength_widths=wavelength_widths, theta0=1.0))
+    return build_channel(synth.river, synth.upstream, synth.downstream), synth.downstream
+
+
+def test_in_long_meanders_m_cover_drives_upstream_in_the_slower_water():
+    """The paper's idea does hold in the model where bends are long against the relaxation length H / (2 Cf)
+    (wavelength 20 W = 2 km, lag 38 deg): M-cover's upstream lanes meet slower water than its downstream ones,
+    which without bend flow they do not; yet its crossings make it 3.7% longer than L-cover, which it does
+    not win back."""
+    channel, launch = long_meanders(20.0)
+    plans = {m: make_plan(channel, m, 28.0, start_lonlat=launch) for m in ("lcover", "mcover")}
+    bends = summary(plans["mcover"], channel, GeometricCurrent(channel), VEHICLE)
+    flat = summary(plans["mcover"], channel, GeometricCurrent(channel, gamma=0.0, omega=0.0), VEHICLE)
+    lcover = summary(plans["lcover"], channel, GeometricCurrent(channel), VEHICLE)
+    assert bends["current_against_upstream_m_s"] < bends["current_with_downstream_m_s"] - 0.015  # 0.488 / 0.509
+    assert abs(flat["current_against_upstream_m_s"] - flat["current_with_downstream_m_s"]) < 0.005  # 0.499 / 0.497
+    assert bends["current_against_upstream_m_s"] < lcover["current_against_upstream_m_s"] - 0.02  # 0.488 / 0.514
+    assert 1.03 < bends["length_m"] / lcover["length_m"] < 1.045
+    assert 1.0 < bends["time_s"] / lcover["time_s"] < 1.04  # 1.023
 
 
 @pytest.mark.parametrize("reach", [

@@ -719,6 +719,13 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
     assert result["TRAVEL_S"] + result["TURN_S"] == pytest.approx(result["TIME_S"], rel=1e-3)
     legs = rows(layer_of(result["LEGS"]))
     assert len(legs) == planned["PASS_COUNT"] + sum(1 for r in legs if r["kind"] == "transit")
+
+    def mean_current(direction):
+        chosen = [r for r in legs if r["direction"] == direction]
+        return sum(r["current_along_m_s"] * r["length_m"] for r in chosen) / sum(r["length_m"] for r in chosen)
+
+    # against the boat upstream, with it downstream (0.5 m/s mean current)
+    assert -0.6 < mean_current("up") < -0.4 and 0.4 < mean_current("down") < 0.65
     faster = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
                               "SPEED": 3.0})

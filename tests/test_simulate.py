@@ -144,6 +144,16 @@ def test_uniform_current_up_and_down_a_straight_channel_matches_the_closed_form(
                                                              round(L / (V + u), 6)]
 
 
+def test_mean_current_along_the_track_upstream_and_downstream_is_the_uniform_current():
+    u = 0.5
+    plan = up_and_down_plan(1000.0, 20.0)
+    out = summary(plan, straight_channel(length=1000.0, width=100.0), UniformCurrent(u, 0.0), Vehicle(speed=1.5),
+                  legs=True)
+    assert out["current_against_upstream_m_s"] == pytest.approx(u, abs=1e-9)
+    assert out["current_with_downstream_m_s"] == pytest.approx(u, abs=1e-9)
+    assert [leg["along_current_m_s"] for leg in out["legs"]] == [-u, 0.0, u]  # the crossing: all cross-current
+
+
 def test_geometric_model_of_a_flat_straight_channel_is_the_uniform_closed_form():
     V, u, L = 1.5, 0.4, 1000.0
     ch = straight_channel(length=L, width=100.0)

@@ -74,13 +74,13 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         for note in sim.get("warnings", []):
             feedback.reportError(f"warning: {note}", False)
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE),
-                      ("time_s", DOUBLE), ("turn_s", DOUBLE), ("feasible", BOOL))
+                      ("time_s", DOUBLE), ("turn_s", DOUBLE), ("current_along_m_s", DOUBLE), ("feasible", BOOL))
         sink, legs_id = self.sink(parameters, "LEGS", context, spec, QgsWkbTypes.LineString, utm_crs(plan.epsg),
                                   "passes", "Simulated legs")
         self.add_features(sink, [
             feature(spec, polyline(plan.legs[r["seq"]].coords),
                     [r["seq"], r["kind"], r["pass_id"], r["direction"], r["length_m"], r["time_s"], r["turn_s"],
-                     bool(r["feasible"])])
+                     r["along_current_m_s"], bool(r["feasible"])])
             for r in sim["legs"] if len(plan.legs[r["seq"]].coords) >= 2])
         feedback.pushInfo(f"{plan.method}: {sim['time']} for {sim['length_m']:,.0f} m "
                           f"({'feasible' if sim['feasible'] else 'NOT feasible'}), coverage {sim['coverage']:.1%}")
