@@ -5,8 +5,9 @@ Every track point is matched to the nearest survey pass it flies: within `max_of
 (within `heading_tolerance_deg`, either way, the heading taken over +-`heading_window_s`), and not
 cutting across it (the offset's slope against distance along, fitted over the same window, at most
 tan(`crossing_angle_deg`)), so transits over a pass do not count as flying it; where passes
-overlap (about as near, within a quarter spacing), the one the track follows longest wins. Runs of matched
-points on one pass are visits; a run advancing less than a spacing (or a quarter of the pass)
+overlap (about as near, within a quarter spacing), the one the track follows longest wins, and a visit
+out of the plan's driving order goes to an overlapping pass that fits the order (M-cover's crossings
+of different rounds lie almost on top of each other). Runs of matched points on one pass are visits; a run advancing less than a spacing (or a quarter of the pass)
 along it is dropped. Per pass: signed cross-track error (left of the pass
 direction positive; mean, mean |e|, 95th percentile of |e|, RMS), time on the pass, distance made
 good along it, speed over ground along it, and the share of its planned swath that was seen.
@@ -189,7 +190,8 @@ def match_to_passes(lines, time, xy, heading, max_offset: float, heading_toleran
     heading_tolerance_deg, either way) and does not cut across it (cutting_across). A point goes
     to the nearest pass, unless others are about as near (within tie_band: passes that overlap
     there); then to the one along which its stretch of candidacy is longest, so GPS jitter between
-    two coincident lines does not split a visit into crumbs.
+    two coincident lines does not split a visit into crumbs; visits out of the plan's order then
+    move to a candidate pass that fits it (in_plan_order).
     Candidate pairs come from an STRtree.
     """
     n = len(xy)
@@ -227,9 +229,81 @@ def match_to_passes(lines, time, xy, heading, max_offset: float, heading_toleran
     order = np.lexsort((np.abs(e), -stretch, pi))  # per point: the longest stretch, then the nearest
     first = order[np.r_[True, np.diff(pi[order]) != 0]]
     index[pi[first]] = li[first]
-    along[pi[first]] = a[first]
-    offset[pi[first]] = e[first]
+    choice = np.full(n, -1)
+    choice[pi[first]] = first
+    choice = in_plan_order(index, choice, pi, li, stretch, e, time, max_gap_s)
+    chosen = choice >= 0
+    index[chosen] = li[choice[chosen]]
+    along[chosen] = a[choice[chosen]]
+    offset[chosen] = e[choice[chosen]]
     return index, along, offset
+
+
+def in_plan_order(index, choice, pi, li, stretch, e, time, max_gap_s: float) -> np.ndarray:
+    """Give visits flown out of the plan's order to another candidate pass that fits the order.
+
+    Passes are indexed in driving order, so the visits of a track that follows its plan come in
+    increasing order. The longest such chain of visits (by points) is kept; a visit outside it (a
+    crossing taken for another round's crossing lying on top of it, or a pass flown again) has
+    each of its points moved to a candidate pass between the chain's visits before and after it,
+    when it has one. `choice` is each point's pair (into pi/li/...), -1 where it has none."""
+    runs = visit_runs(index, time, max_gap_s)
+    if len(runs) < 3:
+        return choice
+    passes = np.array([index[r[0]] for r in runs])
+    kept = longest_chain(passes, np.array([len(r) for r in runs], float))
+    if kept.all():
+        return choice
+    chain = np.flatnonzero(kept)
+    low = np.full(len(runs), -1)
+    high = np.full(len(runs), np.iinfo(np.int64).max)
+    pos = np.searchsorted(chain, np.arange(len(runs)))  # first chain run at or after each run
+    has_before = pos > 0
+    low[has_before] = passes[chain[pos[has_before] - 1]]
+    has_after = pos < len(chain)
+    high[has_after] = passes[chain[np.minimum(pos[has_after], len(chain) - 1)]]
+    run_of = np.full(len(index), -1)
+    for j, r in enumerate(runs):
+        run_of[r] = j
+    out_run = run_of[pi]
+    moved = (out_run >= 0) & ~kept[np.maximum(out_run, 0)]
+    fits = moved & (li >= low[np.maximum(out_run, 0)]) & (li <= high[np.maximum(out_run, 0)])
+    if not fits.any():
+        return choice
+    cand = np.flatnonzero(fits)
+    order = cand[np.lexsort((np.abs(e[cand]), -stretch[cand], pi[cand]))]
+    best = order[np.r_[True, np.diff(pi[order]) != 0]]
+    choice = choice.copy()
+    choice[pi[best]] = best
+    return choice
+
+
+def longest_chain(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Mask of the heaviest subsequence of `values` (integers) that never decreases; O(n log n)."""
+    rank = np.unique(values, return_inverse=True)[1]
+    size = int(rank.max()) + 1
+    tree_w = np.zeros(size + 1)
+    tree_i = np.full(size + 1, -1)
+    best = np.zeros(len(values))
+    back = np.full(len(values), -1)
+    for i, (r, w) in enumerate(zip(rank, weights)):
+        k, top, arg = r + 1, 0.0, -1  # heaviest chain ending at a rank <= r (a Fenwick prefix maximum)
+        while k > 0:
+            if tree_w[k] > top:
+                top, arg = tree_w[k], tree_i[k]
+            k -= k & -k
+        best[i], back[i] = top + w, arg
+        k = r + 1
+        while k <= size:
+            if best[i] > tree_w[k]:
+                tree_w[k], tree_i[k] = best[i], i
+            k += k & -k
+    keep = np.zeros(len(values), dtype=bool)
+    i = int(np.argmax(best))
+    while i >= 0:
+        keep[i] = True
+        i = back[i]
+    return keep
 
 
 def candidate_stretch(line, time, along, max_gap_s: float) -> np.ndarray:

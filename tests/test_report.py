@@ -171,3 +171,46 @@ def test_a_track_elsewhere_is_refused(survey, tmp_path, capsys):
     assert main(["report", nopos, "--plan", str(plan_path), "-o", str(out), "--png", str(tmp_path / "r.png")]) == 2
     assert "no position messages" in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["nopos.tlog", "plan.geojson"]
+
+
+@pytest.fixture(scope="module")
+def m_cover_run():
+    """An M-cover plan of a synthetic meander (crossings of different rounds lie almost on top of each
+    other at every inflection) and a noisy 1 Hz track that drives it."""
+    from rivercover_core.channel import build_channel
+    from rivercover_core.planners import make_plan
+    from rivercover_core.synth import SynthParams, make_synth
+
+    synth = make_synth(SynthParams(seed=1, length=3000.0, width=100.0))
+    channel = build_channel(synth.river, synth.upstream, synth.downstream)
+    plan = make_plan(channel, "mcover", 28.0, start_lonlat=synth.downstream)
+    return plan, *drive(plan.path, seed=0)
+
+
+def drive(path, seed, t0=0.0):
+    along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(path, axis=0).T))]
+    s = np.arange(0.0, along[-1], SPEED)
+    xy = np.column_stack([np.interp(s, along, path[:, 0]), np.interp(s, along, path[:, 1])])
+    return t0 + s / SPEED, xy + np.random.default_rng(seed).normal(0.0, SIGMA, xy.shape)
+
+
+def test_every_pass_of_an_m_cover_plan_is_one_visit_crossings_included(m_cover_run):
+    plan, time, xy = m_cover_run
+    crossings = [leg for leg in plan.passes if leg.bend == "crossing"]
+    assert len(crossings) >= 20
+    rep = report.compare_to_plan(plan, time, xy)
+    assert [p.visits for p in rep.passes] == [1] * len(plan.passes)
+    # a crossing's ends are the corners where the heading turns: a few of its ~28 m go to its neighbours
+    completion = {p.pass_id: p.completion for p in rep.passes}
+    assert min(completion[leg.pass_id] for leg in crossings) > 0.8
+    assert min(completion[leg.pass_id] for leg in plan.passes if leg.bend != "crossing") > 0.95
+
+
+def test_a_pass_flown_again_after_the_survey_is_its_second_visit(m_cover_run):
+    plan, time, xy = m_cover_run
+    again = max(plan.passes[:10], key=lambda leg: leg.length)  # an early long pass, flown once more at the end
+    t2, xy2 = drive(np.asarray(again.coords), seed=1, t0=time[-1] + 60.0)
+    rep = report.compare_to_plan(plan, np.r_[time, t2], np.vstack([xy, xy2]))
+    visits = {p.pass_id: p.visits for p in rep.passes}
+    assert visits.pop(again.pass_id) == 2
+    assert set(visits.values()) == {1}
