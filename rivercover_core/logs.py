@@ -163,38 +163,41 @@ def track_xy(track_or_soundings, epsg: int) -> np.ndarray:
 # ---------------------------------------------------------------- reading any log
 
 
-def read_log(
-    path: str,
-    *,
-    position_source: str = "auto",
-    depth_source: str = "auto",
-    draft: float = 0.0,
-    min_range: float | None = None,
-    max_range: float | None = None,
-    orientation: int | None = DOWNWARD,
-    sensor_id: int | None = None,
-    system_id: int | None = None,
-    max_gap_s: float = MAX_GAP_S,
-) -> SurveyLog:
-    """Track and soundings of an ArduPilot telemetry (.tlog) or DataFlash (.bin) log.
+@dataclass(frozen=True)
+class LogOptions:
+    """How to read a log.
 
     position_source: "auto" | GLOBAL_POSITION_INT | GPS_RAW_INT (tlog) | GPS | POS (bin).
     depth_source: "auto" | DISTANCE_SENSOR | RANGEFINDER (tlog) | RFND (bin).
+    draft: metres added to every range (the transducer's depth below the surface, or any offset).
     min_range / max_range: metres; ranges at or beyond them are dropouts (default: the sensor's own
       limits where the message has them, else 0 and no maximum).
     orientation: keep rangefinders with this MAV_SENSOR_ORIENTATION (25 = down); None keeps all.
     sensor_id: keep one rangefinder id / instance; None keeps all.
     system_id: the vehicle's MAVLink system id (tlog); None takes the one sending most positions.
+    max_gap_s: a range is positioned only between fixes at most this far apart.
     """
+
+    position_source: str = "auto"
+    depth_source: str = "auto"
+    draft: float = 0.0
+    min_range: float | None = None
+    max_range: float | None = None
+    orientation: int | None = DOWNWARD
+    sensor_id: int | None = None
+    system_id: int | None = None
+    max_gap_s: float = MAX_GAP_S
+
+
+def read_log(path: str, **options) -> SurveyLog:
+    """Track and soundings of an ArduPilot telemetry (.tlog) or DataFlash (.bin) log; options as LogOptions."""
     kind = log_kind(path)
-    options = dict(position_source=position_source, depth_source=depth_source, draft=draft,
-                   min_range=min_range, max_range=max_range, orientation=orientation, sensor_id=sensor_id,
-                   max_gap_s=max_gap_s)
+    chosen = LogOptions(**options)
     if kind == "dataflash":
-        return read_dataflash(path, **options)
+        return read_dataflash(path, chosen)
     if kind == "csv":
         raise RiverCoverError(f"{path!r} is a sounding CSV, which holds no track; give the .tlog or .bin log of the run")
-    return read_tlog(path, system_id=system_id, **options)
+    return read_tlog(path, chosen)
 
 
 def log_kind(path: str) -> str:
@@ -248,20 +251,8 @@ def _choose(source: str, available: dict[str, int], preference: tuple[str, ...],
 # ---------------------------------------------------------------- telemetry logs (.tlog)
 
 
-def read_tlog(
-    path: str,
-    *,
-    position_source: str = "auto",
-    depth_source: str = "auto",
-    draft: float = 0.0,
-    min_range: float | None = None,
-    max_range: float | None = None,
-    orientation: int | None = DOWNWARD,
-    sensor_id: int | None = None,
-    system_id: int | None = None,
-    max_gap_s: float = MAX_GAP_S,
-) -> SurveyLog:
-    """Track and soundings of a MAVLink telemetry log; see read_log for the options."""
+def read_tlog(path: str, options: LogOptions = LogOptions()) -> SurveyLog:
+    """Track and soundings of a MAVLink telemetry log."""
     wanted = TLOG_POSITIONS + TLOG_RANGES
     messages, stats = read_tlog_messages(path, wanted)
     if stats.decoded == 0:
@@ -273,17 +264,17 @@ def read_tlog(
     if stats.bad_bytes:
         notes.append(f"skipped {stats.bad_bytes} bytes of corrupt data in the log")
     positions = {name: [m for m in messages[name] if _has_fix(m)] for name in TLOG_POSITIONS}
-    system = system_id if system_id is not None else _main_system(positions)
+    system = options.system_id if options.system_id is not None else _main_system(positions)
     positions = {k: [m for m in v if m[1].get_srcSystem() == system] for k, v in positions.items()}
     ranges = {k: [m for m in messages[k] if m[1].get_srcSystem() == system] for k in TLOG_RANGES}
-    pos_name = _choose(position_source, {k: len(v) for k, v in positions.items()}, TLOG_POSITIONS,
+    pos_name = _choose(options.position_source, {k: len(v) for k, v in positions.items()}, TLOG_POSITIONS,
                        "position", path, required=True)
-    rng_name = _choose(depth_source, {k: len(v) for k, v in ranges.items()}, TLOG_RANGES, "depth", path,
+    rng_name = _choose(options.depth_source, {k: len(v) for k, v in ranges.items()}, TLOG_RANGES, "depth", path,
                        required=False)
     fixes = positions[pos_name]
     readings = ranges[rng_name] if rng_name else []
     if rng_name == "DISTANCE_SENSOR":
-        readings, why = _select_rangefinder(readings, orientation, sensor_id, path)
+        readings, why = _select_rangefinder(readings, options.orientation, options.sensor_id, path)
         notes.extend(why)
     boot = _boot_clock_usable(pos_name, rng_name, fixes, readings)
     time_base = "boot" if boot else "log"
@@ -302,12 +293,12 @@ def read_tlog(
     else:  # RANGEFINDER: metres, no limits in the message
         r = np.array([m.distance for _, m in readings], dtype=float)
         lo, hi = 0.0, np.inf
-    lo = lo if min_range is None else float(min_range)
-    hi = hi if max_range is None else float(max_range)
+    lo = lo if options.min_range is None else float(options.min_range)
+    hi = hi if options.max_range is None else float(options.max_range)
     order = np.argsort(t_rng, kind="stable")
     raw = RangeReadings(time=t_rng[order], range_m=r[order], good=within_sensor_range(r, lo, hi)[order],
                         source=f"{path}: {rng_name}")
-    return _finish(track, raw, draft, max_gap_s, notes)
+    return _finish(track, raw, options.draft, options.max_gap_s, notes)
 
 
 def _finish(track: Track, raw: RangeReadings, draft, max_gap_s, notes) -> SurveyLog:
@@ -429,19 +420,8 @@ def _boot_clock_usable(pos_name, rng_name, fixes, readings) -> bool:
 # ---------------------------------------------------------------- DataFlash logs (.bin)
 
 
-def read_dataflash(
-    path: str,
-    *,
-    position_source: str = "auto",
-    depth_source: str = "auto",
-    draft: float = 0.0,
-    min_range: float | None = None,
-    max_range: float | None = None,
-    orientation: int | None = DOWNWARD,
-    sensor_id: int | None = None,
-    max_gap_s: float = MAX_GAP_S,
-) -> SurveyLog:
-    """Track (GPS or POS) and soundings (RFND) of a DataFlash log; see read_log for the options."""
+def read_dataflash(path: str, options: LogOptions = LogOptions()) -> SurveyLog:
+    """Track (GPS or POS) and soundings (RFND) of a DataFlash log."""
     from pymavlink import DFReader
 
     noise = io.StringIO()
@@ -464,22 +444,22 @@ def read_dataflash(
     positions = {"GPS": [m for m in messages["GPS"] if getattr(m, "I", 0) == 0 and m.Status >= MIN_FIX],
                  "POS": messages["POS"]}
     positions = {k: [m for m in v if not (m.Lat == 0 and m.Lng == 0)] for k, v in positions.items()}
-    pos_name = _choose(position_source, {k: len(v) for k, v in positions.items()}, BIN_POSITIONS,
+    pos_name = _choose(options.position_source, {k: len(v) for k, v in positions.items()}, BIN_POSITIONS,
                        "position", path, required=True)
     fixes = positions[pos_name]
     track = make_track([m.TimeUS * 1e-6 for m in fixes], [m.Lng for m in fixes], [m.Lat for m in fixes],
                        time_base="boot", source=f"{path}: {pos_name}")
-    rng_name = _choose(depth_source, {"RFND": len(messages["RFND"])}, BIN_RANGES, "depth", path, required=False)
+    rng_name = _choose(options.depth_source, {"RFND": len(messages["RFND"])}, BIN_RANGES, "depth", path, required=False)
     if rng_name is None:
         notes.append("the log has no RFND messages: no soundings")
         return SurveyLog(track=track, soundings=empty_soundings(path), notes=tuple(notes))
-    t, r, good = _rfnd_readings(messages["RFND"], orientation, sensor_id, path)
-    lo = 0.0 if min_range is None else float(min_range)
-    hi = np.inf if max_range is None else float(max_range)
+    t, r, good = _rfnd_readings(messages["RFND"], options.orientation, options.sensor_id, path)
+    lo = 0.0 if options.min_range is None else float(options.min_range)
+    hi = np.inf if options.max_range is None else float(options.max_range)
     good = good & within_sensor_range(r, lo, hi)
     order = np.argsort(t, kind="stable")
     raw = RangeReadings(time=t[order], range_m=r[order], good=good[order], source=f"{path}: RFND")
-    return _finish(track, raw, draft, max_gap_s, notes)
+    return _finish(track, raw, options.draft, options.max_gap_s, notes)
 
 
 def _rfnd_readings(msgs, orientation, sensor_id, path):
