@@ -34,6 +34,43 @@ ISLAND_SPAN_FACTOR = 3.0  # islands smaller than this x width^2 (mid-channel bar
 SMOOTHING = 0.15  # Gaussian sigma of the centreline, in widths: removes the grid steps, keeps the bends
 
 
+def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndarray, tree: cKDTree,
+                           extend_ends: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Chainage and signed offset (left positive) of plane points on the polyline xy (chainages s, unit
+    left normals at its vertices, a KD-tree of its vertices); `extend_ends` projects points beyond the
+    ends onto the end segments' extensions instead of the end points."""
+    p = np.atleast_2d(np.asarray(points, dtype=float))
+    _, i = tree.query(p)
+    best_s = np.full(len(p), np.nan)
+    best_d = np.full(len(p), np.inf)
+    best_n = np.zeros(len(p))
+    last_segment = len(s) - 2
+    for lo in (i - 1, i):  # the segments either side of the nearest station
+        a_idx = np.clip(lo, 0, last_segment)
+        a, b = xy[a_idx], xy[a_idx + 1]
+        ab = b - a
+        seg2 = np.einsum("ij,ij->i", ab, ab)
+        t = np.einsum("ij,ij->i", p - a, ab) / np.where(seg2 > 0, seg2, 1)
+        open_start = extend_ends & (a_idx == 0)
+        open_end = extend_ends & (a_idx == last_segment)
+        t = np.where(open_start, t, np.maximum(t, 0.0))
+        t = np.where(open_end, t, np.minimum(t, 1.0))
+        foot = a + ab * t[:, None]
+        d = np.hypot(*(p - foot).T)
+        cross = ab[:, 0] * (p - foot)[:, 1] - ab[:, 1] * (p - foot)[:, 0]
+        # at the foot on a segment the sign comes from the segment; at a vertex, from its normal
+        side = np.sign(cross)
+        at_vertex = ((t <= 0) & ~open_start) | ((t >= 1) & ~open_end)
+        if at_vertex.any():
+            k = np.where(t <= 0, a_idx, a_idx + 1)
+            side = np.where(at_vertex, np.sign(np.einsum("ij,ij->i", p - foot, normal[k])), side)
+        better = d < best_d
+        best_d = np.where(better, d, best_d)
+        best_s = np.where(better, s[a_idx] + t * np.sqrt(seg2), best_s)
+        best_n = np.where(better, side * d, best_n)
+    return best_s, best_n
+
+
 @dataclass(frozen=True)
 class Channel:
     """The reach between its ends, sampled at stations s (metres from the upstream end)."""
@@ -93,31 +130,7 @@ class Channel:
 
     def to_sn(self, xy) -> tuple[np.ndarray, np.ndarray]:
         """Chainage and signed offset (left positive) of plane points, by projection on the centreline."""
-        p = np.atleast_2d(np.asarray(xy, dtype=float))
-        _, i = self._tree.query(p)
-        best_s = np.full(len(p), np.nan)
-        best_d = np.full(len(p), np.inf)
-        best_n = np.zeros(len(p))
-        for lo in (i - 1, i):  # the segments either side of the nearest station
-            a_idx = np.clip(lo, 0, len(self.s) - 2)
-            a, b = self.xy[a_idx], self.xy[a_idx + 1]
-            ab = b - a
-            seg2 = np.einsum("ij,ij->i", ab, ab)
-            t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.where(seg2 > 0, seg2, 1), 0, 1)
-            foot = a + ab * t[:, None]
-            d = np.hypot(*(p - foot).T)
-            cross = ab[:, 0] * (p - foot)[:, 1] - ab[:, 1] * (p - foot)[:, 0]
-            # at the foot on a segment the sign comes from the segment; at a vertex, from its normal
-            side = np.sign(cross)
-            at_vertex = (t <= 0) | (t >= 1)
-            if at_vertex.any():
-                k = np.where(t <= 0, a_idx, a_idx + 1)
-                side = np.where(at_vertex, np.sign(np.einsum("ij,ij->i", p - foot, self.normal[k])), side)
-            better = d < best_d
-            best_d = np.where(better, d, best_d)
-            best_s = np.where(better, self.s[a_idx] + t * np.sqrt(seg2), best_s)
-            best_n = np.where(better, side * d, best_n)
-        return best_s, best_n
+        return project_on_centreline(xy, self.xy, self.s, self.normal, self._tree)
 
     def to_xy(self, s, n) -> np.ndarray:
         """Plane points at chainage s and signed offset n."""

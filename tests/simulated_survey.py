@@ -15,6 +15,7 @@ import numpy as np
 import shapely
 from scipy.spatial import cKDTree
 
+from rivercover_core.channel import project_on_centreline
 from rivercover_core.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
 from rivercover_core.river import River
 
@@ -54,26 +55,8 @@ class SyntheticReach:
         return cKDTree(self.xy)
 
     def to_sn(self, xy) -> tuple[np.ndarray, np.ndarray]:
-        """Chainage and signed offset (left of downstream positive) by projection on the centreline."""
-        p = np.atleast_2d(np.asarray(xy, dtype=float))
-        _, i = self._tree.query(p)
-        best = np.full(len(p), np.inf)
-        s_out, n_out = np.zeros(len(p)), np.zeros(len(p))
-        for lo in (i - 1, i):
-            a_idx = np.clip(lo, 0, len(self.s) - 2)
-            a, ab = self.xy[a_idx], self.xy[a_idx + 1] - self.xy[a_idx]
-            seg2 = np.einsum("ij,ij->i", ab, ab)
-            t = np.einsum("ij,ij->i", p - a, ab) / seg2
-            first, last = a_idx == 0, a_idx == len(self.s) - 2  # extend the end segments
-            t = np.where(first, np.minimum(t, 1), np.where(last, np.maximum(t, 0), np.clip(t, 0, 1)))
-            foot = a + ab * t[:, None]
-            d = np.hypot(*(p - foot).T)
-            side = np.sign(ab[:, 0] * (p - a)[:, 1] - ab[:, 1] * (p - a)[:, 0])
-            better = d < best
-            best = np.where(better, d, best)
-            s_out = np.where(better, self.s[a_idx] + t * np.sqrt(seg2), s_out)
-            n_out = np.where(better, side * d, n_out)
-        return s_out, n_out
+        """Chainage and signed offset (left of downstream positive); beyond the ends, on their extensions."""
+        return project_on_centreline(xy, self.xy, self.s, self.normal, self._tree, extend_ends=True)
 
     def to_xy(self, s, n) -> np.ndarray:
         s, n = np.asarray(s, float), np.asarray(n, float)
