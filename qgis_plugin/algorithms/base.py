@@ -9,7 +9,9 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingAlgorithm,
     QgsProcessingException,
+    QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
+    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterMapLayer,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
@@ -127,6 +129,15 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         if isinstance(param, Number) and param.dataType() == Number.Double:
             self.decimals(param)
         return super().addParameter(param, createOutput)
+
+    def add_layer_output(self, name: str, label: str, layer_type) -> None:
+        """An output layer the user may switch off (made by default)."""
+        self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
+                                                            createByDefault=True))
+
+    def add_number_outputs(self, *named: tuple[str, str]) -> None:
+        for name, label in named:
+            self.addOutput(QgsProcessingOutputNumber(name, label))
 
     @staticmethod
     def advanced(param):

@@ -5,8 +5,6 @@ from __future__ import annotations
 import numpy as np
 from qgis.core import (
     QgsProcessing,
-    QgsProcessingOutputNumber,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -63,17 +61,13 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "SPACING", "Line spacing for the width clusters (m)", QgsProcessingParameterNumber.Double, 20.0,
             minValue=0.01))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "CENTRELINE", "Centreline", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "BANKS", "Banks", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "CLUSTERS", "Width clusters", QgsProcessing.TypeVectorPolygon, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "VERTICES", "Meander vertices", QgsProcessing.TypeVectorPoint, optional=True, createByDefault=True))
-        self.addOutput(QgsProcessingOutputNumber("LENGTH_M", "Reach length (m)"))
-        self.addOutput(QgsProcessingOutputNumber("MEDIAN_WIDTH_M", "Median width (m)"))
-        self.addOutput(QgsProcessingOutputNumber("CLUSTER_COUNT", "Width clusters"))
+        self.add_layer_output("CENTRELINE", "Centreline", QgsProcessing.TypeVectorLine)
+        self.add_layer_output("BANKS", "Banks", QgsProcessing.TypeVectorLine)
+        self.add_layer_output("CLUSTERS", "Width clusters", QgsProcessing.TypeVectorPolygon)
+        self.add_layer_output("VERTICES", "Meander vertices", QgsProcessing.TypeVectorPoint)
+        self.add_number_outputs(("LENGTH_M", "Reach length (m)"),
+                                ("MEDIAN_WIDTH_M", "Median width (m)"),
+                                ("CLUSTER_COUNT", "Width clusters"))
 
     def check(self, parameters, context):
         message = self.check_ends(parameters, context)

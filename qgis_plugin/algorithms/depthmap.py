@@ -4,7 +4,6 @@ from __future__ import annotations
 import os
 
 from qgis.core import (
-    QgsProcessingOutputNumber,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
 )
@@ -46,10 +45,9 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
             "FIT_SOUNDINGS", "Soundings the kernel is fitted on (a subsample; fewer is faster)",
             QgsProcessingParameterNumber.Integer, FIT_SOUNDINGS, minValue=50)))
         self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Depth map (GeoTIFF)"))
-        for name, label in (("HOLDOUT_RMSE_M", "Hold-out RMSE (m)"), ("SOUNDINGS_USED", "Soundings used"),
-                            ("DEPTH_MIN_M", "Shallowest (m)"), ("DEPTH_MAX_M", "Deepest (m)"),
-                            ("WATER_CELLS", "Cells in the water")):
-            self.addOutput(QgsProcessingOutputNumber(name, label))
+        self.add_number_outputs(("HOLDOUT_RMSE_M", "Hold-out RMSE (m)"), ("SOUNDINGS_USED", "Soundings used"),
+                                ("DEPTH_MIN_M", "Shallowest (m)"), ("DEPTH_MAX_M", "Deepest (m)"),
+                                ("WATER_CELLS", "Cells in the water"))
 
     def check(self, parameters, context):
         given = [parameters.get(k) not in (None, "") for k in ("UPSTREAM", "DOWNSTREAM")]

@@ -1,7 +1,7 @@
 """rivercover:importlog: an ArduPilot log (.tlog, .bin) to the vehicle's track and its soundings."""
 from __future__ import annotations
 
-from qgis.core import QgsProcessing, QgsProcessingOutputNumber, QgsProcessingParameterFeatureSink, QgsWkbTypes
+from qgis.core import QgsProcessing, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, WGS84, feature, fields, point, polyline
 from .base import RiverCoverAlgorithm
@@ -26,14 +26,11 @@ class ImportLogAlgorithm(RiverCoverAlgorithm):
 
     def define(self):
         add_log_parameters(self)
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "TRACK", "Track", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "SOUNDINGS", "Soundings", QgsProcessing.TypeVectorPoint, optional=True, createByDefault=True))
-        for name, label in (("TRACK_POINTS", "Track positions"), ("SOUNDING_COUNT", "Soundings"),
-                            ("DURATION_S", "Track duration (s)"), ("DEPTH_MIN_M", "Shallowest sounding (m)"),
-                            ("DEPTH_MAX_M", "Deepest sounding (m)")):
-            self.addOutput(QgsProcessingOutputNumber(name, label))
+        self.add_layer_output("TRACK", "Track", QgsProcessing.TypeVectorLine)
+        self.add_layer_output("SOUNDINGS", "Soundings", QgsProcessing.TypeVectorPoint)
+        self.add_number_outputs(("TRACK_POINTS", "Track positions"), ("SOUNDING_COUNT", "Soundings"),
+                                ("DURATION_S", "Track duration (s)"), ("DEPTH_MIN_M", "Shallowest sounding (m)"),
+                                ("DEPTH_MAX_M", "Deepest sounding (m)"))
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.logs import read_log, track_pieces

@@ -7,11 +7,9 @@ import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputBoolean,
-    QgsProcessingOutputNumber,
     QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
@@ -155,17 +153,15 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             "RTL", "End the mission with RETURN_TO_LAUNCH", False)))
         self.addParameter(QgsProcessingParameterFileDestination(
             "MISSION", "Mission file", ";;".join(MISSION_FILTERS), optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "PASSES", "Survey passes", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "WAYPOINTS", "Mission waypoints", QgsProcessing.TypeVectorPoint, optional=True, createByDefault=True))
-        self.addOutput(QgsProcessingOutputNumber("PATH_LENGTH_M", "Path length (m)"))
-        self.addOutput(QgsProcessingOutputNumber("SURVEY_LENGTH_M", "Survey length (m)"))
-        self.addOutput(QgsProcessingOutputNumber("SURVEY_TIME_S", "Survey time (s)"))
+        self.add_layer_output("PASSES", "Survey passes", QgsProcessing.TypeVectorLine)
+        self.add_layer_output("WAYPOINTS", "Mission waypoints", QgsProcessing.TypeVectorPoint)
+        self.add_number_outputs(("PATH_LENGTH_M", "Path length (m)"),
+                                ("SURVEY_LENGTH_M", "Survey length (m)"),
+                                ("SURVEY_TIME_S", "Survey time (s)"))
         self.addOutput(QgsProcessingOutputBoolean("FEASIBLE", "Every leg can be driven against the current"))
-        self.addOutput(QgsProcessingOutputNumber("COVERAGE", "Coverage of the reach's water (0..1)"))
-        self.addOutput(QgsProcessingOutputNumber("PASS_COUNT", "Survey passes"))
-        self.addOutput(QgsProcessingOutputNumber("WAYPOINT_COUNT", "Mission waypoints"))
+        self.add_number_outputs(("COVERAGE", "Coverage of the reach's water (0..1)"),
+                                ("PASS_COUNT", "Survey passes"),
+                                ("WAYPOINT_COUNT", "Mission waypoints"))
         self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Files written (';'-separated)"))
         self.addOutput(QgsProcessingOutputString("METHOD_NAME", "Method"))
 

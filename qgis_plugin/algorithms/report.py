@@ -3,8 +3,6 @@ from __future__ import annotations
 
 from qgis.core import (
     QgsProcessing,
-    QgsProcessingOutputNumber,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -41,17 +39,13 @@ class ReportAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "HEADING_TOLERANCE", "Largest angle between track and pass for a position to count (degrees)",
             QgsProcessingParameterNumber.Double, 45.0, minValue=1.0, maxValue=180.0))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "PASSES", "Passes with statistics", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "SWATH", "Flown swath", QgsProcessing.TypeVectorPolygon, optional=True, createByDefault=True))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "GAPS", "Coverage gaps", QgsProcessing.TypeVectorPolygon, optional=True, createByDefault=True))
-        for name, label in (("COVERAGE", "Share of the planned swath seen"),
-                            ("WATER_COVERAGE", "Share of the water seen"), ("PASSES_FLOWN", "Passes flown"),
-                            ("PASSES_PLANNED", "Passes planned"), ("CROSS_TRACK_P95_M", "Cross-track error, 95% (m)"),
-                            ("SURVEY_TIME_S", "Time on the passes (s)"), ("GAP_AREA_M2", "Area of the gaps (m²)")):
-            self.addOutput(QgsProcessingOutputNumber(name, label))
+        self.add_layer_output("PASSES", "Passes with statistics", QgsProcessing.TypeVectorLine)
+        self.add_layer_output("SWATH", "Flown swath", QgsProcessing.TypeVectorPolygon)
+        self.add_layer_output("GAPS", "Coverage gaps", QgsProcessing.TypeVectorPolygon)
+        self.add_number_outputs(("COVERAGE", "Share of the planned swath seen"),
+                                ("WATER_COVERAGE", "Share of the water seen"), ("PASSES_FLOWN", "Passes flown"),
+                                ("PASSES_PLANNED", "Passes planned"), ("CROSS_TRACK_P95_M", "Cross-track error, 95% (m)"),
+                                ("SURVEY_TIME_S", "Time on the passes (s)"), ("GAP_AREA_M2", "Area of the gaps (m²)"))
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.logs import read_log

@@ -5,8 +5,6 @@ import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputBoolean,
-    QgsProcessingOutputNumber,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -45,12 +43,10 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "TURN_RATE", "Vehicle turn rate (deg/s; default: the core's)", QgsProcessingParameterNumber.Double,
             optional=True, minValue=0.1, maxValue=360.0))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "LEGS", "Simulated legs", QgsProcessing.TypeVectorLine, optional=True, createByDefault=True))
-        for name, label in (("TIME_S", "Total time (s)"), ("TRAVEL_S", "Travel time (s)"), ("TURN_S", "Turn time (s)"),
-                            ("COVERAGE", "Coverage of the reach"), ("ON_LAND_M", "Metres on land"),
-                            ("LENGTH_M", "Path length (m)")):
-            self.addOutput(QgsProcessingOutputNumber(name, label))
+        self.add_layer_output("LEGS", "Simulated legs", QgsProcessing.TypeVectorLine)
+        self.add_number_outputs(("TIME_S", "Total time (s)"), ("TRAVEL_S", "Travel time (s)"), ("TURN_S", "Turn time (s)"),
+                                ("COVERAGE", "Coverage of the reach"), ("ON_LAND_M", "Metres on land"),
+                                ("LENGTH_M", "Path length (m)"))
         self.addOutput(QgsProcessingOutputBoolean("FEASIBLE", "Every leg can be driven"))
 
     def check(self, parameters, context):

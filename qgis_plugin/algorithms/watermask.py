@@ -1,7 +1,7 @@
 """rivercover:watermask: a water-mask raster to the river as polygons (islands as holes)."""
 from __future__ import annotations
 
-from qgis.core import QgsProcessing, QgsProcessingOutputNumber, QgsProcessingParameterFeatureSink, QgsWkbTypes
+from qgis.core import QgsProcessing, QgsProcessingParameterFeatureSink, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, feature, fields, qgs_geometry, utm_crs
 from .base import RiverCoverAlgorithm
@@ -23,9 +23,9 @@ class WaterMaskAlgorithm(RiverCoverAlgorithm):
     def define(self):
         self.add_water_parameters(with_ends=False)
         self.addParameter(QgsProcessingParameterFeatureSink("OUTPUT", "River water", QgsProcessing.TypeVectorPolygon))
-        self.addOutput(QgsProcessingOutputNumber("AREA_M2", "Water area (m²)"))
-        self.addOutput(QgsProcessingOutputNumber("ISLANDS", "Islands"))
-        self.addOutput(QgsProcessingOutputNumber("EPSG", "EPSG code of the UTM zone"))
+        self.add_number_outputs(("AREA_M2", "Water area (m²)"),
+                                ("ISLANDS", "Islands"),
+                                ("EPSG", "EPSG code of the UTM zone"))
 
     def check(self, parameters, context):
         layer = self.parameterAsLayer(parameters, "WATER", context)
