@@ -169,8 +169,8 @@ def build_channel(
 
 def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=500.0, progress: ProgressFn = None) -> Channel:
     report(progress, 0.0, "snapping the ends to the water")
-    up = snap_to_water(river.water, up_xy, snap_tolerance, "upstream")
-    dn = snap_to_water(river.water, dn_xy, snap_tolerance, "downstream")
+    up = snap_to_water(river.water, up_xy, snap_tolerance, "upstream end")
+    dn = snap_to_water(river.water, dn_xy, snap_tolerance, "downstream end")
     if np.hypot(*(up - dn)) < 1.0:
         raise RiverCoverError("the upstream and downstream ends are the same point; give two ends of the reach")
     body = water_body_holding(river.water, up, dn)
@@ -196,18 +196,17 @@ def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=500.0, 
                    right=right, curvature=curvature, upstream=tuple(up), downstream=tuple(dn))
 
 
-def snap_to_water(water, xy, tolerance: float, name: str) -> np.ndarray:
-    """The point itself when on the water, else the nearest water half a metre in from the bank."""
+def snap_to_water(water, xy, tolerance: float, name: str, fix: str | None = None, step: float = 0.5) -> np.ndarray:
+    """The point itself when on the water, else the nearest water `step` m in from the bank; an error
+    naming the point (`name`) and the `fix` when it is farther than `tolerance` from the water."""
     p = Point(xy)
     if water.covers(p):
         return np.asarray(xy, float)
     d = water.distance(p)
     if d > tolerance:
-        raise RiverCoverError(
-            f"the {name} end is {d:,.0f} m from the water (tolerance {tolerance:,.0f} m); "
-            f"move it onto the river or raise --snap-tolerance"
-        )
-    return step_inside(water, np.asarray(xy, float))
+        fix = fix or "move it onto the river or raise --snap-tolerance"
+        raise RiverCoverError(f"the {name} is on land, {d:,.0f} m from the water (tolerance {tolerance:,.0f} m); {fix}")
+    return step_inside(water, np.asarray(xy, float), step=step)
 
 
 def step_inside(water, xy: np.ndarray, step: float = 0.5) -> np.ndarray:

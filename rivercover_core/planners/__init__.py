@@ -8,9 +8,8 @@ import importlib
 from dataclasses import dataclass, field
 
 import numpy as np
-import shapely
 
-from ..channel import step_inside
+from ..channel import snap_to_water
 from ..errors import RiverCoverError
 from ..passes import PassGeometry
 from ..plan import Plan
@@ -69,17 +68,8 @@ def available_methods() -> list[str]:
 
 
 def snap_launch(channel, start_xy) -> np.ndarray:
-    water = channel.river.water
-    p = shapely.Point(start_xy)
-    if water.covers(p):
-        return np.asarray(start_xy, float)
-    d = water.distance(p)
-    if d > LAUNCH_TOLERANCE:
-        raise RiverCoverError(
-            f"the launch point is on land, {d:,.0f} m from the water; give --start on the river "
-            f"(or within {LAUNCH_TOLERANCE:.0f} m of it)"
-        )
-    return step_inside(channel.river.water, np.asarray(start_xy, float), step=1.0)
+    return snap_to_water(channel.river.water, start_xy, LAUNCH_TOLERANCE, "launch point",
+                         fix=f"give --start on the river (or within {LAUNCH_TOLERANCE:.0f} m of it)", step=1.0)
 
 
 def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance: float = 5.0,
