@@ -69,7 +69,7 @@ def available_methods() -> list[str]:
 
 def snap_launch(channel, start_xy) -> np.ndarray:
     return snap_to_water(channel.river.water, start_xy, LAUNCH_TOLERANCE, "launch point",
-                         fix=f"give --start on the river (or within {LAUNCH_TOLERANCE:.0f} m of it)", step=1.0)
+                         fix="give --start on the river", step=1.0)
 
 
 def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance: float = 5.0,
