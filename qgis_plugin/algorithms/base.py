@@ -135,6 +135,19 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
                                                             createByDefault=True))
 
+    def add_speed_parameters(self) -> None:
+        """SPEED (survey) and, advanced, TRANSIT_SPEED (default: the survey speed), in m/s."""
+        self.addParameter(QgsProcessingParameterNumber(
+            "SPEED", "Vehicle survey speed (m/s)", QgsProcessingParameterNumber.Double, 1.5, minValue=0.01,
+            maxValue=50.0))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "TRANSIT_SPEED", "Transit speed (m/s; default: the survey speed)", QgsProcessingParameterNumber.Double,
+            optional=True, minValue=0.01, maxValue=50.0)))
+
+    def transit_speed(self, parameters, context) -> float | None:
+        value = parameters.get("TRANSIT_SPEED")
+        return None if value in (None, "") else self.parameterAsDouble(parameters, "TRANSIT_SPEED", context)
+
     def add_number_outputs(self, *named: tuple[str, str]) -> None:
         for name, label in named:
             self.addOutput(QgsProcessingOutputNumber(name, label))

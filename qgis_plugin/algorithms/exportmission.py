@@ -32,12 +32,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterFile(
             "INPUT", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
             fileFilter="RiverCover plan (*.geojson *.json)"))
-        self.addParameter(QgsProcessingParameterNumber(
-            "SPEED", "Vehicle survey speed (m/s)", QgsProcessingParameterNumber.Double, 1.5, minValue=0.01,
-            maxValue=50.0))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "TRANSIT_SPEED", "Transit speed (m/s; default: the survey speed)", QgsProcessingParameterNumber.Double,
-            optional=True, minValue=0.01, maxValue=50.0)))
+        self.add_speed_parameters()
         self.addParameter(QgsProcessingParameterNumber(
             "MAX_DEVIATION", "Waypoint thinning: largest cross-track deviation (m; 0 keeps every vertex)",
             QgsProcessingParameterNumber.Double, 1.0, minValue=0.0))
@@ -58,8 +53,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
 
         path = self.parameterAsFile(parameters, "INPUT", context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
-        transit = (self.parameterAsDouble(parameters, "TRANSIT_SPEED", context)
-                   if parameters.get("TRANSIT_SPEED") not in (None, "") else None)
+        transit = self.transit_speed(parameters, context)
         plan = read_plan(path)
         feedback.pushInfo(f"{plan.method} plan: {len(plan.legs)} legs, {plan.length:,.0f} m")
         self.progress(feedback)(0.3, "writing")

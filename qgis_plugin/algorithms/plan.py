@@ -131,12 +131,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             "CLEARANCE", "Clearance from the banks (m)", QgsProcessingParameterNumber.Double, 5.0, minValue=0.0))
         self.addParameter(QgsProcessingParameterEnum(
             "METHOD", "Coverage method", [METHOD_LABELS[m] for m in METHOD_NAMES], False, DEFAULT_METHOD))
-        self.addParameter(QgsProcessingParameterNumber(
-            "SPEED", "Vehicle survey speed (m/s)", QgsProcessingParameterNumber.Double, 1.5, minValue=0.01,
-            maxValue=50.0))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "TRANSIT_SPEED", "Transit speed (m/s; default: the survey speed)", QgsProcessingParameterNumber.Double,
-            optional=True, minValue=0.01, maxValue=50.0)))
+        self.add_speed_parameters()
         self.addParameter(self.advanced(QgsProcessingParameterNumber(
             "CURRENT_SPEED", "Mean current speed for the simulator (m/s; default: the core's model)",
             QgsProcessingParameterNumber.Double, optional=True, minValue=0.0, maxValue=20.0)))
@@ -195,8 +190,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         spacing = self.parameterAsDouble(parameters, "SPACING", context)
         clearance = self.parameterAsDouble(parameters, "CLEARANCE", context)
         speed = self.parameterAsDouble(parameters, "SPEED", context)
-        transit = (self.parameterAsDouble(parameters, "TRANSIT_SPEED", context)
-                   if parameters.get("TRANSIT_SPEED") not in (None, "") else None)
+        transit = self.transit_speed(parameters, context)
         max_dev = self.parameterAsDouble(parameters, "MAX_DEVIATION", context)
         max_items = self.parameterAsInt(parameters, "MAX_ITEMS", context)
         rtl = self.parameterAsBool(parameters, "RTL", context)
