@@ -1,14 +1,16 @@
 """Planned vs flown: how closely the vehicle kept to each survey pass, and what its sonar swath covered.
 
-Every track point is matched to the nearest survey pass it flies: within `max_offset` of it
+Every track point is matched to the nearest leg of the plan it flies (survey passes, and transits so
+that where the plan drives over a pass again the track there is the transit's): within `max_offset` of it
 (default: the spacing), with its foot inside the pass (not beyond its ends), heading along it
 (within `heading_tolerance_deg`, either way, the heading taken over +-`heading_window_s`), and not
 cutting across it (the offset's slope against distance along, fitted over the same window, at most
 tan(`crossing_angle_deg`)), so transits over a pass do not count as flying it; where passes
 overlap (about as near, within a quarter spacing), the one the track follows longest wins, and a visit
 out of the plan's driving order goes to an overlapping pass that fits the order (M-cover's crossings
-of different rounds lie almost on top of each other). Runs of matched points on one pass are visits; a run advancing less than a spacing (or a quarter of the pass)
-along it is dropped. Per pass: signed cross-track error (left of the pass
+of different rounds lie almost on top of each other). Runs of matched points on one pass are
+visits; a run advancing less than a spacing (or a quarter of the pass) along it is dropped. Per
+pass: signed cross-track error (left of the pass
 direction positive; mean, mean |e|, 95th percentile of |e|, RMS), time on the pass, distance made
 good along it, speed over ground along it, and the share of its planned swath that was seen.
 
@@ -126,12 +128,21 @@ def compare_to_plan(
         raise RiverCoverError("the track's times must increase from point to point; sort the track by time")
     max_offset = float(plan.spacing if max_offset is None else max_offset)
     lines = np.array([shapely.LineString(np.asarray(p.coords, float)) for p in passes], dtype=object)
+    # the track is matched to every leg in driving order, transits too, so that where the plan itself
+    # drives over a pass again (L-cover's way back along an odd cluster's middle line) the track
+    # there is the transit's and not a second visit of the pass
+    survey_of = {id(leg): j for j, leg in enumerate(passes)}
+    driven = [leg for leg in plan.legs if id(leg) in survey_of or (len(leg.coords) >= 2 and leg.length > 0)]
+    driven_lines = np.array([lines[survey_of[id(leg)]] if id(leg) in survey_of
+                             else shapely.LineString(np.asarray(leg.coords, float)) for leg in driven], dtype=object)
+    pass_of_leg = np.array([survey_of.get(id(leg), NO_PASS) for leg in driven])
     heading = track_heading(time, xy, heading_window_s)
-    index, along, offset = match_to_passes(lines, time, xy, heading, max_offset, heading_tolerance_deg,
+    index, along, offset = match_to_passes(driven_lines, time, xy, heading, max_offset, heading_tolerance_deg,
                                            heading_window_s, crossing_angle_deg, max_gap_s,
                                            tie_band=plan.spacing / 4.0)
     index = drop_short_runs(index, along, time, max_gap_s,
-                            min_advance=np.minimum(plan.spacing, 0.25 * shapely.length(lines)))
+                            min_advance=np.minimum(plan.spacing, 0.25 * shapely.length(driven_lines)))
+    index = np.where(index >= 0, pass_of_leg[np.clip(index, 0, None)], NO_PASS)
     ids = np.array([p.pass_id if p.pass_id is not None else i for i, p in enumerate(passes)])
     if not (index >= 0).any():
         raise RiverCoverError(

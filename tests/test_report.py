@@ -214,3 +214,23 @@ def test_a_pass_flown_again_after_the_survey_is_its_second_visit(m_cover_run):
     visits = {p.pass_id: p.visits for p in rep.passes}
     assert visits.pop(again.pass_id) == 2
     assert set(visits.values()) == {1}
+
+
+def test_the_plans_own_way_back_over_a_pass_is_not_a_second_visit():
+    """L-cover leaves an odd cluster at its upstream end and comes back down its middle as a transit,
+    right over the middle pass: the track there belongs to the transit."""
+    from rivercover_core.channel import build_channel
+    from rivercover_core.planners import make_plan
+    from rivercover_core.synth import SynthParams, make_synth
+
+    synth = make_synth(SynthParams(seed=2, length=2000.0, width=100.0, width_variation=0.0))
+    channel = build_channel(synth.river, synth.upstream, synth.downstream)
+    plan = make_plan(channel, "lcover", 20.0, start_lonlat=synth.downstream)
+    assert [c["k"] for c in plan.info["clusters"]] == [5]
+    way_back = max((leg for leg in plan.legs if leg.kind == "transit"), key=lambda leg: leg.length)
+    middle = plan.passes[2]
+    on_it = shapely.intersection(way_back.line, middle.line.buffer(2.0)).length / way_back.length
+    assert on_it > 0.9  # the same line, driven again
+    rep = report.compare_to_plan(plan, *drive(plan.path, seed=3))
+    assert [p.visits for p in rep.passes] == [1] * 5
+    assert min(p.completion for p in rep.passes) > 0.98
