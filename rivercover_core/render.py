@@ -10,7 +10,8 @@ WATER, REACH, LAND = "#d7e9f7", "#a9cbe8", "#f4f1ea"
 DIRECTION_COLOURS = {"up": "#d62728", "down": "#1f77b4", None: "#2ca02c"}
 
 
-def _figure(geom, size=9.0):
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display needed)."""
     import warnings
 
     import matplotlib
@@ -19,7 +20,11 @@ def _figure(geom, size=9.0):
     with warnings.catch_warnings():  # Debian's mpl_toolkits beside pip's matplotlib: no 3D needed here
         warnings.simplefilter("ignore", UserWarning)
         import matplotlib.pyplot as plt
+    return plt
 
+
+def _figure(geom, size=9.0):
+    plt = pyplot()
     x0, y0, x1, y1 = geom.bounds
     aspect = (y1 - y0) / max(x1 - x0, 1e-9)
     w = size if aspect <= 1 else size / aspect

@@ -479,11 +479,11 @@ def write_report_geojson(report: FlownReport, path: str) -> None:
 
 def write_report_png(report: FlownReport, path: str, water: shapely.Geometry | None = None) -> None:
     """Plan (dashed), track coloured by pass (grey off the passes) and gaps (red), in plan metres."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
+
+    from .render import pyplot
+
+    plt = pyplot()
 
     plan = report.plan
     x0, y0, x1, y1 = shapely.union_all([report.flown_swath, report.target]).bounds
