@@ -177,6 +177,8 @@ def cmd_depth(args) -> int:
     from .river import load_river
 
     _check_ext(args.output, (".tif", ".tiff"), "-o")
+    if args.png:
+        _check_ext(args.png, (".png",), "--png")
     if (args.upstream is None) != (args.downstream is None):
         raise RiverCoverError("give both --upstream and --downstream (the channel's ends), or neither")
     say = _say(args, "depth")
@@ -193,7 +195,12 @@ def cmd_depth(args) -> int:
     dmap = depth_map_from_soundings(soundings, river, to_sn=to_sn, resolution=args.resolution,
                                     holdout=args.holdout, seed=args.seed, progress=_progress(say))
     write_depth_geotiff(dmap, args.output)
-    print_json({**dmap.summary(), "notes": list(notes), "output": args.output})
+    if args.png:
+        from .logs import track_xy
+        from .render import plot_depth_map
+
+        plot_depth_map(dmap, args.png, soundings_xy=track_xy(soundings, dmap.epsg))
+    print_json({**dmap.summary(), "notes": list(notes), "output": args.output, "png": args.png})
     return 0
 
 
@@ -233,6 +240,7 @@ def register(sub) -> None:
     add_log_args(p, csv=True)
     p.add_argument("--water", required=True, metavar="WATER", help="water mask GeoTIFF or river polygon file")
     p.add_argument("-o", "--output", required=True, metavar="DEPTH.tif", help="GeoTIFF to write (2 bands, float32)")
+    p.add_argument("--png", metavar="DEPTH.png", help="also draw the mean depth and its standard deviation to this PNG")
     p.add_argument("--upstream", type=parse_lonlat, metavar="LON,LAT", help="upstream end of the reach (WGS84)")
     p.add_argument("--downstream", type=parse_lonlat, metavar="LON,LAT", help="downstream end of the reach (WGS84)")
     p.add_argument("--snap-tolerance", type=float, default=500.0, metavar="M",

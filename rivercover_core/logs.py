@@ -425,6 +425,7 @@ def read_dataflash(path: str, options: LogOptions = LogOptions()) -> SurveyLog:
     from pymavlink import DFReader
 
     noise = io.StringIO()
+    reader = None
     try:
         with contextlib.redirect_stderr(noise), contextlib.redirect_stdout(noise):
             reader = DFReader.DFReader_binary(path, zero_time_base=False)
@@ -437,6 +438,9 @@ def read_dataflash(path: str, options: LogOptions = LogOptions()) -> SurveyLog:
                 messages[m.get_type()].append(m)
     except Exception as exc:
         raise RiverCoverError(f"cannot read DataFlash log {path!r} ({exc}); the file is corrupt or not a .bin log") from None
+    finally:
+        if reader is not None:
+            reader.close()  # DFReader keeps the file open (it maps it) until told
     bad_headers = noise.getvalue().count("bad header")
     notes = [f"skipped {bad_headers} bytes of corrupt data in the log"] if bad_headers else []
     if not reader.formats or len(reader.formats) <= 1:

@@ -108,3 +108,30 @@ def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -
     ax.set_ylim(box[1] - pad, box[3] + pad)
     ax.set_title(title or f"{plan.method}: {plan.length / 1000:.2f} km, {len(plan.passes)} survey legs")
     _save(fig, path)
+
+
+def plot_depth_map(dmap, path: str, soundings_xy=None) -> None:
+    """Mean depth and its standard deviation side by side (stacked for a wide reach), map metres."""
+    plt = pyplot()
+    rows, cols = dmap.mean.shape
+    t = dmap.transform
+    extent = (t.c, t.c + t.a * cols, t.f + t.e * rows, t.f)
+    wide = cols >= rows
+    panel = float(np.clip(9.0 * (rows / cols if wide else cols / rows), 2.0, 6.0))  # the short side, inches
+    size = (11.0, 2 * panel + 1.2) if wide else (2 * panel + 2.5, 9.0)
+    fig, axes = plt.subplots(2 if wide else 1, 1 if wide else 2, figsize=size)
+    for ax, band, cmap, label in ((axes[0], dmap.mean, "viridis_r", "mean depth (m)"),
+                                  (axes[1], dmap.std, "magma", "standard deviation (m)")):
+        ax.set_facecolor(LAND)
+        image = ax.imshow(np.ma.masked_invalid(band), extent=extent, cmap=cmap, interpolation="nearest")
+        fig.colorbar(image, ax=ax, label=label, shrink=0.8)
+        if soundings_xy is not None and len(soundings_xy) and band is dmap.std:
+            step = max(1, len(soundings_xy) // 20000)
+            ax.plot(*np.asarray(soundings_xy)[::step].T, ",", color="#ffffff", alpha=0.4)
+        ax.set_aspect("equal")
+        ax.ticklabel_format(useOffset=False, style="plain")
+        ax.set_xlabel(f"easting (m, EPSG:{dmap.epsg})")
+        ax.set_ylabel("northing (m)")
+    rmse = f", hold-out RMSE {dmap.holdout_rmse:.3f} m" if np.isfinite(dmap.holdout_rmse) else ""
+    fig.suptitle(f"depth map: {dmap.soundings_used:,} soundings, {dmap.resolution:g} m cells{rmse}")
+    _save(fig, path)

@@ -189,15 +189,24 @@ def test_depth_cli_with_the_channel_frame(survey, capsys):
     to_ll = Transformer.from_crs(EPSG, 4326, always_xy=True)
     up = "%.7f,%.7f" % to_ll.transform(*reach.xy[0])
     down = "%.7f,%.7f" % to_ll.transform(*reach.xy[-1])
-    out = folder / "cli_depth.tif"
+    out, png = folder / "cli_depth.tif", folder / "cli_depth.png"
     code = main(["depth", tlog, "--water", water, "-o", str(out), "--draft", str(run.draft),
-                 "--upstream", up, "--downstream", down, "--resolution", "3", "-q"])
+                 "--upstream", up, "--downstream", down, "--resolution", "3", "--png", str(png), "-q"])
     assert code == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["frame"] == "channel" and summary["soundings_used"] == len(soundings)
     assert summary["holdout_rmse_m"] < 1.5 * DEPTH_SIGMA
     with rasterio.open(out) as ds:
         assert ds.count == 2 and ds.res == (3.0, 3.0) and ds.crs.to_epsg() == EPSG
+    assert summary["png"] == str(png) and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    from PIL import Image
+
+    with Image.open(png) as picture:  # two map panels of a reach wider than tall: a wide picture
+        assert picture.width > picture.height > 300
+    # a picture that is not a PNG: exit 2 before anything is written
+    bad = folder / "depth_again.tif"
+    assert main(["depth", tlog, "--water", water, "-o", str(bad), "--png", str(folder / "depth.jpg"), "-q"]) == 2
+    assert "--png" in capsys.readouterr().err and not bad.exists()
 
 
 def test_depth_cli_from_a_sounding_csv(survey, tmp_path, capsys):
