@@ -56,6 +56,7 @@ from ..errors import RiverCoverError
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ..progress import report
+from ..river import polygons_of
 from ..segments import LEFT_INNER, RIGHT_INNER, meander_segments, passes_needed, width_clusters
 from ..simulate import STEP, Ragged, dedupe, travel, turn_times
 from ..vehicle import vehicle_from_options
@@ -94,13 +95,38 @@ def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
         return cuts[(cuts >= 0) & (cuts <= channel.length)]
     keys = np.unique(np.r_[[c.s0 for c in clusters], [b.s0 for b in bends], channel.length])
     step = float(options.get("piece_length") or PIECE_WIDTHS * channel.median_width)
+    margin = ZONE_WIDTHS * channel.median_width
+    islands = island_spans(channel, margin)
     cuts = [keys[0]]
     for a, b in zip(keys[:-1], keys[1:]):
         n = max(1, int(np.ceil((b - a) / step - 1e-9)))
-        cuts.extend(a + (b - a) * np.arange(1, n + 1) / n)
+        between = off_islands(a + (b - a) * np.arange(1, n) / n, islands, a + margin, b - margin)
+        cuts.extend([*between, b])
     cuts = np.asarray(cuts)
     cuts[-1] = channel.length
     return cuts[np.r_[True, np.diff(cuts) > 1e-6]]
+
+
+def island_spans(channel, margin: float) -> np.ndarray:
+    """(I, 2) chainage spans of the islands inside the reach's water, widened by margin each way."""
+    rings = [np.asarray(ring.coords) for poly in polygons_of(channel.water) for ring in poly.interiors]
+    if not rings:
+        return np.empty((0, 2))
+    spans = np.array([[s.min(), s.max()] for s in (channel.to_sn(r)[0] for r in rings)])
+    return spans + [-margin, margin]
+
+
+def off_islands(cuts: np.ndarray, islands: np.ndarray, lo: float, hi: float) -> list[float]:
+    """The cuts moved off the islands' spans to the nearer end (a turn or a crossing at an island
+    would lose the lanes it breaks), kept where they stay within [lo, hi]; duplicates merged."""
+    out = []
+    for c in np.asarray(cuts, float):
+        for a, b in islands:
+            if a < c < b:
+                c = a if c - a < b - c else b
+        if lo <= c <= hi and (not out or c - out[-1] > 1e-6):
+            out.append(float(c))
+    return sorted(set(out))
 
 
 def pass_counts(channel, spacing: float, cluster, bend, forced=None) -> tuple[int, ...]:
