@@ -11,11 +11,14 @@ import shapely
 from scipy import ndimage
 
 from .errors import RiverCoverError
+from .river import polygons_of
 
 LEFT_INNER, RIGHT_INNER, STRAIGHT = 1, -1, 0
 # A cluster or segment gets the fewest passes whose strips span this share of its water; the plan's
 # swath (with its turns and crossings) then covers 97% or more of the reach.
 COVERAGE_TARGET = 0.96
+# turns and crossings stay this far (in median widths) off mid-channel islands: optimal's end zone
+ISLAND_MARGIN_WIDTHS = 0.25
 
 
 @dataclass(frozen=True)
@@ -203,6 +206,48 @@ def meander_segments(channel, min_length: float | None = None, vertices: list[Ba
             else:
                 merged.append(r)
         runs = merged
+    runs = bends_off_islands(channel, runs)
     w = channel.width
     return [Span(s0=float(s[a]), s1=float(s[b]) if b < len(s) else float(s[-1]), k=0, index=n, side=sd,
                  width=float(np.mean(w[a:b]))) for n, (a, b, sd) in enumerate(runs)]
+
+
+def bends_off_islands(channel, runs: list[list[int]]) -> list[list[int]]:
+    """Runs [start, stop, side] of stations whose shared ends are moved off mid-channel islands: a
+    crossing or a turn at an island would lose the lanes the island breaks there."""
+    margin = ISLAND_MARGIN_WIDTHS * channel.median_width
+    islands = island_spans(channel, margin)
+    if len(runs) < 2 or not len(islands):
+        return runs
+    s = channel.s
+    runs = [list(r) for r in runs]
+    for n in range(1, len(runs)):
+        lo = s[runs[n - 1][0]] + margin
+        hi = s[min(runs[n][1], len(s) - 1)] - margin
+        moved = off_islands([s[runs[n][0]]], islands, lo, hi)
+        if moved:
+            k = int(np.clip(np.searchsorted(s, moved[0]), runs[n - 1][0] + 1, runs[n][1] - 1))
+            runs[n - 1][1] = runs[n][0] = k
+    return runs
+
+
+def island_spans(channel, margin: float) -> np.ndarray:
+    """(I, 2) chainage spans of the islands inside the reach's water, widened by margin each way."""
+    rings = [np.asarray(ring.coords) for poly in polygons_of(channel.water) for ring in poly.interiors]
+    if not rings:
+        return np.empty((0, 2))
+    spans = np.array([[s.min(), s.max()] for s in (channel.to_sn(r)[0] for r in rings)])
+    return spans + [-margin, margin]
+
+
+def off_islands(cuts: np.ndarray, islands: np.ndarray, lo: float, hi: float) -> list[float]:
+    """The cuts moved off the islands' spans to the nearer end (a turn or a crossing at an island
+    would lose the lanes it breaks), kept where they stay within [lo, hi]; duplicates merged."""
+    out = []
+    for c in np.asarray(cuts, float):
+        for a, b in islands:
+            if a < c < b:
+                c = a if c - a < b - c else b
+        if lo <= c <= hi and (not out or c - out[-1] > 1e-6):
+            out.append(float(c))
+    return sorted(set(out))

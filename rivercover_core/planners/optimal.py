@@ -56,8 +56,8 @@ from ..errors import RiverCoverError
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ..progress import report
-from ..river import polygons_of
-from ..segments import LEFT_INNER, RIGHT_INNER, meander_segments, passes_needed, width_clusters
+from ..segments import (LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands, passes_needed,
+                        width_clusters)
 from ..simulate import STEP, Ragged, dedupe, travel, turn_times
 from ..vehicle import vehicle_from_options
 from .mcover import even
@@ -105,28 +105,6 @@ def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
     cuts = np.asarray(cuts)
     cuts[-1] = channel.length
     return cuts[np.r_[True, np.diff(cuts) > 1e-6]]
-
-
-def island_spans(channel, margin: float) -> np.ndarray:
-    """(I, 2) chainage spans of the islands inside the reach's water, widened by margin each way."""
-    rings = [np.asarray(ring.coords) for poly in polygons_of(channel.water) for ring in poly.interiors]
-    if not rings:
-        return np.empty((0, 2))
-    spans = np.array([[s.min(), s.max()] for s in (channel.to_sn(r)[0] for r in rings)])
-    return spans + [-margin, margin]
-
-
-def off_islands(cuts: np.ndarray, islands: np.ndarray, lo: float, hi: float) -> list[float]:
-    """The cuts moved off the islands' spans to the nearer end (a turn or a crossing at an island
-    would lose the lanes it breaks), kept where they stay within [lo, hi]; duplicates merged."""
-    out = []
-    for c in np.asarray(cuts, float):
-        for a, b in islands:
-            if a < c < b:
-                c = a if c - a < b - c else b
-        if lo <= c <= hi and (not out or c - out[-1] > 1e-6):
-            out.append(float(c))
-    return sorted(set(out))
 
 
 def pass_counts(channel, spacing: float, cluster, bend, forced=None) -> tuple[int, ...]:
