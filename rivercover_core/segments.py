@@ -241,13 +241,14 @@ def island_spans(channel, margin: float) -> np.ndarray:
 
 
 def off_islands(cuts: np.ndarray, islands: np.ndarray, lo: float, hi: float) -> list[float]:
-    """The cuts moved off the islands' spans to the nearer end (a turn or a crossing at an island
-    would lose the lanes it breaks), kept where they stay within [lo, hi]; duplicates merged."""
-    out = []
+    """The cuts, those on an island's span moved to its nearer end (a turn or a crossing at an island
+    would lose the lanes it breaks) and dropped when that leaves [lo, hi]; duplicates merged."""
+    out = set()
     for c in np.asarray(cuts, float):
+        moved = c
         for a, b in islands:
-            if a < c < b:
-                c = a if c - a < b - c else b
-        if lo <= c <= hi and (not out or c - out[-1] > 1e-6):
-            out.append(float(c))
-    return sorted(set(out))
+            if a < moved < b:
+                moved = a if moved - a < b - moved else b
+        if moved == c or lo <= moved <= hi:
+            out.add(float(moved))
+    return sorted(out)
