@@ -53,16 +53,6 @@ class Router:
             return self.grid_path(a, b)
         return self.along(a, b)
 
-    def bridge(self, a, b) -> np.ndarray:
-        """From the end of one piece of a lane to the start of the next: along the lane, each point
-        moved across to the nearest open water where it is blocked. A lane broken by an island so
-        follows the island's shore on the side nearer the lane at each section (often both sides in
-        turn), over the water its swath was to cover, where the shortest way would leave that water."""
-        a, b = np.asarray(a, float), np.asarray(b, float)
-        if np.hypot(*(b - a)) < 1e-6 or self.zone.covers(shapely.LineString([a, b])):
-            return np.array([a, b])
-        return self.along(a, b)
-
     def along(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         (sa, sb), (fa, fb) = self.fraction(np.array([a, b]))
         s = self.geometry.stations_between(float(sa), float(sb))
@@ -202,17 +192,6 @@ class RouteBuilder:
         self.surveyed += leg.length
         if self.expected_survey > 0:  # also where a cancel (QGIS) is noticed
             report(self.progress, min(0.99, self.surveyed / self.expected_survey), "laying survey lines")
-
-    def survey_lane(self, pieces, **labels) -> None:
-        """The pieces of one lane in driving order, the gaps between them bridged along the lane."""
-        for i, piece in enumerate(pieces):
-            piece = np.asarray(piece, float)
-            if len(piece) < 2:
-                continue
-            if i > 0 and np.hypot(*(piece[0] - self.position)) >= 0.01:
-                self.legs.append(Leg(kind=TRANSIT, coords=self.router.bridge(self.position, piece[0])))
-                self.position = piece[0]
-            self.survey(piece, **labels)
 
     def transit(self, coords) -> None:
         """Drive along a given line without surveying, kept on the water."""

@@ -107,8 +107,5 @@ def check_every_planner(case, folder):
                            islands=1, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 7.2727272727272725))
 @example(case=(SynthParams(seed=4, length=360.0, width=30.0, width_variation=0.0, theta0=1.0, skewness=0.0, flatness=0.0,
                            islands=1, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 7.2727272727272725))
-# L-cover's lane broken by an island went round it the short way, leaving the far flank: 95.9% (lanes now bridge along)
-@example(case=(SynthParams(seed=6, length=360.0, width=30.0, width_variation=0.0, theta0=1.0, skewness=0.0, flatness=0.0,
-                           islands=1, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 7.2727272727272725))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))

@@ -34,15 +34,16 @@ def plan(request):
         for n, j in enumerate(now):
             up = n % 2 == 0
             s0, s1 = (c.s1, c.s0) if up else (c.s0, c.s1)
-            b.survey_lane(g.survey_line(s0, s1, strip_fraction(j, c.k)), pass_id=pid, cluster=c.index,
-                          direction=UP if up else DOWN)
+            for piece in g.survey_line(s0, s1, strip_fraction(j, c.k)):
+                b.survey(piece, pass_id=pid, cluster=c.index, direction=UP if up else DOWN)
             pid += 1
         saved.append((c, None if c.k % 2 else order[-1]))
     for c, j in reversed(saved):  # upstream cluster first, on the way down
         if j is None:
             b.transit(g.line(c.s0, c.s1, 0.5))  # along the middle, where the current is fastest
             continue
-        b.survey_lane(g.survey_line(c.s0, c.s1, strip_fraction(j, c.k)), pass_id=pid, cluster=c.index, direction=DOWN)
+        for piece in g.survey_line(c.s0, c.s1, strip_fraction(j, c.k)):
+            b.survey(piece, pass_id=pid, cluster=c.index, direction=DOWN)
         pid += 1
     b.home()
     return request.plan("lcover", b, closed=True,

@@ -70,9 +70,10 @@ def meander_tour(request, spans: list[Span], method: str, clusters=None):
         lane = lane_list[min(r, len(lane_list) - 1)]
         top, bottom = cut(i)
         s0, s1 = (bottom, top) if up else (top, bottom)
-        b.survey_lane(g.survey_line(s0, s1, fraction(sp, lane)), pass_id=pid, cluster=sp.index,
-                      direction=UP if up else DOWN,
-                      bend="inner" if up and sp.side != STRAIGHT else ("outer" if sp.side != STRAIGHT else None))
+        pieces = g.survey_line(s0, s1, fraction(sp, lane))
+        for piece in pieces:
+            b.survey(piece, pass_id=pid, cluster=sp.index, direction=UP if up else DOWN,
+                     bend="inner" if up and sp.side != STRAIGHT else ("outer" if sp.side != STRAIGHT else None))
         pid += 1
         return lane
 

@@ -304,13 +304,13 @@ class Geometry:
         for part in self.survey_line(piece, a, b, f):
             part = np.asarray(part, float).copy()
             if np.hypot(*(part[0] - position)) >= 0.01:
-                legs.append((TRANSIT, self.router.bridge(position, part[0])))
+                legs.append((TRANSIT, self.router.connect(position, part[0])))
             else:
                 part[0] = position
             legs.append((SURVEY, part))
             position = part[-1]
         if np.hypot(*(end - position)) >= 0.01 or not legs:
-            legs.append((TRANSIT, self.router.bridge(position, end)))
+            legs.append((TRANSIT, self.router.connect(position, end)))
         else:
             kind, coords = legs[-1]
             coords[-1] = end
