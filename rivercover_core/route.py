@@ -16,6 +16,7 @@ from .progress import ProgressFn, report
 from .passes import PassGeometry
 
 CANDIDATE_FRACTIONS = np.linspace(0.02, 0.98, 49)
+MAX_GRID_CELLS = 400_000  # a detour grid larger than this is tried smaller first
 
 
 class Router:
@@ -92,15 +93,27 @@ class Router:
         return np.asarray(out)
 
     def grid_path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Shortest 8-connected path from a to b over a raster of the water around them."""
+        """Shortest 8-connected path from a to b over a raster of the water around them (two widths
+        beyond them each way; on a river so wide that this grid is huge, a closer look first)."""
+        w = self.channel.median_width
+        res = float(np.clip(min(w / 40.0, max(self.geometry.clearance, 1.0)), 0.5, 10.0))
+        hop = float(np.hypot(*(b - a)))
+        pad = max(2.0 * w, 0.5 * hop)
+        pads = [pad]
+        if ((hop + 2 * pad) / res) ** 2 > MAX_GRID_CELLS:
+            pads.insert(0, max(0.5 * hop, 50.0 * res))
+        for pad in pads:
+            path = self._grid_path(a, b, res, pad)
+            if path is not None:
+                return path
+        return np.array([a, b])
+
+    def _grid_path(self, a: np.ndarray, b: np.ndarray, res: float, pad: float) -> np.ndarray | None:
         from rasterio.features import rasterize
         from rasterio.transform import from_origin
         from scipy.sparse import coo_matrix
         from scipy.sparse.csgraph import dijkstra
 
-        w = self.channel.median_width
-        res = float(np.clip(min(w / 40.0, max(self.geometry.clearance, 1.0)), 0.5, 10.0))
-        pad = max(2.0 * w, 0.5 * float(np.hypot(*(b - a))))
         x0, y0 = np.minimum(a, b) - pad
         x1, y1 = np.maximum(a, b) + pad
         cols, rows = int(np.ceil((x1 - x0) / res)), int(np.ceil((y1 - y0) / res))
@@ -136,7 +149,7 @@ class Router:
             while chain[-1] != ia:
                 chain.append(int(pred[chain[-1]]))
             return self.thin(np.vstack([a, centres[chain[::-1]], b]))
-        return np.array([a, b])
+        return None
 
     def onto_open_water(self, xy: np.ndarray) -> np.ndarray:
         """Points moved across their sections to the nearest open water where they are not on it."""
