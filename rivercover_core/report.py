@@ -274,8 +274,7 @@ def in_plan_order(index, choice, pi, li, stretch, e, time, max_gap_s: float) -> 
     has_after = pos < len(chain)
     high[has_after] = passes[chain[np.minimum(pos[has_after], len(chain) - 1)]]
     run_of = np.full(len(index), -1)
-    for j, r in enumerate(runs):
-        run_of[r] = j
+    run_of[np.concatenate(runs)] = np.repeat(np.arange(len(runs)), [len(r) for r in runs])
     out_run = run_of[pi]
     moved = (out_run >= 0) & ~kept[np.maximum(out_run, 0)]
     fits = moved & (li >= low[np.maximum(out_run, 0)]) & (li <= high[np.maximum(out_run, 0)])
