@@ -17,7 +17,7 @@ LEFT_INNER, RIGHT_INNER, STRAIGHT = 1, -1, 0
 # A cluster or segment gets the fewest passes whose strips span this share of its water; the plan's
 # swath (with its turns and crossings) then covers 97% or more of the reach.
 COVERAGE_TARGET = 0.96
-# turns and crossings stay this far (in median widths) off mid-channel islands: optimal's end zone
+# turns and crossings stay this far (in median widths) off mid-channel islands (optimal's end zone)
 ISLAND_MARGIN_WIDTHS = 0.25
 
 

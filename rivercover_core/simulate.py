@@ -24,11 +24,17 @@ DUPLICATE = 1e-6  # m, consecutive points closer than this are one point
 
 def ground_speed(current: np.ndarray, tangent: np.ndarray, speed: float) -> tuple[np.ndarray, np.ndarray]:
     """Ground speed along unit tangents (N, 2) holding the track in `current` (N, 2); and where it is possible."""
+    g, ok, _ = _ground_speed_and_along(current, tangent, speed)
+    return g, ok
+
+
+def _ground_speed_and_along(current, tangent, speed):
+    """ground_speed, and the current's component along the track (m/s)."""
     along = np.einsum("ij,ij->i", current, tangent)
     cross = current[:, 0] * tangent[:, 1] - current[:, 1] * tangent[:, 0]
     room = speed * speed - cross * cross
     g = along + np.sqrt(np.maximum(room, 0.0))
-    return g, (room >= 0.0) & (g > 0.0)
+    return g, (room >= 0.0) & (g > 0.0), along
 
 
 def dedupe(points: np.ndarray, tol: float = DUPLICATE) -> np.ndarray:
@@ -127,7 +133,7 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     mid = a[sub_owner] + seg[sub_owner] * frac[:, None]
     tangent = seg / np.maximum(length, 1e-300)[:, None]
     c = current.velocity(mid) if len(mid) else np.empty((0, 2))
-    g, ok = ground_speed(c, tangent[sub_owner], speed)
+    g, ok, along_track = _ground_speed_and_along(c, tangent[sub_owner], speed)
     piece = (length / n_sub)[sub_owner]
     dt = np.where(ok, piece / np.where(ok, g, 1.0), np.inf)
     leg = owner[sub_owner]
@@ -138,7 +144,7 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     if (~ok).any():
         np.maximum.at(worst, leg[~ok], np.hypot(*c[~ok].T))
     total = np.bincount(owner, weights=length, minlength=k)
-    pushed = np.bincount(leg, weights=np.einsum("ij,ij->i", c, tangent[sub_owner]) * piece, minlength=k)
+    pushed = np.bincount(leg, weights=along_track * piece, minlength=k)
     along = np.divide(pushed, total, out=np.zeros(k), where=total > 0)
     return Travel(time=time, length=total, blocked=blocked, worst_current=worst, along_current=along)
 

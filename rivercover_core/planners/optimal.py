@@ -56,8 +56,8 @@ from ..errors import RiverCoverError
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ..progress import report
-from ..segments import (LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands, passes_needed,
-                        width_clusters)
+from ..segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands,
+                        passes_needed, width_clusters)
 from ..simulate import STEP, Ragged, dedupe, travel, turn_times
 from ..vehicle import vehicle_from_options
 from .mcover import even
@@ -95,7 +95,7 @@ def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
         return cuts[(cuts >= 0) & (cuts <= channel.length)]
     keys = np.unique(np.r_[[c.s0 for c in clusters], [b.s0 for b in bends], channel.length])
     step = float(options.get("piece_length") or PIECE_WIDTHS * channel.median_width)
-    margin = ZONE_WIDTHS * channel.median_width
+    margin = ISLAND_MARGIN_WIDTHS * channel.median_width
     islands = island_spans(channel, margin)
     cuts = [keys[0]]
     for a, b in zip(keys[:-1], keys[1:]):
