@@ -26,7 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "tests"))
 
-from rivercover_core import bathymetry as bm  # noqa: E402
+from rivercover_core.survey import bathymetry as bm
 from simulated_survey import SyntheticReach, make_reach  # noqa: E402
 
 

@@ -27,11 +27,11 @@ def peak_mb() -> float:
 
 def run_case(name: str, method: str) -> dict:
     sys.path.insert(0, ROOT)
-    from rivercover_core.channel import build_channel
+    from rivercover_core.model.channel import build_channel
     from rivercover_core.mission import write_output
-    from rivercover_core.planners import make_plan
-    from rivercover_core.river import load_river
-    from rivercover_core.segments import meander_segments, width_clusters
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.model.segments import meander_segments, width_clusters
 
     case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
     out, t_all = {}, time.perf_counter()

@@ -20,8 +20,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
 from paper_table import RIVERS, channel_of, markdown  # noqa: E402
-from rivercover_core.planners import make_plan  # noqa: E402
-from rivercover_core.report import compare_to_plan  # noqa: E402
+from rivercover_core.coverage.planners import make_plan  # noqa: E402
+from rivercover_core.survey.report import compare_to_plan  # noqa: E402
 
 REACH = "jurua_2017_30km"
 SPEED, GPS_SIGMA = 1.5, 0.8  # m/s along the path, m of GPS noise per axis

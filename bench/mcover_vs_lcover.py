@@ -29,12 +29,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
 from paper_table import REFERENCE, RIVERS, VEHICLE_SPEED, channel_of, markdown  # noqa: E402
-from rivercover_core.channel import build_channel  # noqa: E402
-from rivercover_core.currents import GeometricCurrent  # noqa: E402
-from rivercover_core.planners import make_plan  # noqa: E402
-from rivercover_core.simulate import summary  # noqa: E402
-from rivercover_core.synth import SynthParams, make_synth  # noqa: E402
-from rivercover_core.vehicle import Vehicle  # noqa: E402
+from rivercover_core.model.channel import build_channel  # noqa: E402
+from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
+from rivercover_core.coverage.planners import make_plan  # noqa: E402
+from rivercover_core.objectives.simulate import summary  # noqa: E402
+from rivercover_core.geo.synth import SynthParams, make_synth  # noqa: E402
+from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 
 METHODS = ["lcover", "mcover", "lmcover", "optimal"]
 

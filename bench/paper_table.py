@@ -21,12 +21,12 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
-from rivercover_core.channel import build_channel  # noqa: E402
-from rivercover_core.currents import GeometricCurrent  # noqa: E402
-from rivercover_core.planners import available_methods, make_plan  # noqa: E402
-from rivercover_core.river import load_river  # noqa: E402
-from rivercover_core.simulate import hms, summary  # noqa: E402
-from rivercover_core.vehicle import Vehicle  # noqa: E402
+from rivercover_core.model.channel import build_channel  # noqa: E402
+from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
+from rivercover_core.coverage.planners import available_methods, make_plan  # noqa: E402
+from rivercover_core.geo.river import load_river  # noqa: E402
+from rivercover_core.objectives.simulate import hms, summary  # noqa: E402
+from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))
 REFERENCE = dict(mean_speed=0.5, depth=3.0, friction=0.006, gamma=2.5)

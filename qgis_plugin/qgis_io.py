@@ -87,7 +87,7 @@ def raster_band(layer, band: int = 1, feedback=None):
 def river_from_raster(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None):
     """The core's River of a water-mask raster layer (any non-zero value is water unless water_values)."""
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.river import project_to_utm, water_from_array
+    from rivercover_core.geo.river import project_to_utm, water_from_array
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"raster {layer.name()!r} has no CRS; assign one (Layer Properties > Source) first")
@@ -116,7 +116,7 @@ def river_from_polygons(layer, feedback=None, epsg=None):
     from shapely.validation import make_valid
 
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.river import polygons_of, project_to_utm
+    from rivercover_core.geo.river import polygons_of, project_to_utm
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"layer {layer.name()!r} has no CRS; assign one first")

@@ -37,14 +37,14 @@ def reach_cases() -> list[str]:
 
 @lru_cache(maxsize=None)
 def river_of(name: str):
-    from rivercover_core.river import load_river
+    from rivercover_core.geo.river import load_river
 
     return load_river(shared_file(cases()[name]["file"]))
 
 
 @lru_cache(maxsize=None)
 def channel_of(name: str):
-    from rivercover_core.channel import build_channel
+    from rivercover_core.model.channel import build_channel
 
     c = cases()[name]
     return build_channel(river_of(name), c["upstream"], c["downstream"])
@@ -52,7 +52,7 @@ def channel_of(name: str):
 
 @lru_cache(maxsize=None)
 def plan_of(name: str, method: str):
-    from rivercover_core.planners import make_plan
+    from rivercover_core.coverage.planners import make_plan
 
     c = cases()[name]
     return make_plan(channel_of(name), method, c["spacing_m"], start_lonlat=c.get("start"))

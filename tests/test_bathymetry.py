@@ -9,8 +9,8 @@ import pytest
 import rasterio
 import shapely
 
-from rivercover_core import bathymetry as bm
-from rivercover_core import logs
+from rivercover_core.survey import bathymetry as bm
+from rivercover_core.survey import logs
 from rivercover_core.cli import main
 from rivercover_core.errors import RiverCoverError
 

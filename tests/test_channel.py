@@ -5,10 +5,10 @@ import rasterio
 import shapely
 
 from conftest import cases, channel_of, river_of, run_cli, shared_file
-from rivercover_core.channel import build_channel
+from rivercover_core.model.channel import build_channel
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.river import load_river, polygons_of
-from rivercover_core.synth import SynthParams, make_synth
+from rivercover_core.geo.river import load_river, polygons_of
+from rivercover_core.geo.synth import SynthParams, make_synth
 
 COLVILLE_UP = (-151.081570834995, 70.09346632569603)  # main stem at the south edge of the mask
 COLVILLE_DOWN = (-150.68341794934338, 70.3761413143278)  # a distributary 37 km into the delta

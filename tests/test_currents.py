@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from pyproj import Proj, Transformer
 
-from rivercover_core.currents import (GeometricCurrent, bank_excess, current_from_options, lateral_profile,
+from rivercover_core.model.currents import (GeometricCurrent, bank_excess, current_from_options, lateral_profile,
                                       read_current_points, read_current_raster, relaxed_curvature)
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.simulate import simulate
-from rivercover_core.vehicle import Vehicle
+from rivercover_core.objectives.simulate import simulate
+from rivercover_core.model.vehicle import Vehicle
 from test_simulate import congaree  # noqa: F401 (a fixture)
 from test_simulate import NEEDS_RIVERS, arc_channel, straight_channel, write_uv_raster
 
@@ -181,7 +181,7 @@ def test_uniform_raster_recovers_the_closed_form_time(tmp_path):
 
 
 def up_and_down_plan_at(origin, length, offset):
-    from rivercover_core.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
+    from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
 
     x0, y0 = origin
     legs = (Leg(kind=SURVEY, coords=np.array([[x0 + length, y0], [x0, y0]]), pass_id=0, direction=UP),

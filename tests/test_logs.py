@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from rivercover_core import logs
+from rivercover_core.survey import logs
 from rivercover_core.cli import main
 from rivercover_core.errors import RiverCoverError
 

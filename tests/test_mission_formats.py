@@ -25,7 +25,7 @@ from rivercover_core.mission.output import ExportSettings, unsplit_item_count
 from rivercover_core.mission.qgcplan import (REQUIRED_ITEM_KEYS, REQUIRED_MISSION_KEYS, REQUIRED_TOP_KEYS,
                                              read_qgc_plan)
 from rivercover_core.mission.waypoints import read_waypoints
-from rivercover_core.plan import SURVEY, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
+from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
 
 EPSG = 32617  # UTM 17N (the Congaree)
 X0, Y0 = 500_000.0, 3_740_000.0

@@ -10,13 +10,13 @@ import os
 import numpy as np
 import pytest
 
-from rivercover_core.currents import CurrentModel, GeometricCurrent, UniformCurrent
+from rivercover_core.model.currents import CurrentModel, GeometricCurrent, UniformCurrent
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.planners import PlanRequest, make_plan
-from rivercover_core.planners import optimal as op
-from rivercover_core.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
-from rivercover_core.simulate import simulate, summary
-from rivercover_core.vehicle import Vehicle
+from rivercover_core.coverage.planners import PlanRequest, make_plan
+from rivercover_core.coverage.planners import optimal as op
+from rivercover_core.coverage.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
+from rivercover_core.objectives.simulate import simulate, summary
+from rivercover_core.model.vehicle import Vehicle
 from test_simulate import RIVERS, X0, Y0, sine_channel, straight_channel
 
 VEHICLE = Vehicle(speed=1.5)
@@ -157,8 +157,8 @@ def reach(request):
     path = os.path.join(RIVERS, "cases.json")
     if not os.path.exists(path):
         pytest.skip("the real rivers (../shared/rivers beside the checkout) are missing")
-    from rivercover_core.channel import build_channel
-    from rivercover_core.river import load_river
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.river import load_river
 
     case = json.load(open(path))[request.param]
     ch = build_channel(load_river(os.path.join(RIVERS, case["file"])), case["upstream"], case["downstream"])
@@ -208,8 +208,8 @@ M_COVER_LOSES = ("the geometric model does not reproduce the paper's field resul
 
 
 def long_meanders(wavelength_widths: float):
-    from rivercover_core.channel import build_channel
-    from rivercover_core.synth import SynthParams, make_synth
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
 
     synth = make_synth(SynthParams(seed=3, length=5000.0, width=100.0, width_variation=0.0,
                                    wavelength_widths=wavelength_widths, theta0=1.0))
@@ -318,9 +318,9 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
     and the plan is still timed on the geometry it is built from."""
     import shapely
 
-    from rivercover_core.channel import build_channel
-    from rivercover_core.passes import length_outside
-    from rivercover_core.synth import SynthParams, make_synth
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.coverage.passes import length_outside
+    from rivercover_core.geo.synth import SynthParams, make_synth
 
     sr = make_synth(SynthParams(**params))
     ch = build_channel(sr.river, sr.upstream, sr.downstream)

@@ -7,14 +7,14 @@ import pytest
 import shapely
 
 from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_file
-from rivercover_core.channel import build_channel
+from rivercover_core.model.channel import build_channel
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.passes import length_outside, reach_coverage
-from rivercover_core.planners import make_plan
-from rivercover_core.plan import read_plan
-from rivercover_core.render import plot_plan
-from rivercover_core.segments import bank_vertices, meander_segments, width_clusters
-from rivercover_core.synth import SynthParams, make_synth
+from rivercover_core.coverage.passes import length_outside, reach_coverage
+from rivercover_core.coverage.planners import make_plan
+from rivercover_core.coverage.plan import read_plan
+from rivercover_core.views.render import plot_plan
+from rivercover_core.model.segments import bank_vertices, meander_segments, width_clusters
+from rivercover_core.geo.synth import SynthParams, make_synth
 
 COMPLETE = ["tcover", "lcover", "mcover", "lmcover"]
 ALL = ["zcover", *COMPLETE]

@@ -15,13 +15,13 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from pymavlink import mavwp
 
-from rivercover_core.channel import build_channel
+from rivercover_core.model.channel import build_channel
 from rivercover_core.mission import write_output
 from rivercover_core.mission.waypoints import format_waypoints, read_waypoints
-from rivercover_core.passes import length_outside, reach_coverage
-from rivercover_core.planners import make_plan
-from rivercover_core.river import load_river
-from rivercover_core.synth import SynthParams, make_synth, write_mask
+from rivercover_core.coverage.passes import length_outside, reach_coverage
+from rivercover_core.coverage.planners import make_plan
+from rivercover_core.geo.river import load_river
+from rivercover_core.geo.synth import SynthParams, make_synth, write_mask
 
 FUZZ = bool(os.environ.get("RIVERCOVER_FUZZ"))
 PROFILE = settings(max_examples=400 if FUZZ else 12, deadline=None, derandomize=not FUZZ,

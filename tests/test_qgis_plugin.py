@@ -38,7 +38,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
 ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")  # when the core has their modules
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
 
 
 # ---------------------------------------------------------------- fixtures
@@ -114,8 +114,8 @@ def plan_params(c, tmp_path, **extra) -> dict:
 @pytest.fixture(scope="session")
 def core_congaree(congaree):
     """The same reach through the core directly, to compare the algorithms' numbers with."""
-    from rivercover_core.channel import build_channel
-    from rivercover_core.river import load_river
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.river import load_river
 
     river = load_river(congaree["path"])
     return river, build_channel(river, congaree["upstream"], congaree["downstream"])
@@ -142,7 +142,7 @@ def test_provider_lists_every_algorithm_with_help(plugin):
 
 def test_plan_parameters_are_named_and_ordered_as_specified(plugin):
     from qgis_plugin.algorithms.plan import METHOD_NAMES
-    from rivercover_core.planners import METHODS
+    from rivercover_core.coverage.planners import METHODS
 
     alg = QgsApplication.processingRegistry().algorithmById("rivercover:plan")
     names = [p.name() for p in alg.parameterDefinitions()]
@@ -176,7 +176,7 @@ def test_watermask_matches_the_core_and_reads_through_qgis(plugin, congaree, cor
 
 
 def test_watermask_of_a_polygon_layer(plugin):
-    from rivercover_core.river import load_river
+    from rivercover_core.geo.river import load_river
 
     path = shared_file(cases()["tarauaca_2017_20km"]["file"])
     river = load_river(path)
@@ -186,7 +186,7 @@ def test_watermask_of_a_polygon_layer(plugin):
 
 
 def test_channel_layers(plugin, congaree, core_congaree):
-    from rivercover_core.segments import bank_vertices, width_clusters
+    from rivercover_core.model.segments import bank_vertices, width_clusters
 
     _, channel = core_congaree
     result = run("channel", {"WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
@@ -216,8 +216,8 @@ def test_channel_layers(plugin, congaree, core_congaree):
 def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree, tmp_path):
     from pymavlink import mavwp
 
-    from rivercover_core.passes import reach_coverage
-    from rivercover_core.planners import make_plan
+    from rivercover_core.coverage.passes import reach_coverage
+    from rivercover_core.coverage.planners import make_plan
 
     _, channel = core_congaree
     expected = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
@@ -227,17 +227,13 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
     assert result["SURVEY_LENGTH_M"] == pytest.approx(expected.survey_length, rel=1e-9)
     assert result["COVERAGE"] == pytest.approx(reach_coverage(expected.path, channel.water, congaree["spacing_m"]))
     assert result["COVERAGE"] > 0.95
-    from qgis_plugin.algorithms.plan import models, simulator_available
+    from qgis_plugin.algorithms.plan import models
+    from rivercover_core.objectives.simulate import summary
 
-    if simulator_available():  # the core's simulator, with its default current, at SPEED
-        from rivercover_core.simulate import summary
-
-        current, vehicle = models(channel, 1.5)
-        sim = summary(expected, channel, current, vehicle)
-        assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
-        assert result["FEASIBLE"] is sim["feasible"]
-    else:
-        assert result["SURVEY_TIME_S"] == pytest.approx(expected.length / 1.5, rel=1e-9)
+    current, vehicle = models(channel, 1.5)  # the core's simulator, with its default current, at SPEED
+    sim = summary(expected, channel, current, vehicle)
+    assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
+    assert result["FEASIBLE"] is sim["feasible"]
     assert result["SURVEY_TIME_S"] > expected.length / 3.0
     assert result["PASS_COUNT"] == len(expected.passes)
 
@@ -264,15 +260,9 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
 @pytest.mark.parametrize("method", ["zcover", "tcover", "lcover", "mcover", "lmcover", "optimal"])
 def test_every_method(plugin, congaree, tmp_path, method):
     from qgis_plugin.algorithms.plan import METHOD_NAMES
-    from rivercover_core.planners import available_methods
 
     params = plan_params(congaree, tmp_path, METHOD=METHOD_NAMES.index(method),
                          MISSION=str(tmp_path / f"{method}.plan"))
-    if method not in available_methods():
-        with pytest.raises(QgsProcessingException, match=f"METHOD '{method}' is not available"):
-            run("plan", params)
-        assert not os.listdir(tmp_path)
-        return
     result = run("plan", params)
     assert result["PATH_LENGTH_M"] > 4000
     assert result["COVERAGE"] > (0.4 if method == "zcover" else 0.95)
@@ -304,7 +294,7 @@ def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path
 def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
     from pymavlink import mavwp
 
-    from rivercover_core.plan import read_plan
+    from rivercover_core.coverage.plan import read_plan
 
     saved = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
     plan = read_plan(saved["MISSION"])
@@ -581,7 +571,7 @@ def test_the_zip_layout_imports_its_vendored_core(tmp_path):
         assert required in names
     assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)
     code = ("import sys; sys.path.insert(0, sys.argv[1]); import rivercover; from rivercover import bootstrap; "
-            "core = bootstrap.import_core(); import rivercover_core.planners as p; "
+            "core = bootstrap.import_core(); import rivercover_core.coverage.planners as p; "
             "print(core.__file__); print(p.__file__)")
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     out = subprocess.run([sys.executable, "-I", "-c", code, str(tmp_path / "plugins")], capture_output=True,
@@ -591,25 +581,16 @@ def test_the_zip_layout_imports_its_vendored_core(tmp_path):
     assert all(line.startswith(vendored) for line in out.stdout.split()), out.stdout
 
 
-# ---------------------------------------------------------------- survey side (when the core has it)
-
-
-def _needs(*modules):
-    import importlib.util
-
-    missing = [m for m in modules if importlib.util.find_spec(f"rivercover_core.{m}") is None]
-    if missing:
-        pytest.skip(f"this build of the core has no {', '.join(missing)}; the plugin offers no such algorithm")
+# ---------------------------------------------------------------- survey side
 
 
 @pytest.fixture(scope="module")
 def survey(tmp_path_factory):
     """A synthetic reach, a plan of it, and the .tlog of a simulated run (tests/simulated_survey.py)."""
-    _needs("logs")
     from simulated_survey import boustrophedon_plan, make_reach, simulate_run, write_tlog
 
-    from rivercover_core.layers import feature_collection, water_feature
-    from rivercover_core.plan import plan_to_geojson
+    from rivercover_core.views.layers import feature_collection, water_feature
+    from rivercover_core.coverage.plan import plan_to_geojson
 
     folder = tmp_path_factory.mktemp("survey")
     reach = make_reach()
@@ -627,7 +608,7 @@ def survey(tmp_path_factory):
 
 
 def test_importlog_track_and_soundings(plugin, survey):
-    from rivercover_core.logs import read_log
+    from rivercover_core.survey.logs import read_log
 
     expected = read_log(survey["tlog"])
     result = run("importlog", {"LOG": survey["tlog"], "TRACK": "memory:", "SOUNDINGS": "memory:"})
@@ -641,7 +622,6 @@ def test_importlog_track_and_soundings(plugin, survey):
 
 
 def test_report_planned_versus_flown(plugin, survey):
-    _needs("report")
     result = run("report", {"PLAN": survey["plan"], "LOG": survey["tlog"], "WATER": survey["water"],
                             "PASSES": "memory:", "SWATH": "memory:", "GAPS": "memory:"})
     assert result["PASSES_PLANNED"] == len(survey["plan_obj"].passes) == result["PASSES_FLOWN"]
@@ -656,7 +636,6 @@ def test_report_planned_versus_flown(plugin, survey):
 
 
 def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):
-    _needs("bathymetry")
     out = str(tmp_path / "depth.tif")
     result = run("depthmap", {"LOG": survey["tlog"], "WATER": survey["water"], "DRAFT": survey["run"].draft,
                               "RESOLUTION": 4.0, "FIT_SOUNDINGS": 200, "OUTPUT": out})
@@ -670,7 +649,6 @@ def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):
 
 
 def test_cancelling_a_depth_map_during_the_kernel_fit(plugin, survey, tmp_path):
-    _needs("bathymetry")
 
     class CancelInsideTheFit(QgsProcessingFeedback):
         """Cancels at the third optimiser step of the depth model's fit."""
@@ -700,7 +678,6 @@ def test_cancelling_a_depth_map_during_the_kernel_fit(plugin, survey, tmp_path):
 
 
 def test_depthmap_needs_both_ends_or_neither(plugin, survey, tmp_path):
-    _needs("bathymetry")
     params = {"LOG": survey["tlog"], "WATER": survey["water"], "UPSTREAM": point(survey["upstream"]),
               "OUTPUT": str(tmp_path / "depth.tif")}
     with pytest.raises(QgsProcessingException, match="give both UPSTREAM and DOWNSTREAM"):
@@ -709,7 +686,6 @@ def test_depthmap_needs_both_ends_or_neither(plugin, survey, tmp_path):
 
 
 def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
-    _needs("simulate", "currents", "vehicle")
     planned = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
     result = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),

@@ -27,8 +27,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PROCESS = "/usr/bin/qgis_process.bin"
 ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = {"simulate": ("simulate", "currents", "vehicle"), "importlog": ("logs",),
-                     "report": ("logs", "report"), "depthmap": ("logs", "bathymetry")}
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
 RUN_TIMEOUT = 120
 
 if not os.path.exists(QGIS_PROCESS):  # pragma: no cover - depends on the machine
@@ -132,11 +131,8 @@ def test_plugins_enable_and_list_show_every_algorithm(installed):
     assert "RiverCover" in out.stdout
     for name in ALGORITHMS:
         assert f"rivercover:{name}" in out.stdout, name
-    import importlib.util
-
-    for name, needs in SURVEY_ALGORITHMS.items():  # offered when the core has what they wrap
-        if all(importlib.util.find_spec(f"rivercover_core.{m}") for m in needs):
-            assert f"rivercover:{name}" in out.stdout, name
+    for name in SURVEY_ALGORITHMS:
+        assert f"rivercover:{name}" in out.stdout, name
     assert "cannot run" not in out.stdout + out.stderr  # every dependency imports
 
 
@@ -144,9 +140,9 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     import pyogrio
     from pymavlink import mavwp
 
-    from rivercover_core.channel import build_channel
-    from rivercover_core.planners import make_plan
-    from rivercover_core.river import load_river
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.river import load_river
 
     out = installed.run("run", "rivercover:plan", "--json", "--", *plan_args(congaree, str(tmp_path)))
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import shapely
 
-from rivercover_core import logs, report
+from rivercover_core.survey import logs, report
 from rivercover_core.cli import main
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.fileio import atomic_write
-from rivercover_core.plan import plan_to_geojson
+from rivercover_core.coverage.plan import plan_to_geojson
 
 from simulated_survey import EPSG, boustrophedon_plan, make_reach, simulate_run, write_short_tlog, write_tlog
 
@@ -79,7 +79,7 @@ def test_a_transit_zigzagging_across_the_passes_is_not_flown_on_them():
     and the passes have different vertex counts; the crossings must not count as flying the passes."""
     from dataclasses import replace
 
-    from rivercover_core.plan import TRANSIT, Leg
+    from rivercover_core.coverage.plan import TRANSIT, Leg
 
     reach = make_reach(amplitude=0.0)  # straight, so that the zigzag cuts the passes at 32 degrees throughout
     plan = boustrophedon_plan(reach)
@@ -177,9 +177,9 @@ def test_a_track_elsewhere_is_refused(survey, tmp_path, capsys):
 def m_cover_run():
     """An M-cover plan of a synthetic meander (crossings of different rounds lie almost on top of each
     other at every inflection) and a noisy 1 Hz track that drives it."""
-    from rivercover_core.channel import build_channel
-    from rivercover_core.planners import make_plan
-    from rivercover_core.synth import SynthParams, make_synth
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.synth import SynthParams, make_synth
 
     synth = make_synth(SynthParams(seed=1, length=3000.0, width=100.0))
     channel = build_channel(synth.river, synth.upstream, synth.downstream)
@@ -219,9 +219,9 @@ def test_a_pass_flown_again_after_the_survey_is_its_second_visit(m_cover_run):
 def test_the_plans_own_way_back_over_a_pass_is_not_a_second_visit():
     """L-cover leaves an odd cluster at its upstream end and comes back down its middle as a transit,
     right over the middle pass: the track there belongs to the transit."""
-    from rivercover_core.channel import build_channel
-    from rivercover_core.planners import make_plan
-    from rivercover_core.synth import SynthParams, make_synth
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.synth import SynthParams, make_synth
 
     synth = make_synth(SynthParams(seed=2, length=2000.0, width=100.0, width_variation=0.0))
     channel = build_channel(synth.river, synth.upstream, synth.downstream)

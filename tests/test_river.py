@@ -11,7 +11,7 @@ from rasterio.transform import from_origin
 
 from conftest import cases, river_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.river import load_river, polygons_of, utm_epsg
+from rivercover_core.geo.river import load_river, polygons_of, utm_epsg
 
 
 def write_mask(path, data, crs="EPSG:32617", transform=None, nodata=None):

@@ -13,13 +13,13 @@ import pytest
 import shapely
 
 from rivercover_core import cli
-from rivercover_core.channel import Channel
-from rivercover_core.currents import CurrentModel, GeometricCurrent, UniformCurrent
-from rivercover_core.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
-from rivercover_core.river import River
-from rivercover_core.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
+from rivercover_core.model.channel import Channel
+from rivercover_core.model.currents import CurrentModel, GeometricCurrent, UniformCurrent
+from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
+from rivercover_core.geo.river import River
+from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
                                       summary, travel)
-from rivercover_core.vehicle import Vehicle
+from rivercover_core.model.vehicle import Vehicle
 
 EPSG = 32617  # UTM 17N (the Congaree's zone)
 X0, Y0 = 500_000.0, 3_740_000.0
@@ -96,8 +96,8 @@ def plan_of(legs, start, spacing=20.0, method="test") -> Plan:
 def congaree():
     if not os.path.exists(os.path.join(RIVERS, "cases.json")):
         pytest.skip("the real rivers (../shared/rivers beside the checkout) are missing")
-    from rivercover_core.channel import build_channel
-    from rivercover_core.river import load_river
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.river import load_river
 
     case = json.load(open(os.path.join(RIVERS, "cases.json")))["congaree_long"]
     channel = build_channel(load_river(os.path.join(RIVERS, case["file"])), case["upstream"], case["downstream"])
@@ -261,7 +261,7 @@ def test_summary_counts_metres_on_land():
 
 @NEEDS_RIVERS
 def test_summary_of_the_congaree_l_cover(congaree):
-    from rivercover_core.planners import make_plan
+    from rivercover_core.coverage.planners import make_plan
 
     ch, case = congaree
     plan = make_plan(ch, "lcover", case["spacing_m"], start_lonlat=case["start"])
@@ -281,14 +281,14 @@ def test_summary_of_the_congaree_l_cover(congaree):
 
 @NEEDS_RIVERS
 def test_simulate_command(congaree, tmp_path, monkeypatch, capsys):
-    from rivercover_core.planners import make_plan
+    from rivercover_core.coverage.planners import make_plan
 
     ch, case = congaree
     plan = make_plan(ch, "lcover", case["spacing_m"], start_lonlat=case["start"])
     path = tmp_path / "plan.geojson"
     path.write_text(json.dumps(plan_to_geojson(plan)))
-    if "rivercover_core.cli_simulate" not in cli.COMMAND_MODULES:
-        monkeypatch.setattr(cli, "COMMAND_MODULES", cli.COMMAND_MODULES + ["rivercover_core.cli_simulate"])
+    if "rivercover_core.cli.simulate" not in cli.COMMAND_MODULES:
+        monkeypatch.setattr(cli, "COMMAND_MODULES", cli.COMMAND_MODULES + ["rivercover_core.cli.simulate"])
     ends = ["--upstream", "%.6f,%.6f" % tuple(case["upstream"]), "--downstream", "%.6f,%.6f" % tuple(case["downstream"])]
     water = os.path.join(RIVERS, case["file"])
     assert cli.main(["simulate", str(path), "--water", water, *ends, "--legs", "--vehicle-speed", "2.0"]) == 0

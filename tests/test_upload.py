@@ -17,7 +17,7 @@ from rivercover_core.mission.items import float32_equal
 from rivercover_core.mission.output import ExportSettings
 from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, parse_connection,
                                             upload_mission)
-from rivercover_core.plan import SURVEY, TRANSIT, Leg, Plan
+from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan
 
 FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
 SILENCE_BOUND = FAST.item * (FAST.retries + 1)  # how long a silent vehicle is waited for

@@ -280,7 +280,7 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         return river
 
     def channel(self, parameters, context, feedback, river, progress: CoreProgress):
-        from rivercover_core.channel import build_channel
+        from rivercover_core.model.channel import build_channel
 
         up = self.lonlat(parameters, "UPSTREAM", context)
         dn = self.lonlat(parameters, "DOWNSTREAM", context)

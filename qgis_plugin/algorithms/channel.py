@@ -77,7 +77,7 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
         return None
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.segments import bank_vertices, width_clusters
+        from rivercover_core.model.segments import bank_vertices, width_clusters
 
         spacing = self.parameterAsDouble(parameters, "SPACING", context)
         progress = self.progress(feedback)

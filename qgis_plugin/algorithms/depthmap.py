@@ -59,8 +59,8 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
         return self.check_ends(parameters, context, names=("UPSTREAM", "DOWNSTREAM"))
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.bathymetry import depth_map_from_soundings, write_depth_geotiff
-        from rivercover_core.logs import read_soundings
+        from rivercover_core.survey.bathymetry import depth_map_from_soundings, write_depth_geotiff
+        from rivercover_core.survey.logs import read_soundings
 
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         options = log_options(self, parameters, context)

@@ -49,7 +49,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.mission import write_output
-        from rivercover_core.plan import read_plan
+        from rivercover_core.coverage.plan import read_plan
 
         path = self.parameterAsFile(parameters, "INPUT", context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)

@@ -33,7 +33,7 @@ class ImportLogAlgorithm(RiverCoverAlgorithm):
                                 ("DEPTH_MAX_M", "Deepest sounding (m)"))
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.logs import read_log, track_pieces
+        from rivercover_core.survey.logs import read_log, track_pieces
 
         path = self.parameterAsFile(parameters, "LOG", context)
         with self.cancellable(feedback):

@@ -55,7 +55,7 @@ def _optional(alg, parameters, name, context, kind=float):
 
 
 def log_options(alg, parameters, context) -> dict:
-    """Keyword arguments of rivercover_core.logs.read_log from the parameters."""
+    """Keyword arguments of rivercover_core.survey.logs.read_log from the parameters."""
     names = {p.name() for p in alg.parameterDefinitions()}
     options = {
         "position_source": POSITION_SOURCES[alg.parameterAsEnum(parameters, "POSITION_SOURCE", context)].upper(),

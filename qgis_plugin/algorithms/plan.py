@@ -19,7 +19,7 @@ from qgis.core import (
 from ..qgis_io import DOUBLE, INT, STRING, feature, fields, point, polyline, utm_crs
 from .base import RiverCoverAlgorithm
 
-# The core's public order (rivercover_core.planners.METHODS); the enum's index is this position.
+# The core's public order (rivercover_core.coverage.planners.METHODS); the enum's index is this position.
 METHOD_NAMES = ("zcover", "tcover", "lcover", "mcover", "lmcover", "optimal")
 METHOD_LABELS = {
     "zcover": "zcover: one zig-zag bank to bank (quick, not complete)",
@@ -52,32 +52,18 @@ def mission_extension_problem(path: str) -> str | None:
 
 
 def method_unavailable(name: str) -> str | None:
-    from rivercover_core.planners import METHODS, available_methods
+    from rivercover_core.coverage.planners import METHODS
 
     if name not in METHODS:
         return f"METHOD {name!r} is not a RiverCover method; choose one of {', '.join(METHODS)}"
-    available = available_methods()
-    if name not in available:
-        return (f"METHOD {name!r} is not available in this build of RiverCover (its planner module is not "
-                f"installed); choose one of {', '.join(available)}")
     return None
 
 
-def simulator_available() -> bool:
-    import importlib.util
-
-    needed = ("simulate", "currents", "vehicle")
-    return all(importlib.util.find_spec(f"rivercover_core.{m}") is not None for m in needed)
-
-
 def models(channel, speed: float, current_speed=None, turn_rate=None):
-    """(current, vehicle) models for the simulator (and a current-aware planner), or (None, None)
-    when this build of the core has no simulator. The current defaults to the core's geometric
-    bend-flow model with its default mean speed."""
-    if not simulator_available():
-        return None, None
-    from rivercover_core.currents import current_from_options
-    from rivercover_core.vehicle import vehicle_from_options
+    """(current, vehicle) models for the simulator (and the current-aware planner). The current
+    defaults to the core's geometric bend-flow model with its default mean speed."""
+    from rivercover_core.model.currents import current_from_options
+    from rivercover_core.model.vehicle import vehicle_from_options
 
     current_opts = {} if current_speed is None else {"current_speed": float(current_speed)}
     vehicle_opts = {"vehicle_speed": float(speed)}
@@ -90,7 +76,7 @@ def survey_time(plan, channel, speed: float, current=None, vehicle=None):
     """(seconds or None when the current makes a leg impossible, simulator summary or None, how it was found)."""
     if current is None or vehicle is None:
         return plan.length / speed, None, "estimated as path length / SPEED (no simulator in this build of the core)"
-    from rivercover_core.simulate import summary
+    from rivercover_core.objectives.simulate import summary
 
     sim = summary(plan, channel, current, vehicle)
     seconds = sim.get("time_s")
@@ -183,8 +169,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.mission import route_from_plan, write_output
-        from rivercover_core.passes import reach_coverage
-        from rivercover_core.planners import make_plan
+        from rivercover_core.coverage.passes import reach_coverage
+        from rivercover_core.coverage.planners import make_plan
 
         method = self.method_name(parameters, context)
         spacing = self.parameterAsDouble(parameters, "SPACING", context)

@@ -48,9 +48,9 @@ class ReportAlgorithm(RiverCoverAlgorithm):
                                 ("SURVEY_TIME_S", "Time on the passes (s)"), ("GAP_AREA_M2", "Area of the gaps (m²)"))
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.logs import read_log
-        from rivercover_core.plan import read_plan
-        from rivercover_core.report import report_track
+        from rivercover_core.survey.logs import read_log
+        from rivercover_core.coverage.plan import read_plan
+        from rivercover_core.survey.report import report_track
 
         plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
         progress = self.progress(feedback)

@@ -53,8 +53,8 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         return self.check_ends(parameters, context)
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.plan import read_plan
-        from rivercover_core.simulate import summary
+        from rivercover_core.coverage.plan import read_plan
+        from rivercover_core.objectives.simulate import summary
 
         plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
         speed = self.parameterAsDouble(parameters, "SPEED", context)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import csv
 import io
 
-from ..plan import Plan
+from ..coverage.plan import Plan
 from .thin import Route
 
 HEADER = ("seq", "lat", "lon", "pass", "kind", "direction")

@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 
-from ..plan import Plan, plan_to_geojson
+from ..coverage.plan import Plan, plan_to_geojson
 from .thin import Route
 
 WAYPOINT = "waypoint"

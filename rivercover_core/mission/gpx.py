@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..plan import Plan
+from ..coverage.plan import Plan
 from .thin import Route, survey_legs
 
 GPX_NS = "http://www.topografix.com/GPX/1/1"

@@ -19,7 +19,7 @@ import numpy as np
 from pyproj import CRS
 
 from ..errors import RiverCoverError
-from ..plan import Plan
+from ..coverage.plan import Plan
 from .thin import Route, survey_legs
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..plan import SURVEY, TRANSIT, Plan
+from ..coverage.plan import SURVEY, TRANSIT, Plan
 from .thin import Route
 
 KML_NS = "http://www.opengis.net/kml/2.2"

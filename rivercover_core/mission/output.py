@@ -13,7 +13,7 @@ import numpy as np
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_write
-from ..plan import Plan
+from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission
 from .thin import Route, route_from_plan, split_ranges

@@ -14,7 +14,7 @@ import numpy as np
 import shapely
 
 from ..errors import RiverCoverError
-from ..plan import SURVEY, TRANSIT, Plan
+from ..coverage.plan import SURVEY, TRANSIT, Plan
 
 _SAME_POINT_M = 1e-6
 POSITION_GRID_M = 0.008  # largest distance from a point to the nearest 1e-7 x 1e-7 degree grid point

@@ -1,0 +1,120 @@
+"""`rivercover` command line: one subcommand per stage or output, thin over the core.
+
+A user's mistake (RiverCoverError) prints one line and exits 2; nothing is written.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import re
+import sys
+import warnings
+
+import numpy as np
+
+from ..errors import RiverCoverError
+
+# Modules that add subcommands: each has register(subparsers) and sets func on its parsers.
+COMMAND_MODULES = [
+    "rivercover_core.cli.river",
+    "rivercover_core.cli.plan",
+    "rivercover_core.cli.mission",
+    "rivercover_core.cli.survey",
+    "rivercover_core.cli.simulate",
+]
+
+POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at")
+_POINT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
+
+
+def parse_lonlat(text: str) -> tuple[float, float]:
+    """'LON,LAT' in WGS84 degrees."""
+    m = _POINT.match(str(text))
+    if not m:
+        raise argparse.ArgumentTypeError(f"{text!r} is not LON,LAT (e.g. -80.66,33.77)")
+    lon, lat = float(m.group(1)), float(m.group(2))
+    if not (-180 <= lon <= 180 and -90 <= lat <= 90):
+        raise argparse.ArgumentTypeError(f"{text!r} is outside WGS84 (lon -180..180, lat -90..90); give LON,LAT")
+    return lon, lat
+
+
+def number_arg(kind: str, minimum: float | None = None, strict: bool = False, integer: bool = False):
+    """An argparse type: a finite number (or whole number) at or above `minimum` (above it if strict)."""
+    def parse(text: str):
+        try:
+            value = int(text) if integer else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if integer else ''}number") from None
+        low_ok = minimum is None or (value > minimum if strict else value >= minimum)
+        if not np.isfinite(value) or not low_ok:
+            bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
+            raise argparse.ArgumentTypeError(f"{text!r} must be a finite {kind}{bound}")
+        return value
+    return parse
+
+
+def _glue_negative_points(argv: list[str]) -> list[str]:
+    """Let `--upstream -80.66,33.77` work as `--upstream=-80.66,33.77` (argparse reads '-8...' as a flag)."""
+    out, i = [], 0
+    while i < len(argv):
+        a = argv[i]
+        if a in POINT_OPTIONS and i + 1 < len(argv) and re.match(r"^-\d", argv[i + 1]):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # usage errors: one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="rivercover", description="Plan complete coverage surveys of rivers for an ASV.")
+    from .. import __version__
+
+    parser.add_argument("--version", action="version", version=f"rivercover {__version__}")
+    parser.add_argument("--quiet", "-q", action="store_true", help="no progress output")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:
+                continue
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = _glue_negative_points(list(sys.argv[1:] if argv is None else argv))
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("default")
+            result = args.func(args)
+    except RiverCoverError as exc:
+        print(f"rivercover: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except BrokenPipeError:  # output piped into head and the like
+        return 0
+    except KeyboardInterrupt:
+        print("rivercover: interrupted; nothing was written", file=sys.stderr)
+        return 130
+    return int(result or 0)
+
+
+def print_json(obj) -> None:
+    json.dump(obj, sys.stdout, indent=2, sort_keys=False)
+    sys.stdout.write("\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

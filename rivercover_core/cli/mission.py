@@ -1,0 +1,107 @@
+"""`rivercover export` (a saved plan to a mission or survey-line file) and `rivercover upload`
+(a mission file to the vehicle over MAVLink)."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import number_arg
+from ..mission import FORMATS, write_output
+from ..coverage.plan import read_plan
+
+
+def register(subparsers) -> None:
+    _register_export(subparsers)
+    _register_upload(subparsers)
+
+
+def _add_quiet(parser) -> None:
+    # SUPPRESS keeps `rivercover --quiet export ...` working: the subparser does not overwrite it.
+    parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
+
+
+def _stderr_printer(args, prefix: str):
+    if getattr(args, "quiet", False):
+        return None
+    return lambda message: print(f"{prefix}: {message}", file=sys.stderr)
+
+
+# ---------------------------------------------------------------- export
+
+def _register_export(subparsers) -> None:
+    formats = "; ".join(f"{ext} {desc}" for ext, desc in FORMATS.items())
+    p = subparsers.add_parser("export", help="write a saved plan as a mission or survey-line file",
+                              description=f"Write a saved plan (rivercover plan ... -o plan.geojson) to a file "
+                                          f"chosen by its extension: {formats}.")
+    p.add_argument("plan", metavar="PLAN", help="saved plan (.geojson written by rivercover)")
+    p.add_argument("-o", "--output", required=True, metavar="OUT", help=f"output file: {', '.join(FORMATS)}")
+    p.add_argument("--speed", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="M/S", help="survey speed (default 1.5)")
+    p.add_argument("--transit-speed", type=number_arg("number", 0.0, strict=True), default=None, metavar="M/S",
+                   help="speed on transit legs (default: the survey speed)")
+    p.add_argument("--max-items", type=int, default=700, metavar="N",
+                   help="vehicle mission item limit; longer missions are split into OUT_01, OUT_02, ... (default 700)")
+    p.add_argument("--max-deviation", type=number_arg("number", 0.0), default=1.0, metavar="M",
+                   help="waypoint thinning: largest cross-track deviation from the plan in metres "
+                        "(default 1; 0 keeps every vertex)")
+    p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
+    _add_quiet(p)
+    p.set_defaults(func=_export)
+
+
+def _export(args) -> int:
+    plan = read_plan(args.plan)
+    paths = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
+                         max_deviation=args.max_deviation, rtl=args.rtl, transit_speed=args.transit_speed,
+                         log=_stderr_printer(args, "export"))
+    for path in paths:
+        print(path)
+    return 0
+
+
+# ---------------------------------------------------------------- upload
+
+def _register_upload(subparsers) -> None:
+    p = subparsers.add_parser("upload", help="upload a mission to the vehicle over MAVLink and verify it",
+                              description="Upload a .waypoints or .plan mission over MAVLink (pymavlink), then read "
+                                          "it back and compare it item by item.")
+    p.add_argument("mission", metavar="MISSION", help="mission file (.waypoints or .plan)")
+    p.add_argument("--connection", required=True, metavar="LINK",
+                   help="udpout:HOST:PORT | udpin:HOST:PORT | tcp:HOST:PORT | serial:DEVICE:BAUD "
+                        "(e.g. tcp:127.0.0.1:5760 for SITL, udpin:0.0.0.0:14550)")
+    p.add_argument("--timeout", type=number_arg("number", 0.0, strict=True), default=10.0, metavar="S",
+                   help="seconds to wait for the vehicle's heartbeat (default 10)")
+    p.add_argument("--item-timeout", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="S",
+                   help="seconds to wait for each reply before resending (default 1.5)")
+    p.add_argument("--retries", type=number_arg("count", 0, integer=True), default=5, metavar="N",
+                   help="resends after silence before giving up (default 5)")
+    p.add_argument("--clear", action="store_true", help="send MISSION_CLEAR_ALL before uploading")
+    p.add_argument("--no-verify", action="store_true", help="do not read the mission back")
+    _add_quiet(p)
+    p.set_defaults(func=_upload)
+
+
+def _upload(args) -> int:
+    from ..mission.upload import LinkTimeouts, load_mission, upload_mission
+
+    items = load_mission(args.mission)
+    say = _stderr_printer(args, "upload")
+    result = upload_mission(items, args.connection,
+                            timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
+                            clear=args.clear, verify=not args.no_verify,
+                            progress=None if say is None else _distinct_messages(say))
+    for note in result.notes:
+        if say is not None:
+            say(note)
+    print(result.summary())
+    return 0
+
+
+def _distinct_messages(say):
+    last = []
+
+    def progress(_fraction: float, message: str = "") -> None:
+        if message and (not last or last[-1] != message):
+            last[:] = [message]
+            say(message)
+
+    return progress

@@ -1,0 +1,162 @@
+"""A Plan is data: ordered legs (survey or transit) in the reach's metric CRS, with their labels.
+
+Every planner returns one; the simulator, the mission writers and the QGIS layers read it. Saved
+plans are GeoJSON (WGS84) and load back to the same Plan.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from functools import cached_property
+
+import numpy as np
+import shapely
+from pyproj import Transformer
+
+from ..errors import RiverCoverError
+from ..fileio import read_json
+from ..geo.river import transform_points
+
+SURVEY, TRANSIT = "survey", "transit"
+UP, DOWN = "up", "down"
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One piece of the route: a polyline (N, 2) in metres, driven from first to last vertex."""
+
+    kind: str  # "survey" | "transit"
+    coords: np.ndarray
+    pass_id: int | None = None  # survey pass number, unique within the plan
+    cluster: int | None = None  # width cluster (or segment) it belongs to
+    direction: str | None = None  # "up" (against the flow) | "down" | None (across)
+    bend: str | None = None  # "inner" | "outer" | "crossing" | None
+
+    @property
+    def length(self) -> float:
+        d = np.diff(np.asarray(self.coords, dtype=float), axis=0)
+        return float(np.hypot(d[:, 0], d[:, 1]).sum())
+
+    @property
+    def line(self) -> shapely.LineString:
+        return shapely.LineString(self.coords)
+
+    def attributes(self) -> dict:
+        return {"kind": self.kind, "pass_id": self.pass_id, "cluster": self.cluster,
+                "direction": self.direction, "bend": self.bend}
+
+
+@dataclass(frozen=True)
+class Plan:
+    """An ordered route from the launch point, in the metric CRS `epsg`."""
+
+    method: str
+    legs: tuple[Leg, ...]
+    epsg: int
+    spacing: float
+    start: tuple[float, float]  # launch point, metres
+    closed: bool = False  # the method promises to end at the launch point
+    info: dict = field(default_factory=dict)  # method-specific facts (clusters, segments, ...)
+
+    @property
+    def length(self) -> float:
+        return float(sum(leg.length for leg in self.legs))
+
+    @property
+    def survey_length(self) -> float:
+        return float(sum(leg.length for leg in self.legs if leg.kind == SURVEY))
+
+    @property
+    def passes(self) -> list[Leg]:
+        return [leg for leg in self.legs if leg.kind == SURVEY]
+
+    @property
+    def path(self) -> np.ndarray:
+        """The whole route as one polyline (M, 2), repeated joints removed."""
+        pts = np.concatenate([np.asarray(leg.coords, float) for leg in self.legs]) if self.legs else np.empty((0, 2))
+        if len(pts) < 2:
+            return pts
+        keep = np.r_[True, np.any(np.diff(pts, axis=0) != 0, axis=1)]
+        return pts[keep]
+
+    @property
+    def end(self) -> tuple[float, float]:
+        return tuple(np.asarray(self.legs[-1].coords, float)[-1]) if self.legs else self.start
+
+    @cached_property
+    def _to_wgs84(self) -> Transformer:
+        return Transformer.from_crs(self.epsg, 4326, always_xy=True)
+
+    def to_lonlat(self, xy) -> np.ndarray:
+        xy = np.asarray(xy, dtype=float)
+        return transform_points(self._to_wgs84, xy)
+
+
+# ---------------------------------------------------------------- saved plans (GeoJSON, WGS84)
+
+PLAN_FORMAT = "rivercover-plan"
+
+
+def plan_to_geojson(plan: Plan) -> dict:
+    features = []
+    for i, leg in enumerate(plan.legs):
+        ll = plan.to_lonlat(leg.coords)
+        features.append({
+            "type": "Feature",
+            "properties": {"seq": i, **leg.attributes(), "length_m": round(leg.length, 3)},
+            "geometry": {"type": "LineString", "coordinates": np.round(ll, 9).tolist()},
+        })
+    start_ll = plan.to_lonlat(np.asarray(plan.start))
+    return {
+        "type": "FeatureCollection",
+        "name": f"rivercover {plan.method} plan",
+        "rivercover": {
+            "format": PLAN_FORMAT, "version": 1, "method": plan.method, "epsg": plan.epsg,
+            "spacing_m": plan.spacing, "closed": plan.closed,
+            "start": [round(float(v), 9) for v in start_ll],
+            "length_m": round(plan.length, 3), "info": _jsonable(plan.info),
+        },
+        "features": features,
+    }
+
+
+def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
+    meta = doc.get("rivercover") if isinstance(doc, dict) else None
+    if not meta or meta.get("format") != PLAN_FORMAT:
+        raise RiverCoverError(f"{source} is not a RiverCover plan; make one with 'rivercover plan ... -o plan.geojson'")
+    epsg = int(meta["epsg"])
+    fwd = Transformer.from_crs(4326, epsg, always_xy=True)
+
+    def xy(coords):
+        a = np.asarray(coords, dtype=float)
+        x, y = fwd.transform(a[..., 0], a[..., 1])
+        return np.stack([x, y], axis=-1)
+
+    legs = []
+    leg_features = [f for f in doc["features"] if f.get("properties", {}).get("kind") in (SURVEY, TRANSIT)]
+    for f in sorted(leg_features, key=lambda f: f["properties"]["seq"]):
+        p = f["properties"]
+        legs.append(Leg(kind=p["kind"], coords=xy(f["geometry"]["coordinates"]), pass_id=p.get("pass_id"),
+                        cluster=p.get("cluster"), direction=p.get("direction"), bend=p.get("bend")))
+    return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
+                start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")), info=meta.get("info", {}))
+
+
+def read_plan(path: str) -> Plan:
+    doc = read_json(path, "plan", "give a plan written by rivercover")
+    return plan_from_geojson(doc, source=repr(path))
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _jsonable(obj.tolist())
+    if isinstance(obj, (np.floating,)):
+        return float(obj)
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    if hasattr(obj, "__dataclass_fields__"):
+        return _jsonable(asdict(obj))
+    return obj

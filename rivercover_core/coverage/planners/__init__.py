@@ -1,0 +1,94 @@
+"""Coverage planners: one module per method over the shared stages, and one registry.
+
+Every planner takes a PlanRequest (channel, spacing, launch point, options) and returns a Plan.
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ...model.channel import snap_to_water
+from ...errors import RiverCoverError
+from ..passes import PassGeometry
+from ..plan import Plan
+from ...progress import ProgressFn, report
+from ..route import RouteBuilder, Router
+from ...model.segments import check_spacing
+
+# name -> module; the order is the public one (QGIS enum, CLI choices)
+METHODS = {
+    "zcover": "zcover",
+    "tcover": "tcover",
+    "lcover": "lcover",
+    "mcover": "mcover",
+    "lmcover": "lmcover",
+    "optimal": "optimal",
+}
+LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
+
+
+@dataclass
+class PlanRequest:
+    channel: object
+    spacing: float
+    start: np.ndarray  # launch point, metres
+    clearance: float = 5.0
+    max_deviation: float = 1.0
+    options: dict = field(default_factory=dict)
+    progress: ProgressFn = None
+    warnings: list = field(default_factory=list)
+
+    def __post_init__(self):
+        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation)
+        self.router = Router(self.geometry)
+
+    def builder(self) -> RouteBuilder:
+        # full coverage needs about area / spacing metres of line: the progress scale
+        return RouteBuilder(self.router, self.start, progress=self.progress,
+                            expected_survey=self.channel.water.area / self.spacing)
+
+    def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
+        info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
+                "max_deviation_m": self.max_deviation}
+        return Plan(method=method, legs=tuple(builder.legs), epsg=self.channel.river.epsg, spacing=self.spacing,
+                    start=tuple(map(float, self.start)), closed=closed, info=info)
+
+
+def snap_launch(channel, start_xy) -> np.ndarray:
+    return snap_to_water(channel.river.water, start_xy, LAUNCH_TOLERANCE, "launch point",
+                         fix="give --start on the river", step=1.0)
+
+
+def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance: float = 5.0,
+              max_deviation: float = 1.0, progress: ProgressFn = None, **options) -> Plan:
+    """Plan a survey of the channel by `method` from the launch point (default: the downstream end)."""
+    if method not in METHODS:
+        raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    check_spacing(spacing)
+    if clearance < 0:
+        raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
+    if max_deviation <= 0:
+        raise RiverCoverError(f"--max-deviation must be > 0 m, not {max_deviation}")
+    if 2 * clearance >= float(np.median(channel.width)):
+        raise RiverCoverError(
+            f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
+            f"wide; lower it below {np.median(channel.width) / 4:.0f} m"
+        )
+    # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
+    max_deviation = min(float(max_deviation), spacing / 10.0)
+    start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
+    start = snap_launch(channel, start)
+    request = PlanRequest(channel=channel, spacing=float(spacing), start=start, clearance=float(clearance),
+                          max_deviation=float(max_deviation), options=options, progress=progress)
+    if spacing >= float(channel.width.max()):
+        request.warnings.append(
+            f"the spacing ({spacing:g} m) is wider than the river (at most {channel.width.max():.0f} m): "
+            f"one centre pass is planned"
+        )
+    module = importlib.import_module(f"{__name__}.{METHODS[method]}")
+    report(progress, 0.0, f"planning {method}")
+    plan = module.plan(request)
+    report(progress, 1.0, "plan done")
+    return plan

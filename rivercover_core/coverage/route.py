@@ -1,0 +1,220 @@
+"""Routes: joining survey lines with transit legs that stay on the water.
+
+Stage 5. A straight hop when it stays clear of the banks; otherwise a path along the channel
+frame (chainage interpolated, the relative position across the section interpolated), each point
+moved across its section to the nearest open water where an island or bank is in the way.
+"""
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+import shapely
+
+from .plan import SURVEY, TRANSIT, Leg
+from ..progress import ProgressFn, report
+from .passes import PassGeometry
+
+CANDIDATE_FRACTIONS = np.linspace(0.02, 0.98, 49)
+MAX_GRID_CELLS = 400_000  # a detour grid larger than this is tried smaller first
+
+
+class Router:
+    def __init__(self, geometry: PassGeometry):
+        self.geometry = geometry
+        self.channel = geometry.channel
+
+    @cached_property
+    def zone(self):
+        """Where transits prefer to run: half the clearance off the banks."""
+        g = self.channel.water.buffer(-self.geometry.clearance / 2.0, quad_segs=4)
+        g = g if not g.is_empty else self.channel.water
+        shapely.prepare(g)
+        return g
+
+    @cached_property
+    def water(self):
+        g = self.channel.water.buffer(-0.25, quad_segs=4)
+        shapely.prepare(g)
+        return g
+
+    def fraction(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Chainage and fraction of the width from the right bank of points."""
+        s, n = self.channel.to_sn(np.atleast_2d(xy))
+        return s, (n + self.channel.at(s, "right")) / np.maximum(self.channel.at(s, "width"), 1e-9)
+
+    def connect(self, a, b) -> np.ndarray:
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        if np.hypot(*(b - a)) < 1e-6:
+            return np.array([a])
+        straight = shapely.LineString([a, b])
+        if self.zone.covers(straight) or (straight.length < self.channel.median_width and self.water.covers(straight)):
+            return np.array([a, b])
+        if straight.length < 3 * self.channel.median_width:
+            return self.grid_path(a, b)
+        return self.along(a, b)
+
+    def along(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        (sa, sb), (fa, fb) = self.fraction(np.array([a, b]))
+        s = self.geometry.stations_between(float(sa), float(sb))
+        t = (s - sa) / (sb - sa) if sb != sa else np.linspace(0, 1, len(s))
+        f = np.clip(fa + (fb - fa) * t, 0.0, 1.0)
+        xy = self.geometry.at_fraction(s, f)
+        xy = self._into_open_water(s, f, xy)
+        path = self.repair(np.vstack([a, xy, b]))
+        return self.thin(path)
+
+    def thin(self, path: np.ndarray) -> np.ndarray:
+        """Fewer vertices (within max_deviation) as long as the line stays on the water."""
+        for tol in (self.geometry.max_deviation, self.geometry.max_deviation / 4):
+            thin = np.asarray(shapely.simplify(shapely.LineString(path), tol).coords)
+            if self.water.covers(shapely.LineString(thin)):
+                return thin
+        return path
+
+    def repair(self, path: np.ndarray) -> np.ndarray:
+        """Replace every run of segments that leaves the water by a shortest path on a local grid."""
+        segs = shapely.linestrings(np.stack([path[:-1], path[1:]], axis=1))
+        ok = shapely.covers(self.water, segs)
+        if ok.all():
+            return path
+        out, i = [path[0]], 0
+        while i < len(segs):
+            if ok[i]:
+                out.append(path[i + 1])
+                i += 1
+                continue
+            j = i
+            while j < len(segs) and not ok[j]:
+                j += 1
+            detour = self.grid_path(path[i], path[j])
+            out.extend(detour[1:])
+            i = j
+        return np.asarray(out)
+
+    def grid_path(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Shortest 8-connected path from a to b over a raster of the water around them (two widths
+        beyond them each way; on a river so wide that this grid is huge, a closer look first)."""
+        w = self.channel.median_width
+        res = float(np.clip(min(w / 40.0, max(self.geometry.clearance, 1.0)), 0.5, 10.0))
+        hop = float(np.hypot(*(b - a)))
+        pad = max(2.0 * w, 0.5 * hop)
+        pads = [pad]
+        if ((hop + 2 * pad) / res) ** 2 > MAX_GRID_CELLS:
+            pads.insert(0, max(0.5 * hop, 50.0 * res))
+        for pad in pads:
+            path = self._grid_path(a, b, res, pad)
+            if path is not None:
+                return path
+        return np.array([a, b])
+
+    def _grid_path(self, a: np.ndarray, b: np.ndarray, res: float, pad: float) -> np.ndarray | None:
+        from rasterio.features import rasterize
+        from rasterio.transform import from_origin
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import dijkstra
+
+        x0, y0 = np.minimum(a, b) - pad
+        x1, y1 = np.maximum(a, b) + pad
+        cols, rows = int(np.ceil((x1 - x0) / res)), int(np.ceil((y1 - y0) / res))
+        transform = from_origin(x0, y1, res, res)
+        for area in (self.zone, self.water):
+            # cells whose centres keep most of a cell off the edge: a step between two of them stays on the water
+            area = shapely.clip_by_rect(area, x0, y0, x1, y1).buffer(-0.75 * res, quad_segs=2)
+            if area.is_empty:
+                continue
+            mask = rasterize([area], out_shape=(rows, cols), transform=transform, fill=0, default_value=1,
+                             dtype="uint8")
+            ids = np.full(mask.shape, -1, np.int64)
+            rr, cc = np.nonzero(mask)
+            ids[rr, cc] = np.arange(len(rr))
+            src, dst, wt = [], [], []
+            for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+                r2, c2 = rr + dr, cc + dc
+                inside = (r2 < rows) & (c2 >= 0) & (c2 < cols)
+                m = ids[rr[inside], cc[inside]], ids[r2[inside], c2[inside]]
+                keep = m[1] >= 0
+                src.append(m[0][keep]); dst.append(m[1][keep]); wt.append(np.full(keep.sum(), np.hypot(dr, dc)))
+            n = len(rr)
+            if n < 2:
+                continue
+            graph = coo_matrix((np.concatenate(wt), (np.concatenate(src), np.concatenate(dst))), shape=(n, n)).tocsr()
+            centres = np.column_stack([x0 + (cc + 0.5) * res, y1 - (rr + 0.5) * res])
+            ia = int(np.argmin(np.hypot(*(centres - a).T)))
+            ib = int(np.argmin(np.hypot(*(centres - b).T)))
+            _, pred = dijkstra(graph, directed=False, indices=ia, return_predecessors=True)
+            if ia != ib and pred[ib] < 0:
+                continue
+            chain = [ib]
+            while chain[-1] != ia:
+                chain.append(int(pred[chain[-1]]))
+            return self.thin(np.vstack([a, centres[chain[::-1]], b]))
+        return None
+
+    def onto_open_water(self, xy: np.ndarray) -> np.ndarray:
+        """Points moved across their sections to the nearest open water where they are not on it."""
+        s, f = self.fraction(xy)
+        return self._into_open_water(s, f, np.asarray(xy, float))
+
+    def _into_open_water(self, s, f, xy):
+        bad = ~shapely.contains_xy(self.zone, xy[:, 0], xy[:, 1])
+        if not bad.any():
+            return xy
+        sb = np.repeat(s[bad], len(CANDIDATE_FRACTIONS))
+        fb = np.tile(CANDIDATE_FRACTIONS, bad.sum())
+        cand = self.geometry.at_fraction(sb, fb).reshape(bad.sum(), len(CANDIDATE_FRACTIONS), 2)
+        ok = shapely.contains_xy(self.zone, cand[..., 0], cand[..., 1])
+        cost = np.where(ok, np.abs(CANDIDATE_FRACTIONS[None, :] - f[bad][:, None]), np.inf)
+        best = np.argmin(cost, axis=1)
+        fixed = xy.copy()
+        rows = np.flatnonzero(bad)
+        usable = np.isfinite(cost[np.arange(len(best)), best])
+        fixed[rows[usable]] = cand[np.arange(len(best))[usable], best[usable]]
+        return fixed
+
+
+class RouteBuilder:
+    """Accumulates legs from the launch point; every gap is bridged by a transit on the water."""
+
+    def __init__(self, router: Router, start, progress: ProgressFn = None, expected_survey: float = 0.0):
+        self.router = router
+        self.start = np.asarray(start, float)
+        self.position = self.start
+        self.legs: list[Leg] = []
+        self.progress = progress
+        self.expected_survey = expected_survey  # metres of survey line the plan will need, about
+        self.surveyed = 0.0
+
+    def goto(self, xy) -> None:
+        xy = np.asarray(xy, float)
+        if np.hypot(*(xy - self.position)) < 0.01:
+            return
+        path = self.router.connect(self.position, xy)
+        if len(path) >= 2:
+            self.legs.append(Leg(kind=TRANSIT, coords=path))
+        self.position = xy
+
+    def survey(self, coords, **labels) -> None:
+        coords = np.asarray(coords, float)
+        if len(coords) < 2:
+            return
+        self.goto(coords[0])
+        leg = Leg(kind=SURVEY, coords=coords, **labels)
+        self.legs.append(leg)
+        self.position = coords[-1]
+        self.surveyed += leg.length
+        if self.expected_survey > 0:  # also where a cancel (QGIS) is noticed
+            report(self.progress, min(0.99, self.surveyed / self.expected_survey), "laying survey lines")
+
+    def transit(self, coords) -> None:
+        """Drive along a given line without surveying, kept on the water."""
+        coords = np.asarray(coords, float)
+        if len(coords) < 2:
+            return
+        coords = self.router.onto_open_water(coords)
+        self.goto(coords[0])
+        self.legs.append(Leg(kind=TRANSIT, coords=self.router.thin(self.router.repair(coords))))
+        self.position = coords[-1]
+
+    def home(self) -> None:
+        self.goto(self.start)
