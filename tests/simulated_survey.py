@@ -15,9 +15,9 @@ import numpy as np
 import shapely
 from scipy.spatial import cKDTree
 
-from rivercover_core.channel import project_on_centreline
-from rivercover_core.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
-from rivercover_core.river import River
+from rivercover_core.model.channel import project_on_centreline
+from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
+from rivercover_core.geo.river import River
 
 EPSG = 32617  # UTM 17N (the Congaree's zone)
 ORIGIN = (500_000.0, 3_740_000.0)
