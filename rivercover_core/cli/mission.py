@@ -6,7 +6,9 @@ import argparse
 import sys
 
 from . import number_arg
-from ..mission import FORMATS, write_output
+from ..mission import FORMATS
+from ..mission.fence import FENCE_STORE_ITEMS
+from ..mission.output import DEFAULT_MAX_ITEMS, MAX_ITEMS_HELP, ExportSettings, FenceSettings, export_plan
 from ..coverage.plan import read_plan
 
 
@@ -18,6 +20,27 @@ def register(subparsers) -> None:
 def _add_quiet(parser) -> None:
     # SUPPRESS keeps `rivercover --quiet export ...` working: the subparser does not overwrite it.
     parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
+
+
+def add_max_items_arg(parser) -> None:
+    parser.add_argument("--max-items", type=int, default=DEFAULT_MAX_ITEMS, metavar="N", help=MAX_ITEMS_HELP)
+
+
+def add_fence_args(parser) -> None:
+    defaults = FenceSettings()
+    parser.add_argument("--fence-vertices", type=number_arg("count", 3, integer=True), default=defaults.vertices,
+                        metavar="N", help="fence items per mission: the inclusion polygon round its stretch of water "
+                                          "and the island exclusions together (default "
+                                          f"{defaults.vertices}, what the {FENCE_STORE_ITEMS}-item fence store of a "
+                                          "16 KB board holds)")
+    parser.add_argument("--fence-margin", type=number_arg("number", 0.0), default=defaults.margin, metavar="M",
+                        help=f"every leg stays this far inside the fence (default {defaults.margin:g} m, "
+                             "ArduPilot's FENCE_MARGIN)")
+    parser.add_argument("--no-fence", action="store_true", help="write no geofence and no rally points")
+
+
+def fence_from_args(args) -> FenceSettings:
+    return FenceSettings(enabled=not args.no_fence, vertices=args.fence_vertices, margin=args.fence_margin)
 
 
 def _stderr_printer(args, prefix: str):
@@ -38,8 +61,10 @@ def _register_export(subparsers) -> None:
     p.add_argument("--speed", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="M/S", help="survey speed (default 1.5)")
     p.add_argument("--transit-speed", type=number_arg("number", 0.0, strict=True), default=None, metavar="M/S",
                    help="speed on transit legs (default: the survey speed)")
-    p.add_argument("--max-items", type=int, default=700, metavar="N",
-                   help="vehicle mission item limit; longer missions are split into OUT_01, OUT_02, ... (default 700)")
+    add_max_items_arg(p)
+    p.add_argument("--water", metavar="WATER", help="the river (mask GeoTIFF or polygon file) for the geofence of "
+                                                     ".waypoints and .plan missions; without it no fence is written")
+    add_fence_args(p)
     p.add_argument("--max-deviation", type=number_arg("number", 0.0), default=1.0, metavar="M",
                    help="waypoint thinning: largest cross-track deviation from the plan in metres "
                         "(default 1; 0 keeps every vertex)")
@@ -50,10 +75,15 @@ def _register_export(subparsers) -> None:
 
 def _export(args) -> int:
     plan = read_plan(args.plan)
-    paths = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                         max_deviation=args.max_deviation, rtl=args.rtl, transit_speed=args.transit_speed,
-                         log=_stderr_printer(args, "export"))
-    for path in paths:
+    water = None
+    if args.water:
+        from ..geo.river import load_river
+
+        water = load_river(args.water, epsg=plan.epsg).water
+    written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, args.max_deviation, args.rtl,
+                                                            args.transit_speed),
+                          log=_stderr_printer(args, "export"), water=water, fence=fence_from_args(args))
+    for path in written.paths:
         print(path)
     return 0
 

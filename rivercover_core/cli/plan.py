@@ -10,7 +10,9 @@ from ..errors import RiverCoverError
 def cmd_plan(args) -> int:
     from . import print_json
     from .river import channel_from_args, check_output
-    from ..mission import FORMATS, write_output
+    from ..mission import FORMATS
+    from ..mission.output import ExportSettings, export_plan
+    from .mission import fence_from_args
     from ..coverage.planners import make_plan
 
     ext = os.path.splitext(args.output)[1].lower()
@@ -31,10 +33,14 @@ def cmd_plan(args) -> int:
         sys.stderr.write("\n")
     for note in plan.info.get("warnings", []):
         print(f"rivercover: warning: {note}", file=sys.stderr)
-    written = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                           max_deviation=plan.info["max_deviation_m"], rtl=args.rtl, transit_speed=args.transit_speed,
-                           log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+    output = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, plan.info["max_deviation_m"],
+                                                           args.rtl, args.transit_speed),
+                         log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)),
+                         water=channel.river.water, fence=fence_from_args(args))
+    written = output.paths
     summary = _summary(plan, channel, args, options)
+    if output.fences:
+        summary["fences"] = output.fences
     if args.png:
         from ..views.render import plot_plan
 
@@ -103,7 +109,10 @@ def register(sub) -> None:
     p.add_argument("--min-cluster-length", type=float, metavar="M", help="L-cover: shortest width cluster (default 5 widths)")
     p.add_argument("--speed", type=float, default=1.5, metavar="M/S", help="survey speed through the water (default 1.5 m/s)")
     p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")
-    p.add_argument("--max-items", type=int, default=700, help="vehicle mission item limit; longer missions are split (default 700)")
+    from .mission import add_fence_args, add_max_items_arg
+
+    add_max_items_arg(p)
+    add_fence_args(p)
     p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
     from .simulate import add_current_args, add_vehicle_args
 

@@ -102,6 +102,7 @@ def _route_geometry(route_xy):
     pts = np.asarray(route_xy, dtype=float).reshape(-1, 2)
     if len(pts) == 0 or not np.isfinite(pts).all():
         raise RiverCoverError("the mission part has no finite waypoints to fence; re-plan it")
+    pts = pts[np.r_[True, np.any(np.diff(pts, axis=0) != 0, axis=1)]]  # a repeated point breaks GEOS distances
     return Point(pts[0]) if len(pts) == 1 or np.all(pts == pts[0]) else LineString(pts)
 
 

@@ -20,9 +20,13 @@ FRAME_GLOBAL_RELATIVE_ALT = 3
 CMD_NAV_WAYPOINT = 16
 CMD_NAV_RETURN_TO_LAUNCH = 20
 CMD_DO_CHANGE_SPEED = 178
+CMD_FENCE_VERTEX_INCLUSION = 5001  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION, param1 = vertex count
+CMD_FENCE_VERTEX_EXCLUSION = 5002  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION
+CMD_RALLY_POINT = 5100  # MAV_CMD_NAV_RALLY_POINT
 
 # Commands whose x / y / z are a position (compared and converted to degrees x 1e7).
-LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT})
+LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT, CMD_FENCE_VERTEX_INCLUSION, CMD_FENCE_VERTEX_EXCLUSION,
+                               CMD_RALLY_POINT})
 
 SPEED_TYPE_GROUND = 1.0
 THROTTLE_NO_CHANGE = -1.0
@@ -81,6 +85,32 @@ def waypoint_item(lat: float, lon: float) -> MissionItem:
 
 def rtl_item() -> MissionItem:
     return MissionItem(CMD_NAV_RETURN_TO_LAUNCH, FRAME_MISSION)
+
+
+def fence_items(polygons_latlon) -> list[MissionItem]:
+    """Fence vertices (mission_type FENCE) of [(inclusion?, (N, 2) lat, lon), ...]: one item per
+    vertex, param1 the polygon's vertex count, as ArduPilot and MAVProxy store polygon fences."""
+    items = []
+    for inclusion, latlon in polygons_latlon:
+        command = CMD_FENCE_VERTEX_INCLUSION if inclusion else CMD_FENCE_VERTEX_EXCLUSION
+        items.extend(MissionItem(command, FRAME_GLOBAL, params=(float(len(latlon)), 0.0, 0.0, 0.0),
+                                 lat=on_e7_grid(lat), lon=on_e7_grid(lon)) for lat, lon in latlon)
+    return items
+
+
+def fence_polygons(items: list[MissionItem]) -> list[tuple[bool, list[tuple[float, float]]]]:
+    """The polygons of fence items: [(inclusion?, [(lat, lon), ...]), ...] (inverse of fence_items)."""
+    polygons, k = [], 0
+    while k < len(items):
+        count = int(items[k].params[0])
+        inclusion = items[k].command == CMD_FENCE_VERTEX_INCLUSION
+        polygons.append((inclusion, [(i.lat, i.lon) for i in items[k:k + count]]))
+        k += max(count, 1)
+    return polygons
+
+
+def rally_item(lat: float, lon: float) -> MissionItem:
+    return MissionItem(CMD_RALLY_POINT, FRAME_GLOBAL_RELATIVE_ALT, lat=on_e7_grid(lat), lon=on_e7_grid(lon))
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,8 @@ from ..errors import RiverCoverError
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
-from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission
+from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, Fence, fence_for, rally_points
+from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item
 from .thin import Route, route_from_plan, split_ranges
 
 FORMATS = {
@@ -29,14 +30,40 @@ FORMATS = {
 }
 MISSION_EXTENSIONS = (".waypoints", ".plan")
 MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
+# ArduPilot Rover SITL with 16 KB of storage (Pixhawk 1 / 2.4.8-class boards): a MISSION_COUNT of 655
+# items (home included) is accepted, 656 gets MAV_MISSION_NO_SPACE. Boards with more storage, or
+# BRD_SD_MISSION with an SD card, hold more.
+DEFAULT_MAX_ITEMS = 655
+MAX_ITEMS_HELP = (f"vehicle mission item limit, home included; longer missions are split into OUT_01, OUT_02, ... "
+                  f"(default {DEFAULT_MAX_ITEMS}: a 16 KB board such as a Pixhawk 1 takes 655 and refuses 656; "
+                  "boards with more storage or BRD_SD_MISSION hold more)")
+FENCE_SUFFIX, RALLY_SUFFIX = ".fence", ".rally"
 
 Log = Optional[Callable[[str], None]]
 
 
 @dataclass(frozen=True)
+class FenceSettings:
+    """The geofence of every mission part: `vertices` fence items in all (inclusion polygon and island
+    exclusions), the route `margin` metres inside; `enabled` False writes none."""
+
+    enabled: bool = True
+    vertices: int = FENCE_STORE_ITEMS
+    margin: float = DEFAULT_FENCE_MARGIN_M
+
+
+@dataclass(frozen=True)
+class Written:
+    """The files an export wrote, and the fence of each mission part (empty without fences)."""
+
+    paths: list[str]
+    fences: list[dict]
+
+
+@dataclass(frozen=True)
 class ExportSettings:
     speed: float = 1.5
-    max_items: int = 700
+    max_items: int = DEFAULT_MAX_ITEMS
     max_deviation: float = 1.0
     rtl: bool = False
     transit_speed: float | None = None
@@ -46,26 +73,41 @@ class ExportSettings:
         return SpeedPlan(self.speed, self.transit_speed)
 
 
-def write_output(plan: Plan, path: str, speed: float = 1.5, max_items: int = 700, max_deviation: float = 1.0,
-                 rtl: bool = False, transit_speed: float | None = None, log: Log = None) -> list[str]:
-    """Write `plan` to `path` in the format its extension names; return the paths written.
+def write_output(plan: Plan, path: str, speed: float = 1.5, max_items: int = DEFAULT_MAX_ITEMS,
+                 max_deviation: float = 1.0, rtl: bool = False, transit_speed: float | None = None,
+                 log: Log = None, water=None, fence: FenceSettings = FenceSettings(), rally_xy=None) -> list[str]:
+    """Write `plan` to `path` in the format its extension names; return the paths written."""
+    return export_plan(plan, path, ExportSettings(speed, max_items, max_deviation, rtl, transit_speed), log,
+                       water, fence, rally_xy).paths
+
+
+def export_plan(plan: Plan, path: str, settings: ExportSettings = ExportSettings(), log: Log = None, water=None,
+                fence: FenceSettings = FenceSettings(), rally_xy=None) -> Written:
+    """Write `plan` to `path` in the format its extension names.
 
     Waypoints are thinned to `max_deviation` metres of cross-track error. A mission (.waypoints,
     .plan) of more than `max_items` items is split into numbered files beside `path`
-    (OUT_01.waypoints, OUT_02.waypoints, ...); `log` receives one line saying what was done.
+    (OUT_01.waypoints, OUT_02.waypoints, ...). With `water` (the river in the plan's CRS) and the
+    fence enabled, every mission part gets its geofence (in the .plan, and as OUT.fence and
+    OUT.rally beside it) and rally points at `rally_xy` (default: the launch point). `log`
+    receives one line saying what was done.
     """
     extension = output_extension(path)
-    settings = _checked_settings(speed, max_items, max_deviation, rtl, transit_speed)
+    settings = _checked_settings(*(getattr(settings, k) for k in
+                                   ("speed", "max_items", "max_deviation", "rtl", "transit_speed")))
     _check_plan(plan)
     route = route_from_plan(plan, settings.max_deviation)
+    fences: list[dict] = []
     if extension in MISSION_EXTENSIONS:
-        documents, summary = _mission_documents(plan, route, path, extension, settings)
+        fencing = fence if water is not None and fence.enabled else None
+        documents, summary, fences = _mission_documents(plan, route, path, extension, settings, fencing,
+                                                        water, rally_xy)
     else:
         documents, summary = _other_documents(plan, route, path, extension)
     write_all(documents)
     if log is not None:
         log(f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}")
-    return [p for p, _ in documents]
+    return Written([p for p, _ in documents], fences)
 
 
 def output_extension(path: str) -> str:
@@ -95,13 +137,19 @@ def write_all(documents: list[tuple[str, str]]) -> None:
 
 def plan_missions(plan: Plan, route: Route, settings: ExportSettings) -> list[list[MissionItem]]:
     """The route as one mission, or as consecutive missions of at most max_items items each."""
+    return [items for items, _ in _missions_and_ranges(plan, route, settings)]
+
+
+def _missions_and_ranges(plan: Plan, route: Route, settings: ExportSettings):
+    """(items, (first, last) waypoint of the route) of each mission part."""
     is_transit = route.is_transit(plan)
     home = plan.to_lonlat(np.asarray(plan.start, float))[::-1]
     latlon = plan.to_lonlat(route.xy)[:, ::-1]
     ranges = split_ranges(_items_per_waypoint(is_transit, settings), route.leg, settings.max_items,
                           MISSION_HEAD_ITEMS)
     last = len(ranges) - 1
-    return [assemble_mission(home, latlon[a:b + 1], is_transit[a:b + 1], settings.speeds, settings.rtl and k == last)
+    return [(assemble_mission(home, latlon[a:b + 1], is_transit[a:b + 1], settings.speeds,
+                              settings.rtl and k == last), (a, b))
             for k, (a, b) in enumerate(ranges)]
 
 
@@ -119,19 +167,71 @@ def _items_per_waypoint(is_transit: np.ndarray, settings: ExportSettings) -> np.
     return steps
 
 
-def _mission_documents(plan, route, path, extension, settings):
-    missions = plan_missions(plan, route, settings)
-    render = (waypoints.format_waypoints if extension == ".waypoints"
-              else lambda items: qgcplan.format_plan(items, settings.speed))
-    if len(missions) == 1:
-        return [(path, render(missions[0]))], f"wrote {path} ({len(missions[0])} items)"
-    paths = numbered_paths(path, len(missions))
-    total = unsplit_item_count(plan, route, settings)
-    pieces = ", ".join(f"{os.path.basename(p)} ({len(m)} items)" for p, m in zip(paths, missions))
-    summary = (f"the mission needs {total} items, more than --max-items {settings.max_items}, so it is split "
-               f"into {len(missions)} missions to upload and run in order: {pieces}; each starts where the "
-               f"previous one ended")
-    return [(p, render(m)) for p, m in zip(paths, missions)], summary
+def _mission_documents(plan, route, path, extension, settings, fencing, water, rally_xy):
+    parts = _missions_and_ranges(plan, route, settings)
+    missions = [items for items, _ in parts]
+    paths = [path] if len(parts) == 1 else numbered_paths(path, len(parts))
+    fences = [None] * len(parts)
+    rally: list[MissionItem] = []
+    if fencing is not None:
+        fences = [_part_fence(plan, route, a, b, k, fencing, water, paths[k]) for k, (_, (a, b)) in enumerate(parts)]
+        rally_ll = plan.to_lonlat(rally_points([plan.start] if rally_xy is None else rally_xy))
+        rally = [rally_item(lat, lon) for lon, lat in rally_ll]
+    documents = []
+    for p, items, fence in zip(paths, missions, fences):
+        documents.extend(_part_documents(plan, p, extension, items, fence, rally, settings.speed))
+    if len(parts) == 1:
+        summary = f"wrote {path} ({len(missions[0])} items)"
+    else:
+        total = unsplit_item_count(plan, route, settings)
+        pieces = ", ".join(f"{os.path.basename(p)} ({len(m)} items)" for p, m in zip(paths, missions))
+        summary = (f"the mission needs {total} items, more than --max-items {settings.max_items}, so it is split "
+                   f"into {len(missions)} missions to upload and run in order: {pieces}; each starts where the "
+                   f"previous one ended")
+    fence_rows = [] if fencing is None else [_fence_row(p, f) for p, f in zip(paths, fences)]
+    return documents, summary + _fence_note(fence_rows, len(rally)), fence_rows
+
+
+def _part_fence(plan, route, a, b, k, fencing: FenceSettings, water, path) -> Fence:
+    xy = route.xy[a:b + 1]
+    if k == 0:
+        xy = np.vstack([np.asarray(plan.start, float), xy])
+    try:
+        return fence_for(xy, water, fencing.vertices, fencing.margin)
+    except RiverCoverError as exc:
+        raise RiverCoverError(f"mission {os.path.basename(path)}: {exc}") from None
+
+
+def _part_documents(plan, path, extension, items, fence, rally, speed) -> list[tuple[str, str]]:
+    """The mission file of one part and, when it has a fence, its .fence and .rally files (QGC WPL 110
+    with mission_type FENCE / RALLY items, as MAVProxy's `fence load` and `rally load` read them)."""
+    fence_list = [] if fence is None else fence_items(
+        [(inclusion, plan.to_lonlat(xy)[:, ::-1]) for inclusion, xy in fence.polygons])
+    if extension == ".waypoints":
+        text = waypoints.format_waypoints(items)
+    else:
+        text = qgcplan.format_plan(items, speed, fence_list, rally)
+    documents = [(path, text)]
+    if fence is not None:
+        stem = os.path.splitext(path)[0]
+        documents += [(stem + FENCE_SUFFIX, waypoints.format_waypoints(fence_list)),
+                      (stem + RALLY_SUFFIX, waypoints.format_waypoints(rally))]
+    return documents
+
+
+def _fence_row(path: str, fence: Fence) -> dict:
+    return {"mission": path, "fence": os.path.splitext(path)[0] + FENCE_SUFFIX, "vertices": fence.vertex_count,
+            "inclusion_vertices": len(fence.polygons[0][1]), "exclusions": len(fence.exclusions),
+            "land_area_m2": round(fence.land_area_m2, 1)}
+
+
+def _fence_note(rows: list[dict], rally_count: int) -> str:
+    if not rows:
+        return ""
+    each = ", ".join(f"{r['vertices']} vertices ({r['exclusions']} island exclusions), "
+                     f"{r['land_area_m2']:,.0f} m2 of land inside" for r in rows)
+    return (f"; geofence per mission ({each}) in .fence files beside the missions, "
+            f"{rally_count} rally point{'s' if rally_count != 1 else ''} in .rally files")
 
 
 # ---------------------------------------------------------------- other formats
@@ -157,7 +257,7 @@ def _checked_settings(speed, max_items, max_deviation, rtl, transit_speed) -> Ex
         raise RiverCoverError(f"max deviation must be a number of metres >= 0 (got {max_deviation!r})")
     if isinstance(max_items, bool) or not isinstance(max_items, (int, np.integer)) or max_items < MIN_MAX_ITEMS:
         raise RiverCoverError(f"max items must be a whole number >= {MIN_MAX_ITEMS} (got {max_items!r}); "
-                              "a Pixhawk keeps about 700")
+                              f"a 16 KB board (Pixhawk 1) keeps {DEFAULT_MAX_ITEMS}")
     return ExportSettings(float(speed), int(max_items), float(max_deviation), bool(rtl),
                           None if transit_speed is None else float(transit_speed))
 

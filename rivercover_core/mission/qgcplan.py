@@ -9,10 +9,11 @@ cruiseSpeed, hoverSpeed, items and plannedHomePosition [lat, lon, AMSL alt]. Ite
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 
 from ..errors import RiverCoverError
 from ..fileio import read_json
-from .items import MissionItem, home_item
+from .items import MissionItem, fence_items, fence_polygons, home_item, rally_item
 
 FIRMWARE_ARDUPILOT = 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
 VEHICLE_SURFACE_BOAT = 11  # MAV_TYPE_SURFACE_BOAT
@@ -24,7 +25,23 @@ REQUIRED_MISSION_KEYS = ("version", "firmwareType", "globalPlanAltitudeMode", "v
 REQUIRED_ITEM_KEYS = ("autoContinue", "command", "doJumpId", "frame", "params", "type")
 
 
-def plan_document(items: list[MissionItem], speed: float) -> dict:
+GEOFENCE_VERSION = 2
+RALLY_VERSION = 2
+POLYGON_VERSION = 1
+
+
+@dataclass(frozen=True)
+class PlanFile:
+    """What a .plan holds for the vehicle: the mission (home first), fence items and rally items."""
+
+    mission: list[MissionItem]
+    fence: list[MissionItem]
+    rally: list[MissionItem]
+
+
+def plan_document(items: list[MissionItem], speed: float, fence: list[MissionItem] = (),
+                  rally: list[MissionItem] = ()) -> dict:
+    """The .plan of a mission with its fence items (geoFence.polygons) and rally items (rallyPoints)."""
     home, rest = items[0], items[1:]
     return {
         "fileType": "Plan",
@@ -40,13 +57,17 @@ def plan_document(items: list[MissionItem], speed: float) -> dict:
             "plannedHomePosition": [home.lat, home.lon, home.alt],
             "items": [_simple_item(item, jump_id) for jump_id, item in enumerate(rest, start=1)],
         },
-        "geoFence": {"circles": [], "polygons": [], "version": 2},
-        "rallyPoints": {"points": [], "version": 2},
+        "geoFence": {"circles": [], "version": GEOFENCE_VERSION,
+                     "polygons": [{"inclusion": inclusion, "polygon": [[lat, lon] for lat, lon in vertices],
+                                   "version": POLYGON_VERSION}
+                                  for inclusion, vertices in fence_polygons(list(fence))]},
+        "rallyPoints": {"points": [[r.lat, r.lon, r.alt] for r in rally], "version": RALLY_VERSION},
     }
 
 
-def format_plan(items: list[MissionItem], speed: float) -> str:
-    return json.dumps(plan_document(items, speed), indent=4) + "\n"
+def format_plan(items: list[MissionItem], speed: float, fence: list[MissionItem] = (),
+                rally: list[MissionItem] = ()) -> str:
+    return json.dumps(plan_document(items, speed, fence, rally), indent=4) + "\n"
 
 
 def _simple_item(item: MissionItem, jump_id: int) -> dict:
@@ -65,8 +86,35 @@ def _simple_item(item: MissionItem, jump_id: int) -> dict:
 
 def read_qgc_plan(path: str) -> list[MissionItem]:
     """The mission of a .plan file as items, home first (the plannedHomePosition)."""
+    return read_plan_file(path).mission
+
+
+def read_plan_file(path: str) -> PlanFile:
+    """Mission, fence and rally items of a .plan file."""
     doc = read_json(path, "mission", "give a QGroundControl .plan file")
-    return plan_items(doc, source=repr(path))
+    source = repr(path)
+    return PlanFile(plan_items(doc, source), plan_fence_items(doc, source), plan_rally_items(doc, source))
+
+
+def plan_fence_items(doc: dict, source: str = "plan") -> list[MissionItem]:
+    """geoFence.polygons as fence items (circles are not written by RiverCover and are refused)."""
+    fence = doc.get("geoFence") or {}
+    if fence.get("circles"):
+        raise RiverCoverError(f"{source}: circular fences are not supported; draw the fence as polygons")
+    polygons = []
+    for n, entry in enumerate(fence.get("polygons") or [], start=1):
+        vertices = entry.get("polygon") if isinstance(entry, dict) else None
+        if not isinstance(vertices, list) or len(vertices) < 3:
+            raise RiverCoverError(f"{source}: fence polygon {n} needs at least 3 [lat, lon] vertices")
+        polygons.append((bool(entry.get("inclusion", True)), [(float(v[0]), float(v[1])) for v in vertices]))
+    return fence_items(polygons)
+
+
+def plan_rally_items(doc: dict, source: str = "plan") -> list[MissionItem]:
+    points = (doc.get("rallyPoints") or {}).get("points") or []
+    if not all(isinstance(p, list) and len(p) >= 2 for p in points):
+        raise RiverCoverError(f"{source}: rallyPoints.points must be [lat, lon, alt] lists")
+    return [rally_item(float(p[0]), float(p[1])) for p in points]
 
 
 def plan_items(doc: dict, source: str = "plan") -> list[MissionItem]:
