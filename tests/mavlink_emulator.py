@@ -8,6 +8,11 @@ Like ArduPilot it answers an item it did not ask for with MISSION_ACK INVALID_SE
 pending request when no item arrives for `rerequest_after` seconds, and (by default) replaces item 0
 with its own home position when a mission is stored. It runs in a thread on 127.0.0.1 and an
 OS-chosen free port.
+
+Its stores are those of a 16 KB board (ArduPilot Rover SITL): 655 mission items (home included),
+84 fence items, 50 rally points; a count above one gets MISSION_ACK NO_SPACE at once. The fence
+(mission_type FENCE) and rally (RALLY) stores speak the same protocol. With `signing_key` it signs
+its messages and, like ArduPilot with signing on, ignores every message not signed with that key.
 """
 from __future__ import annotations
 
@@ -19,6 +24,9 @@ from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
 ARDUPILOT_HOME = (33.7712345, -80.6654321)  # where "the vehicle" believes it is
+MISSION = mavlink2.MAV_MISSION_TYPE_MISSION
+FENCE = mavlink2.MAV_MISSION_TYPE_FENCE
+RALLY = mavlink2.MAV_MISSION_TYPE_RALLY
 
 
 @dataclass
@@ -27,7 +35,10 @@ class Faults:
     repeat_requests: set = field(default_factory=set)  # requests for these seqs are sent twice
     out_of_order: bool = False  # ask for items in swapped pairs: 1, 0, 3, 2, ...
     legacy_requests: bool = False  # MISSION_REQUEST (float) instead of MISSION_REQUEST_INT
-    capacity: int | None = None  # more items than this -> MISSION_ACK NO_SPACE
+    capacity: int | None = 655  # more mission items than this -> MISSION_ACK NO_SPACE (None: no limit)
+    fence_capacity: int = 84
+    rally_capacity: int = 50
+    signing_key: bytes | None = None  # accept only messages signed with this key, sign our own
     silent: bool = False  # heartbeats, but no answer to any mission message
     silent_after_item: int | None = None  # stops answering once this item has arrived (a link lost mid-upload)
     no_heartbeat: bool = False  # sends nothing at all
@@ -63,8 +74,12 @@ class VehicleEmulator:
         self.conn.mav = mavlink2.MAVLink(self.conn, srcSystem=system, srcComponent=component)
         self.conn.mav.robust_parsing = True
         self.conn.first_byte = False
+        if self.faults.signing_key is not None:
+            self.conn.setup_signing(self.faults.signing_key, sign_outgoing=True, link_id=7,
+                                    allow_unsigned_callback=lambda _mav, _msg_id: False)  # refused, and counted
         self.port = self.conn.port.getsockname()[1]
-        self.stored: list[StoredItem] = []
+        self.stores: dict[int, list[StoredItem]] = {MISSION: [], FENCE: [], RALLY: []}
+        self._type = MISSION  # mission type of the transfer under way
         self.received: list[str] = []  # types of the mission messages that arrived, in order
         self.uploads_completed = 0
         self._incoming: dict[int, StoredItem] = {}
@@ -74,6 +89,27 @@ class VehicleEmulator:
         self._dropped: set = set()
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="vehicle-emulator", daemon=True)
+
+    @property
+    def stored(self) -> list[StoredItem]:
+        return self.stores[MISSION]
+
+    @stored.setter
+    def stored(self, items: list[StoredItem]) -> None:
+        self.stores[MISSION] = items
+
+    @property
+    def fence(self) -> list[StoredItem]:
+        return self.stores[FENCE]
+
+    @property
+    def rally(self) -> list[StoredItem]:
+        return self.stores[RALLY]
+
+    @property
+    def rejected_messages(self) -> int:
+        """Messages dropped for a missing or wrong signature."""
+        return self.conn.mav.signing.reject_count + self.conn.mav.signing.badsig_count
 
     @property
     def connection_string(self) -> str:
@@ -122,15 +158,21 @@ class VehicleEmulator:
         if handler is not None:
             handler(msg)
 
-    def _ack(self, result: int) -> None:
-        self.conn.mav.mission_ack_send(255, 0, result, mavlink2.MAV_MISSION_TYPE_MISSION)
+    def _ack(self, result: int, mission_type: int | None = None) -> None:
+        self.conn.mav.mission_ack_send(255, 0, result, self._type if mission_type is None else mission_type)
+
+    def _capacity(self, mission_type: int) -> int | None:
+        return {MISSION: self.faults.capacity, FENCE: self.faults.fence_capacity,
+                RALLY: self.faults.rally_capacity}[mission_type]
 
     # ------------------------------------------------------------ upload
 
     def _on_count(self, msg) -> None:
-        if self.faults.capacity is not None and msg.count > self.faults.capacity:
-            self._ack(mavlink2.MAV_MISSION_NO_SPACE)
+        capacity = self._capacity(msg.mission_type)
+        if capacity is not None and msg.count > capacity:
+            self._ack(mavlink2.MAV_MISSION_NO_SPACE, msg.mission_type)
             return
+        self._type = msg.mission_type
         self._incoming = {}
         order = list(range(msg.count))
         if self.faults.out_of_order:
@@ -151,9 +193,9 @@ class VehicleEmulator:
         copies = 2 if first_time and seq in self.faults.repeat_requests else 1
         for _ in range(copies):
             if self.faults.legacy_requests:
-                self.conn.mav.mission_request_send(255, 0, seq, mavlink2.MAV_MISSION_TYPE_MISSION)
+                self.conn.mav.mission_request_send(255, 0, seq, self._type)
             else:
-                self.conn.mav.mission_request_int_send(255, 0, seq, mavlink2.MAV_MISSION_TYPE_MISSION)
+                self.conn.mav.mission_request_int_send(255, 0, seq, self._type)
 
     def _rerequest_if_due(self) -> None:
         after = self.faults.rerequest_after
@@ -161,7 +203,7 @@ class VehicleEmulator:
             self._request_next(first_time=False)
 
     def _on_item(self, msg) -> None:
-        if self._expected is None:
+        if self._expected is None or msg.mission_type != self._type:
             return
         if msg.seq != self._expected:
             self._ack(mavlink2.MAV_MISSION_INVALID_SEQUENCE)
@@ -183,6 +225,10 @@ class VehicleEmulator:
 
     def _store(self, incoming: dict) -> None:
         items = [incoming[s] for s in sorted(incoming)]
+        if self._type != MISSION:
+            self.stores[self._type] = items
+            self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+            return
         if self.faults.overwrite_home and items:
             lat, lon = ARDUPILOT_HOME
             h = items[0]
@@ -198,38 +244,45 @@ class VehicleEmulator:
             return
         self._ack(mavlink2.MAV_MISSION_ACCEPTED)
 
-    def _on_clear_all(self, _msg) -> None:
-        self.stored = []
-        self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+    def _on_clear_all(self, msg) -> None:
+        for mission_type in self.stores:
+            if msg.mission_type in (mission_type, mavlink2.MAV_MISSION_TYPE_ALL):
+                self.stores[mission_type] = []
+        self._ack(mavlink2.MAV_MISSION_ACCEPTED, msg.mission_type)
 
     # ------------------------------------------------------------ read back
 
-    def _on_request_list(self, _msg) -> None:
-        self.conn.mav.mission_count_send(255, 0, len(self.stored), mavlink2.MAV_MISSION_TYPE_MISSION)
+    def _on_request_list(self, msg) -> None:
+        self.conn.mav.mission_count_send(255, 0, len(self.stores[msg.mission_type]), msg.mission_type)
 
     def _on_readback_request(self, msg) -> None:
-        if not 0 <= msg.seq < len(self.stored):
-            self._ack(mavlink2.MAV_MISSION_INVALID_SEQUENCE)
+        store = self.stores[msg.mission_type]
+        if not 0 <= msg.seq < len(store):
+            self._ack(mavlink2.MAV_MISSION_INVALID_SEQUENCE, msg.mission_type)
             return
         key = ("readback", msg.seq)
         if msg.seq in self.faults.drop_readback_items and key not in self._dropped:
             self._dropped.add(key)
             return
-        s = self.stored[msg.seq]
-        mission = mavlink2.MAV_MISSION_TYPE_MISSION
+        s = store[msg.seq]
+        mission = msg.mission_type
         if msg.get_type() == "MISSION_REQUEST_INT":
             self.conn.mav.mission_item_int_send(255, 0, s.seq, s.frame, s.command, int(s.seq == 0), 1,
                                                 *s.params, s.x, s.y, s.z, mission)
         else:
-            scale = 1e-7 if s.command == mavlink2.MAV_CMD_NAV_WAYPOINT else 1.0
+            scale = 1e-7 if s.command in LOCATION_COMMANDS else 1.0
             self.conn.mav.mission_item_send(255, 0, s.seq, s.frame, s.command, int(s.seq == 0), 1,
                                             *s.params, s.x * scale, s.y * scale, s.z, mission)
+
+
+LOCATION_COMMANDS = (mavlink2.MAV_CMD_NAV_WAYPOINT, mavlink2.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION,
+                     mavlink2.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION, mavlink2.MAV_CMD_NAV_RALLY_POINT)
 
 
 def _stored_from(msg) -> StoredItem:
     if msg.get_type() == "MISSION_ITEM_INT":
         x, y = msg.x, msg.y
-    elif msg.command == mavlink2.MAV_CMD_NAV_WAYPOINT:
+    elif msg.command in LOCATION_COMMANDS:
         x, y = round(msg.x * 1e7), round(msg.y * 1e7)
     else:
         x, y = round(msg.x), round(msg.y)

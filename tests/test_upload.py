@@ -2,18 +2,23 @@
 fault ends with the mission stored exactly, or with a clear error (exit 2), in bounded time."""
 from __future__ import annotations
 
+import os
 import socket
 import time
 
 import numpy as np
 import pytest
+import shapely
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
 from mavlink_emulator import ARDUPILOT_HOME, Faults, VehicleEmulator
 from rivercover_core import cli
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.mission import plan_missions, route_from_plan, write_output
-from rivercover_core.mission.items import float32_equal
+from rivercover_core.mission.items import float32_equal, split_items
+from rivercover_core.mission.qgcplan import read_plan_file
+from rivercover_core.mission.signing import next_timestamp, read_signing_key
+from rivercover_core.mission.waypoints import format_waypoints
 from rivercover_core.mission.output import ExportSettings
 from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, parse_connection,
                                             upload_mission)
@@ -127,8 +132,8 @@ def test_clear_all_goes_first_when_asked(items):
 
 def test_a_full_size_mission_uploads_quickly():
     plan = small_plan(n_passes=4, points_per_pass=250)
-    mission = plan_missions(plan, route_from_plan(plan, 0.0), ExportSettings(max_items=2000))[0][:700]
-    assert len(mission) == 700
+    mission = plan_missions(plan, route_from_plan(plan, 0.0), ExportSettings(max_items=2000))[0][:655]
+    assert len(mission) == 655
     with VehicleEmulator() as vehicle:
         timed_upload(mission, vehicle)
     assert_stored_exactly(vehicle, mission)
@@ -147,11 +152,17 @@ def test_udpin_link_where_the_vehicle_sends_first(items):
 
 # ---------------------------------------------------------------- faults that end in a clear error
 
-def test_no_space_suggests_splitting(items):
-    with VehicleEmulator(Faults(capacity=10)) as vehicle:
-        with pytest.raises(RiverCoverError, match=r"MAV_MISSION_NO_SPACE.*--max-items.*BRD_SD_MISSION"):
+def test_a_vehicle_with_room_for_too_few_items_is_a_clear_error(items):
+    with VehicleEmulator(Faults(capacity=4)) as vehicle:
+        with pytest.raises(RiverCoverError, match=r"room for only 4 mission items.*BRD_SD_MISSION"):
             timed_upload(items, vehicle)
     assert vehicle.stored == [] and timed_upload.elapsed < 2.0
+
+
+def test_no_space_at_item_level_names_the_limit(items):
+    with VehicleEmulator(Faults(reject_item=(4, mavlink2.MAV_MISSION_NO_SPACE))) as vehicle:
+        with pytest.raises(RiverCoverError, match=r"MAV_MISSION_NO_SPACE.*--max-items.*655.*BRD_SD_MISSION"):
+            timed_upload(items, vehicle)
 
 
 def test_a_vehicle_that_never_answers_is_given_up_on(items):
@@ -290,9 +301,167 @@ def test_cli_upload_failure_exits_2_with_the_reason(mission_file, capsys):
     with VehicleEmulator(Faults(capacity=5)) as vehicle:
         assert cli.main(_cli_args(mission_file, vehicle)) == 2
     err = capsys.readouterr().err
-    assert "rivercover: error:" in err and "BRD_SD_MISSION" in err
+    assert "rivercover: error:" in err and "room for only 5" in err and "BRD_SD_MISSION" in err
 
 
 def test_cli_upload_bad_connection_exits_2(mission_file, capsys):
     assert cli.main(["upload", mission_file, "--connection", "udpout:nowhere"]) == 2
     assert "is not one of" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- capacity: a mission longer than the vehicle holds
+
+@pytest.fixture(scope="module")
+def long_mission():
+    plan = small_plan(n_passes=4, points_per_pass=250)
+    mission = plan_missions(plan, route_from_plan(plan, 0.0), ExportSettings(max_items=2000, transit_speed=2.5))[0]
+    return mission[:900]
+
+
+def test_a_900_item_mission_stores_the_part_that_fits_and_leaves_the_rest(long_mission, tmp_path, capsys):
+    path = str(tmp_path / "long.waypoints")
+    with open(path, "w") as fh:
+        fh.write(format_waypoints(long_mission))
+    with VehicleEmulator() as vehicle:  # 655 slots, as a 16 KB board
+        assert cli.main(_cli_args(path, vehicle, "--quiet")) == 0
+    out, err = capsys.readouterr()
+    parts = split_items(long_mission, 655)
+    assert [len(p) for p in parts] == [655, 248]  # the second: home, speed, the last waypoint of the first, the rest
+    assert_stored_exactly(vehicle, parts[0])
+    assert "holds 655 mission items and the mission has 900: uploading part 1 of 2 (655 items)" in err
+    assert "long_02.waypoints (248 items)" in err and "--part 2" in err
+    assert sorted(os.listdir(tmp_path)) == ["long.waypoints", "long_01.waypoints", "long_02.waypoints"]
+    assert compare_missions(parts[1], load_mission(str(tmp_path / "long_02.waypoints"))) == []
+    # together the parts drive every waypoint of the mission, in order, the joint once
+    nav = [(i.lat_e7, i.lon_e7) for i in long_mission[1:] if i.command == 16]
+    joined = [(i.lat_e7, i.lon_e7) for i in parts[0][1:] if i.command == 16] + \
+             [(i.lat_e7, i.lon_e7) for i in parts[1][1:] if i.command == 16][1:]
+    assert joined == nav
+    assert parts[1][1].command == 178 and parts[1][1].params == parts[0][max(
+        k for k, i in enumerate(parts[0]) if i.command == 178)].params  # the speed in force
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(path, vehicle, "--quiet", "--part", "2")) == 0
+    assert_stored_exactly(vehicle, parts[1])
+    assert "uploading part 2 of 2" in capsys.readouterr().err
+
+
+def test_the_capacity_is_found_by_counts_alone(long_mission):
+    with VehicleEmulator(Faults(capacity=321)) as vehicle:
+        report = timed_upload(long_mission, vehicle)
+    assert report.items == 321 and len(vehicle.stored) == 321
+    counts = vehicle.received.count("MISSION_COUNT")
+    assert counts <= 2 + int(np.ceil(np.log2(900)))  # the first count, the bisection, the upload
+    assert vehicle.uploads_completed == 1
+
+
+def test_a_part_beyond_the_last_is_refused(long_mission, tmp_path, capsys):
+    path = str(tmp_path / "long.waypoints")
+    with open(path, "w") as fh:
+        fh.write(format_waypoints(long_mission))
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(path, vehicle, "--part", "3")) == 2
+    assert "splits into 2 parts of at most 655 items; there is no part 3" in capsys.readouterr().err
+    assert vehicle.stored == []
+
+
+# ---------------------------------------------------------------- fence and rally points
+
+@pytest.fixture
+def fenced_plan_file(tmp_path):
+    plan = small_plan()
+    water = shapely.box(499_950.0, 3_739_900.0, 500_450.0, 3_740_120.0)
+    return write_output(plan, str(tmp_path / "fenced.plan"), max_deviation=0.0, water=water)[0]
+
+
+def test_plan_upload_sends_fence_and_rally_and_reads_them_back(fenced_plan_file, capsys):
+    contents = read_plan_file(fenced_plan_file)
+    assert contents.fence and len(contents.rally) == 1
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 0
+    out = capsys.readouterr().out
+    assert f"{len(contents.fence)} fence items, 1 rally items" in out
+    assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
+        [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in contents.fence]
+    assert [(r.command, r.x, r.y) for r in vehicle.rally] == [(5100, contents.rally[0].lat_e7, contents.rally[0].lon_e7)]
+    assert_stored_exactly(vehicle, contents.mission)
+    first = vehicle.received.index("MISSION_COUNT")
+    assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
+    assert first == 0
+
+
+def test_no_fence_uploads_the_mission_only(fenced_plan_file):
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet", "--no-fence")) == 0
+    assert vehicle.fence == [] and vehicle.rally == [] and vehicle.stored
+
+
+def test_a_fence_the_vehicle_cannot_hold_leaves_its_mission_alone(fenced_plan_file, capsys):
+    fence_items = len(read_plan_file(fenced_plan_file).fence)
+    with VehicleEmulator(Faults(fence_capacity=fence_items - 1)) as vehicle:
+        assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "fence store has no room" in err[0] and "--fence-vertices" in err[0]
+    assert vehicle.stored == [] and vehicle.fence == []
+
+
+# ---------------------------------------------------------------- signed links
+
+KEY = bytes(range(7, 39))
+
+
+@pytest.fixture
+def key_file(tmp_path):
+    path = tmp_path / "vehicle.key"
+    path.write_text(KEY.hex() + "\n")
+    return str(path)
+
+
+def test_the_right_key_stores_the_mission_exactly(mission_file, key_file, capsys):
+    with VehicleEmulator(Faults(signing_key=KEY)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--signing-key", key_file)) == 0
+    assert_stored_exactly(vehicle, load_mission(mission_file))
+    out, err = capsys.readouterr()
+    assert KEY.hex() not in out + err and "read back and verified" in out
+
+
+def test_an_unsigned_upload_is_refused_in_bounded_time(mission_file, capsys):
+    start = time.monotonic()
+    with VehicleEmulator(Faults(signing_key=KEY)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--quiet")) == 2
+    elapsed = time.monotonic() - start
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "accepts only signed commands" in err[0] and "--signing-key" in err[0]
+    assert vehicle.stored == [] and vehicle.rejected_messages > 0
+    assert elapsed < 2.0 + SILENCE_BOUND + SLACK
+
+
+def test_a_wrong_key_is_refused_in_bounded_time(mission_file, tmp_path, capsys):
+    wrong = tmp_path / "wrong.key"
+    wrong.write_bytes(bytes(32))
+    start = time.monotonic()
+    with VehicleEmulator(Faults(signing_key=KEY)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--quiet", "--signing-key", str(wrong))) == 2
+    elapsed = time.monotonic() - start
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "signed with another key" in err[0]
+    assert vehicle.stored == [] and vehicle.rejected_messages > 0
+    assert elapsed < 2.0 + SLACK
+
+
+@pytest.mark.parametrize("content", [b"short", bytes(31), bytes(33), b"ab" * 31, b"zz" * 32])
+def test_a_key_file_that_is_not_32_bytes_or_64_hex_digits_is_refused(mission_file, tmp_path, capsys, content):
+    bad = tmp_path / "bad.key"
+    bad.write_bytes(content)
+    with VehicleEmulator(Faults(signing_key=KEY)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--signing-key", str(bad))) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"holds {len(content)} bytes" in err[0] and "64 hex digits" in err[0]
+    assert "MISSION_COUNT" not in vehicle.received and sorted(os.listdir(tmp_path)) == ["bad.key", "mission.waypoints"]
+
+
+def test_a_raw_key_file_works_and_timestamps_only_move_forward(tmp_path):
+    raw = tmp_path / "raw.key"
+    raw.write_bytes(KEY)
+    assert read_signing_key(str(raw)) == KEY
+    first = next_timestamp()
+    assert next_timestamp(now=time.time() - 3600) > first  # a clock set back does not move it back

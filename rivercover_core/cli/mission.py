@@ -106,22 +106,32 @@ def _register_upload(subparsers) -> None:
                    help="resends after silence before giving up (default 5)")
     p.add_argument("--clear", action="store_true", help="send MISSION_CLEAR_ALL before uploading")
     p.add_argument("--no-verify", action="store_true", help="do not read the mission back")
+    p.add_argument("--part", type=number_arg("count", 1, integer=True), metavar="N",
+                   help="when the vehicle holds fewer items than the mission, the parts that fit are written beside "
+                        "it as MISSION_01, MISSION_02, ... and part N is uploaded (default 1)")
+    p.add_argument("--no-fence", action="store_true", help="upload the mission only, not the fence and rally points "
+                                                           "of a .plan")
+    p.add_argument("--signing-key", metavar="FILE",
+                   help="sign every message (MAVLink 2 signing) with the vehicle's key: a file of the 32-byte "
+                        "secret or its 64 hex digits")
     _add_quiet(p)
     p.set_defaults(func=_upload)
 
 
 def _upload(args) -> int:
-    from ..mission.upload import LinkTimeouts, load_mission, upload_mission
+    from ..mission.signing import read_signing_key
+    from ..mission.upload import LinkTimeouts, UploadOptions, load_mission_file, upload_file
 
-    items = load_mission(args.mission)
+    key = None if args.signing_key is None else read_signing_key(args.signing_key)
+    mission = load_mission_file(args.mission, fence=not args.no_fence)
     say = _stderr_printer(args, "upload")
-    result = upload_mission(items, args.connection,
-                            timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
-                            clear=args.clear, verify=not args.no_verify,
-                            progress=None if say is None else _distinct_messages(say))
-    for note in result.notes:
-        if say is not None:
-            say(note)
+    result = upload_file(mission, args.connection,
+                         timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
+                         options=UploadOptions(clear=args.clear, verify=not args.no_verify, part=args.part,
+                                               signing_key=key),
+                         progress=None if say is None else _distinct_messages(say))
+    for note in result.notes:  # what was done unusually (a part of the mission): said even with --quiet
+        print(f"upload: {note}", file=sys.stderr)
     print(result.summary())
     return 0
 

@@ -166,3 +166,29 @@ def float32_equal(x: float, y: float) -> bool:
     if math.isnan(x) or math.isnan(y):
         return math.isnan(x) and math.isnan(y)
     return float(np.float32(x)) == float(np.float32(y))
+
+
+def split_items(items: list[MissionItem], capacity: int) -> list[list[MissionItem]]:
+    """A mission (home first) as consecutive missions of at most `capacity` items: each after the
+    first starts with the home, the speed in force and the waypoint where the previous one ended."""
+    home, body = items[0], items[1:]
+    parts, start, speed, last_waypoint = [], 0, None, None
+    while start < len(body) or not parts:
+        head = [home]
+        if start > 0:
+            if speed is not None and body[start].command != CMD_DO_CHANGE_SPEED:
+                head.append(speed)
+            if last_waypoint is not None:
+                head.append(last_waypoint)
+        room = capacity - len(head)
+        if room < 1:
+            raise ValueError(f"a capacity of {capacity} items cannot hold a mission part")
+        chunk = body[start:start + room]
+        parts.append(head + chunk)
+        for item in chunk:
+            if item.command == CMD_DO_CHANGE_SPEED:
+                speed = item
+            elif item.command == CMD_NAV_WAYPOINT:
+                last_waypoint = item
+        start += len(chunk)
+    return parts

@@ -6,29 +6,41 @@ Protocol (MAVLink mission protocol, as ArduPilot speaks it):
 then MISSION_REQUEST_LIST -> MISSION_COUNT -> MISSION_REQUEST_INT(seq) -> MISSION_ITEM_INT, each item
 compared with what was sent (item 0 only by command: ArduPilot keeps its own home there).
 
+The same protocol with mission_type FENCE and RALLY carries the geofence and the rally points of a
+.plan (sent first, so that a fence the vehicle refuses leaves its mission untouched). The mission's
+MISSION_COUNT is answered at once with NO_SPACE when it does not fit: the vehicle's capacity is then
+found by further counts (bisection), the mission is split into parts that fit, written beside it,
+and the part asked for is uploaded, never a mission the vehicle can only half store.
+
 Every wait is bounded: a silent vehicle gets `retries` resends of `item_timeout` seconds each, and a
 whole transfer has an overall budget. ArduPilot answers a repeated item with MISSION_ACK
 INVALID_SEQUENCE and asks again by itself a second later, so that ACK is not an error here.
 """
 from __future__ import annotations
 
+import os
 import re
 import socket
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
 from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
-from .items import MissionItem, float32_equal
-from .qgcplan import read_qgc_plan
+from . import qgcplan, signing, waypoints
+from .items import MissionItem, float32_equal, split_items
+from .output import MIN_MAX_ITEMS, numbered_paths, write_all
+from .qgcplan import read_plan_file
 from .waypoints import read_waypoints
 
 GCS_SYSTEM = 255
 GCS_COMPONENT = mavlink2.MAV_COMP_ID_MISSIONPLANNER
 MISSION = mavlink2.MAV_MISSION_TYPE_MISSION
+FENCE = mavlink2.MAV_MISSION_TYPE_FENCE
+RALLY = mavlink2.MAV_MISSION_TYPE_RALLY
+TYPE_NAMES = {MISSION: "mission", FENCE: "fence", RALLY: "rally"}
 ACCEPTED = mavlink2.MAV_MISSION_ACCEPTED
 NO_SPACE = mavlink2.MAV_MISSION_NO_SPACE
 INVALID_SEQUENCE = mavlink2.MAV_MISSION_INVALID_SEQUENCE
@@ -61,53 +73,192 @@ class UploadReport:
     items: int
     verified: bool
     notes: tuple[str, ...] = ()
+    fence_items: int = 0
+    rally_items: int = 0
 
     def summary(self) -> str:
         checked = "read back and verified" if self.verified else "not read back (--no-verify)"
-        return (f"uploaded {self.items} items to vehicle {self.target_system}/{self.target_component} "
+        extra = "".join(f", {n} {what} items" for n, what in ((self.fence_items, "fence"), (self.rally_items, "rally"))
+                        if n)
+        return (f"uploaded {self.items} mission items{extra} to vehicle {self.target_system}/{self.target_component} "
                 f"over {self.connection}; {checked}")
+
+
+@dataclass(frozen=True)
+class MissionFile:
+    """What one file asks to store on the vehicle: the mission (home first), fence and rally items."""
+
+    path: str
+    mission: list[MissionItem]
+    fence: list[MissionItem] = field(default_factory=list)
+    rally: list[MissionItem] = field(default_factory=list)
 
 
 def load_mission(path: str) -> list[MissionItem]:
     """A mission file written by RiverCover (or any GCS): .waypoints (QGC WPL 110) or .plan."""
+    return load_mission_file(path).mission
+
+
+def load_mission_file(path: str, fence: bool = True) -> MissionFile:
+    """The mission of a .waypoints or .plan file, with the .plan's fence and rally points if `fence`."""
     lowered = str(path).lower()
     if lowered.endswith(".waypoints") or lowered.endswith(".txt"):
-        return read_waypoints(path)
+        return MissionFile(str(path), read_waypoints(path))
     if lowered.endswith(".plan"):
-        return read_qgc_plan(path)
+        contents = read_plan_file(path)
+        if not fence:
+            return MissionFile(str(path), contents.mission)
+        return MissionFile(str(path), contents.mission, contents.fence, contents.rally)
     raise RiverCoverError(f"cannot upload {path!r}: give a .waypoints or .plan mission "
                           "(write one with 'rivercover export PLAN -o mission.waypoints')")
+
+
+@dataclass(frozen=True)
+class UploadOptions:
+    clear: bool = False  # MISSION_CLEAR_ALL before uploading
+    verify: bool = True  # read everything back and compare
+    part: int | None = None  # which part of a mission too long for the vehicle (1 = the first)
+    signing_key: bytes | None = field(default=None, repr=False)  # MAVLink 2 signing secret
 
 
 def upload_mission(items: list[MissionItem], connection: str, timeouts: LinkTimeouts = LinkTimeouts(),
                    clear: bool = False, verify: bool = True, progress: ProgressFn = None) -> UploadReport:
     """Send `items` (item 0 = home) to the vehicle on `connection` and, if verify, read them back."""
-    if not items:
+    return upload_file(MissionFile("", items), connection, timeouts, UploadOptions(clear, verify), progress)
+
+
+def upload_file(mission: MissionFile, connection: str, timeouts: LinkTimeouts = LinkTimeouts(),
+                options: UploadOptions = UploadOptions(), progress: ProgressFn = None) -> UploadReport:
+    """Fence, rally points and mission of `mission` to the vehicle on `connection`, each read back
+    if verify. A mission longer than the vehicle holds is split into files beside mission.path and
+    part `options.part` (default 1) is uploaded."""
+    if not mission.mission:
         raise RiverCoverError("the mission is empty; nothing to upload")
     _check_timeouts(timeouts)
-    conn = open_connection(connection, timeouts)
+    _check_part(options.part)
+    conn = open_connection(connection, timeouts, options.signing_key)
     try:
-        return _upload_over(conn, items, connection, timeouts, clear, verify, progress)
+        return _upload_over(conn, mission, connection, timeouts, options, progress)
     except OSError as exc:
         raise RiverCoverError(f"the link to the vehicle on {connection} failed: {exc}") from None
     finally:
+        if options.signing_key is not None:
+            signing.note_timestamp(conn.mav.signing.timestamp)
         conn.close()
 
 
-def _upload_over(conn, items, connection, timeouts, clear, verify, progress) -> UploadReport:
+def _upload_over(conn, mission: MissionFile, connection, timeouts, options: UploadOptions, progress) -> UploadReport:
     link = MissionLink.connect(conn, connection, timeouts, progress)
-    if clear:
+    notes = []
+    for extra, mission_type in ((mission.fence, FENCE), (mission.rally, RALLY)):
+        if extra:
+            notes += _store(link.of_type(mission_type), extra, options, progress)
+    if options.clear:
         clear_mission(link, progress)
+    items, split_notes = _part_that_fits(link, mission, options.part, progress)
+    notes += split_notes + _store(link, items, options, progress)
+    return UploadReport(connection, link.target_system, link.target_component, len(items), options.verify,
+                        tuple(notes), len(mission.fence), len(mission.rally))
+
+
+def _store(link: "MissionLink", items: list[MissionItem], options: UploadOptions, progress) -> list[str]:
+    """Upload items of the link's mission type and read them back; notes on what went unusually."""
+    what = TYPE_NAMES[link.mission_type]
     acknowledged = send_mission(link, items, progress)
-    notes = () if acknowledged else ("the vehicle never acknowledged the upload; the read-back decided",)
-    if not acknowledged and not verify:
-        raise RiverCoverError("the vehicle took every item but never acknowledged the mission; "
+    notes = [] if acknowledged else [f"the vehicle never acknowledged the {what} upload; the read-back decided"]
+    if not acknowledged and not options.verify:
+        raise RiverCoverError(f"the vehicle took every {what} item but never acknowledged them; "
                               "upload again without --no-verify to check what it stored")
-    if verify:
+    if options.verify:
         stored, tolerance_e7 = download_mission(link, progress)
-        _raise_on_differences(compare_missions(items, stored, tolerance_e7))
-        report(progress, 1.0, f"read back {len(stored)} items; they match")
-    return UploadReport(connection, link.target_system, link.target_component, len(items), verify, notes)
+        _raise_on_differences(compare_missions(items, stored, tolerance_e7, link.mission_type), what)
+        report(progress, 1.0, f"read back {len(stored)} {what} items; they match")
+    return notes
+
+
+# ---------------------------------------------------------------- capacity
+
+def _check_part(part) -> None:
+    if part is not None and (isinstance(part, bool) or not isinstance(part, int) or part < 1):
+        raise RiverCoverError(f"--part must be a whole number >= 1 (got {part!r})")
+
+
+def _part_that_fits(link: "MissionLink", mission: MissionFile, part: int | None, progress) -> tuple[list, list]:
+    """The mission, or the part of it asked for when the vehicle cannot hold it whole (all parts are
+    written beside the mission file); with notes that say what was done and what is left."""
+    items, n = mission.mission, len(mission.mission)
+    capacity = vehicle_capacity(link, n, progress)
+    if capacity >= n:
+        if part not in (None, 1):
+            raise RiverCoverError(f"the vehicle holds the whole mission ({n} items), so there is no part {part}; "
+                                  "upload without --part")
+        return items, []
+    if capacity < MIN_MAX_ITEMS:
+        raise RiverCoverError(f"the vehicle has room for only {capacity} mission items; clear it (--clear) or "
+                              "check its storage (BRD_SD_MISSION)")
+    parts = split_items(items, capacity)
+    chosen = part or 1
+    if chosen > len(parts):
+        raise RiverCoverError(f"the mission splits into {len(parts)} parts of at most {capacity} items; "
+                              f"there is no part {chosen}; give --part 1 to {len(parts)}")
+    paths = _write_parts(mission, parts)
+    rest = [f"{os.path.basename(p)} ({len(m)} items)" for k, (p, m) in enumerate(zip(paths, parts), 1) if k != chosen]
+    where = f"; the parts are written as files: {', '.join(rest)}" if paths else ""
+    note = (f"the vehicle holds {capacity} mission items and the mission has {n}: uploading part {chosen} of "
+            f"{len(parts)} ({len(parts[chosen - 1])} items, starting where part {chosen - 1} ends)" if chosen > 1 else
+            f"the vehicle holds {capacity} mission items and the mission has {n}: uploading part 1 of {len(parts)} "
+            f"({len(parts[0])} items)")
+    report(progress, 0.04, note)
+    return parts[chosen - 1], [note + where + f"; upload the next with --part {chosen + 1}"
+                               if chosen < len(parts) else note + where]
+
+
+def _write_parts(mission: MissionFile, parts: list[list[MissionItem]]) -> list[str]:
+    """Each part as a file beside the mission, in its format (a .plan part keeps the fence and rally)."""
+    if not mission.path:
+        return []
+    paths = numbered_paths(mission.path, len(parts))
+    if mission.path.lower().endswith(".plan"):
+        speed = next((i.params[1] for i in mission.mission if i.command == 178), 1.5)
+        texts = [qgcplan.format_plan(p, speed, mission.fence, mission.rally) for p in parts]
+    else:
+        texts = [waypoints.format_waypoints(p) for p in parts]
+    write_all(list(zip(paths, texts)))
+    return paths
+
+
+def vehicle_capacity(link: "MissionLink", wanted: int, progress: ProgressFn) -> int:
+    """`wanted` if the vehicle takes a MISSION_COUNT of it, else the largest count it takes (bisection
+    over counts: NO_SPACE comes at once, before any item). An accepted count starts a transfer that
+    the next MISSION_COUNT restarts."""
+    if count_accepted(link, wanted):
+        return wanted
+    report(progress, 0.03, f"the vehicle has no room for {wanted} items; finding how many it holds")
+    fits, too_many = 0, wanted
+    while too_many - fits > 1:
+        middle = (fits + too_many) // 2
+        if count_accepted(link, middle):
+            fits = middle
+        else:
+            too_many = middle
+    return fits
+
+
+def count_accepted(link: "MissionLink", count: int) -> bool:
+    """Whether the vehicle answers MISSION_COUNT(count) with a request (True) or NO_SPACE (False)."""
+    t = link.timeouts
+    for _ in range(t.retries + 1):
+        link.send_count(count)
+        msg = link.receive(UPLOAD_REPLIES, t.item)
+        if msg is None:
+            continue
+        if msg.get_type() != "MISSION_ACK":
+            return True
+        if msg.type == NO_SPACE:
+            return False
+        if msg.type not in (ACCEPTED, INVALID_SEQUENCE):
+            raise RiverCoverError(ack_error(msg.type, count, None))
+    raise RiverCoverError(_silence_message(None, count, t, link))
 
 
 # ---------------------------------------------------------------- connection
@@ -138,8 +289,8 @@ def _bad_connection(text: str) -> str:
             "(e.g. udpin:0.0.0.0:14550, tcp:127.0.0.1:5760, serial:/dev/ttyACM0:115200)")
 
 
-def open_connection(connection: str, timeouts: LinkTimeouts):
-    """A pymavlink connection that speaks MAVLink 2 (ArduPilot's default)."""
+def open_connection(connection: str, timeouts: LinkTimeouts, signing_key: bytes | None = None):
+    """A pymavlink connection that speaks MAVLink 2 (ArduPilot's default), signed with `signing_key`."""
     device, options = parse_connection(connection)
     if device.startswith("tcp:"):
         _check_tcp_reachable(device, timeouts.heartbeat)
@@ -152,6 +303,9 @@ def open_connection(connection: str, timeouts: LinkTimeouts):
     except (OSError, ValueError) as exc:
         raise RiverCoverError(f"cannot open {connection!r}: {exc}") from None
     speak_mavlink2(conn)
+    if signing_key is not None:
+        conn.setup_signing(signing_key, sign_outgoing=True, link_id=signing.SIGNING_LINK_ID,
+                           initial_timestamp=signing.next_timestamp())
     return conn
 
 
@@ -181,17 +335,26 @@ def _check_timeouts(timeouts: LinkTimeouts) -> None:
 class MissionLink:
     """The connection to one vehicle: sends mission messages, receives the ones meant for us."""
 
-    def __init__(self, conn, target_system: int, target_component: int, timeouts: LinkTimeouts):
+    def __init__(self, conn, target_system: int, target_component: int, timeouts: LinkTimeouts,
+                 mission_type: int = MISSION, vehicle_signs: bool = False):
         self.conn = conn
         self.target_system = target_system
         self.target_component = target_component
         self.timeouts = timeouts
+        self.mission_type = mission_type
+        self.vehicle_signs = vehicle_signs  # its heartbeat came signed
+
+    def of_type(self, mission_type: int) -> "MissionLink":
+        """The same link for another mission type (FENCE, RALLY)."""
+        return MissionLink(self.conn, self.target_system, self.target_component, self.timeouts, mission_type,
+                           self.vehicle_signs)
 
     @classmethod
     def connect(cls, conn, connection: str, timeouts: LinkTimeouts, progress: ProgressFn) -> "MissionLink":
         report(progress, 0.0, f"waiting for a vehicle heartbeat on {connection}")
         heartbeat = wait_for_vehicle(conn, connection, timeouts.heartbeat)
-        link = cls(conn, heartbeat.get_srcSystem(), heartbeat.get_srcComponent(), timeouts)
+        signed = bool(heartbeat.get_header().incompat_flags & mavlink2.MAVLINK_IFLAG_SIGNED)
+        link = cls(conn, heartbeat.get_srcSystem(), heartbeat.get_srcComponent(), timeouts, vehicle_signs=signed)
         report(progress, 0.02, f"vehicle {link.target_system}/{link.target_component} "
                                f"({_enum_name('MAV_TYPE', heartbeat.type)}) is there")
         return link
@@ -207,28 +370,29 @@ class MissionLink:
     def _meant_for_us(self, msg) -> bool:
         return (msg.get_srcSystem() == self.target_system
                 and getattr(msg, "target_system", GCS_SYSTEM) in (0, GCS_SYSTEM)
-                and getattr(msg, "mission_type", MISSION) == MISSION)
+                and getattr(msg, "mission_type", MISSION) == self.mission_type)
 
     def send_count(self, count: int) -> None:
-        self.conn.mav.mission_count_send(self.target_system, self.target_component, count, MISSION)
+        self.conn.mav.mission_count_send(self.target_system, self.target_component, count, self.mission_type)
 
     def send_item(self, seq: int, item: MissionItem) -> None:
         x, y = (item.lat_e7, item.lon_e7) if item.has_location else (int(round(item.lat)), int(round(item.lon)))
         self.conn.mav.mission_item_int_send(
-            self.target_system, self.target_component, seq, item.frame, item.command, int(seq == 0),
-            int(item.autocontinue), *item.params, x, y, item.alt, MISSION)
+            self.target_system, self.target_component, seq, item.frame, item.command,
+            int(seq == 0 and self.mission_type == MISSION), int(item.autocontinue), *item.params, x, y, item.alt,
+            self.mission_type)
 
     def send_clear_all(self) -> None:
-        self.conn.mav.mission_clear_all_send(self.target_system, self.target_component, MISSION)
+        self.conn.mav.mission_clear_all_send(self.target_system, self.target_component, self.mission_type)
 
     def send_request_list(self) -> None:
-        self.conn.mav.mission_request_list_send(self.target_system, self.target_component, MISSION)
+        self.conn.mav.mission_request_list_send(self.target_system, self.target_component, self.mission_type)
 
     def send_request(self, seq: int) -> None:
-        self.conn.mav.mission_request_int_send(self.target_system, self.target_component, seq, MISSION)
+        self.conn.mav.mission_request_int_send(self.target_system, self.target_component, seq, self.mission_type)
 
     def send_ack(self, result: int) -> None:
-        self.conn.mav.mission_ack_send(self.target_system, self.target_component, result, MISSION)
+        self.conn.mav.mission_ack_send(self.target_system, self.target_component, result, self.mission_type)
 
 
 def wait_for_vehicle(conn, connection: str, timeout: float):
@@ -243,6 +407,9 @@ def wait_for_vehicle(conn, connection: str, timeout: float):
         msg = conn.recv_match(type="HEARTBEAT", blocking=True, timeout=min(0.25, deadline - now))
         if msg is not None and msg.type != mavlink2.MAV_TYPE_GCS and msg.autopilot != mavlink2.MAV_AUTOPILOT_INVALID:
             return msg
+    if conn.mav.signing.secret_key is not None and conn.mav.signing.badsig_count:
+        raise RiverCoverError(f"the vehicle on {connection} sends messages, but signed with another key than the one "
+                              "given (--signing-key); give the vehicle's key")
     raise RiverCoverError(f"no vehicle heartbeat on {connection} within {timeout:g} s; check the connection "
                           "(udpin:0.0.0.0:14550 to listen for telemetry, tcp:127.0.0.1:5760 for SITL, "
                           "serial:/dev/ttyACM0:115200 for USB), the link and that the vehicle is powered")
@@ -299,7 +466,7 @@ class _MissionSender:
         if self.silences > self.link.timeouts.retries:
             if len(self.sent) == self.n:
                 return False
-            raise RiverCoverError(_silence_message(self.last_sent, self.n, self.link.timeouts))
+            raise RiverCoverError(_silence_message(self.last_sent, self.n, self.link.timeouts, self.link))
         if self.last_sent is None:
             self.link.send_count(self.n)
         else:
@@ -314,7 +481,7 @@ class _MissionSender:
             return self._send(self.last_sent + 1)
         if result in (ACCEPTED, INVALID_SEQUENCE):  # a stale ACK, or a duplicate item: it will ask again
             return None
-        raise RiverCoverError(ack_error(result, self.n, self.last_sent))
+        raise RiverCoverError(ack_error(result, self.n, self.last_sent, self.link.mission_type))
 
     def _send(self, seq: int) -> None:
         self.repeated = False
@@ -330,20 +497,28 @@ def _transfer_budget(t: LinkTimeouts, n: int) -> float:
     return (n + 2) * t.item * (t.retries + 1)
 
 
-def _silence_message(last_sent: int | None, n: int, t: LinkTimeouts) -> str:
+def _silence_message(last_sent: int | None, n: int, t: LinkTimeouts, link: "MissionLink") -> str:
     waited = f"{t.retries + 1} waits of {t.item:g} s"
+    if last_sent is None and link.vehicle_signs and link.conn.mav.signing.secret_key is None:
+        return (f"the vehicle signs its messages and ignored the unsigned MISSION_COUNT ({waited}): it accepts only "
+                "signed commands; give its key with --signing-key FILE")
     if last_sent is None:
         return (f"the vehicle never asked for the {n} mission items ({waited} after MISSION_COUNT); "
                 "another ground station may be busy with it, or the link only works one way")
     return f"the vehicle stopped asking for items after item {last_sent} of {n} ({waited}); the link was lost"
 
 
-def ack_error(result: int, n: int, last_sent: int | None) -> str:
+def ack_error(result: int, n: int, last_sent: int | None, mission_type: int = MISSION) -> str:
     name = _enum_name("MAV_MISSION_RESULT", result)
+    if result == NO_SPACE and mission_type == FENCE:
+        return (f"the vehicle's fence store has no room for {n} fence items ({name}); export the mission again "
+                "with a smaller --fence-vertices (a 16 KB board holds 84), or upload with --no-fence")
+    if result == NO_SPACE and mission_type == RALLY:
+        return f"the vehicle's rally store has no room for {n} rally points ({name}); give fewer landing points"
     if result == NO_SPACE:
         return (f"the vehicle has no room for {n} mission items ({name}); split the mission with "
-                "'rivercover export PLAN -o OUT.waypoints --max-items N' (N within the vehicle's limit, about 700 "
-                "on a Pixhawk) and upload the pieces in turn, or set BRD_SD_MISSION to keep missions on the SD card")
+                "'rivercover export PLAN -o OUT.waypoints --max-items N' (N within the vehicle's limit, 655 "
+                "on a 16 KB board such as a Pixhawk 1) and upload the pieces in turn, or set BRD_SD_MISSION")
     where = "" if last_sent is None else f" after item {last_sent}"
     description = _enum_description("MAV_MISSION_RESULT", result)
     return f"the vehicle refused the mission{where}: {name} ({description}){_ACK_HINTS.get(result, '')}"
@@ -424,27 +599,30 @@ def item_from_message(msg) -> MissionItem:
                        lat=msg.x * scale, lon=msg.y * scale, alt=msg.z, autocontinue=bool(msg.autocontinue))
 
 
-def compare_missions(sent: list[MissionItem], stored: list[MissionItem], tolerance_e7: int = 0) -> list[str]:
-    """What differs between the mission sent and the one read back (empty: they match).
+def compare_missions(sent: list[MissionItem], stored: list[MissionItem], tolerance_e7: int = 0,
+                     mission_type: int = MISSION) -> list[str]:
+    """What differs between the items sent and the ones read back (empty: they match).
 
-    Item 0 is compared by command only: ArduPilot replaces the home position with its own. Frames
-    and positions are compared for location items; ArduPilot reports its own frame for others.
+    In a mission item 0 is compared by command only: ArduPilot replaces the home position with its
+    own. Frames and positions are compared for location items; ArduPilot reports its own frame for
+    others, and for fence and rally items, which it stores without one.
     """
     if len(stored) != len(sent):
         return [f"the vehicle holds {len(stored)} items, {len(sent)} were sent"]
     problems = []
+    is_mission = mission_type == MISSION
     for seq, (a, b) in enumerate(zip(sent, stored)):
         if a.command != b.command:
             problems.append(f"item {seq} is command {b.command}, sent {a.command}")
-        elif seq > 0:
-            problems.extend(f"item {seq}: {p}" for p in _item_differences(a, b, tolerance_e7))
+        elif seq > 0 or not is_mission:
+            problems.extend(f"item {seq}: {p}" for p in _item_differences(a, b, tolerance_e7, is_mission))
     return problems
 
 
-def _item_differences(a: MissionItem, b: MissionItem, tolerance_e7: int) -> list[str]:
+def _item_differences(a: MissionItem, b: MissionItem, tolerance_e7: int, check_frame: bool = True) -> list[str]:
     out = []
     if a.has_location:
-        if a.frame != b.frame:
+        if check_frame and a.frame != b.frame:
             out.append(f"frame {b.frame}, sent {a.frame}")
         if abs(a.lat_e7 - b.lat_e7) > tolerance_e7 or abs(a.lon_e7 - b.lon_e7) > tolerance_e7:
             out.append(f"position {b.lat:.7f},{b.lon:.7f}, sent {a.lat:.7f},{a.lon:.7f}")
@@ -456,10 +634,10 @@ def _item_differences(a: MissionItem, b: MissionItem, tolerance_e7: int) -> list
     return out
 
 
-def _raise_on_differences(problems: list[str]) -> None:
+def _raise_on_differences(problems: list[str], what: str = "mission") -> None:
     if problems:
         shown = "; ".join(problems[:5]) + (f"; and {len(problems) - 5} more" if len(problems) > 5 else "")
-        raise RiverCoverError(f"the mission read back from the vehicle differs from the one sent: {shown}; "
+        raise RiverCoverError(f"the {what} read back from the vehicle differs from the one sent: {shown}; "
                               "upload it again")
 
 
