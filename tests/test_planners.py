@@ -162,10 +162,11 @@ def test_spacing_wider_than_the_river_plans_one_centre_pass():
     (["--spacing", "-5"], "positive line spacing"),
     (["--spacing", "28", "--start", "-80.62,33.74"], "launch point is on land"),
     (["--spacing", "28", "--clearance", "80"], "leaves no water"),
-    (["--spacing", "28", "--method", "wiggle"], "invalid choice"),
-    (["--spacing", "28", "--turn-rate", "-1"], "must be a finite rate > 0"),
-    (["--spacing", "28", "--current-speed", "-0.5"], "must be a finite speed >= 0"),
-    (["--spacing", "28", "--speed", "0"], "positive vehicle speed"),
+    (["--spacing", "28", "--method", "wiggle"], "'wiggle' is not one of zcover, tcover, lcover, mcover"),
+    (["--spacing", "28", "--turn-rate", "-1"], "argument --turn-rate: '-1' must be a finite number > 0 and <= 360 deg/s"),
+    (["--spacing", "28", "--current-speed", "-0.5"], "'-0.5' must be a finite number >= 0 and <= 20 m/s"),
+    (["--spacing", "28", "--speed", "0"], "argument --speed: '0' must be a finite number > 0 and <= 50 m/s"),
+    (["--spacing", "28", "--clearance", "-1"], "argument --clearance: '-1' must be a finite number >= 0 m"),
 ])
 def test_bad_plan_inputs_exit_2_nothing_written(tmp_path, argv, expect):
     out = tmp_path / "p.waypoints"

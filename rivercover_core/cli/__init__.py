@@ -10,6 +10,7 @@ import json
 import re
 import sys
 import warnings
+from dataclasses import replace
 
 import numpy as np
 
@@ -24,19 +25,15 @@ COMMAND_MODULES = [
     "rivercover_core.cli.simulate",
 ]
 
-POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at")
-_POINT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
-
 
 def parse_lonlat(text: str) -> tuple[float, float]:
-    """'LON,LAT' in WGS84 degrees."""
-    m = _POINT.match(str(text))
-    if not m:
-        raise argparse.ArgumentTypeError(f"{text!r} is not LON,LAT (e.g. -80.66,33.77)")
-    lon, lat = float(m.group(1)), float(m.group(2))
-    if not (-180 <= lon <= 180 and -90 <= lat <= 90):
-        raise argparse.ArgumentTypeError(f"{text!r} is outside WGS84 (lon -180..180, lat -90..90); give LON,LAT")
-    return lon, lat
+    """'LON,LAT' in WGS84 degrees (an argparse type)."""
+    from ..options import parse_lonlat as parse
+
+    try:
+        return parse(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def number_arg(kind: str, minimum: float | None = None, strict: bool = False, integer: bool = False):
@@ -54,18 +51,63 @@ def number_arg(kind: str, minimum: float | None = None, strict: bool = False, in
     return parse
 
 
+def add_quiet(parser) -> None:
+    """--quiet on a subcommand too (`rivercover plan ... -q`), without hiding the top-level one."""
+    parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
+
+
+def add_options(parser, options) -> None:
+    """argparse arguments for options of rivercover_core.options, one argument group per option group."""
+    from ..options import BOOL, FLOATS
+
+    groups = {}
+    for o in options:
+        target = parser if not o.group else groups.setdefault(o.group, parser.add_argument_group(o.group))
+        text = o.help + o.describe_default()
+        if o.kind == BOOL:
+            target.add_argument(o.cli_flag, dest=o.name, action="store_true", help=text)
+            continue
+        names = [o.name] if o.positional else [n for n in (o.short, o.cli_flag) if n]
+        metavar = o.metavar or ("{" + ",".join(o.choices) + "}" if o.choices else None)
+        kwargs = {"type": _argtype(o), "metavar": metavar, "help": text}
+        if not o.positional:
+            kwargs.update(dest=o.name, default=o.default, required=o.required)
+        if o.kind == FLOATS:
+            kwargs["nargs"] = "+"
+        target.add_argument(*names, **kwargs)
+
+
+def _argtype(option):
+    """One command-line word to a value (FLOATS: one number a word, `--water-values 1 2`)."""
+    from ..options import FLOAT, FLOATS
+
+    one = replace(option, kind=FLOAT) if option.kind == FLOATS else option
+
+    def parse(text: str):
+        try:
+            return one.parse(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    return parse
+
+
 def _glue_negative_points(argv: list[str]) -> list[str]:
     """Let `--upstream -80.66,33.77` work as `--upstream=-80.66,33.77` (argparse reads '-8...' as a flag)."""
     out, i = [], 0
     while i < len(argv):
         a = argv[i]
-        if a in POINT_OPTIONS and i + 1 < len(argv) and re.match(r"^-\d", argv[i + 1]):
+        following = argv[i + 1] if i + 1 < len(argv) else ""
+        if a.startswith("--") and "=" not in a and following.startswith("-") and following[1:2].isdigit() \
+                and not _NUMBER.match(following):
             out.append(f"{a}={argv[i + 1]}")
             i += 2
             continue
         out.append(a)
         i += 1
     return out
+
+
+_NUMBER = re.compile(r"^-?\d+(\.\d*)?([eE][-+]?\d+)?$")  # argparse takes a plain negative number as a value
 
 
 class _Parser(argparse.ArgumentParser):

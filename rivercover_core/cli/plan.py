@@ -1,40 +1,27 @@
 """CLI: `plan`: water + ends + spacing -> a survey plan, written in the format of -o's extension."""
 from __future__ import annotations
 
-import os
 import sys
-
-from ..errors import RiverCoverError
 
 
 def cmd_plan(args) -> int:
     from . import print_json
-    from .river import channel_from_args, check_output
-    from ..mission import FORMATS, write_output
-    from ..coverage.planners import make_plan
+    from .. import pipeline
+    from ..options import PLAN, PLAN_CLI_ONLY, by_name
 
-    ext = os.path.splitext(args.output)[1].lower()
-    if ext not in FORMATS:
-        raise RiverCoverError(f"-o {args.output!r}: unknown format {ext or '(none)'!r}; use one of {', '.join(FORMATS)}")
+    pipeline.check_extension(args.output, by_name(PLAN)["output"])
     if args.png:
-        check_output(args.png, (".png",), "--png")
-    if args.speed <= 0:
-        raise RiverCoverError(f"--speed must be a positive vehicle speed in m/s, not {args.speed}")
+        pipeline.check_extension(args.png, by_name(PLAN_CLI_ONLY)["png"])
     progress = None if args.quiet else _terminal_progress()
-    channel = channel_from_args(args, progress=progress)
-    options = {k: v for k, v in (("angle", args.angle), ("crossing_length", args.crossing_length),
-                                 ("min_cluster_length", args.min_cluster_length)) if v is not None}
-    options.update(_current_options(args, channel))
-    plan = make_plan(channel, args.method, args.spacing, start_lonlat=args.start, clearance=args.clearance,
-                     max_deviation=args.max_deviation, progress=progress, **options)
+    channel = pipeline.reach_channel(pipeline.load_water(args), args, progress=progress)
+    plan, current, vehicle = pipeline.plan_survey(channel, args, progress=progress)
     if progress:
         sys.stderr.write("\n")
     for note in plan.info.get("warnings", []):
         print(f"rivercover: warning: {note}", file=sys.stderr)
-    written = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                           max_deviation=plan.info["max_deviation_m"], rtl=args.rtl, transit_speed=args.transit_speed,
-                           log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
-    summary = _summary(plan, channel, args, options)
+    written = pipeline.write_plan(plan, args, log=None if args.quiet else
+                                  (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+    summary = pipeline.plan_summary(plan, channel, current, vehicle)
     if args.png:
         from ..views.render import plot_plan
 
@@ -43,29 +30,6 @@ def cmd_plan(args) -> int:
     summary["files"] = written
     print_json(summary)
     return 0
-
-
-def _summary(plan, channel, args, options) -> dict:
-    base = {
-        "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),
-        "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
-        "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
-    }
-    for key in ("clusters", "segments"):
-        if key in plan.info:
-            base[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
-    from ..objectives.simulate import summary as simulate_summary
-
-    sim = simulate_summary(plan, channel, options.get("current"), options.get("vehicle"))
-    base.update({k: v for k, v in sim.items() if k not in base})
-    return base
-
-
-def _current_options(args, channel) -> dict:
-    """The current and vehicle models: the optimal planner plans with them, every plan is timed."""
-    from .simulate import current_from_args, vehicle_from_args
-
-    return {"current": current_from_args(args, channel), "vehicle": vehicle_from_args(args, speed=args.speed)}
 
 
 def _terminal_progress():
@@ -85,30 +49,10 @@ def _terminal_progress():
 
 
 def register(sub) -> None:
-    from .river import add_water_args
-    from ..coverage.planners import METHODS
+    from . import add_options, add_quiet
+    from ..options import PLAN, PLAN_CLI_ONLY
 
     p = sub.add_parser("plan", help="plan a coverage survey of a reach and write it (mission, lines, GeoJSON)")
-    add_water_args(p)
-    from . import parse_lonlat
-
-    p.add_argument("--start", type=parse_lonlat, metavar="LON,LAT", help="launch point (default: the downstream end)")
-    p.add_argument("--spacing", type=float, required=True, metavar="M", help="line spacing, the sensor footprint (m)")
-    p.add_argument("--method", choices=list(METHODS), default="mcover", help="coverage method (default mcover)")
-    p.add_argument("--clearance", type=float, default=5.0, metavar="M", help="keep survey passes this far off the banks (default 5 m)")
-    p.add_argument("--max-deviation", type=float, default=1.0, metavar="M",
-                   help="waypoints are thinned to this cross-track deviation (default 1 m)")
-    p.add_argument("--angle", type=float, help="Z-cover: zig-zag angle to the flow, degrees (default 30)")
-    p.add_argument("--crossing-length", type=float, metavar="M", help="M-cover: along-channel span of a crossing (default half a width)")
-    p.add_argument("--min-cluster-length", type=float, metavar="M", help="L-cover: shortest width cluster (default 5 widths)")
-    p.add_argument("--speed", type=float, default=1.5, metavar="M/S", help="survey speed through the water (default 1.5 m/s)")
-    p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")
-    p.add_argument("--max-items", type=int, default=700, help="vehicle mission item limit; longer missions are split (default 700)")
-    p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
-    from .simulate import add_current_args, add_vehicle_args
-
-    add_current_args(p)
-    add_vehicle_args(p, speed=False)
-    p.add_argument("-o", "--output", required=True, help="output file; its extension picks the format")
-    p.add_argument("--png", help="also draw the plan to this PNG")
+    add_quiet(p)
+    add_options(p, PLAN + PLAN_CLI_ONLY)
     p.set_defaults(func=cmd_plan)

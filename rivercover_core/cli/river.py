@@ -7,61 +7,28 @@ from ..errors import RiverCoverError
 from ..fileio import atomic_write
 
 
-def add_water_args(p, ends: bool = True) -> None:
-    from . import parse_lonlat
-
-    import argparse
-
-    p.add_argument("water", metavar="WATER", help="water mask GeoTIFF or river polygon file (any CRS)")
-    p.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
-    p.add_argument("--water-values", type=float, nargs="+", metavar="V",
-                   help="raster values that mean water (default: any non-zero value)")
-    p.add_argument("--min-area", type=float, metavar="M2",
-                   help="drop water specks and fill land holes smaller than this (m^2; default 9 pixels)")
-    if ends:
-        p.add_argument("--upstream", type=parse_lonlat, required=True, metavar="LON,LAT", help="upstream end (WGS84)")
-        p.add_argument("--downstream", type=parse_lonlat, required=True, metavar="LON,LAT", help="downstream end (WGS84)")
-        p.add_argument("--snap-tolerance", type=float, default=500.0, metavar="M",
-                       help="how far an end may be from the water (default 500 m)")
-        p.add_argument("--ds", type=float, metavar="M", help="station spacing (default width / 10)")
-
-
 def river_from_args(args):
-    from ..geo.river import load_river
+    from ..pipeline import load_water
 
-    if args.min_area is not None and args.min_area < 0:
-        raise RiverCoverError(f"--min-area must be >= 0, not {args.min_area}")
-    return load_river(args.water, water_values=args.water_values, min_area_m2=args.min_area)
+    return load_water(args)
 
 
 def channel_from_args(args, progress=None):
-    from ..model.channel import build_channel
+    from ..pipeline import reach_channel
 
-    if args.ds is not None and args.ds <= 0:
-        raise RiverCoverError(f"--ds must be a positive station spacing in metres, not {args.ds}")
-    if args.snap_tolerance < 0:
-        raise RiverCoverError(f"--snap-tolerance must be >= 0 m, not {args.snap_tolerance}")
-    river = river_from_args(args)
-    return build_channel(river, args.upstream, args.downstream, ds=args.ds,
-                         snap_tolerance=args.snap_tolerance, progress=progress)
-
-
-def check_output(path: str, allowed: tuple[str, ...], option: str = "-o") -> None:
-    import os
-
-    ext = os.path.splitext(path)[1].lower()
-    if ext not in allowed:
-        raise RiverCoverError(f"{option} {path!r}: unsupported extension; use one of {', '.join(allowed)}")
+    return reach_channel(river_from_args(args), args, progress=progress)
 
 
 def cmd_channel(args) -> int:
+    from ..geo.river import polygons_of
+    from ..options import CHANNEL, by_name
+    from ..pipeline import check_extension
     from ..views.layers import channel_features, feature_collection, water_feature
     from ..views.render import plot_channel
-    from ..geo.river import polygons_of
 
-    check_output(args.output, (".geojson", ".json"))
+    check_extension(args.output, by_name(CHANNEL)["output"])
     if args.png:
-        check_output(args.png, (".png",), "--png")
+        check_extension(args.png, by_name(CHANNEL)["png"])
     ch = channel_from_args(args)
     feats = [water_feature(ch.river, ch.water, reach=True)] + channel_features(ch)
     with atomic_write(args.output) as fh:
@@ -79,9 +46,11 @@ def cmd_channel(args) -> int:
 
 
 def cmd_watermask(args) -> int:
+    from ..options import WATERMASK, by_name
+    from ..pipeline import check_extension
     from ..views.layers import feature_collection, water_feature
 
-    check_output(args.output, (".geojson", ".json"))
+    check_extension(args.output, by_name(WATERMASK)["output"])
     river = river_from_args(args)
     with atomic_write(args.output) as fh:
         json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
@@ -112,17 +81,17 @@ def cmd_synth(args) -> int:
 
 
 def register(sub) -> None:
-    from . import parse_lonlat
+    from . import add_options, add_quiet, parse_lonlat
+    from ..options import CHANNEL, WATERMASK
 
     p = sub.add_parser("channel", help="channel model of a reach: centreline, widths, curvature, banks")
-    add_water_args(p)
-    p.add_argument("-o", "--output", required=True, help="channel GeoJSON to write")
-    p.add_argument("--png", help="also draw the channel to this PNG")
+    add_quiet(p)
+    add_options(p, CHANNEL)
     p.set_defaults(func=cmd_channel)
 
     p = sub.add_parser("watermask", help="water mask raster (or polygon) to a river polygon GeoJSON, islands as holes")
-    add_water_args(p, ends=False)
-    p.add_argument("-o", "--output", required=True, help="GeoJSON to write")
+    add_quiet(p)
+    add_options(p, WATERMASK)
     p.set_defaults(func=cmd_watermask)
 
     p = sub.add_parser("synth", help="a synthetic meandering river (Kinoshita curve) with its truth")

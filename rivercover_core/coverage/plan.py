@@ -5,7 +5,7 @@ plans are GeoJSON (WGS84) and load back to the same Plan.
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -139,6 +139,15 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
                         cluster=p.get("cluster"), direction=p.get("direction"), bend=p.get("bend")))
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
                 start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")), info=meta.get("info", {}))
+
+
+def plan_in_crs(plan: Plan, epsg: int) -> Plan:
+    """The plan with its coordinates in another metric CRS (a river loaded in a different UTM zone)."""
+    if plan.epsg == epsg:
+        return plan
+    move = Transformer.from_crs(plan.epsg, epsg, always_xy=True)
+    legs = tuple(replace(leg, coords=transform_points(move, np.asarray(leg.coords, float))) for leg in plan.legs)
+    return replace(plan, legs=legs, epsg=epsg, start=tuple(transform_points(move, np.asarray(plan.start, float))))
 
 
 def read_plan(path: str) -> Plan:

@@ -28,6 +28,7 @@ FORMATS = {
     ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
 }
 MISSION_EXTENSIONS = (".waypoints", ".plan")
+DEFAULT_MAX_ITEMS = 700
 MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
 
 Log = Optional[Callable[[str], None]]
@@ -36,7 +37,7 @@ Log = Optional[Callable[[str], None]]
 @dataclass(frozen=True)
 class ExportSettings:
     speed: float = 1.5
-    max_items: int = 700
+    max_items: int = DEFAULT_MAX_ITEMS
     max_deviation: float = 1.0
     rtl: bool = False
     transit_speed: float | None = None
@@ -46,7 +47,7 @@ class ExportSettings:
         return SpeedPlan(self.speed, self.transit_speed)
 
 
-def write_output(plan: Plan, path: str, speed: float = 1.5, max_items: int = 700, max_deviation: float = 1.0,
+def write_output(plan: Plan, path: str, speed: float = 1.5, max_items: int = DEFAULT_MAX_ITEMS, max_deviation: float = 1.0,
                  rtl: bool = False, transit_speed: float | None = None, log: Log = None) -> list[str]:
     """Write `plan` to `path` in the format its extension names; return the paths written.
 

@@ -29,6 +29,8 @@ from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
 from ..geo.river import River, polygons_of
 
+SNAP_TOLERANCE = 500.0  # m: a reach end this close to the water is moved onto it
+
 MAX_GRID_CELLS = 60_000_000
 ISLAND_SPAN_FACTOR = 3.0  # islands smaller than this x width^2 (mid-channel bars) are spanned by the sections
 SMOOTHING = 0.15  # Gaussian sigma of the centreline, in widths: removes the grid steps, keeps the bends
@@ -158,7 +160,7 @@ def build_channel(
     upstream,
     downstream,
     ds: float | None = None,
-    snap_tolerance: float = 500.0,
+    snap_tolerance: float = SNAP_TOLERANCE,
     progress: ProgressFn = None,
 ) -> Channel:
     """The channel between two ends given as (lon, lat) in WGS84."""
@@ -167,7 +169,7 @@ def build_channel(
     return build_channel_xy(river, up, dn, ds=ds, snap_tolerance=snap_tolerance, progress=progress)
 
 
-def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=500.0, progress: ProgressFn = None) -> Channel:
+def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=SNAP_TOLERANCE, progress: ProgressFn = None) -> Channel:
     report(progress, 0.0, "snapping the ends to the water")
     up = snap_to_water(river.water, up_xy, snap_tolerance, "upstream end")
     dn = snap_to_water(river.water, dn_xy, snap_tolerance, "downstream end")

@@ -26,6 +26,7 @@ METHODS = {
     "lmcover": "lmcover",
     "optimal": "optimal",
 }
+DEFAULT_METHOD = "mcover"
 LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
 
 

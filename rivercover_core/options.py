@@ -1,0 +1,227 @@
+"""Every user-facing option, declared once: name, kind, unit, default, range and help.
+
+The command line (cli/) and the QGIS algorithms (qgis_plugin/parameters.py) are both built from these
+tables, so an option exists under the same name (`--snap-tolerance` / `SNAP_TOLERANCE`) with the same
+default in both, and a new option cannot reach one face only. Defaults that have a physical meaning
+live in the module whose model they belong to and are referred to here.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, replace
+from typing import Any
+
+from .coverage.planners import DEFAULT_METHOD, LAUNCH_TOLERANCE, METHODS
+from .errors import RiverCoverError
+from .mission.output import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
+from .model import currents, vehicle
+from .model.channel import SNAP_TOLERANCE
+
+FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT = (
+    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text")
+
+_LONLAT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
+
+
+@dataclass(frozen=True)
+class Option:
+    """One option. `minimum` is inclusive unless `above` (then the value must exceed it)."""
+
+    name: str  # the Python name; the flag is --name-with-dashes, the QGIS parameter NAME_IN_CAPITALS
+    kind: str
+    help: str
+    default: Any = None
+    unit: str = ""
+    minimum: float | None = None
+    above: bool = False
+    maximum: float | None = None
+    choices: tuple = ()
+    required: bool = False
+    advanced: bool = False  # QGIS: under "Advanced parameters"
+    metavar: str | None = None
+    flag: str | None = None  # another command-line flag than --name
+    short: str | None = None  # e.g. "-o"
+    qgis_name: str | None = None  # another QGIS name than NAME
+    positional: bool = False
+    extensions: tuple = ()  # FILE / OUTPUT: the extensions a file may have
+    group: str = ""
+    must: str | None = None  # what the value must be, in words, when the range alone says too little
+
+    @property
+    def cli_flag(self) -> str:
+        return self.flag or "--" + self.name.replace("_", "-")
+
+    @property
+    def qgis(self) -> str:
+        return self.qgis_name or self.name.upper()
+
+    @property
+    def label(self) -> str:
+        """The help text with its unit, for a QGIS dialog."""
+        return f"{self.help} ({self.unit})" if self.unit else self.help
+
+    def describe_default(self) -> str:
+        if self.default is None or self.kind == BOOL:
+            return ""
+        value = f"{self.default:g}" if isinstance(self.default, float) else str(self.default)
+        return f" (default {value}{' ' + self.unit if self.unit and self.unit != '1' else ''})"
+
+    # ------------------------------------------------------------ values
+
+    def parse(self, text: str):
+        """A value from its text, as typed on a command line; ValueError with the reason."""
+        if self.kind == POINT:
+            return parse_lonlat(text)
+        if self.kind == FLOATS:
+            return [self.check(float(part)) for part in re.split(r"[,;\s]+", str(text).strip()) if part]
+        if self.kind in (FLOAT, INT):
+            try:
+                value = int(text) if self.kind == INT else float(text)
+            except ValueError:
+                raise ValueError(f"{text!r} is not a {'whole ' if self.kind == INT else ''}number") from None
+            return self.check(value, ValueError, quote=repr(text))
+        if self.kind == CHOICE:
+            value = str(text).strip().lower()
+            if value not in self.choices:
+                raise ValueError(f"{text!r} is not one of {', '.join(self.choices)}")
+            return value
+        return text
+
+    def check(self, value, error=RiverCoverError, quote: str | None = None):
+        """The value if it is within range, else `error` naming the option and the range."""
+        if value is None or self.kind not in (FLOAT, INT, FLOATS):
+            return value
+        low_ok = self.minimum is None or (value > self.minimum if self.above else value >= self.minimum)
+        high_ok = self.maximum is None or value <= self.maximum
+        if math.isfinite(value) and low_ok and high_ok:
+            return value
+        bounds = []
+        if self.minimum is not None:
+            bounds.append(f"{'>' if self.above else '>='} {self.minimum:g}")
+        if self.maximum is not None:
+            bounds.append(f"<= {self.maximum:g}")
+        unit = f" {self.unit}" if self.unit and bounds else ""
+        what = self.must or f"a finite {'whole number' if self.kind == INT else 'number'} {' and '.join(bounds)}{unit}"
+        if error is ValueError:
+            raise ValueError(f"{quote or repr(value)} must be {what}")
+        raise error(f"{self.cli_flag} must be {what}, not {value!r}")
+
+
+def parse_lonlat(text: str) -> tuple[float, float]:
+    """'LON,LAT' in WGS84 degrees."""
+    m = _LONLAT.match(str(text))
+    if not m:
+        raise ValueError(f"{text!r} is not LON,LAT (e.g. -80.66,33.77)")
+    lon, lat = float(m.group(1)), float(m.group(2))
+    if not (-180 <= lon <= 180 and -90 <= lat <= 90):
+        raise ValueError(f"{text!r} is outside WGS84 (lon -180..180, lat -90..90); give LON,LAT")
+    return lon, lat
+
+
+def with_changes(options: tuple[Option, ...], **changes: dict) -> tuple[Option, ...]:
+    """The same options with some fields changed, e.g. with_changes(REACH, upstream={"required": False})."""
+    return tuple(replace(o, **changes[o.name]) if o.name in changes else o for o in options)
+
+
+def by_name(options: tuple[Option, ...]) -> dict[str, Option]:
+    return {o.name: o for o in options}
+
+
+# ---------------------------------------------------------------- groups shared by several commands
+
+WATER = (
+    Option("water", FILE, "Water: a water-mask GeoTIFF (non-zero = water) or a river polygon file, any CRS",
+           positional=True, required=True, metavar="WATER", group="water"),
+    Option("water_values", FLOATS, "Raster values that mean water (default: any non-zero value)",
+           metavar="V", advanced=True, group="water"),
+    Option("min_area", FLOAT, "Drop water specks and fill land holes smaller than this (default 9 pixels)",
+           unit="m²", minimum=0.0, metavar="M2", advanced=True, group="water"),
+)
+
+REACH = (
+    Option("upstream", POINT, "Upstream end of the reach", required=True, metavar="LON,LAT", group="reach"),
+    Option("downstream", POINT, "Downstream end of the reach", required=True, metavar="LON,LAT", group="reach"),
+    Option("snap_tolerance", FLOAT, "How far an end may be from the water; it is moved onto it", SNAP_TOLERANCE,
+           unit="m", minimum=0.0, metavar="M", advanced=True, group="reach"),
+    Option("ds", FLOAT, "Station spacing along the centreline (default width / 10)", unit="m", minimum=0.0,
+           above=True, metavar="M", advanced=True, group="reach"),
+)
+
+CURRENT = (
+    Option("current_speed", FLOAT, "Mean current speed of the reach", currents.MEAN_SPEED, unit="m/s",
+           minimum=0.0, maximum=20.0, metavar="M/S", group="current"),
+    Option("depth", FLOAT, "Mean flow depth H of the current model", currents.DEPTH, unit="m", minimum=0.0,
+           above=True, metavar="M", advanced=True, group="current"),
+    Option("friction", FLOAT, "Bed friction coefficient Cf, typically 0.002-0.01", currents.FRICTION,
+           minimum=0.0, above=True, metavar="CF", advanced=True, group="current"),
+    Option("gamma", FLOAT, "Bend-flow coefficient Gamma = 1 + (A + F^2)/2", currents.GAMMA, metavar="G",
+           advanced=True, group="current"),
+    Option("current_raster", FILE, "Current GeoTIFF: bands u, v (m/s east, north) or speed, direction "
+           "(degrees the water flows toward, from north)", metavar="TIF", extensions=(".tif", ".tiff"),
+           advanced=True, group="current"),
+    Option("current_points", FILE, "ADCP/drifter CSV: lon, lat, speed (m/s), direction (degrees toward, "
+           "from north)", metavar="CSV", extensions=(".csv",), advanced=True, group="current"),
+)
+
+VEHICLE_SPEED = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", vehicle.SPEED, unit="m/s",
+                       minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="vehicle")
+TURNS = (
+    Option("turn_rate", FLOAT, "Fastest heading change of the vehicle", vehicle.TURN_RATE, unit="deg/s",
+           minimum=0.0, above=True, maximum=360.0, metavar="DEG/S", advanced=True, group="vehicle"),
+    Option("min_turn_radius", FLOAT, "Smallest turn radius; caps the turn rate at speed / radius (0: no cap)",
+           0.0, unit="m", minimum=0.0, metavar="M", advanced=True, group="vehicle"),
+)
+
+MISSION = (
+    Option("speed", FLOAT, "Survey speed (DO_CHANGE_SPEED; the vehicle's speed through the water)", vehicle.SPEED,
+           unit="m/s", minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="mission"),
+    Option("transit_speed", FLOAT, "Speed on transit legs (default: the survey speed)", unit="m/s", minimum=0.0,
+           above=True, maximum=50.0, metavar="M/S", advanced=True, group="mission"),
+    Option("max_items", INT, "Vehicle mission item limit, home included; longer missions are split",
+           DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True, group="mission"),
+    Option("max_deviation", FLOAT, "Waypoints are thinned to this cross-track deviation (at most a tenth of the "
+           "spacing)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
+    Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
+)
+
+# ---------------------------------------------------------------- commands
+
+GEOJSON_OUT = Option("output", OUTPUT, "GeoJSON file to write", required=True, short="-o",
+                     extensions=(".geojson", ".json"), metavar="OUT.geojson", group="output")
+PNG_OUT = Option("png", OUTPUT, "Also draw it to this PNG", extensions=(".png",), metavar="PNG", group="output")
+PLAN = (
+    WATER + REACH + (
+        Option("start", POINT, "Launch point (default: the downstream end); moved onto the water when within "
+               f"{LAUNCH_TOLERANCE:g} m of it", metavar="LON,LAT", group="survey"),
+        Option("spacing", FLOAT, "Line spacing, the sensor footprint", unit="m", minimum=0.0, above=True,
+               required=True, metavar="M", group="survey",
+               must="a positive line spacing in metres (the sensor footprint)"),
+        Option("method", CHOICE, "Coverage method", DEFAULT_METHOD, choices=tuple(METHODS), group="survey"),
+        Option("clearance", FLOAT, "Survey passes keep this far off the banks", 5.0, unit="m", minimum=0.0,
+               metavar="M", group="survey"),
+        Option("angle", FLOAT, "Z-cover: zig-zag angle to the flow (default 30)", unit="deg", minimum=0.0,
+               above=True, maximum=89.0, metavar="DEG", advanced=True, group="survey"),
+        Option("crossing_length", FLOAT, "M-cover: along-channel span of a crossing (default half a width)",
+               unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
+        Option("min_cluster_length", FLOAT, "L-cover: shortest width cluster (default 5 widths)", unit="m",
+               minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
+    ) + MISSION + CURRENT + TURNS + (
+        Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
+               qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
+    )
+)
+# command-line only: how the terminal run looks, not what is planned
+PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
+
+SIMULATE = (
+    Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
+           metavar="PLAN", extensions=(".geojson", ".json")),
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + CURRENT + (VEHICLE_SPEED,) + TURNS + (
+    Option("step", FLOAT, "Longest integration sub-segment", 10.0, unit="m", minimum=0.0, above=True,
+           metavar="M", advanced=True),
+    Option("legs", BOOL, "Also give every leg's time", False),
+)
+
+CHANNEL = WATER + REACH + (GEOJSON_OUT, PNG_OUT)
+WATERMASK = WATER + (GEOJSON_OUT,)

@@ -1,0 +1,96 @@
+"""The pipeline from option values (options.py) to a plan and its summary: what `rivercover plan` and the
+QGIS plan algorithm both run. `values` is any object with the options' names as attributes (argparse's
+namespace, or the one qgis_plugin builds from its parameters)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import RiverCoverError
+
+
+def load_water(values):
+    """The river of `values.water` (a file path)."""
+    from .geo.river import load_river
+
+    return load_river(values.water, water_values=values.water_values, min_area_m2=values.min_area)
+
+
+def reach_channel(river, values, progress=None):
+    from .model.channel import build_channel
+
+    return build_channel(river, values.upstream, values.downstream, ds=values.ds,
+                         snap_tolerance=values.snap_tolerance, progress=progress)
+
+
+def current_of(channel, values):
+    from .model.currents import CurrentOptions, current_model
+
+    return current_model(channel, CurrentOptions(
+        mean_speed=values.current_speed, depth=values.depth, friction=values.friction, gamma=values.gamma,
+        raster=values.current_raster, points=values.current_points))
+
+
+def vehicle_of(values, speed: float | None = None):
+    """The vehicle at `speed` (plan's survey speed) or at values.vehicle_speed (simulate)."""
+    from .model.vehicle import Vehicle
+
+    return Vehicle(speed=values.vehicle_speed if speed is None else speed, turn_rate=values.turn_rate,
+                   min_turn_radius=values.min_turn_radius)
+
+
+PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length")
+
+
+def plan_survey(channel, values, progress=None):
+    """(plan, current, vehicle): the survey `values.method` plans, and the models it was planned and is timed with."""
+    from .coverage.planners import make_plan
+
+    current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
+    options = {k: getattr(values, k) for k in PLANNER_OPTIONS if getattr(values, k, None) is not None}
+    plan = make_plan(channel, values.method, values.spacing, start_lonlat=values.start, clearance=values.clearance,
+                     max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
+                     **options)
+    return plan, current, vehicle
+
+
+def write_plan(plan, values, log=None) -> list[str]:
+    """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
+    from .mission import write_output
+
+    return write_output(plan, values.output, speed=values.speed, max_items=values.max_items,
+                        max_deviation=plan.info["max_deviation_m"], rtl=values.rtl,
+                        transit_speed=values.transit_speed, log=log)
+
+
+def plan_summary(plan, channel, current, vehicle) -> dict:
+    """What a user reads after planning: lengths, the simulator's time and coverage, clusters and segments."""
+    from .objectives.simulate import summary as simulate_summary
+
+    out = {
+        "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),
+        "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
+        "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
+    }
+    for key in ("clusters", "segments"):
+        if key in plan.info:
+            out[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
+    sim = simulate_summary(plan, channel, current, vehicle)
+    out.update({k: v for k, v in sim.items() if k not in out})
+    return out
+
+
+def check_extension(path: str, option) -> None:
+    """`path` has one of the extensions `option` allows (an OUTPUT or FILE option of options.py)."""
+    import os
+
+    ext = os.path.splitext(path or "")[1].lower()
+    if option.extensions and ext not in option.extensions:
+        raise RiverCoverError(f"{option.short or option.cli_flag} {path!r}: unknown format {ext or '(none)'!r}; "
+                              f"use one of {', '.join(option.extensions)}")
+
+
+def duration_text(seconds) -> str:
+    if seconds is None or not np.isfinite(seconds):
+        return "infeasible (the current beats the vehicle on some legs)"
+    minutes = int(round(seconds / 60))
+    return f"{minutes // 60} h {minutes % 60:02d} m"
