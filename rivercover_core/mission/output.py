@@ -34,9 +34,6 @@ MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
 # items (home included) is accepted, 656 gets MAV_MISSION_NO_SPACE. Boards with more storage, or
 # BRD_SD_MISSION with an SD card, hold more.
 DEFAULT_MAX_ITEMS = 655
-MAX_ITEMS_HELP = (f"vehicle mission item limit, home included; longer missions are split into OUT_01, OUT_02, ... "
-                  f"(default {DEFAULT_MAX_ITEMS}: a 16 KB board such as a Pixhawk 1 takes 655 and refuses 656; "
-                  "boards with more storage or BRD_SD_MISSION hold more)")
 FENCE_SUFFIX, RALLY_SUFFIX = ".fence", ".rally"
 
 Log = Optional[Callable[[str], None]]
