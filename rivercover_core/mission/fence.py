@@ -4,9 +4,9 @@ polygons over the islands in it, within the vehicle's fence store, and rally poi
     fence = fence_for(route_xy, water, max_vertices=84, margin=2.0)   # metric CRS of the plan
 
 The stretch is the water within a river's width of the part's route (the pieces it drives). Its
-outline is pushed out by an offset d onto the land and Douglas-Peucker simplified with a tolerance
-t until it has few enough vertices; d is chosen (from a short geometric series) to leave the least
-land inside. The route, every leg between waypoints and not just the waypoints, stays at least
+outline is pulled in towards the route or pushed out onto the land by an offset d and
+Douglas-Peucker simplified with the smallest tolerance that meets the vertex budget; d is chosen
+(from a short geometric series either way) to leave the least land inside. The route, every leg between waypoints and not just the waypoints, stays at least
 `margin` metres inside the inclusion polygon and `margin` metres off every exclusion; both are
 checked exactly (shapely distances), never assumed from the simplification.
 
@@ -30,8 +30,10 @@ DEFAULT_FENCE_MARGIN_M = 2.0  # ArduPilot's FENCE_MARGIN default
 MIN_POLYGON_VERTICES = 3
 ISLAND_VERTICES = 6  # most vertices one island's exclusion takes
 MIN_ISLAND_AREA_M2 = 100.0  # smaller islands are not worth three fence items
-_BISECTION_STEPS = 30
+_BISECTION_STEPS = 20
 _OFFSET_STEPS = 9  # offsets 0 and 2^k metres up to the stretch distance
+_INWARD_STEPS = 5  # and pulled in by 2^k metres, up to 16
+_FURTHEST_OFFSET_REACHES = 4.0  # the outline is pushed out onto the land by at most 4 stretch distances
 
 
 @dataclass(frozen=True)
@@ -71,7 +73,8 @@ def fence_for(route_xy, water, max_vertices: int = FENCE_STORE_ITEMS,
         needed = _fewest_vertices(outline, route, margin, reach)
         raise RiverCoverError(
             f"--fence-vertices {max_vertices} cannot hold the fence of this part: its water needs "
-            f"{needed} inclusion vertices{_island_note(exclusions)} within {reach:.0f} m of the banks; raise "
+            f"{needed} inclusion vertices{_island_note(exclusions)} within {_FURTHEST_OFFSET_REACHES * reach:.0f} m "
+            "of the banks; raise "
             f"--fence-vertices (the 16 KB boards store {FENCE_STORE_ITEMS}) or lower --max-items for shorter parts")
     return Fence(inclusion, tuple(exclusions), land_inside(inclusion, exclusions, water),
                  len(ring_vertices(inclusion)) + budget_used(exclusions))
@@ -162,15 +165,19 @@ def _inclusion(outline: Polygon, route, water, margin: float, budget: int, reach
 
 
 def _offsets(reach: float) -> list[float]:
-    series = [0.0] + [2.0 ** k for k in range(_OFFSET_STEPS)]
-    return [d for d in series if d <= reach] + ([reach] if reach > series[-1] else [])
+    """Offsets of the outline to try: pulled in towards the route (negative: the chords may then cut
+    off water the route does not need), kept, and pushed out onto the land up to `reach`."""
+    series = [2.0 ** k for k in range(_OFFSET_STEPS)]
+    furthest = _FURTHEST_OFFSET_REACHES * reach
+    outward = [d for d in series if d <= furthest] + ([furthest] if furthest > series[-1] else [])
+    return [-d for d in series[:_INWARD_STEPS][::-1] if d <= reach] + [0.0] + outward
 
 
 def _pushed_out(outline: Polygon, offset: float) -> Polygon:
-    if offset <= 0:
+    if offset == 0:
         return outline
-    grown = outline.buffer(offset, join_style="mitre", mitre_limit=2.0)
-    return Polygon(max(_polygons(grown), key=lambda g: g.area).exterior)
+    grown = _polygons(outline.buffer(offset, join_style="mitre", mitre_limit=2.0))
+    return Polygon(max(grown, key=lambda g: g.area).exterior) if grown else outline
 
 
 def _fit(shape: Polygon, route, margin: float, budget: int) -> Polygon | None:
