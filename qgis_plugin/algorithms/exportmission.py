@@ -36,9 +36,12 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(
             "MAX_DEVIATION", "Waypoint thinning: largest cross-track deviation (m; 0 keeps every vertex)",
             QgsProcessingParameterNumber.Double, 1.0, minValue=0.0))
+        from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, MIN_MAX_ITEMS
+
         self.addParameter(QgsProcessingParameterNumber(
-            "MAX_ITEMS", "Vehicle mission item limit (longer missions are split)", QgsProcessingParameterNumber.Integer,
-            700, minValue=6))
+            "MAX_ITEMS", "Vehicle mission item limit, home included (a 16 KB board such as a Pixhawk 1 takes 655); "
+            "longer missions are split", QgsProcessingParameterNumber.Integer, DEFAULT_MAX_ITEMS,
+            minValue=MIN_MAX_ITEMS))
         self.addParameter(QgsProcessingParameterBoolean("RTL", "End the mission with RETURN_TO_LAUNCH", False))
         self.addParameter(QgsProcessingParameterFileDestination("OUTPUT", "Mission file", ";;".join(MISSION_FILTERS)))
         self.addOutput(QgsProcessingOutputString("FILES", "Files written (';'-separated)"))

@@ -98,7 +98,9 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         "5 optimal (when installed). <b>SPEED</b>: vehicle survey speed (m/s).</p>"
         "<p><b>MISSION</b>: the format follows the extension: .waypoints (ArduPilot, QGC WPL 110), .plan "
         "(QGroundControl), .gpx, .kml, .geojson (a saved plan that rivercover:exportmission reads), .csv, "
-        ".lnw (HYPACK). A mission longer than <i>MAX_ITEMS</i> is split into MISSION_01, MISSION_02, ...</p>"
+        ".lnw (HYPACK). A mission longer than <i>MAX_ITEMS</i> is split into MISSION_01, MISSION_02, ...; each gets a "
+        "geofence round its stretch of water within <i>FENCE_VERTICES</i> (in the .plan, and as MISSION.fence / "
+        "MISSION.rally beside it) unless <i>NO_FENCE</i>.</p>"
         "<p><b>PASSES</b>: the route's legs (survey or transit, direction up/down). <b>WAYPOINTS</b>: the "
         "mission's waypoints in order, thinned to <i>MAX_DEVIATION</i>. Results: PATH_LENGTH_M, "
         "SURVEY_TIME_S (the simulator's: the vehicle at SPEED through the water holding its track in the "
@@ -127,9 +129,21 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.addParameter(self.advanced(QgsProcessingParameterNumber(
             "MAX_DEVIATION", "Waypoint thinning: largest cross-track deviation (m)",
             QgsProcessingParameterNumber.Double, 1.0, minValue=0.01)))
+        from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, MIN_MAX_ITEMS, FenceSettings
+
+        fence = FenceSettings()
         self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "MAX_ITEMS", "Vehicle mission item limit (longer missions are split)", QgsProcessingParameterNumber.Integer,
-            700, minValue=6)))
+            "MAX_ITEMS", "Vehicle mission item limit, home included (a 16 KB board such as a Pixhawk 1 takes 655); "
+            "longer missions are split", QgsProcessingParameterNumber.Integer, DEFAULT_MAX_ITEMS,
+            minValue=MIN_MAX_ITEMS)))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "FENCE_VERTICES", "Fence items per mission, inclusion polygon and island exclusions together (the fence "
+            "store of a 16 KB board holds 84)", QgsProcessingParameterNumber.Integer, fence.vertices, minValue=3)))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "FENCE_MARGIN", "Every leg stays this far inside its fence (m; ArduPilot's FENCE_MARGIN)",
+            QgsProcessingParameterNumber.Double, fence.margin, minValue=0.0)))
+        self.addParameter(self.advanced(QgsProcessingParameterBoolean(
+            "NO_FENCE", "Write no geofence and no rally points", False)))
         self.addParameter(self.advanced(QgsProcessingParameterBoolean(
             "RTL", "End the mission with RETURN_TO_LAUNCH", False)))
         self.addParameter(QgsProcessingParameterFileDestination(
@@ -164,6 +178,13 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             if mission:
                 return mission_extension_problem(mission)
         return None
+
+    def fence_settings(self, parameters, context):
+        from rivercover_core.mission.output import FenceSettings
+
+        return FenceSettings(enabled=not self.parameterAsBool(parameters, "NO_FENCE", context),
+                             vertices=self.parameterAsInt(parameters, "FENCE_VERTICES", context),
+                             margin=self.parameterAsDouble(parameters, "FENCE_MARGIN", context))
 
     # ------------------------------------------------------------ running
 
@@ -210,7 +231,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         written = []
         if mission:
             written = write_output(plan, mission, speed=speed, max_items=max_items, max_deviation=max_dev, rtl=rtl,
-                                   transit_speed=transit, log=feedback.pushInfo)
+                                   transit_speed=transit, log=feedback.pushInfo, water=channel.river.water,
+                                   fence=self.fence_settings(parameters, context))
             for path in written:
                 feedback.pushInfo(f"wrote {path}")
 
