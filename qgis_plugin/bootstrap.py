@@ -24,6 +24,16 @@ RESOURCES = next((d for d in (os.path.join(PLUGIN_DIR, "resources"), os.path.joi
 def resource(*parts: str) -> str:
     """Path of a file under resources/ (icon, QML styles)."""
     return os.path.join(RESOURCES, *parts)
+
+
+def help_url() -> str:
+    """The plugin's documentation: the README shipped in the plugin folder (the repository's beside it)."""
+    from qgis.PyQt.QtCore import QUrl
+
+    for path in (os.path.join(PLUGIN_DIR, "docs", "README.md"), os.path.join(os.path.dirname(PLUGIN_DIR), "README.md")):
+        if os.path.exists(path):
+            return QUrl.fromLocalFile(path).toString()
+    return ""
 CORE = "rivercover_core"
 
 

@@ -24,7 +24,6 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QVariant
 
 WGS84 = QgsCoordinateReferenceSystem("EPSG:4326")
-SNAP_TOLERANCE_M = 500.0  # the core's default: ends this far from the water are moved onto it
 
 _DTYPES = {
     Qgis.Byte: np.uint8,
@@ -150,7 +149,7 @@ def layer_extent_wgs84(layer, context) -> QgsRectangle:
     return tr.transformBoundingBox(layer.extent())
 
 
-def point_outside_layer(point: QgsPointXY, layer, context, tolerance_m: float = SNAP_TOLERANCE_M) -> str | None:
+def point_outside_layer(point: QgsPointXY, layer, context, tolerance_m: float) -> str | None:
     """None if the WGS84 point lies within the layer's extent grown by tolerance_m; else why not."""
     try:
         ext = layer_extent_wgs84(layer, context)

@@ -2,8 +2,10 @@
 
 The command line (cli/) and the QGIS algorithms (qgis_plugin/parameters.py) are both built from these
 tables, so an option exists under the same name (`--snap-tolerance` / `SNAP_TOLERANCE`) with the same
-default in both, and a new option cannot reach one face only. Defaults that have a physical meaning
-live in the module whose model they belong to and are referred to here.
+default in both, and a new option cannot reach one face only. The defaults are
+here too, and the modules whose models they belong to take them from here. Standard library only: the
+QGIS plugin builds its parameters from these tables even when a package the core needs is missing
+(it then says what to install instead of failing to load).
 """
 from __future__ import annotations
 
@@ -12,11 +14,31 @@ import re
 from dataclasses import dataclass, replace
 from typing import Any
 
-from .coverage.planners import DEFAULT_METHOD, LAUNCH_TOLERANCE, METHODS
 from .errors import RiverCoverError
-from .mission.output import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
-from .model import currents, vehicle
-from .model.channel import SNAP_TOLERANCE
+
+# ---------------------------------------------------------------- defaults
+
+SNAP_TOLERANCE = 500.0  # m: a reach end this close to the water is moved onto it
+LAUNCH_TOLERANCE = 50.0  # m: a launch this close to the water (a ramp, a bank) is moved onto it
+METHODS = ("zcover", "tcover", "lcover", "mcover", "lmcover", "optimal")  # the public order
+DEFAULT_METHOD = "mcover"
+CURRENT_SPEED = 0.5  # m/s, mean current of the reach
+FLOW_DEPTH = 3.0  # m, mean flow depth H
+FRICTION = 0.006  # Cf, dimensionless bed friction coefficient
+GAMMA = 2.5  # IPS bank-excess coefficient, 1 + (A + F^2) / 2
+VEHICLE_SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
+TURN_RATE = 10.0  # deg/s
+DEFAULT_MAX_ITEMS = 700
+MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
+FORMATS = {
+    ".waypoints": "ArduPilot mission, QGC WPL 110 (Mission Planner, MAVProxy, QGroundControl)",
+    ".plan": "QGroundControl plan (JSON), ArduPilot surface boat",
+    ".gpx": "GPX 1.1: a route per survey pass and the whole plan as a track",
+    ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
+    ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
+    ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
+    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
+}
 
 FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT = (
     "float", "int", "bool", "choice", "point", "floats", "file", "output", "text")
@@ -47,6 +69,7 @@ class Option:
     extensions: tuple = ()  # FILE / OUTPUT: the extensions a file may have
     group: str = ""
     must: str | None = None  # what the value must be, in words, when the range alone says too little
+    cli_only: bool = False  # how a terminal run reports, with a QGIS output of its own instead
 
     @property
     def cli_flag(self) -> str:
@@ -74,7 +97,8 @@ class Option:
         if self.kind == POINT:
             return parse_lonlat(text)
         if self.kind == FLOATS:
-            return [self.check(float(part)) for part in re.split(r"[,;\s]+", str(text).strip()) if part]
+            one = replace(self, kind=FLOAT)
+            return [one.parse(part) for part in re.split(r"[,;\s]+", str(text).strip()) if part]
         if self.kind in (FLOAT, INT):
             try:
                 value = int(text) if self.kind == INT else float(text)
@@ -149,13 +173,13 @@ REACH = (
 )
 
 CURRENT = (
-    Option("current_speed", FLOAT, "Mean current speed of the reach", currents.MEAN_SPEED, unit="m/s",
+    Option("current_speed", FLOAT, "Mean current speed of the reach", CURRENT_SPEED, unit="m/s",
            minimum=0.0, maximum=20.0, metavar="M/S", group="current"),
-    Option("depth", FLOAT, "Mean flow depth H of the current model", currents.DEPTH, unit="m", minimum=0.0,
+    Option("depth", FLOAT, "Mean flow depth H of the current model", FLOW_DEPTH, unit="m", minimum=0.0,
            above=True, metavar="M", advanced=True, group="current"),
-    Option("friction", FLOAT, "Bed friction coefficient Cf, typically 0.002-0.01", currents.FRICTION,
+    Option("friction", FLOAT, "Bed friction coefficient Cf, typically 0.002-0.01", FRICTION,
            minimum=0.0, above=True, metavar="CF", advanced=True, group="current"),
-    Option("gamma", FLOAT, "Bend-flow coefficient Gamma = 1 + (A + F^2)/2", currents.GAMMA, metavar="G",
+    Option("gamma", FLOAT, "Bend-flow coefficient Gamma = 1 + (A + F^2)/2", GAMMA, metavar="G",
            advanced=True, group="current"),
     Option("current_raster", FILE, "Current GeoTIFF: bands u, v (m/s east, north) or speed, direction "
            "(degrees the water flows toward, from north)", metavar="TIF", extensions=(".tif", ".tiff"),
@@ -164,17 +188,17 @@ CURRENT = (
            "from north)", metavar="CSV", extensions=(".csv",), advanced=True, group="current"),
 )
 
-VEHICLE_SPEED = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", vehicle.SPEED, unit="m/s",
+VEHICLE_SPEED_OPTION = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", VEHICLE_SPEED, unit="m/s",
                        minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="vehicle")
 TURNS = (
-    Option("turn_rate", FLOAT, "Fastest heading change of the vehicle", vehicle.TURN_RATE, unit="deg/s",
+    Option("turn_rate", FLOAT, "Fastest heading change of the vehicle", TURN_RATE, unit="deg/s",
            minimum=0.0, above=True, maximum=360.0, metavar="DEG/S", advanced=True, group="vehicle"),
     Option("min_turn_radius", FLOAT, "Smallest turn radius; caps the turn rate at speed / radius (0: no cap)",
            0.0, unit="m", minimum=0.0, metavar="M", advanced=True, group="vehicle"),
 )
 
 MISSION = (
-    Option("speed", FLOAT, "Survey speed (DO_CHANGE_SPEED; the vehicle's speed through the water)", vehicle.SPEED,
+    Option("speed", FLOAT, "Survey speed (DO_CHANGE_SPEED; the vehicle's speed through the water)", VEHICLE_SPEED,
            unit="m/s", minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="mission"),
     Option("transit_speed", FLOAT, "Speed on transit legs (default: the survey speed)", unit="m/s", minimum=0.0,
            above=True, maximum=50.0, metavar="M/S", advanced=True, group="mission"),
@@ -217,11 +241,20 @@ PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 SIMULATE = (
     Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
            metavar="PLAN", extensions=(".geojson", ".json")),
-) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + CURRENT + (VEHICLE_SPEED,) + TURNS + (
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + CURRENT + (VEHICLE_SPEED_OPTION,) + TURNS + (
     Option("step", FLOAT, "Longest integration sub-segment", 10.0, unit="m", minimum=0.0, above=True,
            metavar="M", advanced=True),
-    Option("legs", BOOL, "Also give every leg's time", False),
+    Option("legs", BOOL, "Also give every leg's time (QGIS: the LEGS layer)", False, cli_only=True),
 )
 
+EXPORT = (
+    Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
+           metavar="PLAN", extensions=(".geojson", ".json"), qgis_name="INPUT"),
+) + with_changes(MISSION, max_deviation={"minimum": 0.0, "above": False,
+                                         "help": "Waypoint thinning: largest cross-track deviation (0 keeps every vertex)"}
+                 ) + (
+    Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
+           qgis_name="OUTPUT", extensions=tuple(FORMATS), metavar="OUT", group="output"),
+)
 CHANNEL = WATER + REACH + (GEOJSON_OUT, PNG_OUT)
 WATERMASK = WATER + (GEOJSON_OUT,)

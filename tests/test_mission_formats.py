@@ -475,8 +475,8 @@ def test_cli_export_errors_exit_2_without_output(small_plan, tmp_path, capsys):
     assert cli.main(["export", plan_path, "-o", str(tmp_path / "m.shp")]) == 2
     assert "unknown extension" in capsys.readouterr().err
     assert cli.main(["export", str(tmp_path / "missing.geojson"), "-o", str(tmp_path / "m.csv")]) == 2
-    assert cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), "--max-items", "2"]) == 2
-    with pytest.raises(SystemExit) as exc:
-        cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), "--speed", "0"])
-    assert exc.value.code == 2
+    for bad in (["--max-items", "2"], ["--speed", "0"]):  # refused by the option table's ranges
+        with pytest.raises(SystemExit) as exc:
+            cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), *bad])
+        assert exc.value.code == 2
     assert _leftovers(tmp_path) == ["plan.geojson"]

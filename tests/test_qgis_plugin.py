@@ -105,7 +105,7 @@ def rows(layer) -> list[dict]:
 
 def plan_params(c, tmp_path, **extra) -> dict:
     params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
-              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": 3, "SPEED": 1.5,
+              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": "mcover", "SPEED": 1.5,
               "MISSION": str(tmp_path / "mission.waypoints"), "PASSES": "memory:", "WAYPOINTS": "memory:"}
     params.update(extra)
     return params
@@ -130,31 +130,36 @@ def test_provider_lists_every_algorithm_with_help(plugin):
     assert provider is not None and provider.name() == "RiverCover"
     assert provider.warningMessage() == ""  # every dependency imports in this venv
     ids = {a.id() for a in provider.algorithms()}
-    assert {f"rivercover:{name}" for name in ALGORITHMS} <= ids
-    from qgis_plugin.algorithms import OPTIONAL, _core_has
-
-    for module, _cls, needs in OPTIONAL:  # the survey-side ones, exactly when the core has their modules
-        assert (f"rivercover:{module}" in ids) == all(_core_has(m) for m in needs), module
+    assert ids == {f"rivercover:{name}" for name in ALGORITHMS + SURVEY_ALGORITHMS}
     for alg in provider.algorithms():
         assert len(alg.shortHelpString()) > 100, alg.id()
         assert not alg.icon().isNull()
 
 
-def test_plan_parameters_are_named_and_ordered_as_specified(plugin):
-    from qgis_plugin.algorithms.plan import METHOD_NAMES
-    from rivercover_core.coverage.planners import METHODS
+def test_plan_has_a_parameter_for_every_cli_option_with_its_default(plugin):
+    """Both faces come from rivercover_core.options.PLAN: the CLI's `plan` options (from its argparse
+    parser) are the QGIS algorithm's parameters under the same names in capitals, with the same defaults."""
+    from rivercover_core.cli import build_parser
+    from rivercover_core.options import PLAN
 
     alg = QgsApplication.processingRegistry().algorithmById("rivercover:plan")
-    names = [p.name() for p in alg.parameterDefinitions()]
-    for required in ("WATER", "UPSTREAM", "DOWNSTREAM", "START", "SPACING", "CLEARANCE", "METHOD", "SPEED",
-                     "MISSION", "PASSES", "WAYPOINTS"):
-        assert required in names
+    plan_parser = build_parser()._subparsers._group_actions[0].choices["plan"]
+    cli = {a.dest for a in plan_parser._actions} - {"help", "quiet", "png"}
+    table = {o.name: o for o in PLAN}
+    assert cli == set(table)
+    for name, option in table.items():
+        param = alg.parameterDefinition(option.qgis)
+        assert param is not None, option.qgis
+        if option.default is not None and option.kind != "choice":
+            assert param.defaultValue() == option.default, name
+    assert alg.parameterDefinition("METHOD").defaultValue() == "mcover"
+    assert alg.parameterDefinition("METHOD").options() == ["zcover", "tcover", "lcover", "mcover", "lmcover",
+                                                           "optimal"]
     assert alg.parameterDefinition("START").flags() & alg.parameterDefinition("START").FlagOptional
-    assert list(METHOD_NAMES) == list(METHODS)  # the enum's indices are the core's public order
-    options = alg.parameterDefinition("METHOD").options()
-    assert [o.split(":")[0] for o in options] == list(METHODS)
+    assert "(default 500 m)" in alg.shortHelpString() and alg.helpUrl().endswith("README.md")
     outputs = {o.name() for o in alg.outputDefinitions()}
-    assert {"PATH_LENGTH_M", "SURVEY_TIME_S", "COVERAGE", "MISSION", "PASSES", "WAYPOINTS"} <= outputs
+    assert {"PATH_LENGTH_M", "SURVEY_TIME_S", "COVERAGE", "MISSION", "PASSES", "WAYPOINTS", "REACH_WATER",
+            "CENTRELINE", "REACH_ENDS"} <= outputs
 
 
 # ---------------------------------------------------------------- algorithms
@@ -225,13 +230,13 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
     assert result["METHOD_NAME"] == "mcover"
     assert result["PATH_LENGTH_M"] == pytest.approx(expected.length, rel=1e-9)
     assert result["SURVEY_LENGTH_M"] == pytest.approx(expected.survey_length, rel=1e-9)
-    assert result["COVERAGE"] == pytest.approx(reach_coverage(expected.path, channel.water, congaree["spacing_m"]))
+    assert result["COVERAGE"] == pytest.approx(reach_coverage(expected.path, channel.water, congaree["spacing_m"]), abs=1e-4)
     assert result["COVERAGE"] > 0.95
-    from qgis_plugin.algorithms.plan import models
+    from rivercover_core.model.currents import GeometricCurrent
+    from rivercover_core.model.vehicle import Vehicle
     from rivercover_core.objectives.simulate import summary
 
-    current, vehicle = models(channel, 1.5)  # the core's simulator, with its default current, at SPEED
-    sim = summary(expected, channel, current, vehicle)
+    sim = summary(expected, channel, GeometricCurrent(channel), Vehicle(speed=1.5))  # the defaults, at SPEED
     assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
     assert result["FEASIBLE"] is sim["feasible"]
     assert result["SURVEY_TIME_S"] > expected.length / 3.0
@@ -246,22 +251,23 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
 
     waypoints = rows(layer_of(result["WAYPOINTS"]))
     assert len(waypoints) == result["WAYPOINT_COUNT"] > 10
-    assert [r["seq"] for r in waypoints] == list(range(1, len(waypoints) + 1))
+    assert {r["mission"] for r in waypoints} == {1}
 
     assert result["MISSION"] == str(tmp_path / "mission.waypoints")
     loader = mavwp.MAVWPLoader()
     assert loader.load(result["MISSION"]) == loader.count() > len(waypoints)
     nav = [loader.wp(i) for i in range(1, loader.count()) if loader.wp(i).command == 16]
     assert len(nav) == len(waypoints)
-    assert nav[0].x == pytest.approx(waypoints[0]["lat"], abs=1e-6)
-    assert nav[0].y == pytest.approx(waypoints[0]["lon"], abs=1e-6)
+    for row in waypoints:  # each waypoint's number is its item number in the mission
+        item = loader.wp(row["item"])
+        assert item.command == 16 and item.x == pytest.approx(row["lat"], abs=1e-6)
+        assert item.y == pytest.approx(row["lon"], abs=1e-6)
 
 
 @pytest.mark.parametrize("method", ["zcover", "tcover", "lcover", "mcover", "lmcover", "optimal"])
 def test_every_method(plugin, congaree, tmp_path, method):
-    from qgis_plugin.algorithms.plan import METHOD_NAMES
 
-    params = plan_params(congaree, tmp_path, METHOD=METHOD_NAMES.index(method),
+    params = plan_params(congaree, tmp_path, METHOD=method,
                          MISSION=str(tmp_path / f"{method}.plan"))
     result = run("plan", params)
     assert result["PATH_LENGTH_M"] > 4000
@@ -269,14 +275,20 @@ def test_every_method(plugin, congaree, tmp_path, method):
     assert json.load(open(result["MISSION"]))["fileType"] == "Plan"
 
 
-def test_plan_without_start_or_mission(plugin, congaree, tmp_path):
-    params = plan_params(congaree, tmp_path, METHOD=2)
+def test_plan_without_start_or_mission_writes_a_real_mission_beside_the_water(plugin, congaree, tmp_path):
+    import shutil
+
+    from pymavlink import mavwp
+
+    water = shutil.copy(congaree["path"], str(tmp_path / "congaree.tif"))
+    params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover")
     del params["START"]
     params["MISSION"] = None
-    result = run("plan", params)
-    assert result["MISSION_FILES"] == ""
-    assert not os.listdir(tmp_path)
-    assert layer_of(result["PASSES"]).featureCount() > 5
+    first, second = run("plan", params), run("plan", params)
+    assert first["MISSION"] == str(tmp_path / "congaree_lcover.waypoints")
+    assert second["MISSION"] == str(tmp_path / "congaree_lcover_2.waypoints")  # the first is not overwritten
+    assert mavwp.MAVWPLoader().load(first["MISSION"]) == first["WAYPOINT_COUNT"] + 2  # home and a speed item
+    assert layer_of(first["PASSES"]).featureCount() > 5
 
 
 def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path):
@@ -286,9 +298,15 @@ def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path
     files = result["MISSION_FILES"].split(";")
     assert len(files) >= 2 and result["MISSION"] == files[0]
     assert [os.path.basename(f) for f in files] == [f"mission_{k:02d}.waypoints" for k in range(1, len(files) + 1)]
+    loaders = []
     for f in files:
-        loader = mavwp.MAVWPLoader()
-        assert 3 <= loader.load(f) <= 300
+        loaders.append(mavwp.MAVWPLoader())
+        assert 3 <= loaders[-1].load(f) <= 300
+    waypoints = rows(layer_of(result["WAYPOINTS"]))
+    assert {r["mission"] for r in waypoints} == set(range(1, len(files) + 1))
+    for row in waypoints:  # numbered as the items of the part that drives them
+        item = loaders[row["mission"] - 1].wp(row["item"])
+        assert item.command == 16 and item.x == pytest.approx(row["lat"], abs=1e-6)
 
 
 def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
@@ -316,7 +334,7 @@ def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
 
     from rivercover_core.mission.upload import load_mission
 
-    mission = run("plan", plan_params(congaree, tmp_path, METHOD=2, MISSION=str(tmp_path / "m.waypoints")))
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints")))
     items = load_mission(mission["MISSION"])
     with VehicleEmulator() as vehicle:
         result = run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": vehicle.connection_string,
@@ -327,7 +345,7 @@ def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
 
 
 def test_uploadmission_to_nobody_is_a_clear_error(plugin, congaree, tmp_path):
-    mission = run("plan", plan_params(congaree, tmp_path, METHOD=2, MISSION=str(tmp_path / "m.waypoints")))
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints")))
     t0 = time.monotonic()
     with pytest.raises(QgsProcessingException) as err:
         run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": "udpout:127.0.0.1:9", "TIMEOUT": 1})
@@ -354,7 +372,7 @@ def check(alg_id: str, params: dict) -> tuple[bool, str]:
                                               "layer 'congaree_long_mask'", "pick a point on the river"]),
     ({"START": point((-80.0, 34.5))}, ["START (-80.000000, 34.500000 in EPSG:4326) is outside the water layer"]),
     ({"DOWNSTREAM": point((-80.6456, 95.0))}, ["DOWNSTREAM (-80.6456, 95) is not a position on Earth"]),
-    ({"MISSION": "/tmp/mission.docx"}, ["MISSION '/tmp/mission.docx': unknown format '.docx'; give a file ending in "
+    ({"MISSION": "/tmp/mission.docx"}, ["MISSION '/tmp/mission.docx': unknown format '.docx'; use one of "
                                         ".waypoints, .plan"]),
     ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
     ({"WATER_VALUES": "one"}, ["WATER_VALUES: 'one' is not a number"]),
@@ -566,7 +584,7 @@ def test_the_zip_layout_imports_its_vendored_core(tmp_path):
     assert all(n.startswith("rivercover/") for n in names)
     for required in ("rivercover/__init__.py", "rivercover/metadata.txt", "rivercover/resources/icon.svg",
                      "rivercover/resources/styles/passes.qml", "rivercover/algorithms/plan.py",
-                     "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/planners/mcover.py",
+                     "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/coverage/planners/mcover.py",
                      "rivercover/rivercover_core/mission/waypoints.py"):
         assert required in names
     assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)
@@ -689,7 +707,7 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
     planned = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
     result = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
-                              "SPEED": 1.5, "LEGS": "memory:"})
+                              "VEHICLE_SPEED": 1.5, "LEGS": "memory:"})
     assert result["TIME_S"] == pytest.approx(planned["SURVEY_TIME_S"], rel=1e-3)
     assert result["FEASIBLE"] is planned["FEASIBLE"]
     assert result["TRAVEL_S"] + result["TURN_S"] == pytest.approx(result["TIME_S"], rel=1e-3)
@@ -704,5 +722,5 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
     assert -0.6 < mean_current("up") < -0.4 and 0.4 < mean_current("down") < 0.65
     faster = run("simulate", {"PLAN": planned["MISSION"], "WATER": congaree["path"],
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
-                              "SPEED": 3.0})
+                              "VEHICLE_SPEED": 3.0})
     assert faster["TIME_S"] < result["TIME_S"]

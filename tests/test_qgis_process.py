@@ -113,7 +113,7 @@ def point(lonlat) -> str:
 
 def plan_args(c, folder: str, **changes) -> list[str]:
     params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
-              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": 3, "SPEED": 1.5, "MAX_ITEMS": 1000,
+              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": "mcover", "SPEED": 1.5, "MAX_ITEMS": 1000,
               "MISSION": os.path.join(folder, "mission.waypoints"), "PASSES": os.path.join(folder, "passes.gpkg"),
               "WAYPOINTS": os.path.join(folder, "waypoints.gpkg")}
     params.update(changes)
@@ -175,7 +175,7 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
     ({"UPSTREAM": point((-81.3, 33.7))}, ["UPSTREAM (-81.300000, 33.700000 in EPSG:4326) is outside the water layer"]),
     ({"METHOD": 9}, ["Incorrect parameter value for METHOD"]),
-    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; give a file ending in .waypoints"]),
+    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; use one of .waypoints"]),
     ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
 ])
 def test_invalid_parameters_are_qgis_parameter_errors(installed, congaree, tmp_path, change, words):

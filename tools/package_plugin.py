@@ -82,6 +82,7 @@ def entries() -> list[tuple[str, str | bytes]]:
     for path, rel in files_under(RESOURCES_SRC):
         out.append((f"{PLUGIN_NAME}/resources/{rel}", path))
     out.append((f"{PLUGIN_NAME}/metadata.txt", METADATA_SRC))
+    out.append((f"{PLUGIN_NAME}/docs/README.md", os.path.join(ROOT, "README.md")))  # the algorithms' help URL
     if not os.path.exists(os.path.join(PLUGIN_SRC, "LICENSE")):
         out.append((f"{PLUGIN_NAME}/LICENSE", LICENSE_TEXT.encode()))
     return sorted(out, key=lambda e: e[0])

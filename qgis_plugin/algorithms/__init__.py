@@ -16,4 +16,11 @@ ALGORITHMS = [WaterMaskAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMission
 
 
 def algorithm_classes() -> list:
+    """The algorithms, with the core they are built from imported first (the zip's vendored copy)."""
+    from .. import bootstrap
+
+    try:
+        bootstrap.import_core()
+    except Exception:  # reported by bootstrap.dependency_problem; the algorithms still load, and refuse to run
+        pass
     return list(ALGORITHMS)

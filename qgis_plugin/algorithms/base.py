@@ -2,26 +2,21 @@
 ends parameters, the core's progress and errors mapped onto QGIS's feedback and exceptions."""
 from __future__ import annotations
 
-import os
 import re
 
 from qgis.core import (
-    QgsProcessing,
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSink,
-    QgsProcessingParameterMapLayer,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterPoint,
-    QgsProcessingParameterString,
 )
 from qgis.PyQt.QtGui import QIcon
 
 from .. import bootstrap
 from ..feedback import CoreProgress, cancel_watch
-from ..qgis_io import SNAP_TOLERANCE_M, WGS84, is_polygon_layer, is_raster, point_outside_layer, river_from_layer
+from ..qgis_io import WGS84, is_polygon_layer, is_raster, point_outside_layer, river_from_layer
 from ..styles import style_on_load
 
 ICON = bootstrap.resource("icon.svg")
@@ -53,7 +48,20 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
     def shortHelpString(self):  # noqa: N802
         problem = bootstrap.dependency_problem()
         warning = f"<p><b>Not ready:</b> {problem}</p>".replace("\n", "<br>") if problem else ""
-        return warning + self.HELP
+        return warning + (self.HELP or self.INTRO + self.options_help())
+
+    INTRO = ""
+
+    def help_options(self):
+        """The core options this algorithm's parameters are built from (their help and defaults are shown)."""
+        return ()
+
+    def options_help(self) -> str:
+        rows = "".join(f"<li><b>{o.qgis}</b>: {o.label}{o.describe_default()}</li>" for o in self.help_options())
+        return f"<ul>{rows}</ul>" if rows else ""
+
+    def helpUrl(self):  # noqa: N802
+        return bootstrap.help_url()
 
     def icon(self):
         return QIcon(ICON)
@@ -62,7 +70,10 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         return type(self)()
 
     def initAlgorithm(self, config=None):  # noqa: N802
-        self.define()
+        try:
+            self.define()
+        except ImportError:  # the core cannot load: dependency_problem() says why, and the algorithm refuses to run
+            pass
 
     def define(self) -> None:
         raise NotImplementedError
@@ -130,23 +141,10 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
             self.decimals(param)
         return super().addParameter(param, createOutput)
 
-    def add_layer_output(self, name: str, label: str, layer_type) -> None:
-        """An output layer the user may switch off (made by default)."""
+    def add_layer_output(self, name: str, label: str, layer_type, by_default: bool = True) -> None:
+        """An output layer the user may switch off (or on)."""
         self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
-                                                            createByDefault=True))
-
-    def add_speed_parameters(self) -> None:
-        """SPEED (survey) and, advanced, TRANSIT_SPEED (default: the survey speed), in m/s."""
-        self.addParameter(QgsProcessingParameterNumber(
-            "SPEED", "Vehicle survey speed (m/s)", QgsProcessingParameterNumber.Double, 1.5, minValue=0.01,
-            maxValue=50.0))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "TRANSIT_SPEED", "Transit speed (m/s; default: the survey speed)", QgsProcessingParameterNumber.Double,
-            optional=True, minValue=0.01, maxValue=50.0)))
-
-    def transit_speed(self, parameters, context) -> float | None:
-        value = parameters.get("TRANSIT_SPEED")
-        return None if value in (None, "") else self.parameterAsDouble(parameters, "TRANSIT_SPEED", context)
+                                                            createByDefault=by_default))
 
     def add_number_outputs(self, *named: tuple[str, str]) -> None:
         for name, label in named:
@@ -184,26 +182,17 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
     # ------------------------------------------------------------ water and ends
 
     def add_water_parameters(self, with_ends: bool = True, optional: bool = False, ends_optional: bool = False) -> None:
-        water = QgsProcessingParameterMapLayer(
-            "WATER", "Water (mask raster or river polygons)", defaultValue=None, optional=optional,
-            types=[QgsProcessing.TypeRaster, QgsProcessing.TypeVectorPolygon])
-        water.setHelp("A water-mask raster (non-zero = water, or the WATER_VALUES) or a polygon layer of the river; "
-                      "on the command line a file path (.tif, .geojson, .gpkg, .shp).")
-        self.addParameter(water)
+        """WATER (a raster or polygon layer), WATER_VALUES, MIN_AREA and, with the ends, UPSTREAM, DOWNSTREAM,
+        SNAP_TOLERANCE and DS: the core's water and reach options."""
+        from rivercover_core.options import REACH, WATER, with_changes
+
+        from ..parameters import add_parameters
+
+        options = with_changes(WATER, water={"required": not optional})
         if with_ends:
-            ends = (("UPSTREAM", "Upstream end of the reach"), ("DOWNSTREAM", "Downstream end of the reach"))
-            for key, label in ends:
-                self.addParameter(QgsProcessingParameterPoint(key, label, optional=ends_optional))
-        self.addParameter(self.advanced(QgsProcessingParameterString(
-            "WATER_VALUES", "Raster values that mean water (comma separated; default: any non-zero value)",
-            optional=True)))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "MIN_AREA", "Smallest water body or land hole kept (m², raster only; default 9 pixels)",
-            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0)))
-        if with_ends:
-            self.addParameter(self.advanced(QgsProcessingParameterNumber(
-                "SNAP_TOLERANCE", "Ends this close to the water are moved onto it (m)",
-                QgsProcessingParameterNumber.Double, SNAP_TOLERANCE_M, minValue=0.0)))
+            options += with_changes(REACH, upstream={"required": not ends_optional},
+                                    downstream={"required": not ends_optional})
+        add_parameters(self, options)
 
     def water_layer(self, parameters, context):
         layer = self.parameterAsLayer(parameters, "WATER", context)
@@ -251,7 +240,9 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
                     f"water-mask GeoTIFF or a polygon file")
         if not (is_raster(layer) or is_polygon_layer(layer)):
             return f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer"
-        tolerance = SNAP_TOLERANCE_M
+        from rivercover_core.model.channel import SNAP_TOLERANCE
+
+        tolerance = SNAP_TOLERANCE
         if parameters.get("SNAP_TOLERANCE") not in (None, ""):
             tolerance = self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
         for name in names:
@@ -280,12 +271,12 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         return river
 
     def channel(self, parameters, context, feedback, river, progress: CoreProgress):
-        from rivercover_core.model.channel import build_channel
+        from rivercover_core.options import REACH
+        from rivercover_core.pipeline import reach_channel
 
-        up = self.lonlat(parameters, "UPSTREAM", context)
-        dn = self.lonlat(parameters, "DOWNSTREAM", context)
-        tolerance = self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
-        channel = build_channel(river, up, dn, snap_tolerance=tolerance, progress=progress)
+        from ..parameters import values_of
+
+        channel = reach_channel(river, values_of(self, REACH, parameters, context), progress=progress)
         feedback.pushInfo(f"channel: {channel.length:,.0f} m long, median width {channel.median_width:.1f} m, "
                           f"{len(channel.s)} stations")
         return channel

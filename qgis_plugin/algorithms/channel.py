@@ -13,31 +13,6 @@ from ..qgis_io import DOUBLE, INT, STRING, feature, fields, point, polyline, qgs
 from .base import RiverCoverAlgorithm
 
 
-def cluster_polygon(channel, s0: float, s1: float):
-    """The reach's water between the cross-sections at chainage s0 and s1."""
-    import shapely
-    from shapely.validation import make_valid
-
-    i0 = int(np.searchsorted(channel.s, s0, side="left"))
-    i1 = int(np.searchsorted(channel.s, s1, side="right")) - 1
-    i0, i1 = max(0, min(i0, len(channel.s) - 1)), max(0, min(i1, len(channel.s) - 1))
-    if i1 <= i0:
-        i1 = min(i0 + 1, len(channel.s) - 1)
-    left = channel.left_points[i0:i1 + 1]
-    right = channel.right_points[i0:i1 + 1][::-1]
-    ring = np.vstack([left, right])
-    if len(ring) < 3:
-        return None
-    corridor = shapely.Polygon(ring)
-    if not corridor.is_valid:
-        corridor = make_valid(corridor)
-    part = shapely.intersection(channel.water, corridor)
-    polys = [g for g in shapely.get_parts(part) if g.geom_type == "Polygon" and not g.is_empty]
-    if not polys:
-        polys = [g for g in shapely.get_parts(corridor) if g.geom_type == "Polygon"]
-    return shapely.MultiPolygon(polys) if polys else None
-
-
 class ChannelAlgorithm(RiverCoverAlgorithm):
     NAME = "channel"
     DISPLAY = "Channel model (centreline, banks, width clusters, meanders)"
@@ -77,6 +52,9 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
         return None
 
     def perform(self, parameters, context, feedback):
+        import shapely
+
+        from rivercover_core.geo.river import polygons_of
         from rivercover_core.model.segments import bank_vertices, width_clusters
 
         spacing = self.parameterAsDouble(parameters, "SPACING", context)
@@ -87,7 +65,7 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
             progress(0.8, "width clusters and meander vertices")
             clusters = width_clusters(channel, spacing)
             vertices = bank_vertices(channel)
-            polygons = [cluster_polygon(channel, c.s0, c.s1) for c in clusters]
+            polygons = [shapely.MultiPolygon(polygons_of(channel.water_between(c.s0, c.s1))) for c in clusters]
         crs = utm_crs(river.epsg)
         results = {"LENGTH_M": channel.length, "MEDIAN_WIDTH_M": channel.median_width,
                    "CLUSTER_COUNT": len(clusters)}
@@ -117,7 +95,7 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
         sink, results["CLUSTERS"] = self.sink(parameters, "CLUSTERS", context, spec, QgsWkbTypes.MultiPolygon, crs,
                                               "clusters", "Width clusters")
         self.add_features(sink, [
-            feature(spec, qgs_geometry(poly) if poly is not None else None,
+            feature(spec, qgs_geometry(poly),
                     [c.index, round(c.s0, 2), round(c.s1, 2), round(c.length, 2), c.k, round(c.width, 2)])
             for c, poly in zip(clusters, polygons)])
 

@@ -1,17 +1,10 @@
 """rivercover:exportmission: a saved plan (GeoJSON) to a mission or survey-line file of any format."""
 from __future__ import annotations
 
-from qgis.core import (
-    QgsProcessingOutputNumber,
-    QgsProcessingOutputString,
-    QgsProcessingParameterBoolean,
-    QgsProcessingParameterFile,
-    QgsProcessingParameterFileDestination,
-    QgsProcessingParameterNumber,
-)
+from qgis.core import QgsProcessingOutputNumber, QgsProcessingOutputString
 
+from ..parameters import add_parameters, values_of
 from .base import RiverCoverAlgorithm
-from .plan import MISSION_FILTERS, mission_extension_problem
 
 
 class ExportMissionAlgorithm(RiverCoverAlgorithm):
@@ -29,40 +22,36 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile(
-            "INPUT", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-            fileFilter="RiverCover plan (*.geojson *.json)"))
-        self.add_speed_parameters()
-        self.addParameter(QgsProcessingParameterNumber(
-            "MAX_DEVIATION", "Waypoint thinning: largest cross-track deviation (m; 0 keeps every vertex)",
-            QgsProcessingParameterNumber.Double, 1.0, minValue=0.0))
-        self.addParameter(QgsProcessingParameterNumber(
-            "MAX_ITEMS", "Vehicle mission item limit (longer missions are split)", QgsProcessingParameterNumber.Integer,
-            700, minValue=6))
-        self.addParameter(QgsProcessingParameterBoolean("RTL", "End the mission with RETURN_TO_LAUNCH", False))
-        self.addParameter(QgsProcessingParameterFileDestination("OUTPUT", "Mission file", ";;".join(MISSION_FILTERS)))
+        from rivercover_core.options import EXPORT
+
+        add_parameters(self, EXPORT)
         self.addOutput(QgsProcessingOutputString("FILES", "Files written (';'-separated)"))
         self.addOutput(QgsProcessingOutputNumber("FILE_COUNT", "Files written"))
 
     def check(self, parameters, context):
-        return mission_extension_problem(self.parameterAsFileOutput(parameters, "OUTPUT", context))
+        from rivercover_core.errors import RiverCoverError
+        from rivercover_core.options import EXPORT, by_name
+        from rivercover_core.pipeline import check_extension
+
+        try:
+            check_extension(self.parameterAsFileOutput(parameters, "OUTPUT", context), by_name(EXPORT)["output"])
+        except RiverCoverError as exc:
+            return str(exc).replace("-o ", "OUTPUT ", 1)
+        return None
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.mission import write_output
         from rivercover_core.coverage.plan import read_plan
+        from rivercover_core.mission import write_output
+        from rivercover_core.options import EXPORT
 
-        path = self.parameterAsFile(parameters, "INPUT", context)
-        out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
-        transit = self.transit_speed(parameters, context)
-        plan = read_plan(path)
+        values = values_of(self, EXPORT, parameters, context)
+        plan = read_plan(values.plan)
         feedback.pushInfo(f"{plan.method} plan: {len(plan.legs)} legs, {plan.length:,.0f} m")
         self.progress(feedback)(0.3, "writing")
-        written = write_output(plan, out, speed=self.parameterAsDouble(parameters, "SPEED", context),
-                               max_items=self.parameterAsInt(parameters, "MAX_ITEMS", context),
-                               max_deviation=self.parameterAsDouble(parameters, "MAX_DEVIATION", context),
-                               rtl=self.parameterAsBool(parameters, "RTL", context), transit_speed=transit,
-                               log=feedback.pushInfo)
+        written = write_output(plan, values.output, speed=values.speed, max_items=values.max_items,
+                               max_deviation=values.max_deviation, rtl=values.rtl,
+                               transit_speed=values.transit_speed, log=feedback.pushInfo)
         for p in written:
             feedback.pushInfo(f"wrote {p}")
         feedback.setProgress(100)
-        return {"OUTPUT": out, "FILES": ";".join(written), "FILE_COUNT": len(written)}
+        return {"OUTPUT": values.output, "FILES": ";".join(written), "FILE_COUNT": len(written)}

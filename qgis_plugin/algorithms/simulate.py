@@ -2,17 +2,11 @@
 from __future__ import annotations
 
 import numpy as np
-from qgis.core import (
-    QgsProcessing,
-    QgsProcessingOutputBoolean,
-    QgsProcessingParameterFile,
-    QgsProcessingParameterNumber,
-    QgsWkbTypes,
-)
+from qgis.core import QgsProcessing, QgsProcessingOutputBoolean, QgsWkbTypes
 
+from ..parameters import add_parameters, values_of
 from ..qgis_io import BOOL, DOUBLE, INT, STRING, feature, fields, polyline, utm_crs
 from .base import RiverCoverAlgorithm
-from .plan import models
 
 
 class SimulateAlgorithm(RiverCoverAlgorithm):
@@ -20,29 +14,22 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Simulate a saved plan"
     GROUP = "Coverage planning"
     GROUP_ID = "planning"
-    HELP = (
-        "<p>Drives a saved plan in simulation: the vehicle holds its track at <b>SPEED</b> through the water "
-        "and crabs into the cross-current of the core's current model (the geometric bend-flow model of the "
-        "reach, mean speed <b>CURRENT_SPEED</b>); heading changes at the waypoints cost time at "
-        "<b>TURN_RATE</b>. Where the current beats the vehicle a leg is infeasible.</p>"
-        "<p>The reach (<b>WATER</b>, <b>UPSTREAM</b>, <b>DOWNSTREAM</b>) gives the current model and the "
-        "coverage. <b>LEGS</b>: each leg with its length, travel and turn time and whether it can be driven. "
+    INTRO = (
+        "<p>Drives a saved plan in simulation, as <code>rivercover simulate</code>: the vehicle holds its track at "
+        "<b>VEHICLE_SPEED</b> through the water and crabs into the cross-current of the current model (by "
+        "default the geometric bend-flow model of the reach; or CURRENT_RASTER, CURRENT_POINTS); heading "
+        "changes at the waypoints cost time at <b>TURN_RATE</b>. Where the current beats the vehicle a leg is "
+        "infeasible. <b>LEGS</b>: each leg with its length, travel and turn time and whether it can be driven. "
         "Results: TIME_S (total), TRAVEL_S, TURN_S, FEASIBLE, COVERAGE, ON_LAND_M.</p>"
     )
 
+    def help_options(self):
+        from rivercover_core.options import SIMULATE
+
+        return SIMULATE
+
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
-        self.add_water_parameters(with_ends=True)
-        self.addParameter(QgsProcessingParameterNumber(
-            "SPEED", "Vehicle speed through the water (m/s)", QgsProcessingParameterNumber.Double, 1.5,
-            minValue=0.01, maxValue=50.0))
-        self.addParameter(QgsProcessingParameterNumber(
-            "CURRENT_SPEED", "Mean current speed (m/s; default: the core's model)",
-            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0, maxValue=20.0))
-        self.addParameter(QgsProcessingParameterNumber(
-            "TURN_RATE", "Vehicle turn rate (deg/s; default: the core's)", QgsProcessingParameterNumber.Double,
-            optional=True, minValue=0.1, maxValue=360.0))
+        add_parameters(self, self.help_options())
         self.add_layer_output("LEGS", "Simulated legs", QgsProcessing.TypeVectorLine)
         self.add_number_outputs(("TIME_S", "Total time (s)"), ("TRAVEL_S", "Travel time (s)"), ("TURN_S", "Turn time (s)"),
                                 ("COVERAGE", "Coverage of the reach"), ("ON_LAND_M", "Metres on land"),
@@ -53,20 +40,19 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         return self.check_ends(parameters, context)
 
     def perform(self, parameters, context, feedback):
+        from rivercover_core import pipeline
         from rivercover_core.coverage.plan import read_plan
         from rivercover_core.objectives.simulate import summary
 
-        plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
-        speed = self.parameterAsDouble(parameters, "SPEED", context)
-        optional = {k: (self.parameterAsDouble(parameters, k, context) if parameters.get(k) not in (None, "") else None)
-                    for k in ("CURRENT_SPEED", "TURN_RATE")}
+        values = values_of(self, self.help_options(), parameters, context)
+        plan = read_plan(values.plan)
         progress = self.progress(feedback)
         with self.cancellable(feedback):
             river = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg)
-            channel = self.channel(parameters, context, feedback, river, progress.part(0.2, 0.6))
-            current, vehicle = models(channel, speed, optional["CURRENT_SPEED"], optional["TURN_RATE"])
+            channel = pipeline.reach_channel(river, values, progress=progress.part(0.2, 0.6))
             progress(0.6, "simulating")
-            sim = summary(plan, channel, current, vehicle, legs=True)
+            sim = summary(plan, channel, pipeline.current_of(channel, values), pipeline.vehicle_of(values),
+                          legs=True, step=values.step)
         for note in sim.get("warnings", []):
             feedback.reportError(f"warning: {note}", False)
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE),

@@ -29,21 +29,14 @@ def _stderr_printer(args, prefix: str):
 # ---------------------------------------------------------------- export
 
 def _register_export(subparsers) -> None:
+    from . import add_options
+    from ..options import EXPORT
+
     formats = "; ".join(f"{ext} {desc}" for ext, desc in FORMATS.items())
     p = subparsers.add_parser("export", help="write a saved plan as a mission or survey-line file",
                               description=f"Write a saved plan (rivercover plan ... -o plan.geojson) to a file "
                                           f"chosen by its extension: {formats}.")
-    p.add_argument("plan", metavar="PLAN", help="saved plan (.geojson written by rivercover)")
-    p.add_argument("-o", "--output", required=True, metavar="OUT", help=f"output file: {', '.join(FORMATS)}")
-    p.add_argument("--speed", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="M/S", help="survey speed (default 1.5)")
-    p.add_argument("--transit-speed", type=number_arg("number", 0.0, strict=True), default=None, metavar="M/S",
-                   help="speed on transit legs (default: the survey speed)")
-    p.add_argument("--max-items", type=int, default=700, metavar="N",
-                   help="vehicle mission item limit; longer missions are split into OUT_01, OUT_02, ... (default 700)")
-    p.add_argument("--max-deviation", type=number_arg("number", 0.0), default=1.0, metavar="M",
-                   help="waypoint thinning: largest cross-track deviation from the plan in metres "
-                        "(default 1; 0 keeps every vertex)")
-    p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
+    add_options(p, EXPORT)
     _add_quiet(p)
     p.set_defaults(func=_export)
 

@@ -12,24 +12,14 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..options import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission
 from .thin import Route, route_from_plan, split_ranges
 
-FORMATS = {
-    ".waypoints": "ArduPilot mission, QGC WPL 110 (Mission Planner, MAVProxy, QGroundControl)",
-    ".plan": "QGroundControl plan (JSON), ArduPilot surface boat",
-    ".gpx": "GPX 1.1: a route per survey pass and the whole plan as a track",
-    ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
-    ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
-    ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
-    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
-}
 MISSION_EXTENSIONS = (".waypoints", ".plan")
-DEFAULT_MAX_ITEMS = 700
-MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
 
 Log = Optional[Callable[[str], None]]
 
@@ -104,6 +94,19 @@ def plan_missions(plan: Plan, route: Route, settings: ExportSettings) -> list[li
     last = len(ranges) - 1
     return [assemble_mission(home, latlon[a:b + 1], is_transit[a:b + 1], settings.speeds, settings.rtl and k == last)
             for k, (a, b) in enumerate(ranges)]
+
+
+def waypoint_items(plan: Plan, route: Route, settings: ExportSettings) -> tuple[np.ndarray, np.ndarray]:
+    """(mission part from 1, item number in that mission) of each route waypoint, as plan_missions numbers
+    them; a waypoint where one part ends and the next begins is given the next part's number."""
+    steps = _items_per_waypoint(route.is_transit(plan), settings)
+    part, item = np.zeros(len(steps), int), np.zeros(len(steps), int)
+    for k, (a, b) in enumerate(split_ranges(steps, route.leg, settings.max_items, MISSION_HEAD_ITEMS)):
+        added = steps[a:b + 1].copy()
+        added[0] = 1  # a part's first waypoint follows its home and speed items
+        item[a:b + 1] = MISSION_HEAD_ITEMS - 2 + np.cumsum(added)
+        part[a:b + 1] = k + 1
+    return part, item
 
 
 def unsplit_item_count(plan: Plan, route: Route, settings: ExportSettings) -> int:

@@ -27,9 +27,9 @@ from shapely.ops import nearest_points
 
 from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
+from ..options import SNAP_TOLERANCE
 from ..geo.river import River, polygons_of
 
-SNAP_TOLERANCE = 500.0  # m: a reach end this close to the water is moved onto it
 
 MAX_GRID_CELLS = 60_000_000
 ISLAND_SPAN_FACTOR = 3.0  # islands smaller than this x width^2 (mid-channel bars) are spanned by the sections
@@ -145,6 +145,14 @@ class Channel:
     def at(self, s, field: str) -> np.ndarray:
         """A station field (width, left, right, curvature) interpolated at chainage s."""
         return np.interp(np.asarray(s, float), self.s, getattr(self, field))
+
+    def water_between(self, s0: float, s1: float):
+        """The reach's water swept by the cross-sections from chainage s0 to s1 (a cluster's, a bend's)."""
+        last = len(self.s) - 1
+        i0 = min(int(np.searchsorted(self.s, s0, side="left")), last - 1)
+        i1 = max(int(np.searchsorted(self.s, s1, side="right")) - 1, i0 + 1)
+        sel = slice(i0, i1 + 1)
+        return reach_water(self.water, self.xy[sel], self.normal[sel], self.left[sel], self.right[sel])
 
     def sections(self, idx=None) -> np.ndarray:
         """Cross-sections (M, 2, 2): right bank point, left bank point."""

@@ -28,12 +28,10 @@ from scipy.signal import lfilter
 from scipy.spatial import cKDTree
 
 from ..errors import RiverCoverError
+from ..options import CURRENT_SPEED, FLOW_DEPTH, FRICTION, GAMMA
 
 # Congaree field-trial defaults (PAPER.md; the bench's reference scenario)
-MEAN_SPEED = 0.5  # m/s
-DEPTH = 3.0  # m, mean flow depth H
-FRICTION = 0.006  # Cf, dimensionless bed friction coefficient
-GAMMA = 2.5  # IPS bank-excess coefficient, 1 + (A + F^2) / 2
+MEAN_SPEED, DEPTH = CURRENT_SPEED, FLOW_DEPTH  # the options' defaults, as FRICTION and GAMMA
 OMEGA = -1.0  # IPS coefficient of the local (potential-flow) curvature term
 MAX_EXCESS = 0.9  # |e| is clipped here so the speed stays positive across the section
 BANK_DEPTH = 0.1  # depth at the banks as a share of the deepest point (keeps f > 0 at the banks)

@@ -6,9 +6,9 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..options import TURN_RATE, VEHICLE_SPEED
 
-SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
-TURN_RATE = 10.0  # deg/s
+SPEED = VEHICLE_SPEED
 FREE_TURN = 15.0  # deg
 
 

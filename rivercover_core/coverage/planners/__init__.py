@@ -10,7 +10,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...model.channel import snap_to_water
+from ... import options
 from ...errors import RiverCoverError
+from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..plan import Plan
 from ...progress import ProgressFn, report
@@ -18,16 +20,7 @@ from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
 # name -> module; the order is the public one (QGIS enum, CLI choices)
-METHODS = {
-    "zcover": "zcover",
-    "tcover": "tcover",
-    "lcover": "lcover",
-    "mcover": "mcover",
-    "lmcover": "lmcover",
-    "optimal": "optimal",
-}
-DEFAULT_METHOD = "mcover"
-LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
+METHODS = {name: name for name in options.METHODS}
 
 
 @dataclass

@@ -1,0 +1,116 @@
+"""QGIS Processing parameters built from the core's option tables (rivercover_core.options), and the
+option values read back from them: the same names (upper case), defaults, ranges and help as the CLI."""
+from __future__ import annotations
+
+import math
+import os
+from types import SimpleNamespace
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterMapLayer,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPoint,
+    QgsProcessingParameterString,
+)
+
+WATER_LAYER = "water"  # the one FILE option that is a map layer in QGIS (raster or polygons)
+TEMPORARY_OUTPUTS = ("", "TEMPORARY_OUTPUT", None)
+
+
+def parameter_of(option):
+    """The QGIS parameter of one option (not yet added to an algorithm)."""
+    from rivercover_core import options as o
+
+    optional = not option.required
+    name, label = option.qgis, option.label
+    if option.name == WATER_LAYER:
+        param = QgsProcessingParameterMapLayer(name, label, optional=optional,
+                                               types=[QgsProcessing.TypeRaster, QgsProcessing.TypeVectorPolygon])
+    elif option.kind in (o.FLOAT, o.INT):
+        kind = QgsProcessingParameterNumber.Double if option.kind == o.FLOAT else QgsProcessingParameterNumber.Integer
+        param = QgsProcessingParameterNumber(name, label, kind, option.default, optional and option.default is None)
+        if option.minimum is not None:  # above: the smallest number past it, so that QGIS refuses the minimum
+            param.setMinimum(math.nextafter(option.minimum, math.inf) if option.above else option.minimum)
+        if option.maximum is not None:
+            param.setMaximum(option.maximum)
+    elif option.kind == o.BOOL:
+        param = QgsProcessingParameterBoolean(name, label, bool(option.default))
+    elif option.kind == o.CHOICE:
+        param = QgsProcessingParameterEnum(name, label, list(option.choices), False, option.default, optional,
+                                           usesStaticStrings=True)
+    elif option.kind == o.POINT:
+        param = QgsProcessingParameterPoint(name, label, optional=optional)
+    elif option.kind == o.FILE:
+        extension = option.extensions[0].lstrip(".") if option.extensions else ""
+        param = QgsProcessingParameterFile(name, label, QgsProcessingParameterFile.File, extension, None, optional)
+    elif option.kind == o.OUTPUT:
+        filters = ";;".join(f"{ext[1:].upper()} (*{ext})" for ext in option.extensions)
+        param = QgsProcessingParameterFileDestination(name, label, filters, None, optional, createByDefault=False)
+    else:
+        param = QgsProcessingParameterString(name, label, option.default, False, optional)
+    param.setHelp(f"{option.help}{option.describe_default()}; on the command line {option.cli_flag}")
+    if option.advanced:
+        param.setFlags(param.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+    return param
+
+
+def add_parameters(algorithm, options) -> None:
+    for option in options:
+        if not option.cli_only:
+            algorithm.addParameter(parameter_of(option))
+
+
+def _given(parameters, name) -> bool:
+    value = parameters.get(name)
+    return value is not None and not (isinstance(value, str) and not value.strip())
+
+
+def value_of(algorithm, option, parameters, context):
+    """The option's value as the core takes it (WGS84 lon/lat for points, None when not given)."""
+    from rivercover_core import options as o
+
+    name = option.qgis
+    if option.name == WATER_LAYER:
+        return None  # read as a layer through QGIS (RiverCoverAlgorithm.river)
+    if option.kind == o.BOOL:
+        return algorithm.parameterAsBool(parameters, name, context)
+    if option.kind == o.POINT:
+        return algorithm.lonlat(parameters, name, context)
+    if option.kind == o.OUTPUT:
+        path = algorithm.parameterAsFileOutput(parameters, name, context) if _given(parameters, name) else None
+        return None if path in TEMPORARY_OUTPUTS else path
+    if not _given(parameters, name):
+        return option.default
+    if option.kind == o.FLOAT:
+        return option.check(algorithm.parameterAsDouble(parameters, name, context))
+    if option.kind == o.INT:
+        return option.check(algorithm.parameterAsInt(parameters, name, context))
+    if option.kind == o.CHOICE:
+        return option.parse(algorithm.parameterAsEnumString(parameters, name, context))
+    if option.kind == o.FLOATS:
+        return _floats(option, algorithm.parameterAsString(parameters, name, context))
+    if option.kind == o.FILE:
+        path = algorithm.parameterAsFile(parameters, name, context)
+        return os.path.expanduser(path) if path else None
+    return algorithm.parameterAsString(parameters, name, context)
+
+
+def _floats(option, text):
+    from rivercover_core.errors import RiverCoverError
+
+    try:
+        return option.parse(text) or None
+    except ValueError as exc:
+        raise RiverCoverError(f"{option.qgis}: {exc}; give values like '1' or '1,2'") from None
+
+
+def values_of(algorithm, options, parameters, context) -> SimpleNamespace:
+    """Every option's value, under its Python name: what the core's pipeline reads."""
+    return SimpleNamespace(**{o.name: value_of(algorithm, o, parameters, context) for o in options
+                              if not o.cli_only})
