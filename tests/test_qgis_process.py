@@ -13,6 +13,7 @@ python3-pyproj is used inside QGIS instead (see bootstrap.pyproj_clash and the t
 from __future__ import annotations
 
 import json
+import re
 import os
 import subprocess
 import sys
@@ -134,6 +135,17 @@ def test_plugins_enable_and_list_show_every_algorithm(installed):
     for name in SURVEY_ALGORITHMS:
         assert f"rivercover:{name}" in out.stdout, name
     assert "cannot run" not in out.stdout + out.stderr  # every dependency imports
+
+
+def test_help_lists_a_parameter_for_every_plan_option(installed):
+    """`qgis_process help rivercover:plan` against the one option table the CLI is built from too."""
+    from rivercover_core.options import PLAN
+
+    out = installed.run("help", "rivercover:plan")
+    assert out.returncode == 0, out.stderr
+    listed = set(re.findall(r"^([A-Z][A-Z0-9_]+): ", out.stdout, re.M))
+    assert {o.qgis for o in PLAN if not o.cli_only} <= listed, out.stdout
+    assert "optimal" in out.stdout and "(default 500 m)" in out.stdout
 
 
 def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
