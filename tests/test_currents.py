@@ -299,10 +299,10 @@ def test_points_are_exact_where_measured_and_follow_the_bend(tmp_path):
 
 
 @pytest.mark.parametrize("text, match", [
-    ("lon,lat,speed\n-78.6,40,0.3\n", "no 'direction' column"),
-    ("lon,lat,speed,direction\n-78.6,40,fast,90\n", "line 2"),
+    ("lon,lat,speed\n-78.6,40,0.3\n", "no direction column"),
+    ("lon,lat,speed,direction\n-78.6,40,fast,90\n", "row 2: speed is 'fast', not a number"),
     ("lon,lat,speed,direction\n-78.6,40,-0.3,90\n", "negative"),
-    ("lon,lat,speed,direction\n", "holds no measurements"),
+    ("lon,lat,speed,direction\n", "has no data rows"),
     ("lon,lat,speed,direction\n10.0,10.0,0.3,90\n", "lies on the reach"),
 ])
 def test_bad_point_files(tmp_path, text, match):

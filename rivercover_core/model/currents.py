@@ -16,7 +16,6 @@ degrees clockwise from north (90 = flowing east).
 """
 from __future__ import annotations
 
-import csv
 import os
 from dataclasses import dataclass
 from functools import cached_property
@@ -478,34 +477,12 @@ POINT_COLUMNS = {"lon": ("lon", "longitude", "x"), "lat": ("lat", "latitude", "y
 def read_point_table(path: str) -> np.ndarray:
     """(M, 4) lon, lat, speed (m/s), direction (degrees the water flows TOWARD, clockwise from north)
     from a CSV with a header naming those columns."""
-    if not os.path.exists(path):
-        raise RiverCoverError(f"current measurements file not found: {path!r}")
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        reader = csv.reader(fh)
-        header = next(reader, None)
-        if header is None:
-            raise RiverCoverError(f"{path!r} is empty; give a CSV with columns lon, lat, speed, direction")
-        names = [h.strip().lower() for h in header]
-        cols = {}
-        for key, aliases in POINT_COLUMNS.items():
-            hit = [i for i, nm in enumerate(names) if nm in aliases]
-            if not hit:
-                raise RiverCoverError(
-                    f"{path!r} has no {key!r} column (found {', '.join(header)}); give columns lon, lat, "
-                    f"speed (m/s), direction (degrees the water flows toward, clockwise from north)")
-            cols[key] = hit[0]
-        rows = []
-        for line_no, row in enumerate(reader, start=2):
-            if not any(cell.strip() for cell in row):
-                continue
-            try:
-                rows.append([float(row[cols[k]]) for k in ("lon", "lat", "speed", "direction")])
-            except (ValueError, IndexError):
-                raise RiverCoverError(
-                    f"{path!r} line {line_no}: {row!r} is not four numbers lon, lat, speed, direction") from None
-    table = np.asarray(rows, float).reshape(-1, 4)
-    if len(table) == 0:
-        raise RiverCoverError(f"{path!r} holds no measurements")
+    from ..geo.table import read_column_table
+
+    table = read_column_table(path, POINT_COLUMNS, tuple(POINT_COLUMNS), "current measurements",
+                              "give a CSV with columns lon, lat, speed (m/s), direction (degrees the water "
+                              "flows toward, clockwise from north)")
+    table = np.column_stack([table.numbers(k) for k in POINT_COLUMNS])
     bad = ~np.isfinite(table).all(axis=1) | (table[:, 2] < 0)
     if bad.any():
         raise RiverCoverError(f"{path!r}: {int(bad.sum())} measurement(s) have a negative or missing speed or position")
