@@ -27,7 +27,7 @@ import shapely
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_path, atomic_write
-from ..coverage.plan import Plan
+from ..coverage.plan import SURVEY, Plan
 from ..geo.river import polygons_of
 
 NO_PASS = -1
@@ -103,6 +103,18 @@ def _r(v, digits: int = 3):
 # ---------------------------------------------------------------- the comparison
 
 
+@dataclass(frozen=True)
+class MatchOptions:
+    """How a track point is matched to a leg (match_to_passes)."""
+
+    max_offset: float  # m: farther from a leg than this, a point is not on it
+    heading_tolerance_deg: float = 45.0  # the track heads along the leg within this, either way
+    heading_window_s: float = 5.0  # the heading of a point is taken over +- this
+    crossing_angle_deg: float = 15.0  # a track crossing a leg at more than this is not flying it
+    max_gap_s: float = 10.0  # a time gap longer than this ends a visit
+    tie_band: float = 0.0  # m: legs about as near as the nearest (within this) compete by visit length
+
+
 def compare_to_plan(
     plan: Plan,
     time,
@@ -117,43 +129,56 @@ def compare_to_plan(
     min_gap_area_m2: float | None = None,
 ) -> FlownReport:
     """Compare a track (times s, positions (N, 2) in the plan's CRS) with the plan's survey passes."""
+    time, xy = _checked_track(plan, time, track_xy)
+    options = MatchOptions(float(plan.spacing if max_offset is None else max_offset), heading_tolerance_deg,
+                           heading_window_s, crossing_angle_deg, max_gap_s, tie_band=plan.spacing / 4.0)
+    lines, pass_of_leg = driven_lines(plan)
+    index, along, offset = match_to_passes(lines, time, xy, track_heading(time, xy, heading_window_s), options)
+    index = drop_short_runs(index, along, time, max_gap_s,
+                            min_advance=np.minimum(plan.spacing, 0.25 * shapely.length(lines)))
+    index = np.where(index >= 0, pass_of_leg[np.clip(index, 0, None)], NO_PASS)
+    if not (index >= 0).any():
+        raise RiverCoverError(
+            f"no part of the track runs along a survey pass (within {options.max_offset:g} m); "
+            f"is this the log of this plan? check that both are of the same reach"
+        )
+    return _flown_report(plan, time, xy, water, lines[pass_of_leg >= 0], index, along, offset, options,
+                         min_gap_area_m2)
+
+
+def _checked_track(plan: Plan, time, track_xy) -> tuple[np.ndarray, np.ndarray]:
     time = np.asarray(time, dtype=float)
     xy = np.asarray(track_xy, dtype=float).reshape(-1, 2)
-    passes = plan.passes
-    if not passes:
+    if not plan.passes:
         raise RiverCoverError("the plan has no survey passes to compare the track with")
     if len(time) < 2 or len(time) != len(xy):
         raise RiverCoverError("the track has fewer than two positions; give the log of the survey run")
     if np.any(np.diff(time) <= 0):
         raise RiverCoverError("the track's times must increase from point to point; sort the track by time")
-    max_offset = float(plan.spacing if max_offset is None else max_offset)
-    lines = np.array([shapely.LineString(np.asarray(p.coords, float)) for p in passes], dtype=object)
-    # the track is matched to every leg in driving order, transits too, so that where the plan itself
-    # drives over a pass again (L-cover's way back along an odd cluster's middle line) the track
-    # there is the transit's and not a second visit of the pass
-    survey_of = {id(leg): j for j, leg in enumerate(passes)}
-    driven = [leg for leg in plan.legs if id(leg) in survey_of or (len(leg.coords) >= 2 and leg.length > 0)]
-    driven_lines = np.array([lines[survey_of[id(leg)]] if id(leg) in survey_of
-                             else shapely.LineString(np.asarray(leg.coords, float)) for leg in driven], dtype=object)
-    pass_of_leg = np.array([survey_of.get(id(leg), NO_PASS) for leg in driven])
-    heading = track_heading(time, xy, heading_window_s)
-    index, along, offset = match_to_passes(driven_lines, time, xy, heading, max_offset, heading_tolerance_deg,
-                                           heading_window_s, crossing_angle_deg, max_gap_s,
-                                           tie_band=plan.spacing / 4.0)
-    index = drop_short_runs(index, along, time, max_gap_s,
-                            min_advance=np.minimum(plan.spacing, 0.25 * shapely.length(driven_lines)))
-    index = np.where(index >= 0, pass_of_leg[np.clip(index, 0, None)], NO_PASS)
+    return time, xy
+
+
+def driven_lines(plan: Plan) -> tuple[np.ndarray, np.ndarray]:
+    """Every leg the plan drives, survey passes and transits, in driving order, as lines; and for each the
+    index of the survey pass it is (in plan.passes), NO_PASS for a transit. The track is matched to
+    transits too, so that where the plan itself drives over a pass again (L-cover's way back along an
+    odd cluster's middle line) the track there is the transit's and not a second visit of the pass."""
+    is_survey = np.array([leg.kind == SURVEY for leg in plan.legs])
+    pass_index = np.cumsum(is_survey) - 1
+    driven = [k for k, leg in enumerate(plan.legs) if is_survey[k] or (len(leg.coords) >= 2 and leg.length > 0)]
+    lines = np.array([shapely.LineString(np.asarray(plan.legs[k].coords, float)) for k in driven], dtype=object)
+    return lines, np.where(is_survey[driven], pass_index[driven], NO_PASS)
+
+
+def _flown_report(plan, time, xy, water, lines, index, along, offset, options, min_gap_area_m2) -> FlownReport:
+    """Per-pass statistics, the swath flown against the one planned, and the gaps left."""
+    passes = plan.passes
     ids = np.array([p.pass_id if p.pass_id is not None else i for i, p in enumerate(passes)])
-    if not (index >= 0).any():
-        raise RiverCoverError(
-            f"no part of the track runs along a survey pass (within {max_offset:g} m); "
-            f"is this the log of this plan? check that both are of the same reach"
-        )
-    flown = flown_swath(time, xy, plan.spacing / 2.0, max_gap_s)
+    flown = flown_swath(time, xy, plan.spacing / 2.0, options.max_gap_s)
     target, pass_swaths = planned_swath(lines, plan.spacing / 2.0, water)
     seen = shapely.intersection(pass_swaths, flown)
     stats = tuple(
-        pass_stats(passes[j], ids[j], time, along, offset, index == j, max_gap_s,
+        pass_stats(passes[j], ids[j], time, along, offset, index == j, options.max_gap_s,
                    coverage=_share(shapely.area(seen[j]), shapely.area(pass_swaths[j])))
         for j in range(len(passes))
     )
@@ -166,7 +191,7 @@ def compare_to_plan(
     cross = np.where(index >= 0, offset, np.nan)
     return FlownReport(plan=plan, time=time, track_xy=xy, pass_of_point=pass_of_point, cross_track=cross,
                        passes=stats, flown_swath=flown, target=target, gaps=gaps, coverage=coverage,
-                       water_coverage=water_cov, max_offset=max_offset, max_gap_s=max_gap_s)
+                       water_coverage=water_cov, max_offset=options.max_offset, max_gap_s=options.max_gap_s)
 
 
 def report_track(plan: Plan, track, water: shapely.Geometry | None = None, **options) -> FlownReport:
@@ -191,12 +216,11 @@ def track_heading(time: np.ndarray, xy: np.ndarray, window_s: float) -> np.ndarr
     return np.where(norm[:, None] > 0, d / np.where(norm > 0, norm, 1.0)[:, None], 0.0)
 
 
-def match_to_passes(lines, time, xy, heading, max_offset: float, heading_tolerance_deg: float,
-                    window_s: float, crossing_angle_deg: float, max_gap_s: float, tie_band: float):
+def match_to_passes(lines, time, xy, heading, options: MatchOptions):
     """For each point: index of the pass it flies (-1 if none), the distance along that pass of its
     foot, and its signed offset (left positive).
 
-    A (point, pass) pair is a candidate when the point is within max_offset of the pass, its foot
+    A (point, pass) pair is a candidate when the point is within options.max_offset of the pass, its foot
     inside the pass (not beyond an end), the track heads along the pass (within
     heading_tolerance_deg, either way) and does not cut across it (cutting_across). A point goes
     to the nearest pass, unless others are about as near (within tie_band: passes that overlap
@@ -210,6 +234,7 @@ def match_to_passes(lines, time, xy, heading, max_offset: float, heading_toleran
     along = np.full(n, np.nan)
     offset = np.full(n, np.nan)
     points = shapely.points(xy)
+    max_offset, max_gap_s = options.max_offset, options.max_gap_s
     pi, li = shapely.STRtree(lines).query(points, predicate="dwithin", distance=max_offset)
     if len(pi) == 0:
         return index, along, offset
@@ -225,16 +250,16 @@ def match_to_passes(lines, time, xy, heading, max_offset: float, heading_toleran
     rel = xy[pi] - foot
     e = np.sign(tangent[:, 0] * rel[:, 1] - tangent[:, 1] * rel[:, 0]) * np.hypot(rel[:, 0], rel[:, 1])
     interior = (a > 1e-6) & (a < length - 1e-6)
-    aligned = np.abs(np.einsum("ij,ij->i", tangent, heading[pi])) >= np.cos(np.radians(heading_tolerance_deg))
+    aligned = np.abs(np.einsum("ij,ij->i", tangent, heading[pi])) >= np.cos(np.radians(options.heading_tolerance_deg))
     ok = interior & aligned & (np.abs(e) <= max_offset)
     pi, li, a, e = pi[ok], li[ok], a[ok], e[ok]
-    keep = ~cutting_across(li, time[pi], a, e, window_s, crossing_angle_deg)
+    keep = ~cutting_across(li, time[pi], a, e, options.heading_window_s, options.crossing_angle_deg)
     pi, li, a, e = pi[keep], li[keep], a[keep], e[keep]
     if len(pi) == 0:
         return index, along, offset
     nearest = np.full(n, np.inf)
     np.minimum.at(nearest, pi, np.abs(e))
-    close = np.abs(e) <= nearest[pi] + tie_band  # the nearest, and passes about as near (overlapping it)
+    close = np.abs(e) <= nearest[pi] + options.tie_band  # the nearest, and passes about as near (overlapping it)
     pi, li, a, e = pi[close], li[close], a[close], e[close]
     stretch = candidate_stretch(li, time[pi], a, max_gap_s)
     order = np.lexsort((np.abs(e), -stretch, pi))  # per point: the longest stretch, then the nearest
