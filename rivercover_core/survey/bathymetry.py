@@ -405,21 +405,10 @@ def depth_map(
     kept out of the fit and predicted to measure the error; the map then uses all of them.
     local_options go to local_gp (block, halo, max_points, min_points).
     """
-    xy = np.asarray(xy, float).reshape(-1, 2)
-    depth = np.asarray(depth, float)
     if resolution <= 0:
         raise RiverCoverError(f"the resolution must be positive (got {resolution}); give metres, e.g. 2")
-    finite = np.isfinite(xy).all(axis=1) & np.isfinite(depth)
-    xy, depth = xy[finite], depth[finite]
     report(progress, 0.0, "checking the soundings")
-    inside = soundings_in_water(xy, water, outside_tolerance_m)
-    outside = int((~inside).sum())
-    if inside.sum() < MIN_SOUNDINGS:
-        raise RiverCoverError(
-            f"only {int(inside.sum())} of {len(depth)} soundings lie in the water (at least {MIN_SOUNDINGS} "
-            f"needed); check that the log and the water file are of the same reach"
-        )
-    xy, depth = xy[inside], depth[inside]
+    xy, depth, outside = _soundings_in(xy, depth, water, outside_tolerance_m)
     frame = "channel" if to_sn is not None else "principal axis"
     to_sn = to_sn or principal_axis_frame(xy)
     sn = sn_array(to_sn, xy)
@@ -433,7 +422,6 @@ def depth_map(
     held[rng.permutation(len(depth))[:n_hold]] = True
     kernel = fit_kernel(sn[~held], depth[~held], n_fit=n_fit, seed=seed, progress=scaled(progress, 0.0, 0.15))
     opts = dict(local_options or {})
-
     rmse = z_rms = float("nan")
     if n_hold:
         report(progress, 0.15, "predicting the held-out soundings")
@@ -443,24 +431,46 @@ def depth_map(
         z_rms = float(np.sqrt(np.mean(err**2 / (s_hold**2 + kernel.noise))))
 
     domain = shapely.intersection(water, shapely.convex_hull(shapely.multipoints(xy)).buffer(margin_m))
+    report(progress, 0.2, "laying the grid")
+    transform, mean, std = _predict_grid(domain, resolution, max_cells, to_sn, sn, depth, kernel, opts,
+                                         scaled(progress, 0.25, 1.0))
+    return DepthMap(mean=mean, std=std, transform=transform, epsg=int(epsg),
+                    resolution=float(resolution), kernel=kernel, frame=frame, soundings_used=len(depth),
+                    soundings_outside=outside, holdout_count=n_hold, holdout_rmse=rmse, holdout_z_rms=z_rms)
+
+
+def _soundings_in(xy, depth, water, tolerance_m: float):
+    """The finite soundings in the water (within tolerance_m of it), and how many lay outside."""
+    xy = np.asarray(xy, float).reshape(-1, 2)
+    depth = np.asarray(depth, float)
+    finite = np.isfinite(xy).all(axis=1) & np.isfinite(depth)
+    xy, depth = xy[finite], depth[finite]
+    inside = soundings_in_water(xy, water, tolerance_m)
+    if inside.sum() < MIN_SOUNDINGS:
+        raise RiverCoverError(
+            f"only {int(inside.sum())} of {len(depth)} soundings lie in the water (at least {MIN_SOUNDINGS} "
+            f"needed); check that the log and the water file are of the same reach"
+        )
+    return xy[inside], depth[inside], int((~inside).sum())
+
+
+def _predict_grid(domain, resolution, max_cells, to_sn, sn, depth, kernel, opts, progress):
+    """(transform, mean, std) of the GP over the cells of the domain (float32, NaN off the water)."""
     x0, y0, x1, y1 = domain.bounds
     if (x1 - x0) * (y1 - y0) / resolution**2 > max_cells:
         raise RiverCoverError(
             f"a {resolution:g} m grid over {x1 - x0:,.0f} x {y1 - y0:,.0f} m is more than {max_cells:,} cells; "
             f"use a coarser --resolution"
         )
-    report(progress, 0.2, "laying the grid")
     transform, shape, centres, flat = water_grid(domain, resolution)
     cells_sn = sn_array(to_sn, centres)
     good = np.isfinite(cells_sn).all(axis=1)
-    mean_cells, std_cells = local_gp(sn, depth, cells_sn[good], kernel, progress=scaled(progress, 0.25, 1.0), **opts)
+    mean_cells, std_cells = local_gp(sn, depth, cells_sn[good], kernel, progress=progress, **opts)
     mean = np.full(shape[0] * shape[1], np.nan, dtype=np.float32)
     std = np.full(shape[0] * shape[1], np.nan, dtype=np.float32)
     mean[flat[good]] = mean_cells
     std[flat[good]] = std_cells
-    return DepthMap(mean=mean.reshape(shape), std=std.reshape(shape), transform=transform, epsg=int(epsg),
-                    resolution=float(resolution), kernel=kernel, frame=frame, soundings_used=len(depth),
-                    soundings_outside=outside, holdout_count=n_hold, holdout_rmse=rmse, holdout_z_rms=z_rms)
+    return transform, mean.reshape(shape), std.reshape(shape)
 
 
 def depth_map_from_soundings(soundings, river, *, to_sn: ToSN | None = None, **options) -> DepthMap:
