@@ -109,46 +109,20 @@ class Router:
         return np.array([a, b])
 
     def _grid_path(self, a: np.ndarray, b: np.ndarray, res: float, pad: float) -> np.ndarray | None:
-        from rasterio.features import rasterize
-        from rasterio.transform import from_origin
-        from scipy.sparse import coo_matrix
-        from scipy.sparse.csgraph import dijkstra
+        from ..geo.grid import shortest_cell_path, water_cells
 
         x0, y0 = np.minimum(a, b) - pad
         x1, y1 = np.maximum(a, b) + pad
-        cols, rows = int(np.ceil((x1 - x0) / res)), int(np.ceil((y1 - y0) / res))
-        transform = from_origin(x0, y1, res, res)
+        shape = (int(np.ceil((y1 - y0) / res)), int(np.ceil((x1 - x0) / res)))
         for area in (self.zone, self.water):
             # cells whose centres keep most of a cell off the edge: a step between two of them stays on the water
             area = shapely.clip_by_rect(area, x0, y0, x1, y1).buffer(-0.75 * res, quad_segs=2)
             if area.is_empty:
                 continue
-            mask = rasterize([area], out_shape=(rows, cols), transform=transform, fill=0, default_value=1,
-                             dtype="uint8")
-            ids = np.full(mask.shape, -1, np.int64)
-            rr, cc = np.nonzero(mask)
-            ids[rr, cc] = np.arange(len(rr))
-            src, dst, wt = [], [], []
-            for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
-                r2, c2 = rr + dr, cc + dc
-                inside = (r2 < rows) & (c2 >= 0) & (c2 < cols)
-                m = ids[rr[inside], cc[inside]], ids[r2[inside], c2[inside]]
-                keep = m[1] >= 0
-                src.append(m[0][keep]); dst.append(m[1][keep]); wt.append(np.full(keep.sum(), np.hypot(dr, dc)))
-            n = len(rr)
-            if n < 2:
-                continue
-            graph = coo_matrix((np.concatenate(wt), (np.concatenate(src), np.concatenate(dst))), shape=(n, n)).tocsr()
-            centres = np.column_stack([x0 + (cc + 0.5) * res, y1 - (rr + 0.5) * res])
-            ia = int(np.argmin(np.hypot(*(centres - a).T)))
-            ib = int(np.argmin(np.hypot(*(centres - b).T)))
-            _, pred = dijkstra(graph, directed=False, indices=ia, return_predecessors=True)
-            if ia != ib and pred[ib] < 0:
-                continue
-            chain = [ib]
-            while chain[-1] != ia:
-                chain.append(int(pred[chain[-1]]))
-            return self.thin(np.vstack([a, centres[chain[::-1]], b]))
+            cells = water_cells(area, x0, y1, shape, res)
+            chain = shortest_cell_path(cells, a, b)
+            if chain is not None:
+                return self.thin(np.vstack([a, cells.centres[chain], b]))
         return None
 
     def onto_open_water(self, xy: np.ndarray) -> np.ndarray:

@@ -19,8 +19,6 @@ from functools import cached_property
 import numpy as np
 import shapely
 from scipy import ndimage
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 from shapely.geometry import LineString, Point, Polygon
 from shapely.ops import nearest_points
@@ -261,53 +259,26 @@ def grid_resolution(body: Polygon, wanted: float) -> float:
 
 
 def _least_cost_path(body: Polygon, up, dn, res: float):
-    from rasterio.features import rasterize
-    from rasterio.transform import from_origin
+    """The path from up to dn over the water's cells that keeps to the middle (a step costs more the nearer
+    it is to a bank: 1 / (distance to the bank^2 + 1/4)), and the half width along it."""
+    import cv2
+
+    from ..geo.grid import shortest_cell_path, water_cells
 
     x0, y0, x1, y1 = body.bounds
     x0, y1 = x0 - 2 * res, y1 + 2 * res
-    cols = int(np.ceil((x1 - x0) / res)) + 2
-    rows = int(np.ceil((y1 - y0) / res)) + 2
-    transform = from_origin(x0, y1, res, res)
-    mask = rasterize([body], out_shape=(rows, cols), transform=transform, fill=0, default_value=1,
-                     dtype="uint8", all_touched=False)
-    import cv2
-
-    dist = cv2.distanceTransform(mask, cv2.DIST_L2, 5)
-    ids = np.full(mask.shape, -1, dtype=np.int64)
-    rr, cc = np.nonzero(mask)
-    if len(rr) < 2:
+    shape = (int(np.ceil((y1 - y0) / res)) + 2, int(np.ceil((x1 - x0) / res)) + 2)
+    cells = water_cells(body, x0, y1, shape, res)
+    if len(cells) < 2:
         raise RiverCoverError("the water is too small to trace a channel; check the mask and the ends")
-    ids[rr, cc] = np.arange(len(rr))
-    cost = 1.0 / (dist[rr, cc].astype(float) ** 2 + 0.25)
-    src, dst, w = [], [], []
-    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        r2, c2 = rr + dr, cc + dc
-        ok = (r2 < rows) & (c2 >= 0) & (c2 < cols)
-        a = ids[rr[ok], cc[ok]]
-        b = ids[r2[ok], c2[ok]]
-        keep = b >= 0
-        step = np.hypot(dr, dc)
-        src.append(a[keep]); dst.append(b[keep])
-        w.append(step * 0.5 * (cost[a[keep]] + cost[b[keep]]))
-    n = len(rr)
-    graph = coo_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(n, n)).tocsr()
-    centres = np.column_stack([x0 + (cc + 0.5) * res, y1 - (rr + 0.5) * res])
-    tree = cKDTree(centres)
-    a = int(tree.query(up)[1]); b = int(tree.query(dn)[1])
-    _, pred = dijkstra(graph, directed=False, indices=a, return_predecessors=True)
-    if pred[b] < 0 and a != b:
+    dist = cv2.distanceTransform(cells.mask, cv2.DIST_L2, 5)[cells.rows, cells.cols].astype(float)
+    chain = shortest_cell_path(cells, up, dn, cell_cost=1.0 / (dist**2 + 0.25))
+    if chain is None:
         raise RiverCoverError(
             "the upstream and downstream ends are not joined by water at the working resolution; "
             "check for a break in the mask between them"
         )
-    chain = [b]
-    while chain[-1] != a:
-        chain.append(int(pred[chain[-1]]))
-    chain = np.asarray(chain[::-1])
-    path = np.vstack([up, centres[chain], dn])
-    half = dist[rr[chain], cc[chain]].astype(float) * res
-    return path, half
+    return np.vstack([up, cells.centres[chain], dn]), dist[chain] * res
 
 
 def span_small_islands(body: Polygon, width: float) -> Polygon:
