@@ -8,7 +8,7 @@ from qgis.core import QgsProcessingLayerPostProcessorInterface
 from .bootstrap import resource
 
 STYLE_DIR = resource("styles")
-STYLES = ("passes", "waypoints", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
+STYLES = ("passes", "waypoints", "ends", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
           "report_passes", "swath", "gaps")
 
 

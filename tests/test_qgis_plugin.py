@@ -515,7 +515,7 @@ def test_loaded_outputs_get_the_plugin_styles(plugin, congaree, tmp_path):
         expressions = " ".join(rule.filterExpression() for rule in passes.rootRule().children())
         assert "'up'" in expressions and "'down'" in expressions and "'transit'" in expressions
         waypoints = new["Waypoints (mcover)"]
-        assert waypoints.labelsEnabled() and waypoints.labeling().settings().fieldName == "seq"
+        assert waypoints.labelsEnabled() and waypoints.labeling().settings().fieldName == "item"
         centre = new["Centreline"].renderer().symbol().symbolLayer(0)
         assert '"width"' in centre.dataDefinedProperties().property(centre.PropertyStrokeColor).expressionString()
         assert new["Meander vertices"].renderer().type() == "categorizedSymbol"
@@ -526,13 +526,17 @@ def test_loaded_outputs_get_the_plugin_styles(plugin, congaree, tmp_path):
 def test_every_style_file_loads(plugin):
     from qgis_plugin.styles import STYLES, style_path
 
-    geometry = {"passes": "LineString", "waypoints": "Point", "centreline": "LineString", "banks": "LineString",
+    geometry = {"passes": "LineString", "waypoints": "Point", "ends": "Point", "centreline": "LineString", "banks": "LineString",
                 "clusters": "MultiPolygon", "vertices": "Point", "water": "MultiPolygon", "track": "LineString",
                 "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon"}
     for name in STYLES:
         layer = QgsVectorLayer(f"{geometry[name]}?crs=EPSG:32617&field=kind:string", name, "memory")
         message, ok = layer.loadNamedStyle(style_path(name))
         assert ok, (name, message)
+    waypoints = QgsVectorLayer("Point?crs=EPSG:32617&field=item:integer", "w", "memory")
+    waypoints.loadNamedStyle(style_path("waypoints"))
+    label = waypoints.labeling().settings()
+    assert label.fieldName == "item" and label.scaleVisibility and label.minimumScale == 10000  # zoomed in only
 
 
 # ---------------------------------------------------------------- dependencies and layout

@@ -76,8 +76,13 @@ def text_format(size: float, colour: str = "#111111") -> QgsTextFormat:
     return fmt
 
 
-def labels(expression: str, size: float, is_expression: bool = False, placement=None, distance: float = 1.2):
+def labels(expression: str, size: float, is_expression: bool = False, placement=None, distance: float = 1.2,
+           zoomed_in_from: float = 0.0):
+    """Labels of a field or expression; with zoomed_in_from (a scale denominator), only from that scale in."""
     s = QgsPalLayerSettings()
+    if zoomed_in_from:
+        s.scaleVisibility = True
+        s.minimumScale = zoomed_in_from
     s.fieldName = expression
     s.isExpression = is_expression
     s.setFormat(text_format(size))
@@ -115,13 +120,21 @@ def main() -> int:
     lyr.setRenderer(passes_renderer())
     save(lyr, "passes")
 
-    lyr = layer("Point", "field=seq:integer&field=kind:string")
+    # waypoints numbered as their mission items, labelled only from 1:10,000 in (thousands of them otherwise)
+    lyr = layer("Point", "field=mission:integer&field=item:integer&field=kind:string")
     marker = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#fde047", "outline_color": "#1f2937",
                                            "size": "1.8", "outline_width": "0.3"})
     lyr.setRenderer(QgsSingleSymbolRenderer(marker))
-    lyr.setLabeling(labels("seq", 7.0))
+    lyr.setLabeling(labels("item", 7.0, zoomed_in_from=10000.0))
     lyr.setLabelsEnabled(True)
     save(lyr, "waypoints")
+
+    lyr = layer("Point", "field=role:string")
+    lyr.setRenderer(QgsSingleSymbolRenderer(QgsMarkerSymbol.createSimple(
+        {"name": "star", "color": "#16a34a", "outline_color": "#14532d", "size": "4.0"})))
+    lyr.setLabeling(labels("role", 8.0))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "ends")
 
     # centreline: colour and width from the river's width, scaled to this layer's own range
     lyr = layer("LineString", "field=s:double&field=width:double&field=curvature:double")

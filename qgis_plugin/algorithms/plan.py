@@ -183,7 +183,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                                          [round(channel.length, 1), round(channel.median_width, 1)])])
         spec = fields(("role", STRING),)
         sink, out["REACH_ENDS"] = self.sink(parameters, "REACH_ENDS", context, spec, QgsWkbTypes.Point, crs,
-                                            "waypoints", "Reach ends")
+                                            "ends", "Reach ends")
         ends = (("upstream", channel.upstream), ("downstream", channel.downstream), ("launch", plan.start))
         self.add_features(sink, [feature(spec, point(xy), [role]) for role, xy in ends])
         return out
