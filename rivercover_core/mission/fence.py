@@ -23,11 +23,9 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon
 
 from ..errors import RiverCoverError
-
-FENCE_STORE_ITEMS = 84  # ArduPilot Rover SITL, 16 KB storage: 85 fence items get NO_SPACE
-RALLY_STORE_ITEMS = 50
-DEFAULT_FENCE_MARGIN_M = 2.0  # ArduPilot's FENCE_MARGIN default
-MIN_POLYGON_VERTICES = 3
+from ..options import FENCE_MARGIN as DEFAULT_FENCE_MARGIN_M
+from ..options import FENCE_STORE_ITEMS, RALLY_STORE_ITEMS  # noqa: F401  (re-exported for the mission writers)
+from ..options import MIN_FENCE_VERTICES as MIN_POLYGON_VERTICES
 ISLAND_VERTICES = 6  # most vertices one island's exclusion takes
 MIN_ISLAND_AREA_M2 = 100.0  # smaller islands are not worth three fence items
 _BISECTION_STEPS = 20

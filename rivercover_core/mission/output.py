@@ -12,6 +12,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..options import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
@@ -19,21 +20,7 @@ from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, Fence, fence_for, 
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item
 from .thin import Route, route_from_plan, split_ranges
 
-FORMATS = {
-    ".waypoints": "ArduPilot mission, QGC WPL 110 (Mission Planner, MAVProxy, QGroundControl)",
-    ".plan": "QGroundControl plan (JSON), ArduPilot surface boat",
-    ".gpx": "GPX 1.1: a route per survey pass and the whole plan as a track",
-    ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
-    ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
-    ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
-    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
-}
 MISSION_EXTENSIONS = (".waypoints", ".plan")
-MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
-# ArduPilot Rover SITL with 16 KB of storage (Pixhawk 1 / 2.4.8-class boards): a MISSION_COUNT of 655
-# items (home included) is accepted, 656 gets MAV_MISSION_NO_SPACE. Boards with more storage, or
-# BRD_SD_MISSION with an SD card, hold more.
-DEFAULT_MAX_ITEMS = 655
 FENCE_SUFFIX, RALLY_SUFFIX = ".fence", ".rally"
 
 Log = Optional[Callable[[str], None]]
@@ -148,6 +135,19 @@ def _missions_and_ranges(plan: Plan, route: Route, settings: ExportSettings):
     return [(assemble_mission(home, latlon[a:b + 1], is_transit[a:b + 1], settings.speeds,
                               settings.rtl and k == last), (a, b))
             for k, (a, b) in enumerate(ranges)]
+
+
+def waypoint_items(plan: Plan, route: Route, settings: ExportSettings) -> tuple[np.ndarray, np.ndarray]:
+    """(mission part from 1, item number in that mission) of each route waypoint, as plan_missions numbers
+    them; a waypoint where one part ends and the next begins is given the next part's number."""
+    steps = _items_per_waypoint(route.is_transit(plan), settings)
+    part, item = np.zeros(len(steps), int), np.zeros(len(steps), int)
+    for k, (a, b) in enumerate(split_ranges(steps, route.leg, settings.max_items, MISSION_HEAD_ITEMS)):
+        added = steps[a:b + 1].copy()
+        added[0] = 1  # a part's first waypoint follows its home and speed items
+        item[a:b + 1] = MISSION_HEAD_ITEMS - 2 + np.cumsum(added)
+        part[a:b + 1] = k + 1
+    return part, item
 
 
 def unsplit_item_count(plan: Plan, route: Route, settings: ExportSettings) -> int:
