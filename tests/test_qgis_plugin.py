@@ -284,6 +284,7 @@ def test_plan_without_start_or_mission_writes_a_real_mission_beside_the_water(pl
     params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover")
     del params["START"]
     params["MISSION"] = None
+    params["MAX_ITEMS"] = 1000  # one file (the 669-item L-cover is split at the default 655)
     first, second = run("plan", params), run("plan", params)
     assert first["MISSION"] == str(tmp_path / "congaree_lcover.waypoints")
     assert second["MISSION"] == str(tmp_path / "congaree_lcover_2.waypoints")  # the first is not overwritten

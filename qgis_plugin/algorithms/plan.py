@@ -65,7 +65,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.addOutput(QgsProcessingOutputBoolean("FEASIBLE", "Every leg can be driven against the current"))
         self.add_number_outputs(("COVERAGE", "Coverage of the reach's water (0..1)"),
                                 ("PASS_COUNT", "Survey legs"), ("WAYPOINT_COUNT", "Mission waypoints"))
-        self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Files written (';'-separated)"))
+        self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Mission files written (';'-separated; "
+                                                                    "each one's .fence and .rally beside it)"))
         self.addOutput(QgsProcessingOutputString("METHOD_NAME", "Method"))
 
     def help_options(self):
@@ -117,7 +118,10 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         written = pipeline.write_plan(plan, values, log=feedback.pushInfo, water=channel.river.water)
         for path in written:
             feedback.pushInfo(f"wrote {path}")
-        results = {"MISSION": written[0], "MISSION_FILES": ";".join(written), "METHOD_NAME": plan.method}
+        from rivercover_core.mission.output import FENCE_SUFFIX, RALLY_SUFFIX
+
+        missions = [p for p in written if not p.endswith((FENCE_SUFFIX, RALLY_SUFFIX))]  # fences: beside each
+        results = {"MISSION": missions[0], "MISSION_FILES": ";".join(missions), "METHOD_NAME": plan.method}
         crs = utm_crs(plan.epsg)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
         results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs)
