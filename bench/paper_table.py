@@ -23,7 +23,7 @@ sys.path.insert(0, os.path.join(HERE, ".."))
 
 from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
-from rivercover_core.coverage.planners import available_methods, make_plan  # noqa: E402
+from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
 from rivercover_core.objectives.simulate import hms, summary  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
@@ -50,7 +50,7 @@ def markdown(header: list[str], rows: list[list[str]]) -> str:
 
 def method_rows(name: str, case: dict, channel, vehicle: Vehicle, current) -> list[list[str]]:
     results = {}
-    for method in [m for m in METHODS if m in available_methods()]:
+    for method in METHODS:
         started = time.perf_counter()
         plan = make_plan(channel, method, case["spacing_m"], start_lonlat=case["start"], current=current, vehicle=vehicle)
         results[method] = (summary(plan, channel, current, vehicle), time.perf_counter() - started)
