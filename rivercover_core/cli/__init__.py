@@ -24,7 +24,7 @@ COMMAND_MODULES = [
     "rivercover_core.cli.simulate",
 ]
 
-POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at")
+POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at", "--landing")
 _POINT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 import os
 import sys
 
+import numpy as np
+
 from ..errors import RiverCoverError
 
 
@@ -25,24 +27,64 @@ def cmd_plan(args) -> int:
     options = {k: v for k, v in (("angle", args.angle), ("crossing_length", args.crossing_length),
                                  ("min_cluster_length", args.min_cluster_length)) if v is not None}
     options.update(_current_options(args, channel))
+    if args.endurance is not None:  # a landing point on land fails before the planning time is spent
+        _landings(channel, args)
     plan = make_plan(channel, args.method, args.spacing, start_lonlat=args.start, clearance=args.clearance,
                      max_deviation=args.max_deviation, progress=progress, **options)
     if progress:
         sys.stderr.write("\n")
     for note in plan.info.get("warnings", []):
         print(f"rivercover: warning: {note}", file=sys.stderr)
-    written = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                           max_deviation=plan.info["max_deviation_m"], rtl=args.rtl, transit_speed=args.transit_speed,
-                           log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
     summary = _summary(plan, channel, args, options)
-    if args.png:
-        from ..views.render import plot_plan
+    if args.endurance is None:
+        written = write_output(plan, args.output, **_export_options(args, plan))
+        if args.png:
+            from ..views.render import plot_plan
 
-        plot_plan(plan, channel.river.water, args.png, reach=channel.water)
-        written.append(args.png)
-    summary["files"] = written
+            plot_plan(plan, channel.river.water, args.png, reach=channel.water)
+    else:
+        written, summary["sorties"], summary["sortie_totals"] = _write_sorties(plan, channel, args, options)
+    summary["files"] = written + ([args.png] if args.png else [])
     print_json(summary)
     return 0
+
+
+def _export_options(args, plan) -> dict:
+    return dict(speed=args.speed, max_items=args.max_items, max_deviation=plan.info["max_deviation_m"], rtl=args.rtl,
+                transit_speed=args.transit_speed,
+                log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+
+
+def _landings(channel, args):
+    from ..coverage.planners import snap_launch
+    from ..coverage.sorties import landing_points
+
+    start = channel.river.from_lonlat(args.start) if args.start is not None else channel.downstream
+    return landing_points(channel, snap_launch(channel, start), args.landing)
+
+
+def _write_sorties(plan, channel, args, options):
+    """The tour cut into sorties within --endurance, each written as OUT_sNN.EXT (split further by
+    --max-items); the files, a summary per sortie and the totals."""
+    from ..coverage.passes import PassGeometry
+    from ..coverage.route import Router
+    from ..coverage.sorties import SortieSettings, split_into_sorties
+    from ..mission import sortie_paths, write_outputs
+
+    settings = SortieSettings(endurance_s=args.endurance * 60.0, landings=_landings(channel, args))
+    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
+    split = split_into_sorties(plan, router, options["current"], options["vehicle"], settings)
+    paths = sortie_paths(args.output, len(split.sorties))
+    files = write_outputs([(s.plan, p) for s, p in zip(split.sorties, paths)], **_export_options(args, plan))
+    if args.png:
+        from ..views.render import plot_sorties
+
+        plot_sorties(split.sorties, settings.landings, channel.river.water, args.png, reach=channel.water)
+    lonlat = plan.to_lonlat(np.asarray(settings.landings, float))
+    entries = [{"time_s": round(s.time_s, 1), "length_m": round(s.plan.length, 1), "passes": s.pass_ids,
+                "start": np.round(lonlat[s.start_landing], 7).tolist(), "end": np.round(lonlat[s.end_landing], 7).tolist(),
+                "files": f} for s, f in zip(split.sorties, files)]
+    return [p for f in files for p in f], entries, split.summary()
 
 
 def _summary(plan, channel, args, options) -> dict:
@@ -90,7 +132,7 @@ def register(sub) -> None:
 
     p = sub.add_parser("plan", help="plan a coverage survey of a reach and write it (mission, lines, GeoJSON)")
     add_water_args(p)
-    from . import parse_lonlat
+    from . import number_arg, parse_lonlat
 
     p.add_argument("--start", type=parse_lonlat, metavar="LON,LAT", help="launch point (default: the downstream end)")
     p.add_argument("--spacing", type=float, required=True, metavar="M", help="line spacing, the sensor footprint (m)")
@@ -105,6 +147,11 @@ def register(sub) -> None:
     p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")
     p.add_argument("--max-items", type=int, default=700, help="vehicle mission item limit; longer missions are split (default 700)")
     p.add_argument("--rtl", action="store_true", help="end the mission with RETURN_TO_LAUNCH")
+    p.add_argument("--endurance", type=number_arg("time in minutes", 0.0, strict=True), metavar="MIN",
+                   help="battery or fuel time: cut the tour into sorties of at most this many minutes in the "
+                        "simulator, each from a landing point and back to one (OUT_s01.EXT, OUT_s02.EXT, ...)")
+    p.add_argument("--landing", type=parse_lonlat, action="append", metavar="LON,LAT",
+                   help="a landing point where sorties may start and end (repeatable; the launch point is always one)")
     from .simulate import add_current_args, add_vehicle_args
 
     add_current_args(p)

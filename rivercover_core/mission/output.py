@@ -54,18 +54,35 @@ def write_output(plan: Plan, path: str, speed: float = 1.5, max_items: int = 700
     .plan) of more than `max_items` items is split into numbered files beside `path`
     (OUT_01.waypoints, OUT_02.waypoints, ...); `log` receives one line saying what was done.
     """
-    extension = output_extension(path)
+    return write_outputs([(plan, path)], speed, max_items, max_deviation, rtl, transit_speed, log)[0]
+
+
+def write_outputs(plans_and_paths, speed: float = 1.5, max_items: int = 700, max_deviation: float = 1.0,
+                  rtl: bool = False, transit_speed: float | None = None, log: Log = None) -> list[list[str]]:
+    """write_output for several plans (the sorties of a tour): all their files or none; the paths
+    written for each plan."""
     settings = _checked_settings(speed, max_items, max_deviation, rtl, transit_speed)
+    documents, notes = [], []
+    for plan, path in plans_and_paths:
+        docs, note = output_documents(plan, path, settings)
+        documents.append(docs)
+        notes.append(note)
+    write_all([doc for docs in documents for doc in docs])
+    for note in notes if log is not None else ():
+        log(note)
+    return [[p for p, _ in docs] for docs in documents]
+
+
+def output_documents(plan: Plan, path: str, settings: ExportSettings) -> tuple[list[tuple[str, str]], str]:
+    """The (path, text) documents of `plan` written to `path`, and a line saying what they are."""
+    extension = output_extension(path)
     _check_plan(plan)
     route = route_from_plan(plan, settings.max_deviation)
     if extension in MISSION_EXTENSIONS:
         documents, summary = _mission_documents(plan, route, path, extension, settings)
     else:
         documents, summary = _other_documents(plan, route, path, extension)
-    write_all(documents)
-    if log is not None:
-        log(f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}")
-    return [p for p, _ in documents]
+    return documents, f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}"
 
 
 def output_extension(path: str) -> str:
@@ -81,6 +98,13 @@ def numbered_paths(path: str, count: int) -> list[str]:
     stem, extension = os.path.splitext(path)
     width = max(2, len(str(count)))
     return [f"{stem}_{k:0{width}d}{extension}" for k in range(1, count + 1)]
+
+
+def sortie_paths(path: str, count: int) -> list[str]:
+    """OUT_s01.EXT, OUT_s02.EXT, ...: one file name per sortie."""
+    stem, extension = os.path.splitext(path)
+    width = max(2, len(str(count)))
+    return [f"{stem}_s{k:0{width}d}{extension}" for k in range(1, count + 1)]
 
 
 def write_all(documents: list[tuple[str, str]]) -> None:

@@ -135,3 +135,30 @@ def plot_depth_map(dmap, path: str, soundings_xy=None) -> None:
     rmse = f", hold-out RMSE {dmap.holdout_rmse:.3f} m" if np.isfinite(dmap.holdout_rmse) else ""
     fig.suptitle(f"depth map: {dmap.soundings_used:,} soundings, {dmap.resolution:g} m cells{rmse}")
     _save(fig, path)
+
+
+def plot_sorties(sorties, landings, water, path: str, reach=None, title: str = "") -> None:
+    """Each sortie of a split in its own colour (transits dashed), the landing points marked."""
+    plt = pyplot()
+    area = reach if reach is not None else water
+    fig, ax = _figure(area)
+    box = area.bounds
+    pad = 0.05 * max(box[2] - box[0], box[3] - box[1])
+    _fill(ax, water, WATER)
+    if reach is not None:
+        _fill(ax, reach, REACH)
+    colours = plt.get_cmap("tab10")
+    for k, sortie in enumerate(sorties):
+        colour = colours(k % 10)
+        for leg in sortie.plan.legs:
+            c = np.asarray(leg.coords)
+            ax.plot(c[:, 0], c[:, 1], color=colour, lw=1.1 if leg.kind == "survey" else 0.8,
+                    ls="-" if leg.kind == "survey" else "--")
+        ax.plot([], [], color=colour, label=f"sortie {k + 1}: {sortie.time_s / 60:.0f} min")
+    xy = np.asarray(landings, float)
+    ax.plot(xy[:, 0], xy[:, 1], "s", color="k", ms=6, label="landing points")
+    ax.legend(loc="best", fontsize=8)
+    ax.set_xlim(box[0] - pad, box[2] + pad)
+    ax.set_ylim(box[1] - pad, box[3] + pad)
+    ax.set_title(title or f"{len(sorties)} sorties, {sum(s.time_s for s in sorties) / 3600:.1f} h in all")
+    _save(fig, path)

@@ -1,0 +1,283 @@
+"""Sorties: a tour cut into trips the battery allows, each from a landing point and back to one.
+
+The tour keeps its passes, their order and directions. It may be cut at the end of any survey
+piece: every survey leg is divided into pieces of at most `piece_length` metres, so a long pass can
+end one sortie and begin the next. A sortie over pieces a..b drives from the landing point it is
+quickest to reach a from (the Router's transit on the water), the tour from a to b (the transits
+between them included), and to the landing point quickest to reach from b. Its time is bounded
+above by the simulator's travel and turn times of those parts plus the two turns at the joints
+taken as U-turns, so every sortie of a feasible split is within the endurance in the simulator.
+A dynamic program over the cut positions finds the split of least total time. The same program
+with the endurance relaxed to "at least the fewest sorties" gives a lower bound on the total of any
+split at these cuts.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..errors import RiverCoverError
+from ..model.channel import snap_to_water
+from ..objectives.simulate import Ragged, simulate, travel, turn_times
+from .plan import SURVEY, TRANSIT, Leg, Plan
+
+PIECE_LENGTH = 1000.0  # m, longest survey piece between two possible cuts
+LANDING_TOLERANCE = 50.0  # m, a landing point this close to the water is moved onto it
+LANDINGS_PER_POINT = 3  # the nearest landing points (straight line) tried from each cut
+SORTIE_PENALTY_S = 1.0  # s, breaks ties between splits of equal time towards fewer sorties
+
+
+@dataclass(frozen=True)
+class SortieSettings:
+    """What the battery and the shore allow. endurance_s: the longest sortie in the simulator;
+    landings: where a sortie may start and end (metres), the launch point always among them."""
+
+    endurance_s: float
+    landings: tuple[tuple[float, float], ...]
+    piece_length: float = PIECE_LENGTH
+
+
+@dataclass(frozen=True)
+class Sortie:
+    plan: Plan
+    time_s: float  # simulated
+    start_landing: int  # index into SortieSettings.landings
+    end_landing: int
+
+    @property
+    def pass_ids(self) -> list[int]:
+        return sorted({leg.pass_id for leg in self.plan.passes if leg.pass_id is not None})
+
+
+@dataclass(frozen=True)
+class SortieSplit:
+    sorties: tuple[Sortie, ...]
+    unsplit_time_s: float  # the whole tour in the simulator
+    lower_bound_s: float  # no split at these cuts can take less in total
+    settings: SortieSettings
+
+    @property
+    def total_time_s(self) -> float:
+        return float(sum(s.time_s for s in self.sorties))
+
+    def summary(self) -> dict:
+        return {"endurance_s": round(self.settings.endurance_s, 1), "landings": len(self.settings.landings),
+                "count": len(self.sorties), "unsplit_time_s": round(self.unsplit_time_s, 1),
+                "total_time_s": round(self.total_time_s, 1),
+                "added_time_s": round(self.total_time_s - self.unsplit_time_s, 1),
+                "lower_bound_s": round(self.lower_bound_s, 1),
+                "above_lower_bound_s": round(self.total_time_s - self.lower_bound_s, 1)}
+
+
+def landing_points(channel, launch, landings_lonlat=()) -> tuple[tuple[float, float], ...]:
+    """The launch point and the given landing points (WGS84), each moved onto the water when within
+    LANDING_TOLERANCE of it; a landing point farther on land is an error."""
+    points = [tuple(map(float, launch))]
+    for lonlat in ([] if landings_lonlat is None else landings_lonlat):
+        xy = channel.river.from_lonlat(np.asarray(lonlat, float))
+        snapped = snap_to_water(channel.river.water, xy, LANDING_TOLERANCE,
+                                f"landing point {lonlat[0]:.6f},{lonlat[1]:.6f}",
+                                fix="give --landing on the river (a ramp or a bank within 50 m)", step=1.0)
+        points.append(tuple(map(float, snapped)))
+    return tuple(points)
+
+
+def split_into_sorties(plan: Plan, router, current, vehicle, settings: SortieSettings) -> SortieSplit:
+    """The plan cut into sorties of at most settings.endurance_s each, with the least total time."""
+    if not np.isfinite(settings.endurance_s) or settings.endurance_s <= 0:
+        raise RiverCoverError(f"--endurance must be a positive time in minutes, not {settings.endurance_s / 60:g}")
+    pieces = cut_into_pieces(plan.legs, settings.piece_length)
+    costs = SortieCosts.of(plan, pieces, router, current, vehicle, settings.landings)
+    _check_reachable(costs, settings, router.channel)
+    groups = best_split(costs.matrix(bounded=True), settings.endurance_s)
+    sorties = tuple(costs.sortie(plan, pieces, i, j, current, vehicle, k + 1) for k, (i, j) in enumerate(groups))
+    unsplit = simulate(plan, current, vehicle).total_time
+    return SortieSplit(sorties=sorties, unsplit_time_s=unsplit,
+                       lower_bound_s=lower_bound(costs.matrix(bounded=False), settings.endurance_s),
+                       settings=settings)
+
+
+# ---------------------------------------------------------------- pieces
+
+
+def cut_into_pieces(legs, piece_length: float) -> list[Leg]:
+    """Every survey leg divided into equal pieces of at most piece_length (same labels); transits as they are."""
+    out = []
+    for leg in legs:
+        coords = np.asarray(leg.coords, float)
+        count = int(np.ceil(leg.length / piece_length)) if leg.kind == SURVEY else 1
+        if count <= 1:
+            out.append(leg)
+            continue
+        along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(coords, axis=0).T))]
+        cuts = np.linspace(0.0, along[-1], count + 1)
+        for d0, d1 in zip(cuts[:-1], cuts[1:]):
+            inner = (along > d0) & (along < d1)
+            ends = np.column_stack([np.interp([d0, d1], along, coords[:, 0]), np.interp([d0, d1], along, coords[:, 1])])
+            out.append(replace(leg, coords=np.vstack([ends[0], coords[inner], ends[1]])))
+    return out
+
+
+def merged_legs(pieces: list[Leg]) -> list[Leg]:
+    """Consecutive pieces of one survey leg joined back into one leg."""
+    out = []
+    for leg in pieces:
+        last = out[-1] if out else None
+        same = (last is not None and leg.kind == SURVEY and last.kind == SURVEY and leg.pass_id == last.pass_id
+                and leg.pass_id is not None and np.allclose(np.asarray(last.coords)[-1], np.asarray(leg.coords)[0]))
+        if same:
+            out[-1] = replace(last, coords=np.vstack([last.coords, np.asarray(leg.coords)[1:]]))
+        else:
+            out.append(leg)
+    return out
+
+
+# ---------------------------------------------------------------- costs
+
+
+@dataclass(frozen=True)
+class SortieCosts:
+    """Times of the parts a sortie is made of, over the survey pieces (indices into the pieces list)."""
+
+    survey: np.ndarray  # (m,) index in pieces of each survey piece
+    travel_prefix: np.ndarray  # (len(pieces) + 1,) cumulative travel time of the pieces
+    turn_prefix: np.ndarray  # (len(pieces) + 1,) cumulative turn time at each piece's vertices and start joint
+    leave: np.ndarray  # (m,) quickest time from a landing to the start of survey piece i
+    leave_from: np.ndarray  # (m,) that landing
+    leave_path: list  # (m,) its transit polyline
+    back: np.ndarray  # (m,) quickest time from the end of survey piece i to a landing
+    back_to: np.ndarray
+    back_path: list
+    joint_bound: float  # a U-turn: the most a joint between parts can add
+    landings: tuple
+
+    @classmethod
+    def of(cls, plan, pieces, router, current, vehicle, landings) -> "SortieCosts":
+        survey = np.array([k for k, leg in enumerate(pieces) if leg.kind == SURVEY], np.int64)
+        if len(survey) == 0:
+            raise RiverCoverError("the plan has no survey passes to split into sorties; plan a reach first")
+        sim = simulate(replace(plan, legs=tuple(pieces)), current, vehicle)
+        starts = np.array([np.asarray(pieces[k].coords, float)[0] for k in survey])
+        ends = np.array([np.asarray(pieces[k].coords, float)[-1] for k in survey])
+        leave, leave_from, leave_path = _quickest_transits(starts, landings, router, current, vehicle, outbound=True)
+        back, back_to, back_path = _quickest_transits(ends, landings, router, current, vehicle, outbound=False)
+        return cls(survey=survey,
+                   travel_prefix=np.r_[0.0, np.cumsum([r.travel_s for r in sim.legs])],
+                   turn_prefix=np.r_[0.0, np.cumsum([r.turn_s for r in sim.legs])],
+                   leave=leave, leave_from=leave_from, leave_path=leave_path,
+                   back=back, back_to=back_to, back_path=back_path,
+                   joint_bound=float(vehicle.turn_time(np.pi)), landings=tuple(landings))
+
+    def body(self) -> np.ndarray:
+        """(m, m): time of the tour from the start of survey piece i to the end of piece j (j >= i),
+        without the turn at i's start joint; inf below the diagonal."""
+        a, b = self.survey[:, None], self.survey[None, :]
+        t = (self.travel_prefix[b + 1] - self.travel_prefix[a]) + (self.turn_prefix[b + 1] - self.turn_prefix[a + 1])
+        return np.where(b >= a, t, np.inf)
+
+    def matrix(self, bounded: bool) -> np.ndarray:
+        """(m, m): time of a sortie over survey pieces i..j; with the joints' turns bounded above
+        (bounded) or left out (a lower bound)."""
+        joints = 2.0 * self.joint_bound if bounded else 0.0
+        return self.leave[:, None] + self.body() + self.back[None, :] + joints
+
+    def sortie(self, plan, pieces, i, j, current, vehicle, number: int) -> Sortie:
+        a, b = self.survey[i], self.survey[j]
+        start, end = int(self.leave_from[i]), int(self.back_to[j])
+        legs = [Leg(kind=TRANSIT, coords=self.leave_path[i]), *merged_legs(pieces[a:b + 1]),
+                Leg(kind=TRANSIT, coords=self.back_path[j])]
+        legs = [leg for leg in legs if len(leg.coords) >= 2]
+        info = {**plan.info, "sortie": number, "start_landing": start, "end_landing": end}
+        sortie_plan = replace(plan, legs=tuple(legs), start=self.landings[start], closed=start == end, info=info)
+        return Sortie(plan=sortie_plan, time_s=simulate(sortie_plan, current, vehicle).total_time,
+                      start_landing=start, end_landing=end)
+
+
+def _quickest_transits(points, landings, router, current, vehicle, outbound: bool):
+    """For each point: the least simulated time between it and one of its nearest landings (from the
+    landing when outbound, to it otherwise), which landing, and the route on the water."""
+    landings_xy = np.asarray(landings, float)
+    distance = np.hypot(*(points[:, None, :] - landings_xy[None, :, :]).transpose(2, 0, 1))
+    tried = np.argsort(distance, axis=1)[:, :LANDINGS_PER_POINT]
+    paths, owners, which = [], [], []
+    for k, point in enumerate(points):
+        for landing in tried[k]:
+            path = router.connect(landings_xy[landing], point)
+            paths.append(path if outbound else path[::-1])
+            owners.append(k)
+            which.append(int(landing))
+    lines = Ragged.of(paths)
+    seconds = travel(lines, current, vehicle.speed).time + turn_times(lines, vehicle)
+    owners, which = np.asarray(owners), np.asarray(which)
+    best = np.full(len(points), np.inf)
+    np.minimum.at(best, owners, seconds)
+    chosen = np.array([np.flatnonzero((owners == k) & (seconds == best[k]))[0] for k in range(len(points))])
+    return best, which[chosen], [np.asarray(paths[c], float) for c in chosen]
+
+
+def _check_reachable(costs: SortieCosts, settings: SortieSettings, channel) -> None:
+    """Every piece must fit a sortie of its own; else the endurance is too short for it."""
+    alone = np.diag(costs.matrix(bounded=True))
+    worst = int(np.argmax(alone))
+    if alone[worst] <= settings.endurance_s:
+        return
+    round_trip = costs.leave + costs.back
+    nearest = int(np.argmin(round_trip))
+    s_km = float(channel.to_sn(np.asarray(costs.leave_path[worst][-1:], float))[0][0]) / 1000.0
+    if round_trip[nearest] + 2 * costs.joint_bound > settings.endurance_s:
+        raise RiverCoverError(
+            f"--endurance {settings.endurance_s / 60:g} min is shorter than the way to the nearest survey pass and "
+            f"back ({(round_trip[nearest] + 2 * costs.joint_bound) / 60:.0f} min from a landing point); "
+            f"raise --endurance or add a --landing nearer the passes")
+    raise RiverCoverError(
+        f"--endurance {settings.endurance_s / 60:g} min cannot reach the survey pass {s_km:.1f} km from the upstream "
+        f"end: its nearest landing point is {alone[worst] / 60:.0f} min there and back; raise --endurance or add a "
+        f"--landing near it")
+
+
+# ---------------------------------------------------------------- the split
+
+
+def best_split(cost: np.ndarray, endurance: float) -> list[tuple[int, int]]:
+    """Consecutive groups (i, j) of 0..m-1, each with cost[i, j] <= endurance, of least total cost."""
+    m = len(cost)
+    allowed = np.where(cost <= endurance, cost + SORTIE_PENALTY_S, np.inf)
+    best = np.r_[0.0, np.full(m, np.inf)]
+    first = np.zeros(m + 1, np.int64)
+    for j in range(m):
+        options = best[:j + 1] + allowed[:j + 1, j]
+        i = int(np.argmin(options))
+        best[j + 1], first[j + 1] = options[i], i
+    groups, j = [], m
+    while j > 0:
+        groups.append((int(first[j]), j - 1))
+        j = int(first[j])
+    return groups[::-1]
+
+
+def fewest_sorties(cost: np.ndarray, endurance: float) -> int:
+    """The least number of consecutive groups each within the endurance."""
+    m = len(cost)
+    count = np.r_[0, np.full(m, np.iinfo(np.int64).max // 2)]
+    for j in range(m):
+        fits = cost[:j + 1, j] <= endurance
+        count[j + 1] = (count[:j + 1][fits] + 1).min() if fits.any() else count[j + 1]
+    return int(count[m])
+
+
+def lower_bound(cost: np.ndarray, endurance: float) -> float:
+    """The least total of splits into at least the fewest number of sorties the endurance allows,
+    their lengths otherwise unbounded: no split within the endurance at these cuts takes less."""
+    m = len(cost)
+    need = fewest_sorties(cost, endurance)
+    finite = np.where(np.isfinite(cost), cost, np.inf)
+    by_count = np.r_[0.0, np.full(m, np.inf)]  # least total of exactly n groups ending at each cut
+    best = np.inf
+    for n in range(1, m + 1):
+        by_count = np.r_[np.inf, np.min(by_count[:m, None] + finite, axis=0)]
+        if n >= need:
+            best = min(best, float(by_count[m]))
+        if not np.isfinite(by_count).any():
+            break
+    return best
