@@ -23,6 +23,8 @@ from ..objectives.simulate import Ragged, simulate, travel, turn_times
 from .plan import SURVEY, TRANSIT, Leg, Plan
 
 PIECE_LENGTH = 1000.0  # m, longest survey piece between two possible cuts
+PIECES_PER_ENDURANCE = 10  # a piece takes at most about a tenth of the endurance to survey
+MAX_PIECES = 1000  # pieces are made longer than that would need on very long tours
 LANDING_TOLERANCE = 50.0  # m, a landing point this close to the water is moved onto it
 LANDINGS_PER_POINT = 3  # the nearest landing points (straight line) tried from each cut
 SORTIE_PENALTY_S = 1.0  # s, breaks ties between splits of equal time towards fewer sorties
@@ -87,7 +89,9 @@ def split_into_sorties(plan: Plan, router, current, vehicle, settings: SortieSet
     """The plan cut into sorties of at most settings.endurance_s each, with the least total time."""
     if not np.isfinite(settings.endurance_s) or settings.endurance_s <= 0:
         raise RiverCoverError(f"--endurance must be a positive time in minutes, not {settings.endurance_s / 60:g}")
-    pieces = cut_into_pieces(plan.legs, settings.piece_length)
+    piece_length = float(np.clip(vehicle.speed * settings.endurance_s / PIECES_PER_ENDURANCE,
+                                 plan.survey_length / MAX_PIECES, settings.piece_length))
+    pieces = cut_into_pieces(plan.legs, piece_length)
     costs = SortieCosts.of(plan, pieces, router, current, vehicle, settings.landings)
     _check_reachable(costs, settings, router.channel)
     groups = best_split(costs.matrix(bounded=True), settings.endurance_s)
@@ -151,6 +155,7 @@ class SortieCosts:
     back_path: list
     joint_bound: float  # a U-turn: the most a joint between parts can add
     landings: tuple
+    piece_length: np.ndarray  # (m,) metres of each survey piece
 
     @classmethod
     def of(cls, plan, pieces, router, current, vehicle, landings) -> "SortieCosts":
@@ -167,7 +172,8 @@ class SortieCosts:
                    turn_prefix=np.r_[0.0, np.cumsum([r.turn_s for r in sim.legs])],
                    leave=leave, leave_from=leave_from, leave_path=leave_path,
                    back=back, back_to=back_to, back_path=back_path,
-                   joint_bound=float(vehicle.turn_time(np.pi)), landings=tuple(landings))
+                   joint_bound=float(vehicle.turn_time(np.pi)), landings=tuple(landings),
+                   piece_length=np.array([pieces[k].length for k in survey]))
 
     def body(self) -> np.ndarray:
         """(m, m): time of the tour from the start of survey piece i to the end of piece j (j >= i),
@@ -219,21 +225,19 @@ def _quickest_transits(points, landings, router, current, vehicle, outbound: boo
 def _check_reachable(costs: SortieCosts, settings: SortieSettings, channel) -> None:
     """Every piece must fit a sortie of its own; else the endurance is too short for it."""
     alone = np.diag(costs.matrix(bounded=True))
-    worst = int(np.argmax(alone))
+    worst, nearest = int(np.argmax(alone)), int(np.argmin(alone))
     if alone[worst] <= settings.endurance_s:
         return
-    round_trip = costs.leave + costs.back
-    nearest = int(np.argmin(round_trip))
-    s_km = float(channel.to_sn(np.asarray(costs.leave_path[worst][-1:], float))[0][0]) / 1000.0
-    if round_trip[nearest] + 2 * costs.joint_bound > settings.endurance_s:
+    if alone[nearest] > settings.endurance_s:
         raise RiverCoverError(
             f"--endurance {settings.endurance_s / 60:g} min is shorter than the way to the nearest survey pass and "
-            f"back ({(round_trip[nearest] + 2 * costs.joint_bound) / 60:.0f} min from a landing point); "
-            f"raise --endurance or add a --landing nearer the passes")
+            f"back ({alone[nearest] / 60:.0f} min from a landing point, surveying {costs.piece_length[nearest]:.0f} m "
+            f"of it); raise --endurance or add a --landing nearer the passes")
+    s_km = float(channel.to_sn(np.asarray(costs.leave_path[worst][-1:], float))[0][0]) / 1000.0
     raise RiverCoverError(
         f"--endurance {settings.endurance_s / 60:g} min cannot reach the survey pass {s_km:.1f} km from the upstream "
-        f"end: its nearest landing point is {alone[worst] / 60:.0f} min there and back; raise --endurance or add a "
-        f"--landing near it")
+        f"end: from its nearest landing point it takes {alone[worst] / 60:.0f} min there and back; raise --endurance "
+        f"or add a --landing near it")
 
 
 # ---------------------------------------------------------------- the split
@@ -271,13 +275,12 @@ def lower_bound(cost: np.ndarray, endurance: float) -> float:
     their lengths otherwise unbounded: no split within the endurance at these cuts takes less."""
     m = len(cost)
     need = fewest_sorties(cost, endurance)
-    finite = np.where(np.isfinite(cost), cost, np.inf)
-    by_count = np.r_[0.0, np.full(m, np.inf)]  # least total of exactly n groups ending at each cut
-    best = np.inf
-    for n in range(1, m + 1):
-        by_count = np.r_[np.inf, np.min(by_count[:m, None] + finite, axis=0)]
-        if n >= need:
-            best = min(best, float(by_count[m]))
-        if not np.isfinite(by_count).any():
-            break
-    return best
+    # least[c, j]: least total over pieces 0..j-1 in groups whose count, capped at `need`, is c
+    least = np.full((need + 1, m + 1), np.inf)
+    least[0, 0] = 0.0
+    for j in range(m):
+        ending = least[:, :j + 1] + cost[None, :j + 1, j]  # the last group i..j after each count
+        best = ending.min(axis=1)
+        least[1:, j + 1] = best[:-1]
+        least[need, j + 1] = min(least[need, j + 1], best[need])
+    return float(least[need, m])
