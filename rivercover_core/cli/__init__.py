@@ -22,6 +22,7 @@ COMMAND_MODULES = [
     "rivercover_core.cli.mission",
     "rivercover_core.cli.survey",
     "rivercover_core.cli.simulate",
+    "rivercover_core.cli.resume",
 ]
 
 POINT_OPTIONS = ("--upstream", "--downstream", "--start", "--at", "--landing")

@@ -56,6 +56,7 @@ def _export_options(args, plan) -> dict:
 
 
 def _landings(channel, args):
+    """The launch point (from --start, default the downstream end) and the --landing points, metres."""
     from ..coverage.planners import snap_launch
     from ..coverage.sorties import landing_points
 

@@ -7,12 +7,17 @@ from ..errors import RiverCoverError
 from ..fileio import atomic_write
 
 
-def add_water_args(p, ends: bool = True) -> None:
+def add_water_args(p, ends: bool = True, flag: bool = False) -> None:
+    """The water file (positional, or --water when `flag`), its options and the reach's ends."""
     from . import parse_lonlat
 
     import argparse
 
-    p.add_argument("water", metavar="WATER", help="water mask GeoTIFF or river polygon file (any CRS)")
+    what = "water mask GeoTIFF or river polygon file (any CRS)"
+    if flag:
+        p.add_argument("--water", required=True, metavar="WATER", help=what)
+    else:
+        p.add_argument("water", metavar="WATER", help=what)
     p.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
     p.add_argument("--water-values", type=float, nargs="+", metavar="V",
                    help="raster values that mean water (default: any non-zero value)")

@@ -70,9 +70,13 @@ def _check_ext(path: str, allowed: tuple[str, ...], option: str) -> None:
         raise RiverCoverError(f"{option} {path!r}: unsupported extension; use {' or '.join(allowed)}")
 
 
-def add_log_args(p, csv: bool = False) -> None:
+def add_log_args(p, csv: bool = False, flag: bool = False) -> None:
+    """The log (positional, or --log when `flag`) and how to read it."""
     what = "ArduPilot telemetry log (.tlog), DataFlash log (.bin)" + (" or sounding CSV (lon, lat, depth[, time])" if csv else "")
-    p.add_argument("log", metavar="LOG_OR_CSV" if csv else "LOG", help=what)
+    if flag:
+        p.add_argument("--log", required=True, metavar="LOG", help=what)
+    else:
+        p.add_argument("log", metavar="LOG_OR_CSV" if csv else "LOG", help=what)
     p.add_argument("--position-source", choices=POSITION_SOURCES, default="AUTO", type=str.upper, metavar="MSG",
                    help="position messages (default auto: GLOBAL_POSITION_INT, else GPS_RAW_INT; GPS, else POS in .bin)")
     p.add_argument("--depth-source", choices=DEPTH_SOURCES, default="AUTO", type=str.upper, metavar="MSG",
@@ -101,7 +105,7 @@ def log_options(args) -> dict:
                 sensor_id=args.sensor_id, system_id=args.sysid, max_gap_s=args.max_gap)
 
 
-def _read_log(args, say):
+def read_log_of(args, say):
     from ..survey.logs import read_log
 
     log = read_log(args.log, **log_options(args))
@@ -122,7 +126,7 @@ def cmd_importlog(args) -> int:
     if args.csv:
         _check_ext(args.csv, (".csv",), "--csv")
     say = _say(args, "importlog")
-    log = _read_log(args, say)
+    log = read_log_of(args, say)
     if args.csv and len(log.soundings) == 0:
         raise RiverCoverError(f"log {args.log!r} has no soundings to write to {args.csv!r}")
     write_log_geojson(log, args.output, with_soundings=not args.no_soundings)
@@ -157,7 +161,7 @@ def cmd_report(args) -> int:
 
         water = load_river(args.water, epsg=plan.epsg).water
     say = _say(args, "report")
-    log = _read_log(args, say)
+    log = read_log_of(args, say)
     rep = report_track(plan, log.track, water, max_offset=args.max_offset,
                        heading_tolerance_deg=args.heading_tolerance)
     write_report_geojson(rep, args.output)

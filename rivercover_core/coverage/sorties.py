@@ -165,8 +165,8 @@ class SortieCosts:
         sim = simulate(replace(plan, legs=tuple(pieces)), current, vehicle)
         starts = np.array([np.asarray(pieces[k].coords, float)[0] for k in survey])
         ends = np.array([np.asarray(pieces[k].coords, float)[-1] for k in survey])
-        leave, leave_from, leave_path = _quickest_transits(starts, landings, router, current, vehicle, outbound=True)
-        back, back_to, back_path = _quickest_transits(ends, landings, router, current, vehicle, outbound=False)
+        leave, leave_from, leave_path = quickest_transits(starts, landings, router, current, vehicle, outbound=True)
+        back, back_to, back_path = quickest_transits(ends, landings, router, current, vehicle, outbound=False)
         return cls(survey=survey,
                    travel_prefix=np.r_[0.0, np.cumsum([r.travel_s for r in sim.legs])],
                    turn_prefix=np.r_[0.0, np.cumsum([r.turn_s for r in sim.legs])],
@@ -200,7 +200,7 @@ class SortieCosts:
                       start_landing=start, end_landing=end)
 
 
-def _quickest_transits(points, landings, router, current, vehicle, outbound: bool):
+def quickest_transits(points, landings, router, current, vehicle, outbound: bool):
     """For each point: the least simulated time between it and one of its nearest landings (from the
     landing when outbound, to it otherwise), which landing, and the route on the water."""
     landings_xy = np.asarray(landings, float)

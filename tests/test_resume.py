@@ -1,0 +1,141 @@
+"""Resume: what an interrupted run left unsurveyed, re-planned from where its log ends."""
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import shapely
+
+from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
+from simulated_survey import simulate_run, write_tlog
+from rivercover_core.coverage.passes import PassGeometry, length_outside
+from rivercover_core.coverage.plan import plan_to_geojson
+from rivercover_core.coverage.route import Router
+from rivercover_core.coverage.sorties import landing_points
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.model.currents import CurrentOptions, current_model
+from rivercover_core.model.vehicle import Vehicle
+from rivercover_core.survey.logs import read_log
+from rivercover_core.survey.report import report_track
+from rivercover_core.survey.resume import plan_rest
+
+CONGAREE = "congaree_long"
+STOP_AT = 0.4  # share of the plan's time the run lasts
+
+
+class FlatBed:
+    def depth_at(self, xy):
+        return np.full(len(np.atleast_2d(xy)), 3.0)
+
+
+def stopped_run(plan, share: float):
+    """A simulated run of the plan that stops after `share` of its duration."""
+    run = simulate_run(plan, FlatBed(), gps_hz=2.0, sonar_hz=1.0)
+    stop = share * plan.length / 1.5
+    g, s = run.gps_time < stop, run.sonar_time < stop
+    return replace(run, gps_time=run.gps_time[g], gps_true_xy=run.gps_true_xy[g], gps_lat_e7=run.gps_lat_e7[g],
+                   gps_lon_e7=run.gps_lon_e7[g], sonar_time=run.sonar_time[s], sonar_true_xy=run.sonar_true_xy[s],
+                   sonar_true_depth=run.sonar_true_depth[s], range_cm=run.range_cm[s], dropout=run.dropout[s])
+
+
+@pytest.fixture(scope="module")
+def congaree_stopped(tmp_path_factory):
+    plan = plan_of(CONGAREE, "mcover")
+    path = str(tmp_path_factory.mktemp("resume") / "run.tlog")
+    write_tlog(stopped_run(plan, STOP_AT), path)
+    return plan, path
+
+
+def rest_of(plan, log_path, **kw):
+    channel = channel_of(CONGAREE)
+    report = report_track(plan, read_log(log_path).track, channel.water)
+    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
+    return channel, plan_rest(plan, report, router, current_model(channel, CurrentOptions()), Vehicle(),
+                              landing_points(channel, plan.start), **kw)
+
+
+def test_rest_and_flown_part_cover_the_reach(congaree_stopped):
+    plan, log_path = congaree_stopped
+    channel, rest = rest_of(plan, log_path)
+    flown = rest.summary(channel.water)
+    assert 0.3 < flown["flown_coverage"] < 0.6  # the run stopped part way
+    assert rest.union_coverage(channel.water) >= 0.96
+    assert length_outside(rest.plan.path, channel.river.water) == 0.0
+    # it starts where the log ends and ends at the launch, the only landing point
+    assert np.allclose(rest.plan.path[0], rest.plan.start)
+    assert np.hypot(*(np.asarray(rest.plan.start) - rest.report.track_xy[-1])) < 1.0
+    assert np.allclose(rest.plan.path[-1], plan.start)
+    # the rest is about the 60 % of the survey lines the run did not reach
+    assert 0.5 * plan.survey_length < rest.plan.survey_length < 0.75 * plan.survey_length
+    print(json.dumps(flown))
+    from rivercover_core.views.render import plot_plan
+
+    os.makedirs(ARTIFACTS, exist_ok=True)
+    plot_plan(rest.plan, channel.river.water, os.path.join(ARTIFACTS, "resume_congaree.png"), reach=channel.water,
+              marks=[("flown track", rest.report.track_xy[::10], ".k")])
+
+
+def test_rest_begins_on_the_pass_the_run_was_on(congaree_stopped):
+    plan, log_path = congaree_stopped
+    _, rest = rest_of(plan, log_path)
+    stopped_on = int(rest.report.pass_of_point[rest.report.pass_of_point >= 0][-1])
+    assert rest.plan.passes[0].pass_id == stopped_on
+    first = rest.plan.passes[0].coords[0]
+    assert np.hypot(*(first - rest.report.track_xy[-1])) < 2 * plan.spacing
+
+
+def test_a_complete_run_leaves_nothing_to_resume(tmp_path):
+    plan = plan_of(CONGAREE, "mcover")
+    path = str(tmp_path / "all.tlog")
+    write_tlog(stopped_run(plan, 1.01), path)
+    with pytest.raises(RiverCoverError, match="surveyed every pass of the plan"):
+        rest_of(plan, path)
+
+
+def test_min_seen_out_of_range_is_refused(congaree_stopped):
+    with pytest.raises(RiverCoverError, match="--min-seen must be"):
+        rest_of(*congaree_stopped, min_seen=1.5)
+
+
+# ---------------------------------------------------------------- the command
+
+
+def resume_args(tmp_path, plan, log_path, *extra):
+    c = cases()[CONGAREE]
+    saved = tmp_path / "plan.geojson"
+    saved.write_text(json.dumps(plan_to_geojson(plan)))
+    return ["resume", str(saved), "--log", log_path, "--water", shared_file(c["file"]),
+            "--upstream={},{}".format(*c["upstream"]), "--downstream={},{}".format(*c["downstream"]), *extra]
+
+
+def test_cli_writes_the_rest_mission(tmp_path, congaree_stopped):
+    plan, log_path = congaree_stopped
+    out = tmp_path / "rest" / "rest.waypoints"
+    out.parent.mkdir()
+    code, stdout, stderr = run_cli(*resume_args(tmp_path, plan, log_path, "-o", str(out),
+                                                "--png", str(tmp_path / "rest" / "rest.png"), "--quiet"))
+    assert code == 0, stderr
+    summary = json.loads(stdout)
+    assert summary["union_coverage"] >= 0.96 and summary["on_land_m"] == 0.0
+    assert summary["end"] == pytest.approx(list(cases()[CONGAREE]["start"]), abs=1e-3)
+    assert sorted(os.listdir(out.parent)) == ["rest.png", "rest.waypoints"]
+    lines = out.read_text().splitlines()
+    assert lines[0] == "QGC WPL 110" and len(lines) > 20
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--start=-80.6600,33.7600"], "the resume start is on land"),
+    (["--landing=-80.6600,33.7600"], "the landing point -80.660000,33.760000 is on land"),
+    (["--min-seen", "2"], "--min-seen must be a share of a pass's swath in (0, 1], not 2"),
+])
+def test_cli_bad_resume_input_is_one_line_exit_2_nothing_written(tmp_path, congaree_stopped, extra, message):
+    plan, log_path = congaree_stopped
+    out = tmp_path / "out"
+    out.mkdir()
+    code, stdout, stderr = run_cli(*resume_args(tmp_path, plan, log_path, "-o", str(out / "rest.plan"), *extra))
+    assert code == 2 and stdout == ""
+    assert len(stderr.strip().splitlines()) == 1 and message in stderr, stderr
+    assert os.listdir(out) == []
