@@ -178,6 +178,23 @@ def simulate_run(plan: Plan, reach: SyntheticReach, *, speed: float = 1.5, gps_h
                         max_range_cm=max_cm, gps_sigma=gps_sigma, depth_sigma=depth_sigma)
 
 
+def stopped_after(run: SimulatedRun, seconds: float) -> SimulatedRun:
+    """The same run interrupted after `seconds`: every fix and reading from then on left out."""
+    from dataclasses import replace
+
+    g, s = run.gps_time < seconds, run.sonar_time < seconds
+    return replace(run, gps_time=run.gps_time[g], gps_true_xy=run.gps_true_xy[g], gps_lat_e7=run.gps_lat_e7[g],
+                   gps_lon_e7=run.gps_lon_e7[g], sonar_time=run.sonar_time[s], sonar_true_xy=run.sonar_true_xy[s],
+                   sonar_true_depth=run.sonar_true_depth[s], range_cm=run.range_cm[s], dropout=run.dropout[s])
+
+
+class FlatBed:
+    """A bed 3 m deep everywhere: for runs over real reaches, where only the track matters."""
+
+    def depth_at(self, xy) -> np.ndarray:
+        return np.full(len(np.atleast_2d(xy)), 3.0)
+
+
 # ---------------------------------------------------------------- writing what the vehicle logs
 
 

@@ -38,7 +38,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
 ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
 
 
 # ---------------------------------------------------------------- fixtures
@@ -633,6 +633,32 @@ def test_report_planned_versus_flown(plugin, survey):
     assert all(r["cross_track_rms_m"] == pytest.approx(sigma, rel=0.2) for r in passes)
     assert layer_of(result["SWATH"]).featureCount() == 1
     assert sum(r["area_m2"] for r in rows(layer_of(result["GAPS"]))) == pytest.approx(result["GAP_AREA_M2"], abs=1)
+
+
+def test_resume_a_run_stopped_at_40_percent(plugin, congaree, tmp_path):
+    """The Congaree M-cover run stopped after 40% of its time: the rest mission and the flown part
+    together cover the reach, the same as the core's rest."""
+    from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
+
+    from rivercover_core.coverage.plan import plan_to_geojson
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.model.channel import build_channel
+
+    channel = build_channel(load_river(congaree["path"]), congaree["upstream"], congaree["downstream"])
+    plan = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
+    write_tlog(stopped_after(simulate_run(plan, FlatBed(), gps_hz=2.0, sonar_hz=1.0), 0.4 * plan.length / 1.5),
+               str(tmp_path / "run.tlog"))
+    (tmp_path / "plan.geojson").write_text(json.dumps(plan_to_geojson(plan)))
+    result = run("resume", {"PLAN": str(tmp_path / "plan.geojson"), "LOG": str(tmp_path / "run.tlog"),
+                            "WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
+                            "DOWNSTREAM": point(congaree["downstream"]), "MISSION": str(tmp_path / "rest.plan"),
+                            "REST": "memory:"})
+    assert result["UNION_COVERAGE"] >= 0.96 and result["FLOWN_COVERAGE"] < 0.6
+    assert result["MISSION_FILES"] == str(tmp_path / "rest.plan")
+    assert json.loads((tmp_path / "rest.plan").read_text())["fileType"] == "Plan"
+    legs = rows(layer_of(result["REST"]))
+    assert len({r["pass_id"] for r in legs if r["kind"] == "survey"}) == result["PASSES_LEFT"] > 0
 
 
 def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):

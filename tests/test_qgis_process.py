@@ -27,7 +27,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PROCESS = "/usr/bin/qgis_process.bin"
 ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
 RUN_TIMEOUT = 120
 
 if not os.path.exists(QGIS_PROCESS):  # pragma: no cover - depends on the machine

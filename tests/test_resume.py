@@ -3,14 +3,12 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import replace
-
 import numpy as np
 import pytest
 import shapely
 
 from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
-from simulated_survey import simulate_run, write_tlog
+from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
 from rivercover_core.coverage.passes import PassGeometry, length_outside
 from rivercover_core.coverage.plan import plan_to_geojson
 from rivercover_core.coverage.route import Router
@@ -26,19 +24,10 @@ CONGAREE = "congaree_long"
 STOP_AT = 0.4  # share of the plan's time the run lasts
 
 
-class FlatBed:
-    def depth_at(self, xy):
-        return np.full(len(np.atleast_2d(xy)), 3.0)
-
-
-def stopped_run(plan, share: float):
+def stopped_run(plan, share: float, speed: float = 1.5):
     """A simulated run of the plan that stops after `share` of its duration."""
-    run = simulate_run(plan, FlatBed(), gps_hz=2.0, sonar_hz=1.0)
-    stop = share * plan.length / 1.5
-    g, s = run.gps_time < stop, run.sonar_time < stop
-    return replace(run, gps_time=run.gps_time[g], gps_true_xy=run.gps_true_xy[g], gps_lat_e7=run.gps_lat_e7[g],
-                   gps_lon_e7=run.gps_lon_e7[g], sonar_time=run.sonar_time[s], sonar_true_xy=run.sonar_true_xy[s],
-                   sonar_true_depth=run.sonar_true_depth[s], range_cm=run.range_cm[s], dropout=run.dropout[s])
+    run = simulate_run(plan, FlatBed(), speed=speed, gps_hz=2.0, sonar_hz=1.0)
+    return stopped_after(run, share * plan.length / speed)
 
 
 @pytest.fixture(scope="module")

@@ -7,12 +7,13 @@ from .exportmission import ExportMissionAlgorithm
 from .importlog import ImportLogAlgorithm
 from .plan import PlanAlgorithm
 from .report import ReportAlgorithm
+from .resume import ResumeAlgorithm
 from .simulate import SimulateAlgorithm
 from .uploadmission import UploadMissionAlgorithm
 from .watermask import WaterMaskAlgorithm
 
 ALGORITHMS = [WaterMaskAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm, UploadMissionAlgorithm,
-              SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, DepthMapAlgorithm]
+              SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, ResumeAlgorithm, DepthMapAlgorithm]
 
 
 def algorithm_classes() -> list:
