@@ -269,6 +269,20 @@ def test_every_method(plugin, congaree, tmp_path, method):
     assert json.load(open(result["MISSION"]))["fileType"] == "Plan"
 
 
+def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
+    """ENDURANCE and LANDINGS as the CLI's --endurance and --landing: one mission per sortie."""
+    landing = "-80.65585,33.76045"  # on the river half way up the reach
+    result = run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDINGS=landing))
+    sorties = json.loads(result["SORTIES"])
+    assert result["SORTIE_COUNT"] == sorties["count"] == len(sorties["sorties"]) >= 3
+    assert all(s["time_s"] <= 120 * 60 for s in sorties["sorties"])
+    expected = [str(tmp_path / f"mission_s{k:02d}.waypoints") for k in range(1, result["SORTIE_COUNT"] + 1)]
+    assert result["MISSION_FILES"].split(";") == expected and all(os.path.exists(p) for p in expected)
+    assert [s["files"] for s in sorties["sorties"]] == [[p] for p in expected]
+    assert result["SORTIES_TIME_S"] == pytest.approx(sorties["total_time_s"], abs=0.1)
+    assert sorties["lower_bound_s"] <= sorties["total_time_s"]
+
+
 def test_plan_without_start_or_mission(plugin, congaree, tmp_path):
     params = plan_params(congaree, tmp_path, METHOD=2)
     del params["START"]

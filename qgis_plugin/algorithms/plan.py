@@ -1,6 +1,7 @@
 """rivercover:plan: water + ends + spacing -> survey passes, mission waypoints and a mission file."""
 from __future__ import annotations
 
+import json
 import os
 
 import numpy as np
@@ -13,6 +14,7 @@ from qgis.core import (
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
+    QgsProcessingParameterString,
     QgsWkbTypes,
 )
 
@@ -132,6 +134,12 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             700, minValue=6)))
         self.addParameter(self.advanced(QgsProcessingParameterBoolean(
             "RTL", "End the mission with RETURN_TO_LAUNCH", False)))
+        self.addParameter(QgsProcessingParameterNumber(
+            "ENDURANCE", "Endurance: cut the tour into sorties of at most this many minutes (battery or fuel)",
+            QgsProcessingParameterNumber.Double, optional=True, minValue=0.01))
+        self.addParameter(QgsProcessingParameterString(
+            "LANDINGS", "Landing points where sorties may start and end ('lon,lat; lon,lat', WGS84; the launch "
+            "always is one)", optional=True))
         self.addParameter(QgsProcessingParameterFileDestination(
             "MISSION", "Mission file", ";;".join(MISSION_FILTERS), optional=True, createByDefault=True))
         self.add_layer_output("PASSES", "Survey passes", QgsProcessing.TypeVectorLine)
@@ -145,6 +153,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                                 ("WAYPOINT_COUNT", "Mission waypoints"))
         self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Files written (';'-separated)"))
         self.addOutput(QgsProcessingOutputString("METHOD_NAME", "Method"))
+        self.addOutput(QgsProcessingOutputString("SORTIES", "Sorties (JSON: time_s, length_m, passes, files)"))
+        self.add_number_outputs(("SORTIE_COUNT", "Sorties"), ("SORTIES_TIME_S", "Time of all sorties (s)"))
 
     # ------------------------------------------------------------ checks
 
@@ -164,6 +174,27 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             if mission:
                 return mission_extension_problem(mission)
         return None
+
+    # ------------------------------------------------------------ sorties
+
+    def sorties(self, parameters, context, plan, channel, current, vehicle):
+        """The plan cut into sorties within ENDURANCE minutes from the launch and the LANDINGS points."""
+        from rivercover_core.coverage.sorties import landing_points, split_plan
+        from .resume import lonlat_list
+
+        landings = landing_points(channel, plan.start,
+                                  lonlat_list(self.parameterAsString(parameters, "LANDINGS", context)))
+        minutes = self.parameterAsDouble(parameters, "ENDURANCE", context)
+        return split_plan(plan, channel, current, vehicle, minutes * 60.0, landings)
+
+    @staticmethod
+    def sortie_results(split, files) -> dict:
+        """SORTIES (JSON as the CLI's summary), SORTIE_COUNT, SORTIES_TIME_S; files: the paths written per sortie."""
+        if split is None:
+            return {"SORTIES": "", "SORTIE_COUNT": 0, "SORTIES_TIME_S": None}
+        files = files if files is not None else [[] for _ in split.sorties]
+        return {"SORTIES": json.dumps({"sorties": split.entries(files), **split.summary()}),
+                "SORTIE_COUNT": len(split.sorties), "SORTIES_TIME_S": split.total_time_s}
 
     # ------------------------------------------------------------ running
 
@@ -207,17 +238,26 @@ class PlanAlgorithm(RiverCoverAlgorithm):
 
         # Nothing is written before here: a cancel above leaves no file and no layer behind.
         progress(0.9, "writing the mission")
-        written = []
-        if mission:
-            written = write_output(plan, mission, speed=speed, max_items=max_items, max_deviation=max_dev, rtl=rtl,
-                                   transit_speed=transit, log=feedback.pushInfo)
-            for path in written:
-                feedback.pushInfo(f"wrote {path}")
+        written, sorties, sortie_files = [], None, None
+        export = dict(speed=speed, max_items=max_items, max_deviation=max_dev, rtl=rtl, transit_speed=transit,
+                      log=feedback.pushInfo)
+        if parameters.get("ENDURANCE") not in (None, ""):
+            with self.cancellable(feedback):
+                sorties = self.sorties(parameters, context, plan, channel, current, vehicle)
+        if mission and sorties is not None:
+            from rivercover_core.mission import write_sorties
+
+            sortie_files = write_sorties(sorties, mission, **export)
+            written = [p for files in sortie_files for p in files]
+        elif mission:
+            written = write_output(plan, mission, **export)
+        for path in written:
+            feedback.pushInfo(f"wrote {path}")
 
         crs = utm_crs(plan.epsg)
         # a mission split to fit the vehicle is MISSION_01, MISSION_02, ...: MISSION names the first
         results = {"MISSION": (written[0] if written else mission) or None, "MISSION_FILES": ";".join(written),
-                   "METHOD_NAME": method}
+                   "METHOD_NAME": method, **self.sortie_results(sorties, sortie_files)}
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("cluster", INT), ("direction", STRING),
                       ("bend", STRING), ("length_m", DOUBLE))
         sink, results["PASSES"] = self.sink(parameters, "PASSES", context, spec, QgsWkbTypes.LineString, crs,

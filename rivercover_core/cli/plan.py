@@ -4,8 +4,6 @@ from __future__ import annotations
 import os
 import sys
 
-import numpy as np
-
 from ..errors import RiverCoverError
 
 
@@ -67,25 +65,17 @@ def _landings(channel, args):
 def _write_sorties(plan, channel, args, options):
     """The tour cut into sorties within --endurance, each written as OUT_sNN.EXT (split further by
     --max-items); the files, a summary per sortie and the totals."""
-    from ..coverage.passes import PassGeometry
-    from ..coverage.route import Router
-    from ..coverage.sorties import SortieSettings, split_into_sorties
-    from ..mission import sortie_paths, write_outputs
+    from ..coverage.sorties import split_plan
+    from ..mission import write_sorties
 
-    settings = SortieSettings(endurance_s=args.endurance * 60.0, landings=_landings(channel, args))
-    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
-    split = split_into_sorties(plan, router, options["current"], options["vehicle"], settings)
-    paths = sortie_paths(args.output, len(split.sorties))
-    files = write_outputs([(s.plan, p) for s, p in zip(split.sorties, paths)], **_export_options(args, plan))
+    landings = _landings(channel, args)
+    split = split_plan(plan, channel, options["current"], options["vehicle"], args.endurance * 60.0, landings)
+    files = write_sorties(split, args.output, **_export_options(args, plan))
     if args.png:
         from ..views.render import plot_sorties
 
-        plot_sorties(split.sorties, settings.landings, channel.river.water, args.png, reach=channel.water)
-    lonlat = plan.to_lonlat(np.asarray(settings.landings, float))
-    entries = [{"time_s": round(s.time_s, 1), "length_m": round(s.plan.length, 1), "passes": s.pass_ids,
-                "start": np.round(lonlat[s.start_landing], 7).tolist(), "end": np.round(lonlat[s.end_landing], 7).tolist(),
-                "files": f} for s, f in zip(split.sorties, files)]
-    return [p for f in files for p in f], entries, split.summary()
+        plot_sorties(split.sorties, landings, channel.river.water, args.png, reach=channel.water)
+    return [p for f in files for p in f], split.entries(files), split.summary()
 
 
 def _summary(plan, channel, args, options) -> dict:

@@ -63,6 +63,14 @@ class SortieSplit:
     def total_time_s(self) -> float:
         return float(sum(s.time_s for s in self.sorties))
 
+    def entries(self, files) -> list[dict]:
+        """Per sortie: time, length, passes, its landing points (WGS84) and the files it was written to."""
+        lonlat = self.sorties[0].plan.to_lonlat(np.asarray(self.settings.landings, float)) if self.sorties else []
+        return [{"time_s": round(s.time_s, 1), "length_m": round(s.plan.length, 1), "passes": s.pass_ids,
+                 "start": np.round(lonlat[s.start_landing], 7).tolist(),
+                 "end": np.round(lonlat[s.end_landing], 7).tolist(), "files": list(f)}
+                for s, f in zip(self.sorties, files)]
+
     def summary(self) -> dict:
         return {"endurance_s": round(self.settings.endurance_s, 1), "landings": len(self.settings.landings),
                 "count": len(self.sorties), "unsplit_time_s": round(self.unsplit_time_s, 1),
@@ -83,6 +91,15 @@ def landing_points(channel, launch, landings_lonlat=()) -> tuple[tuple[float, fl
                                 fix="give --landing on the river (a ramp or a bank within 50 m)", step=1.0)
         points.append(tuple(map(float, snapped)))
     return tuple(points)
+
+
+def split_plan(plan: Plan, channel, current, vehicle, endurance_s: float, landings) -> SortieSplit:
+    """split_into_sorties with the planner's own Router (the plan's clearance and thinning)."""
+    from .passes import PassGeometry
+    from .route import Router
+
+    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
+    return split_into_sorties(plan, router, current, vehicle, SortieSettings(float(endurance_s), tuple(landings)))
 
 
 def split_into_sorties(plan: Plan, router, current, vehicle, settings: SortieSettings) -> SortieSplit:

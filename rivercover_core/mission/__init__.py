@@ -8,8 +8,9 @@ deviation per leg; missions longer than the vehicle's item limit are split into 
 """
 from .items import MissionItem  # noqa: F401
 from .output import FORMATS, MISSION_EXTENSIONS, numbered_paths, output_extension, plan_missions, sortie_paths, write_output, \
-    write_outputs  # noqa: F401
+    write_outputs, write_sorties  # noqa: F401
 from .thin import Route, route_from_plan, thin_polyline  # noqa: F401
 
 __all__ = ["FORMATS", "MISSION_EXTENSIONS", "MissionItem", "Route", "numbered_paths", "output_extension", "plan_missions",
-           "route_from_plan", "sortie_paths", "thin_polyline", "write_output", "write_outputs"]
+           "route_from_plan", "sortie_paths", "thin_polyline", "write_output", "write_outputs",
+           "write_sorties"]

@@ -73,6 +73,13 @@ def write_outputs(plans_and_paths, speed: float = 1.5, max_items: int = 700, max
     return [[p for p, _ in docs] for docs in documents]
 
 
+def write_sorties(split, path: str, **options) -> list[list[str]]:
+    """Each sortie of a SortieSplit to OUT_s01.EXT, OUT_s02.EXT, ... (split further by max_items as
+    OUT_s01_01.EXT, ...), all or none; options as write_output's. The paths written per sortie."""
+    paths = sortie_paths(path, len(split.sorties))
+    return write_outputs([(s.plan, p) for s, p in zip(split.sorties, paths)], **options)
+
+
 def output_documents(plan: Plan, path: str, settings: ExportSettings) -> tuple[list[tuple[str, str]], str]:
     """The (path, text) documents of `plan` written to `path`, and a line saying what they are."""
     extension = output_extension(path)
