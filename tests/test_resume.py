@@ -5,7 +5,6 @@ import json
 import os
 import numpy as np
 import pytest
-import shapely
 
 from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
 from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog

@@ -12,6 +12,7 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
     QgsProcessingParameterMapLayer,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
@@ -134,6 +135,11 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         """An output layer the user may switch off (made by default)."""
         self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
                                                             createByDefault=True))
+
+    def add_plan_parameter(self) -> None:
+        """PLAN: a saved plan (.geojson written by rivercover plan)."""
+        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
+                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
 
     def add_speed_parameters(self) -> None:
         """SPEED (survey) and, advanced, TRANSIT_SPEED (default: the survey speed), in m/s."""

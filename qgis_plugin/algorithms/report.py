@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from qgis.core import (
     QgsProcessing,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -29,8 +28,7 @@ class ReportAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_plan_parameter()
         add_log_parameters(self, with_depth=False)
         self.add_water_parameters(with_ends=False, optional=True)
         self.addParameter(QgsProcessingParameterNumber(

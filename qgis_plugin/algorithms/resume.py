@@ -7,7 +7,6 @@ import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputString,
-    QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
@@ -52,8 +51,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_plan_parameter()
         add_log_parameters(self, with_depth=False)
         self.add_water_parameters(with_ends=True)
         self.addParameter(QgsProcessingParameterNumber(

@@ -5,7 +5,6 @@ import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputBoolean,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -31,8 +30,7 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_plan_parameter()
         self.add_water_parameters(with_ends=True)
         self.addParameter(QgsProcessingParameterNumber(
             "SPEED", "Vehicle speed through the water (m/s)", QgsProcessingParameterNumber.Double, 1.5,

@@ -2,8 +2,6 @@
 where its log ends to the launch or a landing point."""
 from __future__ import annotations
 
-import sys
-
 import numpy as np
 
 
