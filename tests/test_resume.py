@@ -117,7 +117,7 @@ def test_cli_writes_the_rest_mission(tmp_path, congaree_stopped):
 @pytest.mark.parametrize("extra, message", [
     (["--start=-80.6600,33.7600"], "the resume start is on land"),
     (["--landing=-80.6600,33.7600"], "the landing point -80.660000,33.760000 is on land"),
-    (["--min-seen", "2"], "--min-seen must be a share of a pass's swath in (0, 1], not 2"),
+    (["--min-seen", "2"], "argument --min-seen: '2' must be a share of a pass's swath in (0, 1]"),
 ])
 def test_cli_bad_resume_input_is_one_line_exit_2_nothing_written(tmp_path, congaree_stopped, extra, message):
     plan, log_path = congaree_stopped

@@ -1,8 +1,6 @@
 """rivercover:resume: after an interrupted run, what it did not survey as a mission from where its log ends."""
 from __future__ import annotations
 
-import re
-
 import numpy as np
 from qgis.core import (
     QgsProcessing,
@@ -19,21 +17,16 @@ from .base import RiverCoverAlgorithm
 from .logoptions import add_log_parameters, log_options
 from .plan import MISSION_FILTERS, mission_extension_problem, models
 
-_POINT = re.compile(r"^\s*(-?\d+(?:\.\d*)?)\s*,\s*(-?\d+(?:\.\d*)?)\s*$")
-
-
 def lonlat_list(text: str, name: str = "LANDINGS") -> list[tuple[float, float]]:
-    """'lon,lat; lon,lat; ...' (WGS84) as points; a malformed one is a RiverCoverError naming it."""
+    """'lon,lat; lon,lat; ...' (WGS84) as points, parsed as the CLI's --landing; a malformed one is a
+    RiverCoverError naming it."""
     from rivercover_core.errors import RiverCoverError
+    from rivercover_core.options import LANDINGS
 
-    points = []
-    for part in (p for p in (text or "").split(";") if p.strip()):
-        m = _POINT.match(part)
-        if not m or not (-180 <= float(m.group(1)) <= 180 and -90 <= float(m.group(2)) <= 90):
-            raise RiverCoverError(f"{name}: {part.strip()!r} is not LON,LAT in WGS84; give points as "
-                                  f"'lon,lat; lon,lat', e.g. '-80.66,33.77'")
-        points.append((float(m.group(1)), float(m.group(2))))
-    return points
+    try:
+        return LANDINGS.parse(text or "")
+    except ValueError as exc:
+        raise RiverCoverError(f"{name}: {exc}; give points as 'lon,lat; lon,lat'") from None
 
 
 class ResumeAlgorithm(RiverCoverAlgorithm):
