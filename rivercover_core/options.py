@@ -14,6 +14,7 @@ from typing import Any
 
 from .coverage.planners import DEFAULT_METHOD, LAUNCH_TOLERANCE, METHODS
 from .errors import RiverCoverError
+from .mission.fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, MIN_POLYGON_VERTICES
 from .mission.output import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
 from .model import currents, vehicle
 from .model.channel import SNAP_TOLERANCE
@@ -182,11 +183,23 @@ MISSION = (
            unit="m/s", minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="mission"),
     Option("transit_speed", FLOAT, "Speed on transit legs (default: the survey speed)", unit="m/s", minimum=0.0,
            above=True, maximum=50.0, metavar="M/S", advanced=True, group="mission"),
-    Option("max_items", INT, "Vehicle mission item limit, home included; longer missions are split",
-           DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True, group="mission"),
+    Option("max_items", INT, "Vehicle mission item limit, home included; longer missions are split into OUT_01, "
+           "OUT_02, ... (a 16 KB board such as a Pixhawk 1 takes 655 and refuses 656; more storage or "
+           "BRD_SD_MISSION holds more)", DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True,
+           group="mission"),
     Option("max_deviation", FLOAT, "Waypoints are thinned to this cross-track deviation (at most a tenth of the "
            "spacing)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
     Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
+)
+
+FENCE = (
+    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon round its stretch of water and "
+           f"the island exclusions together ({FENCE_STORE_ITEMS}: the fence store of a 16 KB board)",
+           FENCE_STORE_ITEMS, minimum=MIN_POLYGON_VERTICES, metavar="N", advanced=True, group="fence"),
+    Option("fence_margin", FLOAT, "Every leg of the mission stays this far inside its fence (ArduPilot's "
+           "FENCE_MARGIN)", DEFAULT_FENCE_MARGIN_M, unit="m", minimum=0.0, metavar="M", advanced=True, group="fence"),
+    Option("no_fence", BOOL, "Write no geofence and no rally points with the mission", False, advanced=True,
+           group="fence"),
 )
 
 # ---------------------------------------------------------------- commands
@@ -210,7 +223,7 @@ PLAN = (
                unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
         Option("min_cluster_length", FLOAT, "L-cover: shortest width cluster (default 5 widths)", unit="m",
                minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
-    ) + MISSION + CURRENT + TURNS + (
+    ) + MISSION + FENCE + CURRENT + TURNS + (
         Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
                qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
     )
@@ -243,7 +256,7 @@ RESUME = (
            minimum=0.0, above=True, maximum=1.0, metavar="F", must="a share of a pass's swath in (0, 1]"),
     Option("start", POINT, "Where the rest begins (default: where the log ends)", metavar="LON,LAT"),
     replace(LANDINGS, help="Landing point where the rest may end (repeatable; the plan's launch point always is one)"),
-) + tuple(o for o in MISSION if o.name != "max_deviation") + CURRENT + TURNS + (
+) + tuple(o for o in MISSION if o.name != "max_deviation") + FENCE + CURRENT + TURNS + (
     Option("output", OUTPUT, "The rest mission; its extension picks the format", required=True, short="-o",
            qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
     replace(PNG_OUT, help="Also draw the rest and the flown track to this PNG"),

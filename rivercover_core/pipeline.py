@@ -53,13 +53,34 @@ def plan_survey(channel, values, progress=None):
     return plan, current, vehicle
 
 
-def write_plan(plan, values, log=None) -> list[str]:
+def write_plan(plan, values, log=None, water=None) -> list[str]:
     """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
-    from .mission import write_output
+    return write_plan_files(plan, values, log, water).paths
 
-    return write_output(plan, values.output, speed=values.speed, max_items=values.max_items,
-                        max_deviation=plan.info["max_deviation_m"], rtl=values.rtl,
-                        transit_speed=values.transit_speed, log=log)
+
+def write_plan_files(plan, values, log=None, water=None, rally_xy=None):
+    """write_plan, and the fence of every mission part (Written.fences) when `water` is given and
+    values.no_fence is not set; rally points at `rally_xy` (default: the launch point)."""
+    from .mission.output import export_plan
+
+    return export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
+                       fence=fence_settings(values), rally_xy=rally_xy)
+
+
+def export_settings(plan, values):
+    """The mission options of `values`, with the plan's own waypoint thinning."""
+    from .mission.output import ExportSettings
+
+    return ExportSettings(values.speed, values.max_items, plan.info["max_deviation_m"], values.rtl, values.transit_speed)
+
+
+def fence_settings(values):
+    """The geofence options (options.FENCE) of `values`."""
+    from .mission.output import FenceSettings
+
+    return FenceSettings(enabled=not getattr(values, "no_fence", False),
+                         vertices=getattr(values, "fence_vertices", FenceSettings.vertices),
+                         margin=getattr(values, "fence_margin", FenceSettings.margin))
 
 
 def landings_of(channel, values, launch=None):
@@ -76,15 +97,15 @@ def landings_of(channel, values, launch=None):
 
 def write_sorties_of(plan, channel, current, vehicle, values, landings, log=None):
     """The plan cut into sorties within values.endurance minutes, each written as OUT_sNN.EXT (split
-    further at values.max_items): (the SortieSplit, the paths written per sortie)."""
+    further at values.max_items) with its fences and rally points at the landing points:
+    (the SortieSplit, the mission.output.Written of each sortie)."""
     from .coverage.sorties import split_plan
     from .mission import write_sorties
 
     split = split_plan(plan, channel, current, vehicle, values.endurance * 60.0, landings)
-    files = write_sorties(split, values.output, speed=values.speed, max_items=values.max_items,
-                          max_deviation=plan.info["max_deviation_m"], rtl=values.rtl,
-                          transit_speed=values.transit_speed, log=log)
-    return split, files
+    written = write_sorties(split, values.output, export_settings(plan, values), log=log, water=channel.river.water,
+                            fence=fence_settings(values))
+    return split, written
 
 
 def plan_summary(plan, channel, current, vehicle) -> dict:

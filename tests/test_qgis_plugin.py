@@ -277,8 +277,9 @@ def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
     assert result["SORTIE_COUNT"] == sorties["count"] == len(sorties["sorties"]) >= 3
     assert all(s["time_s"] <= 120 * 60 for s in sorties["sorties"])
     expected = [str(tmp_path / f"mission_s{k:02d}.waypoints") for k in range(1, result["SORTIE_COUNT"] + 1)]
-    assert result["MISSION_FILES"].split(";") == expected and all(os.path.exists(p) for p in expected)
-    assert [s["files"] for s in sorties["sorties"]] == [[p] for p in expected]
+    files = [[p, p.replace(".waypoints", ".fence"), p.replace(".waypoints", ".rally")] for p in expected]
+    assert result["MISSION_FILES"].split(";") == [p for f in files for p in f]
+    assert [s["files"] for s in sorties["sorties"]] == files and all(os.path.exists(p) for p in expected)
     assert result["SORTIES_TIME_S"] == pytest.approx(sorties["total_time_s"], abs=0.1)
     assert sorties["lower_bound_s"] <= sorties["total_time_s"]
 
@@ -669,8 +670,9 @@ def test_resume_a_run_stopped_at_40_percent(plugin, congaree, tmp_path):
                             "DOWNSTREAM": point(congaree["downstream"]), "MISSION": str(tmp_path / "rest.plan"),
                             "REST": "memory:"})
     assert result["UNION_COVERAGE"] >= 0.96 and result["FLOWN_COVERAGE"] < 0.6
-    assert result["MISSION_FILES"] == str(tmp_path / "rest.plan")
-    assert json.loads((tmp_path / "rest.plan").read_text())["fileType"] == "Plan"
+    assert result["MISSION_FILES"].split(";") == [str(tmp_path / f"rest.{ext}") for ext in ("plan", "fence", "rally")]
+    doc = json.loads((tmp_path / "rest.plan").read_text())
+    assert doc["fileType"] == "Plan" and any(p["inclusion"] for p in doc["geoFence"]["polygons"])
     legs = rows(layer_of(result["REST"]))
     assert len({r["pass_id"] for r in legs if r["kind"] == "survey"}) == result["PASSES_LEFT"] > 0
 

@@ -5,6 +5,7 @@ import json
 import os
 import numpy as np
 import pytest
+import shapely
 
 from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
 from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
@@ -109,9 +110,16 @@ def test_cli_writes_the_rest_mission(tmp_path, congaree_stopped):
     summary = json.loads(stdout)
     assert summary["union_coverage"] >= 0.96 and summary["on_land_m"] == 0.0
     assert summary["end"] == pytest.approx(list(cases()[CONGAREE]["start"]), abs=1e-3)
-    assert sorted(os.listdir(out.parent)) == ["rest.png", "rest.waypoints"]
+    assert sorted(os.listdir(out.parent)) == ["rest.fence", "rest.png", "rest.rally", "rest.waypoints"]
     lines = out.read_text().splitlines()
     assert lines[0] == "QGC WPL 110" and len(lines) > 20
+    # its own fence round every waypoint of the rest, within the 84-item store
+    (fence,) = summary["fences"]
+    assert fence["fence"] == str(out.parent / "rest.fence") and fence["vertices"] <= 84
+    rows = [line.split("\t") for line in lines[2:]]
+    fence_rows = [line.split("\t") for line in (out.parent / "rest.fence").read_text().splitlines()[1:]]
+    inclusion = shapely.Polygon([(float(r[9]), float(r[8])) for r in fence_rows if r[3] == "5001"])
+    assert inclusion.contains(shapely.MultiPoint([(float(r[9]), float(r[8])) for r in rows if r[3] == "16"]))
 
 
 @pytest.mark.parametrize("extra, message", [

@@ -151,19 +151,34 @@ def congaree_args(out, *extra):
             f"--start={ll(c['start'])}", "--spacing", str(c["spacing_m"]), "--method", "mcover", "-o", out, *extra]
 
 
-def test_cli_writes_one_mission_per_sortie_and_summarises_them(tmp_path):
-    out = str(tmp_path / "m.waypoints")
-    code, stdout, stderr = run_cli(*congaree_args(out, "--endurance", "120", "--quiet"))
+LANDING = (-80.65585, 33.76045)  # on the Congaree half way up the reach (15 m off the mask's water)
+
+
+def test_cli_writes_one_mission_per_sortie_with_its_fence_and_summarises_them(tmp_path):
+    out = str(tmp_path / "m.plan")
+    code, stdout, stderr = run_cli(*congaree_args(out, "--endurance", "120", "--landing={},{}".format(*LANDING),
+                                                  "--quiet"))
     assert code == 0, stderr
     summary = json.loads(stdout)
     sorties = summary["sorties"]
     assert len(sorties) == summary["sortie_totals"]["count"] >= 3  # 5 h 05 m of M-cover
     assert all(s["time_s"] <= 120 * 60 for s in sorties)
-    assert [s["files"] for s in sorties] == [[str(tmp_path / f"m_s{k:02d}.waypoints")] for k in range(1, len(sorties) + 1)]
+    stems = [str(tmp_path / f"m_s{k:02d}") for k in range(1, len(sorties) + 1)]
+    assert [s["files"] for s in sorties] == [[f"{t}.plan", f"{t}.fence", f"{t}.rally"] for t in stems]
     assert len({p for s in sorties for p in s["passes"]}) == summary["passes"]
-    assert sorted(os.listdir(tmp_path)) == [f"m_s{k:02d}.waypoints" for k in range(1, len(sorties) + 1)]
-    home = open(tmp_path / "m_s01.waypoints").read().splitlines()[1].split("\t")
-    assert [float(home[9]), float(home[8])] == pytest.approx(sorties[0]["start"], abs=1e-6)
+    assert sorted(os.listdir(tmp_path)) == sorted(os.path.basename(p) for s in sorties for p in s["files"])
+    landings = [cases()["congaree_long"]["start"], list(LANDING)]
+    for sortie, stem in zip(sorties, stems):
+        doc = json.load(open(f"{stem}.plan"))
+        home = doc["mission"]["plannedHomePosition"]
+        assert [home[1], home[0]] == pytest.approx(sortie["start"], abs=1e-6)
+        assert min(np.hypot(*(np.subtract(sortie["end"], p))) for p in landings) < 50 / 111e3  # within the snap
+        (inclusion,) = [p["polygon"] for p in doc["geoFence"]["polygons"] if p["inclusion"]]
+        fence = shapely.Polygon([(lon, lat) for lat, lon in inclusion])
+        waypoints = [(i["params"][5], i["params"][4]) for i in doc["mission"]["items"] if i["command"] == 16]
+        assert fence.contains(shapely.MultiPoint(waypoints)) and len(inclusion) <= 84
+        assert sortie["fences"][0]["vertices"] <= 84 and sortie["fences"][0]["land_area_m2"] >= 0
+        assert len(doc["rallyPoints"]["points"]) == 2  # the launch and the landing point
 
 
 @pytest.mark.parametrize("extra, message", [

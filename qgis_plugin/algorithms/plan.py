@@ -246,8 +246,11 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                 sorties = self.sorties(parameters, context, plan, channel, current, vehicle)
         if mission and sorties is not None:
             from rivercover_core.mission import write_sorties
+            from rivercover_core.mission.output import ExportSettings
 
-            sortie_files = write_sorties(sorties, mission, **export)
+            outputs = write_sorties(sorties, mission, ExportSettings(speed, max_items, max_dev, rtl, transit),
+                                    log=feedback.pushInfo, water=river.water)
+            sortie_files = [out.paths for out in outputs]
             written = [p for files in sortie_files for p in files]
         elif mission:
             written = write_output(plan, mission, **export)

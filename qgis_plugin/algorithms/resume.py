@@ -78,7 +78,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
         from rivercover_core.coverage.plan import read_plan
         from rivercover_core.coverage.route import Router
         from rivercover_core.coverage.sorties import landing_points
-        from rivercover_core.mission import write_output
+        from rivercover_core.mission.output import ExportSettings, export_plan
         from rivercover_core.objectives.simulate import simulate
         from rivercover_core.survey.logs import read_log
         from rivercover_core.survey.report import report_track
@@ -105,9 +105,10 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
             current, vehicle = models(channel, speed)
             rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=min_seen)
             seconds = simulate(rest.plan, current, vehicle).total_time
-        written = write_output(rest.plan, mission, speed=speed, max_items=self.parameterAsInt(parameters, "MAX_ITEMS", context),
-                               max_deviation=rest.plan.info.get("max_deviation_m", 1.0),
-                               transit_speed=self.transit_speed(parameters, context), log=feedback.pushInfo)
+        settings = ExportSettings(speed, self.parameterAsInt(parameters, "MAX_ITEMS", context),
+                                  rest.plan.info.get("max_deviation_m", 1.0), False, self.transit_speed(parameters, context))
+        written = export_plan(rest.plan, mission, settings, log=feedback.pushInfo, water=river.water,
+                              rally_xy=list(landings)).paths
         summary = rest.summary(channel.water)
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE))
         sink, rest_id = self.sink(parameters, "REST", context, spec, QgsWkbTypes.LineString, utm_crs(plan.epsg),

@@ -6,7 +6,9 @@ import argparse
 import sys
 
 from . import number_arg
-from ..mission import FORMATS, write_output
+from ..mission import FORMATS
+from ..mission.output import ExportSettings, export_plan
+from ..pipeline import fence_settings
 from ..coverage.plan import read_plan
 
 
@@ -18,6 +20,14 @@ def register(subparsers) -> None:
 def _add_quiet(parser) -> None:
     # SUPPRESS keeps `rivercover --quiet export ...` working: the subparser does not overwrite it.
     parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
+
+
+def add_mission_limits(parser) -> None:
+    """--max-items and the fence options, as options.py declares them for `plan`."""
+    from . import add_options
+    from ..options import FENCE, MISSION, by_name
+
+    add_options(parser, (by_name(MISSION)["max_items"],) + FENCE)
 
 
 def _stderr_printer(args, prefix: str):
@@ -38,8 +48,9 @@ def _register_export(subparsers) -> None:
     p.add_argument("--speed", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="M/S", help="survey speed (default 1.5)")
     p.add_argument("--transit-speed", type=number_arg("number", 0.0, strict=True), default=None, metavar="M/S",
                    help="speed on transit legs (default: the survey speed)")
-    p.add_argument("--max-items", type=int, default=700, metavar="N",
-                   help="vehicle mission item limit; longer missions are split into OUT_01, OUT_02, ... (default 700)")
+    add_mission_limits(p)
+    p.add_argument("--water", metavar="WATER", help="the river (mask GeoTIFF or polygon file) for the geofence of "
+                                                     ".waypoints and .plan missions; without it no fence is written")
     p.add_argument("--max-deviation", type=number_arg("number", 0.0), default=1.0, metavar="M",
                    help="waypoint thinning: largest cross-track deviation from the plan in metres "
                         "(default 1; 0 keeps every vertex)")
@@ -50,10 +61,15 @@ def _register_export(subparsers) -> None:
 
 def _export(args) -> int:
     plan = read_plan(args.plan)
-    paths = write_output(plan, args.output, speed=args.speed, max_items=args.max_items,
-                         max_deviation=args.max_deviation, rtl=args.rtl, transit_speed=args.transit_speed,
-                         log=_stderr_printer(args, "export"))
-    for path in paths:
+    water = None
+    if args.water:
+        from ..geo.river import load_river
+
+        water = load_river(args.water, epsg=plan.epsg).water
+    written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, args.max_deviation, args.rtl,
+                                                            args.transit_speed),
+                          log=_stderr_printer(args, "export"), water=water, fence=fence_settings(args))
+    for path in written.paths:
         print(path)
     return 0
 
@@ -76,22 +92,32 @@ def _register_upload(subparsers) -> None:
                    help="resends after silence before giving up (default 5)")
     p.add_argument("--clear", action="store_true", help="send MISSION_CLEAR_ALL before uploading")
     p.add_argument("--no-verify", action="store_true", help="do not read the mission back")
+    p.add_argument("--part", type=number_arg("count", 1, integer=True), metavar="N",
+                   help="when the vehicle holds fewer items than the mission, the parts that fit are written beside "
+                        "it as MISSION_01, MISSION_02, ... and part N is uploaded (default 1)")
+    p.add_argument("--no-fence", action="store_true", help="upload the mission only, not the fence and rally points "
+                                                           "of a .plan")
+    p.add_argument("--signing-key", metavar="FILE",
+                   help="sign every message (MAVLink 2 signing) with the vehicle's key: a file of the 32-byte "
+                        "secret or its 64 hex digits")
     _add_quiet(p)
     p.set_defaults(func=_upload)
 
 
 def _upload(args) -> int:
-    from ..mission.upload import LinkTimeouts, load_mission, upload_mission
+    from ..mission.signing import read_signing_key
+    from ..mission.upload import LinkTimeouts, UploadOptions, load_mission_file, upload_file
 
-    items = load_mission(args.mission)
+    key = None if args.signing_key is None else read_signing_key(args.signing_key)
+    mission = load_mission_file(args.mission, fence=not args.no_fence)
     say = _stderr_printer(args, "upload")
-    result = upload_mission(items, args.connection,
-                            timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
-                            clear=args.clear, verify=not args.no_verify,
-                            progress=None if say is None else _distinct_messages(say))
-    for note in result.notes:
-        if say is not None:
-            say(note)
+    result = upload_file(mission, args.connection,
+                         timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
+                         options=UploadOptions(clear=args.clear, verify=not args.no_verify, part=args.part,
+                                               signing_key=key),
+                         progress=None if say is None else _distinct_messages(say))
+    for note in result.notes:  # what was done unusually (a part of the mission): said even with --quiet
+        print(f"upload: {note}", file=sys.stderr)
     print(result.summary())
     return 0
 

@@ -24,16 +24,20 @@ def cmd_plan(args) -> int:
     log = None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr))
     summary = pipeline.plan_summary(plan, channel, current, vehicle)
     if args.endurance is None:
-        written = pipeline.write_plan(plan, args, log=log)
+        output = pipeline.write_plan_files(plan, args, log=log, water=channel.river.water)
+        written = output.paths
+        if output.fences:
+            summary["fences"] = output.fences
         if args.png:
             from ..views.render import plot_plan
 
             plot_plan(plan, channel.river.water, args.png, reach=channel.water)
     else:
         landings = pipeline.landings_of(channel, args)
-        split, files = pipeline.write_sorties_of(plan, channel, current, vehicle, args, landings, log=log)
-        written = [p for f in files for p in f]
-        summary.update(sorties=split.entries(files), sortie_totals=split.summary())
+        split, outputs = pipeline.write_sorties_of(plan, channel, current, vehicle, args, landings, log=log)
+        written = [p for out in outputs for p in out.paths]
+        summary.update(sorties=split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
+                       sortie_totals=split.summary())
         if args.png:
             from ..views.render import plot_sorties
 

@@ -32,8 +32,10 @@ def cmd_resume(args) -> int:
     router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
     current, vehicle = pipeline.current_of(channel, args), pipeline.vehicle_of(args, speed=args.speed)
     rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=args.min_seen)
-    written = pipeline.write_plan(rest.plan, args, log=None if getattr(args, "quiet", False) else
-                                  (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+    output = pipeline.write_plan_files(rest.plan, args, water=channel.river.water, rally_xy=list(landings),
+                                       log=None if getattr(args, "quiet", False) else
+                                       (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+    written = output.paths
     if args.png:
         from ..views.render import plot_plan
 
@@ -43,7 +45,7 @@ def cmd_resume(args) -> int:
     sim = simulate_summary(rest.plan, channel, current, vehicle)
     print_json({**rest.summary(channel.water), **{k: sim[k] for k in ("time_s", "time", "length_m", "on_land_m")},
                 "end": np.round(plan.to_lonlat(np.asarray(landings[rest.end_landing])), 7).tolist(),
-                "files": written})
+                "files": written, **({"fences": output.fences} if output.fences else {})})
     return 0
 
 

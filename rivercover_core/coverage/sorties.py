@@ -63,13 +63,15 @@ class SortieSplit:
     def total_time_s(self) -> float:
         return float(sum(s.time_s for s in self.sorties))
 
-    def entries(self, files) -> list[dict]:
-        """Per sortie: time, length, passes, its landing points (WGS84) and the files it was written to."""
+    def entries(self, files, fences=None) -> list[dict]:
+        """Per sortie: time, length, passes, its landing points (WGS84), the files it was written to
+        (and the fences of its mission parts, when given)."""
         lonlat = self.sorties[0].plan.to_lonlat(np.asarray(self.settings.landings, float)) if self.sorties else []
         return [{"time_s": round(s.time_s, 1), "length_m": round(s.plan.length, 1), "passes": s.pass_ids,
                  "start": np.round(lonlat[s.start_landing], 7).tolist(),
-                 "end": np.round(lonlat[s.end_landing], 7).tolist(), "files": list(f)}
-                for s, f in zip(self.sorties, files)]
+                 "end": np.round(lonlat[s.end_landing], 7).tolist(), "files": list(f),
+                 **({"fences": fences[k]} if fences is not None and fences[k] else {})}
+                for k, (s, f) in enumerate(zip(self.sorties, files))]
 
     def summary(self) -> dict:
         return {"endurance_s": round(self.settings.endurance_s, 1), "landings": len(self.settings.landings),
