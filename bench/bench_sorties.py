@@ -67,19 +67,24 @@ def rows_of(name: str, case: dict, endurances: list[float]) -> list[list[str]]:
     return rows
 
 
+def real_cases() -> dict | None:
+    """The real reaches' cases.json, or None (said why) when the rivers are not beside the checkout."""
+    path = os.path.join(RIVERS, "cases.json")
+    if os.path.exists(path):
+        return json.load(open(path))
+    print(f"skipped: {path} is missing (the real rivers live in ../shared/rivers beside the checkout)")
+    return None
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--endurance", default="300,120", help="minutes, comma separated")
-    args = parser.parse_args(argv)
-    path = os.path.join(RIVERS, "cases.json")
-    if not os.path.exists(path):
-        print(f"skipped: {path} is missing (the real rivers live in ../shared/rivers beside the checkout)")
-        return 0
-    cases = json.load(open(path))
-    endurances = [float(v) for v in args.endurance.split(",")]
-    rows = [row for name in REACHES for row in rows_of(name, cases[name], endurances)]
-    print(table(["reach", "endurance", "landing points", "sorties", "unsplit tour", "sorties' total",
-                    "lower bound", "above the bound", "longest sortie", "split s"], rows))
+    endurances = [float(v) for v in parser.parse_args(argv).endurance.split(",")]
+    cases = real_cases()
+    if cases is not None:
+        rows = [row for name in REACHES for row in rows_of(name, cases[name], endurances)]
+        print(table(["reach", "endurance", "landing points", "sorties", "unsplit tour", "sorties' total",
+                     "lower bound", "above the bound", "longest sortie", "split s"], rows))
     return 0
 
 
