@@ -95,17 +95,26 @@ def landings_of(channel, values, launch=None):
     return landing_points(channel, launch, values.landing)
 
 
-def write_sorties_of(plan, channel, current, vehicle, values, landings, log=None):
-    """The plan cut into sorties within values.endurance minutes, each written as OUT_sNN.EXT (split
-    further at values.max_items) with its fences and rally points at the landing points:
-    (the SortieSplit, the mission.output.Written of each sortie)."""
+def split_sorties(plan, channel, current, vehicle, values, landings):
+    """The plan cut into sorties within values.endurance minutes (a coverage.sorties.SortieSplit)."""
     from .coverage.sorties import split_plan
+
+    return split_plan(plan, channel, current, vehicle, values.endurance * 60.0, landings)
+
+
+def write_sorties_of(split, plan, values, water=None, log=None):
+    """Each sortie as OUT_sNN.EXT (split further at values.max_items), with its fences (when `water` is
+    given) and rally points at the landing points: the mission.output.Written of each sortie."""
     from .mission import write_sorties
 
-    split = split_plan(plan, channel, current, vehicle, values.endurance * 60.0, landings)
-    written = write_sorties(split, values.output, export_settings(plan, values), log=log, water=channel.river.water,
-                            fence=fence_settings(values))
-    return split, written
+    return write_sorties(split, values.output, export_settings(plan, values), log=log, water=water,
+                         fence=fence_settings(values))
+
+
+def sortie_summary(split, outputs) -> dict:
+    """The `sorties` and `sortie_totals` of a plan's summary."""
+    return {"sorties": split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
+            "sortie_totals": split.summary()}
 
 
 def plan_summary(plan, channel, current, vehicle) -> dict:

@@ -34,10 +34,10 @@ def cmd_plan(args) -> int:
             plot_plan(plan, channel.river.water, args.png, reach=channel.water)
     else:
         landings = pipeline.landings_of(channel, args)
-        split, outputs = pipeline.write_sorties_of(plan, channel, current, vehicle, args, landings, log=log)
+        split = pipeline.split_sorties(plan, channel, current, vehicle, args, landings)
+        outputs = pipeline.write_sorties_of(split, plan, args, water=channel.river.water, log=log)
         written = [p for out in outputs for p in out.paths]
-        summary.update(sorties=split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
-                       sortie_totals=split.summary())
+        summary.update(pipeline.sortie_summary(split, outputs))
         if args.png:
             from ..views.render import plot_sorties
 

@@ -19,13 +19,13 @@ import numpy as np
 
 from ..errors import RiverCoverError
 from ..model.channel import snap_to_water
+from ..options import LANDING_TOLERANCE
 from ..objectives.simulate import Ragged, simulate, travel, turn_times
 from .plan import SURVEY, TRANSIT, Leg, Plan
 
 PIECE_LENGTH = 1000.0  # m, longest survey piece between two possible cuts
 PIECES_PER_ENDURANCE = 10  # a piece takes at most about a tenth of the endurance to survey
 MAX_PIECES = 1000  # pieces are made longer than that would need on very long tours
-LANDING_TOLERANCE = 50.0  # m, a landing point this close to the water is moved onto it
 LANDINGS_PER_POINT = 3  # the nearest landing points (straight line) tried from each cut
 SORTIE_PENALTY_S = 1.0  # s, breaks ties between splits of equal time towards fewer sorties
 

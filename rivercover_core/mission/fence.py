@@ -23,11 +23,9 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon
 
 from ..errors import RiverCoverError
+from ..options import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, MIN_POLYGON_VERTICES  # noqa: F401
 
-FENCE_STORE_ITEMS = 84  # ArduPilot Rover SITL, 16 KB storage: 85 fence items get NO_SPACE
 RALLY_STORE_ITEMS = 50
-DEFAULT_FENCE_MARGIN_M = 2.0  # ArduPilot's FENCE_MARGIN default
-MIN_POLYGON_VERTICES = 3
 ISLAND_VERTICES = 6  # most vertices one island's exclusion takes
 MIN_ISLAND_AREA_M2 = 100.0  # smaller islands are not worth three fence items
 _BISECTION_STEPS = 30

@@ -22,9 +22,9 @@ from ..coverage.route import RouteBuilder
 from ..coverage.sorties import LANDING_TOLERANCE, quickest_transits
 from ..errors import RiverCoverError
 from ..model.channel import snap_to_water
+from ..options import MIN_SEEN
 from .report import NO_PASS, FlownReport
 
-MIN_SEEN = 0.9  # a pass with less of its swath seen is surveyed again
 SEEN_CORE = 0.1  # spacings: a pass within this of the flown track is flown there
 
 
