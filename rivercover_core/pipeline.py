@@ -117,6 +117,21 @@ def sortie_summary(split, outputs) -> dict:
             "sortie_totals": split.summary()}
 
 
+def rest_of(plan, channel, values, track, landings, start=None):
+    """(the survey.resume.Rest of an interrupted run whose log's track is `track`, current, vehicle):
+    the passes seen less than values.min_seen, from `start` (metres; default where the track ends)."""
+    from .coverage.passes import PassGeometry
+    from .coverage.route import Router
+    from .survey.report import report_track
+    from .survey.resume import plan_rest
+
+    report = report_track(plan, track, channel.water)
+    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
+    current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
+    rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=values.min_seen)
+    return rest, current, vehicle
+
+
 def plan_summary(plan, channel, current, vehicle) -> dict:
     """What a user reads after planning: lengths, the simulator's time and coverage, clusters and segments."""
     from .objectives.simulate import summary as simulate_summary

@@ -58,13 +58,10 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core import pipeline
-        from rivercover_core.coverage.passes import PassGeometry
         from rivercover_core.coverage.plan import read_plan
-        from rivercover_core.coverage.route import Router
         from rivercover_core.objectives.simulate import simulate
         from rivercover_core.survey.logs import read_log
-        from rivercover_core.survey.report import report_track
-        from rivercover_core.survey.resume import plan_rest, resume_start
+        from rivercover_core.survey.resume import resume_start
 
         values = values_of(self, self.help_options(), parameters, context)
         plan = read_plan(values.plan)
@@ -77,11 +74,8 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
                 river.water, river.from_lonlat(np.asarray(values.start)), given=True)
             progress(0.4, "matching the log with the plan")
             log = read_log(self.parameterAsFile(parameters, "LOG", context), **log_options(self, parameters, context))
-            report = report_track(plan, log.track, channel.water)
-            progress(0.7, "planning the rest")
-            router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
-            current, vehicle = pipeline.current_of(channel, values), pipeline.vehicle_of(values, speed=values.speed)
-            rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=values.min_seen)
+            progress(0.6, "planning the rest")
+            rest, current, vehicle = pipeline.rest_of(plan, channel, values, log.track, landings, start=start)
             seconds = simulate(rest.plan, current, vehicle).total_time
         written = pipeline.write_plan_files(rest.plan, values, log=feedback.pushInfo, water=river.water,
                                             rally_xy=list(landings)).paths

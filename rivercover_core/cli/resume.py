@@ -12,12 +12,9 @@ def cmd_resume(args) -> int:
     from .. import pipeline
     from .survey import _say, read_log_of
     from ..coverage.plan import plan_in_crs, read_plan
-    from ..coverage.route import Router
-    from ..coverage.passes import PassGeometry
     from ..objectives.simulate import summary as simulate_summary
     from ..options import RESUME, by_name
-    from ..survey.report import report_track
-    from ..survey.resume import plan_rest, resume_start
+    from ..survey.resume import resume_start
 
     options = by_name(RESUME)
     pipeline.check_extension(args.output, options["output"])
@@ -28,10 +25,8 @@ def cmd_resume(args) -> int:
     landings = pipeline.landings_of(channel, args, launch=plan.start)
     start = None if args.start is None else resume_start(
         channel.river.water, channel.river.from_lonlat(np.asarray(args.start, float)), given=True)
-    report = report_track(plan, read_log_of(args, _say(args, "resume")).track, channel.water)
-    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
-    current, vehicle = pipeline.current_of(channel, args), pipeline.vehicle_of(args, speed=args.speed)
-    rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=args.min_seen)
+    track = read_log_of(args, _say(args, "resume")).track
+    rest, current, vehicle = pipeline.rest_of(plan, channel, args, track, landings, start=start)
     output = pipeline.write_plan_files(rest.plan, args, water=channel.river.water, rally_xy=list(landings),
                                        log=None if getattr(args, "quiet", False) else
                                        (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
@@ -40,7 +35,7 @@ def cmd_resume(args) -> int:
         from ..views.render import plot_plan
 
         plot_plan(rest.plan, channel.river.water, args.png, reach=channel.water,
-                  marks=[("flown track", report.track_xy[::10], ".k")])
+                  marks=[("flown track", rest.report.track_xy[::10], ".k")])
         written.append(args.png)
     sim = simulate_summary(rest.plan, channel, current, vehicle)
     print_json({**rest.summary(channel.water), **{k: sim[k] for k in ("time_s", "time", "length_m", "on_land_m")},
