@@ -298,7 +298,8 @@ def test_plan_without_start_or_mission_writes_a_real_mission_beside_the_water(pl
     from pymavlink import mavwp
 
     water = shutil.copy(congaree["path"], str(tmp_path / "congaree.tif"))
-    params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover")
+    # MAX_ITEMS above the 655 default: the L-cover mission is one file, named as the default path says
+    params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover", MAX_ITEMS=2000)
     del params["START"]
     params["MISSION"] = None
     first, second = run("plan", params), run("plan", params)
