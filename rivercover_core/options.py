@@ -28,8 +28,16 @@ FRICTION = 0.006  # Cf, dimensionless bed friction coefficient
 GAMMA = 2.5  # IPS bank-excess coefficient, 1 + (A + F^2) / 2
 VEHICLE_SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
 TURN_RATE = 10.0  # deg/s
-DEFAULT_MAX_ITEMS = 700
+# ArduPilot Rover SITL with 16 KB of storage (Pixhawk 1 / 2.4.8-class boards): a MISSION_COUNT of 655
+# items (home included) is accepted, 656 gets MAV_MISSION_NO_SPACE. Boards with more storage, or
+# BRD_SD_MISSION with an SD card, hold more.
+DEFAULT_MAX_ITEMS = 655
 MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
+FENCE_STORE_ITEMS = 84  # ArduPilot Rover SITL, 16 KB storage: 85 fence items get NO_SPACE
+DEFAULT_FENCE_MARGIN_M = 2.0  # ArduPilot's FENCE_MARGIN default
+MIN_POLYGON_VERTICES = 3
+LANDING_TOLERANCE = 50.0  # m: a landing point this close to the water is moved onto it
+MIN_SEEN = 0.9  # resume: a pass with less of its planned swath seen is surveyed again
 FORMATS = {
     ".waypoints": "ArduPilot mission, QGC WPL 110 (Mission Planner, MAVProxy, QGroundControl)",
     ".plan": "QGroundControl plan (JSON), ArduPilot surface boat",
@@ -40,8 +48,8 @@ FORMATS = {
     ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
 }
 
-FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT = (
-    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text")
+FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
+    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points")
 
 _LONLAT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
 
@@ -96,6 +104,8 @@ class Option:
         """A value from its text, as typed on a command line; ValueError with the reason."""
         if self.kind == POINT:
             return parse_lonlat(text)
+        if self.kind == POINTS:  # 'lon,lat; lon,lat' (a repeated flag adds more)
+            return [parse_lonlat(part) for part in str(text).split(";") if part.strip()]
         if self.kind == FLOATS:
             one = replace(self, kind=FLOAT)
             return [one.parse(part) for part in re.split(r"[,;\s]+", str(text).strip()) if part]
@@ -202,11 +212,23 @@ MISSION = (
            unit="m/s", minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="mission"),
     Option("transit_speed", FLOAT, "Speed on transit legs (default: the survey speed)", unit="m/s", minimum=0.0,
            above=True, maximum=50.0, metavar="M/S", advanced=True, group="mission"),
-    Option("max_items", INT, "Vehicle mission item limit, home included; longer missions are split",
-           DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True, group="mission"),
+    Option("max_items", INT, "Vehicle mission item limit, home included; longer missions are split into OUT_01, "
+           "OUT_02, ... (a 16 KB board such as a Pixhawk 1 takes 655 and refuses 656; more storage or "
+           "BRD_SD_MISSION holds more)", DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True,
+           group="mission"),
     Option("max_deviation", FLOAT, "Waypoints are thinned to this cross-track deviation (at most a tenth of the "
            "spacing)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
     Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
+)
+
+FENCE = (
+    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon round its stretch of water and "
+           f"the island exclusions together ({FENCE_STORE_ITEMS}: the fence store of a 16 KB board)",
+           FENCE_STORE_ITEMS, minimum=MIN_POLYGON_VERTICES, metavar="N", advanced=True, group="fence"),
+    Option("fence_margin", FLOAT, "Every leg of the mission stays this far inside its fence (ArduPilot's "
+           "FENCE_MARGIN)", DEFAULT_FENCE_MARGIN_M, unit="m", minimum=0.0, metavar="M", advanced=True, group="fence"),
+    Option("no_fence", BOOL, "Write no geofence and no rally points with the mission", False, advanced=True,
+           group="fence"),
 )
 
 # ---------------------------------------------------------------- commands
@@ -230,11 +252,20 @@ PLAN = (
                unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
         Option("min_cluster_length", FLOAT, "L-cover: shortest width cluster (default 5 widths)", unit="m",
                minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
-    ) + MISSION + CURRENT + TURNS + (
+    ) + MISSION + FENCE + CURRENT + TURNS + (
         Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
                qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
     )
 )
+SORTIES = (
+    Option("endurance", FLOAT, "Battery or fuel time: the tour is cut into sorties of at most this long in the "
+           "simulator, each from a landing point and back to one (OUT_s01.EXT, OUT_s02.EXT, ...)", unit="min",
+           minimum=0.0, above=True, metavar="MIN", group="sorties"),
+)
+LANDINGS = Option("landing", POINTS, "Landing point where sorties may start and end (repeatable, or 'lon,lat; "
+                  f"lon,lat'; the launch point always is one); moved onto the water when within "
+                  f"{LANDING_TOLERANCE:g} m of it", metavar="LON,LAT", qgis_name="LANDINGS", group="sorties")
+PLAN = PLAN[:-1] + SORTIES + (LANDINGS,) + PLAN[-1:]
 # command-line only: how the terminal run looks, not what is planned
 PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 
@@ -247,12 +278,27 @@ SIMULATE = (
     Option("legs", BOOL, "Also give every leg's time (QGIS: the LEGS layer)", False, cli_only=True),
 )
 
+RESUME = (
+    replace(SIMULATE[0], help="Saved plan of the interrupted run (.geojson written by rivercover plan)"),
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    Option("min_seen", FLOAT, "A pass with less of its planned swath seen is surveyed again", MIN_SEEN, unit="1",
+           minimum=0.0, above=True, maximum=1.0, metavar="F", must="a share of a pass's swath in (0, 1]"),
+    Option("start", POINT, "Where the rest begins (default: where the log ends)", metavar="LON,LAT"),
+    replace(LANDINGS, help="Landing point where the rest may end (repeatable; the plan's launch point always is one)"),
+) + tuple(o for o in MISSION if o.name != "max_deviation") + FENCE + CURRENT + TURNS + (
+    Option("output", OUTPUT, "The rest mission; its extension picks the format", required=True, short="-o",
+           qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
+    replace(PNG_OUT, help="Also draw the rest and the flown track to this PNG (QGIS: the REST layer)", cli_only=True),
+)
+
 EXPORT = (
     Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
            metavar="PLAN", extensions=(".geojson", ".json"), qgis_name="INPUT"),
 ) + with_changes(MISSION, max_deviation={"minimum": 0.0, "above": False,
                                          "help": "Waypoint thinning: largest cross-track deviation (0 keeps every vertex)"}
-                 ) + (
+                 ) + FENCE + (
+    Option("water", FILE, "The river (mask GeoTIFF or polygon file) for the geofence of .waypoints and .plan "
+           "missions; without it no fence is written", flag="--water", metavar="WATER", cli_only=True),
     Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
            qgis_name="OUTPUT", extensions=tuple(FORMATS), metavar="OUT", group="output"),
 )

@@ -53,13 +53,83 @@ def plan_survey(channel, values, progress=None):
     return plan, current, vehicle
 
 
-def write_plan(plan, values, log=None) -> list[str]:
+def write_plan(plan, values, log=None, water=None) -> list[str]:
     """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
-    from .mission import write_output
+    return write_plan_files(plan, values, log, water).paths
 
-    return write_output(plan, values.output, speed=values.speed, max_items=values.max_items,
-                        max_deviation=plan.info["max_deviation_m"], rtl=values.rtl,
-                        transit_speed=values.transit_speed, log=log)
+
+def write_plan_files(plan, values, log=None, water=None, rally_xy=None):
+    """write_plan, and the fence of every mission part (Written.fences) when `water` is given and
+    values.no_fence is not set; rally points at `rally_xy` (default: the launch point)."""
+    from .mission.output import export_plan
+
+    return export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
+                       fence=fence_settings(values), rally_xy=rally_xy)
+
+
+def export_settings(plan, values):
+    """The mission options of `values`, with the plan's own waypoint thinning."""
+    from .mission.output import ExportSettings
+
+    return ExportSettings(values.speed, values.max_items, plan.info["max_deviation_m"], values.rtl, values.transit_speed)
+
+
+def fence_settings(values):
+    """The geofence options (options.FENCE) of `values`."""
+    from .mission.output import FenceSettings
+
+    return FenceSettings(enabled=not getattr(values, "no_fence", False),
+                         vertices=getattr(values, "fence_vertices", FenceSettings.vertices),
+                         margin=getattr(values, "fence_margin", FenceSettings.margin))
+
+
+def landings_of(channel, values, launch=None):
+    """The launch point (metres: `launch`, else values.start or the downstream end, moved onto the water)
+    and the values.landing points: where sorties and rests may start and end."""
+    from .coverage.planners import snap_launch
+    from .coverage.sorties import landing_points
+
+    if launch is None:
+        start = channel.river.from_lonlat(values.start) if values.start is not None else channel.downstream
+        launch = snap_launch(channel, start)
+    return landing_points(channel, launch, values.landing)
+
+
+def split_sorties(plan, channel, current, vehicle, values, landings):
+    """The plan cut into sorties within values.endurance minutes (a coverage.sorties.SortieSplit)."""
+    from .coverage.sorties import split_plan
+
+    return split_plan(plan, channel, current, vehicle, values.endurance * 60.0, landings)
+
+
+def write_sorties_of(split, plan, values, water=None, log=None):
+    """Each sortie as OUT_sNN.EXT (split further at values.max_items), with its fences (when `water` is
+    given) and rally points at the landing points: the mission.output.Written of each sortie."""
+    from .mission import write_sorties
+
+    return write_sorties(split, values.output, export_settings(plan, values), log=log, water=water,
+                         fence=fence_settings(values))
+
+
+def sortie_summary(split, outputs) -> dict:
+    """The `sorties` and `sortie_totals` of a plan's summary."""
+    return {"sorties": split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
+            "sortie_totals": split.summary()}
+
+
+def rest_of(plan, channel, values, track, landings, start=None):
+    """(the survey.resume.Rest of an interrupted run whose log's track is `track`, current, vehicle):
+    the passes seen less than values.min_seen, from `start` (metres; default where the track ends)."""
+    from .coverage.passes import PassGeometry
+    from .coverage.route import Router
+    from .survey.report import report_track
+    from .survey.resume import plan_rest
+
+    report = report_track(plan, track, channel.water)
+    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
+    current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
+    rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=values.min_seen)
+    return rest, current, vehicle
 
 
 def plan_summary(plan, channel, current, vehicle) -> dict:
