@@ -23,9 +23,9 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon
 
 from ..errors import RiverCoverError
-from ..options import FENCE_MARGIN as DEFAULT_FENCE_MARGIN_M
-from ..options import FENCE_STORE_ITEMS, RALLY_STORE_ITEMS  # noqa: F401  (re-exported for the mission writers)
-from ..options import MIN_FENCE_VERTICES as MIN_POLYGON_VERTICES
+from ..options import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, MIN_POLYGON_VERTICES  # noqa: F401
+
+RALLY_STORE_ITEMS = 50
 ISLAND_VERTICES = 6  # most vertices one island's exclusion takes
 MIN_ISLAND_AREA_M2 = 100.0  # smaller islands are not worth three fence items
 _BISECTION_STEPS = 20

@@ -12,7 +12,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..errors import RiverCoverError
-from ..options import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS
+from ..options import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS  # noqa: F401 (re-exported)
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
@@ -76,9 +76,34 @@ def export_plan(plan: Plan, path: str, settings: ExportSettings = ExportSettings
     OUT.rally beside it) and rally points at `rally_xy` (default: the launch point). `log`
     receives one line saying what was done.
     """
-    extension = output_extension(path)
+    return export_plans([(plan, path)], settings, log, water, fence, rally_xy)[0]
+
+
+def export_plans(plans_and_paths, settings: ExportSettings = ExportSettings(), log: Log = None, water=None,
+                 fence: FenceSettings = FenceSettings(), rally_xy=None) -> list[Written]:
+    """export_plan for several plans (the sorties of a tour): all their files or none."""
     settings = _checked_settings(*(getattr(settings, k) for k in
                                    ("speed", "max_items", "max_deviation", "rtl", "transit_speed")))
+    exports = [_export_documents(plan, path, settings, water, fence, rally_xy) for plan, path in plans_and_paths]
+    write_all([doc for documents, _, _ in exports for doc in documents])
+    for _, note, _ in exports if log is not None else ():
+        log(note)
+    return [Written([p for p, _ in documents], fences) for documents, _, fences in exports]
+
+
+def write_sorties(split, path: str, settings: ExportSettings = ExportSettings(), log: Log = None, water=None,
+                  fence: FenceSettings = FenceSettings()) -> list[Written]:
+    """Each sortie of a SortieSplit to OUT_s01.EXT, OUT_s02.EXT, ... (split further by max_items as
+    OUT_s01_01.EXT, ...), each with its own fence and rally points at every landing point; all or none."""
+    paths = sortie_paths(path, len(split.sorties))
+    return export_plans([(s.plan, p) for s, p in zip(split.sorties, paths)], settings, log, water, fence,
+                        rally_xy=list(split.settings.landings))
+
+
+def _export_documents(plan: Plan, path: str, settings: ExportSettings, water, fence: FenceSettings, rally_xy):
+    """The (path, text) documents of `plan` written to `path`, a line saying what they are, and the
+    fence of each mission part."""
+    extension = output_extension(path)
     _check_plan(plan)
     route = route_from_plan(plan, settings.max_deviation)
     fences: list[dict] = []
@@ -88,10 +113,7 @@ def export_plan(plan: Plan, path: str, settings: ExportSettings = ExportSettings
                                                         water, rally_xy)
     else:
         documents, summary = _other_documents(plan, route, path, extension)
-    write_all(documents)
-    if log is not None:
-        log(f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}")
-    return Written([p for p, _ in documents], fences)
+    return documents, f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}", fences
 
 
 def output_extension(path: str) -> str:
@@ -107,6 +129,13 @@ def numbered_paths(path: str, count: int) -> list[str]:
     stem, extension = os.path.splitext(path)
     width = max(2, len(str(count)))
     return [f"{stem}_{k:0{width}d}{extension}" for k in range(1, count + 1)]
+
+
+def sortie_paths(path: str, count: int) -> list[str]:
+    """OUT_s01.EXT, OUT_s02.EXT, ...: one file name per sortie."""
+    stem, extension = os.path.splitext(path)
+    width = max(2, len(str(count)))
+    return [f"{stem}_s{k:0{width}d}{extension}" for k in range(1, count + 1)]
 
 
 def write_all(documents: list[tuple[str, str]]) -> None:
