@@ -14,6 +14,7 @@ from rivercover_core.model.currents import CurrentModel, GeometricCurrent, Unifo
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.coverage.planners import PlanRequest, make_plan
 from rivercover_core.coverage.planners import optimal as op
+from rivercover_core.coverage.planners.mcover import round_tour
 from rivercover_core.coverage.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
 from rivercover_core.objectives.simulate import simulate, summary
 from rivercover_core.model.vehicle import Vehicle
@@ -28,7 +29,7 @@ VEHICLE = Vehicle(speed=1.5)
 @pytest.mark.parametrize("rounds, through", [([1, 1, 1], [1, 1]), ([2, 3, 2], [1, 1]), ([2, 3, 2], [2, 2]),
                                              ([3, 1, 3], [1, 1]), ([2, 2, 3, 3], [2, 1, 3])])
 def test_tour_drives_every_slot_once_from_and_back_to_the_launch(rounds, through):
-    seq = op.tour(rounds, through)
+    seq = round_tour(rounds, through)
     assert sorted(seq) == sorted((i, r, up) for i, R in enumerate(rounds) for r in range(R) for up in (True, False))
     m = len(rounds)
     assert seq[0] == (m - 1, rounds[-1] - 1, True) and seq[-1] == (m - 1, 0, False)
@@ -42,10 +43,10 @@ def test_tour_drives_every_slot_once_from_and_back_to_the_launch(rounds, through
 
 
 def test_one_pass_through_is_l_cover_order_and_the_most_is_m_cover_order():
-    local = op.tour([2, 2], [1])  # each piece's second round stays in it (L-cover)
+    local = round_tour([2, 2], [1])  # each piece's second round stays in it (L-cover)
     assert local == [(1, 1, True), (1, 1, False), (1, 0, True), (0, 1, True), (0, 1, False), (0, 0, True),
                      (0, 0, False), (1, 0, False)]
-    merged = op.tour([2, 2], [2])  # both rounds run the whole reach (M-cover)
+    merged = round_tour([2, 2], [2])  # both rounds run the whole reach (M-cover)
     assert merged == [(1, 1, True), (0, 1, True), (0, 1, False), (1, 1, False), (1, 0, True), (0, 0, True),
                       (0, 0, False), (1, 0, False)]
 

@@ -49,10 +49,11 @@ class PlanRequest:
         return RouteBuilder(self.router, self.start, progress=self.progress,
                             expected_survey=self.channel.water.area / self.spacing)
 
-    def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
+    def plan(self, method: str, legs, closed: bool, **info) -> Plan:
+        """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""
         info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
                 "max_deviation_m": self.max_deviation}
-        return Plan(method=method, legs=tuple(builder.legs), epsg=self.channel.river.epsg, spacing=self.spacing,
+        return Plan(method=method, legs=tuple(legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, info=info)
 
 

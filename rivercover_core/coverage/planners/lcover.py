@@ -46,5 +46,5 @@ def plan(request):
             b.survey(piece, pass_id=pid, cluster=c.index, direction=DOWN)
         pid += 1
     b.home()
-    return request.plan("lcover", b, closed=True,
+    return request.plan("lcover", b.legs, closed=True,
                         clusters=[{"s0": c.s0, "s1": c.s1, "k": c.k, "width": c.width} for c in clusters])

@@ -11,7 +11,8 @@ boat ends each round trip at the downstream end, and the last one at the launch 
 """
 from __future__ import annotations
 
-import numpy as np
+from dataclasses import dataclass
+from functools import cached_property
 
 from ..plan import DOWN, UP
 from ..passes import strip_fraction
@@ -41,99 +42,129 @@ def segment_spans(request) -> list[Span]:
     return out
 
 
-def meander_tour(request, spans: list[Span], method: str, clusters=None):
-    ch, g = request.channel, request.geometry
-    half = float(request.options.get("crossing_length", 0.2 * ch.median_width)) / 2.0
-    centre_only = request.spacing >= float(ch.width.max())
-    b = request.builder()
-    pid = 0
+# ---------------------------------------------------------------- the round tour (M-cover's and optimal's)
 
-    def cut(i):
+
+def round_tour(rounds: list[int], through: list[int] | None = None) -> list[tuple[int, int, bool]]:
+    """Traversals (piece, round, up?) in driving order, from the downstream end and back, for a chain of
+    pieces (upstream first) where piece i is driven in `rounds[i]` rounds, each once up and once down.
+
+    Round r is a loop up through a run of pieces and back down; the round r + 1 loops are nested in it,
+    entered where its upward sweep reaches their downstream end, so no piece is driven more often than
+    its rounds. `through[b]` is how many rounds pass the boundary below piece b (the others turn
+    there); None passes every round that both neighbours have: M-cover, i.e. optimal's
+    `round_tour(rounds, through=max)`.
+    """
+    through = [max(rounds)] * (len(rounds) - 1) if through is None else list(through)
+    return _round_loop(rounds, through, 0, len(rounds), 0)
+
+
+def _round_runs(rounds, through, lo: int, hi: int, r: int) -> list[tuple[int, int]]:
+    """Maximal runs [a, z) in lo..hi-1 of pieces with more than r rounds, not split by a turn of round r."""
+    runs, a = [], None
+    for i in range(lo, hi):
+        if rounds[i] > r:
+            if a is not None and through[i - 1] <= r:
+                runs.append((a, i))
+                a = None
+            a = i if a is None else a
+        elif a is not None:
+            runs.append((a, i))
+            a = None
+    if a is not None:
+        runs.append((a, hi))
+    return runs
+
+
+def _round_loop(rounds, through, lo: int, hi: int, r: int) -> list[tuple[int, int, bool]]:
+    inner = {z - 1: (a, z) for a, z in _round_runs(rounds, through, lo, hi, r + 1)}
+    out = []
+    for i in range(hi - 1, lo - 1, -1):
+        if i in inner:
+            out += _round_loop(rounds, through, *inner[i], r + 1)
+        out.append((i, r, True))
+    out += [(i, r, False) for i in range(lo, hi)]
+    return out
+
+
+# ---------------------------------------------------------------- laying M-cover's tour
+
+
+@dataclass(frozen=True)
+class MeanderLayout:
+    """Where M-cover's passes and crossings lie on a chain of spans."""
+
+    request: object
+    spans: list[Span]
+
+    @cached_property
+    def half(self) -> float:
+        ch = self.request.channel
+        return float(self.request.options.get("crossing_length", 0.2 * ch.median_width)) / 2.0
+
+    @cached_property
+    def centre_only(self) -> bool:
+        return self.request.spacing >= float(self.request.channel.width.max())
+
+    def crossing(self, i: int, j: int) -> bool:
+        a, b = self.spans[i].side, self.spans[j].side
+        return a != b and STRAIGHT not in (a, b)
+
+    def ends(self, i: int) -> tuple[float, float]:
         """Where the passes of span i stop short of its ends to leave room for the crossings."""
-        sp = spans[i]
-        h = min(half, 0.3 * sp.length)
-        top = sp.s0 + (h if i > 0 and crossing(i - 1, i) else 0.0)
-        bottom = sp.s1 - (h if i < len(spans) - 1 and crossing(i, i + 1) else 0.0)
+        sp = self.spans[i]
+        h = min(self.half, 0.3 * sp.length)
+        top = sp.s0 + (h if i > 0 and self.crossing(i - 1, i) else 0.0)
+        bottom = sp.s1 - (h if i < len(self.spans) - 1 and self.crossing(i, i + 1) else 0.0)
         return top, bottom
 
-    def crossing(i, j):
-        return spans[i].side != spans[j].side and STRAIGHT not in (spans[i].side, spans[j].side)
+    def fraction(self, i: int, r: int, up: bool) -> float:
+        """Fraction from the right bank of span i's lane in round r, up or down."""
+        sp = self.spans[i]
+        lane_list = lanes(sp)[0 if up else 1]
+        return 0.5 if self.centre_only else strip_fraction(lane_list[min(r, len(lane_list) - 1)], sp.k)
 
-    def fraction(sp, lane):
-        return 0.5 if centre_only else strip_fraction(lane, sp.k)
-
-    def run(i, r, up):
-        nonlocal pid
-        sp = spans[i]
-        lanes_up, lanes_down = lanes(sp)
-        lane_list = lanes_up if up else lanes_down
-        lane = lane_list[min(r, len(lane_list) - 1)]
-        top, bottom = cut(i)
+    def run(self, builder, pid: int, i: int, r: int, up: bool) -> None:
+        sp = self.spans[i]
+        top, bottom = self.ends(i)
         s0, s1 = (bottom, top) if up else (top, bottom)
-        pieces = g.survey_line(s0, s1, fraction(sp, lane))
-        for piece in pieces:
-            b.survey(piece, pass_id=pid, cluster=sp.index, direction=UP if up else DOWN,
-                     bend="inner" if up and sp.side != STRAIGHT else ("outer" if sp.side != STRAIGHT else None))
-        pid += 1
-        return lane
+        bend = None if sp.side == STRAIGHT else ("inner" if up else "outer")
+        for piece in self.request.geometry.survey_line(s0, s1, self.fraction(i, r, up)):
+            builder.survey(piece, pass_id=pid, cluster=sp.index, direction=UP if up else DOWN, bend=bend)
 
-    def cross(i, j, r, up):
+    def cross(self, builder, pid: int, i: int, j: int, r: int, up: bool) -> None:
         """Diagonal from span i's lane to span j's lane across their shared end."""
-        nonlocal pid
-        a, c = spans[i], spans[j]
-        la = lanes(a)[0 if up else 1]
-        lc = lanes(c)[0 if up else 1]
-        fa = fraction(a, la[min(r, len(la) - 1)])
-        fc = fraction(c, lc[min(r, len(lc) - 1)])
+        g, a, c = self.request.geometry, self.spans[i], self.spans[j]
+        fa, fc = self.fraction(i, r, up), self.fraction(j, r, up)
         s_join = a.s0 if up else a.s1
-        h_a = min(half, 0.3 * a.length)
-        h_c = min(half, 0.3 * c.length)
+        h_a, h_c = min(self.half, 0.3 * a.length), min(self.half, 0.3 * c.length)
         s_from = s_join + h_a if up else s_join - h_a
         s_to = s_join - h_c if up else s_join + h_c
         ss = g.stations_between(s_from, s_to)
         frac = fa + (fc - fa) * (ss - s_from) / (s_to - s_from)
         for piece in g.clip(g.at_fraction(ss, frac)):
-            b.survey(piece, pass_id=pid, cluster=c.index, direction=UP if up else DOWN, bend="crossing")
+            builder.survey(piece, pass_id=pid, cluster=c.index, direction=UP if up else DOWN, bend="crossing")
+
+
+def meander_tour(request, spans: list[Span], method: str, clusters=None):
+    """M-cover's order over spans of even pass counts: the round tour with every round passing through,
+    a crossing wherever consecutive lanes change bank side between bends."""
+    layout = MeanderLayout(request, spans)
+    b = request.builder()
+    seq = round_tour([sp.k // 2 for sp in spans])
+    pid = 0
+    for (i, r, up), nxt in zip(seq, seq[1:] + [None]):
+        layout.run(b, pid, i, r, up)
         pid += 1
-
-    def loop(lo, hi, r):
-        """Round r over spans lo..hi-1 (upstream to downstream), from the downstream end and back.
-
-        Spans that need more rounds get them as nested loops, started as the boat reaches them
-        on the way up, so no span is driven more often than its passes need.
-        """
-        deeper = groups(lo, hi, r + 1)
-        for i in range(hi - 1, lo - 1, -1):
-            for a, z in deeper:
-                if z - 1 == i:
-                    loop(a, z, r + 1)
-            run(i, r, up=True)
-            if i > lo and crossing(i, i - 1):
-                cross(i, i - 1, r, up=True)
-        for i in range(lo, hi):
-            run(i, r, up=False)
-            if i < hi - 1 and crossing(i, i + 1):
-                cross(i, i + 1, r, up=False)
-
-    def groups(lo, hi, r):
-        """Maximal runs [a, z) of spans in lo..hi-1 that need a round r."""
-        out, a = [], None
-        for i in range(lo, hi + 1):
-            needs = i < hi and spans[i].k // 2 > r
-            if needs and a is None:
-                a = i
-            elif not needs and a is not None:
-                out.append((a, i))
-                a = None
-        return out
-
-    for a, z in groups(0, len(spans), 0):
-        loop(a, z, 0)
+        j = i - 1 if up else i + 1
+        if nxt is not None and nxt[0] == j and nxt[2] == up and layout.crossing(i, j):
+            layout.cross(b, pid, i, j, r, up)
+            pid += 1
     b.home()
     info = {"segments": [{"s0": sp.s0, "s1": sp.s1, "k": sp.k, "inner": sp.inner, "width": sp.width} for sp in spans]}
     if clusters is not None:
         info["clusters"] = [{"s0": c.s0, "s1": c.s1, "k": c.k, "width": c.width} for c in clusters]
-    return request.plan(method, b, closed=True, **info)
+    return request.plan(method, b.legs, closed=True, **info)
 
 
 def plan(request):

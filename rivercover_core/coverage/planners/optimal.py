@@ -46,7 +46,6 @@ from dataclasses import dataclass
 from functools import cached_property
 from itertools import combinations
 from math import comb
-from types import SimpleNamespace
 
 import numpy as np
 import shapely
@@ -60,7 +59,7 @@ from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, is
                         passes_needed, width_clusters)
 from ...objectives.simulate import STEP, Ragged, dedupe, travel, turn_times
 from ...model.vehicle import vehicle_from_options
-from .mcover import even
+from .mcover import even, round_tour
 
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
@@ -607,40 +606,6 @@ def solve(states: list[States], tables: Tables, progress=None) -> Solution:
 # ---------------------------------------------------------------- the tour
 
 
-def tour(rounds: list[int], through: list[int]) -> list[tuple[int, int, bool]]:
-    """Traversals (piece, slot, up?) in driving order for pieces with `rounds` R_i, where the first
-    through[b] rounds pass the boundary below piece b and the others turn there."""
-    m = len(rounds)
-
-    def loops(lo: int, hi: int, r: int) -> list[tuple[int, int]]:
-        """Maximal runs [a, z) in lo..hi-1 of pieces with more than r rounds, not split by a turn of round r."""
-        runs, a = [], None
-        for i in range(lo, hi):
-            if rounds[i] > r:
-                if a is not None and through[i - 1] <= r:
-                    runs.append((a, i))
-                    a = None
-                a = i if a is None else a
-            elif a is not None:
-                runs.append((a, i))
-                a = None
-        if a is not None:
-            runs.append((a, hi))
-        return runs
-
-    def loop(lo: int, hi: int, r: int) -> list[tuple[int, int, bool]]:
-        inner = {z - 1: (a, z) for a, z in loops(lo, hi, r + 1)}
-        out = []
-        for i in range(hi - 1, lo - 1, -1):
-            if i in inner:
-                out += loop(*inner[i], r + 1)
-            out.append((i, r, True))
-        out += [(i, r, False) for i in range(lo, hi)]
-        return out
-
-    return loop(0, m, 0)
-
-
 def joins_of(sequence) -> list[tuple[str, tuple, tuple]]:
     """The join between each pair of consecutive traversals: ('up' | 'down' | 'bottom' | 'top', a, b),
     with ('out', None, first) and ('in', last, None) at the launch."""
@@ -670,7 +635,7 @@ def line_of(states: list[States], choice, traversal) -> int:
 def tour_cost(states: list[States], tables: Tables, choice, through) -> float:
     """Seconds of the tour of these states and pass-throughs, part by part (independent of solve())."""
     rounds = [int(states[i].rounds[c]) for i, c in enumerate(choice)]
-    seq = tour(rounds, list(through))
+    seq = round_tour(rounds, list(through))
     total = sum(tables.middle[i][line_of(states, choice, t), int(t[2])] for t in seq for i in [t[0]])
     for kind, a, b in joins_of(seq):
         la = line_of(states, choice, a) if a else None
@@ -726,7 +691,7 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
     """The plan's legs for a solution, from the same geometry the tables timed."""
     pieces, choice = geo.pieces, solution.states
     rounds = [int(states[i].rounds[c]) for i, c in enumerate(choice)]
-    seq = tour(rounds, list(solution.through))
+    seq = round_tour(rounds, list(solution.through))
 
     def is_dead(t):
         i, r, up = t
@@ -910,7 +875,7 @@ def plan(request):
     ks = [int(states[i].k[c]) for i, c in enumerate(solution.states)]
     through = list(solution.through) + [None]
     return request.plan(
-        "optimal", SimpleNamespace(legs=legs), closed=True,
+        "optimal", legs, closed=True,
         optimum_s=round(solution.cost, 3),
         pieces=[{"s0": p.s0, "s1": p.s1, "k": k, "through_below": p_below}
                 for p, k, p_below in zip(pieces, ks, through)],

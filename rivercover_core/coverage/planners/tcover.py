@@ -26,4 +26,4 @@ def plan(request):
             b.survey(piece, pass_id=pid, cluster=0, direction=None, bend=None)
             pid += 1
     b.home()
-    return request.plan("tcover", b, closed=True, lines=int(n))
+    return request.plan("tcover", b.legs, closed=True, lines=int(n))

@@ -32,5 +32,5 @@ def plan(request):
         for piece in g.clip(g.at_fraction(ss, frac)):
             b.survey(piece, pass_id=n, cluster=0, direction=UP)
     b.home()
-    return request.plan("zcover", b, closed=True, angle_deg=angle, legs_across=len(vertices) - 1,
+    return request.plan("zcover", b.legs, closed=True, angle_deg=angle, legs_across=len(vertices) - 1,
                         return_direction=DOWN)
