@@ -64,6 +64,7 @@ from .mcover import even, round_tour
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 MAX_STATES = 3000  # per piece; above it the lane subsets are narrowed (reported in the plan)
+BEAM = 128  # states each piece passes on to the next in the search (the cheapest so far); None: all
 NOT_LANE = -1
 
 
@@ -154,6 +155,12 @@ class States:
     @property
     def count(self) -> int:
         return len(self.k)
+
+    def take(self, rows: np.ndarray) -> "States":
+        if len(rows) == self.count:
+            return self
+        return States(k=self.k[rows], rounds=self.rounds[rows], up=self.up[rows], down=self.down[rows],
+                      dead=self.dead[rows], narrowed=self.narrowed)
 
 
 def lateral_orders(lanes: tuple[int, ...]) -> list[tuple[int, ...]]:
@@ -425,77 +432,137 @@ class Timer:
         return turn_times(Ragged.of(polylines), self.vehicle)
 
 
-def join_costs(timer: Timer, geo: Geometry, core: np.ndarray, before: np.ndarray, after: np.ndarray) -> np.ndarray:
-    """Seconds of joins (P, n, 2): travel plus turning at their vertices and at both ends, given the
-    point before each join (the previous part's last but one) and after it (the next part's second)."""
-    bad = geo.off_water(core)
-    if not bad.any():
-        ext = np.concatenate([before[:, None, :], core, after[:, None, :]], axis=1)
-        return timer.travel(core) + timer.turning(ext)
-    lines = [geo.routed(c) if off else c for c, off in zip(core, bad)]
-    ext = [np.vstack([p, c, q]) for p, c, q in zip(before, lines, after)]
-    return timer.travel(lines) + timer.turning(ext)
+JOIN_BATCH_POINTS = 400_000  # vertices of joins timed in one simulator call (bounds the memory)
 
 
-def build_tables(geo: Geometry, timer: Timer, progress=None) -> Tables:
+@dataclass(frozen=True)
+class JoinBlock:
+    """Joins of one table of one piece (or boundary) to time: entries (x, y) of a table of `shape`."""
+
+    table: str  # "up" | "down" | "bottom" | "top"
+    shape: tuple[int, int]
+    x: np.ndarray
+    y: np.ndarray
+    core: np.ndarray  # (P, n, 2) the joins' polylines
+    before: np.ndarray  # (P, 2) the previous part's last but one point (for the turning at the join's start)
+    after: np.ndarray  # (P, 2) the next part's second point
+
+
+def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.ndarray]:
+    """Seconds of every block's joins, in one simulator call: travel plus turning at their vertices and at
+    both ends. A join that would cross land is timed as the transit that replaces it."""
+    lines, ends = [], []
+    for b in blocks:
+        ext = np.concatenate([b.before[:, None, :], b.core, b.after[:, None, :]], axis=1)
+        bad = geo.off_water(b.core)
+        for c, e, off, p, q in zip(b.core, ext, bad, b.before, b.after):
+            if off:
+                c = geo.routed(c)
+                e = np.vstack([p, c, q])
+            lines.append(c)
+            ends.append(e)
+    seconds = timer.travel(lines) + timer.turning(ends)
+    return np.split(seconds, np.cumsum([len(b.x) for b in blocks])[:-1])
+
+
+def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) line pairs a turn within the piece can join: lanes of one pass count (a state has one)."""
+    pairs = sorted({(x, y) for k in piece.ks for x in piece.lanes(k) for y in piece.lanes(k)})
+    return np.array([x for x, _ in pairs]), np.array([y for _, y in pairs])
+
+
+def all_pairs(n_x: int, n_y: int) -> tuple[np.ndarray, np.ndarray]:
+    X, Y = np.meshgrid(np.arange(n_x), np.arange(n_y), indexing="ij")
+    return X.ravel(), Y.ravel()
+
+
+def join_blocks(geo: Geometry, ends: "LaneEnds", i: int) -> list[JoinBlock]:
+    """The joins at piece i (turns at both its ends) and at the boundary below it (pass-throughs)."""
+    p = geo.pieces[i]
+    f = np.asarray(p.lines)
+    x, y = turn_pairs(p)
+    n = len(f)
+    blocks = [JoinBlock("bottom", (n, n), x, y, geo.turn_at_bottom(p, f[x], f[y]), ends.last(i, x, False),
+                        ends.second(i, y, True)),
+              JoinBlock("top", (n, n), x, y, geo.turn_at_top(p, f[x], f[y]), ends.last(i, x, True),
+                        ends.second(i, y, False))]
+    if i + 1 < len(geo.pieces):
+        fq = np.asarray(geo.pieces[i + 1].lines)
+        x, y = all_pairs(len(fq), n)  # up: from the piece below's lane x to this one's lane y
+        blocks.append(JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True),
+                                ends.last(i + 1, x, True), ends.second(i, y, True)))
+        x, y = all_pairs(n, len(fq))  # down: from this piece's lane x to the piece below's lane y
+        blocks.append(JoinBlock("down", (n, len(fq)), x, y, geo.across(i, f[x], fq[y], up=False),
+                                ends.last(i, x, False), ends.second(i + 1, y, False)))
+    return blocks
+
+
+@dataclass(frozen=True)
+class LaneEnds:
+    """The points next to the ends of every lane middle, for the turning where a join meets it."""
+
+    paths: dict  # (piece, line, up?) -> the middle's polyline in driving order
+
+    def second(self, i: int, lines, up: bool) -> np.ndarray:
+        return np.array([self.paths[(i, x, up)][1] for x in lines])
+
+    def last(self, i: int, lines, up: bool) -> np.ndarray:
+        return np.array([self.paths[(i, x, up)][-2] for x in lines])
+
+
+def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
+    """middle[i][line, up?]: seconds of every lane middle both ways (its legs' travel and its turning)."""
     pieces = geo.pieces
-    m = len(pieces)
-    # middles, and the points next to their ends (for the turning at the joins)
-    paths = {(i, line, up): geo.middle_path(p, line, up) for i, p in enumerate(pieces)
-             for line in range(len(p.lines)) for up in (False, True)}
-    keys = list(paths)
-    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, up in keys]
-    flat = [c[::-1] if up else c for (i, line, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
+    keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
+    paths = {key: geo.middle_path(pieces[key[0]], key[1], key[2]) for key in keys}
+    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
+    flat = [c[::-1] if up else c for (_, _, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
     owner = np.repeat(np.arange(len(keys)), [len(cs) for cs in legs])
-    t_legs = timer.travel(flat)
-    t_turn = timer.turning([paths[k] for k in keys])
-    cost = np.bincount(owner, weights=t_legs, minlength=len(keys)) + t_turn
+    cost = np.bincount(owner, weights=timer.travel(flat), minlength=len(keys)) + timer.turning(list(paths.values()))
     middle = [np.zeros((len(p.lines), 2)) for p in pieces]
     for (i, line, up), c in zip(keys, cost):
         middle[i][line, int(up)] = c
-    report(progress, 0.35, "timing the lanes")
+    return middle, LaneEnds(paths)
 
-    def second(i, lines, up):  # second point of each middle (the part after a join)
-        return np.array([paths[(i, x, up)][1] for x in lines])
 
-    def last_but_one(i, lines, up):  # the point before a middle's end (the part before a join)
-        return np.array([paths[(i, x, up)][-2] for x in lines])
-
-    up_t, down_t, bottom_t, top_t = [], [], [], []
-    for i, p in enumerate(pieces):
-        n = len(p.lines)
-        X, Y = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-        x, y = X.ravel(), Y.ravel()
-        f = np.asarray(p.lines)
-        core = geo.turn_at_bottom(p, f[x], f[y])
-        bottom_t.append(join_costs(timer, geo, core, last_but_one(i, x, False), second(i, y, True)).reshape(n, n))
-        core = geo.turn_at_top(p, f[x], f[y])
-        top_t.append(join_costs(timer, geo, core, last_but_one(i, x, True), second(i, y, False)).reshape(n, n))
-        if i + 1 < m:
-            q = pieces[i + 1]
-            nq = len(q.lines)
-            fq = np.asarray(q.lines)
-            X, Y = np.meshgrid(np.arange(nq), np.arange(n), indexing="ij")  # from below x to above y
-            x, y = X.ravel(), Y.ravel()
-            core = geo.across(i, fq[x], f[y], up=True)
-            up_t.append(join_costs(timer, geo, core, last_but_one(i + 1, x, True), second(i, y, True)).reshape(nq, n))
-            X, Y = np.meshgrid(np.arange(n), np.arange(nq), indexing="ij")  # from above x to below y
-            x, y = X.ravel(), Y.ravel()
-            core = geo.across(i, f[x], fq[y], up=False)
-            down_t.append(join_costs(timer, geo, core, last_but_one(i, x, False), second(i + 1, y, False)).reshape(n, nq))
-        report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
-    last = pieces[-1]
+def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarray, np.ndarray]:
+    """Seconds from the launch to each up lane of the last piece, and from each of its down lanes back."""
+    m, last = len(geo.pieces), geo.pieces[-1]
     lines = range(len(last.lines))
     out = [geo.launch_out(last.lines[y]) for y in lines]
-    inn = [geo.launch_in(last.lines[x]) for x in lines]
-    launch_out = np.array([timer.travel([c for _, c in legs_]).sum()
-                           + timer.turning([np.vstack([joined(legs_), paths[(m - 1, y, True)][1]])])[0]
-                           for y, legs_ in zip(lines, out)])
-    launch_in = np.array([timer.travel([c for _, c in legs_]).sum()
-                          + timer.turning([np.vstack([paths[(m - 1, x, False)][-2], joined(legs_)])])[0]
-                          for x, legs_ in zip(lines, inn)])
-    return Tables(middle=middle, up=up_t, down=down_t, bottom=bottom_t, top=top_t,
-                  launch_out=launch_out, launch_in=launch_in)
+    back = [geo.launch_in(last.lines[x]) for x in lines]
+    launch_out = np.array([timer.travel([c for _, c in legs]).sum()
+                           + timer.turning([np.vstack([joined(legs), ends.second(m - 1, [y], True)])])[0]
+                           for y, legs in zip(lines, out)])
+    launch_in = np.array([timer.travel([c for _, c in legs]).sum()
+                          + timer.turning([np.vstack([ends.last(m - 1, [x], False), joined(legs)])])[0]
+                          for x, legs in zip(lines, back)])
+    return launch_out, launch_in
+
+
+def build_tables(geo: Geometry, timer: Timer, progress=None) -> Tables:
+    """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices."""
+    m = len(geo.pieces)
+    middle, ends = middle_tables(geo, timer)
+    report(progress, 0.35, "timing the lanes")
+    tables = {"up": [None] * (m - 1), "down": [None] * (m - 1), "bottom": [None] * m, "top": [None] * m}
+    batch: list[tuple[int, JoinBlock]] = []
+
+    def flush():
+        for (i, b), seconds in zip(batch, time_joins(timer, geo, [b for _, b in batch])):
+            table = np.full(b.shape, np.inf)
+            table[b.x, b.y] = seconds
+            tables[b.table][i] = table
+        batch.clear()
+
+    for i in range(m):
+        batch += [(i, b) for b in join_blocks(geo, ends, i)]
+        if sum(b.core.shape[0] * b.core.shape[1] for _, b in batch) >= JOIN_BATCH_POINTS:
+            flush()
+        report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
+    flush()
+    launch_out, launch_in = launch_tables(geo, timer, ends)
+    return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, **tables)
 
 
 def joined(legs) -> np.ndarray:
@@ -575,32 +642,130 @@ class Solution:
     states: tuple[int, ...]  # chosen state per piece
     through: tuple[int, ...]  # p per boundary
     cost: float  # seconds
+    pairs: int = 0  # state pairs whose joins the search timed
+    narrowed: bool = False  # some states were left out of the search (the beam)
 
 
-def solve(states: list[States], tables: Tables, progress=None) -> Solution:
-    """Viterbi over the chain of pieces: the least-time states and pass-through counts."""
+def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
+    """The states the search carries on: all of them, or (past `beam`) the `beam` cheapest so far."""
+    if beam is None or len(acc) <= beam:
+        return np.arange(len(acc))
+    return np.sort(np.argpartition(acc, beam - 1)[:beam])
+
+
+def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None) -> Solution:
+    """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
+    piece passes on only its `beam` states of least time so far (exact when no piece has more)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
-    back, back_p = [], []
+    back, back_p, pairs, narrowed = [], [], 0, False
     for i in range(m - 1):
-        cost, best_p = edge_costs(states[i], states[i + 1], tables.up[i], tables.down[i], tables.bottom[i],
-                                  tables.top[i + 1])
-        total = acc[:, None] + cost
+        rows = best_rows(acc, beam)
+        narrowed |= len(rows) < len(acc)
+        cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
+                                  tables.bottom[i], tables.top[i + 1])
+        pairs += cost.size
+        total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
         cols = np.arange(states[i + 1].count)
         acc = total[j, cols] + node_costs(states[i + 1], tables.middle[i + 1])
-        back.append(j)
+        back.append(rows[j])
         back_p.append(best_p[j, cols])
         report(progress, 0.75 + 0.2 * (i + 1) / max(1, m - 1), "optimising")
     acc = acc + bottom_costs(states[-1], tables)
     last = int(np.argmin(acc))
     if not np.isfinite(acc[last]):
-        return Solution(states=(), through=(), cost=float("inf"))
+        return Solution(states=(), through=(), cost=float("inf"), pairs=pairs, narrowed=narrowed)
     chosen, through = [last], []
     for j, jp in zip(reversed(back), reversed(back_p)):
         through.append(int(jp[chosen[-1]]))
         chosen.append(int(j[chosen[-1]]))
-    return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]))
+    return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]), pairs=pairs,
+                    narrowed=narrowed)
+
+
+# ---------------------------------------------------------------- a lower bound
+
+
+def slot_sums(lines: np.ndarray, rounds: np.ndarray, per_line: np.ndarray, upto: int) -> np.ndarray:
+    """(S,) sum over slots r < upto (and r < R) of per_line[line in slot r]."""
+    valid = (np.arange(lines.shape[1])[None, :] < np.minimum(rounds, upto)[:, None]) & (lines >= 0)
+    return np.where(valid, per_line[np.maximum(lines, 0)], 0.0).sum(axis=1)
+
+
+def bottom_turns(st: States, bottom: np.ndarray, p: int) -> np.ndarray:
+    """Each state's turns at its piece's lower end for rounds p..R-1 (down[r] to up[r - 1])."""
+    out = np.zeros(st.count)
+    for r in range(max(p, 1), st.up.shape[1]):
+        has = r < st.rounds
+        out += np.where(has, bottom[np.maximum(st.down[:, r], 0), np.maximum(st.up[:, r - 1], 0)], 0.0)
+    return out
+
+
+def top_turns(st: States, top: np.ndarray, p: int) -> np.ndarray:
+    """Each state's turns at its piece's upper end for rounds p..R-1 (up[r] to down[r])."""
+    valid = (np.arange(st.up.shape[1])[None, :] >= p) & (st.up >= 0)
+    return np.where(valid, top[np.maximum(st.up, 0), np.maximum(st.down, 0)], 0.0).sum(axis=1)
+
+
+def join_below(st: States, up: np.ndarray, down: np.ndarray, bottom: np.ndarray) -> np.ndarray:
+    """A lower bound on each state's share of the joins at the boundary below its piece: half of every
+    pass-through it takes part in, at the cheapest line on the other side, its own turns exact, the
+    best number of rounds passing through. Half the joins are charged to each side, so the two
+    shares sum to at most the join's time."""
+    col_up, row_down = 0.5 * up.min(axis=0), 0.5 * down.min(axis=1)
+    deepest = st.up[np.arange(st.count), st.rounds - 1]
+    best = np.full(st.count, np.inf)
+    for p in range(1, st.up.shape[1] + 1):
+        share = (slot_sums(st.up, st.rounds, col_up, p - 1) + col_up[deepest] + slot_sums(st.down, st.rounds, row_down, p)
+                 + bottom_turns(st, bottom, p))
+        best = np.where(p <= st.rounds, np.minimum(best, share), best)
+    return best
+
+
+def join_above(st: States, up: np.ndarray, down: np.ndarray, top: np.ndarray) -> np.ndarray:
+    """join_below's counterpart for the boundary above a piece."""
+    row_up, col_down = 0.5 * up.min(axis=1), 0.5 * down.min(axis=0)
+    best = np.full(st.count, np.inf)
+    for p in range(1, st.up.shape[1] + 1):
+        share = slot_sums(st.up, st.rounds, row_up, p) + slot_sums(st.down, st.rounds, col_down, p) + top_turns(st, top, p)
+        best = np.where(p <= st.rounds, np.minimum(best, share), best)
+    return best
+
+
+def split_bound(piece: Piece, middle: np.ndarray) -> float:
+    """The least time of a piece's lane middles over every split of its lanes into upstream and downstream
+    ones (and every deadhead line): the slowest-to-go-up lanes upstream, no joins."""
+    best = np.inf
+    for k in piece.ks:
+        lanes = piece.lanes(k)
+        down, up = middle[lanes, 0], middle[lanes, 1]
+        extra = np.sort(up - down)
+        R = (k + 1) // 2
+        if k % 2 == 0:
+            best = min(best, down.sum() + extra[:R].sum())
+        else:
+            best = min(best, down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + up.min())
+    return float(best)
+
+
+def lower_bound(pieces: list[Piece], full: list[States], tables: Tables) -> float:
+    """Seconds no tour of the family (every lane split, every order, every pass-through count) can beat:
+    each piece's least time of its lanes and its own turns, with every join between pieces relaxed to
+    the cheapest lines on its far side (so no crossing costs more than going straight on). A piece whose
+    lane splits were narrowed counts only split_bound."""
+    m, total = len(full), 0.0
+    for i, st in enumerate(full):
+        if st.narrowed:
+            total += split_bound(pieces[i], tables.middle[i])
+            continue
+        cost = node_costs(st, tables.middle[i])
+        cost = cost + (top_costs(st, tables.top[0]) if i == 0 else
+                       join_above(st, tables.up[i - 1], tables.down[i - 1], tables.top[i]))
+        cost = cost + (bottom_costs(st, tables) if i == m - 1 else
+                       join_below(st, tables.up[i], tables.down[i], tables.bottom[i]))
+        total += float(cost.min())
+    return total
 
 
 # ---------------------------------------------------------------- the tour
@@ -852,11 +1017,30 @@ def prepare(request) -> Problem:
     return Problem(pieces=pieces, states=states, geometry=geo, tables=tables, current=current, vehicle=vehicle)
 
 
+def search_facts(problem: Problem, solution: Solution, beam: int | None) -> dict:
+    """How the search went: its size, whether it was narrowed, and how far the plan can be from the best
+    tour of the whole family (the gap to lower_bound, 0 or more)."""
+    bound = lower_bound(problem.pieces, problem.states, problem.tables)
+    states = problem.states
+    return {"pieces": len(states), "states": int(sum(s.count for s in states)),
+            "states_max": int(max(s.count for s in states)), "beam": beam, "pairs": solution.pairs,
+            "narrowed": solution.narrowed or any(s.narrowed for s in states),
+            "lower_bound_s": round(bound, 3), "bound_gap": round(max(0.0, solution.cost / bound - 1.0), 5)}
+
+
+def narrowed_warning(pieces: list[Piece], search: dict, max_states: int) -> str:
+    return (f"some pieces have so many passes across the river (up to {max(max(p.ks) for p in pieces)}) that the "
+            f"search keeps, of the ways to split their lanes into upstream and downstream ones, only some "
+            f"(at most {max_states} states a piece): the plan is at most {100 * search['bound_gap']:.1f}% slower "
+            f"than the best of all")
+
+
 def plan(request):
     problem = prepare(request)
     pieces, states, vehicle = problem.pieces, problem.states, problem.vehicle
     blocked = blocked_lanes(pieces, problem.tables)
-    solution = solve(states, problem.tables, request.progress)
+    beam = int(request.options.get("beam") or BEAM)
+    solution = solve(states, problem.tables, request.progress, beam=beam)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
@@ -864,21 +1048,15 @@ def plan(request):
             f"upstream across the whole river near {where[0] / 1000:.2f} km from the upstream end; "
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
+    search = search_facts(problem, solution, beam)
     request.warnings.extend(list(getattr(problem.current, "warnings", ())))
     request.warnings.extend(blocked_warnings(pieces, blocked, legs, problem.geometry, vehicle))
     if any(s.narrowed for s in states):
-        request.warnings.append(
-            f"some pieces have so many passes across the river (up to {max(max(p.ks) for p in pieces)}) that the "
-            f"search keeps, of the ways to split their lanes into upstream and downstream ones, only the "
-            f"contiguous and alternating ones (at most {options_max_states(request)} states a piece): the plan "
-            f"is the best of those")
+        request.warnings.append(narrowed_warning(pieces, search, options_max_states(request)))
     ks = [int(states[i].k[c]) for i, c in enumerate(solution.states)]
     through = list(solution.through) + [None]
     return request.plan(
-        "optimal", legs, closed=True,
-        optimum_s=round(solution.cost, 3),
+        "optimal", legs, closed=True, optimum_s=round(solution.cost, 3),
         pieces=[{"s0": p.s0, "s1": p.s1, "k": k, "through_below": p_below}
                 for p, k, p_below in zip(pieces, ks, through)],
-        search={"pieces": len(pieces), "states_max": int(max(s.count for s in states)),
-                "narrowed": any(s.narrowed for s in states)},
-        current=problem.current.describe(), vehicle=problem.vehicle.describe())
+        search=search, current=problem.current.describe(), vehicle=problem.vehicle.describe())
