@@ -57,14 +57,20 @@ class PassGeometry:
         xy = self.at_fraction(s, fraction)
         return forward_only(self.channel, xy, ascending=s1 >= s0)
 
+    def lines(self, s0, s1, fractions) -> list[np.ndarray]:
+        """line() of many (s0, s1, constant fraction) at once: one projection on the centreline for all."""
+        stations = [self.stations_between(float(a), float(b)) for a, b in zip(s0, s1)]
+        sizes = [len(s) for s in stations]
+        xy = self.at_fraction(np.concatenate(stations), np.repeat(np.asarray(fractions, float), sizes))
+        chainage, _ = self.channel.to_sn(xy)
+        out = []
+        for a, b, lo, hi in zip(s0, s1, np.cumsum(sizes) - sizes, np.cumsum(sizes)):
+            out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
+        return out
+
     def clip(self, xy: np.ndarray, min_length: float | None = None) -> list[np.ndarray]:
         """Thin by max deviation, then cut to the safe water: the pieces, in driving order."""
-        if len(xy) < 2:
-            return []
-        line = shapely.simplify(shapely.LineString(xy), self.max_deviation, preserve_topology=False)
-        pieces = _ordered_parts(shapely.intersection(line, self.safe), line)
-        min_length = 0.5 if min_length is None else min_length
-        return [p for p in pieces if _length(p) >= min_length]
+        return clip_lines([xy], self.safe, self.max_deviation, 0.5 if min_length is None else min_length)[0]
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
@@ -80,10 +86,31 @@ def forward_only(channel, xy: np.ndarray, ascending: bool = True) -> np.ndarray:
     if len(xy) < 3:
         return xy
     s, _ = channel.to_sn(xy)
+    return xy[forward_mask(s, ascending)]
+
+
+def forward_mask(s: np.ndarray, ascending: bool = True) -> np.ndarray:
+    """Which points of a line with chainages s do not step back along the channel (its ends kept)."""
     s = s if ascending else -s
     keep = np.r_[True, s[1:] > np.maximum.accumulate(s)[:-1]]
     keep[-1] = True
-    return xy[keep]
+    return keep
+
+
+def clip_lines(lines: list[np.ndarray], water, max_deviation: float, min_length: float) -> list[list[np.ndarray]]:
+    """Each line thinned by max deviation, then cut to the water (one geometry, or one per line): its
+    pieces in driving order, those shorter than min_length dropped."""
+    out: list[list[np.ndarray]] = [[] for _ in lines]
+    idx = [i for i, xy in enumerate(lines) if len(xy) >= 2]
+    if not idx:
+        return out
+    owner = np.repeat(np.arange(len(idx)), [len(lines[i]) for i in idx])
+    geoms = shapely.linestrings(np.concatenate([lines[i] for i in idx]), indices=owner)
+    geoms = shapely.simplify(geoms, max_deviation, preserve_topology=False)
+    waters = np.asarray(water, dtype=object)[idx] if isinstance(water, (list, tuple, np.ndarray)) else water
+    for i, cut, line in zip(idx, shapely.intersection(geoms, waters), geoms):
+        out[i] = [p for p in _ordered_parts(cut, line) if _length(p) >= min_length]
+    return out
 
 
 def _length(xy: np.ndarray) -> float:

@@ -52,7 +52,7 @@ import shapely
 
 from ...model.currents import current_from_options
 from ...errors import RiverCoverError
-from ..passes import strip_fraction
+from ..passes import clip_lines, strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands,
@@ -235,10 +235,6 @@ class Geometry:
         self._middles: dict = {}
         self._safe: dict = {}
 
-    def point(self, s: float, f) -> np.ndarray:
-        f = np.atleast_1d(np.asarray(f, float))
-        return self.node(self.g.at_fraction(np.full(len(f), float(s)), f))
-
     def node(self, xy: np.ndarray) -> np.ndarray:
         """Points where parts meet, moved across their sections to open water where they are not on the
         water (a lane over an island): the transits routed from them then start and end on the water.
@@ -268,11 +264,25 @@ class Geometry:
     def middle(self, piece: Piece, line: int) -> list[tuple[str, np.ndarray]]:
         """Legs (kind, coords) of a lane between its end zones, driven down the river."""
         if (piece.index, line) not in self._middles:
-            a, b = piece.s0 + piece.h, piece.s1 - piece.h
-            f = np.asarray(piece.lines)
-            for x, start, end in zip(range(len(f)), self.point(a, f), self.point(b, f)):
-                self._middles[(piece.index, x)] = self._middle(piece, f[x], start, end)
+            self.lay_middles([piece])
         return self._middles[(piece.index, line)]
+
+    def lay_middles(self, pieces: list[Piece]) -> None:
+        """The middles of every lane of these pieces, their survey lines laid and clipped all at once."""
+        keys = [(p, x) for p in pieces for x in range(len(p.lines))]
+        s0 = [p.s0 + p.h for p, _ in keys]
+        s1 = [p.s1 - p.h for p, _ in keys]
+        f = [p.lines[x] for p, x in keys]
+        dense = self.g.lines(s0, s1, f)
+        parts = clip_lines(dense, [self.safe_near(p) for p, _ in keys], self.g.max_deviation, 2 * self.g.max_deviation)
+        starts, ends = self.point_pairs(s0, s1, f)
+        for (p, x), cut, start, end in zip(keys, parts, starts, ends):
+            self._middles[(p.index, x)] = self.joined_up(cut, start, end)
+
+    def point_pairs(self, s0, s1, f) -> tuple[np.ndarray, np.ndarray]:
+        """point(s0[i], f[i]) and point(s1[i], f[i]) of many lanes at once."""
+        both = self.node(self.g.at_fraction(np.r_[s0, s1], np.r_[f, f]))
+        return both[:len(f)], both[len(f):]
 
     def safe_near(self, piece: Piece):
         """The survey water (clearance kept) about one piece: clipping a lane against it costs what the
@@ -289,25 +299,11 @@ class Geometry:
             self._safe[piece.index] = near
         return self._safe[piece.index]
 
-    def survey_line(self, piece: Piece, s0: float, s1: float, f: float) -> list[np.ndarray]:
-        """PassGeometry.survey_line against the water about the piece: thinned by the maximum deviation,
-        cut to the safe water, pieces shorter than two deviations dropped, in driving order."""
-        dense = self.g.line(s0, s1, f)
-        if len(dense) < 2:
-            return []
-        line = shapely.simplify(shapely.LineString(dense), self.g.max_deviation, preserve_topology=False)
-        parts = [p for p in shapely.get_parts(shapely.intersection(line, self.safe_near(piece)))
-                 if p.geom_type == "LineString" and not p.is_empty and p.length >= 2 * self.g.max_deviation]
-        if len(parts) > 1:
-            at = shapely.line_locate_point(line, shapely.points([np.asarray(p.coords)[0] for p in parts]))
-            parts = [parts[i] for i in np.argsort(at)]
-        return [np.asarray(p.coords) for p in parts]
-
-    def _middle(self, piece: Piece, f: float, start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
-        a, b = piece.s0 + piece.h, piece.s1 - piece.h
+    def joined_up(self, parts: list[np.ndarray], start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        """A lane's survey pieces from its start to its end point, the gaps between them transits."""
         legs: list[tuple[str, np.ndarray]] = []
         position = start
-        for part in self.survey_line(piece, a, b, f):
+        for part in parts:
             part = np.asarray(part, float).copy()
             if np.hypot(*(part[0] - position)) >= 0.01:
                 legs.append((TRANSIT, self.router.connect(position, part[0])))
@@ -513,6 +509,7 @@ class LaneEnds:
 def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
     """middle[i][line, up?]: seconds of every lane middle both ways (its legs' travel and its turning)."""
     pieces = geo.pieces
+    geo.lay_middles(pieces)
     keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
     paths = {key: geo.middle_path(pieces[key[0]], key[1], key[2]) for key in keys}
     legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
