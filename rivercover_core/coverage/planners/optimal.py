@@ -64,7 +64,7 @@ from .mcover import even, round_tour
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 MAX_STATES = 3000  # per piece; above it the lane subsets are narrowed (reported in the plan)
-BEAM = 128  # states each piece passes on to the next in the search (the cheapest so far); None: all
+BEAM = 64  # states each piece passes on to the next in the search (the cheapest so far, joins below bounded)
 NOT_LANE = -1
 
 
@@ -650,14 +650,15 @@ def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
     return np.sort(np.argpartition(acc, beam - 1)[:beam])
 
 
-def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None) -> Solution:
+def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None) -> Solution:
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
-    piece passes on only its `beam` states of least time so far (exact when no piece has more)."""
+    piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
+    state's share of the joins below it), when it has more."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
     for i in range(m - 1):
-        rows = best_rows(acc, beam)
+        rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
                                   tables.bottom[i], tables.top[i + 1])
@@ -746,7 +747,12 @@ def split_bound(piece: Piece, middle: np.ndarray) -> float:
     return float(best)
 
 
-def lower_bound(pieces: list[Piece], full: list[States], tables: Tables) -> float:
+def joins_below(states: list[States], tables: Tables) -> list[np.ndarray]:
+    """join_below of every piece but the last: the search's look-ahead and half of the bound's joins."""
+    return [join_below(st, tables.up[i], tables.down[i], tables.bottom[i]) for i, st in enumerate(states[:-1])]
+
+
+def lower_bound(pieces: list[Piece], full: list[States], tables: Tables, below: list[np.ndarray]) -> float:
     """Seconds no tour of the family (every lane split, every order, every pass-through count) can beat:
     each piece's least time of its lanes and its own turns, with every join between pieces relaxed to
     the cheapest lines on its far side (so no crossing costs more than going straight on). A piece whose
@@ -759,8 +765,7 @@ def lower_bound(pieces: list[Piece], full: list[States], tables: Tables) -> floa
         cost = node_costs(st, tables.middle[i])
         cost = cost + (top_costs(st, tables.top[0]) if i == 0 else
                        join_above(st, tables.up[i - 1], tables.down[i - 1], tables.top[i]))
-        cost = cost + (bottom_costs(st, tables) if i == m - 1 else
-                       join_below(st, tables.up[i], tables.down[i], tables.bottom[i]))
+        cost = cost + (bottom_costs(st, tables) if i == m - 1 else below[i])
         total += float(cost.min())
     return total
 
@@ -1014,10 +1019,10 @@ def prepare(request) -> Problem:
     return Problem(pieces=pieces, states=states, geometry=geo, tables=tables, current=current, vehicle=vehicle)
 
 
-def search_facts(problem: Problem, solution: Solution, beam: int | None) -> dict:
+def search_facts(problem: Problem, solution: Solution, beam: int | None, below: list[np.ndarray]) -> dict:
     """How the search went: its size, whether it was narrowed, and how far the plan can be from the best
     tour of the whole family (the gap to lower_bound, 0 or more)."""
-    bound = lower_bound(problem.pieces, problem.states, problem.tables)
+    bound = lower_bound(problem.pieces, problem.states, problem.tables, below)
     states = problem.states
     return {"pieces": len(states), "states": int(sum(s.count for s in states)),
             "states_max": int(max(s.count for s in states)), "beam": beam, "pairs": solution.pairs,
@@ -1037,7 +1042,8 @@ def plan(request):
     pieces, states, vehicle = problem.pieces, problem.states, problem.vehicle
     blocked = blocked_lanes(pieces, problem.tables)
     beam = int(request.options.get("beam") or BEAM)
-    solution = solve(states, problem.tables, request.progress, beam=beam)
+    below = joins_below(states, problem.tables)
+    solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
@@ -1045,7 +1051,7 @@ def plan(request):
             f"upstream across the whole river near {where[0] / 1000:.2f} km from the upstream end; "
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
-    search = search_facts(problem, solution, beam)
+    search = search_facts(problem, solution, beam, below)
     request.warnings.extend(list(getattr(problem.current, "warnings", ())))
     request.warnings.extend(blocked_warnings(pieces, blocked, legs, problem.geometry, vehicle))
     if any(s.narrowed for s in states):
