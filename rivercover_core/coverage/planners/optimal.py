@@ -65,6 +65,8 @@ PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 MAX_STATES = 3000  # per piece; above it the lane subsets are narrowed (reported in the plan)
 BEAM = 64  # states each piece passes on to the next in the search (the cheapest so far, joins below bounded)
+MAX_JUMP_SPACINGS = 1.0  # on wide water a pass-through moves at most this many spacings across (None: any)
+WIDE_LANES = 8  # pieces with more lanes than this are wide water
 NOT_LANE = -1
 
 
@@ -170,12 +172,15 @@ def lateral_orders(lanes: tuple[int, ...]) -> list[tuple[int, ...]]:
 
 
 def lane_subsets(lanes: list[int], size: int, limit: int) -> list[tuple[int, ...]]:
-    """All `size`-subsets of the lanes, or (past `limit`) the contiguous blocks and the alternations."""
+    """All `size`-subsets of the lanes, or (past `limit`) the contiguous blocks, the blocks along both banks
+    (the slow water) and the alternations."""
     if comb(len(lanes), size) <= limit:
         return list(combinations(lanes, size))
-    blocks = [tuple(lanes[a:a + size]) for a in range(len(lanes) - size + 1)]
+    n = len(lanes)
+    blocks = [tuple(lanes[a:a + size]) for a in range(n - size + 1)]
+    banks = [tuple(lanes[:a] + lanes[n - (size - a):]) for a in range(1, size)]
     alternate = [tuple(lanes[o::2][:size]) for o in (0, 1) if len(lanes[o::2]) >= size]
-    return sorted(set(blocks + alternate))
+    return sorted(set(blocks + banks + alternate))
 
 
 def subset_budget(k: int, max_states: int) -> int:
@@ -234,6 +239,8 @@ class Geometry:
         self.length = float(request.channel.length)
         self._middles: dict = {}
         self._safe: dict = {}
+        jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
+        self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
 
     def node(self, xy: np.ndarray) -> np.ndarray:
         """Points where parts meet, moved across their sections to open water where they are not on the
@@ -467,9 +474,15 @@ def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
     return np.array([x for x, _ in pairs]), np.array([y for _, y in pairs])
 
 
-def all_pairs(n_x: int, n_y: int) -> tuple[np.ndarray, np.ndarray]:
-    X, Y = np.meshgrid(np.arange(n_x), np.arange(n_y), indexing="ij")
-    return X.ravel(), Y.ravel()
+def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump: float | None):
+    """(x, y) lines a pass-through can join: those at most max_jump metres apart across the river (a
+    longer diagonal through the end zones leaves their corners unsurveyed), or all of them."""
+    X, Y = np.meshgrid(np.arange(len(f_from)), np.arange(len(f_to)), indexing="ij")
+    x, y = X.ravel(), Y.ravel()
+    if max_jump is None:
+        return x, y
+    near = np.abs(f_from[x] - f_to[y]) * width <= max_jump + 1e-9
+    return x[near], y[near]
 
 
 def join_blocks(geo: Geometry, ends: "LaneEnds", i: int) -> list[JoinBlock]:
@@ -484,10 +497,13 @@ def join_blocks(geo: Geometry, ends: "LaneEnds", i: int) -> list[JoinBlock]:
                         ends.second(i, y, False))]
     if i + 1 < len(geo.pieces):
         fq = np.asarray(geo.pieces[i + 1].lines)
-        x, y = all_pairs(len(fq), n)  # up: from the piece below's lane x to this one's lane y
+        width = float(geo.request.channel.at(p.s1, "width"))
+        wide = max(*p.ks, *geo.pieces[i + 1].ks) > WIDE_LANES
+        jump = geo.max_jump if wide else None
+        x, y = crossing_pairs(fq, f, width, jump)  # up: from the piece below's lane x to this one's lane y
         blocks.append(JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True),
                                 ends.last(i + 1, x, True), ends.second(i, y, True)))
-        x, y = all_pairs(n, len(fq))  # down: from this piece's lane x to the piece below's lane y
+        x, y = crossing_pairs(f, fq, width, jump)  # down: from this piece's lane x to the one below's lane y
         blocks.append(JoinBlock("down", (n, len(fq)), x, y, geo.across(i, f[x], fq[y], up=False),
                                 ends.last(i, x, False), ends.second(i + 1, y, False)))
     return blocks
@@ -731,20 +747,42 @@ def join_above(st: States, up: np.ndarray, down: np.ndarray, top: np.ndarray) ->
     return best
 
 
-def split_bound(piece: Piece, middle: np.ndarray) -> float:
-    """The least time of a piece's lane middles over every split of its lanes into upstream and downstream
-    ones (and every deadhead line): the slowest-to-go-up lanes upstream, no joins."""
-    best = np.inf
-    for k in piece.ks:
-        lanes = piece.lanes(k)
-        down, up = middle[lanes, 0], middle[lanes, 1]
-        extra = np.sort(up - down)
-        R = (k + 1) // 2
-        if k % 2 == 0:
-            best = min(best, down.sum() + extra[:R].sum())
-        else:
-            best = min(best, down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + up.min())
-    return float(best)
+def split_bound(piece: Piece, middle: np.ndarray, k: int) -> float:
+    """The least time of a piece's k lane middles over every split of its lanes into upstream and
+    downstream ones (and every deadhead line): the slowest-to-go-up lanes upstream."""
+    lanes = piece.lanes(k)
+    down, up = middle[lanes, 0], middle[lanes, 1]
+    extra = np.sort(up - down)
+    R = (k + 1) // 2
+    if k % 2 == 0:
+        return float(down.sum() + extra[:R].sum())
+    return float(min(down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + up.min()))
+
+
+def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
+    """A lower bound of the joins at both ends of piece i for any state of `rounds` rounds on these lanes:
+    p rounds passing each boundary at its cheapest lines (half of each join), the others turning."""
+    m = len(tables.middle)
+    turn_pairs_of = np.ix_(lanes, lanes)
+    bottom, top = tables.bottom[i][turn_pairs_of].min(), tables.top[i][turn_pairs_of].min()
+    if i == 0:
+        above = rounds * top
+    else:
+        up, down = tables.up[i - 1][lanes, :], tables.down[i - 1][:, lanes]  # this piece is below that boundary
+        above = min(p * 0.5 * (up.min() + down.min()) + (rounds - p) * top for p in range(1, rounds + 1))
+    if i == m - 1:
+        below = tables.launch_out[lanes].min() + tables.launch_in[lanes].min() + (rounds - 1) * bottom
+    else:
+        up, down = tables.up[i][:, lanes], tables.down[i][lanes, :]
+        below = min(p * 0.5 * (up.min() + down.min()) + (rounds - p) * bottom for p in range(1, rounds + 1))
+    return float(above + below)
+
+
+def narrowed_bound(piece: Piece, i: int, tables: Tables) -> float:
+    """lower_bound's share of a piece whose lane splits were narrowed: for every pass-count option the
+    best split's lanes and least_joins."""
+    return min(split_bound(piece, tables.middle[i], k) + least_joins(i, tables, piece.lanes(k), (k + 1) // 2)
+               for k in piece.ks)
 
 
 def joins_below(states: list[States], tables: Tables) -> list[np.ndarray]:
@@ -756,11 +794,11 @@ def lower_bound(pieces: list[Piece], full: list[States], tables: Tables, below: 
     """Seconds no tour of the family (every lane split, every order, every pass-through count) can beat:
     each piece's least time of its lanes and its own turns, with every join between pieces relaxed to
     the cheapest lines on its far side (so no crossing costs more than going straight on). A piece whose
-    lane splits were narrowed counts only split_bound."""
+    lane splits were narrowed counts narrowed_bound."""
     m, total = len(full), 0.0
     for i, st in enumerate(full):
         if st.narrowed:
-            total += split_bound(pieces[i], tables.middle[i])
+            total += narrowed_bound(pieces[i], i, tables)
             continue
         cost = node_costs(st, tables.middle[i])
         cost = cost + (top_costs(st, tables.top[0]) if i == 0 else
