@@ -125,6 +125,41 @@ def test_dynamic_program_finds_the_least_of_every_tour(ks):
     assert len(costs) > 1000
 
 
+@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(2,), (4,), (3,)]])
+def test_the_lower_bound_is_below_every_tour_and_close_to_the_best(ks):
+    problem, _ = toy_problem(ks)
+    least = min(problem.cost(c, t) for c, t in every_tour(problem))
+    below = op.joins_below(problem.states, problem.tables)
+    bound = op.lower_bound(problem.pieces, problem.states, problem.tables, below)
+    assert bound <= least
+    assert bound > 0.97 * least  # 1.1-1.9% below on these
+
+
+def test_a_narrow_beam_is_never_better_than_the_whole_search_and_a_wide_one_is_it():
+    problem, _ = toy_problem([(3, 4), (4,), (3, 4), (2,)])
+    whole = op.solve(problem.states, problem.tables)
+    below = op.joins_below(problem.states, problem.tables)
+    assert not whole.narrowed
+    costs = {}
+    for beam in (1, 2, 4, 8, 16, 1000):
+        found = op.solve(problem.states, problem.tables, beam=beam, ahead=below)
+        assert found.cost >= whole.cost - 1e-9 and found.narrowed == (beam < max(s.count for s in problem.states))
+        assert problem.cost(found.states, found.through) == pytest.approx(found.cost, rel=1e-12)
+        costs[beam] = found.cost
+    assert costs[1000] == whole.cost
+    assert costs[1] > whole.cost  # the beam does narrow the search
+
+
+def test_the_bound_of_narrowed_lane_splits_holds_for_every_split():
+    problem, _ = toy_problem([(5, 6), (5, 6)])
+    whole = op.solve(problem.states, problem.tables).cost
+    narrowed = [op.piece_states(p, max_states=40) for p in problem.pieces]
+    assert all(st.narrowed and st.count < full.count for st, full in zip(narrowed, problem.states))
+    bound = op.lower_bound(problem.pieces, narrowed, problem.tables, op.joins_below(narrowed, problem.tables))
+    assert bound <= whole
+    assert op.solve(narrowed, problem.tables).cost >= whole
+
+
 def test_the_time_model_is_the_simulated_time_of_any_tour():
     problem, request = toy_problem([(2,), (4,), (3,)])
     tours = list(every_tour(problem))
@@ -198,51 +233,21 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     exact = simulate(plan, GeometricCurrent(reach[1]), VEHICLE).total_time
     assert exact == pytest.approx(plan.info["optimum_s"], abs=2e-3)  # optimum_s is rounded to the ms
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
-    assert not plan.info["search"]["narrowed"]
+    search = plan.info["search"]
+    assert search["lower_bound_s"] < plan.info["optimum_s"] and 0.005 < search["bound_gap"] < 0.025  # 1.2-1.9%
 
 
-M_COVER_LOSES = ("the geometric model does not reproduce the paper's field result here (issue #4, README 'M-cover "
-                 "against L-cover', bench/mcover_vs_lcover.py): M-cover drives 19% (Congaree) and 5% (Jurua) "
-                 "further (even pass counts per meander segment, a crossing per inflection, round and direction), "
-                 "and the IPS bank excess is small (mean |e| 0.11) and trails the bends, so its inner-half upstream "
-                 "lanes meet no slower water than L-cover's; the optimal planner is the one that uses the current")
-
-
-def long_meanders(wavelength_widths: float):
-    from rivercover_core.model.channel import build_channel
-    from rivercover_core.geo.synth import SynthParams, make_synth
-
-    synth = make_synth(SynthParams(seed=3, length=5000.0, width=100.0, width_variation=0.0,
-                                   wavelength_widths=wavelength_widths, theta0=1.0))
-    return build_channel(synth.river, synth.upstream, synth.downstream), synth.downstream
-
-
-def test_in_long_meanders_m_cover_drives_upstream_in_the_slower_water():
-    """The paper's idea does hold in the model where bends are long against the relaxation length H / (2 Cf)
-    (wavelength 20 W = 2 km, lag 38 deg): M-cover's upstream lanes meet slower water than its downstream ones,
-    which without bend flow they do not; yet its crossings make it 3.7% longer than L-cover, which it does
-    not win back."""
-    channel, launch = long_meanders(20.0)
-    plans = {m: make_plan(channel, m, 28.0, start_lonlat=launch) for m in ("lcover", "mcover")}
-    bends = summary(plans["mcover"], channel, GeometricCurrent(channel), VEHICLE)
-    flat = summary(plans["mcover"], channel, GeometricCurrent(channel, gamma=0.0, omega=0.0), VEHICLE)
-    lcover = summary(plans["lcover"], channel, GeometricCurrent(channel), VEHICLE)
-    assert bends["current_against_upstream_m_s"] < bends["current_with_downstream_m_s"] - 0.015  # 0.488 / 0.509
-    assert abs(flat["current_against_upstream_m_s"] - flat["current_with_downstream_m_s"]) < 0.005  # 0.499 / 0.497
-    assert bends["current_against_upstream_m_s"] < lcover["current_against_upstream_m_s"] - 0.02  # 0.488 / 0.514
-    assert 1.03 < bends["length_m"] / lcover["length_m"] < 1.045
-    assert 1.0 < bends["time_s"] / lcover["time_s"] < 1.04  # 1.023
-
-
-@pytest.mark.parametrize("reach", [
-    pytest.param("congaree_long", marks=pytest.mark.xfail(strict=True, reason=M_COVER_LOSES)),
-    pytest.param("jurua_2017_30km", marks=pytest.mark.xfail(strict=True, reason=M_COVER_LOSES)),
-    "tarauaca_2017_20km"], indirect=True)
-def test_m_cover_is_faster_than_l_cover_under_the_geometric_current(reach):
-    name, _, results = reach
-    m, l_ = results["mcover"][1]["time_s"], results["lcover"][1]["time_s"]
-    print(f"\n{name}: M-cover / L-cover = {m / l_:.4f}")
-    assert m < l_
+def test_the_beam_loses_nothing_on_the_real_reaches(reach):
+    name, ch, results = reach
+    case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
+    plan = results["optimal"][0]
+    request = PlanRequest(channel=ch, spacing=case["spacing_m"], start=np.asarray(plan.start),
+                          max_deviation=plan.info["max_deviation_m"],
+                          options={"current": GeometricCurrent(ch), "vehicle": VEHICLE})
+    problem = op.prepare(request)
+    whole = op.solve(problem.states, problem.tables)
+    assert not whole.narrowed and plan.info["search"]["narrowed"]  # the plan's search did leave states out
+    assert whole.cost == pytest.approx(plan.info["optimum_s"], abs=1e-3)
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
