@@ -892,56 +892,71 @@ class Part:
     bend: str | None = None
 
 
-def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[Leg]:
-    """The plan's legs for a solution, from the same geometry the tables timed."""
-    pieces, choice = geo.pieces, solution.states
-    rounds = [int(states[i].rounds[c]) for i, c in enumerate(choice)]
-    seq = round_tour(rounds, list(solution.through))
+@dataclass(frozen=True)
+class TourParts:
+    """The parts of one solution's tour, from the same geometry the tables timed."""
 
-    def is_dead(t):
+    geo: Geometry
+    states: list[States]
+    choice: tuple[int, ...]
+
+    def is_dead(self, t) -> bool:
         i, r, up = t
-        d = int(states[i].dead[choice[i]])
+        d = int(self.states[i].dead[self.choice[i]])
         return r == 0 and ((d > 0 and up) or (d < 0 and not up))
 
-    def frac(t):
-        return pieces[t[0]].lines[line_of(states, choice, t)]
+    def frac(self, t) -> float:
+        return self.geo.pieces[t[0]].lines[line_of(self.states, self.choice, t)]
 
-    def kind_of(t):
-        return TRANSIT if is_dead(t) else SURVEY
+    def kind_of(self, t) -> str:
+        return TRANSIT if self.is_dead(t) else SURVEY
 
-    def along(t, coords):  # a stretch along traversal t's lane (a transit where it comes near a bank)
-        if kind_of(t) == SURVEY and not geo.surveyable(coords):
+    def along(self, t, coords) -> Part:
+        """A stretch along traversal t's lane (a transit where it comes near a bank)."""
+        if self.kind_of(t) == SURVEY and not self.geo.surveyable(coords):
             return hop(coords)
-        return Part(kind_of(t), coords, (kind_of(t), t[2], frac(t)), t)
+        return Part(self.kind_of(t), coords, (self.kind_of(t), t[2], self.frac(t)), t)
 
-    def hop(coords):
-        return Part(TRANSIT, coords, None, None)
+    def launch(self, kind: str, t) -> list[Part]:
+        legs = self.geo.launch_out(self.frac(t)) if kind == "out" else self.geo.launch_in(self.frac(t))
+        return [self.along(t, c) if what == "zone" else hop(c) for what, c in legs]
 
+    def join(self, kind: str, a, b) -> list[Part]:
+        geo, fa, fb = self.geo, self.frac(a), self.frac(b)
+        core = join_polyline(geo, kind, a, b, fa, fb)
+        if geo.off_water(core[None])[0]:
+            return [hop(geo.routed(core))]
+        if kind in ("top", "bottom"):  # zone, across the section, zone
+            half = len(core) // 2
+            return [self.along(a, core[:half]), hop(core[half - 1:half + 1]), self.along(b, core[half:])]
+        if fa == fb and self.kind_of(a) == self.kind_of(b):  # straight on along one lane
+            return [self.along(a, core)]
+        surveyed = SURVEY in (self.kind_of(a), self.kind_of(b)) and geo.surveyable(core)
+        return [Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
+                     "crossing" if fa != fb else None)]
+
+    def middle(self, t) -> list[Part]:
+        """Traversal t's lane middle, which runs the other way when up."""
+        middle = self.geo.middle(self.geo.pieces[t[0]], line_of(self.states, self.choice, t))
+        up = t[2]
+        return [self.along(t, c[::-1] if up else c) if what == SURVEY or self.is_dead(t) else hop(c[::-1] if up else c)
+                for what, c in (middle[::-1] if up else middle)]
+
+
+def hop(coords) -> Part:
+    return Part(TRANSIT, coords, None, None)
+
+
+def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[Leg]:
+    """The plan's legs for a solution, from the same geometry the tables timed."""
+    rounds = [int(states[i].rounds[c]) for i, c in enumerate(solution.states)]
+    tour = TourParts(geo, states, solution.states)
     parts: list[Part] = []
-    for kind, a, b in joins_of(seq):
-        if kind in ("out", "in"):
-            t = b if kind == "out" else a
-            pieces_of = geo.launch_out(frac(t)) if kind == "out" else geo.launch_in(frac(t))
-            parts += [along(t, c) if what == "zone" else hop(c) for what, c in pieces_of]
-        else:
-            core = join_polyline(geo, kind, a, b, frac(a), frac(b))
-            if geo.off_water(core[None])[0]:
-                parts.append(hop(geo.routed(core)))
-            elif kind in ("top", "bottom"):  # zone, across the section, zone
-                half = len(core) // 2
-                parts += [along(a, core[:half]), hop(core[half - 1:half + 1]), along(b, core[half:])]
-            elif frac(a) == frac(b) and kind_of(a) == kind_of(b):  # straight on along one lane
-                parts.append(along(a, core))
-            else:
-                surveyed = SURVEY in (kind_of(a), kind_of(b)) and geo.surveyable(core)
-                parts.append(Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
-                                  "crossing" if frac(a) != frac(b) else None))
-        if b is not None:  # the middle of the next traversal, which runs the other way when up
-            middle = geo.middle(pieces[b[0]], line_of(states, choice, b))
-            for what, c in (middle[::-1] if b[2] else middle):
-                c = c[::-1] if b[2] else c
-                parts.append(along(b, c) if what == SURVEY or is_dead(b) else hop(c))
-    return legs_of(parts, pieces, frac)
+    for kind, a, b in joins_of(round_tour(rounds, list(solution.through))):
+        parts += tour.launch(kind, b if kind == "out" else a) if kind in ("out", "in") else tour.join(kind, a, b)
+        if b is not None:
+            parts += tour.middle(b)
+    return legs_of(parts, geo.pieces, tour.frac)
 
 
 def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
