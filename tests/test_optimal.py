@@ -339,3 +339,31 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
     keep_off = ch.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
     assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)
+
+
+# ---------------------------------------------------------------- wide water
+
+
+def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_reports_its_gap():
+    """A 300 m river with two islands at 25 m spacing: 12-13 lanes, so the lane splits are narrowed (to
+    blocks, bank blocks and alternations) and pass-throughs move at most a spacing across; without that
+    limit the diagonals bunch in the end zones and leave their corners unsurveyed."""
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
+
+    sr = make_synth(SynthParams(seed=5, length=4000.0, width=300.0, width_variation=0.1, islands=2,
+                                wavelength_widths=10.0, theta0=0.9))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    current = GeometricCurrent(ch)
+    lcover = summary(make_plan(ch, "lcover", 25.0), ch, current, VEHICLE)
+    plan = make_plan(ch, "optimal", 25.0, current=current, vehicle=VEHICLE)
+    best = summary(plan, ch, current, VEHICLE)
+    search = plan.info["search"]
+    print(f"\nwide: optimal / L-cover time {best['time_s'] / lcover['time_s']:.3f}, coverage {best['coverage']} / "
+          f"{lcover['coverage']}, gap {search['bound_gap']}")
+    assert search["narrowed"] and any("split their lanes" in w for w in plan.info["warnings"])
+    assert best["time_s"] < 0.97 * lcover["time_s"]  # 0.951
+    assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.005  # 0.9889 / 0.9935
+    assert best["on_land_m"] == 0.0
+    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.3  # 0.228
+    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)

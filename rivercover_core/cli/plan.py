@@ -54,6 +54,8 @@ def _summary(plan, channel, args, options) -> dict:
     for key in ("clusters", "segments"):
         if key in plan.info:
             base[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
+    if "search" in plan.info:  # optimal: the search's size, its lower bound and the plan's gap to it
+        base["search"] = plan.info["search"]
     from ..objectives.simulate import summary as simulate_summary
 
     sim = simulate_summary(plan, channel, options.get("current"), options.get("vehicle"))

@@ -1064,7 +1064,11 @@ def prepare(request) -> Problem:
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
     pieces = make_pieces(ch, request.spacing, options)
-    states = [piece_states(p, options_max_states(request)) for p in pieces]
+    by_counts: dict = {}  # a piece's states depend only on its pass-count options: shared
+    for p in pieces:
+        if p.ks not in by_counts:
+            by_counts[p.ks] = piece_states(p, options_max_states(request))
+    states = [by_counts[p.ks] for p in pieces]
     geo = Geometry(request, pieces)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
     report(request.progress, 0.05, "timing the lanes")
