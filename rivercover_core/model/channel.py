@@ -27,7 +27,9 @@ from shapely.ops import nearest_points
 
 from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
+from ..options import SNAP_TOLERANCE
 from ..geo.river import River, polygons_of
+
 
 MAX_GRID_CELLS = 60_000_000
 ISLAND_SPAN_FACTOR = 3.0  # islands smaller than this x width^2 (mid-channel bars) are spanned by the sections
@@ -144,6 +146,14 @@ class Channel:
         """A station field (width, left, right, curvature) interpolated at chainage s."""
         return np.interp(np.asarray(s, float), self.s, getattr(self, field))
 
+    def water_between(self, s0: float, s1: float):
+        """The reach's water swept by the cross-sections from chainage s0 to s1 (a cluster's, a bend's)."""
+        last = len(self.s) - 1
+        i0 = min(int(np.searchsorted(self.s, s0, side="left")), last - 1)
+        i1 = max(int(np.searchsorted(self.s, s1, side="right")) - 1, i0 + 1)
+        sel = slice(i0, i1 + 1)
+        return reach_water(self.water, self.xy[sel], self.normal[sel], self.left[sel], self.right[sel])
+
     def sections(self, idx=None) -> np.ndarray:
         """Cross-sections (M, 2, 2): right bank point, left bank point."""
         idx = slice(None) if idx is None else idx
@@ -158,7 +168,7 @@ def build_channel(
     upstream,
     downstream,
     ds: float | None = None,
-    snap_tolerance: float = 500.0,
+    snap_tolerance: float = SNAP_TOLERANCE,
     progress: ProgressFn = None,
 ) -> Channel:
     """The channel between two ends given as (lon, lat) in WGS84."""
@@ -167,7 +177,7 @@ def build_channel(
     return build_channel_xy(river, up, dn, ds=ds, snap_tolerance=snap_tolerance, progress=progress)
 
 
-def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=500.0, progress: ProgressFn = None) -> Channel:
+def build_channel_xy(river: River, up_xy, dn_xy, ds=None, snap_tolerance=SNAP_TOLERANCE, progress: ProgressFn = None) -> Channel:
     report(progress, 0.0, "snapping the ends to the water")
     up = snap_to_water(river.water, up_xy, snap_tolerance, "upstream end")
     dn = snap_to_water(river.water, dn_xy, snap_tolerance, "downstream end")
