@@ -31,10 +31,17 @@ class PassGeometry:
         shapely.prepare(g)
         return g
 
+    @cached_property
+    def _bank_columns(self):
+        """x and y of the right and left bank points, each contiguous (np.interp copies strided arrays)."""
+        ch = self.channel
+        return [tuple(np.ascontiguousarray(bank[:, j]) for j in (0, 1)) for bank in (ch.right_points, ch.left_points)]
+
     def stations_between(self, s0: float, s1: float) -> np.ndarray:
         """Chainages from s0 to s1 (either order): both ends and every station between."""
         lo, hi = sorted((s0, s1))
-        inner = self.channel.s[(self.channel.s > lo) & (self.channel.s < hi)]
+        stations = self.channel.s  # ascending: the stations strictly between lo and hi
+        inner = stations[np.searchsorted(stations, lo, "right"):np.searchsorted(stations, hi, "left")]
         s = np.r_[lo, inner, hi]
         return s if s0 <= s1 else s[::-1]
 
@@ -44,9 +51,9 @@ class PassGeometry:
         s = np.asarray(s, float)
         fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
         w = ch.at(s, "width")
-        rp, lp = ch.right_points, ch.left_points
-        right = np.column_stack([np.interp(s, ch.s, rp[:, 0]), np.interp(s, ch.s, rp[:, 1])])
-        left = np.column_stack([np.interp(s, ch.s, lp[:, 0]), np.interp(s, ch.s, lp[:, 1])])
+        (rx, ry), (lx, ly) = self._bank_columns
+        right = np.column_stack([np.interp(s, ch.s, rx), np.interp(s, ch.s, ry)])
+        left = np.column_stack([np.interp(s, ch.s, lx), np.interp(s, ch.s, ly)])
         margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` below takes the rest
         d = np.clip(fraction * w, margin, w - margin)
         return right + (left - right) * (d / np.maximum(w, 1e-9))[:, None]

@@ -68,6 +68,7 @@ BEAM = 64  # states each piece passes on to the next in the search (the cheapest
 MAX_JUMP_SPACINGS = 1.0  # on wide water a pass-through moves at most this many spacings across (None: any)
 WIDE_LANES = 8  # pieces with more lanes than this are wide water
 NOT_LANE = -1
+SAFE_BLOCK = 32  # pieces whose survey water is clipped from one block's
 
 
 # ---------------------------------------------------------------- pieces
@@ -295,16 +296,24 @@ class Geometry:
         """The survey water (clearance kept) about one piece: clipping a lane against it costs what the
         piece's water costs, not the whole river's."""
         if piece.index not in self._safe:
-            ch = self.request.channel
-            sel = (ch.s >= piece.s0 - ch.ds) & (ch.s <= piece.s1 + ch.ds)
-            banks = np.vstack([ch.left_points[sel], ch.right_points[sel]])
-            (x0, y0), (x1, y1) = banks.min(axis=0) - 10.0, banks.max(axis=0) + 10.0
-            near = shapely.clip_by_rect(self.g.safe, x0, y0, x1, y1)
+            block = piece.index // SAFE_BLOCK  # first clipped to a block of pieces: each clip costs what its input does
+            if ("block", block) not in self._safe:
+                group = self.pieces[block * SAFE_BLOCK:(block + 1) * SAFE_BLOCK]
+                self._safe[("block", block)] = shapely.clip_by_rect(self.g.safe, *self.box(group[0].s0, group[-1].s1))
+            near = shapely.clip_by_rect(self._safe[("block", block)], *self.box(piece.s0, piece.s1))
             if not near.is_valid:
                 near = shapely.make_valid(near)
             shapely.prepare(near)
             self._safe[piece.index] = near
         return self._safe[piece.index]
+
+    def box(self, s0: float, s1: float) -> tuple[float, float, float, float]:
+        """A rectangle holding the banks from chainage s0 to s1 (a station's spacing and 10 m more)."""
+        ch = self.request.channel
+        sel = (ch.s >= s0 - ch.ds) & (ch.s <= s1 + ch.ds)
+        banks = np.vstack([ch.left_points[sel], ch.right_points[sel]])
+        (x0, y0), (x1, y1) = banks.min(axis=0) - 10.0, banks.max(axis=0) + 10.0
+        return x0, y0, x1, y1
 
     def joined_up(self, parts: list[np.ndarray], start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
         """A lane's survey pieces from its start to its end point, the gaps between them transits."""
