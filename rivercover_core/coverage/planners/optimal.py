@@ -461,20 +461,27 @@ class JoinBlock:
 
 
 def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.ndarray]:
-    """Seconds of every block's joins, in one simulator call: travel plus turning at their vertices and at
-    both ends. A join that would cross land is timed as the transit that replaces it."""
-    lines, ends = [], []
-    for b in blocks:
-        ext = np.concatenate([b.before[:, None, :], b.core, b.after[:, None, :]], axis=1)
-        bad = geo.off_water(b.core)
-        for c, e, off, p, q in zip(b.core, ext, bad, b.before, b.after):
-            if off:
-                c = geo.routed(c)
-                e = np.vstack([p, c, q])
-            lines.append(c)
-            ends.append(e)
-    seconds = timer.travel(lines) + timer.turning(ends)
-    return np.split(seconds, np.cumsum([len(b.x) for b in blocks])[:-1])
+    """Seconds of every block's joins: travel plus turning at their vertices and at both ends, the joins
+    of one vertex count in one simulator call. A join that would cross land is timed as the transit
+    that replaces it."""
+    seconds = [np.empty(len(b.x)) for b in blocks]
+    by_size: dict[int, list[int]] = {}
+    for n, b in enumerate(blocks):
+        by_size.setdefault(b.core.shape[1], []).append(n)
+    for members in by_size.values():
+        core = np.concatenate([blocks[n].core for n in members])
+        ext = np.concatenate([np.concatenate([blocks[n].before for n in members])[:, None, :], core,
+                              np.concatenate([blocks[n].after for n in members])[:, None, :]], axis=1)
+        bad = geo.off_water(core)
+        out = np.empty(len(core))
+        if (~bad).any():
+            out[~bad] = timer.travel(core[~bad]) + timer.turning(ext[~bad])
+        if bad.any():
+            lines = [geo.routed(c) for c in core[bad]]
+            out[bad] = timer.travel(lines) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(lines, ext[bad])])
+        for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
+            seconds[n] = part
+    return seconds
 
 
 def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
