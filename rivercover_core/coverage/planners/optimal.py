@@ -114,11 +114,14 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None) -> tuple[in
     """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and
     its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
     widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
-    `passes` option's."""
+    `passes` option's. On wide water (more than WIDE_LANES) only its cluster's: one lane more or less
+    changes little there, and every option's lanes are laid, clipped and routed round islands."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     if spacing >= float(channel.width.max()):
         return (1,)
+    if cluster.k > WIDE_LANES:
+        return (cluster.k,)
     sel = (channel.s >= bend.s0) & (channel.s <= bend.s1)
     k_bend = even(passes_needed(channel.width[sel], spacing)) if sel.any() else even(cluster.k)
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
