@@ -235,8 +235,9 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
 class Geometry:
     """The exact polylines of every part of a tour (shared by the cost tables and the plan)."""
 
-    def __init__(self, request, pieces: list[Piece]):
+    def __init__(self, request, pieces: list[Piece], route_joins: bool = False):
         self.request = request
+        self.route_joins = route_joins  # time joins that cross land as the transit round it (or leave them out)
         self.g = request.geometry
         self.router = request.router
         self.pieces = pieces
@@ -479,7 +480,9 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
         out = np.empty(len(core))
         if (~bad).any():
             out[~bad] = timer.travel(core[~bad]) + timer.turning(ext[~bad])
-        if bad.any():
+        if bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
+            out[bad] = np.inf
+        elif bad.any():
             lines = [geo.routed(c) for c in core[bad]]
             out[bad] = timer.travel(lines) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(lines, ext[bad])])
         for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
@@ -1076,8 +1079,10 @@ def options_max_states(request) -> int:
     return int(request.options.get("max_states") or MAX_STATES)
 
 
-def prepare(request) -> Problem:
-    """Pieces, their states and the time of every part of every tour, under the request's current."""
+def prepare(request, route_joins: bool = False) -> Problem:
+    """Pieces, their states and the time of every part of every tour, under the request's current; joins
+    that would cross land (an island or a bank corner in the way) left out, or with `route_joins` timed
+    as the transit that replaces them (a grid path each: slow among many islands)."""
     ch, options = request.channel, request.options
     current = current_from_options(ch, options)
     vehicle = vehicle_from_options(options)
@@ -1088,7 +1093,7 @@ def prepare(request) -> Problem:
         if p.ks not in by_counts:
             by_counts[p.ks] = piece_states(p, options_max_states(request))
     states = [by_counts[p.ks] for p in pieces]
-    geo = Geometry(request, pieces)
+    geo = Geometry(request, pieces, route_joins)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
     report(request.progress, 0.05, "timing the lanes")
     tables = build_tables(geo, timer, request.progress)
@@ -1103,7 +1108,8 @@ def search_facts(problem: Problem, solution: Solution, beam: int | None, below: 
     return {"pieces": len(states), "states": int(sum(s.count for s in states)),
             "states_max": int(max(s.count for s in states)), "beam": beam, "pairs": solution.pairs,
             "narrowed": solution.narrowed or any(s.narrowed for s in states),
-            "lower_bound_s": round(bound, 3), "bound_gap": round(max(0.0, solution.cost / bound - 1.0), 5)}
+            "lower_bound_s": round(bound, 3) if np.isfinite(bound) else None,
+            "bound_gap": round(max(0.0, solution.cost / bound - 1.0), 5) if 0 < bound < np.inf else None}
 
 
 def narrowed_warning(pieces: list[Piece], search: dict, max_states: int) -> str:
@@ -1120,6 +1126,11 @@ def plan(request):
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
     solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+    if not np.isfinite(solution.cost):  # no tour without joins across land: time those too
+        problem = prepare(request, route_joins=True)
+        pieces, states = problem.pieces, problem.states
+        below = joins_below(states, problem.tables)
+        solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
