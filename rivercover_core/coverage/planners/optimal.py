@@ -28,8 +28,15 @@ The time of a tour is a sum of parts each of which depends on one piece's state 
 or on the states of two neighbouring pieces and the p between them (the joins, with the turning at
 their ends): each part is timed once by the simulator on its exact geometry, and a dynamic program over
 the chain of pieces (Viterbi, states x states per boundary, minimised over p) finds the least total.
-The plan is then built from the same geometry, so its simulated time is the optimum found. Within
-this family the result is exact; tests enumerate every assignment of small instances to check.
+The plan is then built from the same geometry, so its simulated time is the optimum found. The whole
+search is exact over this family (tests enumerate every assignment of small instances); the planner
+narrows it in three places and says so (plan.info["search"]): a beam (each piece passes on its BEAM
+states of least time so far plus a bound of their joins below; the same optimum as the whole search on
+the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
+alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
+and joins that would cross land (left out unless a line would have no join at all). lower_bound()
+is a time no tour of the family beats (a relaxation: each piece's best lanes and its own turns, the
+joins between pieces at their cheapest lines), so bound_gap says how far the plan can be from the best.
 
 A lane that the current makes impossible one way (V^2 < (c x t)^2 or ground speed <= 0) has an
 infinite time that way: the optimum runs it the other way where it can, and the request gets a
@@ -38,7 +45,8 @@ warning naming the pass. A reach no tour can cover raises RiverCoverError.
 Options (request.options): current (a currents model) or current_speed, depth, friction, gamma,
 current_raster, current_points (default: the geometric model, Congaree defaults); vehicle (a
 vehicle.Vehicle) or vehicle_speed, turn_rate; piece_length (m), cuts (explicit piece ends, m),
-passes (force the pass counts), max_states (per piece, default 3000), step (integration, m).
+passes (force the pass counts), max_states (per piece, default 3000), step (integration, m), beam
+(default 64), max_jump (spacings a pass-through may move across on wide water, default 1; None: any).
 """
 from __future__ import annotations
 
@@ -487,7 +495,38 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
             out[bad] = timer.travel(lines) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(lines, ext[bad])])
         for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
             seconds[n] = part
+    for n, b in enumerate(blocks):
+        rows = np.empty(0, np.int64) if geo.route_joins else stranded(b, seconds[n])
+        rows = rows[geo.off_water(b.core[rows])] if len(rows) else rows  # not those the current blocks
+        if len(rows):
+            seconds[n] = route_joins(timer, geo, b, rows, seconds[n])
     return seconds
+
+
+STRANDED_ROUTES = 2  # joins across land routed for a line that has no other: its shortest ones
+
+
+def stranded(block: JoinBlock, seconds: np.ndarray) -> np.ndarray:
+    """Joins to route round land: for each line of the block that can join no line on the other side
+    without crossing land, its STRANDED_ROUTES shortest joins (end to end)."""
+    finite = np.isfinite(seconds)
+    span = np.hypot(*(block.core[:, -1] - block.core[:, 0]).T)
+    picked = []
+    for ends in (block.x, block.y):
+        for v in np.unique(ends):
+            rows = np.flatnonzero(ends == v)
+            if not finite[rows].any():
+                picked.extend(rows[np.argsort(span[rows])[:STRANDED_ROUTES]])
+    return np.unique(np.asarray(picked, np.int64))
+
+
+def route_joins(timer: Timer, geo: Geometry, block: JoinBlock, rows: np.ndarray, seconds: np.ndarray) -> np.ndarray:
+    """These joins of the block timed as the transits round the land they cross (the others as they were)."""
+    lines = [geo.routed(c) for c in block.core[rows]]
+    ends = [np.vstack([p, c, q]) for c, p, q in zip(lines, block.before[rows], block.after[rows])]
+    out = seconds.copy()
+    out[rows] = timer.travel(lines) + timer.turning(ends)
+    return out
 
 
 def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
