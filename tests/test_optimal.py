@@ -365,5 +365,5 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     assert best["time_s"] < 0.97 * lcover["time_s"]  # 0.951
     assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.005  # 0.9889 / 0.9935
     assert best["on_land_m"] == 0.0
-    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.3  # 0.228
+    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.8  # 0.636: turns of narrowed pieces count 0
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)

@@ -496,7 +496,7 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
         for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
             seconds[n] = part
     for n, b in enumerate(blocks):
-        rows = np.empty(0, np.int64) if geo.route_joins else stranded(b, seconds[n])
+        rows = np.empty(0, np.int64) if geo.route_joins else stranded(b, seconds[n], b.table in ("top", "bottom"))
         rows = rows[geo.off_water(b.core[rows])] if len(rows) else rows  # not those the current blocks
         if len(rows):
             seconds[n] = route_joins(timer, geo, b, rows, seconds[n])
@@ -504,12 +504,16 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
 
 
 STRANDED_ROUTES = 2  # joins across land routed for a line that has no other: its shortest ones
+ROUTED_TURNS = 2000  # a narrowed piece's turns across land are all routed when it makes no more turns
 
 
-def stranded(block: JoinBlock, seconds: np.ndarray) -> np.ndarray:
+def stranded(block: JoinBlock, seconds: np.ndarray, turns: bool = False) -> np.ndarray:
     """Joins to route round land: for each line of the block that can join no line on the other side
-    without crossing land, its STRANDED_ROUTES shortest joins (end to end)."""
+    without crossing land, its STRANDED_ROUTES shortest joins (end to end); of narrowed turns (only
+    those the states make), all."""
     finite = np.isfinite(seconds)
+    if turns and len(block.x) < block.shape[0] * block.shape[1] and len(block.x) <= ROUTED_TURNS:
+        return np.flatnonzero(~finite)
     span = np.hypot(*(block.core[:, -1] - block.core[:, 0]).T)
     picked = []
     for ends in (block.x, block.y):
@@ -546,16 +550,29 @@ def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump:
     return x[near], y[near]
 
 
-def join_blocks(geo: Geometry, ends: "LaneEnds", i: int) -> list[JoinBlock]:
-    """The joins at piece i (turns at both its ends) and at the boundary below it (pass-throughs)."""
+def used_turns(st: States, at_top: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) line pairs the states turn between: up[r] to down[r] at a piece's upper end, down[r] to
+    up[r - 1] at its lower end."""
+    if at_top:
+        x, y = st.up, st.down
+    else:
+        x, y = st.down[:, 1:], st.up[:, :-1]
+    pairs = np.unique(np.column_stack([x.ravel(), y.ravel()])[(x.ravel() >= 0) & (y.ravel() >= 0)], axis=0)
+    return pairs[:, 0], pairs[:, 1]
+
+
+def join_blocks(geo: Geometry, ends: "LaneEnds", i: int, st: States | None = None) -> list[JoinBlock]:
+    """The joins at piece i (turns at both its ends: those its states `st` make, or between any two lanes
+    of one pass count) and at the boundary below it (pass-throughs)."""
     p = geo.pieces[i]
     f = np.asarray(p.lines)
-    x, y = turn_pairs(p)
     n = len(f)
+    x, y = turn_pairs(p) if st is None or not st.narrowed else used_turns(st, at_top=False)
     blocks = [JoinBlock("bottom", (n, n), x, y, geo.turn_at_bottom(p, f[x], f[y]), ends.last(i, x, False),
-                        ends.second(i, y, True)),
-              JoinBlock("top", (n, n), x, y, geo.turn_at_top(p, f[x], f[y]), ends.last(i, x, True),
-                        ends.second(i, y, False))]
+                        ends.second(i, y, True))]
+    x, y = turn_pairs(p) if st is None or not st.narrowed else used_turns(st, at_top=True)
+    blocks.append(JoinBlock("top", (n, n), x, y, geo.turn_at_top(p, f[x], f[y]), ends.last(i, x, True),
+                            ends.second(i, y, False)))
     if i + 1 < len(geo.pieces):
         fq = np.asarray(geo.pieces[i + 1].lines)
         width = float(geo.request.channel.at(p.s1, "width"))
@@ -614,7 +631,7 @@ def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarr
     return launch_out, launch_in
 
 
-def build_tables(geo: Geometry, timer: Timer, progress=None) -> Tables:
+def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States] | None = None) -> Tables:
     """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices."""
     m = len(geo.pieces)
     middle, ends = middle_tables(geo, timer)
@@ -630,7 +647,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None) -> Tables:
         batch.clear()
 
     for i in range(m):
-        batch += [(i, b) for b in join_blocks(geo, ends, i)]
+        batch += [(i, b) for b in join_blocks(geo, ends, i, None if states is None else states[i])]
         if sum(b.core.shape[0] * b.core.shape[1] for _, b in batch) >= JOIN_BATCH_POINTS:
             flush()
         report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
@@ -824,8 +841,7 @@ def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
     """A lower bound of the joins at both ends of piece i for any state of `rounds` rounds on these lanes:
     p rounds passing each boundary at its cheapest lines (half of each join), the others turning."""
     m = len(tables.middle)
-    turn_pairs_of = np.ix_(lanes, lanes)
-    bottom, top = tables.bottom[i][turn_pairs_of].min(), tables.top[i][turn_pairs_of].min()
+    bottom = top = 0.0  # only the states' own turns are timed: nothing known of the others
     if i == 0:
         above = rounds * top
     else:
@@ -1135,7 +1151,7 @@ def prepare(request, route_joins: bool = False) -> Problem:
     geo = Geometry(request, pieces, route_joins)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
     report(request.progress, 0.05, "timing the lanes")
-    tables = build_tables(geo, timer, request.progress)
+    tables = build_tables(geo, timer, request.progress, states)
     return Problem(pieces=pieces, states=states, geometry=geo, tables=tables, current=current, vehicle=vehicle)
 
 
