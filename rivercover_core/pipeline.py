@@ -144,6 +144,8 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
     for key in ("clusters", "segments"):
         if key in plan.info:
             out[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
+    if "search" in plan.info:  # optimal: the search's size, its lower bound and the plan's gap to it
+        out["search"] = plan.info["search"]
     sim = simulate_summary(plan, channel, current, vehicle)
     out.update({k: v for k, v in sim.items() if k not in out})
     return out

@@ -28,8 +28,15 @@ The time of a tour is a sum of parts each of which depends on one piece's state 
 or on the states of two neighbouring pieces and the p between them (the joins, with the turning at
 their ends): each part is timed once by the simulator on its exact geometry, and a dynamic program over
 the chain of pieces (Viterbi, states x states per boundary, minimised over p) finds the least total.
-The plan is then built from the same geometry, so its simulated time is the optimum found. Within
-this family the result is exact; tests enumerate every assignment of small instances to check.
+The plan is then built from the same geometry, so its simulated time is the optimum found. The whole
+search is exact over this family (tests enumerate every assignment of small instances); the planner
+narrows it in three places and says so (plan.info["search"]): a beam (each piece passes on its BEAM
+states of least time so far plus a bound of their joins below; the same optimum as the whole search on
+the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
+alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
+and joins that would cross land (left out unless a line would have no join at all). lower_bound()
+is a time no tour of the family beats (a relaxation: each piece's best lanes and its own turns, the
+joins between pieces at their cheapest lines), so bound_gap says how far the plan can be from the best.
 
 A lane that the current makes impossible one way (V^2 < (c x t)^2 or ground speed <= 0) has an
 infinite time that way: the optimum runs it the other way where it can, and the request gets a
@@ -38,7 +45,8 @@ warning naming the pass. A reach no tour can cover raises RiverCoverError.
 Options (request.options): current (a currents model) or current_speed, depth, friction, gamma,
 current_raster, current_points (default: the geometric model, Congaree defaults); vehicle (a
 vehicle.Vehicle) or vehicle_speed, turn_rate; piece_length (m), cuts (explicit piece ends, m),
-passes (force the pass counts), max_states (per piece, default 3000), step (integration, m).
+passes (force the pass counts), max_states (per piece, default 3000), step (integration, m), beam
+(default 64), max_jump (spacings a pass-through may move across on wide water, default 1; None: any).
 """
 from __future__ import annotations
 
@@ -46,26 +54,29 @@ from dataclasses import dataclass
 from functools import cached_property
 from itertools import combinations
 from math import comb
-from types import SimpleNamespace
 
 import numpy as np
 import shapely
 
 from ...model.currents import current_from_options
 from ...errors import RiverCoverError
-from ..passes import strip_fraction
+from ..passes import clip_lines, strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands,
                         passes_needed, width_clusters)
 from ...objectives.simulate import STEP, Ragged, dedupe, travel, turn_times
 from ...model.vehicle import vehicle_from_options
-from .mcover import even
+from .mcover import even, round_tour
 
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 MAX_STATES = 3000  # per piece; above it the lane subsets are narrowed (reported in the plan)
+BEAM = 64  # states each piece passes on to the next in the search (the cheapest so far, joins below bounded)
+MAX_JUMP_SPACINGS = 1.0  # on wide water a pass-through moves at most this many spacings across (None: any)
+WIDE_LANES = 8  # pieces with more lanes than this are wide water
 NOT_LANE = -1
+SAFE_BLOCK = 32  # pieces whose survey water is clipped from one block's
 
 
 # ---------------------------------------------------------------- pieces
@@ -111,11 +122,14 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None) -> tuple[in
     """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and
     its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
     widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
-    `passes` option's."""
+    `passes` option's. On wide water (more than WIDE_LANES) only its cluster's: one lane more or less
+    changes little there, and every option's lanes are laid, clipped and routed round islands."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     if spacing >= float(channel.width.max()):
         return (1,)
+    if cluster.k > WIDE_LANES:
+        return (cluster.k,)
     sel = (channel.s >= bend.s0) & (channel.s <= bend.s1)
     k_bend = even(passes_needed(channel.width[sel], spacing)) if sel.any() else even(cluster.k)
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
@@ -156,6 +170,12 @@ class States:
     def count(self) -> int:
         return len(self.k)
 
+    def take(self, rows: np.ndarray) -> "States":
+        if len(rows) == self.count:
+            return self
+        return States(k=self.k[rows], rounds=self.rounds[rows], up=self.up[rows], down=self.down[rows],
+                      dead=self.dead[rows], narrowed=self.narrowed)
+
 
 def lateral_orders(lanes: tuple[int, ...]) -> list[tuple[int, ...]]:
     """Slot orders of a side: from the right bank and from the left (one if they are the same)."""
@@ -164,12 +184,15 @@ def lateral_orders(lanes: tuple[int, ...]) -> list[tuple[int, ...]]:
 
 
 def lane_subsets(lanes: list[int], size: int, limit: int) -> list[tuple[int, ...]]:
-    """All `size`-subsets of the lanes, or (past `limit`) the contiguous blocks and the alternations."""
+    """All `size`-subsets of the lanes, or (past `limit`) the contiguous blocks, the blocks along both banks
+    (the slow water) and the alternations."""
     if comb(len(lanes), size) <= limit:
         return list(combinations(lanes, size))
-    blocks = [tuple(lanes[a:a + size]) for a in range(len(lanes) - size + 1)]
+    n = len(lanes)
+    blocks = [tuple(lanes[a:a + size]) for a in range(n - size + 1)]
+    banks = [tuple(lanes[:a] + lanes[n - (size - a):]) for a in range(1, size)]
     alternate = [tuple(lanes[o::2][:size]) for o in (0, 1) if len(lanes[o::2]) >= size]
-    return sorted(set(blocks + alternate))
+    return sorted(set(blocks + banks + alternate))
 
 
 def subset_budget(k: int, max_states: int) -> int:
@@ -220,18 +243,17 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
 class Geometry:
     """The exact polylines of every part of a tour (shared by the cost tables and the plan)."""
 
-    def __init__(self, request, pieces: list[Piece]):
+    def __init__(self, request, pieces: list[Piece], route_joins: bool = False):
         self.request = request
+        self.route_joins = route_joins  # time joins that cross land as the transit round it (or leave them out)
         self.g = request.geometry
         self.router = request.router
         self.pieces = pieces
         self.length = float(request.channel.length)
         self._middles: dict = {}
         self._safe: dict = {}
-
-    def point(self, s: float, f) -> np.ndarray:
-        f = np.atleast_1d(np.asarray(f, float))
-        return self.node(self.g.at_fraction(np.full(len(f), float(s)), f))
+        jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
+        self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
 
     def node(self, xy: np.ndarray) -> np.ndarray:
         """Points where parts meet, moved across their sections to open water where they are not on the
@@ -262,46 +284,54 @@ class Geometry:
     def middle(self, piece: Piece, line: int) -> list[tuple[str, np.ndarray]]:
         """Legs (kind, coords) of a lane between its end zones, driven down the river."""
         if (piece.index, line) not in self._middles:
-            a, b = piece.s0 + piece.h, piece.s1 - piece.h
-            f = np.asarray(piece.lines)
-            for x, start, end in zip(range(len(f)), self.point(a, f), self.point(b, f)):
-                self._middles[(piece.index, x)] = self._middle(piece, f[x], start, end)
+            self.lay_middles([piece])
         return self._middles[(piece.index, line)]
+
+    def lay_middles(self, pieces: list[Piece]) -> None:
+        """The middles of every lane of these pieces, their survey lines laid and clipped all at once."""
+        keys = [(p, x) for p in pieces for x in range(len(p.lines))]
+        s0 = [p.s0 + p.h for p, _ in keys]
+        s1 = [p.s1 - p.h for p, _ in keys]
+        f = [p.lines[x] for p, x in keys]
+        dense = self.g.lines(s0, s1, f)
+        parts = clip_lines(dense, [self.safe_near(p) for p, _ in keys], self.g.max_deviation, 2 * self.g.max_deviation)
+        starts, ends = self.point_pairs(s0, s1, f)
+        for (p, x), cut, start, end in zip(keys, parts, starts, ends):
+            self._middles[(p.index, x)] = self.joined_up(cut, start, end)
+
+    def point_pairs(self, s0, s1, f) -> tuple[np.ndarray, np.ndarray]:
+        """point(s0[i], f[i]) and point(s1[i], f[i]) of many lanes at once."""
+        both = self.node(self.g.at_fraction(np.r_[s0, s1], np.r_[f, f]))
+        return both[:len(f)], both[len(f):]
 
     def safe_near(self, piece: Piece):
         """The survey water (clearance kept) about one piece: clipping a lane against it costs what the
         piece's water costs, not the whole river's."""
         if piece.index not in self._safe:
-            ch = self.request.channel
-            sel = (ch.s >= piece.s0 - ch.ds) & (ch.s <= piece.s1 + ch.ds)
-            banks = np.vstack([ch.left_points[sel], ch.right_points[sel]])
-            (x0, y0), (x1, y1) = banks.min(axis=0) - 10.0, banks.max(axis=0) + 10.0
-            near = shapely.clip_by_rect(self.g.safe, x0, y0, x1, y1)
+            block = piece.index // SAFE_BLOCK  # first clipped to a block of pieces: each clip costs what its input does
+            if ("block", block) not in self._safe:
+                group = self.pieces[block * SAFE_BLOCK:(block + 1) * SAFE_BLOCK]
+                self._safe[("block", block)] = shapely.clip_by_rect(self.g.safe, *self.box(group[0].s0, group[-1].s1))
+            near = shapely.clip_by_rect(self._safe[("block", block)], *self.box(piece.s0, piece.s1))
             if not near.is_valid:
                 near = shapely.make_valid(near)
             shapely.prepare(near)
             self._safe[piece.index] = near
         return self._safe[piece.index]
 
-    def survey_line(self, piece: Piece, s0: float, s1: float, f: float) -> list[np.ndarray]:
-        """PassGeometry.survey_line against the water about the piece: thinned by the maximum deviation,
-        cut to the safe water, pieces shorter than two deviations dropped, in driving order."""
-        dense = self.g.line(s0, s1, f)
-        if len(dense) < 2:
-            return []
-        line = shapely.simplify(shapely.LineString(dense), self.g.max_deviation, preserve_topology=False)
-        parts = [p for p in shapely.get_parts(shapely.intersection(line, self.safe_near(piece)))
-                 if p.geom_type == "LineString" and not p.is_empty and p.length >= 2 * self.g.max_deviation]
-        if len(parts) > 1:
-            at = shapely.line_locate_point(line, shapely.points([np.asarray(p.coords)[0] for p in parts]))
-            parts = [parts[i] for i in np.argsort(at)]
-        return [np.asarray(p.coords) for p in parts]
+    def box(self, s0: float, s1: float) -> tuple[float, float, float, float]:
+        """A rectangle holding the banks from chainage s0 to s1 (a station's spacing and 10 m more)."""
+        ch = self.request.channel
+        sel = (ch.s >= s0 - ch.ds) & (ch.s <= s1 + ch.ds)
+        banks = np.vstack([ch.left_points[sel], ch.right_points[sel]])
+        (x0, y0), (x1, y1) = banks.min(axis=0) - 10.0, banks.max(axis=0) + 10.0
+        return x0, y0, x1, y1
 
-    def _middle(self, piece: Piece, f: float, start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
-        a, b = piece.s0 + piece.h, piece.s1 - piece.h
+    def joined_up(self, parts: list[np.ndarray], start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        """A lane's survey pieces from its start to its end point, the gaps between them transits."""
         legs: list[tuple[str, np.ndarray]] = []
         position = start
-        for part in self.survey_line(piece, a, b, f):
+        for part in parts:
             part = np.asarray(part, float).copy()
             if np.hypot(*(part[0] - position)) >= 0.01:
                 legs.append((TRANSIT, self.router.connect(position, part[0])))
@@ -426,77 +456,204 @@ class Timer:
         return turn_times(Ragged.of(polylines), self.vehicle)
 
 
-def join_costs(timer: Timer, geo: Geometry, core: np.ndarray, before: np.ndarray, after: np.ndarray) -> np.ndarray:
-    """Seconds of joins (P, n, 2): travel plus turning at their vertices and at both ends, given the
-    point before each join (the previous part's last but one) and after it (the next part's second)."""
-    bad = geo.off_water(core)
-    if not bad.any():
-        ext = np.concatenate([before[:, None, :], core, after[:, None, :]], axis=1)
-        return timer.travel(core) + timer.turning(ext)
-    lines = [geo.routed(c) if off else c for c, off in zip(core, bad)]
-    ext = [np.vstack([p, c, q]) for p, c, q in zip(before, lines, after)]
-    return timer.travel(lines) + timer.turning(ext)
+JOIN_BATCH_POINTS = 400_000  # vertices of joins timed in one simulator call (bounds the memory)
 
 
-def build_tables(geo: Geometry, timer: Timer, progress=None) -> Tables:
+@dataclass(frozen=True)
+class JoinBlock:
+    """Joins of one table of one piece (or boundary) to time: entries (x, y) of a table of `shape`."""
+
+    table: str  # "up" | "down" | "bottom" | "top"
+    shape: tuple[int, int]
+    x: np.ndarray
+    y: np.ndarray
+    core: np.ndarray  # (P, n, 2) the joins' polylines
+    before: np.ndarray  # (P, 2) the previous part's last but one point (for the turning at the join's start)
+    after: np.ndarray  # (P, 2) the next part's second point
+
+
+def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.ndarray]:
+    """Seconds of every block's joins: travel plus turning at their vertices and at both ends, the joins
+    of one vertex count in one simulator call. A join that would cross land is timed as the transit
+    that replaces it."""
+    seconds = [np.empty(len(b.x)) for b in blocks]
+    by_size: dict[int, list[int]] = {}
+    for n, b in enumerate(blocks):
+        by_size.setdefault(b.core.shape[1], []).append(n)
+    for members in by_size.values():
+        core = np.concatenate([blocks[n].core for n in members])
+        ext = np.concatenate([np.concatenate([blocks[n].before for n in members])[:, None, :], core,
+                              np.concatenate([blocks[n].after for n in members])[:, None, :]], axis=1)
+        bad = geo.off_water(core)
+        out = np.empty(len(core))
+        if (~bad).any():
+            out[~bad] = timer.travel(core[~bad]) + timer.turning(ext[~bad])
+        if bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
+            out[bad] = np.inf
+        elif bad.any():
+            lines = [geo.routed(c) for c in core[bad]]
+            out[bad] = timer.travel(lines) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(lines, ext[bad])])
+        for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
+            seconds[n] = part
+    for n, b in enumerate(blocks):
+        rows = np.empty(0, np.int64) if geo.route_joins else stranded(b, seconds[n], b.table in ("top", "bottom"))
+        rows = rows[geo.off_water(b.core[rows])] if len(rows) else rows  # not those the current blocks
+        if len(rows):
+            seconds[n] = route_joins(timer, geo, b, rows, seconds[n])
+    return seconds
+
+
+STRANDED_ROUTES = 2  # joins across land routed for a line that has no other: its shortest ones
+ROUTED_TURNS = 2000  # a narrowed piece's turns across land are all routed when it makes no more turns
+
+
+def stranded(block: JoinBlock, seconds: np.ndarray, turns: bool = False) -> np.ndarray:
+    """Joins to route round land: for each line of the block that can join no line on the other side
+    without crossing land, its STRANDED_ROUTES shortest joins (end to end); of narrowed turns (only
+    those the states make), all."""
+    finite = np.isfinite(seconds)
+    if turns and len(block.x) < block.shape[0] * block.shape[1] and len(block.x) <= ROUTED_TURNS:
+        return np.flatnonzero(~finite)
+    span = np.hypot(*(block.core[:, -1] - block.core[:, 0]).T)
+    picked = []
+    for ends in (block.x, block.y):
+        for v in np.unique(ends):
+            rows = np.flatnonzero(ends == v)
+            if not finite[rows].any():
+                picked.extend(rows[np.argsort(span[rows])[:STRANDED_ROUTES]])
+    return np.unique(np.asarray(picked, np.int64))
+
+
+def route_joins(timer: Timer, geo: Geometry, block: JoinBlock, rows: np.ndarray, seconds: np.ndarray) -> np.ndarray:
+    """These joins of the block timed as the transits round the land they cross (the others as they were)."""
+    lines = [geo.routed(c) for c in block.core[rows]]
+    ends = [np.vstack([p, c, q]) for c, p, q in zip(lines, block.before[rows], block.after[rows])]
+    out = seconds.copy()
+    out[rows] = timer.travel(lines) + timer.turning(ends)
+    return out
+
+
+def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) line pairs a turn within the piece can join: lanes of one pass count (a state has one)."""
+    pairs = sorted({(x, y) for k in piece.ks for x in piece.lanes(k) for y in piece.lanes(k)})
+    return np.array([x for x, _ in pairs]), np.array([y for _, y in pairs])
+
+
+def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump: float | None):
+    """(x, y) lines a pass-through can join: those at most max_jump metres apart across the river (a
+    longer diagonal through the end zones leaves their corners unsurveyed), or all of them."""
+    X, Y = np.meshgrid(np.arange(len(f_from)), np.arange(len(f_to)), indexing="ij")
+    x, y = X.ravel(), Y.ravel()
+    if max_jump is None:
+        return x, y
+    near = np.abs(f_from[x] - f_to[y]) * width <= max_jump + 1e-9
+    return x[near], y[near]
+
+
+def used_turns(st: States, at_top: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(x, y) line pairs the states turn between: up[r] to down[r] at a piece's upper end, down[r] to
+    up[r - 1] at its lower end."""
+    if at_top:
+        x, y = st.up, st.down
+    else:
+        x, y = st.down[:, 1:], st.up[:, :-1]
+    pairs = np.unique(np.column_stack([x.ravel(), y.ravel()])[(x.ravel() >= 0) & (y.ravel() >= 0)], axis=0)
+    return pairs[:, 0], pairs[:, 1]
+
+
+def join_blocks(geo: Geometry, ends: "LaneEnds", i: int, st: States | None = None) -> list[JoinBlock]:
+    """The joins at piece i (turns at both its ends: those its states `st` make, or between any two lanes
+    of one pass count) and at the boundary below it (pass-throughs)."""
+    p = geo.pieces[i]
+    f = np.asarray(p.lines)
+    n = len(f)
+    x, y = turn_pairs(p) if st is None or not st.narrowed else used_turns(st, at_top=False)
+    blocks = [JoinBlock("bottom", (n, n), x, y, geo.turn_at_bottom(p, f[x], f[y]), ends.last(i, x, False),
+                        ends.second(i, y, True))]
+    x, y = turn_pairs(p) if st is None or not st.narrowed else used_turns(st, at_top=True)
+    blocks.append(JoinBlock("top", (n, n), x, y, geo.turn_at_top(p, f[x], f[y]), ends.last(i, x, True),
+                            ends.second(i, y, False)))
+    if i + 1 < len(geo.pieces):
+        fq = np.asarray(geo.pieces[i + 1].lines)
+        width = float(geo.request.channel.at(p.s1, "width"))
+        wide = max(*p.ks, *geo.pieces[i + 1].ks) > WIDE_LANES
+        jump = geo.max_jump if wide else None
+        x, y = crossing_pairs(fq, f, width, jump)  # up: from the piece below's lane x to this one's lane y
+        blocks.append(JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True),
+                                ends.last(i + 1, x, True), ends.second(i, y, True)))
+        x, y = crossing_pairs(f, fq, width, jump)  # down: from this piece's lane x to the one below's lane y
+        blocks.append(JoinBlock("down", (n, len(fq)), x, y, geo.across(i, f[x], fq[y], up=False),
+                                ends.last(i, x, False), ends.second(i + 1, y, False)))
+    return blocks
+
+
+@dataclass(frozen=True)
+class LaneEnds:
+    """The points next to the ends of every lane middle, for the turning where a join meets it."""
+
+    paths: dict  # (piece, line, up?) -> the middle's polyline in driving order
+
+    def second(self, i: int, lines, up: bool) -> np.ndarray:
+        return np.array([self.paths[(i, x, up)][1] for x in lines])
+
+    def last(self, i: int, lines, up: bool) -> np.ndarray:
+        return np.array([self.paths[(i, x, up)][-2] for x in lines])
+
+
+def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
+    """middle[i][line, up?]: seconds of every lane middle both ways (its legs' travel and its turning)."""
     pieces = geo.pieces
-    m = len(pieces)
-    # middles, and the points next to their ends (for the turning at the joins)
-    paths = {(i, line, up): geo.middle_path(p, line, up) for i, p in enumerate(pieces)
-             for line in range(len(p.lines)) for up in (False, True)}
-    keys = list(paths)
-    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, up in keys]
-    flat = [c[::-1] if up else c for (i, line, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
+    geo.lay_middles(pieces)
+    keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
+    paths = {key: geo.middle_path(pieces[key[0]], key[1], key[2]) for key in keys}
+    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
+    flat = [c[::-1] if up else c for (_, _, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
     owner = np.repeat(np.arange(len(keys)), [len(cs) for cs in legs])
-    t_legs = timer.travel(flat)
-    t_turn = timer.turning([paths[k] for k in keys])
-    cost = np.bincount(owner, weights=t_legs, minlength=len(keys)) + t_turn
+    cost = np.bincount(owner, weights=timer.travel(flat), minlength=len(keys)) + timer.turning(list(paths.values()))
     middle = [np.zeros((len(p.lines), 2)) for p in pieces]
     for (i, line, up), c in zip(keys, cost):
         middle[i][line, int(up)] = c
-    report(progress, 0.35, "timing the lanes")
+    return middle, LaneEnds(paths)
 
-    def second(i, lines, up):  # second point of each middle (the part after a join)
-        return np.array([paths[(i, x, up)][1] for x in lines])
 
-    def last_but_one(i, lines, up):  # the point before a middle's end (the part before a join)
-        return np.array([paths[(i, x, up)][-2] for x in lines])
-
-    up_t, down_t, bottom_t, top_t = [], [], [], []
-    for i, p in enumerate(pieces):
-        n = len(p.lines)
-        X, Y = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-        x, y = X.ravel(), Y.ravel()
-        f = np.asarray(p.lines)
-        core = geo.turn_at_bottom(p, f[x], f[y])
-        bottom_t.append(join_costs(timer, geo, core, last_but_one(i, x, False), second(i, y, True)).reshape(n, n))
-        core = geo.turn_at_top(p, f[x], f[y])
-        top_t.append(join_costs(timer, geo, core, last_but_one(i, x, True), second(i, y, False)).reshape(n, n))
-        if i + 1 < m:
-            q = pieces[i + 1]
-            nq = len(q.lines)
-            fq = np.asarray(q.lines)
-            X, Y = np.meshgrid(np.arange(nq), np.arange(n), indexing="ij")  # from below x to above y
-            x, y = X.ravel(), Y.ravel()
-            core = geo.across(i, fq[x], f[y], up=True)
-            up_t.append(join_costs(timer, geo, core, last_but_one(i + 1, x, True), second(i, y, True)).reshape(nq, n))
-            X, Y = np.meshgrid(np.arange(n), np.arange(nq), indexing="ij")  # from above x to below y
-            x, y = X.ravel(), Y.ravel()
-            core = geo.across(i, f[x], fq[y], up=False)
-            down_t.append(join_costs(timer, geo, core, last_but_one(i, x, False), second(i + 1, y, False)).reshape(n, nq))
-        report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
-    last = pieces[-1]
+def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarray, np.ndarray]:
+    """Seconds from the launch to each up lane of the last piece, and from each of its down lanes back."""
+    m, last = len(geo.pieces), geo.pieces[-1]
     lines = range(len(last.lines))
     out = [geo.launch_out(last.lines[y]) for y in lines]
-    inn = [geo.launch_in(last.lines[x]) for x in lines]
-    launch_out = np.array([timer.travel([c for _, c in legs_]).sum()
-                           + timer.turning([np.vstack([joined(legs_), paths[(m - 1, y, True)][1]])])[0]
-                           for y, legs_ in zip(lines, out)])
-    launch_in = np.array([timer.travel([c for _, c in legs_]).sum()
-                          + timer.turning([np.vstack([paths[(m - 1, x, False)][-2], joined(legs_)])])[0]
-                          for x, legs_ in zip(lines, inn)])
-    return Tables(middle=middle, up=up_t, down=down_t, bottom=bottom_t, top=top_t,
-                  launch_out=launch_out, launch_in=launch_in)
+    back = [geo.launch_in(last.lines[x]) for x in lines]
+    launch_out = np.array([timer.travel([c for _, c in legs]).sum()
+                           + timer.turning([np.vstack([joined(legs), ends.second(m - 1, [y], True)])])[0]
+                           for y, legs in zip(lines, out)])
+    launch_in = np.array([timer.travel([c for _, c in legs]).sum()
+                          + timer.turning([np.vstack([ends.last(m - 1, [x], False), joined(legs)])])[0]
+                          for x, legs in zip(lines, back)])
+    return launch_out, launch_in
+
+
+def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States] | None = None) -> Tables:
+    """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices."""
+    m = len(geo.pieces)
+    middle, ends = middle_tables(geo, timer)
+    report(progress, 0.35, "timing the lanes")
+    tables = {"up": [None] * (m - 1), "down": [None] * (m - 1), "bottom": [None] * m, "top": [None] * m}
+    batch: list[tuple[int, JoinBlock]] = []
+
+    def flush():
+        for (i, b), seconds in zip(batch, time_joins(timer, geo, [b for _, b in batch])):
+            table = np.full(b.shape, np.inf)
+            table[b.x, b.y] = seconds
+            tables[b.table][i] = table
+        batch.clear()
+
+    for i in range(m):
+        batch += [(i, b) for b in join_blocks(geo, ends, i, None if states is None else states[i])]
+        if sum(b.core.shape[0] * b.core.shape[1] for _, b in batch) >= JOIN_BATCH_POINTS:
+            flush()
+        report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
+    flush()
+    launch_out, launch_in = launch_tables(geo, timer, ends)
+    return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, **tables)
 
 
 def joined(legs) -> np.ndarray:
@@ -576,69 +733,159 @@ class Solution:
     states: tuple[int, ...]  # chosen state per piece
     through: tuple[int, ...]  # p per boundary
     cost: float  # seconds
+    pairs: int = 0  # state pairs whose joins the search timed
+    narrowed: bool = False  # some states were left out of the search (the beam)
 
 
-def solve(states: list[States], tables: Tables, progress=None) -> Solution:
-    """Viterbi over the chain of pieces: the least-time states and pass-through counts."""
+def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
+    """The states the search carries on: all of them, or (past `beam`) the `beam` cheapest so far."""
+    if beam is None or len(acc) <= beam:
+        return np.arange(len(acc))
+    return np.sort(np.argpartition(acc, beam - 1)[:beam])
+
+
+def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None) -> Solution:
+    """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
+    piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
+    state's share of the joins below it), when it has more."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
-    back, back_p = [], []
+    back, back_p, pairs, narrowed = [], [], 0, False
     for i in range(m - 1):
-        cost, best_p = edge_costs(states[i], states[i + 1], tables.up[i], tables.down[i], tables.bottom[i],
-                                  tables.top[i + 1])
-        total = acc[:, None] + cost
+        rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
+        narrowed |= len(rows) < len(acc)
+        cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
+                                  tables.bottom[i], tables.top[i + 1])
+        pairs += cost.size
+        total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
         cols = np.arange(states[i + 1].count)
         acc = total[j, cols] + node_costs(states[i + 1], tables.middle[i + 1])
-        back.append(j)
+        back.append(rows[j])
         back_p.append(best_p[j, cols])
         report(progress, 0.75 + 0.2 * (i + 1) / max(1, m - 1), "optimising")
     acc = acc + bottom_costs(states[-1], tables)
     last = int(np.argmin(acc))
     if not np.isfinite(acc[last]):
-        return Solution(states=(), through=(), cost=float("inf"))
+        return Solution(states=(), through=(), cost=float("inf"), pairs=pairs, narrowed=narrowed)
     chosen, through = [last], []
     for j, jp in zip(reversed(back), reversed(back_p)):
         through.append(int(jp[chosen[-1]]))
         chosen.append(int(j[chosen[-1]]))
-    return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]))
+    return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]), pairs=pairs,
+                    narrowed=narrowed)
+
+
+# ---------------------------------------------------------------- a lower bound
+
+
+def slot_sums(lines: np.ndarray, rounds: np.ndarray, per_line: np.ndarray, upto: int) -> np.ndarray:
+    """(S,) sum over slots r < upto (and r < R) of per_line[line in slot r]."""
+    valid = (np.arange(lines.shape[1])[None, :] < np.minimum(rounds, upto)[:, None]) & (lines >= 0)
+    return np.where(valid, per_line[np.maximum(lines, 0)], 0.0).sum(axis=1)
+
+
+def bottom_turns(st: States, bottom: np.ndarray, p: int) -> np.ndarray:
+    """Each state's turns at its piece's lower end for rounds p..R-1 (down[r] to up[r - 1])."""
+    out = np.zeros(st.count)
+    for r in range(max(p, 1), st.up.shape[1]):
+        has = r < st.rounds
+        out += np.where(has, bottom[np.maximum(st.down[:, r], 0), np.maximum(st.up[:, r - 1], 0)], 0.0)
+    return out
+
+
+def top_turns(st: States, top: np.ndarray, p: int) -> np.ndarray:
+    """Each state's turns at its piece's upper end for rounds p..R-1 (up[r] to down[r])."""
+    valid = (np.arange(st.up.shape[1])[None, :] >= p) & (st.up >= 0)
+    return np.where(valid, top[np.maximum(st.up, 0), np.maximum(st.down, 0)], 0.0).sum(axis=1)
+
+
+def join_below(st: States, up: np.ndarray, down: np.ndarray, bottom: np.ndarray) -> np.ndarray:
+    """A lower bound on each state's share of the joins at the boundary below its piece: half of every
+    pass-through it takes part in, at the cheapest line on the other side, its own turns exact, the
+    best number of rounds passing through. Half the joins are charged to each side, so the two
+    shares sum to at most the join's time."""
+    col_up, row_down = 0.5 * up.min(axis=0), 0.5 * down.min(axis=1)
+    deepest = st.up[np.arange(st.count), st.rounds - 1]
+    best = np.full(st.count, np.inf)
+    for p in range(1, st.up.shape[1] + 1):
+        share = (slot_sums(st.up, st.rounds, col_up, p - 1) + col_up[deepest] + slot_sums(st.down, st.rounds, row_down, p)
+                 + bottom_turns(st, bottom, p))
+        best = np.where(p <= st.rounds, np.minimum(best, share), best)
+    return best
+
+
+def join_above(st: States, up: np.ndarray, down: np.ndarray, top: np.ndarray) -> np.ndarray:
+    """join_below's counterpart for the boundary above a piece."""
+    row_up, col_down = 0.5 * up.min(axis=1), 0.5 * down.min(axis=0)
+    best = np.full(st.count, np.inf)
+    for p in range(1, st.up.shape[1] + 1):
+        share = slot_sums(st.up, st.rounds, row_up, p) + slot_sums(st.down, st.rounds, col_down, p) + top_turns(st, top, p)
+        best = np.where(p <= st.rounds, np.minimum(best, share), best)
+    return best
+
+
+def split_bound(piece: Piece, middle: np.ndarray, k: int) -> float:
+    """The least time of a piece's k lane middles over every split of its lanes into upstream and
+    downstream ones (and every deadhead line): the slowest-to-go-up lanes upstream."""
+    lanes = piece.lanes(k)
+    down, up = middle[lanes, 0], middle[lanes, 1]
+    extra = np.sort(up - down)
+    R = (k + 1) // 2
+    if k % 2 == 0:
+        return float(down.sum() + extra[:R].sum())
+    return float(min(down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + up.min()))
+
+
+def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
+    """A lower bound of the joins at both ends of piece i for any state of `rounds` rounds on these lanes:
+    p rounds passing each boundary at its cheapest lines (half of each join), the others turning."""
+    m = len(tables.middle)
+    bottom = top = 0.0  # only the states' own turns are timed: nothing known of the others
+    if i == 0:
+        above = rounds * top
+    else:
+        up, down = tables.up[i - 1][lanes, :], tables.down[i - 1][:, lanes]  # this piece is below that boundary
+        above = min(p * 0.5 * (up.min() + down.min()) + (rounds - p) * top for p in range(1, rounds + 1))
+    if i == m - 1:
+        below = tables.launch_out[lanes].min() + tables.launch_in[lanes].min() + (rounds - 1) * bottom
+    else:
+        up, down = tables.up[i][:, lanes], tables.down[i][lanes, :]
+        below = min(p * 0.5 * (up.min() + down.min()) + (rounds - p) * bottom for p in range(1, rounds + 1))
+    return float(above + below)
+
+
+def narrowed_bound(piece: Piece, i: int, tables: Tables) -> float:
+    """lower_bound's share of a piece whose lane splits were narrowed: for every pass-count option the
+    best split's lanes and least_joins."""
+    return min(split_bound(piece, tables.middle[i], k) + least_joins(i, tables, piece.lanes(k), (k + 1) // 2)
+               for k in piece.ks)
+
+
+def joins_below(states: list[States], tables: Tables) -> list[np.ndarray]:
+    """join_below of every piece but the last: the search's look-ahead and half of the bound's joins."""
+    return [join_below(st, tables.up[i], tables.down[i], tables.bottom[i]) for i, st in enumerate(states[:-1])]
+
+
+def lower_bound(pieces: list[Piece], full: list[States], tables: Tables, below: list[np.ndarray]) -> float:
+    """Seconds no tour of the family (every lane split, every order, every pass-through count) can beat:
+    each piece's least time of its lanes and its own turns, with every join between pieces relaxed to
+    the cheapest lines on its far side (so no crossing costs more than going straight on). A piece whose
+    lane splits were narrowed counts narrowed_bound."""
+    m, total = len(full), 0.0
+    for i, st in enumerate(full):
+        if st.narrowed:
+            total += narrowed_bound(pieces[i], i, tables)
+            continue
+        cost = node_costs(st, tables.middle[i])
+        cost = cost + (top_costs(st, tables.top[0]) if i == 0 else
+                       join_above(st, tables.up[i - 1], tables.down[i - 1], tables.top[i]))
+        cost = cost + (bottom_costs(st, tables) if i == m - 1 else below[i])
+        total += float(cost.min())
+    return total
 
 
 # ---------------------------------------------------------------- the tour
-
-
-def tour(rounds: list[int], through: list[int]) -> list[tuple[int, int, bool]]:
-    """Traversals (piece, slot, up?) in driving order for pieces with `rounds` R_i, where the first
-    through[b] rounds pass the boundary below piece b and the others turn there."""
-    m = len(rounds)
-
-    def loops(lo: int, hi: int, r: int) -> list[tuple[int, int]]:
-        """Maximal runs [a, z) in lo..hi-1 of pieces with more than r rounds, not split by a turn of round r."""
-        runs, a = [], None
-        for i in range(lo, hi):
-            if rounds[i] > r:
-                if a is not None and through[i - 1] <= r:
-                    runs.append((a, i))
-                    a = None
-                a = i if a is None else a
-            elif a is not None:
-                runs.append((a, i))
-                a = None
-        if a is not None:
-            runs.append((a, hi))
-        return runs
-
-    def loop(lo: int, hi: int, r: int) -> list[tuple[int, int, bool]]:
-        inner = {z - 1: (a, z) for a, z in loops(lo, hi, r + 1)}
-        out = []
-        for i in range(hi - 1, lo - 1, -1):
-            if i in inner:
-                out += loop(*inner[i], r + 1)
-            out.append((i, r, True))
-        out += [(i, r, False) for i in range(lo, hi)]
-        return out
-
-    return loop(0, m, 0)
 
 
 def joins_of(sequence) -> list[tuple[str, tuple, tuple]]:
@@ -670,7 +917,7 @@ def line_of(states: list[States], choice, traversal) -> int:
 def tour_cost(states: list[States], tables: Tables, choice, through) -> float:
     """Seconds of the tour of these states and pass-throughs, part by part (independent of solve())."""
     rounds = [int(states[i].rounds[c]) for i, c in enumerate(choice)]
-    seq = tour(rounds, list(through))
+    seq = round_tour(rounds, list(through))
     total = sum(tables.middle[i][line_of(states, choice, t), int(t[2])] for t in seq for i in [t[0]])
     for kind, a, b in joins_of(seq):
         la = line_of(states, choice, a) if a else None
@@ -722,56 +969,71 @@ class Part:
     bend: str | None = None
 
 
-def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[Leg]:
-    """The plan's legs for a solution, from the same geometry the tables timed."""
-    pieces, choice = geo.pieces, solution.states
-    rounds = [int(states[i].rounds[c]) for i, c in enumerate(choice)]
-    seq = tour(rounds, list(solution.through))
+@dataclass(frozen=True)
+class TourParts:
+    """The parts of one solution's tour, from the same geometry the tables timed."""
 
-    def is_dead(t):
+    geo: Geometry
+    states: list[States]
+    choice: tuple[int, ...]
+
+    def is_dead(self, t) -> bool:
         i, r, up = t
-        d = int(states[i].dead[choice[i]])
+        d = int(self.states[i].dead[self.choice[i]])
         return r == 0 and ((d > 0 and up) or (d < 0 and not up))
 
-    def frac(t):
-        return pieces[t[0]].lines[line_of(states, choice, t)]
+    def frac(self, t) -> float:
+        return self.geo.pieces[t[0]].lines[line_of(self.states, self.choice, t)]
 
-    def kind_of(t):
-        return TRANSIT if is_dead(t) else SURVEY
+    def kind_of(self, t) -> str:
+        return TRANSIT if self.is_dead(t) else SURVEY
 
-    def along(t, coords):  # a stretch along traversal t's lane (a transit where it comes near a bank)
-        if kind_of(t) == SURVEY and not geo.surveyable(coords):
+    def along(self, t, coords) -> Part:
+        """A stretch along traversal t's lane (a transit where it comes near a bank)."""
+        if self.kind_of(t) == SURVEY and not self.geo.surveyable(coords):
             return hop(coords)
-        return Part(kind_of(t), coords, (kind_of(t), t[2], frac(t)), t)
+        return Part(self.kind_of(t), coords, (self.kind_of(t), t[2], self.frac(t)), t)
 
-    def hop(coords):
-        return Part(TRANSIT, coords, None, None)
+    def launch(self, kind: str, t) -> list[Part]:
+        legs = self.geo.launch_out(self.frac(t)) if kind == "out" else self.geo.launch_in(self.frac(t))
+        return [self.along(t, c) if what == "zone" else hop(c) for what, c in legs]
 
+    def join(self, kind: str, a, b) -> list[Part]:
+        geo, fa, fb = self.geo, self.frac(a), self.frac(b)
+        core = join_polyline(geo, kind, a, b, fa, fb)
+        if geo.off_water(core[None])[0]:
+            return [hop(geo.routed(core))]
+        if kind in ("top", "bottom"):  # zone, across the section, zone
+            half = len(core) // 2
+            return [self.along(a, core[:half]), hop(core[half - 1:half + 1]), self.along(b, core[half:])]
+        if fa == fb and self.kind_of(a) == self.kind_of(b):  # straight on along one lane
+            return [self.along(a, core)]
+        surveyed = SURVEY in (self.kind_of(a), self.kind_of(b)) and geo.surveyable(core)
+        return [Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
+                     "crossing" if fa != fb else None)]
+
+    def middle(self, t) -> list[Part]:
+        """Traversal t's lane middle, which runs the other way when up."""
+        middle = self.geo.middle(self.geo.pieces[t[0]], line_of(self.states, self.choice, t))
+        up = t[2]
+        return [self.along(t, c[::-1] if up else c) if what == SURVEY or self.is_dead(t) else hop(c[::-1] if up else c)
+                for what, c in (middle[::-1] if up else middle)]
+
+
+def hop(coords) -> Part:
+    return Part(TRANSIT, coords, None, None)
+
+
+def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[Leg]:
+    """The plan's legs for a solution, from the same geometry the tables timed."""
+    rounds = [int(states[i].rounds[c]) for i, c in enumerate(solution.states)]
+    tour = TourParts(geo, states, solution.states)
     parts: list[Part] = []
-    for kind, a, b in joins_of(seq):
-        if kind in ("out", "in"):
-            t = b if kind == "out" else a
-            pieces_of = geo.launch_out(frac(t)) if kind == "out" else geo.launch_in(frac(t))
-            parts += [along(t, c) if what == "zone" else hop(c) for what, c in pieces_of]
-        else:
-            core = join_polyline(geo, kind, a, b, frac(a), frac(b))
-            if geo.off_water(core[None])[0]:
-                parts.append(hop(geo.routed(core)))
-            elif kind in ("top", "bottom"):  # zone, across the section, zone
-                half = len(core) // 2
-                parts += [along(a, core[:half]), hop(core[half - 1:half + 1]), along(b, core[half:])]
-            elif frac(a) == frac(b) and kind_of(a) == kind_of(b):  # straight on along one lane
-                parts.append(along(a, core))
-            else:
-                surveyed = SURVEY in (kind_of(a), kind_of(b)) and geo.surveyable(core)
-                parts.append(Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
-                                  "crossing" if frac(a) != frac(b) else None))
-        if b is not None:  # the middle of the next traversal, which runs the other way when up
-            middle = geo.middle(pieces[b[0]], line_of(states, choice, b))
-            for what, c in (middle[::-1] if b[2] else middle):
-                c = c[::-1] if b[2] else c
-                parts.append(along(b, c) if what == SURVEY or is_dead(b) else hop(c))
-    return legs_of(parts, pieces, frac)
+    for kind, a, b in joins_of(round_tour(rounds, list(solution.through))):
+        parts += tour.launch(kind, b if kind == "out" else a) if kind in ("out", "in") else tour.join(kind, a, b)
+        if b is not None:
+            parts += tour.middle(b)
+    return legs_of(parts, geo.pieces, tour.frac)
 
 
 def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
@@ -872,26 +1134,58 @@ def options_max_states(request) -> int:
     return int(request.options.get("max_states") or MAX_STATES)
 
 
-def prepare(request) -> Problem:
-    """Pieces, their states and the time of every part of every tour, under the request's current."""
+def prepare(request, route_joins: bool = False) -> Problem:
+    """Pieces, their states and the time of every part of every tour, under the request's current; joins
+    that would cross land (an island or a bank corner in the way) left out, or with `route_joins` timed
+    as the transit that replaces them (a grid path each: slow among many islands)."""
     ch, options = request.channel, request.options
     current = current_from_options(ch, options)
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
     pieces = make_pieces(ch, request.spacing, options)
-    states = [piece_states(p, options_max_states(request)) for p in pieces]
-    geo = Geometry(request, pieces)
+    by_counts: dict = {}  # a piece's states depend only on its pass-count options: shared
+    for p in pieces:
+        if p.ks not in by_counts:
+            by_counts[p.ks] = piece_states(p, options_max_states(request))
+    states = [by_counts[p.ks] for p in pieces]
+    geo = Geometry(request, pieces, route_joins)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
     report(request.progress, 0.05, "timing the lanes")
-    tables = build_tables(geo, timer, request.progress)
+    tables = build_tables(geo, timer, request.progress, states)
     return Problem(pieces=pieces, states=states, geometry=geo, tables=tables, current=current, vehicle=vehicle)
+
+
+def search_facts(problem: Problem, solution: Solution, beam: int | None, below: list[np.ndarray]) -> dict:
+    """How the search went: its size, whether it was narrowed, and how far the plan can be from the best
+    tour of the whole family (the gap to lower_bound, 0 or more)."""
+    bound = lower_bound(problem.pieces, problem.states, problem.tables, below)
+    states = problem.states
+    return {"pieces": len(states), "states": int(sum(s.count for s in states)),
+            "states_max": int(max(s.count for s in states)), "beam": beam, "pairs": solution.pairs,
+            "narrowed": solution.narrowed or any(s.narrowed for s in states),
+            "lower_bound_s": round(bound, 3) if np.isfinite(bound) else None,
+            "bound_gap": round(max(0.0, solution.cost / bound - 1.0), 5) if 0 < bound < np.inf else None}
+
+
+def narrowed_warning(pieces: list[Piece], search: dict, max_states: int) -> str:
+    return (f"some pieces have so many passes across the river (up to {max(max(p.ks) for p in pieces)}) that the "
+            f"search keeps, of the ways to split their lanes into upstream and downstream ones, only some "
+            f"(at most {max_states} states a piece): the plan is at most {100 * search['bound_gap']:.1f}% slower "
+            f"than the best of all")
 
 
 def plan(request):
     problem = prepare(request)
     pieces, states, vehicle = problem.pieces, problem.states, problem.vehicle
     blocked = blocked_lanes(pieces, problem.tables)
-    solution = solve(states, problem.tables, request.progress)
+    beam = int(request.options.get("beam") or BEAM)
+    below = joins_below(states, problem.tables)
+    solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+    if not np.isfinite(solution.cost):  # no tour without joins across land: time those too
+        problem = prepare(request, route_joins=True)
+        pieces, states = problem.pieces, problem.states
+        below = joins_below(states, problem.tables)
+        solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
@@ -899,21 +1193,15 @@ def plan(request):
             f"upstream across the whole river near {where[0] / 1000:.2f} km from the upstream end; "
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
+    search = search_facts(problem, solution, beam, below)
     request.warnings.extend(list(getattr(problem.current, "warnings", ())))
     request.warnings.extend(blocked_warnings(pieces, blocked, legs, problem.geometry, vehicle))
     if any(s.narrowed for s in states):
-        request.warnings.append(
-            f"some pieces have so many passes across the river (up to {max(max(p.ks) for p in pieces)}) that the "
-            f"search keeps, of the ways to split their lanes into upstream and downstream ones, only the "
-            f"contiguous and alternating ones (at most {options_max_states(request)} states a piece): the plan "
-            f"is the best of those")
+        request.warnings.append(narrowed_warning(pieces, search, options_max_states(request)))
     ks = [int(states[i].k[c]) for i, c in enumerate(solution.states)]
     through = list(solution.through) + [None]
     return request.plan(
-        "optimal", SimpleNamespace(legs=legs), closed=True,
-        optimum_s=round(solution.cost, 3),
+        "optimal", legs, closed=True, optimum_s=round(solution.cost, 3),
         pieces=[{"s0": p.s0, "s1": p.s1, "k": k, "through_below": p_below}
                 for p, k, p_below in zip(pieces, ks, through)],
-        search={"pieces": len(pieces), "states_max": int(max(s.count for s in states)),
-                "narrowed": any(s.narrowed for s in states)},
-        current=problem.current.describe(), vehicle=problem.vehicle.describe())
+        search=search, current=problem.current.describe(), vehicle=problem.vehicle.describe())
