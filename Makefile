@@ -11,7 +11,7 @@ export MPLBACKEND ?= Agg
 export OPENBLAS_NUM_THREADS ?= 1
 DEMO_DIR ?= out/demo
 
-.PHONY: all venv qgis demo test fuzz bench package clean
+.PHONY: all venv qgis demo test fuzz bench package install-plugin clean
 
 all: test
 
@@ -47,8 +47,14 @@ fuzz: venv
 bench: venv
 	$(PY) bench/run_all.py
 
-package: venv
-	$(PY) tools/package_plugin.py dist/rivercover.zip
+# Standard library only: no venv needed.
+package:
+	$(SYS_PYTHON) tools/package_plugin.py dist/rivercover.zip
+
+# Into the QGIS profile (QGIS_PROFILE_DIR, default ~/.local/share/QGIS/QGIS3/profiles/default), enabled,
+# with the packages QGIS's Python lacks in the plugin's own vendor/ folder (qgis_plugin/installer.py).
+install-plugin: package
+	$(SYS_PYTHON) qgis_plugin/installer.py dist/rivercover.zip
 
 clean:
 	rm -rf $(VENV) dist out .pytest_cache
