@@ -21,6 +21,7 @@ from rivercover_core.mission import FORMATS, plan_missions, route_from_plan, thi
 from rivercover_core.mission import output as output_module
 from rivercover_core.mission.hypack import parse_lnw, read_lnw
 from rivercover_core.mission.items import items_equal
+from rivercover_core.mission.names import leg_names
 from rivercover_core.mission.output import ExportSettings, unsplit_item_count
 from rivercover_core.mission.qgcplan import (REQUIRED_ITEM_KEYS, REQUIRED_MISSION_KEYS, REQUIRED_TOP_KEYS,
                                              read_qgc_plan)
@@ -263,14 +264,14 @@ def test_csv_has_a_row_per_waypoint(small_plan, tmp_path):
 def test_lnw_round_trips_through_the_reader(small_plan, tmp_path):
     path = str(tmp_path / "lines.lnw")
     written = write_output(small_plan, path)
-    assert written == [path, str(tmp_path / "lines.prj")]
+    assert written == [path, str(tmp_path / "lines.lnw.prj")]
     text = open(path, encoding="utf-8").read().splitlines()
     assert text[0] == "LNS 3" and text[1].startswith("LIN ") and text[-1] == "EOL"
     lines = read_lnw(path)
     assert lines.epsg == EPSG
     route = route_from_plan(small_plan, 1.0)
     survey = [i for i, leg in enumerate(small_plan.legs) if leg.kind == SURVEY]
-    assert [line.name for line in lines.lines] == [str(small_plan.legs[i].pass_id) for i in survey]
+    assert [line.name for line in lines.lines] == [leg_names(small_plan.legs)[i] for i in survey]
     for line, leg_index in zip(lines.lines, survey):
         np.testing.assert_allclose(line.xy, route.legs_xy[leg_index], atol=5e-4)
 
@@ -480,3 +481,112 @@ def test_cli_export_errors_exit_2_without_output(small_plan, tmp_path, capsys):
         cli.main(["export", plan_path, "-o", str(tmp_path / "m.csv"), "--speed", "0"])
     assert exc.value.code == 2
     assert _leftovers(tmp_path) == ["plan.geojson"]
+
+
+# ---------------------------------------------------------------- line names, typed KML, the CRS companion
+
+
+@pytest.fixture(scope="module")
+def congaree_mcover():
+    from conftest import plan_of
+
+    return plan_of("congaree_long", "mcover")
+
+
+READ_KML_WITH_GDAL = """
+import json, sys
+from osgeo import ogr
+source = ogr.GetDriverByName("LIBKML").Open(sys.argv[1])  # kept: a layer outlives no dataset
+layer = source.GetLayerByName(sys.argv[2])
+d = layer.GetLayerDefn()
+fields = [d.GetFieldDefn(i) for i in range(d.GetFieldCount())]
+print(json.dumps({"types": {f.GetName(): f.GetTypeName() for f in fields},
+                  "rows": [{f.GetName(): feature.GetField(f.GetName()) for f in fields} for feature in layer]}))
+"""
+
+
+def read_kml_with_gdal(path: str, layer: str) -> dict:
+    """A KML layer through GDAL's LIBKML driver, what QGIS uses: Debian's GDAL in its own process
+    (its osgeo and pip's rasterio/pyogrio GDAL in one process crash)."""
+    import subprocess
+
+    out = subprocess.run(["/usr/bin/python3", "-c", READ_KML_WITH_GDAL, path, layer], capture_output=True,
+                         text=True, timeout=60)
+    if out.returncode != 0 and "No module named 'osgeo'" in out.stderr:
+        pytest.skip("Debian's GDAL Python bindings (python3-gdal) are not installed")
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def survey_names_by_format(plan, folder) -> dict:
+    """The survey line names as GPX, HYPACK and KML (through GDAL's LIBKML driver) store them."""
+    for ext in ("gpx", "lnw", "kml"):
+        write_output(plan, str(folder / f"out.{ext}"))
+    gpx = [r.findtext(f"{GPX}name") for r in etree.parse(str(folder / "out.gpx")).getroot().findall(f"{GPX}rte")]
+    lnw = [line.name for line in read_lnw(str(folder / "out.lnw")).lines]
+    kml = [row["Name"] for row in read_kml_with_gdal(str(folder / "out.kml"), "Survey")["rows"]]
+    return {"gpx": gpx, "lnw": lnw, "kml": kml}
+
+
+def test_survey_lines_have_unique_names_in_every_format(congaree_mcover, tmp_path):
+    plan = congaree_mcover
+    names = survey_names_by_format(plan, tmp_path)
+    survey = [i for i, leg in enumerate(plan.legs) if leg.kind == SURVEY]
+    expected = [leg_names(plan.legs)[i] for i in survey]
+    assert names["gpx"] == names["lnw"] == names["kml"] == expected
+    assert len(set(expected)) == len(expected) == len(plan.passes)
+    # a pass driven in pieces: one name per piece, in driving order
+    pieces = [i for i in survey if plan.legs[i].pass_id == 24]
+    assert len(pieces) > 1
+    assert [expected[survey.index(i)] for i in pieces][:3] == ["P024_a", "P024_b", "P024_c"]
+
+
+def test_leg_names_per_kind_are_unique_and_numbered_in_order():
+    line = np.array([[0.0, 0.0], [1.0, 0.0]])
+    legs = [Leg(SURVEY, line, pass_id=3), Leg(TRANSIT, line), Leg(SURVEY, line, pass_id=3), Leg("tie", line),
+            Leg(SURVEY, line), Leg("tie", line), Leg(SURVEY, line, pass_id=1), Leg(TRANSIT, line)]
+    assert leg_names(legs) == ["P003_a", "TRANSIT_001", "P003_b", "TIE_001", "L003", "TIE_002", "P001",
+                               "TRANSIT_002"]
+    many = [Leg(SURVEY, line, pass_id=7) for _ in range(28)]
+    assert leg_names(many)[25:] == ["P007_z", "P007_aa", "P007_ab"]
+
+
+def test_kml_numbers_stay_numbers_in_gdal(congaree_mcover, tmp_path):
+    plan = congaree_mcover
+    write_output(plan, str(tmp_path / "out.kml"))
+    read = read_kml_with_gdal(str(tmp_path / "out.kml"), "Survey")
+    types = read["types"]
+    assert {k: types[k] for k in ("seq", "pass_id", "cluster", "length_m", "direction")} == {
+        "seq": "Integer", "pass_id": "Integer", "cluster": "Integer", "length_m": "Real", "direction": "String"}
+    rows = [(r["seq"], r["pass_id"], r["length_m"]) for r in read["rows"]]
+    survey = [i for i, leg in enumerate(plan.legs) if leg.kind == SURVEY]
+    assert [r[0] for r in rows] == survey
+    assert [r[1] for r in rows] == [plan.legs[i].pass_id for i in survey]
+    np.testing.assert_allclose([r[2] for r in rows], [plan.legs[i].length for i in survey], atol=5e-4)
+
+
+def test_the_hypack_crs_file_is_not_claimed_by_a_csv_beside_it(congaree_mcover, tmp_path):
+    import pyogrio
+
+    write_output(congaree_mcover, str(tmp_path / "out.lnw"))
+    write_output(congaree_mcover, str(tmp_path / "out.csv"))
+    assert sorted(os.listdir(tmp_path)) == ["out.csv", "out.lnw", "out.lnw.prj"]
+    # GDAL's CSV driver with lon/lat as the geometry takes a same-named out.prj as its CRS (UTM 17N then)
+    assert pyogrio.read_info(str(tmp_path / "out.csv"), X_POSSIBLE_NAMES="lon", Y_POSSIBLE_NAMES="lat")["crs"] is None
+    assert read_lnw(str(tmp_path / "out.lnw")).epsg == congaree_mcover.epsg
+    # a line file written before, with its CRS in out.prj, still reads
+    os.replace(tmp_path / "out.lnw.prj", tmp_path / "out.prj")
+    assert read_lnw(str(tmp_path / "out.lnw")).epsg == congaree_mcover.epsg
+
+
+def test_the_json_summary_and_the_messages_count_the_same_passes():
+    from conftest import cases, run_cli, shared_file
+
+    c = cases()["congaree_long"]
+    code, out, err = run_cli("plan", shared_file(c["file"]), "--upstream", "{},{}".format(*c["upstream"]),
+                             "--downstream", "{},{}".format(*c["downstream"]), "--start", "{},{}".format(*c["start"]),
+                             "--spacing", str(c["spacing_m"]), "--method", "mcover", "-o", os.devnull + ".gpx")
+    summary = json.loads(out) if code == 0 else None
+    assert code == 0, err
+    assert f"{summary['passes']} survey passes in {summary['survey_legs']} survey legs" in err
+    assert summary["passes"] < summary["survey_legs"]  # M-cover drives some passes in pieces

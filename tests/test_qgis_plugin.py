@@ -130,11 +130,7 @@ def test_provider_lists_every_algorithm_with_help(plugin):
     assert provider is not None and provider.name() == "RiverCover"
     assert provider.warningMessage() == ""  # every dependency imports in this venv
     ids = {a.id() for a in provider.algorithms()}
-    assert {f"rivercover:{name}" for name in ALGORITHMS} <= ids
-    from qgis_plugin.algorithms import OPTIONAL, _core_has
-
-    for module, _cls, needs in OPTIONAL:  # the survey-side ones, exactly when the core has their modules
-        assert (f"rivercover:{module}" in ids) == all(_core_has(m) for m in needs), module
+    assert ids == {f"rivercover:{name}" for name in ALGORITHMS + SURVEY_ALGORITHMS}
     for alg in provider.algorithms():
         assert len(alg.shortHelpString()) > 100, alg.id()
         assert not alg.icon().isNull()
@@ -530,11 +526,12 @@ def test_dependency_check_names_what_is_missing_and_how_to_install(plugin, monke
     try:
         assert "rivercover_no_such_module is not importable" in message
         assert 'python -m pip install "no-such-wheel>=1" "numpy<2"' in message  # OSGeo4W shell
-        assert '-m pip install --user --break-system-packages "no-such-wheel>=1"' in message  # Debian
+        assert "make install-plugin" in message and "Install button" in message  # Debian: the plugin's installer
+        assert f"installer.py --packages {bootstrap.PLUGIN_DIR}" in message
         provider = QgsApplication.processingRegistry().providerById("rivercover")
         assert "no-such-wheel" in provider.warningMessage()
         ok, why = check("rivercover:watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
-        assert not ok and "pip install" in why
+        assert not ok and "no-such-wheel" in why
         with pytest.raises(QgsProcessingException, match="no-such-wheel"):
             run("watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
     finally:
@@ -566,7 +563,8 @@ def test_the_zip_layout_imports_its_vendored_core(tmp_path):
     assert all(n.startswith("rivercover/") for n in names)
     for required in ("rivercover/__init__.py", "rivercover/metadata.txt", "rivercover/resources/icon.svg",
                      "rivercover/resources/styles/passes.qml", "rivercover/algorithms/plan.py",
-                     "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/planners/mcover.py",
+                     "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/coverage/planners/mcover.py",
+                     "rivercover/installer.py",
                      "rivercover/rivercover_core/mission/waypoints.py"):
         assert required in names
     assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)

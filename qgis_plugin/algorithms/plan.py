@@ -241,12 +241,13 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         when = ("infeasible: the current beats the vehicle on some legs" if seconds is None
                 else f"{seconds / 60:.1f} min")
         feedback.pushInfo(f"{method}: path {plan.length:,.0f} m ({plan.survey_length:,.0f} m surveying), "
-                          f"{len(plan.passes)} passes, {len(route.xy)} waypoints, coverage {coverage:.1%}; "
+                          f"{plan.pass_count} passes in {len(plan.passes)} survey legs, {len(route.xy)} waypoints, "
+                          f"coverage {coverage:.1%}; "
                           f"survey time {when}, {how}")
         results.update({
             "PATH_LENGTH_M": float(plan.length), "SURVEY_LENGTH_M": float(plan.survey_length),
             "SURVEY_TIME_S": seconds, "FEASIBLE": bool(sim["feasible"]) if sim else True,
-            "COVERAGE": float(coverage), "PASS_COUNT": len(plan.passes), "WAYPOINT_COUNT": len(route.xy),
+            "COVERAGE": float(coverage), "PASS_COUNT": plan.pass_count, "WAYPOINT_COUNT": len(route.xy),
         })
         feedback.setProgress(100)
         return results

@@ -67,7 +67,16 @@ class Plan:
 
     @property
     def passes(self) -> list[Leg]:
+        """The survey legs (lines), in driving order; a pass driven in pieces is several of them."""
         return [leg for leg in self.legs if leg.kind == SURVEY]
+
+    @property
+    def pass_count(self) -> int:
+        """Survey passes: distinct pass numbers (a survey leg without one counts alone).
+
+        What the JSON summaries and the messages both count; len(plan.passes) counts the survey legs."""
+        numbered = {leg.pass_id for leg in self.passes if leg.pass_id is not None}
+        return len(numbered) + sum(1 for leg in self.passes if leg.pass_id is None)
 
     @property
     def path(self) -> np.ndarray:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 
 from ..coverage.plan import Plan
+from .names import leg_names
 from .thin import Route, survey_legs
 
 GPX_NS = "http://www.topografix.com/GPX/1/1"
@@ -21,24 +22,25 @@ def format_gpx(plan: Plan, route: Route) -> str:
     metadata = ET.SubElement(root, _tag("metadata"))
     ET.SubElement(metadata, _tag("name")).text = f"RiverCover {plan.method} plan"
     ET.SubElement(metadata, _tag("desc")).text = (
-        f"{len(plan.passes)} survey passes, spacing {plan.spacing:g} m, {plan.length / 1000:.3f} km")
+        f"{plan.pass_count} survey passes in {len(plan.passes)} survey legs, spacing {plan.spacing:g} m, "
+        f"{plan.length / 1000:.3f} km")
+    names = leg_names(plan.legs)
     for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
-        _add_route(root, plan, index, xy, number)
+        _add_route(root, plan, index, xy, number, names[index])
     _add_track(root, plan, route)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int) -> None:
+def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int, name: str) -> None:
     leg = plan.legs[index]
     rte = ET.SubElement(root, _tag("rte"))
-    pass_id = leg.pass_id if leg.pass_id is not None else number
-    ET.SubElement(rte, _tag("name")).text = f"pass {pass_id}"
-    labels = ", ".join(f"{k} {v}" for k, v in (("cluster", leg.cluster), ("direction", leg.direction),
-                                                ("bend", leg.bend)) if v is not None)
+    ET.SubElement(rte, _tag("name")).text = name
+    labels = ", ".join(f"{k} {v}" for k, v in (("pass", leg.pass_id), ("cluster", leg.cluster),
+                                                ("direction", leg.direction), ("bend", leg.bend)) if v is not None)
     if labels:
         ET.SubElement(rte, _tag("desc")).text = labels
-    ET.SubElement(rte, _tag("number")).text = str(pass_id)
+    ET.SubElement(rte, _tag("number")).text = str(number)
     ET.SubElement(rte, _tag("type")).text = leg.direction or "survey"
     for lon, lat in plan.to_lonlat(xy):
         ET.SubElement(rte, _tag("rtept"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})

@@ -6,9 +6,12 @@
     LNN <line name>
     EOL
 
-The file has no place for the coordinate system, so it goes beside it: `<name>.prj` holds the
-plan's UTM CRS as ESRI WKT (the projection companion GIS tools read). The reader skips records it
-does not know (HYPACK writes more kinds than these) and takes the EPSG code from the companion.
+The file has no place for the coordinate system, so it goes beside it: `OUT.lnw.prj` holds the
+plan's UTM CRS as ESRI WKT. Not `OUT.prj`: GDAL's CSV and other drivers claim a same-named `.prj`
+for a same-named `OUT.csv` beside it (which would then get UTM). Line names are unique
+(names.leg_names: P024, P024_a, ...): HYPACK names its raw files after them. The reader skips
+records it does not know (HYPACK writes more kinds than these) and takes the EPSG code from the
+companion (`OUT.lnw.prj`, or `OUT.prj` of files written before).
 """
 from __future__ import annotations
 
@@ -20,6 +23,7 @@ from pyproj import CRS
 
 from ..errors import RiverCoverError
 from ..coverage.plan import Plan
+from .names import leg_names
 from .thin import Route, survey_legs
 
 
@@ -36,15 +40,17 @@ class LineFile:
 
 
 def companion_path(path: str) -> str:
+    """OUT.lnw -> OUT.lnw.prj (a name no GIS reader takes for another file)."""
+    return str(path) + ".prj"
+
+
+def _old_companion_path(path: str) -> str:
     return os.path.splitext(path)[0] + ".prj"
 
 
 def planned_lines(plan: Plan, route: Route) -> list[PlannedLine]:
-    lines = []
-    for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
-        pass_id = plan.legs[index].pass_id
-        lines.append(PlannedLine(str(pass_id if pass_id is not None else number), xy))
-    return lines
+    names = leg_names(plan.legs)
+    return [PlannedLine(names[index], xy) for index, xy in survey_legs(plan, route)]
 
 
 def format_lnw(lines: list[PlannedLine]) -> str:
@@ -67,7 +73,9 @@ def read_lnw(path: str) -> LineFile:
             text = fh.read()
     except FileNotFoundError:
         raise RiverCoverError(f"line file not found: {path!r}") from None
-    return LineFile(parse_lnw(text, source=repr(path)), _read_companion_epsg(companion_path(path)))
+    companion = next((p for p in (companion_path(path), _old_companion_path(path)) if os.path.exists(p)),
+                     companion_path(path))
+    return LineFile(parse_lnw(text, source=repr(path)), _read_companion_epsg(companion))
 
 
 def parse_lnw(text: str, source: str = "line file") -> list[PlannedLine]:

@@ -1,13 +1,22 @@
 """KML 2.2: the launch point, a "Survey" folder with one styled LineString per pass (coloured by
-direction) and a "Transit" folder with the transit legs, each with its labels as ExtendedData."""
+direction) and a "Transit" folder with the transit legs, each with its labels as ExtendedData.
+
+The labels are typed SchemaData of one <Schema> (seq, pass_id, cluster int; length_m double), so that
+GDAL and QGIS read numbers as numbers, not text. Placemark names are unique (names.leg_names)."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
 from ..coverage.plan import SURVEY, TRANSIT, Plan
+from .names import leg_names
 from .thin import Route
 
 KML_NS = "http://www.opengis.net/kml/2.2"
+
+SCHEMA_ID = "rivercover_leg"
+# (field, KML SimpleField type) of every leg's ExtendedData
+FIELDS = (("seq", "int"), ("kind", "string"), ("pass_id", "int"), ("cluster", "int"), ("direction", "string"),
+          ("bend", "string"), ("length_m", "double"))
 
 # KML colours are aabbggrr.
 STYLES = {
@@ -33,20 +42,23 @@ def format_kml(plan: Plan, route: Route) -> str:
     root = ET.Element(_tag("kml"))
     doc = ET.SubElement(root, _tag("Document"))
     _text(doc, "name", f"RiverCover {plan.method} plan")
-    _text(doc, "description", f"{len(plan.passes)} survey passes, spacing {plan.spacing:g} m, "
-                              f"{plan.length / 1000:.3f} km, EPSG:{plan.epsg}")
+    _text(doc, "description", f"{plan.pass_count} survey passes in {len(plan.passes)} survey legs, spacing "
+                              f"{plan.spacing:g} m, {plan.length / 1000:.3f} km, EPSG:{plan.epsg}")
+    _add_schema(doc)
     for style_id, (colour, width) in STYLES.items():
         _add_line_style(doc, style_id, colour, width)
     _add_launch_point(doc, plan)
     folders = {SURVEY: _folder(doc, "Survey"), TRANSIT: _folder(doc, "Transit")}
-    transit_number = 0
-    for index, leg in enumerate(plan.legs):
-        if leg.kind == TRANSIT:
-            transit_number += 1
-        name = f"pass {leg.pass_id}" if leg.kind == SURVEY else f"transit {transit_number}"
-        _add_leg(folders[leg.kind], plan, index, route.legs_xy[index], name)
+    for index, name in enumerate(leg_names(plan.legs)):
+        _add_leg(folders.get(plan.legs[index].kind, folders[TRANSIT]), plan, index, route.legs_xy[index], name)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _add_schema(doc: ET.Element) -> None:
+    schema = ET.SubElement(doc, _tag("Schema"), {"name": SCHEMA_ID, "id": SCHEMA_ID})
+    for name, kind in FIELDS:
+        ET.SubElement(schema, _tag("SimpleField"), {"name": name, "type": kind})
 
 
 def _add_line_style(doc: ET.Element, style_id: str, colour: str, width: float) -> None:
@@ -81,11 +93,11 @@ def _add_leg(folder: ET.Element, plan: Plan, index: int, xy, name: str) -> None:
     placemark = ET.SubElement(folder, _tag("Placemark"))
     _text(placemark, "name", name)
     _text(placemark, "styleUrl", f"#{_style_of(leg)}")
-    data = ET.SubElement(placemark, _tag("ExtendedData"))
+    data = ET.SubElement(ET.SubElement(placemark, _tag("ExtendedData")), _tag("SchemaData"),
+                         {"schemaUrl": f"#{SCHEMA_ID}"})
     for key, value in {"seq": index, **leg.attributes(), "length_m": round(leg.length, 3)}.items():
         if value is not None:
-            field = ET.SubElement(data, _tag("Data"), {"name": key})
-            _text(field, "value", value)
+            _text(data, "SimpleData", value).set("name", key)
     line = ET.SubElement(placemark, _tag("LineString"))
     _text(line, "tessellate", 1)
     _text(line, "coordinates", " ".join(f"{lon:.9f},{lat:.9f},0" for lon, lat in plan.to_lonlat(xy)))

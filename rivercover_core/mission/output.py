@@ -25,7 +25,7 @@ FORMATS = {
     ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
     ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
     ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
-    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
+    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
 }
 MISSION_EXTENSIONS = (".waypoints", ".plan")
 MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
@@ -183,4 +183,4 @@ def _check_plan(plan: Plan) -> None:
 def _thinning_note(plan: Plan, route: Route, max_deviation: float) -> str:
     vertices = sum(len(np.asarray(leg.coords)) for leg in plan.legs)
     return (f"{len(route)} waypoints from {vertices} plan vertices "
-            f"(within {max_deviation:g} m of the plan, {len(plan.passes)} survey passes)")
+            f"(within {max_deviation:g} m of the plan, {plan.pass_count} survey passes in {len(plan.passes)} survey legs)")

@@ -317,7 +317,8 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
     total = sim.total_time
     out = {
         "method": plan.method,
-        "passes": len({leg.pass_id for leg in plan.passes if leg.pass_id is not None}),
+        "passes": plan.pass_count,
+        "survey_legs": len(plan.passes),
         "length_m": round(plan.length, 1),
         "survey_length_m": round(plan.survey_length, 1),
         "time_s": round(total, 1) if np.isfinite(total) else None,
