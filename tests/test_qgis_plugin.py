@@ -231,7 +231,7 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
     assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
     assert result["FEASIBLE"] is sim["feasible"]
     assert result["SURVEY_TIME_S"] > expected.length / 3.0
-    assert result["PASS_COUNT"] == len(expected.passes)
+    assert result["PASS_COUNT"] == expected.pass_count == len({leg.pass_id for leg in expected.passes})
 
     passes = rows(layer_of(result["PASSES"]))
     assert len(passes) == len(expected.legs)
@@ -300,7 +300,7 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
         result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "SPEED": 2.0, "MAX_ITEMS": 5000})
         files = result["FILES"].split(";")
         assert files[0] == out and os.path.getsize(out) > 100, ext
-        assert files[1:] == ([out[:-4] + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it
+        assert files[1:] == ([out + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it, OUT.lnw.prj
     loader = mavwp.MAVWPLoader()
     assert loader.load(str(tmp_path / "export.waypoints")) > 10
     speeds = [loader.wp(i).param2 for i in range(loader.count()) if loader.wp(i).command == 178]
@@ -692,7 +692,7 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
     assert result["FEASIBLE"] is planned["FEASIBLE"]
     assert result["TRAVEL_S"] + result["TURN_S"] == pytest.approx(result["TIME_S"], rel=1e-3)
     legs = rows(layer_of(result["LEGS"]))
-    assert len(legs) == planned["PASS_COUNT"] + sum(1 for r in legs if r["kind"] == "transit")
+    assert len({r["pass_id"] for r in legs if r["kind"] == "survey"}) == planned["PASS_COUNT"]
 
     def mean_current(direction):
         chosen = [r for r in legs if r["direction"] == direction]

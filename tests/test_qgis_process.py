@@ -158,7 +158,7 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     channel = build_channel(river, congaree["upstream"], congaree["downstream"])
     plan = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
     assert results["PATH_LENGTH_M"] == pytest.approx(plan.length, rel=1e-6)
-    assert results["PASS_COUNT"] == len(plan.passes)
+    assert results["PASS_COUNT"] == plan.pass_count
 
     mission = results["MISSION"]
     assert mission == str(tmp_path / "mission.waypoints") and results["MISSION_FILES"] == mission
