@@ -704,3 +704,16 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
                               "SPEED": 3.0})
     assert faster["TIME_S"] < result["TIME_S"]
+
+
+def test_simulate_and_report_take_the_mission_file_that_flew(plugin, congaree, tmp_path):
+    planned = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
+    mission = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "mission.plan"), MAX_ITEMS=5000))
+    reach = {"WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
+             "DOWNSTREAM": point(congaree["downstream"]), "SPEED": 1.5}
+    saved = run("simulate", {"PLAN": planned["MISSION"], **reach})
+    flown = run("simulate", {"PLAN": mission["MISSION"], "SPACING": congaree["spacing_m"], **reach})
+    assert flown["LENGTH_M"] == pytest.approx(saved["LENGTH_M"], rel=1e-3)  # the mission: the route thinned to 1 m
+    assert flown["TIME_S"] == pytest.approx(saved["TIME_S"], rel=0.01)
+    with pytest.raises(QgsProcessingException, match="carries no line spacing"):
+        run("simulate", {"PLAN": mission["MISSION"], **reach})

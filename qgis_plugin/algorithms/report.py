@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from qgis.core import (
     QgsProcessing,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -22,15 +21,14 @@ class ReportAlgorithm(RiverCoverAlgorithm):
         "<p>Matches the track in the vehicle's log with the survey passes of the saved plan and reports, per "
         "pass, the cross-track error (mean, 95th percentile, RMS), the time on it, the speed made good, how "
         "much of it was flown and the share of its planned swath that was seen.</p>"
-        "<p><b>PLAN</b>: the saved plan (.geojson). <b>LOG</b>: the run's .tlog or .bin. <b>WATER</b> "
+        "<p><b>PLAN</b>: the saved plan (.geojson), or the mission that flew (.waypoints, .plan) with its line <b>SPACING</b>. <b>LOG</b>: the run's .tlog or .bin. <b>WATER</b> "
         "(optional): coverage is clipped to the water and also given for it. <b>PASSES</b>: the planned passes "
         "with their statistics; <b>SWATH</b>: what the sensor saw (the track buffered by spacing / 2); "
         "<b>GAPS</b>: the parts of the planned swath left unseen, largest first.</p>"
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_flown_plan_parameters()
         add_log_parameters(self, with_depth=False)
         self.add_water_parameters(with_ends=False, optional=True)
         self.addParameter(QgsProcessingParameterNumber(
@@ -49,10 +47,9 @@ class ReportAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.survey.logs import read_log
-        from rivercover_core.coverage.plan import read_plan
         from rivercover_core.survey.report import report_track
 
-        plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
+        plan = self.flown_plan(parameters, context)
         progress = self.progress(feedback)
         with self.cancellable(feedback):
             water = None

@@ -5,7 +5,6 @@ import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingOutputBoolean,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -25,14 +24,14 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         "and crabs into the cross-current of the core's current model (the geometric bend-flow model of the "
         "reach, mean speed <b>CURRENT_SPEED</b>); heading changes at the waypoints cost time at "
         "<b>TURN_RATE</b>. Where the current beats the vehicle a leg is infeasible.</p>"
-        "<p>The reach (<b>WATER</b>, <b>UPSTREAM</b>, <b>DOWNSTREAM</b>) gives the current model and the "
+        "<p><b>PLAN</b>: a saved plan (.geojson), or a mission file (.waypoints, .plan) with its line "
+        "<b>SPACING</b>. The reach (<b>WATER</b>, <b>UPSTREAM</b>, <b>DOWNSTREAM</b>) gives the current model and the "
         "coverage. <b>LEGS</b>: each leg with its length, travel and turn time and whether it can be driven. "
         "Results: TIME_S (total), TRAVEL_S, TURN_S, FEASIBLE, COVERAGE, ON_LAND_M.</p>"
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
-                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
+        self.add_flown_plan_parameters()
         self.add_water_parameters(with_ends=True)
         self.addParameter(QgsProcessingParameterNumber(
             "SPEED", "Vehicle speed through the water (m/s)", QgsProcessingParameterNumber.Double, 1.5,
@@ -53,10 +52,9 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         return self.check_ends(parameters, context)
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.coverage.plan import read_plan
         from rivercover_core.objectives.simulate import summary
 
-        plan = read_plan(self.parameterAsFile(parameters, "PLAN", context))
+        plan = self.flown_plan(parameters, context)
         speed = self.parameterAsDouble(parameters, "SPEED", context)
         optional = {k: (self.parameterAsDouble(parameters, k, context) if parameters.get(k) not in (None, "") else None)
                     for k in ("CURRENT_SPEED", "TURN_RATE")}

@@ -76,12 +76,12 @@ def plan_in_crs(plan, epsg: int):
 def cmd_simulate(args) -> int:
     from . import print_json
     from .river import channel_from_args
-    from ..coverage.plan import read_plan
+    from ..mission.flown_plan import load_plan
     from ..objectives.simulate import summary
 
     if args.step <= 0:
         raise RiverCoverError(f"--step must be a positive length in metres, not {args.step}")
-    plan = read_plan(args.plan)
+    plan = load_plan(args.plan, args.spacing)
     channel = channel_from_args(args)
     plan = plan_in_crs(plan, channel.river.epsg)
     current = current_from_args(args, channel)
@@ -93,13 +93,16 @@ def cmd_simulate(args) -> int:
 
 
 def register(subparsers) -> None:
-    from . import parse_lonlat
+    from . import number_arg, parse_lonlat
 
     p = subparsers.add_parser(
         "simulate", help="time to drive a saved plan under a current model; JSON with per-leg times",
         description="Time along a plan under a current model (the vehicle crabs into the cross-current), "
                     "legs the current makes impossible, swath coverage of the reach and metres on land.")
-    p.add_argument("plan", metavar="PLAN", help="plan GeoJSON written by 'rivercover plan -o'")
+    p.add_argument("plan", metavar="PLAN",
+                   help="plan GeoJSON written by 'rivercover plan -o', or a mission file (.waypoints, .plan)")
+    p.add_argument("--spacing", type=number_arg("spacing", 0.0, strict=True), metavar="M",
+                   help="line spacing of a mission file given as PLAN (a saved plan carries its own)")
     p.add_argument("--water", required=True, metavar="W", help="water mask GeoTIFF or river polygon file (any CRS)")
     p.add_argument("--water-values", type=float, nargs="+", metavar="V",
                    help="raster values that mean water (default: any non-zero value)")

@@ -144,13 +144,13 @@ def cmd_importlog(args) -> int:
 
 def cmd_report(args) -> int:
     from . import print_json
-    from ..coverage.plan import read_plan
+    from ..mission.flown_plan import load_plan
     from ..survey.report import report_track, write_report_geojson, write_report_png
 
     _check_ext(args.output, (".geojson", ".json"), "-o")
     if args.png:
         _check_ext(args.png, (".png",), "--png")
-    plan = read_plan(args.plan)
+    plan = load_plan(args.plan, args.spacing)
     water = None
     if args.water:
         from ..geo.river import load_river
@@ -222,7 +222,10 @@ def register(sub) -> None:
                        description="Match the log's track to the plan's survey passes; per pass cross-track error, "
                                    "time, speed, and the swath achieved (track buffered by spacing / 2) with its gaps.")
     add_log_args(p)
-    p.add_argument("--plan", required=True, metavar="PLAN", help="the saved plan (.geojson written by rivercover)")
+    p.add_argument("--plan", required=True, metavar="PLAN",
+                   help="the saved plan (.geojson written by rivercover), or the mission that flew (.waypoints, .plan)")
+    p.add_argument("--spacing", type=_positive, metavar="M",
+                   help="line spacing of a mission file given as --plan (a saved plan carries its own)")
     p.add_argument("-o", "--output", required=True, metavar="REPORT.geojson", help="report GeoJSON (WGS84) to write")
     p.add_argument("--png", metavar="REPORT.png", help="also draw the report to this PNG")
     p.add_argument("--water", metavar="WATER", help="water mask or polygon: coverage is clipped to it and also given for it")
