@@ -251,3 +251,83 @@ def test_no_package_registry_is_one_line_exit_2_and_nothing_installed(tmp_path):
     assert len(lines) == 1 and lines[0].startswith("install-plugin: no package registry reachable"), out.stderr
     assert "http://127.0.0.1:9/simple" in lines[0] and "Traceback" not in out.stderr
     assert_nothing_installed(str(profile))
+
+
+# ---------------------------------------------------------------- the Install button in QGIS desktop
+
+DESKTOP_SCRIPT = '''
+import json, os, traceback
+from qgis.PyQt.QtCore import QTimer
+from qgis.PyQt.QtWidgets import QPushButton
+from qgis.core import QgsApplication
+import qgis.utils
+
+OUT = os.environ["RC_OUT"]
+result = {"polls": 0}
+bar = qgis.utils.iface.messageBar()
+
+
+def texts():
+    return [w.text() for w in bar.items()] if hasattr(bar, "items") else []
+
+
+def finish():
+    result["after"] = texts()
+    with open(OUT, "w") as fh:
+        json.dump(result, fh, indent=1)
+    QgsApplication.exit(0)
+
+
+def wait():
+    result["polls"] += 1
+    plugin = qgis.utils.plugins["rivercover"]
+    if plugin.install_task is None or result["polls"] > 600:
+        QTimer.singleShot(200, finish)
+    else:
+        QTimer.singleShot(500, wait)
+
+
+def click():
+    try:
+        result["before"] = texts()
+        buttons = [b for w in bar.items() for b in w.findChildren(QPushButton, "rivercoverInstallButton")]
+        result["buttons"] = len(buttons)
+        if buttons:
+            buttons[0].click()
+            QTimer.singleShot(500, wait)
+        else:
+            QTimer.singleShot(100, finish)
+    except Exception:
+        result["error"] = traceback.format_exc()
+        QTimer.singleShot(100, finish)
+
+
+QTimer.singleShot(1500, click)
+'''
+
+
+def test_the_install_button_in_qgis_fills_the_vendor_folder_and_asks_for_a_restart(user, tmp_path):
+    if shutil.which("xvfb-run") is None or shutil.which("qgis") is None:  # pragma: no cover
+        pytest.skip("xvfb-run or qgis not found (make qgis)")
+    plugins = tmp_path / "plugins"
+    installed = os.path.join(profile_of(user["home"]), "python", "plugins", "rivercover")
+    shutil.copytree(installed, plugins / "rivercover", ignore=shutil.ignore_patterns("vendor"))  # the bare zip
+    profiles = tmp_path / "profiles"
+    ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
+    ini.parent.mkdir(parents=True)
+    ini.write_text("[PythonPlugins]\nrivercover=true\n\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
+    script, out_json = tmp_path / "click_install.py", tmp_path / "desktop.json"
+    script.write_text(DESKTOP_SCRIPT)
+    env = user_env(str(tmp_path / "home"), QT_QPA_PLATFORM="xcb", QGIS_PLUGINPATH=str(plugins), RC_OUT=str(out_json))
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1400x900x24", "qgis", "--nologo", "--noversioncheck",
+           "--profiles-path", str(profiles), "--code", str(script)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=INSTALL_TIMEOUT, env=env, cwd=str(tmp_path))
+    assert out_json.exists(), proc.stdout[-2000:] + proc.stderr[-2000:]
+    result = json.loads(out_json.read_text())
+    assert "error" not in result, result["error"]
+    assert result["buttons"] == 1
+    assert any("shapely" in t and "rasterio" in t and "pymavlink" in t for t in result["before"]), result["before"]
+    assert any("packages installed into" in t and "restart QGIS" in t for t in result["after"]), result["after"]
+    vendor = plugins / "rivercover" / "vendor"
+    assert (vendor / "shapely-2.0.6.dist-info").is_dir() and (vendor / "cv2").is_dir()
+    assert [n for n in os.listdir(plugins / "rivercover") if n.startswith(".")] == []
