@@ -94,14 +94,10 @@ def pyproj_clash() -> str | None:
     to it: the import aborts the whole process (std::bad_alloc) -- seen with pyproj 3.6.1 from pip
     and QGIS 3.22 / PROJ 9.1 on Debian 12. A python interpreter that imports qgis is not affected.
     """
-    if "pyproj" in sys.modules or not inside_qgis_binary():
+    if "pyproj" in sys.modules:
         return None
-    spec = importlib.util.find_spec("pyproj")
-    if spec is None or not spec.origin:
-        return None
-    package_dir = os.path.dirname(spec.origin)
-    libs = os.path.join(os.path.dirname(package_dir), "pyproj.libs")
-    bundled = [f for f in os.listdir(libs) if f.startswith("libproj")] if os.path.isdir(libs) else []
+    package_dir, libs, files = _wheel_libraries("pyproj")
+    bundled = [f for f in files if f.startswith("libproj")]
     if not bundled:
         return None
     qgis_proj = [p for p in _loaded_libraries() if os.path.basename(p).startswith("libproj.so") and libs not in p]
@@ -113,6 +109,17 @@ def pyproj_clash() -> str | None:
             f"({qgis_python()} -m pip uninstall --break-system-packages pyproj, or drop its folder from "
             f"PYTHONPATH) and keep the "
             f"system package (Debian/Ubuntu: sudo apt install python3-pyproj)")
+
+
+def _wheel_libraries(module: str) -> tuple[str, str, list[str]]:
+    """Inside a QGIS executable: (package folder, its wheel's <module>.libs folder, the files in it), found
+    without importing the module; empty outside QGIS or when the module is absent."""
+    spec = importlib.util.find_spec(module) if inside_qgis_binary() else None
+    if spec is None or not spec.origin:
+        return "", "", []
+    package_dir = os.path.dirname(spec.origin)
+    libs = os.path.join(os.path.dirname(package_dir), f"{module}.libs")
+    return package_dir, libs, sorted(os.listdir(libs)) if os.path.isdir(libs) else []
 
 
 def _geos_of(path: str) -> tuple[int, int] | None:
@@ -138,14 +145,8 @@ def shapely_clash() -> str | None:
     geometries (shapely 2.2, GEOS 3.14, with QGIS 3.22's GEOS 3.11) or crashes QGIS (2.1, GEOS 3.13).
     Found from the file names, without importing shapely.
     """
-    if not inside_qgis_binary():
-        return None
-    spec = importlib.util.find_spec("shapely")
-    if spec is None or not spec.origin:
-        return None
-    package_dir = os.path.dirname(spec.origin)
-    libs = os.path.join(os.path.dirname(package_dir), "shapely.libs")
-    bundled = [g for g in map(_geos_of, os.listdir(libs) if os.path.isdir(libs) else []) if g]
+    package_dir, libs, files = _wheel_libraries("shapely")
+    bundled = [g for g in map(_geos_of, files) if g]
     qgis = [g for p in _loaded_libraries() if libs not in p and (g := _geos_of(p))]
     if not bundled or not qgis or bundled[0] == qgis[0]:
         return None

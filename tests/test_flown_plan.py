@@ -13,23 +13,17 @@ from rivercover_core.mission import write_output
 from rivercover_core.mission.flown_plan import load_plan
 from rivercover_core.mission.upload import load_mission
 
-from simulated_survey import boustrophedon_plan, make_reach, simulate_run, write_tlog
-
-SIGMA = 0.8
-SPEED = 1.5
+from test_report import SIGMA, SPEED, survey  # noqa: F401 (the noisy run of a boustrophedon plan)
 
 
 @pytest.fixture(scope="module")
-def flown(tmp_path_factory):
-    """A synthetic boustrophedon plan, its missions (one speed; survey 1.5 and transit 2.5 m/s), a noisy run."""
-    reach = make_reach()
-    plan = boustrophedon_plan(reach)
-    folder = tmp_path_factory.mktemp("flown")
+def flown(survey):  # noqa: F811
+    """The plan, its missions (one speed; survey 1.5 and transit 2.5 m/s) and the noisy run's log."""
+    _reach, plan, _run, tlog, folder = survey
     write_output(plan, str(folder / "one_speed.waypoints"), speed=SPEED)
     write_output(plan, str(folder / "two_speeds.plan"), speed=SPEED, transit_speed=2.5)
     (folder / "plan.geojson").write_text(json.dumps(plan_to_geojson(plan)))
-    run = simulate_run(plan, reach, gps_sigma=SIGMA, speed=SPEED)
-    write_tlog(run, str(folder / "run.tlog"))
+    assert tlog == str(folder / "run.tlog")
     return plan, folder
 
 

@@ -288,21 +288,23 @@ def wait():
 
 
 def click():
+    result["before"] = texts()
+    buttons = [b for w in bar.items() for b in w.findChildren(QPushButton, "rivercoverInstallButton")]
+    result["buttons"] = len(buttons)
+    if buttons:
+        buttons[0].click()
+    QTimer.singleShot(500, wait if buttons else finish)
+
+
+def click_or_report():
     try:
-        result["before"] = texts()
-        buttons = [b for w in bar.items() for b in w.findChildren(QPushButton, "rivercoverInstallButton")]
-        result["buttons"] = len(buttons)
-        if buttons:
-            buttons[0].click()
-            QTimer.singleShot(500, wait)
-        else:
-            QTimer.singleShot(100, finish)
+        click()
     except Exception:
         result["error"] = traceback.format_exc()
         QTimer.singleShot(100, finish)
 
 
-QTimer.singleShot(1500, click)
+QTimer.singleShot(1500, click_or_report)
 '''
 
 
