@@ -266,7 +266,8 @@ def install_packages(plugin_dir: str, qgis: Qgis | None = None, say: Say = None)
         raise InstallError(f"no write access to the plugin folder {plugin_dir} ({exc.strerror}); run as the user "
                            f"who installed it, or reinstall it with make install-plugin") from None
     try:
-        pip_install(qgis.python, staging, wanted, say)
+        if wanted:  # else an empty vendor/: QGIS's Python has everything at verified versions
+            pip_install(qgis.python, staging, wanted, say)
         check_geos(staging, qgis)
         _replace(staging, os.path.join(plugin_dir, VENDOR))
     finally:
