@@ -47,8 +47,12 @@ def parameter_of(option):
     elif option.kind == o.POINT:
         param = QgsProcessingParameterPoint(name, label, optional=optional)
     elif option.kind == o.FILE:
-        extension = option.extensions[0].lstrip(".") if option.extensions else ""
-        param = QgsProcessingParameterFile(name, label, QgsProcessingParameterFile.File, extension, None, optional)
+        # one extension is checked by QGIS; several (a plan or a mission file) go into the dialog's filter
+        extension = option.extensions[0].lstrip(".") if len(option.extensions) == 1 else ""
+        patterns = " ".join(f"*{e}" for e in option.extensions)
+        param = QgsProcessingParameterFile(name, label, QgsProcessingParameterFile.File, extension, None, optional,
+                                           f"{option.metavar or name} ({patterns})" if len(option.extensions) > 1
+                                           else "")
     elif option.kind == o.OUTPUT:
         filters = ";;".join(f"{ext[1:].upper()} (*{ext})" for ext in option.extensions)
         param = QgsProcessingParameterFileDestination(name, label, filters, None, optional, createByDefault=False)
