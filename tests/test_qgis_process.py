@@ -214,7 +214,7 @@ def test_missing_dependencies_are_reported_and_the_provider_still_loads(installe
     assert out.returncode != 0 and "Traceback" not in text
     assert "shapely" in text and "pymavlink" in text
     assert 'python -m pip install "shapely>=2"' in text  # OSGeo4W shell
-    assert "--break-system-packages" in text  # Debian's externally managed Python
+    assert "make install-plugin" in text and "installer.py --packages" in text  # Debian: into vendor/
     assert not (tmp_path / "w.gpkg").exists()
 
 
