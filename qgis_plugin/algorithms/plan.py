@@ -4,6 +4,7 @@ Its parameters are the core's `plan` options (rivercover_core.options.PLAN), the
 ranges as `rivercover plan`; it runs the same pipeline (rivercover_core.pipeline)."""
 from __future__ import annotations
 
+import json
 import os
 
 import numpy as np
@@ -46,7 +47,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         "<p><b>MISSION</b>: the format follows the extension (.waypoints ArduPilot QGC WPL 110, .plan "
         "QGroundControl, .gpx, .kml, .geojson saved plan, .csv, .lnw HYPACK). Not given: "
         "<i>water name</i>_<i>method</i>.waypoints beside the water file. A mission longer than MAX_ITEMS is "
-        "split into MISSION_01, MISSION_02, ... <b>PASSES</b>: the route's legs. <b>WAYPOINTS</b>: the "
+        "split into MISSION_01, MISSION_02, ...; with ENDURANCE (minutes) the tour is cut into sorties from the launch and the LANDINGS points ('lon,lat; lon,lat'), MISSION_s01, MISSION_s02, ... with their fences. <b>PASSES</b>: the route's legs. <b>WAYPOINTS</b>: the "
         "mission's waypoints, numbered as the mission's items (<i>mission</i> is the part of a split "
         "mission). SURVEY_TIME_S is the simulator's: the vehicle at SPEED through the water in the current "
         "model, turns included.</p>"
@@ -67,6 +68,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                                 ("PASS_COUNT", "Survey legs"), ("WAYPOINT_COUNT", "Mission waypoints"))
         self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Files written (';'-separated)"))
         self.addOutput(QgsProcessingOutputString("METHOD_NAME", "Method"))
+        self.addOutput(QgsProcessingOutputString("SORTIES", "Sorties with ENDURANCE (JSON, as the CLI's summary)"))
+        self.add_number_outputs(("SORTIE_COUNT", "Sorties"), ("SORTIES_TIME_S", "Time of all sorties (s)"))
 
     def help_options(self):
         return plan_options()
@@ -107,6 +110,11 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             progress(0.8, "simulated time, coverage and waypoints")
             summary = pipeline.plan_summary(plan, channel, current, vehicle)
             route = route_from_plan(plan, plan.info["max_deviation_m"])
+            split = None
+            if values.endurance is not None:
+                progress(0.85, "cutting the tour into sorties")
+                split = pipeline.split_sorties(plan, channel, current, vehicle, values,
+                                               pipeline.landings_of(channel, values))
         for note in list(plan.info.get("warnings", [])) + list(summary.get("warnings", [])):
             feedback.reportError(f"warning: {note}", False)
 
@@ -114,10 +122,17 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         progress(0.9, "writing the mission")
         values.output = values.output or default_mission_path(self.water_layer(parameters, context).source(),
                                                               values.method)
-        written = pipeline.write_plan(plan, values, log=feedback.pushInfo)
+        sorties = {"SORTIES": "", "SORTIE_COUNT": 0, "SORTIES_TIME_S": None}
+        if split is None:
+            written = pipeline.write_plan(plan, values, log=feedback.pushInfo)
+        else:
+            outputs = pipeline.write_sorties_of(split, plan, values, water=river.water, log=feedback.pushInfo)
+            written = [p for out in outputs for p in out.paths]
+            sorties = {"SORTIES": json.dumps(pipeline.sortie_summary(split, outputs)),
+                       "SORTIE_COUNT": len(split.sorties), "SORTIES_TIME_S": split.total_time_s}
         for path in written:
             feedback.pushInfo(f"wrote {path}")
-        results = {"MISSION": written[0], "MISSION_FILES": ";".join(written), "METHOD_NAME": plan.method}
+        results = {"MISSION": written[0], "MISSION_FILES": ";".join(written), "METHOD_NAME": plan.method, **sorties}
         crs = utm_crs(plan.epsg)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
         results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs)

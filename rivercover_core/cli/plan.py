@@ -14,20 +14,35 @@ def cmd_plan(args) -> int:
         pipeline.check_extension(args.png, by_name(PLAN_CLI_ONLY)["png"])
     progress = None if args.quiet else _terminal_progress()
     channel = pipeline.reach_channel(pipeline.load_water(args), args, progress=progress)
+    if args.endurance is not None:  # a landing point on land fails before the planning time is spent
+        pipeline.landings_of(channel, args)
     plan, current, vehicle = pipeline.plan_survey(channel, args, progress=progress)
     if progress:
         sys.stderr.write("\n")
     for note in plan.info.get("warnings", []):
         print(f"rivercover: warning: {note}", file=sys.stderr)
-    written = pipeline.write_plan(plan, args, log=None if args.quiet else
-                                  (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
+    log = None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr))
     summary = pipeline.plan_summary(plan, channel, current, vehicle)
-    if args.png:
-        from ..views.render import plot_plan
+    if args.endurance is None:
+        output = pipeline.write_plan_files(plan, args, log=log, water=channel.river.water)
+        written = output.paths
+        if output.fences:
+            summary["fences"] = output.fences
+        if args.png:
+            from ..views.render import plot_plan
 
-        plot_plan(plan, channel.river.water, args.png, reach=channel.water)
-        written.append(args.png)
-    summary["files"] = written
+            plot_plan(plan, channel.river.water, args.png, reach=channel.water)
+    else:
+        landings = pipeline.landings_of(channel, args)
+        split = pipeline.split_sorties(plan, channel, current, vehicle, args, landings)
+        outputs = pipeline.write_sorties_of(split, plan, args, water=channel.river.water, log=log)
+        written = [p for out in outputs for p in out.paths]
+        summary.update(pipeline.sortie_summary(split, outputs))
+        if args.png:
+            from ..views.render import plot_sorties
+
+            plot_sorties(split.sorties, landings, channel.river.water, args.png, reach=channel.water)
+    summary["files"] = written + ([args.png] if args.png else [])
     print_json(summary)
     return 0
 
