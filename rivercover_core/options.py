@@ -45,7 +45,7 @@ FORMATS = {
     ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
     ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
     ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
-    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to a .prj beside it)",
+    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
 }
 
 FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
@@ -270,8 +270,11 @@ PLAN = PLAN[:-1] + SORTIES + (LANDINGS,) + PLAN[-1:]
 PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 
 SIMULATE = (
-    Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
-           metavar="PLAN", extensions=(".geojson", ".json")),
+    Option("plan", FILE, "Saved plan (.geojson written by rivercover plan) or the mission file that flew "
+           "(.waypoints, .plan)", positional=True, required=True, metavar="PLAN",
+           extensions=(".geojson", ".json", ".waypoints", ".plan")),
+    Option("spacing", FLOAT, "Line spacing of a mission file given as the plan (a saved plan carries its own)",
+           unit="m", minimum=0.0, above=True, metavar="M", must="a positive line spacing in metres"),
 ) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + CURRENT + (VEHICLE_SPEED_OPTION,) + TURNS + (
     Option("step", FLOAT, "Longest integration sub-segment", 10.0, unit="m", minimum=0.0, above=True,
            metavar="M", advanced=True),

@@ -341,7 +341,7 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
         result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "SPEED": 2.0, "MAX_ITEMS": 5000})
         files = result["FILES"].split(";")
         assert files[0] == out and os.path.getsize(out) > 100, ext
-        assert files[1:] == ([out[:-4] + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it
+        assert files[1:] == ([out + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it, OUT.lnw.prj
     loader = mavwp.MAVWPLoader()
     assert loader.load(str(tmp_path / "export.waypoints")) > 10
     speeds = [loader.wp(i).param2 for i in range(loader.count()) if loader.wp(i).command == 178]
@@ -571,11 +571,12 @@ def test_dependency_check_names_what_is_missing_and_how_to_install(plugin, monke
     try:
         assert "rivercover_no_such_module is not importable" in message
         assert 'python -m pip install "no-such-wheel>=1" "numpy<2"' in message  # OSGeo4W shell
-        assert '-m pip install --user --break-system-packages "no-such-wheel>=1"' in message  # Debian
+        assert "make install-plugin" in message and "Install button" in message  # Debian: the plugin's installer
+        assert f"installer.py --packages {bootstrap.PLUGIN_DIR}" in message
         provider = QgsApplication.processingRegistry().providerById("rivercover")
         assert "no-such-wheel" in provider.warningMessage()
         ok, why = check("rivercover:watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
-        assert not ok and "pip install" in why
+        assert not ok and "no-such-wheel" in why
         with pytest.raises(QgsProcessingException, match="no-such-wheel"):
             run("watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
     finally:
@@ -608,6 +609,7 @@ def test_the_zip_layout_imports_its_vendored_core(tmp_path):
     for required in ("rivercover/__init__.py", "rivercover/metadata.txt", "rivercover/resources/icon.svg",
                      "rivercover/resources/styles/passes.qml", "rivercover/algorithms/plan.py",
                      "rivercover/rivercover_core/__init__.py", "rivercover/rivercover_core/coverage/planners/mcover.py",
+                     "rivercover/installer.py",
                      "rivercover/rivercover_core/mission/waypoints.py"):
         assert required in names
     assert not any("__pycache__" in n or n.endswith(".pyc") for n in names)
@@ -774,3 +776,16 @@ def test_simulate_a_saved_plan(plugin, congaree, tmp_path):
                               "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
                               "VEHICLE_SPEED": 3.0})
     assert faster["TIME_S"] < result["TIME_S"]
+
+
+def test_simulate_and_report_take_the_mission_file_that_flew(plugin, congaree, tmp_path):
+    planned = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
+    mission = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "mission.plan"), MAX_ITEMS=5000))
+    reach = {"WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
+             "DOWNSTREAM": point(congaree["downstream"]), "SPEED": 1.5}
+    saved = run("simulate", {"PLAN": planned["MISSION"], **reach})
+    flown = run("simulate", {"PLAN": mission["MISSION"], "SPACING": congaree["spacing_m"], **reach})
+    assert flown["LENGTH_M"] == pytest.approx(saved["LENGTH_M"], rel=1e-3)  # the mission: the route thinned to 1 m
+    assert flown["TIME_S"] == pytest.approx(saved["TIME_S"], rel=0.01)
+    with pytest.raises(QgsProcessingException, match="carries no line spacing"):
+        run("simulate", {"PLAN": mission["MISSION"], **reach})

@@ -15,7 +15,8 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
     GROUP = "Coverage planning"
     GROUP_ID = "planning"
     INTRO = (
-        "<p>Drives a saved plan in simulation, as <code>rivercover simulate</code>: the vehicle holds its track at "
+        "<p>Drives a saved plan, or the mission file that flew (.waypoints, .plan, with its line <b>SPACING</b>), "
+        "in simulation, as <code>rivercover simulate</code>: the vehicle holds its track at "
         "<b>VEHICLE_SPEED</b> through the water and crabs into the cross-current of the current model (by "
         "default the geometric bend-flow model of the reach; or CURRENT_RASTER, CURRENT_POINTS); heading "
         "changes at the waypoints cost time at <b>TURN_RATE</b>. Where the current beats the vehicle a leg is "
@@ -41,11 +42,11 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core import pipeline
-        from rivercover_core.coverage.plan import read_plan
+        from rivercover_core.mission.flown_plan import load_plan
         from rivercover_core.objectives.simulate import summary
 
         values = values_of(self, self.help_options(), parameters, context)
-        plan = read_plan(values.plan)
+        plan = load_plan(values.plan, values.spacing)
         progress = self.progress(feedback)
         with self.cancellable(feedback):
             river = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg)

@@ -6,10 +6,11 @@ from __future__ import annotations
 def cmd_simulate(args) -> int:
     from . import print_json
     from .. import pipeline
-    from ..coverage.plan import plan_in_crs, read_plan
+    from ..coverage.plan import plan_in_crs
+    from ..mission.flown_plan import load_plan
     from ..objectives.simulate import summary
 
-    plan = read_plan(args.plan)
+    plan = load_plan(args.plan, args.spacing)
     channel = pipeline.reach_channel(pipeline.load_water(args), args)
     plan = plan_in_crs(plan, channel.river.epsg)
     out = summary(plan, channel, pipeline.current_of(channel, args), pipeline.vehicle_of(args),

@@ -309,4 +309,4 @@ def _check_plan(plan: Plan) -> None:
 def _thinning_note(plan: Plan, route: Route, max_deviation: float) -> str:
     vertices = sum(len(np.asarray(leg.coords)) for leg in plan.legs)
     return (f"{len(route)} waypoints from {vertices} plan vertices "
-            f"(within {max_deviation:g} m of the plan, {len(plan.passes)} survey passes)")
+            f"(within {max_deviation:g} m of the plan, {plan.pass_count} survey passes in {len(plan.passes)} survey legs)")
