@@ -1,7 +1,6 @@
 """River ingest: masks and polygons in any CRS to water in UTM, islands as holes, pixel edges exact."""
 import json
 import os
-import warnings
 
 import numpy as np
 import pytest
@@ -99,11 +98,10 @@ def test_multipolygon_and_invalid_polygon_repaired_with_warning(tmp_path):
         {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPolygon", "coordinates": [[bowtie], [square]]}}]}
     path = tmp_path / "w.geojson"
     path.write_text(json.dumps(doc))
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        river = load_river(str(path))
-    assert any("repaired" in str(w.message) for w in caught)
+    river = load_river(str(path))
     assert river.warnings and "repaired" in river.warnings[0]
+    code, _, stderr = run_cli("watermask", str(path), "-o", str(tmp_path / "out.geojson"))
+    assert code == 0 and stderr.count("repaired") == 1, stderr
     assert river.water.is_valid and len(polygons_of(river.water)) == 3  # two bowtie halves and the square
 
 

@@ -51,6 +51,8 @@ def _summary(plan, channel, args, options) -> dict:
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
     }
+    if channel.river.water_rule:
+        base["water"] = channel.river.water_rule
     for key in ("clusters", "segments"):
         if key in plan.info:
             base[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import sys
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_write
@@ -16,6 +17,8 @@ def add_water_args(p, ends: bool = True) -> None:
     p.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
     p.add_argument("--water-values", type=float, nargs="+", metavar="V",
                    help="raster values that mean water (default: any non-zero value)")
+    p.add_argument("--water-min", type=float, metavar="V",
+                   help="raster values at or above V are water (occurrence or probability rasters, e.g. 50)")
     p.add_argument("--min-area", type=float, metavar="M2",
                    help="drop water specks and fill land holes smaller than this (m^2; default 9 pixels)")
     if ends:
@@ -26,12 +29,23 @@ def add_water_args(p, ends: bool = True) -> None:
         p.add_argument("--ds", type=float, metavar="M", help="station spacing (default width / 10)")
 
 
-def river_from_args(args):
+def river_from_args(args, around=None):
+    """The River of the WATER argument; `around` (ReachPoints) reads a raster only round the reach."""
     from ..geo.river import load_river
 
     if args.min_area is not None and args.min_area < 0:
         raise RiverCoverError(f"--min-area must be >= 0, not {args.min_area}")
-    return load_river(args.water, water_values=args.water_values, min_area_m2=args.min_area)
+    return load_river(args.water, water_values=args.water_values, min_area_m2=args.min_area, around=around,
+                      water_min=args.water_min)
+
+
+def reach_points(args):
+    """The ends, launch point (if any) and snap tolerance of a command's arguments."""
+    from ..geo.window import ReachPoints
+
+    start = getattr(args, "start", None)
+    return ReachPoints(ends=(tuple(args.upstream), tuple(args.downstream)),
+                       others=(tuple(start),) if start else (), snap_tolerance_m=args.snap_tolerance)
 
 
 def channel_from_args(args, progress=None):
@@ -41,7 +55,9 @@ def channel_from_args(args, progress=None):
         raise RiverCoverError(f"--ds must be a positive station spacing in metres, not {args.ds}")
     if args.snap_tolerance < 0:
         raise RiverCoverError(f"--snap-tolerance must be >= 0 m, not {args.snap_tolerance}")
-    river = river_from_args(args)
+    river = river_from_args(args, around=reach_points(args))
+    for note in river.warnings:
+        print(f"rivercover: note: {note}", file=sys.stderr)
     return build_channel(river, args.upstream, args.downstream, ds=args.ds,
                          snap_tolerance=args.snap_tolerance, progress=progress)
 
@@ -71,7 +87,8 @@ def cmd_channel(args) -> int:
     summary = {"length_m": round(ch.length, 1), "median_width_m": round(ch.median_width, 1),
                "min_width_m": round(float(ch.width.min()), 1), "max_width_m": round(float(ch.width.max()), 1),
                "stations": len(ch.s), "ds_m": round(ch.ds, 2), "islands_in_reach": sum(len(p.interiors) for p in polygons_of(ch.water)),
-               "epsg": ch.river.epsg, "output": args.output}
+               "epsg": ch.river.epsg, **({"water": ch.river.water_rule} if ch.river.water_rule else {}),
+               "output": args.output}
     from . import print_json
 
     print_json(summary)
@@ -87,8 +104,10 @@ def cmd_watermask(args) -> int:
         json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
     from . import print_json
 
+    for note in river.warnings:
+        print(f"rivercover: note: {note}", file=sys.stderr)
     print_json({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg,
-                "output": args.output})
+                **({"water": river.water_rule} if river.water_rule else {}), "output": args.output})
     return 0
 
 

@@ -5,20 +5,20 @@ at the edges through `River.to_lonlat` / `River.from_lonlat`.
 """
 from __future__ import annotations
 
-import json
 import os
-import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import cv2
 import numpy as np
 import shapely
 from pyproj import CRS, Transformer
-from shapely.geometry import MultiPolygon, Polygon, shape
+from shapely.geometry import MultiPolygon, Polygon
 from shapely.validation import make_valid
 
 from ..errors import RiverCoverError
+from .checks import check_crs_range, not_this_format
+from .window import ReachPoints, Window, reach_window, whole_raster
 
 RASTER_EXTENSIONS = {".tif", ".tiff", ".gtiff", ".vrt", ".img"}
 VECTOR_EXTENSIONS = {".geojson", ".json", ".gpkg", ".shp", ".fgb"}
@@ -32,6 +32,8 @@ class River:
     epsg: int
     source: str = ""
     warnings: tuple[str, ...] = field(default=())
+    water_rule: str = ""  # what of the source was taken as water (rasters)
+    window: Window | None = None  # the part of a raster that was read
 
     @cached_property
     def crs(self) -> CRS:
@@ -82,32 +84,75 @@ def utm_epsg(lon: float, lat: float) -> int:
     return (32600 if lat >= 0 else 32700) + zone
 
 
+@dataclass(frozen=True)
+class WaterRule:
+    """Which raster values are water: the listed values, those at or above a minimum, or any non-zero.
+    Nodata is never water."""
+
+    values: tuple[float, ...] | None = None
+    minimum: float | None = None
+
+    def __post_init__(self):
+        if self.values and self.minimum is not None:
+            raise RiverCoverError("give either --water-values or --water-min, not both")
+        if self.minimum is not None and not np.isfinite(self.minimum):
+            raise RiverCoverError(f"--water-min must be a finite raster value, not {self.minimum}")
+
+    def water(self, band: np.ma.MaskedArray) -> np.ndarray:
+        data = np.ma.getdata(band)
+        if self.values:
+            water = np.isin(data, np.asarray(self.values, dtype=data.dtype if data.dtype.kind == "f" else float))
+        elif self.minimum is not None:
+            water = data >= self.minimum
+        else:
+            water = data != 0
+        if data.dtype.kind == "f":
+            water &= np.isfinite(data)
+        return water & ~np.ma.getmaskarray(band)
+
+    def describe(self) -> str:
+        if self.values:
+            return f"values {', '.join(f'{v:g}' for v in self.values)} (nodata never)"
+        if self.minimum is not None:
+            return f"values >= {self.minimum:g} (nodata never)"
+        return "non-zero values (nodata never)"
+
+
 def load_river(
     path: str,
     water_values: list[float] | None = None,
     min_area_m2: float | None = None,
     epsg: int | None = None,
+    around: ReachPoints | None = None,
+    water_min: float | None = None,
 ) -> River:
     """Read a water mask (GeoTIFF) or polygon file and project it to the UTM zone of the reach.
 
-    water_values: raster values that mean water (default: any non-zero, non-nodata value).
+    water_values: raster values that mean water; water_min: raster values at or above it are water
+    (default: any non-zero, non-nodata value).
     min_area_m2: water specks and land holes smaller than this are removed (default 9 pixels).
     epsg: force a metric CRS instead of the UTM zone of the water's centre.
+    around: the reach's ends, launch point and snap tolerance: a raster is read only in the window
+    round them, and of a polygon file only the water bodies at those points are kept.
     """
     if not os.path.exists(path):
         raise RiverCoverError(f"water file not found: {path!r}; give the path of a GeoTIFF mask or a polygon file")
     ext = os.path.splitext(path)[1].lower()
-    notes: list[str] = []
+    rule = WaterRule(tuple(water_values) if water_values else None, water_min)
     if ext in RASTER_EXTENSIONS:
-        geom, src_crs = read_mask(path, water_values, min_area_m2)
-    elif ext in VECTOR_EXTENSIONS:
+        geom, src_crs, read = read_mask(path, rule, min_area_m2, around)
+        river = project_to_utm(geom, src_crs, source=path, epsg=epsg, notes=read.notes)
+        return replace(river, water_rule=rule.describe(), window=read.window)
+    if ext in VECTOR_EXTENSIONS:
+        from .vectors import read_polygons
+
         geom, src_crs, notes = read_polygons(path)
-    else:
-        raise RiverCoverError(
-            f"unknown water file type {ext!r} for {path!r}; give a GeoTIFF (.tif) mask or a "
-            f"polygon file (.geojson, .gpkg, .shp)"
-        )
-    return project_to_utm(geom, src_crs, source=path, epsg=epsg, notes=notes)
+        river = project_to_utm(geom, src_crs, source=path, epsg=epsg, notes=notes)
+        return bodies_at(river, around) if around else river
+    raise RiverCoverError(
+        f"unknown water file type {ext!r} for {path!r}; give a GeoTIFF (.tif) mask or a "
+        f"polygon file (.geojson, .gpkg, .shp)"
+    )
 
 
 def project_to_utm(geom, src_crs: CRS, source: str = "", epsg: int | None = None, notes=()) -> River:
@@ -125,7 +170,28 @@ def project_to_utm(geom, src_crs: CRS, source: str = "", epsg: int | None = None
         fwd = Transformer.from_crs(src_crs, epsg, always_xy=True)
         water = shapely.transform(geom, lambda xy: np.column_stack(fwd.transform(xy[:, 0], xy[:, 1])))
     water = _valid(water)
+    if water.area < 1.0:
+        raise RiverCoverError(
+            f"the water of {source} covers {water.area:.3g} m^2 in {src_crs.name}: no water body to survey; "
+            f"check its CRS (degrees read as metres?) or give the river's polygons")
     return River(water=water, epsg=epsg, source=source, warnings=tuple(notes))
+
+
+def bodies_at(river: River, around: ReachPoints) -> River:
+    """The river with only the water bodies within the snap tolerance of the reach's points (others noted)."""
+    bodies = polygons_of(river.water)
+    if len(bodies) < 2:
+        return river
+    points = shapely.points(river.from_lonlat(around.all))
+    near = shapely.distance(np.asarray(bodies, dtype=object)[:, None], points[None, :]).min(axis=1)
+    keep = near <= around.snap_tolerance_m
+    if keep.all() or not keep.any():  # nothing to drop, or let the channel say which end is on land
+        return river
+    dropped = [b for b, k in zip(bodies, keep) if not k]
+    kept = shapely.union_all([b for b, k in zip(bodies, keep) if k])
+    note = (f"kept the water at the reach's ends ({kept.area / 1e6:.3f} km^2); ignored {len(dropped)} other water "
+            f"bod{'y' if len(dropped) == 1 else 'ies'} ({sum(b.area for b in dropped) / 1e6:.3f} km^2)")
+    return replace(river, water=kept, warnings=river.warnings + (note,))
 
 
 def _valid(geom):
@@ -137,37 +203,74 @@ def _valid(geom):
 # ---------------------------------------------------------------- raster masks
 
 
-def read_mask(path: str, water_values=None, min_area_m2=None):
-    """Water polygons of a mask raster, in the raster's CRS."""
+class RasterioBand:
+    """Band 1 of an open rasterio dataset as a RasterSource (read by window, nodata masked)."""
+
+    def __init__(self, ds, name: str):
+        self.ds, self.name = ds, name
+        self.width, self.height, self.transform = ds.width, ds.height, ds.transform
+        self.crs = CRS.from_user_input(ds.crs.to_wkt())
+
+    def read(self, window: Window) -> np.ma.MaskedArray:
+        return self.ds.read(1, window=rio_window(window), masked=True)
+
+
+def rio_window(window: Window):
+    from rasterio.windows import Window as RioWindow
+
+    return RioWindow(window.col, window.row, window.width, window.height)
+
+
+def read_mask(path: str, rule: WaterRule | None = None, min_area_m2=None, around: ReachPoints | None = None):
+    """Water polygons of a mask raster in the raster's CRS, and the WindowRead they came from."""
     import rasterio
 
+    rule = rule or WaterRule()
     try:
-        with rasterio.open(path) as ds:
-            band = ds.read(1, masked=True)
-            transform, crs = ds.transform, ds.crs
-    except rasterio.errors.RasterioIOError as exc:
-        raise RiverCoverError(f"cannot read raster {path!r}: {exc}; give a valid GeoTIFF") from None
+        ds = rasterio.open(path)
+    except rasterio.errors.RasterioIOError:
+        raise RiverCoverError(f"cannot read raster {path!r}: {not_this_format(path, 'a GeoTIFF')}") from None
+    with ds:
+        check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
+        source = RasterioBand(ds, repr(path))
+        read = reach_window(source, around, rule.water) if around else whole_raster(source, rule.water)
+        transform = ds.window_transform(rio_window(read.window))
+    geom = water_polygons(read.water, transform, source.crs, rule, min_area_m2, name=repr(path))
+    return geom, source.crs, read
+
+
+def check_georeferencing(crs, transform, name: str, width: int, height: int) -> None:
+    """One line for a raster that cannot be placed on the Earth: no CRS, no or rotated geotransform,
+    bounds outside its CRS's range."""
     if crs is None:
         raise RiverCoverError(
-            f"raster {path!r} has no CRS; assign one first (e.g. gdal_edit.py -a_srs EPSG:4326 {path})"
-        )
+            f"raster {name} has no CRS; assign one first (e.g. gdal_edit.py -a_srs EPSG:4326 {name.strip(chr(39))})")
     if transform.is_identity:
-        raise RiverCoverError(f"raster {path!r} has no georeferencing; give a georeferenced GeoTIFF")
-    data = np.ma.filled(band.astype(float), np.nan)
-    crs = CRS.from_user_input(crs.to_wkt())
-    return water_from_array(data, transform, crs, water_values, min_area_m2, name=repr(path)), crs
+        raise RiverCoverError(f"raster {name} has no georeferencing; give a georeferenced GeoTIFF")
+    if transform.b != 0 or transform.d != 0:
+        raise RiverCoverError(
+            f"raster {name} has a rotation term in its geotransform; warp it north-up first "
+            f"(gdalwarp {name.strip(chr(39))} north_up.tif)")
+    xs, ys = transform * (np.array([0.0, width]), np.array([0.0, height]))
+    check_crs_range(np.asarray(xs), np.asarray(ys), CRS.from_user_input(crs.to_wkt()), f"raster {name}",
+                    fix=f"assign the right one (gdal_edit.py -a_srs EPSG:XXXX {name.strip(chr(39))})")
 
 
-def water_from_array(data: np.ndarray, transform, crs, water_values=None, min_area_m2=None, name: str = "the raster"):
+def water_from_array(data: np.ndarray, transform, crs, water_values=None, min_area_m2=None, name: str = "the raster",
+                     water_min: float | None = None):
     """Water polygons, in the array's CRS, of a mask band (NaN = nodata) georeferenced by an affine."""
-    if water_values:
-        water = np.isin(data, np.asarray(water_values, dtype=float))
-    else:
-        water = np.isfinite(data) & (data != 0)
+    rule = WaterRule(tuple(water_values) if water_values else None, water_min)
+    band = np.ma.masked_invalid(np.asarray(data, float))
+    return water_polygons(rule.water(band), transform, CRS.from_user_input(crs), rule, min_area_m2, name)
+
+
+def water_polygons(water: np.ndarray, transform, crs: CRS, rule: WaterRule, min_area_m2=None,
+                   name: str = "the raster"):
+    """Water polygons, in the raster's CRS, of a boolean water array georeferenced by an affine."""
     if not water.any():
-        which = f"values {list(water_values)}" if water_values else "non-zero values"
-        raise RiverCoverError(f"raster {name} holds no water ({which}); check the mask or choose the water values")
-    px_area = _pixel_area_m2(transform, CRS.from_user_input(crs), water.shape)
+        raise RiverCoverError(f"raster {name} holds no water ({rule.describe()}); check the mask or choose the "
+                              f"water values")
+    px_area = _pixel_area_m2(transform, crs, water.shape)
     min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
     geom = mask_to_polygons(water, transform, min_px)
     if geom.is_empty:
@@ -248,58 +351,3 @@ def mask_to_polygons(water: np.ndarray, transform, min_pixels: int = 0):
     # pixel (col, row) centre is at col + 0.5: shift by half a pixel, then apply the affine.
     geo = shapely.affinity.affine_transform(pixels, [a, b, d, e, c0 + 0.5 * (a + b), f + 0.5 * (d + e)])
     return _valid(geo)
-
-
-# ---------------------------------------------------------------- polygon files
-
-
-def read_polygons(path: str):
-    """Polygons of a vector file, their CRS, and warnings (repairs) to pass on."""
-    ext = os.path.splitext(path)[1].lower()
-    notes: list[str] = []
-    if ext in {".geojson", ".json"}:
-        try:
-            with open(path, encoding="utf-8") as fh:
-                doc = json.load(fh)
-        except (OSError, ValueError) as exc:
-            raise RiverCoverError(f"cannot read GeoJSON {path!r}: {exc}; give a valid GeoJSON file") from None
-        geoms = [shape(g) for g in _geojson_geometries(doc) if g]
-        crs = _geojson_crs(doc)
-    else:
-        try:
-            import pyogrio
-        except ImportError:
-            raise RiverCoverError(
-                f"reading {ext} files needs pyogrio; install it (pip install pyogrio) or give GeoJSON"
-            ) from None
-        try:
-            meta, _, wkb, _ = pyogrio.raw.read(path)
-        except Exception as exc:
-            raise RiverCoverError(f"cannot read {path!r}: {exc}; give a valid polygon file") from None
-        geoms = list(shapely.from_wkb(wkb)) if wkb is not None else []
-        crs = CRS.from_user_input(meta["crs"]) if meta.get("crs") else CRS.from_epsg(4326)
-    polys = [p for g in geoms for p in polygons_of(g if g.is_valid else make_valid(g))]
-    invalid = sum(1 for g in geoms if not g.is_valid)
-    if invalid:
-        note = f"{invalid} invalid polygon(s) in {path} were repaired (make_valid); check the result"
-        warnings.warn(note)
-        notes.append(note)
-    if not polys:
-        raise RiverCoverError(f"{path!r} holds no polygon; give a file with the river as (Multi)Polygon features")
-    return shapely.union_all(polys), crs, notes
-
-
-def _geojson_geometries(doc):
-    kind = doc.get("type")
-    if kind == "FeatureCollection":
-        return [f.get("geometry") for f in doc.get("features", [])]
-    if kind == "Feature":
-        return [doc.get("geometry")]
-    if kind == "GeometryCollection":
-        return doc.get("geometries", [])
-    return [doc] if kind else []
-
-
-def _geojson_crs(doc) -> CRS:
-    name = ((doc.get("crs") or {}).get("properties") or {}).get("name")
-    return CRS.from_user_input(name) if name else CRS.from_epsg(4326)
