@@ -98,8 +98,12 @@ def cmd_channel(args) -> int:
 def cmd_watermask(args) -> int:
     from ..views.layers import feature_collection, water_feature
 
+    if args.index:
+        return watermask_from_image(args)
     check_output(args.output, (".geojson", ".json"))
-    river = river_from_args(args)
+    if (args.upstream is None) != (args.downstream is None):
+        raise RiverCoverError("give both --upstream and --downstream (to read only the water round the reach), or neither")
+    river = river_from_args(args, around=reach_points(args) if args.upstream else None)
     with atomic_write(args.output) as fh:
         json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
     from . import print_json
@@ -108,6 +112,32 @@ def cmd_watermask(args) -> int:
         print(f"rivercover: note: {note}", file=sys.stderr)
     print_json({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg,
                 **({"water": river.water_rule} if river.water_rule else {}), "output": args.output})
+    return 0
+
+
+def watermask_from_image(args) -> int:
+    """`watermask IMAGE --index ndwi --bands G,NIR`: the scene's water as a mask GeoTIFF or a polygon."""
+    from . import print_json
+    from ..geo.imagery import read_scene, write_water_mask
+    from ..geo.river import WaterRule, project_to_utm, water_polygons
+    from ..views.layers import feature_collection, water_feature
+
+    check_output(args.output, (".tif", ".tiff", ".geojson", ".json"))
+    if not args.bands:
+        raise RiverCoverError(f"--index {args.index} needs --bands: the band numbers of GREEN and the other band")
+    if args.min_area is not None and args.min_area < 0:
+        raise RiverCoverError(f"--min-area must be >= 0, not {args.min_area}")
+    found, transform, crs = read_scene(args.water, args.index, args.bands, args.threshold, args.min_area)
+    summary = found.summary()
+    if args.output.lower().endswith((".tif", ".tiff")):
+        write_water_mask(args.output, found, transform, crs)
+    else:
+        geom = water_polygons(found.water, transform, crs, WaterRule(), min_area_m2=0, name=repr(args.water))
+        river = project_to_utm(geom, crs, source=args.water)
+        with atomic_write(args.output) as fh:
+            json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
+        summary.update({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg})
+    print_json({**summary, "output": args.output})
     return 0
 
 
@@ -132,6 +162,7 @@ def cmd_synth(args) -> int:
 
 def register(sub) -> None:
     from . import parse_lonlat
+    from ..geo.imagery import DEFAULT_THRESHOLD, INDEXES
 
     p = sub.add_parser("channel", help="channel model of a reach: centreline, widths, curvature, banks")
     add_water_args(p)
@@ -139,9 +170,20 @@ def register(sub) -> None:
     p.add_argument("--png", help="also draw the channel to this PNG")
     p.set_defaults(func=cmd_channel)
 
-    p = sub.add_parser("watermask", help="water mask raster (or polygon) to a river polygon GeoJSON, islands as holes")
+    p = sub.add_parser("watermask", help="water mask raster (or polygon, or a satellite scene) to a river polygon "
+                                         "GeoJSON, islands as holes")
     add_water_args(p, ends=False)
-    p.add_argument("-o", "--output", required=True, help="GeoJSON to write")
+    p.add_argument("--upstream", type=parse_lonlat, metavar="LON,LAT",
+                   help="with --downstream: read only the water round the reach (for large rasters)")
+    p.add_argument("--downstream", type=parse_lonlat, metavar="LON,LAT", help="the other end of the reach")
+    p.add_argument("--snap-tolerance", type=float, default=500.0, metavar="M",
+                   help="how far an end may be from the water (default 500 m)")
+    p.add_argument("--index", choices=sorted(INDEXES), help="WATER is a multispectral scene: trace water with this "
+                   "index (ndwi: --bands GREEN,NIR; mndwi: --bands GREEN,SWIR)")
+    p.add_argument("--bands", metavar="B1,B2", help="band numbers (1-based) of the index's two bands, in order")
+    p.add_argument("--threshold", default=DEFAULT_THRESHOLD, metavar="V|otsu",
+                   help="index value above which a pixel is water, or otsu (default)")
+    p.add_argument("-o", "--output", required=True, help="GeoJSON to write (with --index also a mask .tif)")
     p.set_defaults(func=cmd_watermask)
 
     p = sub.add_parser("synth", help="a synthetic meandering river (Kinoshita curve) with its truth")
