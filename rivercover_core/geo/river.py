@@ -234,8 +234,8 @@ def read_mask(path: str, rule: WaterRule | None = None, min_area_m2=None, around
         check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
         source = RasterioBand(ds, repr(path))
         read = reach_window(source, around, rule.water) if around else whole_raster(source, rule.water)
-        transform = ds.window_transform(rio_window(read.window))
-    geom = water_polygons(read.water, transform, source.crs, rule, min_area_m2, name=repr(path))
+    geom = water_polygons(read.water, source.transform, source.crs, rule, min_area_m2, name=repr(path),
+                          offset=(read.window.col, read.window.row))
     return geom, source.crs, read
 
 
@@ -265,14 +265,15 @@ def water_from_array(data: np.ndarray, transform, crs, water_values=None, min_ar
 
 
 def water_polygons(water: np.ndarray, transform, crs: CRS, rule: WaterRule, min_area_m2=None,
-                   name: str = "the raster"):
-    """Water polygons, in the raster's CRS, of a boolean water array georeferenced by an affine."""
+                   name: str = "the raster", offset=(0, 0)):
+    """Water polygons, in the raster's CRS, of a boolean water array georeferenced by an affine (of the
+    raster whose pixel `offset` is the array's first)."""
     if not water.any():
         raise RiverCoverError(f"raster {name} holds no water ({rule.describe()}); check the mask or choose the "
                               f"water values")
     px_area = _pixel_area_m2(transform, crs, water.shape)
     min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
-    geom = mask_to_polygons(water, transform, min_px)
+    geom = mask_to_polygons(water, transform, min_px, offset)
     if geom.is_empty:
         raise RiverCoverError(f"raster {name}: no water body is larger than the minimum area; lower the minimum area")
     return geom
@@ -308,12 +309,14 @@ def clean_mask(water: np.ndarray, min_pixels: int) -> np.ndarray:
     return water
 
 
-def mask_to_polygons(water: np.ndarray, transform, min_pixels: int = 0):
+def mask_to_polygons(water: np.ndarray, transform, min_pixels: int = 0, offset=(0, 0)):
     """Exact-edged water polygons of a boolean mask, islands as holes.
 
     OpenCV traces contours through the centres of boundary pixels; each is mapped through the
     affine at (col + 0.5, row + 0.5) and the result is grown by half a pixel with mitred joins, so
-    that the polygon edge lies on the pixel edges (the outer bounds are exact).
+    that the polygon edge lies on the pixel edges (the outer bounds are exact). `offset` is the
+    (col, row) of the array's first pixel in the raster `transform` georeferences: a window's polygons
+    are then the very numbers the whole raster's would be.
     """
     water = clean_mask(water, min_pixels)
     # A one-pixel land frame lets contours that touch the raster edge close properly.
@@ -323,12 +326,10 @@ def mask_to_polygons(water: np.ndarray, transform, min_pixels: int = 0):
         return Polygon()
     hierarchy = hierarchy[0]
 
-    def ring(c):
-        colrow = c[:, 0, :].astype(float) - 1.0  # undo the padding
-        return colrow
+    shift = np.asarray(offset, float) - 1.0  # undo the padding, place the window
 
     def centres(c) -> np.ndarray:
-        return c[:, 0, :].astype(float) - 1.0  # (col, row) of pixel centres, padding undone
+        return c[:, 0, :].astype(float) + shift  # (col, row) of pixel centres in the raster
 
     def element(c, holes) -> shapely.Geometry:
         pts = centres(c)

@@ -21,6 +21,7 @@ from ..errors import RiverCoverError
 GROWTH_LIMIT = 16  # the window may grow to 16 times the pixels of the first one (4 times each way)
 MAX_WINDOW_PIXELS = 150_000_000  # about 1.2 GB of working arrays
 MAX_WHOLE_PIXELS = 100_000_000  # a raster read whole (no reach given) is at most this big
+MIN_WINDOW_LIMIT = 1_000_000  # however small the reach, the window may grow to this many pixels
 
 
 @dataclass(frozen=True)
@@ -143,7 +144,7 @@ def reach_window(source: RasterSource, points: ReachPoints,
     if window.pixels == 0:
         raise RiverCoverError(f"the reach's ends lie outside raster {source.name} (its bounds "
                               f"{_bounds_text(source)}); check the ends, or give the raster that holds the reach")
-    limit = min(MAX_WINDOW_PIXELS, max(GROWTH_LIMIT * window.pixels, 4_000_000))
+    limit = min(MAX_WINDOW_PIXELS, max(GROWTH_LIMIT * window.pixels, MIN_WINDOW_LIMIT))
     ends_px = px[: len(points.ends)]
     while True:
         water = water_of(read_checked(source, window))
