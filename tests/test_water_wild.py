@@ -128,7 +128,8 @@ def test_open_river_stops_at_the_growth_limit_and_equals_the_mask_cut_to_that_wi
         cut = ds.read(1, window=rasterio.windows.Window(w.col, w.row, w.width, w.height))
         cut_transform = ds.window_transform(rasterio.windows.Window(w.col, w.row, w.width, w.height))
     small = load_river(write_mask(str(tmp_path / "cut.tif"), cut, cut_transform))
-    assert shapely.symmetric_difference(small.water, river.water).area == 0.0
+    assert shapely.symmetric_difference(small.water, river.water).area < 1e-3  # the cut's origin, rounded
+    assert small.water.area == pytest.approx(river.water.area, rel=1e-12)
 
 
 def test_ends_on_two_rivers_that_never_join_in_the_window(tmp_path):
