@@ -57,43 +57,73 @@ def is_polygon_layer(layer) -> bool:
             and QgsWkbTypes.geometryType(layer.wkbType()) == QgsWkbTypes.PolygonGeometry)
 
 
+class QgisRasterBand:
+    """A raster layer's band as the core's RasterSource: read by pixel window through QGIS's provider,
+    nodata masked."""
+
+    def __init__(self, layer, band: int = 1):
+        from affine import Affine
+        from pyproj import CRS
+
+        self.layer, self.band, self.name = layer, band, repr(layer.name())
+        self.provider = layer.dataProvider()
+        self.width, self.height = layer.width(), layer.height()
+        if self.width <= 0 or self.height <= 0:
+            raise QgsProcessingException(f"raster {layer.name()!r} is empty")
+        self.dtype = _DTYPES.get(self.provider.dataType(band))
+        if self.dtype is None:
+            raise QgsProcessingException(
+                f"raster {layer.name()!r}: band {band} has data type {self.provider.dataType(band)}, which RiverCover "
+                f"cannot read; give a mask of integers or floats (e.g. Byte, 1 = water)")
+        extent = layer.extent()
+        px, py = extent.width() / self.width, extent.height() / self.height
+        self.transform = Affine(px, 0.0, extent.xMinimum(), 0.0, -py, extent.yMaximum())
+        self.crs = CRS.from_user_input(crs_wkt(layer.crs())) if layer.crs().isValid() else None
+
+    def read(self, window) -> np.ma.MaskedArray:
+        t = self.transform
+        x0, y1 = t * (window.col, window.row)
+        x1, y0 = t * (window.col + window.width, window.row + window.height)
+        block = self.provider.block(self.band, QgsRectangle(x0, y0, x1, y1), window.width, window.height)
+        if not block.isValid():
+            raise QgsProcessingException(f"cannot read raster {self.layer.name()!r} (band {self.band})")
+        data = np.frombuffer(bytes(block.data()), dtype=self.dtype).reshape(window.height, window.width)
+        nodata = np.zeros(data.shape, bool)
+        if block.hasNoDataValue():
+            nodata = data == block.noDataValue()
+        elif self.provider.sourceHasNoDataValue(self.band) and self.provider.useSourceNoDataValue(self.band):
+            nodata = data == self.provider.sourceNoDataValue(self.band)
+        return np.ma.masked_array(data, mask=nodata)
+
+
 def raster_band(layer, band: int = 1, feedback=None):
-    """(values as float with NaN for nodata, affine transform) of a raster layer's band, read through QGIS."""
-    from affine import Affine
+    """(values as float with NaN for nodata, affine transform) of a raster layer's whole band, read through QGIS."""
+    from rivercover_core.geo.window import Window
 
-    provider = layer.dataProvider()
-    width, height = layer.width(), layer.height()
-    if width <= 0 or height <= 0:
-        raise QgsProcessingException(f"raster {layer.name()!r} is empty")
-    dtype = _DTYPES.get(provider.dataType(band))
-    if dtype is None:
-        raise QgsProcessingException(
-            f"raster {layer.name()!r}: band {band} has data type {provider.dataType(band)}, which RiverCover "
-            f"cannot read; give a mask of integers or floats (e.g. Byte, 1 = water)")
-    extent = layer.extent()
-    block = provider.block(band, extent, width, height)
-    if not block.isValid():
-        raise QgsProcessingException(f"cannot read raster {layer.name()!r} (band {band})")
-    data = np.frombuffer(bytes(block.data()), dtype=dtype).reshape(height, width).astype(float)
-    if block.hasNoDataValue():
-        data[data == block.noDataValue()] = np.nan
-    elif provider.sourceHasNoDataValue(band) and provider.useSourceNoDataValue(band):
-        data[data == provider.sourceNoDataValue(band)] = np.nan
-    px, py = extent.width() / width, extent.height() / height
-    transform = Affine(px, 0.0, extent.xMinimum(), 0.0, -py, extent.yMaximum())
-    return data, transform
+    source = QgisRasterBand(layer, band)
+    values = source.read(Window(0, 0, source.width, source.height))
+    return np.ma.filled(values.astype(float), np.nan), source.transform
 
 
-def river_from_raster(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None):
-    """The core's River of a water-mask raster layer (any non-zero value is water unless water_values)."""
+def river_from_raster(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None, around=None,
+                      water_min=None):
+    """The core's River of a water-mask raster layer (any non-zero value is water unless water_values or
+    water_min); with `around` (the core's ReachPoints) only the window round the reach is read."""
+    from dataclasses import replace
+
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.geo.river import project_to_utm, water_from_array
+    from rivercover_core.geo.river import WaterRule, project_to_utm, water_polygons
+    from rivercover_core.geo.window import reach_window, whole_raster
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"raster {layer.name()!r} has no CRS; assign one (Layer Properties > Source) first")
-    data, transform = raster_band(layer, 1, feedback)
-    geom = water_from_array(data, transform, crs_wkt(layer.crs()), water_values, min_area_m2, name=repr(layer.name()))
-    return project_to_utm(geom, crs_wkt(layer.crs()), source=layer.source(), epsg=epsg)
+    rule = WaterRule(tuple(water_values) if water_values else None, water_min)
+    source = QgisRasterBand(layer, 1)
+    read = reach_window(source, around, rule.water) if around else whole_raster(source, rule.water)
+    geom = water_polygons(read.water, source.transform, source.crs, rule, min_area_m2, name=source.name,
+                          offset=(read.window.col, read.window.row))
+    river = project_to_utm(geom, crs_wkt(layer.crs()), source=layer.source(), epsg=epsg, notes=read.notes)
+    return replace(river, water_rule=rule.describe(), window=read.window)
 
 
 def shapely_geometries(layer, feedback=None):
@@ -110,13 +140,13 @@ def shapely_geometries(layer, feedback=None):
     return out
 
 
-def river_from_polygons(layer, feedback=None, epsg=None):
+def river_from_polygons(layer, feedback=None, epsg=None, around=None):
     """The core's River of a polygon layer (all its features, unioned; invalid ones repaired)."""
     import shapely
     from shapely.validation import make_valid
 
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.geo.river import polygons_of, project_to_utm
+    from rivercover_core.geo.river import bodies_at, polygons_of, project_to_utm
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"layer {layer.name()!r} has no CRS; assign one first")
@@ -127,16 +157,19 @@ def river_from_polygons(layer, feedback=None, epsg=None):
         raise RiverCoverError(f"layer {layer.name()!r} holds no polygon; give the river as (Multi)Polygon features")
     notes = ([f"{invalid} invalid polygon(s) in {layer.name()} were repaired (make_valid); check the result"]
              if invalid else [])
-    return project_to_utm(shapely.union_all(polys), crs_wkt(layer.crs()), source=layer.source(), epsg=epsg,
-                          notes=notes)
+    river = project_to_utm(shapely.union_all(polys), crs_wkt(layer.crs()), source=layer.source(), epsg=epsg,
+                           notes=notes)
+    return bodies_at(river, around) if around else river
 
 
-def river_from_layer(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None):
-    """The core's River of a water layer, in the UTM zone of its centre (or in `epsg`)."""
+def river_from_layer(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None, around=None,
+                     water_min=None):
+    """The core's River of a water layer, in the UTM zone of its centre (or in `epsg`); `around` (the
+    reach's ReachPoints) reads a raster only round the reach and keeps the polygons at its ends."""
     if is_raster(layer):
-        return river_from_raster(layer, water_values, min_area_m2, feedback, epsg)
+        return river_from_raster(layer, water_values, min_area_m2, feedback, epsg, around, water_min)
     if is_polygon_layer(layer):
-        return river_from_polygons(layer, feedback, epsg)
+        return river_from_polygons(layer, feedback, epsg, around)
     raise QgsProcessingException(
         f"layer {getattr(layer, 'name', lambda: '?')()!r} is neither a raster nor a polygon layer; give a water-mask "
         f"raster or the river as polygons")

@@ -9,9 +9,10 @@ from .plan import PlanAlgorithm
 from .report import ReportAlgorithm
 from .simulate import SimulateAlgorithm
 from .uploadmission import UploadMissionAlgorithm
+from .waterimage import WaterImageAlgorithm
 from .watermask import WaterMaskAlgorithm
 
-ALGORITHMS = [WaterMaskAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm, UploadMissionAlgorithm,
+ALGORITHMS = [WaterMaskAlgorithm, WaterImageAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm, UploadMissionAlgorithm,
               SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, DepthMapAlgorithm]
 
 

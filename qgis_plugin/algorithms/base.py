@@ -198,6 +198,9 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
             "WATER_VALUES", "Raster values that mean water (comma separated; default: any non-zero value)",
             optional=True)))
         self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            "WATER_MIN", "Raster values at or above this are water (occurrence or probability rasters, e.g. 50)",
+            QgsProcessingParameterNumber.Double, optional=True)))
+        self.addParameter(self.advanced(QgsProcessingParameterNumber(
             "MIN_AREA", "Smallest water body or land hole kept (m², raster only; default 9 pixels)",
             QgsProcessingParameterNumber.Double, optional=True, minValue=0.0)))
         if with_ends:
@@ -235,6 +238,28 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
             return None
         return self.parameterAsDouble(parameters, "MIN_AREA", context)
 
+    def water_min(self, parameters, context):
+        if parameters.get("WATER_MIN") in (None, ""):
+            return None
+        return self.parameterAsDouble(parameters, "WATER_MIN", context)
+
+    def snap_tolerance(self, parameters, context) -> float:
+        if parameters.get("SNAP_TOLERANCE") in (None, ""):
+            return SNAP_TOLERANCE_M
+        return self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
+
+    def reach_points(self, parameters, context):
+        """The core's ReachPoints of the UPSTREAM, DOWNSTREAM (and START) parameters, or None without both ends."""
+        from rivercover_core.geo.window import ReachPoints
+
+        names = {p.name() for p in self.parameterDefinitions()}
+        ends = [self.lonlat(parameters, n, context) if n in names else None for n in ("UPSTREAM", "DOWNSTREAM")]
+        if None in ends:
+            return None
+        start = self.lonlat(parameters, "START", context) if "START" in names else None
+        tolerance = self.snap_tolerance(parameters, context)
+        return ReachPoints(ends=tuple(ends), others=(start,) if start else (), snap_tolerance_m=tolerance)
+
     def lonlat(self, parameters, name, context):
         """The point parameter in WGS84 (lon, lat), or None when not given."""
         if parameters.get(name) in (None, ""):
@@ -251,9 +276,7 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
                     f"water-mask GeoTIFF or a polygon file")
         if not (is_raster(layer) or is_polygon_layer(layer)):
             return f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer"
-        tolerance = SNAP_TOLERANCE_M
-        if parameters.get("SNAP_TOLERANCE") not in (None, ""):
-            tolerance = self.parameterAsDouble(parameters, "SNAP_TOLERANCE", context)
+        tolerance = self.snap_tolerance(parameters, context)
         for name in names:
             if name not in {p.name() for p in self.parameterDefinitions()}:
                 continue
@@ -272,10 +295,12 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         layer = self.water_layer(parameters, context)
         progress(0.0, f"reading the water of {layer.name()}")
         river = river_from_layer(layer, self.water_values(parameters, context), self.min_area(parameters, context),
-                                 feedback, epsg=epsg)
+                                 feedback, epsg=epsg, around=self.reach_points(parameters, context),
+                                 water_min=self.water_min(parameters, context))
         for note in river.warnings:
             feedback.reportError(note, False)
-        feedback.pushInfo(f"water: {river.water.area / 1e6:.3f} km², {river.islands} islands, EPSG:{river.epsg}")
+        taken = f", water = {river.water_rule}" if river.water_rule else ""
+        feedback.pushInfo(f"water: {river.water.area / 1e6:.3f} km², {river.islands} islands, EPSG:{river.epsg}{taken}")
         progress(1.0, "water read")
         return river
 

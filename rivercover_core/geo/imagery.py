@@ -151,8 +151,8 @@ def read_scene(path: str, index: str, bands_text: str, threshold=None, min_area_
     from pyproj import CRS
 
     from .checks import not_this_format
-    from .river import _pixel_area_m2, check_georeferencing
-    from .window import MAX_WHOLE_PIXELS
+    from .river import check_georeferencing, min_pixels
+    from .window import check_whole_size
 
     if not os.path.exists(path):
         raise RiverCoverError(f"image not found: {path!r}; give the path of a multispectral GeoTIFF")
@@ -164,16 +164,11 @@ def read_scene(path: str, index: str, bands_text: str, threshold=None, min_area_
         raise RiverCoverError(f"cannot read image {path!r}: {not_this_format(path, 'a GeoTIFF')}") from None
     with ds:
         check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
-        if ds.width * ds.height > MAX_WHOLE_PIXELS:
-            raise RiverCoverError(
-                f"image {path!r} is {ds.width:,} x {ds.height:,} pixels, more than {MAX_WHOLE_PIXELS:,}; cut it to the "
-                f"reach first (gdal_translate -projwin ULX ULY LRX LRY {path} cut.tif)")
+        check_whole_size(repr(path), ds.width, ds.height, fix="")
         first, second = parse_bands(bands_text, index, ds.count)
         crs, transform = CRS.from_user_input(ds.crs.to_wkt()), ds.transform
         a, b = ds.read(first, masked=True), ds.read(second, masked=True)
-    px_area = _pixel_area_m2(transform, crs, a.shape)
-    min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
-    return image_water(a, b, index, threshold, min_px), transform, crs
+    return image_water(a, b, index, threshold, min_pixels(transform, crs, a.shape, min_area_m2)), transform, crs
 
 
 def write_water_mask(path: str, found: ImageWater, transform, crs) -> None:

@@ -271,12 +271,17 @@ def water_polygons(water: np.ndarray, transform, crs: CRS, rule: WaterRule, min_
     if not water.any():
         raise RiverCoverError(f"raster {name} holds no water ({rule.describe()}); check the mask or choose the "
                               f"water values")
-    px_area = _pixel_area_m2(transform, crs, water.shape)
-    min_px = 9 if min_area_m2 is None else max(0, int(round(min_area_m2 / px_area)))
-    geom = mask_to_polygons(water, transform, min_px, offset)
+    geom = mask_to_polygons(water, transform, min_pixels(transform, crs, water.shape, min_area_m2), offset)
     if geom.is_empty:
         raise RiverCoverError(f"raster {name}: no water body is larger than the minimum area; lower the minimum area")
     return geom
+
+
+def min_pixels(transform, crs: CRS, shape_, min_area_m2: float | None) -> int:
+    """The minimum area of a water body or land hole in pixels (9 pixels when not given)."""
+    if min_area_m2 is None:
+        return 9
+    return max(0, int(round(min_area_m2 / _pixel_area_m2(transform, crs, shape_))))
 
 
 def _pixel_area_m2(transform, crs: CRS, shape_) -> float:

@@ -92,14 +92,17 @@ class WindowRead:
 
 def whole_raster(source: RasterSource, water_of: Callable[[np.ma.MaskedArray], np.ndarray]) -> WindowRead:
     """The whole raster, when it is small enough to read whole; else one line naming its size and the fix."""
-    pixels = source.width * source.height
-    if pixels > MAX_WHOLE_PIXELS:
-        raise RiverCoverError(
-            f"raster {source.name} is {source.width:,} x {source.height:,} pixels, too large to read whole "
-            f"(limit {MAX_WHOLE_PIXELS:,}); give the reach's ends (plan and channel read only the window round "
-            f"them) or cut it to the reach first (gdal_translate -projwin ULX ULY LRX LRY in.tif cut.tif)")
+    check_whole_size(source.name, source.width, source.height)
     window = Window(0, 0, source.width, source.height)
     return WindowRead(water_of(read_checked(source, window)), window)
+
+
+def check_whole_size(name: str, width: int, height: int, fix: str = "give the reach's ends (plan and channel "
+                     "read only the window round them) or ") -> None:
+    if width * height > MAX_WHOLE_PIXELS:
+        raise RiverCoverError(
+            f"raster {name} is {width:,} x {height:,} pixels, too large to read whole (limit {MAX_WHOLE_PIXELS:,}); "
+            f"{fix}cut it to the reach first (gdal_translate -projwin ULX ULY LRX LRY in.tif cut.tif)")
 
 
 def read_checked(source: RasterSource, window: Window) -> np.ma.MaskedArray:
