@@ -8,76 +8,32 @@ from ..errors import RiverCoverError
 from ..fileio import atomic_write
 
 
-def add_water_args(p, ends: bool = True) -> None:
-    from . import parse_lonlat
+def river_from_args(args):
+    """The river of the WATER argument (read round the reach when the ends are given); its notes on stderr."""
+    from ..pipeline import load_water
 
-    import argparse
-
-    p.add_argument("water", metavar="WATER", help="water mask GeoTIFF or river polygon file (any CRS)")
-    p.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
-    p.add_argument("--water-values", type=float, nargs="+", metavar="V",
-                   help="raster values that mean water (default: any non-zero value)")
-    p.add_argument("--water-min", type=float, metavar="V",
-                   help="raster values at or above V are water (occurrence or probability rasters, e.g. 50)")
-    p.add_argument("--min-area", type=float, metavar="M2",
-                   help="drop water specks and fill land holes smaller than this (m^2; default 9 pixels)")
-    if ends:
-        p.add_argument("--upstream", type=parse_lonlat, required=True, metavar="LON,LAT", help="upstream end (WGS84)")
-        p.add_argument("--downstream", type=parse_lonlat, required=True, metavar="LON,LAT", help="downstream end (WGS84)")
-        p.add_argument("--snap-tolerance", type=float, default=500.0, metavar="M",
-                       help="how far an end may be from the water (default 500 m)")
-        p.add_argument("--ds", type=float, metavar="M", help="station spacing (default width / 10)")
-
-
-def river_from_args(args, around=None):
-    """The River of the WATER argument; `around` (ReachPoints) reads a raster only round the reach."""
-    from ..geo.river import load_river
-
-    if args.min_area is not None and args.min_area < 0:
-        raise RiverCoverError(f"--min-area must be >= 0, not {args.min_area}")
-    return load_river(args.water, water_values=args.water_values, min_area_m2=args.min_area, around=around,
-                      water_min=args.water_min)
-
-
-def reach_points(args):
-    """The ends, launch point (if any) and snap tolerance of a command's arguments."""
-    from ..geo.window import ReachPoints
-
-    start = getattr(args, "start", None)
-    return ReachPoints(ends=(tuple(args.upstream), tuple(args.downstream)),
-                       others=(tuple(start),) if start else (), snap_tolerance_m=args.snap_tolerance)
+    river = load_water(args)
+    for note in river.warnings:
+        print(f"rivercover: note: {note}", file=sys.stderr)
+    return river
 
 
 def channel_from_args(args, progress=None):
-    from ..model.channel import build_channel
+    from ..pipeline import reach_channel
 
-    if args.ds is not None and args.ds <= 0:
-        raise RiverCoverError(f"--ds must be a positive station spacing in metres, not {args.ds}")
-    if args.snap_tolerance < 0:
-        raise RiverCoverError(f"--snap-tolerance must be >= 0 m, not {args.snap_tolerance}")
-    river = river_from_args(args, around=reach_points(args))
-    for note in river.warnings:
-        print(f"rivercover: note: {note}", file=sys.stderr)
-    return build_channel(river, args.upstream, args.downstream, ds=args.ds,
-                         snap_tolerance=args.snap_tolerance, progress=progress)
-
-
-def check_output(path: str, allowed: tuple[str, ...], option: str = "-o") -> None:
-    import os
-
-    ext = os.path.splitext(path)[1].lower()
-    if ext not in allowed:
-        raise RiverCoverError(f"{option} {path!r}: unsupported extension; use one of {', '.join(allowed)}")
+    return reach_channel(river_from_args(args), args, progress=progress)
 
 
 def cmd_channel(args) -> int:
+    from ..geo.river import polygons_of
+    from ..options import CHANNEL, by_name
+    from ..pipeline import check_extension
     from ..views.layers import channel_features, feature_collection, water_feature
     from ..views.render import plot_channel
-    from ..geo.river import polygons_of
 
-    check_output(args.output, (".geojson", ".json"))
+    check_extension(args.output, by_name(CHANNEL)["output"])
     if args.png:
-        check_output(args.png, (".png",), "--png")
+        check_extension(args.png, by_name(CHANNEL)["png"])
     ch = channel_from_args(args)
     feats = [water_feature(ch.river, ch.water, reach=True)] + channel_features(ch)
     with atomic_write(args.output) as fh:
@@ -96,20 +52,20 @@ def cmd_channel(args) -> int:
 
 
 def cmd_watermask(args) -> int:
+    from ..options import WATERMASK, by_name
+    from ..pipeline import check_extension
     from ..views.layers import feature_collection, water_feature
 
+    check_extension(args.output, by_name(WATERMASK)["output"])
     if args.index:
         return watermask_from_image(args)
-    check_output(args.output, (".geojson", ".json"))
-    if (args.upstream is None) != (args.downstream is None):
-        raise RiverCoverError("give both --upstream and --downstream (to read only the water round the reach), or neither")
-    river = river_from_args(args, around=reach_points(args) if args.upstream else None)
+    if args.output.lower().endswith((".tif", ".tiff")):
+        raise RiverCoverError(f"-o {args.output!r}: a mask GeoTIFF is written from a scene (--index); give a .geojson")
+    river = river_from_args(args)
     with atomic_write(args.output) as fh:
         json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
     from . import print_json
 
-    for note in river.warnings:
-        print(f"rivercover: note: {note}", file=sys.stderr)
     print_json({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg,
                 **({"water": river.water_rule} if river.water_rule else {}), "output": args.output})
     return 0
@@ -122,11 +78,8 @@ def watermask_from_image(args) -> int:
     from ..geo.river import WaterRule, project_to_utm, water_polygons
     from ..views.layers import feature_collection, water_feature
 
-    check_output(args.output, (".tif", ".tiff", ".geojson", ".json"))
     if not args.bands:
         raise RiverCoverError(f"--index {args.index} needs --bands: the band numbers of GREEN and the other band")
-    if args.min_area is not None and args.min_area < 0:
-        raise RiverCoverError(f"--min-area must be >= 0, not {args.min_area}")
     found, transform, crs = read_scene(args.water, args.index, args.bands, args.threshold, args.min_area)
     summary = found.summary()
     if args.output.lower().endswith((".tif", ".tiff")):
@@ -161,29 +114,18 @@ def cmd_synth(args) -> int:
 
 
 def register(sub) -> None:
-    from . import parse_lonlat
-    from ..geo.imagery import DEFAULT_THRESHOLD, INDEXES
+    from . import add_options, add_quiet, parse_lonlat
+    from ..options import CHANNEL, WATERMASK
 
     p = sub.add_parser("channel", help="channel model of a reach: centreline, widths, curvature, banks")
-    add_water_args(p)
-    p.add_argument("-o", "--output", required=True, help="channel GeoJSON to write")
-    p.add_argument("--png", help="also draw the channel to this PNG")
+    add_quiet(p)
+    add_options(p, CHANNEL)
     p.set_defaults(func=cmd_channel)
 
     p = sub.add_parser("watermask", help="water mask raster (or polygon, or a satellite scene) to a river polygon "
                                          "GeoJSON, islands as holes")
-    add_water_args(p, ends=False)
-    p.add_argument("--upstream", type=parse_lonlat, metavar="LON,LAT",
-                   help="with --downstream: read only the water round the reach (for large rasters)")
-    p.add_argument("--downstream", type=parse_lonlat, metavar="LON,LAT", help="the other end of the reach")
-    p.add_argument("--snap-tolerance", type=float, default=500.0, metavar="M",
-                   help="how far an end may be from the water (default 500 m)")
-    p.add_argument("--index", choices=sorted(INDEXES), help="WATER is a multispectral scene: trace water with this "
-                   "index (ndwi: --bands GREEN,NIR; mndwi: --bands GREEN,SWIR)")
-    p.add_argument("--bands", metavar="B1,B2", help="band numbers (1-based) of the index's two bands, in order")
-    p.add_argument("--threshold", default=DEFAULT_THRESHOLD, metavar="V|otsu",
-                   help="index value above which a pixel is water, or otsu (default)")
-    p.add_argument("-o", "--output", required=True, help="GeoJSON to write (with --index also a mask .tif)")
+    add_quiet(p)
+    add_options(p, WATERMASK)
     p.set_defaults(func=cmd_watermask)
 
     p = sub.add_parser("synth", help="a synthetic meandering river (Kinoshita curve) with its truth")
