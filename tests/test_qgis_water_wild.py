@@ -12,7 +12,7 @@ pytestmark = pytest.mark.qgis
 pytest.importorskip("qgis.core", reason="QGIS Python bindings are not importable; install python3-qgis (make qgis)")
 
 from conftest import cases, shared_file  # noqa: E402
-from test_qgis_plugin import layer_of, plan_params, plugin, point, qgis_app, rows, run  # noqa: E402,F401
+from test_qgis_plugin import layer_of, plan_params, plugin, qgis_app, rows, run  # noqa: E402,F401
 from tiles import embed_mask  # noqa: E402
 
 

@@ -147,23 +147,16 @@ def read_scene(path: str, index: str, bands_text: str, threshold=None, min_area_
     """The water of a multispectral GeoTIFF: (ImageWater, affine transform, pyproj CRS)."""
     import os
 
-    import rasterio
     from pyproj import CRS
 
-    from .checks import not_this_format
-    from .river import check_georeferencing, min_pixels
+    from .river import min_pixels, open_raster
     from .window import check_whole_size
 
     if not os.path.exists(path):
         raise RiverCoverError(f"image not found: {path!r}; give the path of a multispectral GeoTIFF")
     if index not in INDEXES:
         raise RiverCoverError(f"--index {index!r}: use one of {', '.join(INDEXES)}")
-    try:
-        ds = rasterio.open(path)
-    except rasterio.errors.RasterioIOError:
-        raise RiverCoverError(f"cannot read image {path!r}: {not_this_format(path, 'a GeoTIFF')}") from None
-    with ds:
-        check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
+    with open_raster(path, "image") as ds:
         check_whole_size(repr(path), ds.width, ds.height, fix="")
         first, second = parse_bands(bands_text, index, ds.count)
         crs, transform = CRS.from_user_input(ds.crs.to_wkt()), ds.transform

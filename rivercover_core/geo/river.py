@@ -223,20 +223,29 @@ def rio_window(window: Window):
 
 def read_mask(path: str, rule: WaterRule | None = None, min_area_m2=None, around: ReachPoints | None = None):
     """Water polygons of a mask raster in the raster's CRS, and the WindowRead they came from."""
-    import rasterio
-
     rule = rule or WaterRule()
-    try:
-        ds = rasterio.open(path)
-    except rasterio.errors.RasterioIOError:
-        raise RiverCoverError(f"cannot read raster {path!r}: {not_this_format(path, 'a GeoTIFF')}") from None
-    with ds:
-        check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
+    with open_raster(path) as ds:
         source = RasterioBand(ds, repr(path))
         read = reach_window(source, around, rule.water) if around else whole_raster(source, rule.water)
     geom = water_polygons(read.water, source.transform, source.crs, rule, min_area_m2, name=repr(path),
                           offset=(read.window.col, read.window.row))
     return geom, source.crs, read
+
+
+def open_raster(path: str, what: str = "raster"):
+    """An open rasterio dataset that can be placed on the Earth; else one line naming the problem."""
+    import rasterio
+
+    try:
+        ds = rasterio.open(path)
+    except rasterio.errors.RasterioIOError:
+        raise RiverCoverError(f"cannot read {what} {path!r}: {not_this_format(path, 'a GeoTIFF')}") from None
+    try:
+        check_georeferencing(ds.crs, ds.transform, repr(path), ds.width, ds.height)
+    except RiverCoverError:
+        ds.close()
+        raise
+    return ds
 
 
 def check_georeferencing(crs, transform, name: str, width: int, height: int) -> None:
