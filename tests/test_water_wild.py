@@ -304,3 +304,12 @@ def test_the_utm_message_says_how_to_declare_the_crs(tmp_path):
     code, _, stderr = run_cli("watermask", make_bad_input("utm_without_crs", tmp_path), "-o", str(tmp_path / "o.geojson"))
     assert code == 2 and "they look like projected metres" in stderr and '"crs" member' in stderr
     assert "ogr2ogr -t_srs EPSG:4326" in stderr
+
+
+@pytest.mark.parametrize("reach", ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"])
+def test_reading_round_the_reach_leaves_the_real_reaches_water_as_it_was(reach):
+    """The CLI now reads round the ends: the water (so every fingerprinted plan) is the same numbers."""
+    c = cases()[reach]
+    around = ReachPoints(ends=(tuple(c["upstream"]), tuple(c["downstream"])), others=(tuple(c["start"]),))
+    whole, near = load_river(shared_file(c["file"])), load_river(shared_file(c["file"]), around=around)
+    assert near.water.equals_exact(whole.water, 0.0) and not near.warnings
