@@ -15,9 +15,8 @@ import cv2
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..options import DEFAULT_THRESHOLD, WATER_INDEXES as INDEXES
 
-INDEXES = {"ndwi": "GREEN,NIR", "mndwi": "GREEN,SWIR"}  # --index: the bands --bands names, in order
-DEFAULT_THRESHOLD = "otsu"  # --threshold: "otsu" or an index value (water above it)
 NODATA_FILL_SHARE = 0.5  # a nodata patch is water when at least this share of its rim is water
 
 
@@ -41,7 +40,7 @@ class ImageWater:
 
 def parse_threshold(text) -> tuple[float | None, str]:
     """(value, 'value') or (None, 'otsu') from the --threshold text."""
-    if text is None or str(text).strip().lower() == "otsu":
+    if text is None or str(text).strip().lower() == DEFAULT_THRESHOLD:
         return None, "otsu"
     try:
         value = float(text)

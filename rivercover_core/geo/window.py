@@ -17,6 +17,7 @@ import numpy as np
 from pyproj import CRS, Transformer
 
 from ..errors import RiverCoverError
+from ..options import SNAP_TOLERANCE
 
 GROWTH_LIMIT = 16  # the window may grow to 16 times the pixels of the first one (4 times each way)
 MAX_WINDOW_PIXELS = 150_000_000  # about 1.2 GB of working arrays
@@ -30,7 +31,7 @@ class ReachPoints:
 
     ends: tuple[tuple[float, float], ...]
     others: tuple[tuple[float, float], ...] = ()
-    snap_tolerance_m: float = 500.0
+    snap_tolerance_m: float = SNAP_TOLERANCE
 
     @property
     def all(self) -> np.ndarray:
