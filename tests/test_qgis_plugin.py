@@ -37,7 +37,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
 from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
-ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
+ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
 SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
 
 

@@ -27,7 +27,7 @@ pytestmark = pytest.mark.qgis
 from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PROCESS = "/usr/bin/qgis_process.bin"
-ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
+ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
 SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
 RUN_TIMEOUT = 120
 
