@@ -7,13 +7,15 @@ from .exportmission import ExportMissionAlgorithm
 from .importlog import ImportLogAlgorithm
 from .plan import PlanAlgorithm
 from .report import ReportAlgorithm
+from .resume import ResumeAlgorithm
 from .simulate import SimulateAlgorithm
 from .uploadmission import UploadMissionAlgorithm
 from .waterimage import WaterImageAlgorithm
 from .watermask import WaterMaskAlgorithm
 
-ALGORITHMS = [WaterMaskAlgorithm, WaterImageAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm, UploadMissionAlgorithm,
-              SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, DepthMapAlgorithm]
+ALGORITHMS = [WaterMaskAlgorithm, WaterImageAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm,
+              UploadMissionAlgorithm, SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, ResumeAlgorithm,
+              DepthMapAlgorithm]
 
 
 def algorithm_classes() -> list:

@@ -10,6 +10,7 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
 )
 from qgis.PyQt.QtGui import QIcon
@@ -145,6 +146,11 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         """An output layer the user may switch off (or on)."""
         self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
                                                             createByDefault=by_default))
+
+    def add_plan_parameter(self) -> None:
+        """PLAN: a saved plan (.geojson written by rivercover plan)."""
+        self.addParameter(QgsProcessingParameterFile("PLAN", "Saved plan (GeoJSON)", QgsProcessingParameterFile.File,
+                                                     fileFilter="RiverCover plan (*.geojson *.json)"))
 
     def add_number_outputs(self, *named: tuple[str, str]) -> None:
         for name, label in named:
