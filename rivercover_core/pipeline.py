@@ -20,6 +20,7 @@ def load_water(values):
 def reach_points(values):
     """The ReachPoints (ends, launch point, snap tolerance) of `values`, or None without both ends."""
     from .geo.window import ReachPoints
+    from .options import SNAP_TOLERANCE
 
     up, down = getattr(values, "upstream", None), getattr(values, "downstream", None)
     if up is None and down is None:
@@ -28,7 +29,7 @@ def reach_points(values):
         raise RiverCoverError("give both --upstream and --downstream (the reach whose water is read), or neither")
     start = getattr(values, "start", None)
     return ReachPoints(ends=(tuple(up), tuple(down)), others=(tuple(start),) if start else (),
-                       snap_tolerance_m=values.snap_tolerance)
+                       snap_tolerance_m=getattr(values, "snap_tolerance", None) or SNAP_TOLERANCE)
 
 
 def reach_channel(river, values, progress=None):
