@@ -28,8 +28,9 @@ def reach_points(values):
     if up is None or down is None:
         raise RiverCoverError("give both --upstream and --downstream (the reach whose water is read), or neither")
     start = getattr(values, "start", None)
+    tolerance = getattr(values, "snap_tolerance", None)
     return ReachPoints(ends=(tuple(up), tuple(down)), others=(tuple(start),) if start else (),
-                       snap_tolerance_m=getattr(values, "snap_tolerance", None) or SNAP_TOLERANCE)
+                       snap_tolerance_m=SNAP_TOLERANCE if tolerance is None else tolerance)
 
 
 def reach_channel(river, values, progress=None):
