@@ -19,6 +19,8 @@ from .errors import RiverCoverError
 # ---------------------------------------------------------------- defaults
 
 SNAP_TOLERANCE = 500.0  # m: a reach end this close to the water is moved onto it
+WATER_INDEXES = {"ndwi": "GREEN,NIR", "mndwi": "GREEN,SWIR"}  # watermask --index: the bands --bands names
+DEFAULT_THRESHOLD = "otsu"  # watermask --threshold: Otsu's split, or an index value (water above it)
 LAUNCH_TOLERANCE = 50.0  # m: a launch this close to the water (a ramp, a bank) is moved onto it
 METHODS = ("zcover", "tcover", "lcover", "mcover", "lmcover", "optimal")  # the public order
 DEFAULT_METHOD = "mcover"
@@ -169,6 +171,8 @@ WATER = (
            positional=True, required=True, metavar="WATER", group="water"),
     Option("water_values", FLOATS, "Raster values that mean water (default: any non-zero value)",
            metavar="V", advanced=True, group="water"),
+    Option("water_min", FLOAT, "Raster values at or above this are water (occurrence or probability rasters, "
+           "e.g. 50); nodata never", metavar="V", advanced=True, group="water"),
     Option("min_area", FLOAT, "Drop water specks and fill land holes smaller than this (default 9 pixels)",
            unit="m²", minimum=0.0, metavar="M2", advanced=True, group="water"),
 )
@@ -306,4 +310,18 @@ EXPORT = (
            qgis_name="OUTPUT", extensions=tuple(FORMATS), metavar="OUT", group="output"),
 )
 CHANNEL = WATER + REACH + (GEOJSON_OUT, PNG_OUT)
-WATERMASK = WATER + (GEOJSON_OUT,)
+# watermask: optional ends read a large raster by window only; a scene gives water through a water index
+IMAGERY = (
+    Option("index", CHOICE, "WATER is a multispectral scene: trace the water with this index (ndwi: --bands "
+           "GREEN,NIR; mndwi: --bands GREEN,SWIR)", choices=tuple(WATER_INDEXES), group="imagery"),
+    Option("bands", TEXT, "Band numbers (1-based) of the index's two bands, in order, e.g. 3,8", metavar="B1,B2",
+           group="imagery"),
+    Option("threshold", TEXT, "Index value above which a pixel is water, or otsu", DEFAULT_THRESHOLD,
+           metavar="V|otsu", group="imagery"),
+)
+WATERMASK = WATER + with_changes(
+    REACH[:3], upstream={"required": False, "help": "Upstream end: with the downstream one, only the water round "
+                                                    "the reach is read (for large rasters)"},
+    downstream={"required": False, "help": "Downstream end of the reach"}) + IMAGERY + (
+    replace(GEOJSON_OUT, help="GeoJSON to write (with --index also a water-mask GeoTIFF)",
+            extensions=(".geojson", ".json", ".tif", ".tiff")),)

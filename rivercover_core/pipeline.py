@@ -9,10 +9,28 @@ from .errors import RiverCoverError
 
 
 def load_water(values):
-    """The river of `values.water` (a file path)."""
+    """The river of `values.water` (a file path); with both ends given, a raster is read only in the
+    window round the reach and of a polygon file only the water at the reach's points is kept."""
     from .geo.river import load_river
 
-    return load_river(values.water, water_values=values.water_values, min_area_m2=values.min_area)
+    return load_river(values.water, water_values=values.water_values, min_area_m2=values.min_area,
+                      around=reach_points(values), water_min=getattr(values, "water_min", None))
+
+
+def reach_points(values):
+    """The ReachPoints (ends, launch point, snap tolerance) of `values`, or None without both ends."""
+    from .geo.window import ReachPoints
+    from .options import SNAP_TOLERANCE
+
+    up, down = getattr(values, "upstream", None), getattr(values, "downstream", None)
+    if up is None and down is None:
+        return None
+    if up is None or down is None:
+        raise RiverCoverError("give both --upstream and --downstream (the reach whose water is read), or neither")
+    start = getattr(values, "start", None)
+    tolerance = getattr(values, "snap_tolerance", None)
+    return ReachPoints(ends=(tuple(up), tuple(down)), others=(tuple(start),) if start else (),
+                       snap_tolerance_m=SNAP_TOLERANCE if tolerance is None else tolerance)
 
 
 def reach_channel(river, values, progress=None):
@@ -141,6 +159,8 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
     }
+    if channel.river.water_rule:
+        out["water"] = channel.river.water_rule
     for key in ("clusters", "segments"):
         if key in plan.info:
             out[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]

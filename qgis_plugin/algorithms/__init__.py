@@ -10,10 +10,12 @@ from .report import ReportAlgorithm
 from .resume import ResumeAlgorithm
 from .simulate import SimulateAlgorithm
 from .uploadmission import UploadMissionAlgorithm
+from .waterimage import WaterImageAlgorithm
 from .watermask import WaterMaskAlgorithm
 
-ALGORITHMS = [WaterMaskAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm, UploadMissionAlgorithm,
-              SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, ResumeAlgorithm, DepthMapAlgorithm]
+ALGORITHMS = [WaterMaskAlgorithm, WaterImageAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm,
+              UploadMissionAlgorithm, SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, ResumeAlgorithm,
+              DepthMapAlgorithm]
 
 
 def algorithm_classes() -> list:

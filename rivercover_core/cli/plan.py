@@ -13,7 +13,9 @@ def cmd_plan(args) -> int:
     if args.png:
         pipeline.check_extension(args.png, by_name(PLAN_CLI_ONLY)["png"])
     progress = None if args.quiet else _terminal_progress()
-    channel = pipeline.reach_channel(pipeline.load_water(args), args, progress=progress)
+    from .river import river_from_args
+
+    channel = pipeline.reach_channel(river_from_args(args), args, progress=progress)
     if args.endurance is not None:  # a landing point on land fails before the planning time is spent
         pipeline.landings_of(channel, args)
     plan, current, vehicle = pipeline.plan_survey(channel, args, progress=progress)

@@ -2,15 +2,20 @@
 from __future__ import annotations
 
 import json
+import sys
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_write
 
 
 def river_from_args(args):
+    """The river of the WATER argument (read round the reach when the ends are given); its notes on stderr."""
     from ..pipeline import load_water
 
-    return load_water(args)
+    river = load_water(args)
+    for note in river.warnings:
+        print(f"rivercover: note: {note}", file=sys.stderr)
+    return river
 
 
 def channel_from_args(args, progress=None):
@@ -38,7 +43,8 @@ def cmd_channel(args) -> int:
     summary = {"length_m": round(ch.length, 1), "median_width_m": round(ch.median_width, 1),
                "min_width_m": round(float(ch.width.min()), 1), "max_width_m": round(float(ch.width.max()), 1),
                "stations": len(ch.s), "ds_m": round(ch.ds, 2), "islands_in_reach": sum(len(p.interiors) for p in polygons_of(ch.water)),
-               "epsg": ch.river.epsg, "output": args.output}
+               "epsg": ch.river.epsg, **({"water": ch.river.water_rule} if ch.river.water_rule else {}),
+               "output": args.output}
     from . import print_json
 
     print_json(summary)
@@ -51,13 +57,40 @@ def cmd_watermask(args) -> int:
     from ..views.layers import feature_collection, water_feature
 
     check_extension(args.output, by_name(WATERMASK)["output"])
+    if args.index:
+        return watermask_from_image(args)
+    if args.output.lower().endswith((".tif", ".tiff")):
+        raise RiverCoverError(f"-o {args.output!r}: a mask GeoTIFF is written from a scene (--index); give a .geojson")
     river = river_from_args(args)
     with atomic_write(args.output) as fh:
         json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
     from . import print_json
 
     print_json({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg,
-                "output": args.output})
+                **({"water": river.water_rule} if river.water_rule else {}), "output": args.output})
+    return 0
+
+
+def watermask_from_image(args) -> int:
+    """`watermask IMAGE --index ndwi --bands G,NIR`: the scene's water as a mask GeoTIFF or a polygon."""
+    from . import print_json
+    from ..geo.imagery import read_scene, write_water_mask
+    from ..geo.river import WaterRule, project_to_utm, water_polygons
+    from ..views.layers import feature_collection, water_feature
+
+    if not args.bands:
+        raise RiverCoverError(f"--index {args.index} needs --bands: the band numbers of GREEN and the other band")
+    found, transform, crs = read_scene(args.water, args.index, args.bands, args.threshold, args.min_area)
+    summary = found.summary()
+    if args.output.lower().endswith((".tif", ".tiff")):
+        write_water_mask(args.output, found, transform, crs)
+    else:
+        geom = water_polygons(found.water, transform, crs, WaterRule(), min_area_m2=0, name=repr(args.water))
+        river = project_to_utm(geom, crs, source=args.water)
+        with atomic_write(args.output) as fh:
+            json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
+        summary.update({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg})
+    print_json({**summary, "output": args.output})
     return 0
 
 
@@ -89,7 +122,8 @@ def register(sub) -> None:
     add_options(p, CHANNEL)
     p.set_defaults(func=cmd_channel)
 
-    p = sub.add_parser("watermask", help="water mask raster (or polygon) to a river polygon GeoJSON, islands as holes")
+    p = sub.add_parser("watermask", help="water mask raster (or polygon, or a satellite scene) to a river polygon "
+                                         "GeoJSON, islands as holes")
     add_quiet(p)
     add_options(p, WATERMASK)
     p.set_defaults(func=cmd_watermask)
