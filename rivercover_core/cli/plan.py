@@ -23,7 +23,8 @@ def cmd_plan(args) -> int:
     progress = None if args.quiet else _terminal_progress()
     channel = channel_from_args(args, progress=progress)
     options = {k: v for k, v in (("angle", args.angle), ("crossing_length", args.crossing_length),
-                                 ("min_cluster_length", args.min_cluster_length)) if v is not None}
+                                 ("min_cluster_length", args.min_cluster_length), ("passes", args.passes),
+                                 ("min_turn_radius", args.min_turn_radius)) if v is not None}
     options.update(_current_options(args, channel))
     plan = make_plan(channel, args.method, args.spacing, start_lonlat=args.start, clearance=args.clearance,
                      max_deviation=args.max_deviation, progress=progress, **options)
@@ -100,6 +101,9 @@ def register(sub) -> None:
                    help="waypoints are thinned to this cross-track deviation (default 1 m)")
     p.add_argument("--angle", type=float, help="Z-cover: zig-zag angle to the flow, degrees (default 30)")
     p.add_argument("--crossing-length", type=float, metavar="M", help="M-cover: along-channel span of a crossing (default half a width)")
+    p.add_argument("--passes", type=int, metavar="K",
+                   help="lcover, mcover, lmcover, optimal: exactly K passes in every cluster or segment "
+                        "(M-cover keeps it even: an odd K runs K + 1)")
     p.add_argument("--min-cluster-length", type=float, metavar="M", help="L-cover: shortest width cluster (default 5 widths)")
     p.add_argument("--speed", type=float, default=1.5, metavar="M/S", help="survey speed through the water (default 1.5 m/s)")
     p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")

@@ -40,8 +40,11 @@ def add_vehicle_args(p, speed: bool = True) -> None:
                        help=f"speed through the water (default {ve.SPEED})")
     g.add_argument("--turn-rate", type=number_arg("rate", 0.0, strict=True), default=ve.TURN_RATE, metavar="DEG/S",
                    help=f"fastest heading change (default {ve.TURN_RATE})")
-    g.add_argument("--min-turn-radius", type=number_arg("radius", 0.0), default=0.0, metavar="M",
-                   help="smallest turn radius; caps the turn rate at speed / radius (default 0: no cap)")
+    from ..coverage.lines import MIN_TURN_RADIUS
+
+    g.add_argument("--min-turn-radius", type=number_arg("radius", 0.0), default=MIN_TURN_RADIUS, metavar="M",
+                   help="the boat's smallest turn radius: plan smooths survey lines to it and the simulator caps "
+                        f"the turn rate at speed / radius (default {MIN_TURN_RADIUS:g}; 0: neither)")
 
 
 def current_from_args(args, channel):

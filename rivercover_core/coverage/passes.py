@@ -12,6 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
+from .lines import MIN_HOP, MIN_TURN_RADIUS, smooth_line, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,7 @@ class PassGeometry:
     channel: object
     clearance: float = 5.0
     max_deviation: float = 1.0
+    turn_radius: float = MIN_TURN_RADIUS  # survey lines are smoothed to it (lines.smooth_line)
 
     @cached_property
     def safe(self):
@@ -28,6 +30,14 @@ class PassGeometry:
         g = self.channel.water.buffer(-self.clearance, quad_segs=4) if self.clearance > 0 else self.channel.water
         if g.is_empty:
             g = self.channel.water.buffer(-min(self.clearance, 0.25 * float(self.channel.width.min())))
+        shapely.prepare(g)
+        return g
+
+    @cached_property
+    def joinable(self):
+        """Water half the clearance off the banks: where transits run, and so where a lane's pieces may join."""
+        g = self.channel.water.buffer(-self.clearance / 2.0, quad_segs=4)
+        g = g if not g.is_empty else self.channel.water
         shapely.prepare(g)
         return g
 
@@ -57,14 +67,20 @@ class PassGeometry:
         xy = self.at_fraction(s, fraction)
         return forward_only(self.channel, xy, ascending=s1 >= s0)
 
-    def clip(self, xy: np.ndarray, min_length: float | None = None) -> list[np.ndarray]:
-        """Thin by max deviation, then cut to the safe water: the pieces, in driving order."""
+    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None) -> list[np.ndarray]:
+        """Smooth, cut to the safe water (or `safe`), join what the water allows, thin: the pieces in
+        driving order (lines.py)."""
         if len(xy) < 2:
             return []
-        line = shapely.simplify(shapely.LineString(xy), self.max_deviation, preserve_topology=False)
-        pieces = _ordered_parts(shapely.intersection(line, self.safe), line)
-        min_length = 0.5 if min_length is None else min_length
-        return [p for p in pieces if _length(p) >= min_length]
+        line = shapely.LineString(smooth_line(xy, self.turn_radius))
+        safe = self.safe if safe is None else safe
+        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
+        return tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
+
+    def smoothed(self, xy: np.ndarray) -> np.ndarray:
+        """A survey line joined from parts, smoothed and thinned like a lane where it stays in joinable water."""
+        smooth = tidy_pieces([smooth_line(xy, self.turn_radius)], self.max_deviation, 0.0)
+        return smooth[0] if smooth and self.joinable.covers(shapely.LineString(smooth[0])) else xy
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))

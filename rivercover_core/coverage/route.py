@@ -13,6 +13,7 @@ import shapely
 
 from .plan import SURVEY, TRANSIT, Leg
 from ..progress import ProgressFn, report
+from .lines import MIN_HOP
 from .passes import PassGeometry
 
 CANDIDATE_FRACTIONS = np.linspace(0.02, 0.98, 49)
@@ -24,13 +25,10 @@ class Router:
         self.geometry = geometry
         self.channel = geometry.channel
 
-    @cached_property
+    @property
     def zone(self):
         """Where transits prefer to run: half the clearance off the banks."""
-        g = self.channel.water.buffer(-self.geometry.clearance / 2.0, quad_segs=4)
-        g = g if not g.is_empty else self.channel.water
-        shapely.prepare(g)
-        return g
+        return self.geometry.joinable
 
     @cached_property
     def water(self):
@@ -198,6 +196,8 @@ class RouteBuilder:
         coords = np.asarray(coords, float)
         if len(coords) < 2:
             return
+        if np.hypot(*(coords[0] - self.position)) < MIN_HOP:  # no sub-metre hop onto a line
+            coords = np.vstack([self.position, coords[1:]])
         self.goto(coords[0])
         leg = Leg(kind=SURVEY, coords=coords, **labels)
         self.legs.append(leg)

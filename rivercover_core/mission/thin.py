@@ -14,6 +14,7 @@ import numpy as np
 import shapely
 
 from ..errors import RiverCoverError
+from ..coverage.lines import thin_line
 from ..coverage.plan import SURVEY, TRANSIT, Plan
 
 _SAME_POINT_M = 1e-6
@@ -52,7 +53,9 @@ def thin_polyline(coords, max_deviation: float) -> np.ndarray:
 
 def route_from_plan(plan: Plan, max_deviation: float) -> Route:
     tolerance = max(max_deviation - POSITION_GRID_M, 0.0)
-    legs_xy = tuple(thin_polyline(leg.coords, tolerance) for leg in plan.legs)
+    # survey lines keep the vertices that hold their heading changes to lines.MAX_TURN_DEG
+    legs_xy = tuple(thin_line(leg.coords, tolerance) if leg.kind != TRANSIT else thin_polyline(leg.coords, tolerance)
+                    for leg in plan.legs)
     xy = np.concatenate(legs_xy) if legs_xy else np.empty((0, 2))
     leg = np.concatenate([np.full(len(c), i) for i, c in enumerate(legs_xy)]) if legs_xy else np.empty(0, int)
     if len(xy) == 0:

@@ -11,6 +11,7 @@ import numpy as np
 
 from ...model.channel import snap_to_water
 from ...errors import RiverCoverError
+from ..lines import MIN_TURN_RADIUS
 from ..passes import PassGeometry
 from ..plan import Plan
 from ...progress import ProgressFn, report
@@ -26,6 +27,7 @@ METHODS = {
     "lmcover": "lmcover",
     "optimal": "optimal",
 }
+PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
 LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
 
 
@@ -41,7 +43,8 @@ class PlanRequest:
     warnings: list = field(default_factory=list)
 
     def __post_init__(self):
-        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation)
+        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation,
+                                     float(self.options.get("min_turn_radius", MIN_TURN_RADIUS)))
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
@@ -49,11 +52,34 @@ class PlanRequest:
         return RouteBuilder(self.router, self.start, progress=self.progress,
                             expected_survey=self.channel.water.area / self.spacing)
 
+    def passes(self, needed: int, even: bool = False) -> int:
+        """A cluster's or segment's pass count: `needed`, or the --passes option where given; M-cover
+        (even=True) drives half its lanes up and half down, so an odd --passes K runs K + 1 (warned)."""
+        k = int(self.options.get("passes") or needed)
+        if even and k % 2:
+            note = (f"--passes {k}: M-cover drives half of a segment's passes up and half down, so it "
+                    f"runs {k + 1} passes per segment")
+            if self.options.get("passes") and note not in self.warnings:
+                self.warnings.append(note)
+            k += 1
+        return max(2, k) if even else k
+
     def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
         info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
                 "max_deviation_m": self.max_deviation}
         return Plan(method=method, legs=tuple(builder.legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, info=info)
+
+
+def check_passes(method: str, passes) -> None:
+    """--passes K: a whole number >= 1, for the methods that lay lanes along the river."""
+    if passes is None:
+        return
+    if method not in PASSES_METHODS:
+        raise RiverCoverError(f"--passes applies to {', '.join(PASSES_METHODS)}, not {method}; "
+                              f"leave it out or choose one of those methods")
+    if isinstance(passes, bool) or not isinstance(passes, (int, np.integer)) or passes < 1:
+        raise RiverCoverError(f"--passes must be a whole number of passes >= 1, not {passes!r}")
 
 
 def snap_launch(channel, start_xy) -> np.ndarray:
@@ -76,6 +102,7 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
             f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
             f"wide; lower it below {np.median(channel.width) / 4:.0f} m"
         )
+    check_passes(method, options.get("passes"))
     # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
     max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)

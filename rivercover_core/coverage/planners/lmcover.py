@@ -6,7 +6,7 @@ rounded up to even, so a widening river gets more passes where it needs them.
 from __future__ import annotations
 
 from ...model.segments import Span, meander_segments, width_clusters
-from .mcover import even, meander_tour
+from .mcover import meander_tour
 
 
 def plan(request):
@@ -19,5 +19,5 @@ def plan(request):
             s0, s1 = max(c.s0, bend.s0), min(c.s1, bend.s1)
             if s1 - s0 > 1e-6:
                 k = 1 if request.spacing >= float(ch.width.max()) else c.k
-                pieces.append(Span(s0, s1, even(k), len(pieces), bend.side, c.width))
+                pieces.append(Span(s0, s1, request.passes(k, even=True), len(pieces), bend.side, c.width))
     return meander_tour(request, pieces, "lmcover", clusters=clusters)

@@ -37,7 +37,7 @@ def segment_spans(request) -> list[Span]:
     for sp in spans:
         sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
         k = 1 if request.spacing >= float(ch.width.max()) else passes_needed(ch.width[sel], request.spacing)
-        out.append(Span(sp.s0, sp.s1, even(k), sp.index, sp.side, sp.width))
+        out.append(Span(sp.s0, sp.s1, request.passes(k, even=True), sp.index, sp.side, sp.width))
     return out
 
 

@@ -286,16 +286,7 @@ class Geometry:
     def survey_line(self, piece: Piece, s0: float, s1: float, f: float) -> list[np.ndarray]:
         """PassGeometry.survey_line against the water about the piece: thinned by the maximum deviation,
         cut to the safe water, pieces shorter than two deviations dropped, in driving order."""
-        dense = self.g.line(s0, s1, f)
-        if len(dense) < 2:
-            return []
-        line = shapely.simplify(shapely.LineString(dense), self.g.max_deviation, preserve_topology=False)
-        parts = [p for p in shapely.get_parts(shapely.intersection(line, self.safe_near(piece)))
-                 if p.geom_type == "LineString" and not p.is_empty and p.length >= 2 * self.g.max_deviation]
-        if len(parts) > 1:
-            at = shapely.line_locate_point(line, shapely.points([np.asarray(p.coords)[0] for p in parts]))
-            parts = [parts[i] for i in np.argsort(at)]
-        return [np.asarray(p.coords) for p in parts]
+        return self.g.clip(self.g.line(s0, s1, f), min_length=2 * self.g.max_deviation, safe=self.safe_near(piece))
 
     def _middle(self, piece: Piece, f: float, start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
         a, b = piece.s0 + piece.h, piece.s1 - piece.h
@@ -771,10 +762,10 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
             for what, c in (middle[::-1] if b[2] else middle):
                 c = c[::-1] if b[2] else c
                 parts.append(along(b, c) if what == SURVEY or is_dead(b) else hop(c))
-    return legs_of(parts, pieces, frac)
+    return legs_of(parts, pieces, frac, geo.g.smoothed)
 
 
-def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
+def legs_of(parts: list[Part], pieces: list[Piece], frac, smoothed=lambda xy: xy) -> list[Leg]:
     """Legs from the parts: zero-length ones dropped, consecutive ones of one pass joined, passes numbered."""
     merged: list[Part] = []
     for part in parts:
@@ -793,7 +784,7 @@ def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
             continue
         t = part.traversal
         piece = pieces[t[0]]
-        legs.append(Leg(kind=SURVEY, coords=part.coords, pass_id=pid, cluster=piece.cluster,
+        legs.append(Leg(kind=SURVEY, coords=smoothed(part.coords), pass_id=pid, cluster=piece.cluster,
                         direction=UP if t[2] else DOWN, bend=part.bend or bend_label(piece, frac(t))))
         pid += 1
     return legs

@@ -1,0 +1,171 @@
+"""Survey lines a vehicle and a sonar operator can use: whole, smooth, without hops.
+
+Stage 4b, after the passes are placed (passes.py) and before the route joins them (route.py):
+- whole: the pieces a lane is cut into where it grazes the clearance are joined back up wherever the
+  lane stays on the water that transits may use, so a pass is one line, not a string of slivers;
+- no hops: waypoints closer than MIN_HOP (1 m; ArduPilot Rover's WP_RADIUS is 3 m) are dropped;
+- smooth: no heading change above MAX_TURN_DEG between consecutive segments and no radius through
+  three consecutive waypoints below the turn radius, unless the river bends tighter there.
+The metrics the tests and the benchmark report are here too.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+import shapely.ops
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
+MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
+MIN_TURN_RADIUS = 15.0  # m, default --min-turn-radius
+
+
+def segment_lengths(xy: np.ndarray) -> np.ndarray:
+    return np.hypot(*np.diff(np.asarray(xy, float), axis=0).T)
+
+
+def heading_changes(xy: np.ndarray) -> np.ndarray:
+    """Absolute heading change (degrees) at every interior vertex of a polyline."""
+    d = np.diff(np.asarray(xy, float), axis=0)
+    if len(d) < 2:
+        return np.empty(0)
+    h = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.angle(np.exp(1j * np.diff(h)))
+    return np.degrees(np.abs(turn))
+
+
+def turn_radii(xy: np.ndarray) -> np.ndarray:
+    """Radius of the circle through each three consecutive vertices (inf where they are collinear)."""
+    xy = np.asarray(xy, float)
+    if len(xy) < 3:
+        return np.empty(0)
+    a, b, c = xy[:-2], xy[1:-1], xy[2:]
+    ab, bc, ca = (np.hypot(*(q - p).T) for p, q in ((a, b), (b, c), (c, a)))
+    cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = ab * bc * ca / (2.0 * cross)
+    return np.where(cross > 1e-12, r, np.inf)
+
+
+@dataclass(frozen=True)
+class LineQuality:
+    """What a helmsman would notice in a plan's survey lines."""
+
+    lines: int
+    shortest_m: float
+    short_lines: int  # shorter than 10 m
+    sharp_turns: int  # heading changes above MAX_TURN_DEG inside lines
+    radius_p5_m: float  # 5th percentile of the radius through three consecutive waypoints
+    shortest_hop_m: float  # closest consecutive waypoints inside a line
+
+    def as_dict(self) -> dict:
+        return {"survey_lines": self.lines, "shortest_survey_line_m": round(self.shortest_m, 1),
+                "survey_lines_under_10_m": self.short_lines, "turns_over_30_deg": self.sharp_turns,
+                "turn_radius_p5_m": round(self.radius_p5_m, 1), "shortest_hop_m": round(self.shortest_hop_m, 2)}
+
+
+def line_quality(lines: list[np.ndarray]) -> LineQuality:
+    lines = [np.asarray(c, float) for c in lines if len(c) >= 2]
+    if not lines:
+        return LineQuality(0, 0.0, 0, 0, float("inf"), float("inf"))
+    lengths = np.array([segment_lengths(c).sum() for c in lines])
+    turns = np.concatenate([heading_changes(c) for c in lines])
+    radii = np.concatenate([turn_radii(c) for c in lines])
+    hops = np.concatenate([segment_lengths(c) for c in lines])
+    return LineQuality(
+        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < 10.0).sum()),
+        sharp_turns=int((turns > MAX_TURN_DEG).sum()),
+        radius_p5_m=float(np.percentile(radii, 5)) if len(radii) else float("inf"),
+        shortest_hop_m=float(hops.min()))
+
+
+# ---------------------------------------------------------------- making lines whole and smooth
+
+def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
+    """The line resampled densely and Gaussian-smoothed over half the turn radius along its length.
+
+    Pixel steps, notches and the station-to-station jitter of ragged banks go; a river bend of radius
+    R moves inward by about (radius / 2)^2 / (2 R), 0.3 m for R = 100 m at the default radius. The
+    ends stay where they were (odd reflection about them keeps the line's direction there).
+    """
+    xy = np.asarray(xy, float)
+    if radius <= 0 or len(xy) < 3:
+        return xy
+    line = shapely.LineString(xy)
+    step = float(np.clip(radius / 6.0, 0.5, 5.0))
+    n = max(3, int(np.ceil(line.length / step)) + 1)
+    dense = shapely.get_coordinates(shapely.line_interpolate_point(line, np.linspace(0.0, line.length, n)))
+    sigma = 0.5 * radius / step
+    pad = min(n - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(dense, ((pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
+    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=0, mode="nearest")[pad:pad + n]
+    smooth[0], smooth[-1] = xy[0], xy[-1]
+    return smooth
+
+
+def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -> list[np.ndarray]:
+    """Join consecutive pieces of one lane where the lane between them stays in `joinable` water.
+
+    A lane grazing the clearance of a ragged bank is cut into slivers; where the boat may drive the
+    lane between them anyway (the water transits use), the lane is one survey line again.
+    """
+    if len(pieces) < 2:
+        return pieces
+    ends = shapely.line_locate_point(line, shapely.points([p[-1] for p in pieces[:-1]]))
+    starts = shapely.line_locate_point(line, shapely.points([p[0] for p in pieces[1:]]))
+    gaps = [shapely.ops.substring(line, a, b) for a, b in zip(ends, starts)]
+    join = shapely.covers(joinable, gaps) & (starts >= ends)
+    out = [pieces[0]]
+    for gap, joined, piece in zip(gaps, join, pieces[1:]):
+        if joined:
+            out[-1] = _dedupe(np.vstack([out[-1], shapely.get_coordinates(gap), piece]))
+        else:
+            out.append(piece)
+    return out
+
+
+def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:
+    """Douglas-Peucker within `tolerance`, then vertices put back where a kept vertex turns more than
+    `max_turn` degrees (a bend thinned to a few long chords), as long as the dense line has them."""
+    xy = _dedupe(np.asarray(xy, float))
+    if len(xy) < 3 or tolerance <= 0:
+        return xy
+    kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
+    index = np.unique(cKDTree(xy).query(kept)[1])
+    index = np.union1d(index, [0, len(xy) - 1])
+    while True:
+        sharp = np.flatnonzero(heading_changes(xy[index]) > max_turn) + 1
+        halves = np.r_[(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2]
+        new = np.setdiff1d(halves, index)
+        if not len(new):
+            return xy[index]
+        index = np.union1d(index, new)
+
+
+def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
+    """Drop waypoints closer than `min_hop` to the one before (the end points stay)."""
+    xy = np.asarray(xy, float)
+    while len(xy) > 2:
+        short = np.flatnonzero(segment_lengths(xy) < min_hop)
+        drop = np.where(short + 1 < len(xy) - 1, short + 1, short)
+        drop = drop[drop > 0]
+        if not len(drop):
+            break
+        drop = drop[np.r_[True, np.diff(drop) > 1]]  # never two neighbours at once
+        xy = np.delete(xy, drop, axis=0)
+    return xy
+
+
+def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -> list[np.ndarray]:
+    """Each piece thinned (turn-aware), without hops, and only those at least `min_length` long."""
+    out = [drop_hops(thin_line(p, tolerance)) for p in pieces]
+    return [p for p in out if len(p) >= 2 and segment_lengths(p).sum() >= min_length]
+
+
+def _dedupe(xy: np.ndarray) -> np.ndarray:
+    if len(xy) < 2:
+        return xy
+    return xy[np.r_[True, np.hypot(*np.diff(xy, axis=0).T) > 1e-9]]
