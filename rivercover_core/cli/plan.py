@@ -24,6 +24,7 @@ def cmd_plan(args) -> int:
     channel = channel_from_args(args, progress=progress)
     options = {k: v for k, v in (("angle", args.angle), ("crossing_length", args.crossing_length),
                                  ("min_cluster_length", args.min_cluster_length), ("passes", args.passes),
+                                 ("tie_spacing", args.tie_spacing), ("tie_ratio", args.tie_ratio),
                                  ("min_turn_radius", args.min_turn_radius)) if v is not None}
     options.update(_current_options(args, channel))
     plan = make_plan(channel, args.method, args.spacing, start_lonlat=args.start, clearance=args.clearance,
@@ -52,6 +53,12 @@ def _summary(plan, channel, args, options) -> dict:
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
     }
+    if plan.ties:
+        base.update(tie_lines=len(plan.ties), tie_length_m=round(sum(t.length for t in plan.ties), 1),
+                    tie_interval_m=round(plan.info["tie_interval_m"], 1))
+    from ..coverage.lines import plan_line_quality
+
+    base.update(plan_line_quality(plan).as_dict())
     for key in ("clusters", "segments"):
         if key in plan.info:
             base[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
@@ -104,6 +111,10 @@ def register(sub) -> None:
     p.add_argument("--passes", type=int, metavar="K",
                    help="lcover, mcover, lmcover, optimal: exactly K passes in every cluster or segment "
                         "(M-cover keeps it even: an odd K runs K + 1)")
+    p.add_argument("--tie-spacing", type=float, metavar="M",
+                   help="tie (cross) lines across the channel at most M metres apart along the centreline")
+    p.add_argument("--tie-ratio", type=float, metavar="R",
+                   help="tie lines at most R x the line spacing apart (IHO S-44 5th ed.: at most 15; USACE: 5)")
     p.add_argument("--min-cluster-length", type=float, metavar="M", help="L-cover: shortest width cluster (default 5 widths)")
     p.add_argument("--speed", type=float, default=1.5, metavar="M/S", help="survey speed through the water (default 1.5 m/s)")
     p.add_argument("--transit-speed", type=float, metavar="M/S", help="speed on transit legs (a DO_CHANGE_SPEED each way)")

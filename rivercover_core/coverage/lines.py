@@ -110,7 +110,8 @@ def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -
     """Join consecutive pieces of one lane where the lane between them stays in `joinable` water.
 
     A lane grazing the clearance of a ragged bank is cut into slivers; where the boat may drive the
-    lane between them anyway (the water transits use), the lane is one survey line again.
+    lane between them anyway (the water transits use), the lane is one survey line again (and
+    `off_banks` then moves it out of the clearance).
     """
     if len(pieces) < 2:
         return pieces
@@ -121,16 +122,37 @@ def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -
     out = [pieces[0]]
     for gap, joined, piece in zip(gaps, join, pieces[1:]):
         if joined:
-            out[-1] = _dedupe(np.vstack([out[-1], shapely.get_coordinates(gap), piece]))
+            out[-1] = dedupe(np.vstack([out[-1], shapely.get_coordinates(gap), piece]))
         else:
             out.append(piece)
     return out
 
 
+def off_banks(xy: np.ndarray, channel, safe, clearance: float, radius: float) -> np.ndarray:
+    """A dense line moved across the channel, towards its middle, where it leaves the `safe` water
+    (nearer a bank than `clearance`); the shift grows and fades smoothly over half the turn radius."""
+    xy = np.asarray(xy, float)
+    outside = ~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])
+    if len(xy) < 3 or not outside.any():
+        return xy
+    x0, y0 = xy[outside].min(axis=0) - 2 * clearance
+    x1, y1 = xy[outside].max(axis=0) + 2 * clearance
+    banks = shapely.clip_by_rect(channel.river.water.boundary, x0, y0, x1, y1)
+    deficit = np.zeros(len(xy))
+    deficit[outside] = np.clip(np.nan_to_num(clearance - shapely.distance(banks, shapely.points(xy[outside]))), 0.0, None)
+    step = max(float(np.median(segment_lengths(xy))), 1e-3)
+    sigma = max(1.0, 0.5 * max(radius, step) / step)
+    shift = ndimage.maximum_filter1d(deficit, int(2 * np.ceil(2 * sigma) + 1), mode="nearest")
+    shift = ndimage.gaussian_filter1d(shift, sigma, mode="nearest")
+    s, n = channel.to_sn(xy)
+    moved = channel.to_xy(s, n - np.sign(n) * np.minimum(shift, np.abs(n))) - channel.to_xy(s, n)
+    return xy + np.nan_to_num(moved)
+
+
 def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:
     """Douglas-Peucker within `tolerance`, then vertices put back where a kept vertex turns more than
     `max_turn` degrees (a bend thinned to a few long chords), as long as the dense line has them."""
-    xy = _dedupe(np.asarray(xy, float))
+    xy = dedupe(np.asarray(xy, float))
     if len(xy) < 3 or tolerance <= 0:
         return xy
     kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
@@ -165,7 +187,15 @@ def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -
     return [p for p in out if len(p) >= 2 and segment_lengths(p).sum() >= min_length]
 
 
-def _dedupe(xy: np.ndarray) -> np.ndarray:
+def dedupe(xy: np.ndarray) -> np.ndarray:
     if len(xy) < 2:
         return xy
     return xy[np.r_[True, np.hypot(*np.diff(xy, axis=0).T) > 1e-9]]
+
+
+def plan_line_quality(plan) -> LineQuality:
+    """line_quality of a plan's survey lines (and ties) as the vehicle gets them (thinned waypoints)."""
+    from ..mission.thin import route_from_plan
+
+    route = route_from_plan(plan, plan.info.get("max_deviation_m", 1.0))
+    return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])

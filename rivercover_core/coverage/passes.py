@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .lines import MIN_HOP, MIN_TURN_RADIUS, smooth_line, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, off_banks, smooth_line, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -75,6 +75,7 @@ class PassGeometry:
         line = shapely.LineString(smooth_line(xy, self.turn_radius))
         safe = self.safe if safe is None else safe
         pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
+        pieces = [off_banks(p, self.channel, safe, self.clearance + self.max_deviation, self.turn_radius) for p in pieces]
         return tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
 
     def smoothed(self, xy: np.ndarray) -> np.ndarray:

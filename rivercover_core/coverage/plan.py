@@ -16,7 +16,7 @@ from ..errors import RiverCoverError
 from ..fileio import read_json
 from ..geo.river import transform_points
 
-SURVEY, TRANSIT = "survey", "transit"
+SURVEY, TRANSIT, TIE = "survey", "transit", "tie"  # a tie is a survey line across the channel (ties.py)
 UP, DOWN = "up", "down"
 
 
@@ -24,7 +24,7 @@ UP, DOWN = "up", "down"
 class Leg:
     """One piece of the route: a polyline (N, 2) in metres, driven from first to last vertex."""
 
-    kind: str  # "survey" | "transit"
+    kind: str  # "survey" | "transit" | "tie"
     coords: np.ndarray
     pass_id: int | None = None  # survey pass number, unique within the plan
     cluster: int | None = None  # width cluster (or segment) it belongs to
@@ -68,6 +68,10 @@ class Plan:
     @property
     def passes(self) -> list[Leg]:
         return [leg for leg in self.legs if leg.kind == SURVEY]
+
+    @property
+    def ties(self) -> list[Leg]:
+        return [leg for leg in self.legs if leg.kind == TIE]
 
     @property
     def path(self) -> np.ndarray:
@@ -132,7 +136,7 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
         return np.stack([x, y], axis=-1)
 
     legs = []
-    leg_features = [f for f in doc["features"] if f.get("properties", {}).get("kind") in (SURVEY, TRANSIT)]
+    leg_features = [f for f in doc["features"] if f.get("properties", {}).get("kind") in (SURVEY, TRANSIT, TIE)]
     for f in sorted(leg_features, key=lambda f: f["properties"]["seq"]):
         p = f["properties"]
         legs.append(Leg(kind=p["kind"], coords=xy(f["geometry"]["coordinates"]), pass_id=p.get("pass_id"),

@@ -1,10 +1,10 @@
-"""GPX 1.1: one <rte> per survey pass (its thinned waypoints) and the whole route as one <trk>."""
+"""GPX 1.1: one <rte> per survey pass or tie line (its thinned waypoints) and the whole route as one <trk>."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
 from ..coverage.plan import Plan
-from .thin import Route, survey_legs
+from .thin import Route, line_legs, line_name
 
 GPX_NS = "http://www.topografix.com/GPX/1/1"
 _XSI = "http://www.w3.org/2001/XMLSchema-instance"
@@ -22,7 +22,7 @@ def format_gpx(plan: Plan, route: Route) -> str:
     ET.SubElement(metadata, _tag("name")).text = f"RiverCover {plan.method} plan"
     ET.SubElement(metadata, _tag("desc")).text = (
         f"{len(plan.passes)} survey passes, spacing {plan.spacing:g} m, {plan.length / 1000:.3f} km")
-    for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
+    for number, (index, xy) in enumerate(line_legs(plan, route), start=1):
         _add_route(root, plan, index, xy, number)
     _add_track(root, plan, route)
     ET.indent(root)
@@ -33,13 +33,14 @@ def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int) -> Non
     leg = plan.legs[index]
     rte = ET.SubElement(root, _tag("rte"))
     pass_id = leg.pass_id if leg.pass_id is not None else number
-    ET.SubElement(rte, _tag("name")).text = f"pass {pass_id}"
+    name = line_name(leg, number)
+    ET.SubElement(rte, _tag("name")).text = name if leg.kind == "tie" else f"pass {name}"
     labels = ", ".join(f"{k} {v}" for k, v in (("cluster", leg.cluster), ("direction", leg.direction),
                                                 ("bend", leg.bend)) if v is not None)
     if labels:
         ET.SubElement(rte, _tag("desc")).text = labels
     ET.SubElement(rte, _tag("number")).text = str(pass_id)
-    ET.SubElement(rte, _tag("type")).text = leg.direction or "survey"
+    ET.SubElement(rte, _tag("type")).text = "tie" if leg.kind == "tie" else (leg.direction or "survey")
     for lon, lat in plan.to_lonlat(xy):
         ET.SubElement(rte, _tag("rtept"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})
 

@@ -1,4 +1,4 @@
-"""HYPACK planned line file (`.lnw`): one line per survey pass, in projected metres.
+"""HYPACK planned line file (`.lnw`): one line per survey pass or tie (TIE_001, ...), in projected metres.
 
     LNS <number of lines>
     LIN <number of points>        one block per line
@@ -20,7 +20,7 @@ from pyproj import CRS
 
 from ..errors import RiverCoverError
 from ..coverage.plan import Plan
-from .thin import Route, survey_legs
+from .thin import Route, line_legs, line_name
 
 
 @dataclass(frozen=True)
@@ -41,9 +41,8 @@ def companion_path(path: str) -> str:
 
 def planned_lines(plan: Plan, route: Route) -> list[PlannedLine]:
     lines = []
-    for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
-        pass_id = plan.legs[index].pass_id
-        lines.append(PlannedLine(str(pass_id if pass_id is not None else number), xy))
+    for number, (index, xy) in enumerate(line_legs(plan, route), start=1):
+        lines.append(PlannedLine(line_name(plan.legs[index], number), xy))
     return lines
 
 

@@ -1,11 +1,11 @@
 """KML 2.2: the launch point, a "Survey" folder with one styled LineString per pass (coloured by
-direction) and a "Transit" folder with the transit legs, each with its labels as ExtendedData."""
+direction), a "Ties" folder (TIE_001, ...) and a "Transit" folder with the transit legs, each with its labels as ExtendedData."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..coverage.plan import SURVEY, TRANSIT, Plan
-from .thin import Route
+from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
+from .thin import Route, line_name
 
 KML_NS = "http://www.opengis.net/kml/2.2"
 
@@ -14,6 +14,7 @@ STYLES = {
     "survey-up": ("ffd77800", 3.0),  # blue: against the flow
     "survey-down": ("ff3caa28", 3.0),  # green: with the flow
     "survey-across": ("ff0080ff", 3.0),  # orange: across the channel
+    "tie": ("ff00d7ff", 3.0),  # gold: tie lines across the channel
     "transit": ("b4a0a0a0", 1.5),  # translucent grey
 }
 
@@ -38,12 +39,13 @@ def format_kml(plan: Plan, route: Route) -> str:
     for style_id, (colour, width) in STYLES.items():
         _add_line_style(doc, style_id, colour, width)
     _add_launch_point(doc, plan)
-    folders = {SURVEY: _folder(doc, "Survey"), TRANSIT: _folder(doc, "Transit")}
+    folders = {SURVEY: _folder(doc, "Survey"), TIE: _folder(doc, "Ties"), TRANSIT: _folder(doc, "Transit")}
     transit_number = 0
     for index, leg in enumerate(plan.legs):
         if leg.kind == TRANSIT:
             transit_number += 1
-        name = f"pass {leg.pass_id}" if leg.kind == SURVEY else f"transit {transit_number}"
+        name = f"transit {transit_number}" if leg.kind == TRANSIT else line_name(leg, index)
+        name = f"pass {name}" if leg.kind == SURVEY else name
         _add_leg(folders[leg.kind], plan, index, route.legs_xy[index], name)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
@@ -71,8 +73,8 @@ def _add_launch_point(doc: ET.Element, plan: Plan) -> None:
 
 
 def _style_of(leg) -> str:
-    if leg.kind == TRANSIT:
-        return "transit"
+    if leg.kind in (TRANSIT, TIE):
+        return leg.kind
     return {"up": "survey-up", "down": "survey-down"}.get(leg.direction, "survey-across")
 
 

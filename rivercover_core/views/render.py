@@ -74,6 +74,9 @@ def plot_channel(channel, path: str, title: str = "") -> None:
     _save(fig, path)
 
 
+TIE_COLOUR = "#d4a017"
+
+
 def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -> None:
     """The plan over the water: survey legs coloured by direction, transits dashed, numbered passes."""
     fig, ax = _figure(reach if reach is not None else water)
@@ -90,6 +93,8 @@ def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -
             if len(c) > 2:
                 m = len(c) // 2
                 ax.annotate("", xy=c[m + 1], xytext=c[m], arrowprops=dict(arrowstyle="->", color=colour, lw=1.2))
+        elif leg.kind == "tie":
+            ax.plot(c[:, 0], c[:, 1], color=TIE_COLOUR, lw=1.4)
         else:
             ax.plot(c[:, 0], c[:, 1], color="#555555", lw=0.8, ls="--")
     handles = [
@@ -97,6 +102,7 @@ def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -
         ax.plot([], [], color=DIRECTION_COLOURS["down"], label="survey downstream")[0],
         ax.plot([], [], color="#ff7f0e", label="crossing")[0],
         ax.plot([], [], color="#555555", ls="--", label="transit")[0],
+        *([ax.plot([], [], color=TIE_COLOUR, lw=1.4, label="tie line")[0]] if plan.ties else []),
         ax.plot(*plan.start, "o", color="k", ms=8, label="launch")[0],
     ]
     for label, pts, style in (marks or []):

@@ -5,7 +5,7 @@ Every planner takes a PlanRequest (channel, spacing, launch point, options) and 
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -13,6 +13,7 @@ from ...model.channel import snap_to_water
 from ...errors import RiverCoverError
 from ..lines import MIN_TURN_RADIUS
 from ..passes import PassGeometry
+from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Plan
 from ...progress import ProgressFn, report
 from ..route import RouteBuilder, Router
@@ -82,6 +83,17 @@ def check_passes(method: str, passes) -> None:
         raise RiverCoverError(f"--passes must be a whole number of passes >= 1, not {passes!r}")
 
 
+def with_tie_lines(plan: Plan, request: PlanRequest) -> Plan:
+    """The plan with tie lines (--tie-spacing or --tie-ratio) flown where they cost least."""
+    interval = tie_interval(request.spacing, request.options.get("tie_spacing"), request.options.get("tie_ratio"))
+    if interval is None:
+        return plan
+    ties = tie_lines(request.geometry, interval)
+    legs = with_ties(list(plan.legs), ties, request.router)
+    info = {**plan.info, "tie_interval_m": interval, "tie_stations_m": [round(s, 1) for s, _ in ties]}
+    return replace(plan, legs=tuple(legs), info=info)
+
+
 def snap_launch(channel, start_xy) -> np.ndarray:
     return snap_to_water(channel.river.water, start_xy, LAUNCH_TOLERANCE, "launch point",
                          fix="give --start on the river", step=1.0)
@@ -103,6 +115,7 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
             f"wide; lower it below {np.median(channel.width) / 4:.0f} m"
         )
     check_passes(method, options.get("passes"))
+    tie_interval(spacing, options.get("tie_spacing"), options.get("tie_ratio"))  # bad tie options fail first
     # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
     max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
@@ -116,6 +129,6 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
         )
     module = importlib.import_module(f"{__name__}.{METHODS[method]}")
     report(progress, 0.0, f"planning {method}")
-    plan = module.plan(request)
+    plan = with_tie_lines(module.plan(request), request)
     report(progress, 1.0, "plan done")
     return plan
