@@ -28,6 +28,7 @@ METHODS = {
     "lmcover": "lmcover",
     "optimal": "optimal",
 }
+DEFAULT_METHOD = "mcover"
 PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
 LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
 
