@@ -199,3 +199,23 @@ def plan_line_quality(plan) -> LineQuality:
 
     route = route_from_plan(plan, plan.info.get("max_deviation_m", 1.0))
     return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])
+
+
+def tight_turns(plan, channel, radius: float) -> list[str]:
+    """Warnings naming where a survey line turns tighter than `radius` (where the river itself bends so)."""
+    if radius <= 0:
+        return []
+    where = []
+    for leg in plan.legs:
+        xy = np.asarray(leg.coords, float)
+        if leg.kind == "transit" or len(xy) < 3:
+            continue
+        tight = np.flatnonzero(turn_radii(xy) < radius) + 1
+        if len(tight):
+            s = channel.to_sn(xy[tight])[0]
+            bend = 1.0 / np.maximum(np.abs(channel.at(s, "curvature")), 1e-9)
+            where += [f"{a:.0f} m (river bend radius {b:.0f} m)" for a, b in zip(s, bend)]
+    if not where:
+        return []
+    return [f"survey lines turn tighter than --min-turn-radius {radius:g} m where they follow the river at "
+            f"{len(where)} waypoints, chainage {', '.join(where[:5])}{' ...' if len(where) > 5 else ''}"]

@@ -11,7 +11,7 @@ import numpy as np
 
 from ...model.channel import snap_to_water
 from ...errors import RiverCoverError
-from ..lines import MIN_TURN_RADIUS
+from ..lines import MIN_TURN_RADIUS, tight_turns
 from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Plan
@@ -131,5 +131,6 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
     module = importlib.import_module(f"{__name__}.{METHODS[method]}")
     report(progress, 0.0, f"planning {method}")
     plan = with_tie_lines(module.plan(request), request)
+    plan.info["warnings"].extend(tight_turns(plan, channel, request.geometry.turn_radius))
     report(progress, 1.0, "plan done")
     return plan

@@ -1,0 +1,206 @@
+"""Survey lines a boat can use (issue 14, items 3-5): tie lines, --passes K, whole and smooth lines."""
+import json
+import os
+
+import numpy as np
+import pytest
+import shapely
+
+from conftest import cases, channel_of, plan_of, run_cli, shared_file
+from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, line_quality,
+                                            plan_line_quality, smooth_line, thin_line, turn_radii)
+from rivercover_core.coverage.passes import length_outside, reach_coverage
+from rivercover_core.coverage.planners import make_plan
+from rivercover_core.coverage.plan import TIE, read_plan
+from rivercover_core.coverage.ties import tie_stations
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.geo.river import load_river
+from rivercover_core.geo.synth import SynthParams, make_synth, write_mask
+from rivercover_core.mission.hypack import parse_lnw
+from rivercover_core.model.channel import build_channel
+from rivercover_core.views.render import plot_plan
+
+
+def congaree(method, **options):
+    c = cases()["congaree_long"]
+    return make_plan(channel_of("congaree_long"), method, c["spacing_m"], start_lonlat=c["start"], **options)
+
+
+# ---------------------------------------------------------------- tie lines
+
+@pytest.fixture(scope="module")
+def tied():
+    return congaree("mcover", tie_spacing=150.0)
+
+
+def test_congaree_ties_every_150_m_across_the_channel(tied, artifacts):
+    ch = channel_of("congaree_long")
+    ties = tied.ties
+    s = np.sort([float(np.mean(ch.to_sn(np.asarray(t.coords))[0])) for t in ties])
+    gaps = np.diff(s)
+    widths = ch.at(s, "width") - 2 * tied.info["clearance_m"]
+    lengths = np.array([t.length for t in sorted(ties, key=lambda t: float(np.mean(ch.to_sn(t.coords)[0])))])
+    print(f"{len(ties)} ties, {gaps.min():.1f}-{gaps.max():.1f} m apart, length / (width - 2 clearance) "
+          f"{(lengths / widths).min():.3f}-{(lengths / widths).max():.3f}")
+    assert len(ties) == 28
+    assert gaps.max() <= 165.0 and s[0] <= 165.0 and ch.length - s[-1] <= 165.0
+    assert (lengths >= 0.85 * widths).all()
+    assert length_outside(tied.path, ch.river.water) == 0.0
+    # the ties are flown: the simulator and the coverage count their metres
+    plain = plan_of("congaree_long", "mcover")
+    assert tied.length > plain.length + sum(t.length for t in ties)
+    assert reach_coverage(tied.path, ch.water, tied.spacing) >= reach_coverage(plain.path, ch.water, plain.spacing)
+    plot_plan(tied, ch.river.water, os.path.join(artifacts, "plan_congaree_ties.png"), reach=ch.water)
+
+
+def test_tie_names_in_line_files(tmp_path):
+    c = cases()["congaree_long"]
+    out = tmp_path / "lines.lnw"
+    code, stdout, err = run_cli("plan", shared_file(c["file"]), "--upstream", ",".join(map(str, c["upstream"])),
+                                "--downstream", ",".join(map(str, c["downstream"])), "--spacing", "28",
+                                "--tie-ratio", "5", "--method", "lcover", "--quiet", "-o", str(out))
+    assert code == 0, err
+    summary = json.loads(stdout)
+    names = [line.name for line in parse_lnw(out.read_text())]
+    ties = [n for n in names if n.startswith("TIE_")]
+    assert summary["tie_lines"] == len(ties) == int(np.ceil(summary["reach_length_m"] / 140.0))
+    assert sorted(ties) == [f"TIE_{k:03d}" for k in range(1, len(ties) + 1)]
+    assert summary["tie_interval_m"] == 140.0 and summary["tie_length_m"] > 0.5 * len(ties) * 100
+
+
+def test_ties_survive_a_saved_plan(tied, tmp_path):
+    from rivercover_core.mission import write_output
+
+    path = str(tmp_path / "plan.geojson")
+    write_output(tied, path)
+    back = read_plan(path)
+    assert [leg.kind for leg in back.legs] == [leg.kind for leg in tied.legs]
+    assert len(back.ties) == 28
+    for ext in ("gpx", "kml"):
+        write_output(back, str(tmp_path / f"lines.{ext}"))
+        text = (tmp_path / f"lines.{ext}").read_text()
+        assert "TIE_001" in text and "TIE_028" in text
+
+
+def test_tie_stations_are_never_further_apart_than_asked():
+    for length, interval in ((4117.2, 150.0), (100.0, 150.0), (1000.0, 100.0)):
+        s = tie_stations(length, interval)
+        assert np.diff(np.r_[0.0, s, length]).max() <= interval + 1e-9
+
+
+@pytest.mark.parametrize("options, message", [
+    (dict(tie_spacing=150.0, tie_ratio=5.0), "not both"),
+    (dict(tie_spacing=-1.0), "--tie-spacing"),
+    (dict(tie_ratio=0.0), "--tie-ratio"),
+    (dict(passes=0), "--passes"),
+])
+def test_bad_tie_and_pass_options(options, message):
+    with pytest.raises(RiverCoverError, match=message):
+        congaree("mcover", **options)
+
+
+def test_passes_only_for_lane_methods():
+    with pytest.raises(RiverCoverError, match="--passes applies to"):
+        congaree("tcover", passes=4)
+
+
+# ---------------------------------------------------------------- --passes K
+
+def test_congaree_mcover_four_passes_as_in_the_paper():
+    plan = congaree("mcover", passes=4)
+    print(f"M-cover --passes 4: {plan.length / 1000:.2f} km (paper 16.6 km), segments "
+          f"{[s['k'] for s in plan.info['segments']]}")
+    assert all(seg["k"] == 4 for seg in plan.info["segments"])
+    assert 15.5e3 <= plan.length <= 18e3
+    ch = channel_of("congaree_long")
+    for seg in plan.info["segments"]:  # four lanes along the middle of every segment
+        mid = 0.5 * (seg["s0"] + seg["s1"])
+        lanes = {leg.pass_id for leg in plan.passes if leg.bend != "crossing"
+                 and _spans(ch, leg, mid)}
+        assert len(lanes) == 4
+
+
+def _spans(ch, leg, s):
+    ss = ch.to_sn(np.asarray(leg.coords))[0]
+    return ss.min() <= s <= ss.max()
+
+
+def test_odd_passes_in_mcover_run_one_more_and_say_so():
+    plan = congaree("mcover", passes=3)
+    assert all(seg["k"] == 4 for seg in plan.info["segments"])
+    assert any("--passes 3" in w and "4 passes" in w for w in plan.info["warnings"])
+    lc = congaree("lcover", passes=3)
+    assert all(c["k"] == 3 for c in lc.info["clusters"])
+
+
+# ---------------------------------------------------------------- whole and smooth lines
+
+def test_line_metrics_on_known_shapes():
+    t = np.linspace(0, np.pi / 2, 10)
+    arc = 50.0 * np.column_stack([np.cos(t), np.sin(t)])
+    assert np.allclose(turn_radii(arc), 50.0)
+    assert np.allclose(heading_changes(arc), 10.0)
+    assert np.allclose(drop_hops(np.array([[0, 0], [0.4, 0], [5, 0], [5.3, 0], [9, 0]], float)),
+                       [[0, 0], [5, 0], [9, 0]])
+    kink = np.array([[0, 0], [50, 0], [50 + 50 * np.cos(0.7), 50 * np.sin(0.7)]], float)  # 40 degrees
+    smooth = smooth_line(kink, 15.0)
+    assert np.allclose(smooth[[0, -1]], kink[[0, -1]])
+    assert turn_radii(smooth).min() >= 15.0
+    corner = smooth_line(np.array([[0, 0], [50, 0], [50, 50]], float), 15.0)  # tighter than the radius
+    assert 5.0 < turn_radii(corner).min() < 15.0
+    for line in (smooth, corner):
+        assert heading_changes(thin_line(line, 1.0)).max() <= MAX_TURN_DEG
+
+
+@pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover", "optimal"])
+def test_congaree_lines_whole_and_smooth(method):
+    plan = plan_of("congaree_long", method)
+    q = plan_line_quality(plan)
+    pieces = {}
+    for leg in plan.passes:
+        pieces[leg.pass_id] = pieces.get(leg.pass_id, 0) + 1
+    print(method, q.as_dict(), "most pieces of one pass", max(pieces.values()))
+    assert q.sharp_turns == 0
+    assert q.shortest_m >= 25.0 and q.short_lines == 0
+    assert q.shortest_hop_m >= 1.0
+    assert q.radius_p5_m >= 15.0
+    assert max(pieces.values()) <= 2  # M-cover's passes 24 and 29 were 15 and 21 pieces
+
+
+def ragged_river(tmp_path, seed, width=80.0, pixel=4.0, speckle=0.0):
+    """A synthetic river rasterised coarsely, with pixel noise along the banks, notches and specks."""
+    import rasterio
+
+    truth = make_synth(SynthParams(seed=seed, length=1600.0, width=width, pixel=pixel))
+    path = str(tmp_path / f"ragged_{seed}.tif")
+    write_mask(truth, path, pixel=pixel)
+    with rasterio.open(path, "r+") as ds:
+        mask = ds.read(1)
+        rng = np.random.default_rng(seed)
+        edge = (mask != np.roll(mask, 1, 0)) | (mask != np.roll(mask, 1, 1))
+        flip = edge & (rng.random(mask.shape) < 0.5)  # bank pixels flipped at random: ragged banks
+        mask = np.where(flip, 1 - mask, mask)
+        rows, cols = np.nonzero(mask)
+        for k in rng.choice(len(rows), 6, replace=False):  # notches into the water two pixels deep
+            mask[rows[k]:rows[k] + 2, cols[k]:cols[k] + 2] = 0
+        if speckle:
+            mask = np.where(rng.random(mask.shape) < speckle, 1 - mask, mask)
+        ds.write(mask.astype("uint8"), 1)
+    river = load_river(path)
+    return truth, build_channel(river, truth.upstream, truth.downstream)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.parametrize("method", ["lcover", "mcover"])
+def test_ragged_masks_give_smooth_whole_lines(tmp_path, seed, method, artifacts):
+    truth, ch = ragged_river(tmp_path, seed, speckle=0.002)
+    plan = make_plan(ch, method, 16.0)
+    q = plan_line_quality(plan)
+    coverage = reach_coverage(plan.path, ch.water, plan.spacing)
+    print(seed, method, q.as_dict(), f"coverage {coverage:.3f}")
+    plot_plan(plan, ch.river.water, os.path.join(artifacts, f"plan_ragged_{seed}_{method}.png"), reach=ch.water)
+    assert q.sharp_turns == 0
+    assert q.shortest_hop_m >= 1.0
+    assert q.radius_p5_m >= 15.0
+    assert length_outside(plan.path, ch.river.water) == 0.0
+    assert coverage >= 0.96
