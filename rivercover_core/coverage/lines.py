@@ -128,16 +128,23 @@ def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -
     return out
 
 
-def off_banks(xy: np.ndarray, channel, safe, clearance: float, radius: float) -> np.ndarray:
+def off_banks(xy: np.ndarray, channel, safe, banks, clearance: float, radius: float) -> np.ndarray:
     """A dense line moved across the channel, towards its middle, where it leaves the `safe` water
-    (nearer a bank than `clearance`); the shift grows and fades smoothly over half the turn radius."""
+    nearer one of the `banks` (the river's outer shores, not islands) than `clearance`; the shift grows
+    and fades smoothly over half the turn radius. Near an island it stays (and is cut there)."""
     xy = np.asarray(xy, float)
-    outside = ~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])
-    if len(xy) < 3 or not outside.any():
-        return xy
+    for _ in range(3):  # moving across a section gains less than the shift where the bank is oblique
+        outside = ~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])
+        if len(xy) < 3 or not outside.any():
+            break
+        xy = _shifted_off(xy, outside, channel, banks, clearance, radius)
+    return xy
+
+
+def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -> np.ndarray:
     x0, y0 = xy[outside].min(axis=0) - 2 * clearance
     x1, y1 = xy[outside].max(axis=0) + 2 * clearance
-    banks = shapely.clip_by_rect(channel.river.water.boundary, x0, y0, x1, y1)
+    banks = shapely.clip_by_rect(banks, x0, y0, x1, y1)
     deficit = np.zeros(len(xy))
     deficit[outside] = np.clip(np.nan_to_num(clearance - shapely.distance(banks, shapely.points(xy[outside]))), 0.0, None)
     step = max(float(np.median(segment_lengths(xy))), 1e-3)

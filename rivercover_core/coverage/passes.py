@@ -33,6 +33,16 @@ class PassGeometry:
         shapely.prepare(g)
         return g
 
+    @property
+    def smoothing_radius(self) -> float:
+        """The turn radius, but no more than half the river's width: a narrow river's own bends are kept."""
+        return min(self.turn_radius, 0.5 * self.channel.median_width)
+
+    @cached_property
+    def banks(self):
+        """The river's outer shores (islands left out): what a joined lane is moved away from."""
+        return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
+
     @cached_property
     def joinable(self):
         """Water half the clearance off the banks: where transits run, and so where a lane's pieces may join."""
@@ -72,15 +82,31 @@ class PassGeometry:
         driving order (lines.py)."""
         if len(xy) < 2:
             return []
-        line = shapely.LineString(smooth_line(xy, self.turn_radius))
+        line = shapely.LineString(smooth_line(xy, self.smoothing_radius))
         safe = self.safe if safe is None else safe
         pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
-        pieces = [off_banks(p, self.channel, safe, self.clearance + self.max_deviation, self.turn_radius) for p in pieces]
-        return tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
+                             self.smoothing_radius) for p in pieces]
+        pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        return [q for p in pieces for q in self._within_tolerance(p)]
+
+    @cached_property
+    def _tolerated(self):
+        """The safe water grown by the thinning deviation: no survey line leaves it."""
+        g = self.channel.water.buffer(-max(self.clearance - self.max_deviation, 0.0), quad_segs=4)
+        shapely.prepare(g)
+        return g
+
+    def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
+        """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
+        line = shapely.LineString(xy)
+        if self._tolerated.covers(line):
+            return [xy]
+        return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 
     def smoothed(self, xy: np.ndarray) -> np.ndarray:
         """A survey line joined from parts, smoothed and thinned like a lane where it stays in joinable water."""
-        smooth = tidy_pieces([smooth_line(xy, self.turn_radius)], self.max_deviation, 0.0)
+        smooth = tidy_pieces([smooth_line(xy, self.smoothing_radius)], self.max_deviation, 0.0)
         return smooth[0] if smooth and self.joinable.covers(shapely.LineString(smooth[0])) else xy
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
