@@ -16,6 +16,7 @@ from pymavlink import mavwp
 from pyproj import Transformer
 
 from rivercover_core import cli
+from rivercover_core.coverage.lines import heading_changes
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.mission import FORMATS, plan_missions, route_from_plan, thin_polyline, write_output
 from rivercover_core.mission import output as output_module
@@ -312,7 +313,12 @@ def test_thinning_is_per_leg_so_joints_stay(long_plan):
     route = route_from_plan(long_plan, 1.0)
     for leg, xy in zip(long_plan.legs, route.legs_xy):
         np.testing.assert_array_equal(xy[[0, -1]], np.asarray(leg.coords)[[0, -1]])
-    assert len(route) < sum(len(leg.coords) for leg in long_plan.legs) / 3
+    # the wiggles (radius 6.5 m) are tighter than any planned line: survey legs keep the vertices that
+    # hold their heading changes to 30 degrees (coverage/lines.py), so the route thins 2.8x here, not 3x
+    assert len(route) < sum(len(leg.coords) for leg in long_plan.legs) / 2.5
+    for leg, xy in zip(long_plan.legs, route.legs_xy):
+        if leg.kind == "survey":
+            assert heading_changes(xy).max(initial=0.0) <= 30.0
 
 
 def test_zero_deviation_keeps_every_vertex(small_plan):

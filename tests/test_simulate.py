@@ -19,7 +19,7 @@ from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, 
 from rivercover_core.geo.river import River
 from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
                                       summary, travel)
-from rivercover_core.model.vehicle import Vehicle
+from rivercover_core.model.vehicle import MIN_TURN_RADIUS, Vehicle
 
 EPSG = 32617  # UTM 17N (the Congaree's zone)
 X0, Y0 = 500_000.0, 3_740_000.0
@@ -293,7 +293,8 @@ def test_simulate_command(congaree, tmp_path, monkeypatch, capsys):
     water = os.path.join(RIVERS, case["file"])
     assert cli.main(["simulate", str(path), "--water", water, *ends, "--legs", "--vehicle-speed", "2.0"]) == 0
     out = json.loads(capsys.readouterr().out)
-    expected = summary(plan, ch, GeometricCurrent(ch), Vehicle(speed=2.0))
+    # the command line's boat turns no tighter than --min-turn-radius (default 15 m), as plan smooths to
+    expected = summary(plan, ch, GeometricCurrent(ch), Vehicle(speed=2.0, min_turn_radius=MIN_TURN_RADIUS))
     assert out["time_s"] == pytest.approx(expected["time_s"], rel=1e-3)  # the plan went through WGS84 and back
     assert out["vehicle"]["speed"] == 2.0 and out["current"]["model"] == "geometric"
     assert len(out["legs"]) == len(plan.legs)

@@ -18,9 +18,10 @@ import shapely.ops
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from ..model.vehicle import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
+
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
-MIN_TURN_RADIUS = 15.0  # m, default --min-turn-radius
 
 
 def segment_lengths(xy: np.ndarray) -> np.ndarray:
@@ -103,6 +104,20 @@ def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
     padded = np.pad(dense, ((pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
     smooth = ndimage.gaussian_filter1d(padded, sigma, axis=0, mode="nearest")[pad:pad + n]
     smooth[0], smooth[-1] = xy[0], xy[-1]
+    return smooth
+
+
+def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
+    """(P, n, 2) polylines sampled once per station, smoothed over half the turn radius along each; the
+    ends stay (the optimal planner's end zones, which meet other parts there)."""
+    polylines = np.asarray(polylines, float)
+    if polylines.shape[1] < 3 or radius_in_stations <= 0:
+        return polylines
+    sigma = 0.5 * radius_in_stations
+    pad = min(polylines.shape[1] - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(polylines, ((0, 0), (pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
+    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=1, mode="nearest")[:, pad:pad + polylines.shape[1]]
+    smooth[:, [0, -1]] = polylines[:, [0, -1]]
     return smooth
 
 

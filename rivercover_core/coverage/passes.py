@@ -104,11 +104,6 @@ class PassGeometry:
             return [xy]
         return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 
-    def smoothed(self, xy: np.ndarray) -> np.ndarray:
-        """A survey line joined from parts, smoothed and thinned like a lane where it stays in joinable water."""
-        smooth = tidy_pieces([smooth_line(xy, self.smoothing_radius)], self.max_deviation, 0.0)
-        return smooth[0] if smooth and self.joinable.covers(shapely.LineString(smooth[0])) else xy
-
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
 

@@ -39,7 +39,8 @@ def format_kml(plan: Plan, route: Route) -> str:
     for style_id, (colour, width) in STYLES.items():
         _add_line_style(doc, style_id, colour, width)
     _add_launch_point(doc, plan)
-    folders = {SURVEY: _folder(doc, "Survey"), TIE: _folder(doc, "Ties"), TRANSIT: _folder(doc, "Transit")}
+    folders = {SURVEY: _folder(doc, "Survey"), **({TIE: _folder(doc, "Ties")} if plan.ties else {}),
+               TRANSIT: _folder(doc, "Transit")}
     transit_number = 0
     for index, leg in enumerate(plan.legs):
         if leg.kind == TRANSIT:

@@ -10,6 +10,7 @@ from ..errors import RiverCoverError
 SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
 TURN_RATE = 10.0  # deg/s
 FREE_TURN = 15.0  # deg
+MIN_TURN_RADIUS = 15.0  # m: the boat's smallest turn (CLI/QGIS default); plans smooth survey lines to it
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,7 @@ class Vehicle:
 
     speed: float = SPEED
     turn_rate: float = TURN_RATE
-    min_turn_radius: float = 0.0
+    min_turn_radius: float = 0.0  # API default: no cap (the closed forms); the options' default is MIN_TURN_RADIUS
     free_turn: float = FREE_TURN
 
     def __post_init__(self):

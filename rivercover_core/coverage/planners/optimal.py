@@ -53,6 +53,7 @@ import shapely
 
 from ...model.currents import current_from_options
 from ...errors import RiverCoverError
+from ..lines import smooth_stations
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ...progress import report
@@ -254,6 +255,7 @@ class Geometry:
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
         xy = self.g.at_fraction(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
+        xy = smooth_stations(xy, self.g.smoothing_radius / max(self.request.channel.ds, 1e-9))
         xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
         xy[:, -1] = self.node(xy[:, -1])
         return xy
@@ -762,10 +764,10 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
             for what, c in (middle[::-1] if b[2] else middle):
                 c = c[::-1] if b[2] else c
                 parts.append(along(b, c) if what == SURVEY or is_dead(b) else hop(c))
-    return legs_of(parts, pieces, frac, geo.g.smoothed)
+    return legs_of(parts, pieces, frac)
 
 
-def legs_of(parts: list[Part], pieces: list[Piece], frac, smoothed=lambda xy: xy) -> list[Leg]:
+def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
     """Legs from the parts: zero-length ones dropped, consecutive ones of one pass joined, passes numbered."""
     merged: list[Part] = []
     for part in parts:
@@ -784,7 +786,7 @@ def legs_of(parts: list[Part], pieces: list[Piece], frac, smoothed=lambda xy: xy
             continue
         t = part.traversal
         piece = pieces[t[0]]
-        legs.append(Leg(kind=SURVEY, coords=smoothed(part.coords), pass_id=pid, cluster=piece.cluster,
+        legs.append(Leg(kind=SURVEY, coords=part.coords, pass_id=pid, cluster=piece.cluster,
                         direction=UP if t[2] else DOWN, bend=part.bend or bend_label(piece, frac(t))))
         pid += 1
     return legs
