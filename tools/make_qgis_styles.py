@@ -30,6 +30,7 @@ from qgis.PyQt.QtGui import QColor, QFont
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "resources", "styles")
 
 UP_COLOUR, DOWN_COLOUR, ACROSS_COLOUR, TRANSIT_COLOUR = "#1d4ed8", "#dc2626", "#7c3aed", "#6b7280"
+TIE_COLOUR = "#d4a017"  # tie (cross) lines: gold, as in the plan pictures (views/render.py)
 
 
 def arrow_line(colour: str, width: float, dashed: bool = False) -> QgsLineSymbol:
@@ -56,6 +57,7 @@ def passes_renderer():
         ("survey, downstream", "\"kind\" = 'survey' AND \"direction\" = 'down'", arrow_line(DOWN_COLOUR, 0.7)),
         ("survey, across", "\"kind\" = 'survey' AND (\"direction\" IS NULL OR \"direction\" NOT IN ('up', 'down'))",
          arrow_line(ACROSS_COLOUR, 0.6)),
+        ("tie line", "\"kind\" = 'tie'", arrow_line(TIE_COLOUR, 0.7)),
         ("transit", "\"kind\" = 'transit'", arrow_line(TRANSIT_COLOUR, 0.4, dashed=True)),
     ]
     for label, expression, symbol in rules:
@@ -114,6 +116,12 @@ def main() -> int:
     lyr = layer("LineString", "field=seq:integer&field=kind:string&field=direction:string&field=pass_id:integer")
     lyr.setRenderer(passes_renderer())
     save(lyr, "passes")
+
+    lyr = layer("LineString", "field=name:string&field=s_m:double&field=length_m:double")
+    lyr.setRenderer(QgsSingleSymbolRenderer(arrow_line(TIE_COLOUR, 0.8)))
+    lyr.setLabeling(labels("name", 7.0, placement=QgsPalLayerSettings.Line))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "ties")
 
     lyr = layer("Point", "field=seq:integer&field=kind:string")
     marker = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#fde047", "outline_color": "#1f2937",

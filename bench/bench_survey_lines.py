@@ -1,0 +1,56 @@
+"""Survey lines as the vehicle gets them (thinned waypoints), per reach and method: heading changes above
+30 degrees inside lines, the 5th-percentile radius through three consecutive waypoints, the shortest
+survey line, lines under 10 m, path length and coverage; then the Congaree with tie lines and with
+--passes 4. Not a test: `.venv/bin/python bench/bench_survey_lines.py [--quick]` (--quick: Congaree only).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+
+from rivercover_core.coverage.lines import plan_line_quality  # noqa: E402
+from rivercover_core.coverage.passes import length_outside, reach_coverage  # noqa: E402
+from rivercover_core.coverage.planners import make_plan  # noqa: E402
+from paper_table import RIVERS, channel_of, markdown  # noqa: E402
+
+REACHES = ("congaree_long", "jurua_2017_30km", "tarauaca_2017_20km")
+METHODS = ("lcover", "mcover", "lmcover", "optimal", "tcover", "zcover")
+HEADER = ["reach", "method", "options", "path km", "coverage", "on land m", "lines", "turns > 30 deg",
+          "radius p5 m", "shortest line m", "lines < 10 m", "ties", "tie km"]
+
+
+def row(name: str, method: str, channel, case: dict, label: str = "", **options) -> list[str]:
+    plan = make_plan(channel, method, case["spacing_m"], start_lonlat=case["start"], **options)
+    q = plan_line_quality(plan)
+    ties = plan.ties
+    return [name, method, label, f"{plan.length / 1000:.2f}",
+            f"{reach_coverage(plan.path, channel.water, plan.spacing):.1%}",
+            f"{length_outside(plan.path, channel.river.water):.0f}", q.lines, q.sharp_turns,
+            f"{q.radius_p5_m:.0f}", f"{q.shortest_m:.1f}", q.short_lines, len(ties),
+            f"{sum(t.length for t in ties) / 1000:.2f}" if ties else ""]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--quick", action="store_true")
+    args = parser.parse_args()
+    cases = json.load(open(os.path.join(RIVERS, "cases.json")))
+    rows = []
+    for name in REACHES[:1] if args.quick else REACHES:
+        case = cases[name]
+        channel = channel_of(case)
+        rows += [row(name, method, channel, case) for method in METHODS]
+        if name == "congaree_long":
+            rows.append(row(name, "mcover", channel, case, "--tie-spacing 150", tie_spacing=150.0))
+            rows.append(row(name, "lcover", channel, case, "--tie-ratio 5", tie_ratio=5.0))
+            rows.append(row(name, "mcover", channel, case, "--passes 4", passes=4))
+    print(markdown(HEADER, rows))
+
+
+if __name__ == "__main__":
+    main()
