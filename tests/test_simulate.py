@@ -19,7 +19,8 @@ from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, 
 from rivercover_core.geo.river import River
 from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
                                       summary, travel)
-from rivercover_core.model.vehicle import MIN_TURN_RADIUS, Vehicle
+from rivercover_core.model.vehicle import Vehicle
+from rivercover_core.options import MIN_TURN_RADIUS
 
 EPSG = 32617  # UTM 17N (the Congaree's zone)
 X0, Y0 = 500_000.0, 3_740_000.0

@@ -18,7 +18,7 @@ import shapely.ops
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from ..model.vehicle import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
+from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
 
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line

@@ -14,11 +14,12 @@ import numpy as np
 import shapely
 
 from ..errors import RiverCoverError
+from ..options import IHO_MAX_RATIO, USACE_RATIO
 from .lines import dedupe
 from .plan import TIE, TRANSIT, Leg
 
-IHO_MAX_RATIO = 15.0  # IHO S-44 5th ed.: cross lines at most 15 x the main line spacing apart
-USACE_RATIO = 5.0  # USACE EM 1110-2-1003: about 5 x
+MIN_PIECE = 10.0  # m: the shortest piece of a survey line a tie may leave on either side of it
+
 
 
 def tie_interval(spacing: float, tie_spacing: float | None = None, tie_ratio: float | None = None) -> float | None:
@@ -60,6 +61,7 @@ def with_ties(legs: list[Leg], ties: list[tuple[float, np.ndarray]], router) -> 
     legs = list(legs)
     for number, (_, tie) in enumerate(ties):
         i, at, reverse = _cheapest_insertion(legs, tie)
+        at = _off_the_ends(at, legs[i].length)
         legs[i:i + 1] = _insert(legs[i], at, tie[::-1] if reverse else tie, number, router)
     return legs
 
@@ -77,6 +79,13 @@ def _cheapest_insertion(legs: list[Leg], tie: np.ndarray) -> tuple[int, float, b
         if best is None or cost[i] < best[0]:
             best = (cost[i], i, float(along[i]), reverse)
     return best[1], best[2], best[3]
+
+
+def _off_the_ends(at: float, length: float) -> float:
+    """A split MIN_PIECE from a leg's end moves to that end: no sliver of a survey line before or after a tie."""
+    if at < MIN_PIECE:
+        return 0.0
+    return length if length - at < MIN_PIECE else at
 
 
 def _insert(leg: Leg, at: float, tie: np.ndarray, number: int, router) -> list[Leg]:

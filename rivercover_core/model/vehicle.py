@@ -6,11 +6,10 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..options import TURN_RATE, VEHICLE_SPEED
 
-SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
-TURN_RATE = 10.0  # deg/s
+SPEED = VEHICLE_SPEED
 FREE_TURN = 15.0  # deg
-MIN_TURN_RADIUS = 15.0  # m: the boat's smallest turn (CLI/QGIS default); plans smooth survey lines to it
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ...model.channel import snap_to_water
+from ... import options
 from ...errors import RiverCoverError
 from ..lines import MIN_TURN_RADIUS, tight_turns
+from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Plan
@@ -20,17 +22,8 @@ from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
 # name -> module; the order is the public one (QGIS enum, CLI choices)
-METHODS = {
-    "zcover": "zcover",
-    "tcover": "tcover",
-    "lcover": "lcover",
-    "mcover": "mcover",
-    "lmcover": "lmcover",
-    "optimal": "optimal",
-}
-DEFAULT_METHOD = "mcover"
+METHODS = {name: name for name in options.METHODS}
 PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
-LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
 
 
 @dataclass
