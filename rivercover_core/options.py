@@ -235,7 +235,8 @@ PLAN = (
         Option("min_cluster_length", FLOAT, "L-cover: shortest width cluster (default 5 widths)", unit="m",
                minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
         Option("passes", INT, "lcover, mcover, lmcover, optimal: exactly K passes in every cluster or segment "
-               "(M-cover keeps it even: an odd K runs K + 1)", minimum=1, metavar="K", group="survey"),
+               "(M-cover keeps it even: an odd K runs K + 1)", minimum=1, metavar="K", group="survey",
+               qgis_name="FIXED_PASSES"),  # PASSES is the plan algorithm's layer of legs
         Option("tie_spacing", FLOAT, "Tie (cross) lines at most this far apart along the centreline", unit="m",
                minimum=0.0, above=True, metavar="M", group="survey"),
         Option("tie_ratio", FLOAT, f"Tie lines at most R x the line spacing apart (IHO S-44 5th ed.: at most "

@@ -20,6 +20,7 @@ import sys
 import zipfile
 from dataclasses import dataclass
 
+import numpy as np
 import pytest
 
 pytestmark = pytest.mark.qgis
@@ -181,6 +182,22 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     assert abs(loader.wp(0).x - lat) < 1e-3 and abs(loader.wp(0).y - lon) < 1e-3  # home: the launch point
     assert pyogrio.read_info(results["PASSES"])["features"] == len(plan.legs)
     assert pyogrio.read_info(results["WAYPOINTS"])["features"] == results["WAYPOINT_COUNT"]
+
+
+def test_plan_with_tie_lines_writes_them_as_a_layer(installed, congaree, tmp_path):
+    import pyogrio
+
+    ties = str(tmp_path / "ties.gpkg")
+    out = installed.run("run", "rivercover:plan", "--json", "--",
+                        *plan_args(congaree, str(tmp_path), SPACING=28, TIE_SPACING=150, TIES=ties,
+                                  FIXED_PASSES=4))
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    results = json.loads(out.stdout)["results"]
+    assert 15.5e3 + 2.5e3 < results["PATH_LENGTH_M"] < 18e3 + 6e3  # --passes 4 (15.5-18 km) and the ties
+    _, _, _, table = pyogrio.raw.read(results["TIES"], read_geometry=False)
+    names, s_m, length_m = table[0].tolist(), np.asarray(table[1]), np.asarray(table[2])
+    assert names == [f"TIE_{k:03d}" for k in range(1, 29)]
+    assert (length_m > 50).all() and np.diff(np.sort(s_m)).max() <= 165.0
 
 
 @pytest.mark.parametrize("change, words", [

@@ -46,7 +46,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         "<p><b>MISSION</b>: the format follows the extension (.waypoints ArduPilot QGC WPL 110, .plan "
         "QGroundControl, .gpx, .kml, .geojson saved plan, .csv, .lnw HYPACK). Not given: "
         "<i>water name</i>_<i>method</i>.waypoints beside the water file. A mission longer than MAX_ITEMS is "
-        "split into MISSION_01, MISSION_02, ... <b>PASSES</b>: the route's legs. <b>WAYPOINTS</b>: the "
+        "split into MISSION_01, MISSION_02, ... <b>PASSES</b>: the route's legs. <b>TIES</b>: the tie (cross) lines "
+        "of TIE_SPACING or TIE_RATIO, named TIE_001, ... as in the line files. <b>WAYPOINTS</b>: the "
         "mission's waypoints, numbered as the mission's items (<i>mission</i> is the part of a split "
         "mission). SURVEY_TIME_S is the simulator's: the vehicle at SPEED through the water in the current "
         "model, turns included.</p>"
@@ -56,6 +57,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         add_parameters(self, plan_options())
         self.add_layer_output("PASSES", "Survey passes", QgsProcessing.TypeVectorLine)
         self.add_layer_output("WAYPOINTS", "Mission waypoints", QgsProcessing.TypeVectorPoint)
+        self.add_layer_output("TIES", "Tie lines (TIE_SPACING or TIE_RATIO)", QgsProcessing.TypeVectorLine,
+                              by_default=False)
         self.add_layer_output("REACH_WATER", "Water of the reach", QgsProcessing.TypeVectorPolygon, by_default=False)
         self.add_layer_output("CENTRELINE", "Centreline of the reach", QgsProcessing.TypeVectorLine, by_default=False)
         self.add_layer_output("REACH_ENDS", "Reach ends and launch point", QgsProcessing.TypeVectorPoint,
@@ -121,6 +124,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         crs = utm_crs(plan.epsg)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
         results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs)
+        results["TIES"] = self.write_ties(parameters, context, plan, route, channel, crs)
         results.update(self.write_reach(parameters, context, channel, plan, crs))
         seconds = summary.get("time_s")
         self.finished_message = (f"RiverCover {plan.method}: survey time {pipeline.duration_text(seconds)}, "
@@ -144,6 +148,19 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             feature(spec, polyline(leg.coords), [i, leg.kind, leg.pass_id, leg.cluster, leg.direction, leg.bend,
                                                  round(leg.length, 3)])
             for i, leg in enumerate(plan.legs) if len(leg.coords) >= 2])
+        return dest
+
+    def write_ties(self, parameters, context, plan, route, channel, crs):
+        """The tie lines as the vehicle gets them, named as in the line files (TIE_001, ...)."""
+        from rivercover_core.mission.thin import line_name
+
+        spec = fields(("name", STRING), ("s_m", DOUBLE), ("length_m", DOUBLE))
+        sink, dest = self.sink(parameters, "TIES", context, spec, QgsWkbTypes.LineString, crs, "ties", "Tie lines")
+        ties = sorted(((i, leg) for i, leg in enumerate(plan.legs) if leg.kind == "tie"), key=lambda t: t[1].pass_id)
+        self.add_features(sink, [
+            feature(spec, polyline(route.legs_xy[i]), [line_name(leg, n), round(float(np.mean(
+                channel.to_sn(np.asarray(leg.coords))[0])), 1), round(leg.length, 3)])
+            for n, (i, leg) in enumerate(ties, start=1)])
         return dest
 
     def write_waypoints(self, parameters, context, plan, route, values, crs):
