@@ -16,12 +16,24 @@ sys.path.insert(0, os.path.join(HERE, ".."))
 from rivercover_core.coverage.lines import plan_line_quality  # noqa: E402
 from rivercover_core.coverage.passes import length_outside, reach_coverage  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
-from paper_table import RIVERS, channel_of, markdown  # noqa: E402
+from rivercover_core.geo.river import load_river  # noqa: E402
+from rivercover_core.model.channel import build_channel  # noqa: E402
+
+RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))
 
 REACHES = ("congaree_long", "jurua_2017_30km", "tarauaca_2017_20km")
 METHODS = ("lcover", "mcover", "lmcover", "optimal", "tcover", "zcover")
 HEADER = ["reach", "method", "options", "path km", "coverage", "on land m", "lines", "turns > 30 deg",
           "radius p5 m", "shortest line m", "lines < 10 m", "ties", "tie km"]
+
+
+def channel_of(case: dict):
+    return build_channel(load_river(os.path.join(RIVERS, case["file"])), case["upstream"], case["downstream"])
+
+
+def markdown(header: list[str], rows: list[list]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    return "\n".join(lines + ["| " + " | ".join(map(str, r)) + " |" for r in rows])
 
 
 def row(name: str, method: str, channel, case: dict, label: str = "", **options) -> list[str]:
