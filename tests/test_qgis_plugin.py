@@ -235,8 +235,10 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
     from rivercover_core.model.currents import GeometricCurrent
     from rivercover_core.model.vehicle import Vehicle
     from rivercover_core.objectives.simulate import summary
+    from rivercover_core.options import MIN_TURN_RADIUS
 
-    sim = summary(expected, channel, GeometricCurrent(channel), Vehicle(speed=1.5))  # the defaults, at SPEED
+    # the defaults, at SPEED; the boat turns no tighter than MIN_TURN_RADIUS (15 m), as the lines are smoothed
+    sim = summary(expected, channel, GeometricCurrent(channel), Vehicle(speed=1.5, min_turn_radius=MIN_TURN_RADIUS))
     assert result["SURVEY_TIME_S"] == pytest.approx(sim["time_s"], rel=1e-6)
     assert result["FEASIBLE"] is sim["feasible"]
     assert result["SURVEY_TIME_S"] > expected.length / 3.0

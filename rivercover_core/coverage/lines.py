@@ -171,6 +171,19 @@ def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -
     return xy + np.nan_to_num(moved)
 
 
+def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
+    """Whether every point of the line (sampled every `step` m) outside `safe` is at least `clearance`
+    from the `shores` (looked up only about those points: a whole river's shores are large)."""
+    points = shapely.segmentize(line, step).coords
+    xy = np.asarray(points, float)
+    outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
+    if not len(outside):
+        return True
+    (x0, y0), (x1, y1) = outside.min(axis=0) - 2 * clearance, outside.max(axis=0) + 2 * clearance
+    near = shapely.clip_by_rect(shores, x0, y0, x1, y1)
+    return bool((np.nan_to_num(shapely.distance(near, shapely.points(outside)), nan=np.inf) >= clearance - 1e-6).all())
+
+
 def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:
     """Douglas-Peucker within `tolerance`, then vertices put back where a kept vertex turns more than
     `max_turn` degrees (a bend thinned to a few long chords), as long as the dense line has them."""

@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .lines import MIN_HOP, MIN_TURN_RADIUS, off_banks, smooth_line, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_line, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -90,17 +90,10 @@ class PassGeometry:
         pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
         return [q for p in pieces for q in self._within_tolerance(p)]
 
-    @cached_property
-    def _tolerated(self):
-        """The safe water grown by the thinning deviation: no survey line leaves it."""
-        g = self.channel.water.buffer(-max(self.clearance - self.max_deviation, 0.0), quad_segs=4)
-        shapely.prepare(g)
-        return g
-
     def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
         """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
         line = shapely.LineString(xy)
-        if self._tolerated.covers(line):
+        if keeps_clearance(line, self.safe, self.channel.river.water.boundary, self.clearance - self.max_deviation):
             return [xy]
         return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 

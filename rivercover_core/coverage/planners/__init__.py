@@ -38,8 +38,11 @@ class PlanRequest:
     warnings: list = field(default_factory=list)
 
     def __post_init__(self):
+        # lanes are smoothed to the turn radius, but over no more than the spacing: a lane moved by a good
+        # part of a narrow spacing would open gaps between the swaths
+        self.turn_radius = float(self.options.get("min_turn_radius", MIN_TURN_RADIUS))
         self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation,
-                                     float(self.options.get("min_turn_radius", MIN_TURN_RADIUS)))
+                                     min(self.turn_radius, self.spacing))
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
@@ -124,6 +127,6 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
     module = importlib.import_module(f"{__name__}.{METHODS[method]}")
     report(progress, 0.0, f"planning {method}")
     plan = with_tie_lines(module.plan(request), request)
-    plan.info["warnings"].extend(tight_turns(plan, channel, request.geometry.turn_radius))
+    plan.info["warnings"].extend(tight_turns(plan, channel, request.turn_radius))
     report(progress, 1.0, "plan done")
     return plan
