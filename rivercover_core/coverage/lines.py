@@ -107,6 +107,32 @@ def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
     return smooth
 
 
+def smooth_in_frame(xy: np.ndarray, channel, radius: float) -> np.ndarray:
+    """A line along the channel with the wiggle of its offset across the channel smoothed away (as
+    smooth_line, over half the turn radius), the channel's own bends kept: pixel steps and bank jitter
+    go, and a lane is not pulled inside a bend. Lines that do not run along the channel (ties, T-cover
+    lines, crossings that turn back) are smoothed in the plane."""
+    xy = np.asarray(xy, float)
+    if radius <= 0 or len(xy) < 3:
+        return xy
+    s, n = channel.to_sn(xy)
+    ds = np.diff(s)
+    if not (np.all(ds > 0) or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
+        return smooth_line(xy, radius)
+    step = float(np.clip(radius / 6.0, 0.5, 5.0))
+    order = np.argsort(s)
+    dense_s = np.linspace(s[0], s[-1], max(3, int(np.ceil(abs(s[-1] - s[0]) / step)) + 1))
+    dense_n = np.interp(dense_s, s[order], n[order])
+    along = np.column_stack([np.interp(dense_s, s[order], xy[order, 0]), np.interp(dense_s, s[order], xy[order, 1])])
+    sigma = 0.5 * radius / step
+    pad = min(len(dense_n) - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(dense_n, pad, mode="reflect", reflect_type="odd")
+    smooth_n = ndimage.gaussian_filter1d(padded, sigma, mode="nearest")[pad:pad + len(dense_n)]
+    out = along + channel.to_xy(dense_s, smooth_n) - channel.to_xy(dense_s, dense_n)
+    out[0], out[-1] = xy[0], xy[-1]
+    return out
+
+
 def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
     """(P, n, 2) polylines sampled once per station, smoothed over half the turn radius along each; the
     ends stay (the optimal planner's end zones, which meet other parts there)."""
@@ -172,8 +198,8 @@ def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -
 
 
 def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
-    """Whether every point of the line (sampled every `step` m) outside `safe` is at least `clearance`
-    from the `shores` (looked up only about those points: a whole river's shores are large)."""
+    """Whether the line keeps `clearance` from the `shores`, looked up only about where it leaves `safe`
+    (sampled every `step` m; a whole river's shores are large)."""
     points = shapely.segmentize(line, step).coords
     xy = np.asarray(points, float)
     outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
@@ -181,7 +207,7 @@ def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, st
         return True
     (x0, y0), (x1, y1) = outside.min(axis=0) - 2 * clearance, outside.max(axis=0) + 2 * clearance
     near = shapely.clip_by_rect(shores, x0, y0, x1, y1)
-    return bool((np.nan_to_num(shapely.distance(near, shapely.points(outside)), nan=np.inf) >= clearance - 1e-6).all())
+    return bool(np.nan_to_num(shapely.distance(near, line), nan=np.inf) >= clearance - 1e-6)
 
 
 def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:

@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_line, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_in_frame, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -82,7 +82,7 @@ class PassGeometry:
         driving order (lines.py)."""
         if len(xy) < 2:
             return []
-        line = shapely.LineString(smooth_line(xy, self.smoothing_radius))
+        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius))
         safe = self.safe if safe is None else safe
         pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
         pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,

@@ -38,11 +38,11 @@ class PlanRequest:
     warnings: list = field(default_factory=list)
 
     def __post_init__(self):
-        # lanes are smoothed to the turn radius, but over no more than the spacing: a lane moved by a good
+        # lanes are smoothed to the turn radius, but over no more than 3/4 of the spacing: a lane moved by a good
         # part of a narrow spacing would open gaps between the swaths
         self.turn_radius = float(self.options.get("min_turn_radius", MIN_TURN_RADIUS))
         self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation,
-                                     min(self.turn_radius, self.spacing))
+                                     min(self.turn_radius, 0.75 * self.spacing))
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
