@@ -196,8 +196,8 @@ class RouteBuilder:
         coords = np.asarray(coords, float)
         if len(coords) < 2:
             return
-        if np.hypot(*(coords[0] - self.position)) < MIN_HOP:  # no sub-metre hop onto a line
-            coords = np.vstack([self.position, coords[1:]])
+        if np.hypot(*(coords[0] - self.position)) < MIN_HOP and self._surveyable(self.position):
+            coords = np.vstack([self.position, coords[1:]])  # no sub-metre hop onto a line
         self.goto(coords[0])
         leg = Leg(kind=SURVEY, coords=coords, **labels)
         self.legs.append(leg)
@@ -205,6 +205,9 @@ class RouteBuilder:
         self.surveyed += leg.length
         if self.expected_survey > 0:  # also where a cancel (QGIS) is noticed
             report(self.progress, min(0.99, self.surveyed / self.expected_survey), "laying survey lines")
+
+    def _surveyable(self, xy) -> bool:
+        return bool(shapely.contains_xy(self.router.geometry.safe, *np.asarray(xy, float)))
 
     def transit(self, coords) -> None:
         """Drive along a given line without surveying, kept on the water."""
