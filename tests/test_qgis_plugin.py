@@ -38,7 +38,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
 ALGORITHMS = ("watermask", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
 
 
 # ---------------------------------------------------------------- fixtures
@@ -277,13 +277,31 @@ def test_every_method(plugin, congaree, tmp_path, method):
     assert json.load(open(result["MISSION"]))["fileType"] == "Plan"
 
 
+def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
+    """ENDURANCE and LANDINGS as the CLI's --endurance and --landing: one mission per sortie, with its fence."""
+    landing = "-80.65585,33.76045"  # on the river half way up the reach
+    result = run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDINGS=landing))
+    summary = json.loads(result["SORTIES"])
+    sorties, totals = summary["sorties"], summary["sortie_totals"]
+    assert result["SORTIE_COUNT"] == totals["count"] == len(sorties) >= 3
+    assert all(s["time_s"] <= 120 * 60 for s in sorties)
+    expected = [str(tmp_path / f"mission_s{k:02d}.waypoints") for k in range(1, result["SORTIE_COUNT"] + 1)]
+    files = [[p, p.replace(".waypoints", ".fence"), p.replace(".waypoints", ".rally")] for p in expected]
+    assert result["MISSION_FILES"].split(";") == [p for f in files for p in f]
+    assert [s["files"] for s in sorties] == files and all(os.path.exists(p) for p in expected)
+    assert all(s["fences"][0]["vertices"] <= 84 for s in sorties)
+    assert result["SORTIES_TIME_S"] == pytest.approx(totals["total_time_s"], abs=0.1)
+    assert totals["lower_bound_s"] <= totals["total_time_s"]
+
+
 def test_plan_without_start_or_mission_writes_a_real_mission_beside_the_water(plugin, congaree, tmp_path):
     import shutil
 
     from pymavlink import mavwp
 
     water = shutil.copy(congaree["path"], str(tmp_path / "congaree.tif"))
-    params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover")
+    # MAX_ITEMS above the 655 default: the L-cover mission is one file, named as the default path says
+    params = plan_params({**congaree, "path": water}, tmp_path, METHOD="lcover", MAX_ITEMS=2000)
     del params["START"]
     params["MISSION"] = None
     first, second = run("plan", params), run("plan", params)
@@ -657,6 +675,33 @@ def test_report_planned_versus_flown(plugin, survey):
     assert all(r["cross_track_rms_m"] == pytest.approx(sigma, rel=0.2) for r in passes)
     assert layer_of(result["SWATH"]).featureCount() == 1
     assert sum(r["area_m2"] for r in rows(layer_of(result["GAPS"]))) == pytest.approx(result["GAP_AREA_M2"], abs=1)
+
+
+def test_resume_a_run_stopped_at_40_percent(plugin, congaree, tmp_path):
+    """The Congaree M-cover run stopped after 40% of its time: the rest mission and the flown part
+    together cover the reach, the same as the core's rest."""
+    from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
+
+    from rivercover_core.coverage.plan import plan_to_geojson
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.model.channel import build_channel
+
+    channel = build_channel(load_river(congaree["path"]), congaree["upstream"], congaree["downstream"])
+    plan = make_plan(channel, "mcover", congaree["spacing_m"], start_lonlat=congaree["start"])
+    write_tlog(stopped_after(simulate_run(plan, FlatBed(), gps_hz=2.0, sonar_hz=1.0), 0.4 * plan.length / 1.5),
+               str(tmp_path / "run.tlog"))
+    (tmp_path / "plan.geojson").write_text(json.dumps(plan_to_geojson(plan)))
+    result = run("resume", {"PLAN": str(tmp_path / "plan.geojson"), "LOG": str(tmp_path / "run.tlog"),
+                            "WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]),
+                            "DOWNSTREAM": point(congaree["downstream"]), "MISSION": str(tmp_path / "rest.plan"),
+                            "REST": "memory:"})
+    assert result["UNION_COVERAGE"] >= 0.96 and result["FLOWN_COVERAGE"] < 0.6
+    assert result["MISSION_FILES"].split(";") == [str(tmp_path / f"rest.{ext}") for ext in ("plan", "fence", "rally")]
+    doc = json.loads((tmp_path / "rest.plan").read_text())
+    assert doc["fileType"] == "Plan" and any(p["inclusion"] for p in doc["geoFence"]["polygons"])
+    legs = rows(layer_of(result["REST"]))
+    assert len({r["pass_id"] for r in legs if r["kind"] == "survey"}) == result["PASSES_LEFT"] > 0
 
 
 def test_depthmap_writes_a_two_band_geotiff(plugin, survey, tmp_path):

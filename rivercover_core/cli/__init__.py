@@ -23,6 +23,7 @@ COMMAND_MODULES = [
     "rivercover_core.cli.mission",
     "rivercover_core.cli.survey",
     "rivercover_core.cli.simulate",
+    "rivercover_core.cli.resume",
 ]
 
 
@@ -58,7 +59,7 @@ def add_quiet(parser) -> None:
 
 def add_options(parser, options) -> None:
     """argparse arguments for options of rivercover_core.options, one argument group per option group."""
-    from ..options import BOOL, FLOATS
+    from ..options import BOOL, FLOATS, POINTS
 
     groups = {}
     for o in options:
@@ -74,6 +75,8 @@ def add_options(parser, options) -> None:
             kwargs.update(dest=o.name, default=o.default, required=o.required)
         if o.kind == FLOATS:
             kwargs["nargs"] = "+"
+        if o.kind == POINTS:
+            kwargs["action"] = "extend"
         target.add_argument(*names, **kwargs)
 
 

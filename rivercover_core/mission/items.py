@@ -20,9 +20,13 @@ FRAME_GLOBAL_RELATIVE_ALT = 3
 CMD_NAV_WAYPOINT = 16
 CMD_NAV_RETURN_TO_LAUNCH = 20
 CMD_DO_CHANGE_SPEED = 178
+CMD_FENCE_VERTEX_INCLUSION = 5001  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION, param1 = vertex count
+CMD_FENCE_VERTEX_EXCLUSION = 5002  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION
+CMD_RALLY_POINT = 5100  # MAV_CMD_NAV_RALLY_POINT
 
 # Commands whose x / y / z are a position (compared and converted to degrees x 1e7).
-LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT})
+LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT, CMD_FENCE_VERTEX_INCLUSION, CMD_FENCE_VERTEX_EXCLUSION,
+                               CMD_RALLY_POINT})
 
 SPEED_TYPE_GROUND = 1.0
 THROTTLE_NO_CHANGE = -1.0
@@ -83,6 +87,32 @@ def rtl_item() -> MissionItem:
     return MissionItem(CMD_NAV_RETURN_TO_LAUNCH, FRAME_MISSION)
 
 
+def fence_items(polygons_latlon) -> list[MissionItem]:
+    """Fence vertices (mission_type FENCE) of [(inclusion?, (N, 2) lat, lon), ...]: one item per
+    vertex, param1 the polygon's vertex count, as ArduPilot and MAVProxy store polygon fences."""
+    items = []
+    for inclusion, latlon in polygons_latlon:
+        command = CMD_FENCE_VERTEX_INCLUSION if inclusion else CMD_FENCE_VERTEX_EXCLUSION
+        items.extend(MissionItem(command, FRAME_GLOBAL, params=(float(len(latlon)), 0.0, 0.0, 0.0),
+                                 lat=on_e7_grid(lat), lon=on_e7_grid(lon)) for lat, lon in latlon)
+    return items
+
+
+def fence_polygons(items: list[MissionItem]) -> list[tuple[bool, list[tuple[float, float]]]]:
+    """The polygons of fence items: [(inclusion?, [(lat, lon), ...]), ...] (inverse of fence_items)."""
+    polygons, k = [], 0
+    while k < len(items):
+        count = int(items[k].params[0])
+        inclusion = items[k].command == CMD_FENCE_VERTEX_INCLUSION
+        polygons.append((inclusion, [(i.lat, i.lon) for i in items[k:k + count]]))
+        k += max(count, 1)
+    return polygons
+
+
+def rally_item(lat: float, lon: float) -> MissionItem:
+    return MissionItem(CMD_RALLY_POINT, FRAME_GLOBAL_RELATIVE_ALT, lat=on_e7_grid(lat), lon=on_e7_grid(lon))
+
+
 @dataclass(frozen=True)
 class SpeedPlan:
     """Which speed the vehicle drives: survey legs at `survey`, transit legs at `transit` (or survey)."""
@@ -136,3 +166,29 @@ def float32_equal(x: float, y: float) -> bool:
     if math.isnan(x) or math.isnan(y):
         return math.isnan(x) and math.isnan(y)
     return float(np.float32(x)) == float(np.float32(y))
+
+
+def split_items(items: list[MissionItem], capacity: int) -> list[list[MissionItem]]:
+    """A mission (home first) as consecutive missions of at most `capacity` items: each after the
+    first starts with the home, the speed in force and the waypoint where the previous one ended."""
+    home, body = items[0], items[1:]
+    parts, start, speed, last_waypoint = [], 0, None, None
+    while start < len(body) or not parts:
+        head = [home]
+        if start > 0:
+            if speed is not None and body[start].command != CMD_DO_CHANGE_SPEED:
+                head.append(speed)
+            if last_waypoint is not None:
+                head.append(last_waypoint)
+        room = capacity - len(head)
+        if room < 1:
+            raise ValueError(f"a capacity of {capacity} items cannot hold a mission part")
+        chunk = body[start:start + room]
+        parts.append(head + chunk)
+        for item in chunk:
+            if item.command == CMD_DO_CHANGE_SPEED:
+                speed = item
+            elif item.command == CMD_NAV_WAYPOINT:
+                last_waypoint = item
+        start += len(chunk)
+    return parts
