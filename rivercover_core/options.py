@@ -30,6 +30,9 @@ FRICTION = 0.006  # Cf, dimensionless bed friction coefficient
 GAMMA = 2.5  # IPS bank-excess coefficient, 1 + (A + F^2) / 2
 VEHICLE_SPEED = 1.5  # m/s through the water (the paper's Jetyak on the Congaree)
 TURN_RATE = 10.0  # deg/s
+MIN_TURN_RADIUS = 15.0  # m: the boat's smallest turn; plans smooth survey lines to it, the simulator caps turns
+IHO_MAX_RATIO = 15.0  # IHO S-44 5th ed.: cross (tie) lines at most 15 x the main line spacing apart
+USACE_RATIO = 5.0  # USACE EM 1110-2-1003: tie lines about 5 x the main line spacing apart
 # ArduPilot Rover SITL with 16 KB of storage (Pixhawk 1 / 2.4.8-class boards): a MISSION_COUNT of 655
 # items (home included) is accepted, 656 gets MAV_MISSION_NO_SPACE. Boards with more storage, or
 # BRD_SD_MISSION with an SD card, hold more.
@@ -43,11 +46,11 @@ MIN_SEEN = 0.9  # resume: a pass with less of its planned swath seen is surveyed
 FORMATS = {
     ".waypoints": "ArduPilot mission, QGC WPL 110 (Mission Planner, MAVProxy, QGroundControl)",
     ".plan": "QGroundControl plan (JSON), ArduPilot surface boat",
-    ".gpx": "GPX 1.1: a route per survey pass and the whole plan as a track",
-    ".kml": "KML 2.2: styled lines per pass in Survey and Transit folders",
+    ".gpx": "GPX 1.1: a route per survey pass and tie line (TIE_001, ...) and the whole plan as a track",
+    ".kml": "KML 2.2: styled lines per pass in Survey, Ties and Transit folders",
     ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
     ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
-    ".lnw": "HYPACK planned lines (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
+    ".lnw": "HYPACK planned lines, tie lines named TIE_001, ... (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
 }
 
 FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
@@ -207,8 +210,9 @@ VEHICLE_SPEED_OPTION = Option("vehicle_speed", FLOAT, "Vehicle speed through the
 TURNS = (
     Option("turn_rate", FLOAT, "Fastest heading change of the vehicle", TURN_RATE, unit="deg/s",
            minimum=0.0, above=True, maximum=360.0, metavar="DEG/S", advanced=True, group="vehicle"),
-    Option("min_turn_radius", FLOAT, "Smallest turn radius; caps the turn rate at speed / radius (0: no cap)",
-           0.0, unit="m", minimum=0.0, metavar="M", advanced=True, group="vehicle"),
+    Option("min_turn_radius", FLOAT, "The boat's smallest turn radius: plan smooths survey lines to it, the "
+           "simulator caps the turn rate at speed / radius (0: neither)", MIN_TURN_RADIUS, unit="m", minimum=0.0,
+           metavar="M", advanced=True, group="vehicle"),
 )
 
 MISSION = (
@@ -256,6 +260,14 @@ PLAN = (
                unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
         Option("min_cluster_length", FLOAT, "L-cover: shortest width cluster (default 5 widths)", unit="m",
                minimum=0.0, above=True, metavar="M", advanced=True, group="survey"),
+        Option("passes", INT, "lcover, mcover, lmcover, optimal: exactly K passes in every cluster or segment "
+               "(M-cover keeps it even: an odd K runs K + 1)", minimum=1, metavar="K", group="survey",
+               qgis_name="FIXED_PASSES"),  # PASSES is the plan algorithm's layer of legs
+        Option("tie_spacing", FLOAT, "Tie (cross) lines at most this far apart along the centreline", unit="m",
+               minimum=0.0, above=True, metavar="M", group="survey"),
+        Option("tie_ratio", FLOAT, f"Tie lines at most R x the line spacing apart (IHO S-44 5th ed.: at most "
+               f"{IHO_MAX_RATIO:g}; USACE EM 1110-2-1003: {USACE_RATIO:g})", minimum=0.0, above=True, metavar="R",
+               group="survey"),
     ) + MISSION + FENCE + CURRENT + TURNS + (
         Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
                qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),

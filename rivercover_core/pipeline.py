@@ -56,7 +56,8 @@ def vehicle_of(values, speed: float | None = None):
                    min_turn_radius=values.min_turn_radius)
 
 
-PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length")
+PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length", "passes", "tie_spacing", "tie_ratio",
+                   "min_turn_radius")
 
 
 def plan_survey(channel, values, progress=None):
@@ -161,6 +162,12 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
     }
     if channel.river.water_rule:
         out["water"] = channel.river.water_rule
+    if plan.ties:
+        out.update(tie_lines=len(plan.ties), tie_length_m=round(sum(t.length for t in plan.ties), 1),
+                   tie_interval_m=round(plan.info["tie_interval_m"], 1))
+    from .coverage.lines import plan_line_quality
+
+    out.update(plan_line_quality(plan).as_dict())
     for key in ("clusters", "segments"):
         if key in plan.info:
             out[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]

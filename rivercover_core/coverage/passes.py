@@ -12,6 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_in_frame, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,7 @@ class PassGeometry:
     channel: object
     clearance: float = 5.0
     max_deviation: float = 1.0
+    turn_radius: float = MIN_TURN_RADIUS  # survey lines are smoothed to it (lines.smooth_line)
 
     @cached_property
     def safe(self):
@@ -36,6 +38,24 @@ class PassGeometry:
         """x and y of the right and left bank points, each contiguous (np.interp copies strided arrays)."""
         ch = self.channel
         return [tuple(np.ascontiguousarray(bank[:, j]) for j in (0, 1)) for bank in (ch.right_points, ch.left_points)]
+
+    @property
+    def smoothing_radius(self) -> float:
+        """The turn radius, but no more than half the river's width: a narrow river's own bends are kept."""
+        return min(self.turn_radius, 0.5 * self.channel.median_width)
+
+    @cached_property
+    def banks(self):
+        """The river's outer shores (islands left out): what a joined lane is moved away from."""
+        return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
+
+    @cached_property
+    def joinable(self):
+        """Water half the clearance off the banks: where transits run, and so where a lane's pieces may join."""
+        g = self.channel.water.buffer(-self.clearance / 2.0, quad_segs=4)
+        g = g if not g.is_empty else self.channel.water
+        shapely.prepare(g)
+        return g
 
     def stations_between(self, s0: float, s1: float) -> np.ndarray:
         """Chainages from s0 to s1 (either order): both ends and every station between."""
@@ -75,9 +95,25 @@ class PassGeometry:
             out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
         return out
 
-    def clip(self, xy: np.ndarray, min_length: float | None = None) -> list[np.ndarray]:
-        """Thin by max deviation, then cut to the safe water: the pieces, in driving order."""
-        return clip_lines([xy], self.safe, self.max_deviation, 0.5 if min_length is None else min_length)[0]
+    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None) -> list[np.ndarray]:
+        """Smooth, cut to the safe water (or `safe`), join what the water allows, thin: the pieces in
+        driving order (lines.py)."""
+        if len(xy) < 2:
+            return []
+        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius))
+        safe = self.safe if safe is None else safe
+        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
+        pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
+                             self.smoothing_radius) for p in pieces]
+        pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        return [q for p in pieces for q in self._within_tolerance(p)]
+
+    def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
+        """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
+        line = shapely.LineString(xy)
+        if keeps_clearance(line, self.safe, self.channel.river.water.boundary, self.clearance - self.max_deviation):
+            return [xy]
+        return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
@@ -102,22 +138,6 @@ def forward_mask(s: np.ndarray, ascending: bool = True) -> np.ndarray:
     keep = np.r_[True, s[1:] > np.maximum.accumulate(s)[:-1]]
     keep[-1] = True
     return keep
-
-
-def clip_lines(lines: list[np.ndarray], water, max_deviation: float, min_length: float) -> list[list[np.ndarray]]:
-    """Each line thinned by max deviation, then cut to the water (one geometry, or one per line): its
-    pieces in driving order, those shorter than min_length dropped."""
-    out: list[list[np.ndarray]] = [[] for _ in lines]
-    idx = [i for i, xy in enumerate(lines) if len(xy) >= 2]
-    if not idx:
-        return out
-    owner = np.repeat(np.arange(len(idx)), [len(lines[i]) for i in idx])
-    geoms = shapely.linestrings(np.concatenate([lines[i] for i in idx]), indices=owner)
-    geoms = shapely.simplify(geoms, max_deviation, preserve_topology=False)
-    waters = np.asarray(water, dtype=object)[idx] if isinstance(water, (list, tuple, np.ndarray)) else water
-    for i, cut, line in zip(idx, shapely.intersection(geoms, waters), geoms):
-        out[i] = [p for p in _ordered_parts(cut, line) if _length(p) >= min_length]
-    return out
 
 
 def _length(xy: np.ndarray) -> float:

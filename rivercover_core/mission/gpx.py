@@ -1,11 +1,11 @@
-"""GPX 1.1: one <rte> per survey pass (its thinned waypoints) and the whole route as one <trk>."""
+"""GPX 1.1: one <rte> per survey pass or tie line (its thinned waypoints) and the whole route as one <trk>."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
 from ..coverage.plan import Plan
 from .names import leg_names
-from .thin import Route, survey_legs
+from .thin import Route, line_legs
 
 GPX_NS = "http://www.topografix.com/GPX/1/1"
 _XSI = "http://www.w3.org/2001/XMLSchema-instance"
@@ -25,7 +25,7 @@ def format_gpx(plan: Plan, route: Route) -> str:
         f"{plan.pass_count} survey passes in {len(plan.passes)} survey legs, spacing {plan.spacing:g} m, "
         f"{plan.length / 1000:.3f} km")
     names = leg_names(plan.legs)
-    for number, (index, xy) in enumerate(survey_legs(plan, route), start=1):
+    for number, (index, xy) in enumerate(line_legs(plan, route), start=1):
         _add_route(root, plan, index, xy, number, names[index])
     _add_track(root, plan, route)
     ET.indent(root)
@@ -41,7 +41,7 @@ def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int, name: 
     if labels:
         ET.SubElement(rte, _tag("desc")).text = labels
     ET.SubElement(rte, _tag("number")).text = str(number)
-    ET.SubElement(rte, _tag("type")).text = leg.direction or "survey"
+    ET.SubElement(rte, _tag("type")).text = "tie" if leg.kind == "tie" else (leg.direction or "survey")
     for lon, lat in plan.to_lonlat(xy):
         ET.SubElement(rte, _tag("rtept"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})
 

@@ -1,4 +1,4 @@
-"""HYPACK planned line file (`.lnw`): one line per survey pass, in projected metres.
+"""HYPACK planned line file (`.lnw`): one line per survey pass or tie (TIE_001, ...), in projected metres.
 
     LNS <number of lines>
     LIN <number of points>        one block per line
@@ -24,7 +24,7 @@ from pyproj import CRS
 from ..errors import RiverCoverError
 from ..coverage.plan import Plan
 from .names import leg_names
-from .thin import Route, survey_legs
+from .thin import Route, line_legs
 
 
 @dataclass(frozen=True)
@@ -50,7 +50,7 @@ def _old_companion_path(path: str) -> str:
 
 def planned_lines(plan: Plan, route: Route) -> list[PlannedLine]:
     names = leg_names(plan.legs)
-    return [PlannedLine(names[index], xy) for index, xy in survey_legs(plan, route)]
+    return [PlannedLine(names[index], xy) for index, xy in line_legs(plan, route)]
 
 
 def format_lnw(lines: list[PlannedLine]) -> str:

@@ -1,5 +1,5 @@
 """KML 2.2: the launch point, a "Survey" folder with one styled LineString per pass (coloured by
-direction) and a "Transit" folder with the transit legs, each with its labels as ExtendedData.
+direction), a "Ties" folder (TIE_001, ...) and a "Transit" folder with the transit legs, each with its labels as ExtendedData.
 
 The labels are typed SchemaData of one <Schema> (seq, pass_id, cluster int; length_m double), so that
 GDAL and QGIS read numbers as numbers, not text. Placemark names are unique (names.leg_names)."""
@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..coverage.plan import SURVEY, TRANSIT, Plan
+from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
 from .names import leg_names
 from .thin import Route
 
@@ -23,6 +23,7 @@ STYLES = {
     "survey-up": ("ffd77800", 3.0),  # blue: against the flow
     "survey-down": ("ff3caa28", 3.0),  # green: with the flow
     "survey-across": ("ff0080ff", 3.0),  # orange: across the channel
+    "tie": ("ff00d7ff", 3.0),  # gold: tie lines across the channel
     "transit": ("b4a0a0a0", 1.5),  # translucent grey
 }
 
@@ -48,7 +49,8 @@ def format_kml(plan: Plan, route: Route) -> str:
     for style_id, (colour, width) in STYLES.items():
         _add_line_style(doc, style_id, colour, width)
     _add_launch_point(doc, plan)
-    folders = {SURVEY: _folder(doc, "Survey"), TRANSIT: _folder(doc, "Transit")}
+    folders = {SURVEY: _folder(doc, "Survey"), **({TIE: _folder(doc, "Ties")} if plan.ties else {}),
+               TRANSIT: _folder(doc, "Transit")}
     for index, name in enumerate(leg_names(plan.legs)):
         _add_leg(folders.get(plan.legs[index].kind, folders[TRANSIT]), plan, index, route.legs_xy[index], name)
     ET.indent(root)
@@ -83,8 +85,8 @@ def _add_launch_point(doc: ET.Element, plan: Plan) -> None:
 
 
 def _style_of(leg) -> str:
-    if leg.kind == TRANSIT:
-        return "transit"
+    if leg.kind in (TRANSIT, TIE):
+        return leg.kind
     return {"up": "survey-up", "down": "survey-down"}.get(leg.direction, "survey-across")
 
 

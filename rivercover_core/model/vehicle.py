@@ -25,7 +25,7 @@ class Vehicle:
 
     speed: float = SPEED
     turn_rate: float = TURN_RATE
-    min_turn_radius: float = 0.0
+    min_turn_radius: float = 0.0  # API default: no cap (the closed forms); the options' default is MIN_TURN_RADIUS
     free_turn: float = FREE_TURN
 
     def __post_init__(self):

@@ -5,15 +5,17 @@ Every planner takes a PlanRequest (channel, spacing, launch point, options) and 
 from __future__ import annotations
 
 import importlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ...model.channel import snap_to_water
 from ... import options
 from ...errors import RiverCoverError
+from ..lines import MIN_TURN_RADIUS, tight_turns
 from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
+from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Plan
 from ...progress import ProgressFn, report
 from ..route import RouteBuilder, Router
@@ -21,6 +23,7 @@ from ...model.segments import check_spacing
 
 # name -> module; the order is the public one (QGIS enum, CLI choices)
 METHODS = {name: name for name in options.METHODS}
+PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
 
 
 @dataclass
@@ -35,7 +38,11 @@ class PlanRequest:
     warnings: list = field(default_factory=list)
 
     def __post_init__(self):
-        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation)
+        # lanes are smoothed to the turn radius, but over no more than 3/4 of the spacing: a lane moved by a good
+        # part of a narrow spacing would open gaps between the swaths
+        self.turn_radius = float(self.options.get("min_turn_radius", MIN_TURN_RADIUS))
+        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation,
+                                     min(self.turn_radius, 0.75 * self.spacing))
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
@@ -43,12 +50,46 @@ class PlanRequest:
         return RouteBuilder(self.router, self.start, progress=self.progress,
                             expected_survey=self.channel.water.area / self.spacing)
 
+    def passes(self, needed: int, even: bool = False) -> int:
+        """A cluster's or segment's pass count: `needed`, or the --passes option where given; M-cover
+        (even=True) drives half its lanes up and half down, so an odd --passes K runs K + 1 (warned)."""
+        k = int(self.options.get("passes") or needed)
+        if even and k % 2:
+            note = (f"--passes {k}: M-cover drives half of a segment's passes up and half down, so it "
+                    f"runs {k + 1} passes per segment")
+            if self.options.get("passes") and note not in self.warnings:
+                self.warnings.append(note)
+            k += 1
+        return max(2, k) if even else k
+
     def plan(self, method: str, legs, closed: bool, **info) -> Plan:
         """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""
         info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
                 "max_deviation_m": self.max_deviation}
         return Plan(method=method, legs=tuple(legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, info=info)
+
+
+def check_passes(method: str, passes) -> None:
+    """--passes K: a whole number >= 1, for the methods that lay lanes along the river."""
+    if passes is None:
+        return
+    if method not in PASSES_METHODS:
+        raise RiverCoverError(f"--passes applies to {', '.join(PASSES_METHODS)}, not {method}; "
+                              f"leave it out or choose one of those methods")
+    if isinstance(passes, bool) or not isinstance(passes, (int, np.integer)) or passes < 1:
+        raise RiverCoverError(f"--passes must be a whole number of passes >= 1, not {passes!r}")
+
+
+def with_tie_lines(plan: Plan, request: PlanRequest) -> Plan:
+    """The plan with tie lines (--tie-spacing or --tie-ratio) flown where they cost least."""
+    interval = tie_interval(request.spacing, request.options.get("tie_spacing"), request.options.get("tie_ratio"))
+    if interval is None:
+        return plan
+    ties = tie_lines(request.geometry, interval)
+    legs = with_ties(list(plan.legs), ties, request.router)
+    info = {**plan.info, "tie_interval_m": interval, "tie_stations_m": [round(s, 1) for s, _ in ties]}
+    return replace(plan, legs=tuple(legs), info=info)
 
 
 def snap_launch(channel, start_xy) -> np.ndarray:
@@ -71,6 +112,8 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
             f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
             f"wide; lower it below {np.median(channel.width) / 4:.0f} m"
         )
+    check_passes(method, options.get("passes"))
+    tie_interval(spacing, options.get("tie_spacing"), options.get("tie_ratio"))  # bad tie options fail first
     # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
     max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
@@ -84,6 +127,7 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
         )
     module = importlib.import_module(f"{__name__}.{METHODS[method]}")
     report(progress, 0.0, f"planning {method}")
-    plan = module.plan(request)
+    plan = with_tie_lines(module.plan(request), request)
+    plan.info["warnings"].extend(tight_turns(plan, channel, request.turn_radius))
     report(progress, 1.0, "plan done")
     return plan

@@ -60,7 +60,8 @@ import shapely
 
 from ...model.currents import current_from_options
 from ...errors import RiverCoverError
-from ..passes import clip_lines, strip_fraction
+from ..lines import smooth_stations
+from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands,
@@ -276,6 +277,7 @@ class Geometry:
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
         xy = self.g.at_fraction(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
+        xy = smooth_stations(xy, self.g.smoothing_radius / max(self.request.channel.ds, 1e-9))
         xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
         xy[:, -1] = self.node(xy[:, -1])
         return xy
@@ -294,7 +296,9 @@ class Geometry:
         s1 = [p.s1 - p.h for p, _ in keys]
         f = [p.lines[x] for p, x in keys]
         dense = self.g.lines(s0, s1, f)
-        parts = clip_lines(dense, [self.safe_near(p) for p, _ in keys], self.g.max_deviation, 2 * self.g.max_deviation)
+        # each cut to the survey water about its piece, smoothed and made whole as every planner's lanes are
+        parts = [self.g.clip(xy, min_length=2 * self.g.max_deviation, safe=self.safe_near(p))
+                 for xy, (p, _) in zip(dense, keys)]
         starts, ends = self.point_pairs(s0, s1, f)
         for (p, x), cut, start, end in zip(keys, parts, starts, ends):
             self._middles[(p.index, x)] = self.joined_up(cut, start, end)

@@ -1,0 +1,282 @@
+"""Survey lines a vehicle and a sonar operator can use: whole, smooth, without hops.
+
+Stage 4b, after the passes are placed (passes.py) and before the route joins them (route.py):
+- whole: the pieces a lane is cut into where it grazes the clearance are joined back up wherever the
+  lane stays on the water that transits may use, so a pass is one line, not a string of slivers;
+- no hops: waypoints closer than MIN_HOP (1 m; ArduPilot Rover's WP_RADIUS is 3 m) are dropped;
+- smooth: no heading change above MAX_TURN_DEG between consecutive segments and no radius through
+  three consecutive waypoints below the turn radius, unless the river bends tighter there.
+The metrics the tests and the benchmark report are here too.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+import shapely.ops
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
+
+MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
+MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
+
+
+def segment_lengths(xy: np.ndarray) -> np.ndarray:
+    return np.hypot(*np.diff(np.asarray(xy, float), axis=0).T)
+
+
+def heading_changes(xy: np.ndarray) -> np.ndarray:
+    """Absolute heading change (degrees) at every interior vertex of a polyline."""
+    d = np.diff(np.asarray(xy, float), axis=0)
+    if len(d) < 2:
+        return np.empty(0)
+    h = np.arctan2(d[:, 1], d[:, 0])
+    turn = np.angle(np.exp(1j * np.diff(h)))
+    return np.degrees(np.abs(turn))
+
+
+def turn_radii(xy: np.ndarray) -> np.ndarray:
+    """Radius of the circle through each three consecutive vertices (inf where they are collinear)."""
+    xy = np.asarray(xy, float)
+    if len(xy) < 3:
+        return np.empty(0)
+    a, b, c = xy[:-2], xy[1:-1], xy[2:]
+    ab, bc, ca = (np.hypot(*(q - p).T) for p, q in ((a, b), (b, c), (c, a)))
+    cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = ab * bc * ca / (2.0 * cross)
+    return np.where(cross > 1e-12, r, np.inf)
+
+
+@dataclass(frozen=True)
+class LineQuality:
+    """What a helmsman would notice in a plan's survey lines."""
+
+    lines: int
+    shortest_m: float
+    short_lines: int  # shorter than 10 m
+    sharp_turns: int  # heading changes above MAX_TURN_DEG inside lines
+    radius_p5_m: float  # 5th percentile of the radius through three consecutive waypoints
+    shortest_hop_m: float  # closest consecutive waypoints inside a line
+
+    def as_dict(self) -> dict:
+        return {"survey_lines": self.lines, "shortest_survey_line_m": round(self.shortest_m, 1),
+                "survey_lines_under_10_m": self.short_lines, "turns_over_30_deg": self.sharp_turns,
+                "turn_radius_p5_m": round(self.radius_p5_m, 1), "shortest_hop_m": round(self.shortest_hop_m, 2)}
+
+
+def line_quality(lines: list[np.ndarray]) -> LineQuality:
+    lines = [np.asarray(c, float) for c in lines if len(c) >= 2]
+    if not lines:
+        return LineQuality(0, 0.0, 0, 0, float("inf"), float("inf"))
+    lengths = np.array([segment_lengths(c).sum() for c in lines])
+    turns = np.concatenate([heading_changes(c) for c in lines])
+    radii = np.concatenate([turn_radii(c) for c in lines])
+    hops = np.concatenate([segment_lengths(c) for c in lines])
+    return LineQuality(
+        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < 10.0).sum()),
+        sharp_turns=int((turns > MAX_TURN_DEG).sum()),
+        radius_p5_m=float(np.percentile(radii, 5)) if len(radii) else float("inf"),
+        shortest_hop_m=float(hops.min()))
+
+
+# ---------------------------------------------------------------- making lines whole and smooth
+
+def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
+    """The line resampled densely and Gaussian-smoothed over half the turn radius along its length.
+
+    Pixel steps, notches and the station-to-station jitter of ragged banks go; a river bend of radius
+    R moves inward by about (radius / 2)^2 / (2 R), 0.3 m for R = 100 m at the default radius. The
+    ends stay where they were (odd reflection about them keeps the line's direction there).
+    """
+    xy = np.asarray(xy, float)
+    if radius <= 0 or len(xy) < 3:
+        return xy
+    line = shapely.LineString(xy)
+    step = float(np.clip(radius / 6.0, 0.5, 5.0))
+    n = max(3, int(np.ceil(line.length / step)) + 1)
+    dense = shapely.get_coordinates(shapely.line_interpolate_point(line, np.linspace(0.0, line.length, n)))
+    sigma = 0.5 * radius / step
+    pad = min(n - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(dense, ((pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
+    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=0, mode="nearest")[pad:pad + n]
+    smooth[0], smooth[-1] = xy[0], xy[-1]
+    return smooth
+
+
+def smooth_in_frame(xy: np.ndarray, channel, radius: float) -> np.ndarray:
+    """A line along the channel with the wiggle of its offset across the channel smoothed away (as
+    smooth_line, over half the turn radius), the channel's own bends kept: pixel steps and bank jitter
+    go, and a lane is not pulled inside a bend. Lines that do not run along the channel (ties, T-cover
+    lines, crossings that turn back) are smoothed in the plane."""
+    xy = np.asarray(xy, float)
+    if radius <= 0 or len(xy) < 3:
+        return xy
+    s, n = channel.to_sn(xy)
+    ds = np.diff(s)
+    if not (np.all(ds > 0) or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
+        return smooth_line(xy, radius)
+    step = float(np.clip(radius / 6.0, 0.5, 5.0))
+    order = np.argsort(s)
+    dense_s = np.linspace(s[0], s[-1], max(3, int(np.ceil(abs(s[-1] - s[0]) / step)) + 1))
+    dense_n = np.interp(dense_s, s[order], n[order])
+    along = np.column_stack([np.interp(dense_s, s[order], xy[order, 0]), np.interp(dense_s, s[order], xy[order, 1])])
+    sigma = 0.5 * radius / step
+    pad = min(len(dense_n) - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(dense_n, pad, mode="reflect", reflect_type="odd")
+    smooth_n = ndimage.gaussian_filter1d(padded, sigma, mode="nearest")[pad:pad + len(dense_n)]
+    out = along + channel.to_xy(dense_s, smooth_n) - channel.to_xy(dense_s, dense_n)
+    out[0], out[-1] = xy[0], xy[-1]
+    return out
+
+
+def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
+    """(P, n, 2) polylines sampled once per station, smoothed over half the turn radius along each; the
+    ends stay (the optimal planner's end zones, which meet other parts there)."""
+    polylines = np.asarray(polylines, float)
+    if polylines.shape[1] < 3 or radius_in_stations <= 0:
+        return polylines
+    sigma = 0.5 * radius_in_stations
+    pad = min(polylines.shape[1] - 1, int(np.ceil(4 * sigma)))
+    padded = np.pad(polylines, ((0, 0), (pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
+    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=1, mode="nearest")[:, pad:pad + polylines.shape[1]]
+    smooth[:, [0, -1]] = polylines[:, [0, -1]]
+    return smooth
+
+
+def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -> list[np.ndarray]:
+    """Join consecutive pieces of one lane where the lane between them stays in `joinable` water.
+
+    A lane grazing the clearance of a ragged bank is cut into slivers; where the boat may drive the
+    lane between them anyway (the water transits use), the lane is one survey line again (and
+    `off_banks` then moves it out of the clearance).
+    """
+    if len(pieces) < 2:
+        return pieces
+    ends = shapely.line_locate_point(line, shapely.points([p[-1] for p in pieces[:-1]]))
+    starts = shapely.line_locate_point(line, shapely.points([p[0] for p in pieces[1:]]))
+    gaps = [shapely.ops.substring(line, a, b) for a, b in zip(ends, starts)]
+    join = shapely.covers(joinable, gaps) & (starts >= ends)
+    out = [pieces[0]]
+    for gap, joined, piece in zip(gaps, join, pieces[1:]):
+        if joined:
+            out[-1] = dedupe(np.vstack([out[-1], shapely.get_coordinates(gap), piece]))
+        else:
+            out.append(piece)
+    return out
+
+
+def off_banks(xy: np.ndarray, channel, safe, banks, clearance: float, radius: float) -> np.ndarray:
+    """A dense line moved across the channel, towards its middle, where it leaves the `safe` water
+    nearer one of the `banks` (the river's outer shores, not islands) than `clearance`; the shift grows
+    and fades smoothly over half the turn radius. Near an island it stays (and is cut there)."""
+    xy = np.asarray(xy, float)
+    for _ in range(3):  # moving across a section gains less than the shift where the bank is oblique
+        outside = ~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])
+        if len(xy) < 3 or not outside.any():
+            break
+        xy = _shifted_off(xy, outside, channel, banks, clearance, radius)
+    return xy
+
+
+def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -> np.ndarray:
+    x0, y0 = xy[outside].min(axis=0) - 2 * clearance
+    x1, y1 = xy[outside].max(axis=0) + 2 * clearance
+    banks = shapely.clip_by_rect(banks, x0, y0, x1, y1)
+    deficit = np.zeros(len(xy))
+    deficit[outside] = np.clip(np.nan_to_num(clearance - shapely.distance(banks, shapely.points(xy[outside]))), 0.0, None)
+    step = max(float(np.median(segment_lengths(xy))), 1e-3)
+    sigma = max(1.0, 0.5 * max(radius, step) / step)
+    shift = ndimage.maximum_filter1d(deficit, int(2 * np.ceil(2 * sigma) + 1), mode="nearest")
+    shift = ndimage.gaussian_filter1d(shift, sigma, mode="nearest")
+    s, n = channel.to_sn(xy)
+    moved = channel.to_xy(s, n - np.sign(n) * np.minimum(shift, np.abs(n))) - channel.to_xy(s, n)
+    return xy + np.nan_to_num(moved)
+
+
+def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
+    """Whether the line keeps `clearance` from the `shores`, looked up only about where it leaves `safe`
+    (sampled every `step` m; a whole river's shores are large)."""
+    points = shapely.segmentize(line, step).coords
+    xy = np.asarray(points, float)
+    outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
+    if not len(outside):
+        return True
+    (x0, y0), (x1, y1) = outside.min(axis=0) - 2 * clearance, outside.max(axis=0) + 2 * clearance
+    near = shapely.clip_by_rect(shores, x0, y0, x1, y1)
+    return bool(np.nan_to_num(shapely.distance(near, line), nan=np.inf) >= clearance - 1e-6)
+
+
+def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:
+    """Douglas-Peucker within `tolerance`, then vertices put back where a kept vertex turns more than
+    `max_turn` degrees (a bend thinned to a few long chords), as long as the dense line has them."""
+    xy = dedupe(np.asarray(xy, float))
+    if len(xy) < 3 or tolerance <= 0:
+        return xy
+    kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
+    index = np.unique(cKDTree(xy).query(kept)[1])
+    index = np.union1d(index, [0, len(xy) - 1])
+    while True:
+        sharp = np.flatnonzero(heading_changes(xy[index]) > max_turn) + 1
+        halves = np.r_[(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2]
+        new = np.setdiff1d(halves, index)
+        if not len(new):
+            return xy[index]
+        index = np.union1d(index, new)
+
+
+def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
+    """Drop waypoints closer than `min_hop` to the one before (the end points stay)."""
+    xy = np.asarray(xy, float)
+    while len(xy) > 2:
+        short = np.flatnonzero(segment_lengths(xy) < min_hop)
+        drop = np.where(short + 1 < len(xy) - 1, short + 1, short)
+        drop = drop[drop > 0]
+        if not len(drop):
+            break
+        drop = drop[np.r_[True, np.diff(drop) > 1]]  # never two neighbours at once
+        xy = np.delete(xy, drop, axis=0)
+    return xy
+
+
+def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -> list[np.ndarray]:
+    """Each piece thinned (turn-aware), without hops, and only those at least `min_length` long."""
+    out = [drop_hops(thin_line(p, tolerance)) for p in pieces]
+    return [p for p in out if len(p) >= 2 and segment_lengths(p).sum() >= min_length]
+
+
+def dedupe(xy: np.ndarray) -> np.ndarray:
+    if len(xy) < 2:
+        return xy
+    return xy[np.r_[True, np.hypot(*np.diff(xy, axis=0).T) > 1e-9]]
+
+
+def plan_line_quality(plan) -> LineQuality:
+    """line_quality of a plan's survey lines (and ties) as the vehicle gets them (thinned waypoints)."""
+    from ..mission.thin import route_from_plan
+
+    route = route_from_plan(plan, plan.info.get("max_deviation_m", 1.0))
+    return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])
+
+
+def tight_turns(plan, channel, radius: float) -> list[str]:
+    """Warnings naming where a survey line turns tighter than `radius` (where the river itself bends so)."""
+    if radius <= 0:
+        return []
+    where = []
+    for leg in plan.legs:
+        xy = np.asarray(leg.coords, float)
+        if leg.kind == "transit" or len(xy) < 3:
+            continue
+        tight = np.flatnonzero(turn_radii(xy) < radius) + 1
+        if len(tight):
+            s = channel.to_sn(xy[tight])[0]
+            bend = 1.0 / np.maximum(np.abs(channel.at(s, "curvature")), 1e-9)
+            where += [f"{a:.0f} m (river bend radius {b:.0f} m)" for a, b in zip(s, bend)]
+    if not where:
+        return []
+    return [f"survey lines turn tighter than --min-turn-radius {radius:g} m where they follow the river at "
+            f"{len(where)} waypoints, chainage {', '.join(where[:5])}{' ...' if len(where) > 5 else ''}"]
