@@ -20,12 +20,16 @@ def cmd_plan(args) -> int:
         check_output(args.png, (".png",), "--png")
     if args.speed <= 0:
         raise RiverCoverError(f"--speed must be a positive vehicle speed in m/s, not {args.speed}")
+    shallow_out = shallow_path(args.output) if args.depth_raster and args.sensor == "multibeam" else None
     progress = None if args.quiet else _terminal_progress()
     channel = channel_from_args(args, progress=progress)
+    from ..coverage.lanes import survey_spacing
+
+    choice = survey_spacing(channel, args.spacing, sensor_from_args(args))
     options = {k: v for k, v in (("angle", args.angle), ("crossing_length", args.crossing_length),
                                  ("min_cluster_length", args.min_cluster_length)) if v is not None}
     options.update(_current_options(args, channel))
-    plan = make_plan(channel, args.method, args.spacing, start_lonlat=args.start, clearance=args.clearance,
+    plan = make_plan(channel, args.method, choice, start_lonlat=args.start, clearance=args.clearance,
                      max_deviation=args.max_deviation, progress=progress, **options)
     if progress:
         sys.stderr.write("\n")
@@ -35,6 +39,8 @@ def cmd_plan(args) -> int:
                            max_deviation=plan.info["max_deviation_m"], rtl=args.rtl, transit_speed=args.transit_speed,
                            log=None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr)))
     summary = _summary(plan, channel, args, options)
+    if shallow_out and plan.shallow is not None:
+        written.append(write_shallow(plan, shallow_out))
     if args.png:
         from ..views.render import plot_plan
 
@@ -50,6 +56,8 @@ def _summary(plan, channel, args, options) -> dict:
         "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
+        "spacing_m": round(plan.spacing, 2), "clearance_m": round(plan.info["clearance_m"], 2),
+        **{k: plan.info[k] for k in DESIGN_KEYS if k in plan.info},
     }
     for key in ("clusters", "segments"):
         if key in plan.info:
@@ -59,6 +67,40 @@ def _summary(plan, channel, args, options) -> dict:
     sim = simulate_summary(plan, channel, options.get("current"), options.get("vehicle"))
     base.update({k: v for k, v in sim.items() if k not in base})
     return base
+
+
+DESIGN_KEYS = ("spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
+
+
+def sensor_from_args(args):
+    """The sensor options, or None when no --sensor is given (then --spacing sets the spacing)."""
+    from ..model.sensors import SensorOptions
+
+    if args.sensor is None:
+        for name in ("standard", "swath_angle", "depth_raster"):
+            if getattr(args, name) is not None:
+                raise RiverCoverError(f"--{name.replace('_', '-')} belongs to a sensor; give --sensor singlebeam or "
+                                      f"multibeam with it, or leave it out and give --spacing")
+        return None
+    return SensorOptions(sensor=args.sensor, standard=args.standard, swath_angle=args.swath_angle,
+                         overlap=args.overlap, depth=args.depth, depth_raster=args.depth_raster,
+                         min_depth=args.min_depth)
+
+
+def shallow_path(output: str) -> str:
+    """Where the shallow-water layer goes: beside the plan, OUT_shallow.geojson."""
+    return os.path.splitext(output)[0] + "_shallow.geojson"
+
+
+def write_shallow(plan, path: str) -> str:
+    from ..coverage.plan import shallow_feature
+    from ..fileio import atomic_write
+    import json
+
+    doc = {"type": "FeatureCollection", "name": "rivercover shallow water", "features": [shallow_feature(plan)]}
+    with atomic_write(path) as fh:
+        json.dump(doc, fh)
+    return path
 
 
 def _current_options(args, channel) -> dict:
@@ -93,9 +135,12 @@ def register(sub) -> None:
     from . import parse_lonlat
 
     p.add_argument("--start", type=parse_lonlat, metavar="LON,LAT", help="launch point (default: the downstream end)")
-    p.add_argument("--spacing", type=float, required=True, metavar="M", help="line spacing, the sensor footprint (m)")
+    p.add_argument("--spacing", type=float, metavar="M",
+                   help="line spacing, the sensor footprint (m); or let --sensor set it")
+    add_sensor_args(p)
     p.add_argument("--method", choices=list(METHODS), default="mcover", help="coverage method (default mcover)")
-    p.add_argument("--clearance", type=float, default=5.0, metavar="M", help="keep survey passes this far off the banks (default 5 m)")
+    p.add_argument("--clearance", type=float, metavar="M",
+                   help="keep survey passes this far off the banks (default 5 m, at most half the narrowest swath)")
     p.add_argument("--max-deviation", type=float, default=1.0, metavar="M",
                    help="waypoints are thinned to this cross-track deviation (default 1 m)")
     p.add_argument("--angle", type=float, help="Z-cover: zig-zag angle to the flow, degrees (default 30)")
@@ -112,3 +157,23 @@ def register(sub) -> None:
     p.add_argument("-o", "--output", required=True, help="output file; its extension picks the format")
     p.add_argument("--png", help="also draw the plan to this PNG")
     p.set_defaults(func=cmd_plan)
+
+
+def add_sensor_args(p) -> None:
+    """--sensor and its options; --depth is the current model's mean depth too (add_current_args)."""
+    from ..model.sensors import IHO_STANDARDS, SENSORS, SensorOptions
+
+    d = SensorOptions()
+    g = p.add_argument_group("sensor (instead of --spacing)")
+    g.add_argument("--sensor", choices=SENSORS, help="set the spacing from the sensor: singlebeam (with --standard) "
+                                                      "or multibeam (with --swath-angle), and --depth or --depth-raster")
+    g.add_argument("--standard", choices=list(IHO_STANDARDS),
+                   help="singlebeam: IHO S-44 order; 1b: max(3 x mean depth, 25 m), 2: max(4 x mean depth, 200 m)")
+    g.add_argument("--swath-angle", type=float, metavar="DEG", help="multibeam: total swath angle, e.g. 120")
+    g.add_argument("--overlap", type=float, default=d.overlap, metavar="PCT",
+                   help=f"multibeam: overlap of neighbouring swaths, percent (default {d.overlap:g})")
+    g.add_argument("--depth-raster", metavar="TIF",
+                   help="depth GeoTIFF (band 1, metres, any CRS; e.g. from 'rivercover depth'): multibeam lanes "
+                        "placed by the local depth; singlebeam: its mean depth")
+    g.add_argument("--min-depth", type=float, default=d.min_depth, metavar="M",
+                   help=f"with --depth-raster: water shallower than this is not planned (default {d.min_depth:g} m)")

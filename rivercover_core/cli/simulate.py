@@ -17,8 +17,8 @@ def add_current_args(p) -> None:
     g = p.add_argument_group("current (default: the geometric model from the channel)")
     g.add_argument("--current-speed", type=number_arg("speed", 0.0), default=cu.MEAN_SPEED, metavar="M/S",
                    help=f"mean current speed of the reach (default {cu.MEAN_SPEED})")
-    g.add_argument("--depth", type=number_arg("depth", 0.0, strict=True), default=cu.DEPTH, metavar="M",
-                   help=f"mean flow depth H (default {cu.DEPTH})")
+    g.add_argument("--depth", type=number_arg("depth", 0.0, strict=True), metavar="M",
+                   help=f"mean depth of the reach: the flow depth H (default {cu.DEPTH}); plan's --sensor reads it too")
     g.add_argument("--friction", type=number_arg("friction coefficient", 0.0, strict=True), default=cu.FRICTION,
                    metavar="CF", help=f"bed friction coefficient Cf, typically 0.002-0.01 (default {cu.FRICTION})")
     g.add_argument("--gamma", type=number_arg("number"), default=cu.GAMMA,
@@ -45,10 +45,11 @@ def add_vehicle_args(p, speed: bool = True) -> None:
 
 
 def current_from_args(args, channel):
-    from ..model.currents import CurrentOptions, current_model
+    from ..model.currents import DEPTH, CurrentOptions, current_model
 
     return current_model(channel, CurrentOptions(
-        mean_speed=args.current_speed, depth=args.depth, friction=args.friction, gamma=args.gamma,
+        mean_speed=args.current_speed, depth=DEPTH if args.depth is None else args.depth, friction=args.friction,
+        gamma=args.gamma,
         raster=args.current_raster, points=args.current_points))
 
 

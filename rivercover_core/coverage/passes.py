@@ -21,6 +21,7 @@ class PassGeometry:
     channel: object
     clearance: float = 5.0
     max_deviation: float = 1.0
+    layout: object = None  # a lanes.DepthLayout: lanes placed by the local depth; None: equal strips
 
     @cached_property
     def safe(self):
@@ -28,8 +29,23 @@ class PassGeometry:
         g = self.channel.water.buffer(-self.clearance, quad_segs=4) if self.clearance > 0 else self.channel.water
         if g.is_empty:
             g = self.channel.water.buffer(-min(self.clearance, 0.25 * float(self.channel.width.min())))
+        if self.layout is not None and self.layout.deep_water is not None:
+            g = shapely.intersection(g, self.layout.deep_water)
         shapely.prepare(g)
         return g
+
+    @property
+    def lane_width(self) -> np.ndarray:
+        """Per station, the width the pass counts read: the water's, or lanes needed x spacing (depth layout)."""
+        return self.channel.width if self.layout is None else self.layout.lane_width
+
+    def at_lane(self, s: np.ndarray, fraction) -> np.ndarray:
+        """Points of lanes at chainage s: `fraction` of the lanes from the right bank (equal strips of the
+        width, or by the depth layout)."""
+        if self.layout is None:
+            return self.at_fraction(s, fraction)
+        s = np.asarray(s, float)
+        return self.at_fraction(s, self.layout.bank_fraction(s, np.broadcast_to(np.asarray(fraction, float), s.shape)))
 
     def stations_between(self, s0: float, s1: float) -> np.ndarray:
         """Chainages from s0 to s1 (either order): both ends and every station between."""
@@ -54,7 +70,7 @@ class PassGeometry:
     def line(self, s0: float, s1: float, fraction) -> np.ndarray:
         """A dense line from s0 to s1 at a constant (or per-station) fraction, never stepping backwards."""
         s = self.stations_between(s0, s1)
-        xy = self.at_fraction(s, fraction)
+        xy = self.at_lane(s, fraction)
         return forward_only(self.channel, xy, ascending=s1 >= s0)
 
     def clip(self, xy: np.ndarray, min_length: float | None = None) -> list[np.ndarray]:

@@ -5,11 +5,13 @@ plans are GeoJSON (WGS84) and load back to the same Plan.
 """
 from __future__ import annotations
 
+import json
 from dataclasses import asdict, dataclass, field
 from functools import cached_property
 
 import numpy as np
 import shapely
+import shapely.geometry
 from pyproj import Transformer
 
 from ..errors import RiverCoverError
@@ -17,6 +19,7 @@ from ..fileio import read_json
 from ..geo.river import transform_points
 
 SURVEY, TRANSIT = "survey", "transit"
+SHALLOW = "shallow"  # a polygon feature of a saved plan: water too shallow to plan
 UP, DOWN = "up", "down"
 
 
@@ -56,6 +59,7 @@ class Plan:
     start: tuple[float, float]  # launch point, metres
     closed: bool = False  # the method promises to end at the launch point
     info: dict = field(default_factory=dict)  # method-specific facts (clusters, segments, ...)
+    shallow: object = None  # water too shallow to plan (shapely polygons, metres), or None
 
     @property
     def length(self) -> float:
@@ -105,13 +109,15 @@ def plan_to_geojson(plan: Plan) -> dict:
             "properties": {"seq": i, **leg.attributes(), "length_m": round(leg.length, 3)},
             "geometry": {"type": "LineString", "coordinates": np.round(ll, 9).tolist()},
         })
+    if plan.shallow is not None and not plan.shallow.is_empty:
+        features.append(shallow_feature(plan))
     start_ll = plan.to_lonlat(np.asarray(plan.start))
     return {
         "type": "FeatureCollection",
         "name": f"rivercover {plan.method} plan",
         "rivercover": {
             "format": PLAN_FORMAT, "version": 1, "method": plan.method, "epsg": plan.epsg,
-            "spacing_m": plan.spacing, "closed": plan.closed,
+            "spacing_m": plan.spacing, "spacing_rule": plan.info.get("spacing_rule"), "closed": plan.closed,
             "start": [round(float(v), 9) for v in start_ll],
             "length_m": round(plan.length, 3), "info": _jsonable(plan.info),
         },
@@ -137,8 +143,18 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
         p = f["properties"]
         legs.append(Leg(kind=p["kind"], coords=xy(f["geometry"]["coordinates"]), pass_id=p.get("pass_id"),
                         cluster=p.get("cluster"), direction=p.get("direction"), bend=p.get("bend")))
+    shallow = [shapely.transform(shapely.geometry.shape(f["geometry"]), xy) for f in doc["features"]
+               if f.get("properties", {}).get("kind") == SHALLOW]
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
-                start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")), info=meta.get("info", {}))
+                start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")), info=meta.get("info", {}),
+                shallow=shapely.union_all(shallow) if shallow else None)
+
+
+def shallow_feature(plan: Plan) -> dict:
+    """The water too shallow to plan, as a (Multi)Polygon feature of kind "shallow" (WGS84)."""
+    geom = shapely.transform(plan.shallow, plan.to_lonlat)
+    return {"type": "Feature", "properties": {"kind": SHALLOW, "area_m2": round(float(plan.shallow.area), 1)},
+            "geometry": json.loads(shapely.to_geojson(shapely.set_precision(geom, 1e-9)))}
 
 
 def read_plan(path: str) -> Plan:

@@ -55,18 +55,21 @@ def check_spacing(spacing: float) -> None:
         raise RiverCoverError(f"--spacing must be a positive line spacing in metres (the sensor footprint), not {spacing}")
 
 
-def width_clusters(channel, spacing: float, min_length: float | None = None, target: float | None = None) -> list[Span]:
+def width_clusters(channel, spacing: float, min_length: float | None = None, target: float | None = None,
+                   widths: np.ndarray | None = None) -> list[Span]:
     """Spans of about the same width, each with one pass count k.
 
     Stations get k = ceil(width / spacing); runs of equal k shorter than min_length (default 5 mean
     widths) are merged into the neighbour whose width is closer, so k does not flicker; each
-    cluster's k is then the fewest passes covering `target` of its water.
+    cluster's k is then the fewest passes covering `target` of its water. `widths` (default the
+    water's) are what the pass counts read: a depth layout's lanes needed x spacing.
     """
     check_spacing(spacing)
     s, w = channel.s, channel.width
+    lw = w if widths is None else np.asarray(widths, float)
     ds = channel.ds
     min_length = float(min_length if min_length is not None else 5.0 * float(np.mean(w)))
-    smooth = ndimage.gaussian_filter1d(w, max(1.0, np.mean(w) / ds), mode="nearest")
+    smooth = ndimage.gaussian_filter1d(lw, max(1.0, np.mean(w) / ds), mode="nearest")
     k_station = np.maximum(1, np.ceil(smooth / spacing)).astype(int)
     # runs as [start, stop) station index ranges
     cuts = np.flatnonzero(np.diff(k_station)) + 1
@@ -76,7 +79,7 @@ def width_clusters(channel, spacing: float, min_length: float | None = None, tar
         return s[min(r[1], len(s) - 1)] - s[r[0]]
 
     def mean_w(r):
-        return float(np.mean(w[r[0]:r[1]]))
+        return float(np.mean(lw[r[0]:r[1]]))
 
     while len(runs) > 1:
         lengths = [run_len(r) for r in runs]
@@ -94,7 +97,7 @@ def width_clusters(channel, spacing: float, min_length: float | None = None, tar
         runs[a:b + 1] = [[runs[a][0], runs[b][1]]]
     spans = []
     for r in runs:
-        k = passes_needed(w[r[0]:r[1]], spacing, target or COVERAGE_TARGET)
+        k = passes_needed(lw[r[0]:r[1]], spacing, target or COVERAGE_TARGET)
         if spans and spans[-1][2] == k:
             spans[-1][1] = r[1]
         else:

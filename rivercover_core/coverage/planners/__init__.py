@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -14,6 +15,7 @@ from ...errors import RiverCoverError
 from ..passes import PassGeometry
 from ..plan import Plan
 from ...progress import ProgressFn, report
+from ..lanes import SpacingChoice, bank_strips, default_clearance
 from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
@@ -39,9 +41,11 @@ class PlanRequest:
     options: dict = field(default_factory=dict)
     progress: ProgressFn = None
     warnings: list = field(default_factory=list)
+    choice: SpacingChoice | None = None  # how the spacing was set (and the depth layout, if any)
 
     def __post_init__(self):
-        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation)
+        self.choice = self.choice or SpacingChoice(self.spacing, f"given: --spacing {self.spacing:g} m")
+        self.geometry = PassGeometry(self.channel, self.clearance, self.max_deviation, self.choice.layout)
         self.router = Router(self.geometry)
 
     def builder(self) -> RouteBuilder:
@@ -51,9 +55,24 @@ class PlanRequest:
 
     def plan(self, method: str, builder: RouteBuilder, closed: bool, **info) -> Plan:
         info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
-                "max_deviation_m": self.max_deviation}
+                "max_deviation_m": self.max_deviation, **self.design}
         return Plan(method=method, legs=tuple(builder.legs), epsg=self.channel.river.epsg, spacing=self.spacing,
-                    start=tuple(map(float, self.start)), closed=closed, info=info)
+                    start=tuple(map(float, self.start)), closed=closed, info=info, shallow=self.choice.shallow)
+
+    @cached_property
+    def design(self) -> dict:
+        """The spacing rule, the bank strips the clearance leaves and the water too shallow to plan."""
+        out = {"spacing_rule": self.choice.rule}
+        water = float(self.channel.water.area)
+        strips = bank_strips(self.geometry, self.choice.half_swath)
+        if strips > 0:
+            out["bank_strips_m2"] = round(strips, 1)
+            out["bank_strips_share"] = round(strips / water, 4)
+        if self.choice.shallow is not None:
+            out["shallow_m2"] = round(float(self.choice.shallow.area), 1)
+            out["shallow_share"] = round(float(self.choice.shallow.area) / water, 4)
+            out["min_depth_m"] = self.choice.min_depth
+        return out
 
 
 def snap_launch(channel, start_xy) -> np.ndarray:
@@ -61,12 +80,19 @@ def snap_launch(channel, start_xy) -> np.ndarray:
                          fix="give --start on the river", step=1.0)
 
 
-def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance: float = 5.0,
+def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat=None, clearance: float | None = None,
               max_deviation: float = 1.0, progress: ProgressFn = None, **options) -> Plan:
-    """Plan a survey of the channel by `method` from the launch point (default: the downstream end)."""
+    """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
+
+    spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). clearance: default
+    lanes.default_clearance (5 m, at most half the narrowest swath)."""
     if method not in METHODS:
         raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    choice = spacing if isinstance(spacing, SpacingChoice) else None
+    spacing = choice.spacing if choice else spacing
     check_spacing(spacing)
+    choice = choice or SpacingChoice(float(spacing), f"given: --spacing {float(spacing):g} m")
+    clearance = default_clearance(choice) if clearance is None else clearance
     if clearance < 0:
         raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if max_deviation <= 0:
@@ -81,7 +107,8 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
     start = snap_launch(channel, start)
     request = PlanRequest(channel=channel, spacing=float(spacing), start=start, clearance=float(clearance),
-                          max_deviation=float(max_deviation), options=options, progress=progress)
+                          max_deviation=float(max_deviation), options=options, progress=progress, choice=choice)
+    request.warnings.extend(design_warnings(request, method))
     if spacing >= float(channel.width.max()):
         request.warnings.append(
             f"the spacing ({spacing:g} m) is wider than the river (at most {channel.width.max():.0f} m): "
@@ -92,3 +119,23 @@ def make_plan(channel, method: str, spacing: float, start_lonlat=None, clearance
     plan = module.plan(request)
     report(progress, 1.0, "plan done")
     return plan
+
+
+def design_warnings(request: PlanRequest, method: str) -> list[str]:
+    """What the survey design leaves out, said before planning: bank strips, shallow water, and the
+    methods that lay lines a constant spacing apart under a depth layout."""
+    notes = []
+    half = request.choice.half_swath
+    design = request.design
+    if "bank_strips_m2" in design:
+        notes.append(f"--clearance {request.clearance:g} m keeps the lanes more than half a swath ({half:.2f} m) off "
+                     f"the banks: strips along them, {design['bank_strips_m2']:,.0f} m^2 "
+                     f"({100 * design['bank_strips_share']:.1f}% of the water), stay unsurveyed; "
+                     f"lower --clearance to {half:.2f} m or less to cover them")
+    if "shallow_m2" in design:
+        notes.append(f"water shallower than {request.choice.min_depth:g} m is not planned: "
+                     f"{design['shallow_m2']:,.0f} m^2 ({100 * design['shallow_share']:.1f}% of the reach)")
+    if request.choice.layout is not None and method in ("zcover", "tcover"):
+        notes.append(f"{method} lays its lines a constant spacing apart: {request.spacing:.1f} m, the lane spacing at "
+                     f"the 10th-percentile depth; lcover, mcover, lmcover and optimal place lanes by the depth")
+    return notes

@@ -21,8 +21,9 @@ def cluster_order(k: int, from_left: bool) -> list[int]:
 
 def plan(request):
     ch, g = request.channel, request.geometry
-    clusters = width_clusters(ch, request.spacing, min_length=request.options.get("min_cluster_length"))
-    if request.spacing >= float(ch.width.max()):
+    clusters = width_clusters(ch, request.spacing, min_length=request.options.get("min_cluster_length"),
+                              widths=g.lane_width)
+    if request.spacing >= float(g.lane_width.max()):
         clusters = [c.__class__(s0=c.s0, s1=c.s1, k=1, index=c.index, width=c.width) for c in clusters]
     b = request.builder()
     saved = []  # the last pass of each even cluster, surveyed on the way back down

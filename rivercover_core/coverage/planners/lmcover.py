@@ -11,13 +11,15 @@ from .mcover import even, meander_tour
 
 def plan(request):
     ch = request.channel
-    clusters = width_clusters(ch, request.spacing, min_length=request.options.get("min_cluster_length"))
+    lane_width = request.geometry.lane_width
+    clusters = width_clusters(ch, request.spacing, min_length=request.options.get("min_cluster_length"),
+                              widths=lane_width)
     bends = meander_segments(ch, min_length=request.options.get("min_segment_length"))
     pieces = []
     for c in clusters:
         for bend in bends:
             s0, s1 = max(c.s0, bend.s0), min(c.s1, bend.s1)
             if s1 - s0 > 1e-6:
-                k = 1 if request.spacing >= float(ch.width.max()) else c.k
+                k = 1 if request.spacing >= float(lane_width.max()) else c.k
                 pieces.append(Span(s0, s1, even(k), len(pieces), bend.side, c.width))
     return meander_tour(request, pieces, "lmcover", clusters=clusters)

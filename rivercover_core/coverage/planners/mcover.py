@@ -36,7 +36,8 @@ def segment_spans(request) -> list[Span]:
     out = []
     for sp in spans:
         sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
-        k = 1 if request.spacing >= float(ch.width.max()) else passes_needed(ch.width[sel], request.spacing)
+        lane_width = request.geometry.lane_width
+        k = 1 if request.spacing >= float(lane_width.max()) else passes_needed(lane_width[sel], request.spacing)
         out.append(Span(sp.s0, sp.s1, even(k), sp.index, sp.side, sp.width))
     return out
 
@@ -44,7 +45,7 @@ def segment_spans(request) -> list[Span]:
 def meander_tour(request, spans: list[Span], method: str, clusters=None):
     ch, g = request.channel, request.geometry
     half = float(request.options.get("crossing_length", 0.2 * ch.median_width)) / 2.0
-    centre_only = request.spacing >= float(ch.width.max())
+    centre_only = request.spacing >= float(g.lane_width.max())
     b = request.builder()
     pid = 0
 
@@ -92,7 +93,7 @@ def meander_tour(request, spans: list[Span], method: str, clusters=None):
         s_to = s_join - h_c if up else s_join + h_c
         ss = g.stations_between(s_from, s_to)
         frac = fa + (fc - fa) * (ss - s_from) / (s_to - s_from)
-        for piece in g.clip(g.at_fraction(ss, frac)):
+        for piece in g.clip(g.at_lane(ss, frac)):
             b.survey(piece, pass_id=pid, cluster=c.index, direction=UP if up else DOWN, bend="crossing")
         pid += 1
 

@@ -107,22 +107,23 @@ def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
     return cuts[np.r_[True, np.diff(cuts) > 1e-6]]
 
 
-def pass_counts(channel, spacing: float, cluster, bend, forced=None) -> tuple[int, ...]:
+def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None) -> tuple[int, ...]:
     """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and
     its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
     widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
-    `passes` option's."""
+    `passes` option's. `widths`: what the counts read (default the water's; a depth layout's lane widths)."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
-    if spacing >= float(channel.width.max()):
+    widths = channel.width if widths is None else widths
+    if spacing >= float(widths.max()):
         return (1,)
     sel = (channel.s >= bend.s0) & (channel.s <= bend.s1)
-    k_bend = even(passes_needed(channel.width[sel], spacing)) if sel.any() else even(cluster.k)
+    k_bend = even(passes_needed(widths[sel], spacing)) if sel.any() else even(cluster.k)
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
 
 
-def make_pieces(channel, spacing: float, options: dict) -> list[Piece]:
-    clusters = width_clusters(channel, spacing, min_length=options.get("min_cluster_length"))
+def make_pieces(channel, spacing: float, options: dict, widths=None) -> list[Piece]:
+    clusters = width_clusters(channel, spacing, min_length=options.get("min_cluster_length"), widths=widths)
     bends = meander_segments(channel, min_length=options.get("min_segment_length"))
     cuts = piece_cuts(channel, clusters, bends, options)
     zone = ZONE_WIDTHS * channel.median_width
@@ -131,7 +132,7 @@ def make_pieces(channel, spacing: float, options: dict) -> list[Piece]:
         mid = 0.5 * (a + b)
         cluster = next((c for c in clusters if c.s0 <= mid <= c.s1), clusters[-1])
         bend = next((c for c in bends if c.s0 <= mid <= c.s1), bends[-1])
-        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"))
+        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths)
         lines = tuple(sorted({strip_fraction(j, k) for k in ks for j in range(k)}))
         pieces.append(Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))),
                             cluster=cluster.index, ks=ks, lines=lines, side=bend.side))
@@ -231,7 +232,7 @@ class Geometry:
 
     def point(self, s: float, f) -> np.ndarray:
         f = np.atleast_1d(np.asarray(f, float))
-        return self.node(self.g.at_fraction(np.full(len(f), float(s)), f))
+        return self.node(self.g.at_lane(np.full(len(f), float(s)), f))
 
     def node(self, xy: np.ndarray) -> np.ndarray:
         """Points where parts meet, moved across their sections to open water where they are not on the
@@ -253,7 +254,7 @@ class Geometry:
         ss = self.g.stations_between(s_from, s_to)
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
-        xy = self.g.at_fraction(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
+        xy = self.g.at_lane(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
         xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
         xy[:, -1] = self.node(xy[:, -1])
         return xy
@@ -878,7 +879,7 @@ def prepare(request) -> Problem:
     current = current_from_options(ch, options)
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
-    pieces = make_pieces(ch, request.spacing, options)
+    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width)
     states = [piece_states(p, options_max_states(request)) for p in pieces]
     geo = Geometry(request, pieces)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
