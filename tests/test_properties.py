@@ -67,9 +67,10 @@ def check_every_planner(case, folder):
     sr = make_synth(params)
     river = water_of(sr, mask, speckle, folder)
     channel = build_channel(river, sr.upstream, sr.downstream)
-    clearance = min(5.0, spacing / 4)
     for method, needed in COVERAGE.items():
-        plan = make_plan(channel, method, spacing, clearance=clearance)
+        plan = make_plan(channel, method, spacing)  # the default clearance: at most half the swath
+        clearance = plan.info["clearance_m"]
+        assert clearance <= spacing / 2 and "bank_strips_m2" not in plan.info, method
         path = plan.path
         assert length_outside(path, river.water, tolerance=0.5) == 0.0, method
         keep_off = channel.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)

@@ -158,10 +158,10 @@ def adaptive_spacing(channel, raster, t, depth, sensor: SensorOptions) -> Spacin
                          swath_at_min_depth=at_min, min_depth=sensor.min_depth)
 
 
-def default_clearance(choice: SpacingChoice, ceiling: float = DEFAULT_CLEARANCE) -> float:
-    """The clearance when none is given: 5 m, but never more than half the narrowest swath, so the
-    swath of the lane nearest a bank still reaches the bank."""
-    return float(min(ceiling, choice.half_swath))
+def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: float = DEFAULT_CLEARANCE) -> float:
+    """The clearance when none is given: 5 m, but never more than half the narrowest swath less the
+    waypoint thinning's deviation, so that the swath of the lane nearest a bank still reaches it."""
+    return float(max(0.0, min(ceiling, choice.half_swath - max_deviation)))
 
 
 def bank_strips(geometry, half_swath: float) -> float:

@@ -3,7 +3,8 @@
 The centreline follows the Kinoshita curve (Kinoshita 1961; Parker et al. 1983):
     theta(s) = theta0 sin(k s) + theta0^3 (Js cos(3 k s) - Jf sin(3 k s)),  k = 2 pi / wavelength
 with skewness Js and flatness Jf. The width varies along s; islands are optional ellipses in the
-channel. Output: the water polygon in a UTM CRS, a GeoTIFF mask, a GeoJSON polygon, and the truth.
+channel. Output: the water polygon in a UTM CRS, a GeoTIFF mask, a GeoJSON polygon, and the truth,
+with a depth truth raster: a section deepest at the thalweg, which moves toward the outer bank of bends.
 """
 from __future__ import annotations
 
@@ -35,6 +36,8 @@ class SynthParams:
     lon: float = -80.65  # where it lies
     lat: float = 33.76
     pixel: float | None = None  # mask pixel size, m (default width / 20)
+    max_depth: float = 4.0  # the thalweg's depth, m (the depth truth raster)
+    bank_depth: float = 0.3  # depth at the banks, m
 
 
 @dataclass(frozen=True)
@@ -151,14 +154,54 @@ def write_mask(river: SynthRiver, path: str, **kwargs) -> str:
     return path
 
 
+def true_depth(river: SynthRiver, xy: np.ndarray) -> np.ndarray:
+    """The depth truth at points (metres, the river's CRS): across each section from bank_depth at the
+    banks to max_depth at the thalweg, a parabola either side of it; the thalweg sits up to half the half
+    width toward the outer bank of bends. Points off the water get nan."""
+    from scipy.spatial import cKDTree
+
+    p = river.params
+    xy = np.atleast_2d(np.asarray(xy, float))
+    theta = np.arctan2(*np.gradient(river.xy, axis=0).T[::-1])
+    normal = np.column_stack([-np.sin(theta), np.cos(theta)])
+    _, i = cKDTree(river.xy).query(xy)
+    eta = np.einsum("ij,ij->i", xy - river.xy[i], normal[i]) / (river.width[i] / 2)
+    thalweg = -0.5 * np.tanh(5.0 * river.curvature[i] * river.width[i] / 2)  # left turn: the right bank is outer
+    across = np.where(eta > thalweg, (eta - thalweg) / (1 - thalweg), (thalweg - eta) / (1 + thalweg))
+    depth = p.bank_depth + (p.max_depth - p.bank_depth) * (1 - np.clip(across, 0, 1) ** 2)
+    return np.where(shapely.contains_xy(river.river.water, xy[:, 0], xy[:, 1]), depth, np.nan)
+
+
+def write_depth(river: SynthRiver, path: str, pixel: float | None = None) -> str:
+    """The depth truth as a float32 GeoTIFF in the river's UTM CRS, nodata -9999 off the water."""
+    import rasterio
+    from rasterio.transform import from_origin
+
+    px = pixel or river.params.width / 20.0
+    x0, y0, x1, y1 = river.river.water.bounds
+    cols, rows = int(np.ceil((x1 - x0) / px)) + 2, int(np.ceil((y1 - y0) / px)) + 2
+    transform = from_origin(x0 - px, y1 + px, px, px)
+    c, r = np.meshgrid(np.arange(cols) + 0.5, np.arange(rows) + 0.5)
+    x, y = transform * (c.ravel(), r.ravel())
+    depth = true_depth(river, np.column_stack([x, y])).reshape(rows, cols)
+    with atomic_path(path) as tmp:
+        with rasterio.open(tmp, "w", driver="GTiff", width=cols, height=rows, count=1, dtype="float32",
+                           crs=f"EPSG:{river.river.epsg}", transform=transform, nodata=-9999.0,
+                           compress="deflate") as ds:
+            ds.write(np.nan_to_num(depth, nan=-9999.0).astype("float32"), 1)
+    return path
+
+
 def write_synth(river: SynthRiver, folder: str) -> dict:
-    """Write river_mask.tif, river.geojson, truth.json, upstream.txt, downstream.txt into folder."""
+    """Write river_mask.tif, depth.tif (the depth truth), river.geojson, truth.json, upstream.txt,
+    downstream.txt into folder."""
     os.makedirs(folder, exist_ok=True)
     p = river.params
     paths = {k: os.path.join(folder, v) for k, v in
-             dict(mask="river_mask.tif", polygon="river.geojson", truth="truth.json",
+             dict(mask="river_mask.tif", depth="depth.tif", polygon="river.geojson", truth="truth.json",
                   upstream="upstream.txt", downstream="downstream.txt").items()}
     write_mask(river, paths["mask"])
+    write_depth(river, paths["depth"])
     to_ll = river.river.to_lonlat
     polys = []
     for poly in polygons_of(river.river.water):

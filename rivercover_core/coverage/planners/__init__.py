@@ -85,14 +85,15 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
     """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
 
     spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). clearance: default
-    lanes.default_clearance (5 m, at most half the narrowest swath)."""
+    lanes.default_clearance (5 m, at most half the narrowest swath less the waypoint deviation)."""
     if method not in METHODS:
         raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     choice = spacing if isinstance(spacing, SpacingChoice) else None
     spacing = choice.spacing if choice else spacing
     check_spacing(spacing)
     choice = choice or SpacingChoice(float(spacing), f"given: --spacing {float(spacing):g} m")
-    clearance = default_clearance(choice) if clearance is None else clearance
+    if clearance is None:
+        clearance = default_clearance(choice, min(float(max_deviation), spacing / 10.0))
     if clearance < 0:
         raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if max_deviation <= 0:
