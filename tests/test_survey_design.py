@@ -1,0 +1,211 @@
+"""Survey design (issue 14, items 1, 2, 6): spacing from the sensor and a standard, depth-adaptive
+multibeam lanes, clearance that keeps coverage, and the bad input of those options."""
+import json
+import os
+from functools import lru_cache
+
+import numpy as np
+import pytest
+import rasterio
+
+from conftest import cases, channel_of, shared_file
+from rivercover_core.cli import main
+from rivercover_core.coverage.lanes import survey_spacing
+from rivercover_core.coverage.passes import reach_coverage
+from rivercover_core.coverage.plan import read_plan
+from rivercover_core.coverage.planners import make_plan
+from rivercover_core.errors import RiverCoverError
+from rivercover_core.geo.river import load_river
+from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write_synth
+from rivercover_core.model.channel import build_channel
+from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
+from rivercover_core.objectives.swath import swath_coverage
+
+CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"
+MULTIBEAM = dict(sensor="multibeam", swath_angle=120.0, overlap=10.0, min_depth=1.5)
+
+
+def congaree_args(*extra):
+    c = cases()["congaree_long"]
+    ll = lambda p: f"{p[0]},{p[1]}"  # noqa: E731
+    return ["plan", shared_file(c["file"]), f"--upstream={ll(c['upstream'])}", f"--downstream={ll(c['downstream'])}",
+            f"--start={ll(c['start'])}", "-q", *extra]
+
+
+def test_iho_and_multibeam_spacing_rules():
+    assert iho_spacing("iho-1b", 3.0) == 25.0 and iho_spacing("iho-1b", 10.0) == 30.0
+    assert iho_spacing("iho-2", 20.0) == 200.0 and iho_spacing("iho-2", 60.0) == 240.0
+    # 120 degrees: the swath is 2 d tan 60 = 3.46 d; 10% overlap leaves 3.12 d between lanes
+    assert float(lane_spacing(4.0, 120.0, 0.1)) == pytest.approx(2 * 4.0 * np.sqrt(3) * 0.9)
+
+
+def test_congaree_singlebeam_iho_1b_gives_25_m_and_names_the_rule(tmp_path, capsys):
+    out = tmp_path / "plan.geojson"
+    assert main(congaree_args("--sensor", "singlebeam", "--standard", "iho-1b", "--depth", "3",
+                              "--method", "lcover", "-o", str(out))) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["spacing_m"] == 25.0
+    assert "IHO S-44" in summary["spacing_rule"] and "Order 1b" in summary["spacing_rule"]
+    meta = json.load(open(out))["rivercover"]
+    assert meta["spacing_m"] == 25.0 and meta["spacing_rule"] == summary["spacing_rule"]
+    assert read_plan(str(out)).spacing == 25.0
+
+
+def test_multibeam_at_one_depth_is_a_constant_spacing():
+    choice = survey_spacing(channel_of("congaree_long"), None, SensorOptions(depth=4.0, **MULTIBEAM))
+    assert choice.layout is None and choice.spacing == pytest.approx(12.47, abs=0.01)
+    assert "flat bed" in choice.rule
+
+
+@lru_cache(maxsize=None)
+def congaree_adaptive():
+    ch = channel_of("congaree_long")
+    choice = survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH), **MULTIBEAM))
+    return ch, choice, read_depth_raster(shared_file(CONGAREE_DEPTH), ch)
+
+
+@pytest.mark.slow
+def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_length():
+    ch, choice, raster = congaree_adaptive()
+    plan = make_plan(ch, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
+    seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
+    assert seen.coverage >= 0.95  # measured 0.995
+    assert plan.length <= 1.25 * seen.ideal_length_m  # measured 1.11
+    # the constant spacing at the 10th-percentile depth drives much further for the same water
+    constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
+    assert constant.length > 1.5 * plan.length
+    # lane counts follow the depth, not the width alone
+    ks = [c["k"] for c in plan.info["clusters"]]
+    assert len(set(ks)) > 1
+    assert 0.05 < plan.info["shallow_share"] < 0.15  # measured 9.2%
+
+
+def test_lanes_are_closer_in_shallow_water_than_over_the_thalweg():
+    ch, choice, raster = congaree_adaptive()
+    layout, k = choice.layout, 8
+    i = int(np.argmax(layout.lanes))
+    t = layout.bank_fraction(np.full(k, ch.s[i]), (np.arange(k) + 0.5) / k)
+    pts = ch.right_points[i] + (ch.left_points[i] - ch.right_points[i]) * t[:, None]
+    gaps = np.hypot(*np.diff(pts, axis=0).T)
+    depth_between = raster.at(0.5 * (pts[1:] + pts[:-1]))
+    assert np.corrcoef(gaps, depth_between)[0, 1] > 0.9
+    assert gaps.max() > 1.5 * gaps.min()
+
+
+@lru_cache(maxsize=None)
+def synthetic_river(folder):
+    sr = make_synth(SynthParams(seed=3, width=80.0, length=2000.0))
+    paths = write_synth(sr, folder)
+    river = load_river(paths["mask"])
+    return sr, paths, build_channel(river, sr.upstream, sr.downstream)
+
+
+def test_synth_writes_a_depth_truth_raster(tmp_path):
+    sr, paths, ch = synthetic_river(str(tmp_path))
+    with rasterio.open(paths["depth"]) as ds:
+        depth = ds.read(1, masked=True)
+        assert ds.crs.to_epsg() == sr.river.epsg
+    assert depth.min() == pytest.approx(sr.params.bank_depth, abs=0.2)
+    assert depth.max() == pytest.approx(sr.params.max_depth, abs=0.05)
+    assert np.isnan(true_depth(sr, np.array([[0.0, 0.0]])))[0]
+    # the thalweg is off the centre toward the outer bank in bends
+    i = int(np.argmax(np.abs(sr.curvature)))
+    normal = np.array([-np.gradient(sr.xy[:, 1])[i], np.gradient(sr.xy[:, 0])[i]])
+    normal /= np.hypot(*normal)
+    n = np.linspace(-0.45, 0.45, 91) * sr.width[i]
+    d = true_depth(sr, sr.xy[i] + n[:, None] * normal)
+    outer = -np.sign(sr.curvature[i])
+    assert np.sign(n[np.nanargmax(d)]) == outer
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover", "optimal"])
+def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_factory):
+    sr, paths, ch = synthetic_river(str(tmp_path_factory.getbasetemp() / "synth_depth"))
+    choice = survey_spacing(ch, None, SensorOptions(depth_raster=paths["depth"], **MULTIBEAM))
+    plan = make_plan(ch, method, choice)
+    seen = swath_coverage(plan.path, read_depth_raster(paths["depth"], ch), ch.water, 120.0, 0.1, 1.5)
+    assert seen.coverage >= 0.95, method  # measured 0.995-0.998
+    # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
+    assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
+    assert plan.shallow is not None and plan.info["shallow_m2"] == pytest.approx(plan.shallow.area, abs=0.1)
+
+
+def test_shallow_water_is_written_beside_the_plan_and_in_it(tmp_path, capsys):
+    sr, paths, _ = synthetic_river(str(tmp_path / "river"))
+    out = tmp_path / "plan.geojson"
+    up, dn = ",".join(map(str, sr.upstream)), ",".join(map(str, sr.downstream))
+    assert main(["plan", paths["mask"], f"--upstream={up}", f"--downstream={dn}", "-q", "--method", "lcover",
+                 "--sensor", "multibeam", "--swath-angle", "120", "--depth-raster", paths["depth"],
+                 "--min-depth", "1.5", "-o", str(out)]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    shallow = tmp_path / "plan_shallow.geojson"
+    assert str(shallow) in summary["files"]
+    layer = json.load(open(shallow))["features"][0]
+    assert layer["geometry"]["type"] in ("Polygon", "MultiPolygon")
+    assert layer["properties"]["area_m2"] == pytest.approx(summary["shallow_m2"], rel=1e-6)
+    reloaded = read_plan(str(out))
+    assert reloaded.shallow.area == pytest.approx(summary["shallow_m2"], rel=0.01)
+    assert 0.1 < summary["shallow_share"] < 0.25  # the banks shallower than 1.5 m: 16%
+
+
+def test_default_clearance_keeps_a_narrow_river_covered():
+    """A 25 m river with an 8 m spacing: a 5 m clearance leaves strips along the banks, said with
+    their area; the default does not."""
+    sr = make_synth(SynthParams(seed=1, width=25.0, length=600.0, width_variation=0.0))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    wide = make_plan(ch, "lcover", 8.0, clearance=5.0)
+    assert 0.04 < wide.info["bank_strips_share"] < 0.12  # measured 8.5% (1,268 m^2); coverage 90.3% against 99.4%
+    assert any("stay unsurveyed" in w and "--clearance" in w for w in wide.info["warnings"])
+    default = make_plan(ch, "lcover", 8.0)
+    assert default.info["clearance_m"] <= 4.0 and "bank_strips_m2" not in default.info
+    assert reach_coverage(default.path, ch.water, 8.0) > reach_coverage(wide.path, ch.water, 8.0) + 0.03
+
+
+def test_real_reaches_keep_the_5_m_default_clearance():
+    for name in ("congaree_long",):
+        plan = make_plan(channel_of(name), "lcover", cases()[name]["spacing_m"])
+        assert plan.info["clearance_m"] == 5.0
+
+
+def shifted_raster(tmp_path, dx: float) -> str:
+    src = shared_file(CONGAREE_DEPTH)
+    out = str(tmp_path / "far.tif")
+    with rasterio.open(src) as ds:
+        profile = ds.profile
+        profile["transform"] = ds.transform * ds.transform.translation(dx / ds.transform.a, 0)
+        with rasterio.open(out, "w", **profile) as dst:
+            dst.write(ds.read())
+    return out
+
+
+BAD = {
+    "both sources": (["--spacing", "28", "--sensor", "singlebeam", "--standard", "iho-1b", "--depth", "3"], "one way"),
+    "no source": ([], "one way"),
+    "no depth": (["--sensor", "multibeam", "--swath-angle", "120"], "needs the depth"),
+    "swath angle 0": (["--sensor", "multibeam", "--swath-angle", "0", "--depth", "3"], "--swath-angle"),
+    "swath angle 180": (["--sensor", "multibeam", "--swath-angle", "180", "--depth", "3"], "--swath-angle"),
+    "overlap below 0": (["--sensor", "multibeam", "--swath-angle", "120", "--overlap", "-1", "--depth", "3"], "--overlap"),
+    "overlap 100": (["--sensor", "multibeam", "--swath-angle", "120", "--overlap", "100", "--depth", "3"], "--overlap"),
+    "no standard": (["--sensor", "singlebeam", "--depth", "3"], "--standard"),
+    "raster off the reach": (["--sensor", "multibeam", "--swath-angle", "120", "--depth-raster", "FAR"],
+                             "does not overlap the reach"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD))
+def test_bad_sensor_input_is_one_line_exit_2_nothing_written(case, tmp_path, capsys):
+    extra, words = BAD[case]
+    extra = [shifted_raster(tmp_path, 50_000.0) if a == "FAR" else a for a in extra]
+    out = tmp_path / "plan.geojson"
+    assert main(congaree_args(*extra, "-o", str(out))) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and words in err and "Traceback" not in err, err
+    assert not out.exists() and not (tmp_path / "plan_shallow.geojson").exists()
+
+
+def test_no_deep_water_is_an_error():
+    ch = channel_of("congaree_long")
+    with pytest.raises(RiverCoverError, match="--min-depth"):
+        survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
+                                               **{**MULTIBEAM, "min_depth": 50.0}))
