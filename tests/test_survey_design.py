@@ -198,7 +198,11 @@ def test_bad_sensor_input_is_one_line_exit_2_nothing_written(case, tmp_path, cap
     extra, words = BAD[case]
     extra = [shifted_raster(tmp_path, 50_000.0) if a == "FAR" else a for a in extra]
     out = tmp_path / "plan.geojson"
-    assert main(congaree_args(*extra, "-o", str(out))) == 2
+    try:
+        code = main(congaree_args(*extra, "-o", str(out)))
+    except SystemExit as exc:  # a value argparse rejects: the same one line and exit 2
+        code = exc.code
+    assert code == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and words in err and "Traceback" not in err, err
     assert not out.exists() and not (tmp_path / "plan_shallow.geojson").exists()

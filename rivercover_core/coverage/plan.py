@@ -6,7 +6,7 @@ plans are GeoJSON (WGS84) and load back to the same Plan.
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -155,6 +155,17 @@ def shallow_feature(plan: Plan) -> dict:
     geom = shapely.transform(plan.shallow, plan.to_lonlat)
     return {"type": "Feature", "properties": {"kind": SHALLOW, "area_m2": round(float(plan.shallow.area), 1)},
             "geometry": json.loads(shapely.to_geojson(shapely.set_precision(geom, 1e-9)))}
+
+
+def plan_in_crs(plan: Plan, epsg: int) -> Plan:
+    """The plan with its coordinates in another metric CRS (a river loaded in a different UTM zone)."""
+    if plan.epsg == epsg:
+        return plan
+    move = Transformer.from_crs(plan.epsg, epsg, always_xy=True)
+    legs = tuple(replace(leg, coords=transform_points(move, np.asarray(leg.coords, float))) for leg in plan.legs)
+    shallow = None if plan.shallow is None else shapely.transform(plan.shallow, lambda xy: transform_points(move, xy))
+    return replace(plan, legs=legs, epsg=epsg, start=tuple(transform_points(move, np.asarray(plan.start, float))),
+                   shallow=shallow)
 
 
 def read_plan(path: str) -> Plan:
