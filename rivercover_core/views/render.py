@@ -7,6 +7,7 @@ from ..fileio import atomic_path
 from ..geo.river import polygons_of
 
 WATER, REACH, LAND = "#d7e9f7", "#a9cbe8", "#f4f1ea"
+SHALLOW = "#e8d9a8"  # water too shallow to plan
 DIRECTION_COLOURS = {"up": "#d62728", "down": "#1f77b4", None: "#2ca02c"}
 
 
@@ -43,6 +44,19 @@ def _fill(ax, geom, colour, **kw):
         ax.fill(*poly.exterior.xy, color=colour, lw=0, **kw)
         for ring in poly.interiors:
             ax.fill(*ring.xy, color=LAND, lw=0)
+
+
+def _fill_with_holes(ax, geom, colour):
+    """Polygons filled with their holes left open (what lies under a hole stays visible)."""
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path
+    from shapely.geometry.polygon import orient
+
+    for poly in polygons_of(geom):
+        poly = orient(poly, 1.0)  # exterior counter-clockwise, holes clockwise: the non-zero rule opens the holes
+        rings = [np.asarray(poly.exterior.coords)] + [np.asarray(r.coords) for r in poly.interiors]
+        codes = [np.r_[Path.MOVETO, np.full(len(r) - 1, Path.LINETO)] for r in rings]
+        ax.add_patch(PathPatch(Path(np.vstack(rings), np.concatenate(codes)), facecolor=colour, lw=0))
 
 
 def _save(fig, path):
@@ -82,6 +96,8 @@ def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -
     _fill(ax, water, WATER)
     if reach is not None:
         _fill(ax, reach, REACH)
+    if getattr(plan, "shallow", None) is not None:
+        _fill_with_holes(ax, plan.shallow, SHALLOW)
     for leg in plan.legs:
         c = np.asarray(leg.coords)
         if leg.kind == "survey":
@@ -103,6 +119,8 @@ def plot_plan(plan, water, path: str, title: str = "", reach=None, marks=None) -
         pts = np.asarray(pts)
         if len(pts):
             handles.append(ax.plot(pts[:, 0], pts[:, 1], style, ms=4, label=label)[0])
+    if getattr(plan, "shallow", None) is not None:
+        handles.append(ax.fill([], [], color=SHALLOW, label="too shallow, not planned")[0])
     ax.legend(loc="best", fontsize=8, handles=handles)
     ax.set_xlim(box[0] - pad, box[2] + pad)
     ax.set_ylim(box[1] - pad, box[3] + pad)
