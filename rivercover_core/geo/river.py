@@ -58,6 +58,24 @@ class River:
         return sum(len(p.interiors) for p in polygons_of(self.water))
 
 
+class RasterFrame:
+    """For a raster (fields `transform`, an affine, and `crs_wkt`) sampled at points of a river's metric
+    CRS (field `river_epsg`): the transformers both ways and the cell coordinates of points."""
+
+    @cached_property
+    def _to_raster(self) -> Transformer:
+        return Transformer.from_crs(CRS.from_epsg(self.river_epsg), CRS.from_wkt(self.crs_wkt), always_xy=True)
+
+    @cached_property
+    def _to_river(self) -> Transformer:
+        return Transformer.from_crs(CRS.from_wkt(self.crs_wkt), CRS.from_epsg(self.river_epsg), always_xy=True)
+
+    def fractional_cells(self, raster_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(col, row) of points (in the raster's CRS) in cell units, cell centres at integers."""
+        col, row = (~self.transform) * (raster_xy[:, 0], raster_xy[:, 1])
+        return np.asarray(col, float) - 0.5, np.asarray(row, float) - 0.5
+
+
 def transform_points(transformer: Transformer, xy: np.ndarray) -> np.ndarray:
     """Points (..., 2) through a pyproj transformer, any shape."""
     flat = xy.reshape(-1, 2)

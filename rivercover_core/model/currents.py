@@ -22,12 +22,13 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from pyproj import CRS, Transformer
+from pyproj import Transformer
 from scipy import ndimage
 from scipy.signal import lfilter
 from scipy.spatial import cKDTree
 
 from ..errors import RiverCoverError
+from ..geo.river import RasterFrame
 
 # Congaree field-trial defaults (PAPER.md; the bench's reference scenario)
 MEAN_SPEED = 0.5  # m/s
@@ -262,7 +263,7 @@ def speed_direction_to_east_north(speed, direction_deg) -> tuple[np.ndarray, np.
 
 
 @dataclass(frozen=True, eq=False)
-class RasterCurrent(CurrentModel):
+class RasterCurrent(RasterFrame, CurrentModel):
     """A gridded current: east/north components (u, v, m/s) on the raster's grid, sampled bilinearly.
 
     u is along the raster's +x (east for a geographic CRS) and v along its +y (north); the vectors are
@@ -278,22 +279,9 @@ class RasterCurrent(CurrentModel):
     source: str = ""
     warnings: tuple[str, ...] = ()
 
-    @cached_property
-    def _to_raster(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_epsg(self.river_epsg), CRS.from_wkt(self.crs_wkt), always_xy=True)
-
-    @cached_property
-    def _to_river(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_wkt(self.crs_wkt), CRS.from_epsg(self.river_epsg), always_xy=True)
-
     def raster_points(self, xy) -> np.ndarray:
         p = _points(xy)
         return np.column_stack(transform_xy(self._to_raster, p[:, 0], p[:, 1])) if len(p) else np.empty((0, 2))
-
-    def fractional_cells(self, raster_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(col, row) of points in cell units, cell centres at integers."""
-        col, row = (~self.transform) * (raster_xy[:, 0], raster_xy[:, 1])
-        return np.asarray(col, float) - 0.5, np.asarray(row, float) - 0.5
 
     def sample_grid(self, raster_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         col, row = self.fractional_cells(raster_xy)

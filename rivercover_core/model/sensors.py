@@ -17,10 +17,10 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-from pyproj import CRS, Transformer
 from scipy import ndimage
 
 from ..errors import RiverCoverError
+from ..geo.river import RasterFrame
 
 SENSORS = ("singlebeam", "multibeam")
 # IHO S-44 5th ed. Table 1: (times the average depth, at least metres)
@@ -105,7 +105,7 @@ def constant_spacing(options: SensorOptions, mean_depth: float) -> tuple[float, 
 
 
 @dataclass(frozen=True, eq=False)
-class DepthRaster:
+class DepthRaster(RasterFrame):
     """Band 1 of a depth GeoTIFF, sampled (bilinear) at points of the reach's metric CRS."""
 
     depth: np.ndarray  # (rows, cols) metres, nan where nodata
@@ -113,14 +113,6 @@ class DepthRaster:
     crs_wkt: str
     river_epsg: int
     source: str = ""
-
-    @cached_property
-    def _to_raster(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_epsg(self.river_epsg), CRS.from_wkt(self.crs_wkt), always_xy=True)
-
-    @cached_property
-    def _to_river(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_wkt(self.crs_wkt), CRS.from_epsg(self.river_epsg), always_xy=True)
 
     @cached_property
     def _filled(self) -> np.ndarray:
@@ -134,8 +126,7 @@ class DepthRaster:
         if not len(xy):
             return np.empty(0)
         x, y = self._to_raster.transform(xy[:, 0], xy[:, 1])
-        col, row = (~self.transform) * (np.asarray(x, float), np.asarray(y, float))
-        col, row = np.asarray(col) - 0.5, np.asarray(row) - 0.5
+        col, row = self.fractional_cells(np.column_stack([x, y]))
         rows, cols = self.depth.shape
         r, c = np.rint(row).astype(int), np.rint(col).astype(int)
         inside = (r >= 0) & (r < rows) & (c >= 0) & (c < cols)
