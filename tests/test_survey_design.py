@@ -213,3 +213,28 @@ def test_no_deep_water_is_an_error():
     with pytest.raises(RiverCoverError, match="--min-depth"):
         survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
                                                **{**MULTIBEAM, "min_depth": 50.0}))
+
+
+def test_a_depth_raster_in_another_crs_gives_the_same_lanes(tmp_path):
+    """The Congaree depth warped from UTM 17N to WGS84 degrees: the same lanes needed, within 3%."""
+    from rasterio.warp import Resampling, calculate_default_transform, reproject
+
+    src_path, out = shared_file(CONGAREE_DEPTH), str(tmp_path / "depth_4326.tif")
+    with rasterio.open(src_path) as src:
+        transform, width, height = calculate_default_transform(src.crs, "EPSG:4326", src.width, src.height, *src.bounds)
+        profile = {**src.profile, "crs": "EPSG:4326", "transform": transform, "width": width, "height": height}
+        with rasterio.open(out, "w", **profile) as dst:
+            reproject(rasterio.band(src, 1), rasterio.band(dst, 1), resampling=Resampling.nearest,
+                      src_nodata=src.nodata, dst_nodata=src.nodata)
+    ch, choice, _ = congaree_adaptive()
+    warped = survey_spacing(ch, None, SensorOptions(depth_raster=out, **MULTIBEAM))
+    assert warped.layout.lanes.sum() == pytest.approx(choice.layout.lanes.sum(), rel=0.03)
+    assert warped.spacing == pytest.approx(choice.spacing, rel=0.03)
+
+
+def test_singlebeam_reads_the_mean_depth_of_a_raster():
+    ch = channel_of("congaree_long")
+    choice = survey_spacing(ch, None, SensorOptions(sensor="singlebeam", standard="iho-2",
+                                                    depth_raster=shared_file(CONGAREE_DEPTH)))
+    assert choice.spacing == 200.0 and choice.layout is None  # 4 x about 2.5 m is under 200 m
+    assert "Order 2" in choice.rule and CONGAREE_DEPTH in choice.rule
