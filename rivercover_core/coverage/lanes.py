@@ -107,6 +107,7 @@ class SpacingChoice:
     shallow: object = None  # reach water too shallow to plan (polygons), with a layout
     swath_at_min_depth: float | None = None  # lane spacing at the minimum depth, with a layout
     min_depth: float | None = None  # metres, with a layout
+    notes: tuple[str, ...] = ()  # warnings about the depth data
 
     @property
     def half_swath(self) -> float:
@@ -155,7 +156,18 @@ def adaptive_spacing(channel, raster, t, depth, sensor: SensorOptions) -> Spacin
             f"(flat bed), {at_min:.1f} m at {sensor.min_depth:g} m to {float(lane_spacing(d95, sensor.swath_angle, sensor.overlap_share)):.1f} m "
             f"at {d95:.1f} m; {reference:.1f} m at the 10th-percentile depth; water under {sensor.min_depth:g} m not planned")
     return SpacingChoice(reference, rule, layout=layout, shallow=shapely.difference(channel.water, deep),
-                         swath_at_min_depth=at_min, min_depth=sensor.min_depth)
+                         swath_at_min_depth=at_min, min_depth=sensor.min_depth,
+                         notes=missing_depth_notes(t, depth, sensor.depth_raster))
+
+
+def missing_depth_notes(t: np.ndarray, depth: np.ndarray, source: str) -> tuple[str, ...]:
+    """A warning when the raster has no depth for part of the reach's water (its inner 80% across)."""
+    inner = depth[:, (t > 0.1) & (t < 0.9)]
+    share = float(np.isnan(inner).mean())
+    if share < 0.01:
+        return ()
+    return (f"the depth raster {os.path.basename(source)} has no depth for {100 * share:.0f}% of the reach's water; "
+            f"that water is treated as too shallow and not planned",)
 
 
 def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: float = DEFAULT_CLEARANCE) -> float:

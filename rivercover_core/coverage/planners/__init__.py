@@ -126,7 +126,7 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
 def design_warnings(request: PlanRequest, method: str) -> list[str]:
     """What the survey design leaves out, said before planning: bank strips, shallow water, and the
     methods that lay lines a constant spacing apart under a depth layout."""
-    notes = []
+    notes = list(request.choice.notes)
     half = request.choice.half_swath
     design = request.design
     if "bank_strips_m2" in design:
