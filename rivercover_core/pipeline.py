@@ -27,7 +27,7 @@ def current_of(channel, values):
     from .model.currents import CurrentOptions, current_model
 
     return current_model(channel, CurrentOptions(
-        mean_speed=values.current_speed, depth=currents.DEPTH if values.depth is None else values.depth,
+        mean_speed=values.current_speed, depth=currents.DEPTH if getattr(values, "depth", None) is None else values.depth,
         friction=values.friction, gamma=values.gamma,
         raster=values.current_raster, points=values.current_points))
 

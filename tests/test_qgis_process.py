@@ -13,6 +13,7 @@ python3-pyproj is used inside QGIS instead (see bootstrap.pyproj_clash and the t
 from __future__ import annotations
 
 import json
+import re
 import os
 import subprocess
 import sys
@@ -113,7 +114,7 @@ def point(lonlat) -> str:
 
 def plan_args(c, folder: str, **changes) -> list[str]:
     params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
-              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": 3, "SPEED": 1.5, "MAX_ITEMS": 1000,
+              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": "mcover", "SPEED": 1.5, "MAX_ITEMS": 1000,
               "MISSION": os.path.join(folder, "mission.waypoints"), "PASSES": os.path.join(folder, "passes.gpkg"),
               "WAYPOINTS": os.path.join(folder, "waypoints.gpkg")}
     params.update(changes)
@@ -134,6 +135,17 @@ def test_plugins_enable_and_list_show_every_algorithm(installed):
     for name in SURVEY_ALGORITHMS:
         assert f"rivercover:{name}" in out.stdout, name
     assert "cannot run" not in out.stdout + out.stderr  # every dependency imports
+
+
+def test_help_lists_a_parameter_for_every_plan_option(installed):
+    """`qgis_process help rivercover:plan` against the one option table the CLI is built from too."""
+    from rivercover_core.options import PLAN
+
+    out = installed.run("help", "rivercover:plan")
+    assert out.returncode == 0, out.stderr
+    listed = set(re.findall(r"^([A-Z][A-Z0-9_]+): ", out.stdout, re.M))
+    assert {o.qgis for o in PLAN if not o.cli_only} <= listed, out.stdout
+    assert "optimal" in out.stdout and "(default 500 m)" in out.stdout
 
 
 def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
@@ -175,7 +187,7 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
     ({"UPSTREAM": point((-81.3, 33.7))}, ["UPSTREAM (-81.300000, 33.700000 in EPSG:4326) is outside the water layer"]),
     ({"METHOD": 9}, ["Incorrect parameter value for METHOD"]),
-    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; give a file ending in .waypoints"]),
+    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; use one of .waypoints"]),
     ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
 ])
 def test_invalid_parameters_are_qgis_parameter_errors(installed, congaree, tmp_path, change, words):

@@ -22,9 +22,9 @@ from scipy import ndimage
 
 from ..errors import RiverCoverError
 from ..model.sensors import SensorOptions, lane_spacing, section_depths
+from ..options import DEFAULT_CLEARANCE
 
 QUANTILES = 129  # lane fractions tabulated per station
-DEFAULT_CLEARANCE = 5.0  # m, the most a default clearance keeps survey lanes off the banks
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,10 +21,10 @@ from scipy import ndimage
 
 from ..errors import RiverCoverError
 from ..geo.river import RasterFrame
+from ..options import MIN_DEPTH, SENSORS, STANDARDS, SWATH_OVERLAP
 
-SENSORS = ("singlebeam", "multibeam")
-# IHO S-44 5th ed. Table 1: (times the average depth, at least metres)
-IHO_STANDARDS = {"iho-1b": (3.0, 25.0), "iho-2": (4.0, 200.0)}
+# IHO S-44 5th ed. Table 1: (times the average depth, at least metres), by the orders options.STANDARDS names
+IHO_STANDARDS = dict(zip(STANDARDS, ((3.0, 25.0), (4.0, 200.0))))
 
 
 @dataclass(frozen=True)
@@ -34,10 +34,10 @@ class SensorOptions:
     sensor: str | None = None  # "singlebeam" | "multibeam"
     standard: str | None = None  # "iho-1b" | "iho-2" (single beam)
     swath_angle: float | None = None  # total swath angle, degrees (multibeam)
-    overlap: float = 10.0  # percent of a swath shared with the next lane (multibeam)
+    overlap: float = SWATH_OVERLAP  # percent of a swath shared with the next lane (multibeam)
     depth: float | None = None  # one depth for the whole reach, metres
     depth_raster: str | None = None  # a depth GeoTIFF
-    min_depth: float = 1.0  # water shallower than this is not planned (depth-adaptive lanes)
+    min_depth: float = MIN_DEPTH  # water shallower than this is not planned (depth-adaptive lanes)
 
     @property
     def overlap_share(self) -> float:

@@ -11,7 +11,9 @@ from functools import cached_property
 import numpy as np
 
 from ...model.channel import snap_to_water
+from ... import options
 from ...errors import RiverCoverError
+from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..plan import Plan
 from ...progress import ProgressFn, report
@@ -20,16 +22,7 @@ from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
 # name -> module; the order is the public one (QGIS enum, CLI choices)
-METHODS = {
-    "zcover": "zcover",
-    "tcover": "tcover",
-    "lcover": "lcover",
-    "mcover": "mcover",
-    "lmcover": "lmcover",
-    "optimal": "optimal",
-}
-DEFAULT_METHOD = "mcover"
-LAUNCH_TOLERANCE = 50.0  # a launch this close to the water (a ramp, a bank) is moved onto it
+METHODS = {name: name for name in options.METHODS}
 
 
 @dataclass
