@@ -225,3 +225,21 @@ def test_a_pip_pyproj_inside_qgis_is_reported_instead_of_aborting_qgis(installed
     text = out.stdout + out.stderr
     assert "rivercover:plan" in out.stdout
     assert "pyproj" in text and "its own PROJ" in text and "python3-pyproj" in text
+
+
+def test_run_plan_with_a_multibeam_and_a_depth_raster_gives_the_shallow_layer(installed, congaree, tmp_path):
+    """The sensor options reach QGIS from the option table; SHALLOW holds the water under MIN_DEPTH."""
+    import pyogrio
+
+    depth = shared_file(congaree["depth_raster_synthetic"])
+    args = [a for a in plan_args(congaree, str(tmp_path), METHOD="lcover", SENSOR="multibeam", SWATH_ANGLE=120,
+                                 DEPTH_RASTER=depth, MIN_DEPTH=1.5, SHALLOW=str(tmp_path / "shallow.gpkg"))
+            if not a.startswith("SPACING=")]
+    out = installed.run("run", "rivercover:plan", "--json", "--", *args)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    results = json.loads(out.stdout)["results"]
+    meta, _, geometry, values = pyogrio.raw.read(results["SHALLOW"])
+    shallow = dict(zip(meta["fields"], values))
+    assert len(geometry) == 1
+    assert shallow["area_m2"][0] == pytest.approx(41_311, rel=0.01)  # 9.2% of the reach, as the CLI says
+    assert shallow["min_depth_m"][0] == 1.5
