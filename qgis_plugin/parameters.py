@@ -94,20 +94,23 @@ def value_of(algorithm, option, parameters, context):
     if option.kind == o.CHOICE:
         return option.parse(algorithm.parameterAsEnumString(parameters, name, context))
     if option.kind == o.FLOATS:
-        return _floats(option, algorithm.parameterAsString(parameters, name, context))
+        return _parsed(option, algorithm.parameterAsString(parameters, name, context), "values like '1' or '1,2'")
+    if option.kind == o.POINTS:
+        return _parsed(option, algorithm.parameterAsString(parameters, name, context),
+                       "points as 'lon,lat; lon,lat' (WGS84)")
     if option.kind == o.FILE:
         path = algorithm.parameterAsFile(parameters, name, context)
         return os.path.expanduser(path) if path else None
     return algorithm.parameterAsString(parameters, name, context)
 
 
-def _floats(option, text):
+def _parsed(option, text, example: str):
     from rivercover_core.errors import RiverCoverError
 
     try:
         return option.parse(text) or None
     except ValueError as exc:
-        raise RiverCoverError(f"{option.qgis}: {exc}; give values like '1' or '1,2'") from None
+        raise RiverCoverError(f"{option.qgis}: {exc}; give {example}") from None
 
 
 def values_of(algorithm, options, parameters, context) -> SimpleNamespace:
