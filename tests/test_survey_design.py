@@ -126,7 +126,7 @@ def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_
     plan = make_plan(ch, method, choice)
     seen = swath_coverage(plan.path, read_depth_raster(paths["depth"], ch), ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95, method  # measured 0.995-0.998
-    # measured 1.22-1.23 (lcover, mcover, optimal), 1.31 (LM-cover: crossings in every cluster)
+    # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
     assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
     assert plan.shallow is not None and plan.info["shallow_m2"] == pytest.approx(plan.shallow.area, abs=0.1)
 
