@@ -15,7 +15,6 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.coverage.planners import PlanRequest, make_plan
 from rivercover_core.coverage.planners import optimal as op
 from rivercover_core.coverage.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
-from rivercover_core.coverage.passes import open_ended_inset
 from rivercover_core.objectives.simulate import simulate, summary
 from rivercover_core.model.vehicle import Vehicle
 from test_simulate import RIVERS, X0, Y0, sine_channel, straight_channel
@@ -331,6 +330,6 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
     assert length_outside(plan.path, sr.river.water, 0.5) == 0.0
     for before, after in zip(plan.legs[:-1], plan.legs[1:]):
         assert np.hypot(*(np.asarray(after.coords[0]) - before.coords[-1])) < 0.01
-    keep_off = open_ended_inset(ch, clearance - plan.info["max_deviation_m"]).buffer(0.01)
+    keep_off = ch.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
     assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)

@@ -9,7 +9,7 @@ import shapely
 from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_file
 from rivercover_core.model.channel import build_channel
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.coverage.passes import length_outside, open_ended_inset, reach_coverage
+from rivercover_core.coverage.passes import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.coverage.plan import read_plan
 from rivercover_core.views.render import plot_plan
@@ -25,7 +25,7 @@ def check_plan(plan, channel, clearance=5.0, label=""):
     path = plan.path
     on_land = length_outside(path, channel.river.water, tolerance=0.5)
     # survey legs keep the clearance (up to the 1 m thinning deviation)
-    keep_off = open_ended_inset(channel, clearance - plan_deviation(plan)).buffer(0.01)  # not off the end sections
+    keep_off = channel.water.buffer(-(clearance - plan_deviation(plan)) + 0.01)
     too_close = sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes)
     coverage = reach_coverage(path, channel.water, plan.spacing)
     print(f"{label} {plan.method}: {plan.length / 1000:.2f} km, coverage {coverage:.3f}, "

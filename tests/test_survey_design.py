@@ -162,15 +162,6 @@ def test_default_clearance_keeps_a_narrow_river_covered():
     assert reach_coverage(default.path, ch.water, 8.0) > reach_coverage(wide.path, ch.water, 8.0) + 0.03
 
 
-def test_lanes_run_up_to_the_reach_end_sections():
-    """The clearance keeps lanes off the banks, not off the sections that end the reach (the river goes on)."""
-    sr = make_synth(SynthParams(seed=1, width=40.0, length=800.0, width_variation=0.0))
-    ch = build_channel(sr.river, sr.upstream, sr.downstream)
-    plan = make_plan(ch, "lcover", 10.0)
-    s = np.concatenate([ch.to_sn(np.asarray(leg.coords))[0] for leg in plan.passes])
-    assert s.min() < 0.5 and s.max() > ch.length - 0.5  # a 5 m clearance stopped them 5 m short
-
-
 def test_real_reaches_keep_the_5_m_default_clearance():
     for name in ("congaree_long",):
         plan = make_plan(channel_of(name), "lcover", cases()[name]["spacing_m"])

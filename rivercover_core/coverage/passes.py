@@ -12,8 +12,6 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from ..geo.river import polygons_of
-
 
 
 @dataclass(frozen=True)
@@ -27,9 +25,8 @@ class PassGeometry:
 
     @cached_property
     def safe(self):
-        """Water at least `clearance` from every bank and island: where survey passes may run. The reach's
-        end sections are no banks: lanes run up to them."""
-        g = open_ended_inset(self.channel, self.clearance) if self.clearance > 0 else self.channel.water
+        """Water at least `clearance` from every bank and island: where survey passes may run."""
+        g = self.channel.water.buffer(-self.clearance, quad_segs=4) if self.clearance > 0 else self.channel.water
         if g.is_empty:
             g = self.channel.water.buffer(-min(self.clearance, 0.25 * float(self.channel.width.min())))
         if self.layout is not None and self.layout.deep_water is not None:
@@ -87,16 +84,6 @@ class PassGeometry:
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
-
-
-def open_ended_inset(channel, clearance: float):
-    """The reach's water at least `clearance` from the river's banks and islands, not from the sections
-    that end the reach (the river goes on beyond them)."""
-    x0, y0, x1, y1 = channel.water.bounds
-    pad = clearance + float(channel.width.max())
-    river = shapely.clip_by_rect(channel.river.water, x0 - pad, y0 - pad, x1 + pad, y1 + pad)
-    inset = shapely.intersection(shapely.buffer(river, -clearance, quad_segs=4), channel.water)
-    return shapely.union_all(polygons_of(inset))
 
 
 def strip_fraction(j: int, k: int) -> float:
