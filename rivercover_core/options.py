@@ -52,6 +52,11 @@ FORMATS = {
     ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
     ".lnw": "HYPACK planned lines, tie lines named TIE_001, ... (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
 }
+DEFAULT_CLEARANCE = 5.0  # m, the most a default clearance keeps survey lanes off the banks
+SENSORS = ("singlebeam", "multibeam")
+STANDARDS = ("iho-1b", "iho-2")  # IHO S-44 5th ed. orders (model/sensors.py holds their Table 1 rules)
+SWATH_OVERLAP = 10.0  # %, of neighbouring multibeam swaths
+MIN_DEPTH = 1.0  # m: with a depth raster, shallower water is not planned
 
 FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
     "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points")
@@ -192,8 +197,9 @@ REACH = (
 CURRENT = (
     Option("current_speed", FLOAT, "Mean current speed of the reach", CURRENT_SPEED, unit="m/s",
            minimum=0.0, maximum=20.0, metavar="M/S", group="current"),
-    Option("depth", FLOAT, "Mean flow depth H of the current model", FLOW_DEPTH, unit="m", minimum=0.0,
-           above=True, metavar="M", advanced=True, group="current"),
+    Option("depth", FLOAT, f"Mean depth of the reach: the current model's flow depth H (default {FLOW_DEPTH:g}) "
+           "and the depth --sensor reads", unit="m", minimum=0.0, above=True, metavar="M", advanced=True,
+           group="current"),
     Option("friction", FLOAT, "Bed friction coefficient Cf, typically 0.002-0.01", FRICTION,
            minimum=0.0, above=True, metavar="CF", advanced=True, group="current"),
     Option("gamma", FLOAT, "Bend-flow coefficient Gamma = 1 + (A + F^2)/2", GAMMA, metavar="G",
@@ -229,6 +235,25 @@ MISSION = (
     Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
 )
 
+SENSOR = (
+    Option("sensor", CHOICE, "Set the spacing from the sensor instead of --spacing: singlebeam (with --standard) or "
+           "multibeam (with --swath-angle), and --depth or --depth-raster", choices=SENSORS, group="sensor"),
+    Option("standard", CHOICE, "Single beam: IHO S-44 order; 1b max(3 x mean depth, 25 m), 2 max(4 x mean depth, "
+           "200 m)", choices=STANDARDS, group="sensor"),
+    Option("swath_angle", FLOAT, "Multibeam: total swath angle, e.g. 120", unit="deg", minimum=0.0, above=True,
+           maximum=180.0, metavar="DEG", group="sensor",
+           must="the total swath angle in degrees, between 0 and 180 (exclusive), e.g. 120"),
+    Option("overlap", FLOAT, "Multibeam: overlap of neighbouring swaths", SWATH_OVERLAP, unit="%",
+           minimum=0.0, maximum=100.0, metavar="PCT", group="sensor",
+           must="a percentage from 0 up to (not including) 100"),
+    Option("depth_raster", FILE, "Depth GeoTIFF (band 1 in metres, nodata off the water, any CRS; e.g. from "
+           "rivercover depth): multibeam lanes placed by the local depth, single beam its mean depth",
+           metavar="TIF", extensions=(".tif", ".tiff"), group="sensor"),
+    Option("min_depth", FLOAT, "With --depth-raster: water shallower than this is not planned (reported, and "
+           "written as a polygon layer)", MIN_DEPTH, unit="m", minimum=0.0, above=True,
+           metavar="M", group="sensor"),
+)
+
 FENCE = (
     Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon round its stretch of water and "
            f"the island exclusions together ({FENCE_STORE_ITEMS}: the fence store of a 16 KB board)",
@@ -248,11 +273,12 @@ PLAN = (
     WATER + REACH + (
         Option("start", POINT, "Launch point (default: the downstream end); moved onto the water when within "
                f"{LAUNCH_TOLERANCE:g} m of it", metavar="LON,LAT", group="survey"),
-        Option("spacing", FLOAT, "Line spacing, the sensor footprint", unit="m", minimum=0.0, above=True,
-               required=True, metavar="M", group="survey",
+        Option("spacing", FLOAT, "Line spacing, the sensor footprint (or let --sensor set it)", unit="m",
+               minimum=0.0, above=True, metavar="M", group="survey",
                must="a positive line spacing in metres (the sensor footprint)"),
         Option("method", CHOICE, "Coverage method", DEFAULT_METHOD, choices=tuple(METHODS), group="survey"),
-        Option("clearance", FLOAT, "Survey passes keep this far off the banks", 5.0, unit="m", minimum=0.0,
+        Option("clearance", FLOAT, f"Survey passes keep this far off the banks (default {DEFAULT_CLEARANCE:g} m, at "
+               "most half the narrowest swath less the waypoint deviation)", unit="m", minimum=0.0,
                metavar="M", group="survey"),
         Option("angle", FLOAT, "Z-cover: zig-zag angle to the flow (default 30)", unit="deg", minimum=0.0,
                above=True, maximum=89.0, metavar="DEG", advanced=True, group="survey"),
@@ -268,7 +294,7 @@ PLAN = (
         Option("tie_ratio", FLOAT, f"Tie lines at most R x the line spacing apart (IHO S-44 5th ed.: at most "
                f"{IHO_MAX_RATIO:g}; USACE EM 1110-2-1003: {USACE_RATIO:g})", minimum=0.0, above=True, metavar="R",
                group="survey"),
-    ) + MISSION + FENCE + CURRENT + TURNS + (
+    ) + SENSOR + MISSION + FENCE + CURRENT + TURNS + (
         Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
                qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
     )

@@ -41,10 +41,12 @@ def reach_channel(river, values, progress=None):
 
 
 def current_of(channel, values):
+    from .model import currents
     from .model.currents import CurrentOptions, current_model
 
     return current_model(channel, CurrentOptions(
-        mean_speed=values.current_speed, depth=values.depth, friction=values.friction, gamma=values.gamma,
+        mean_speed=values.current_speed, depth=currents.DEPTH if getattr(values, "depth", None) is None else values.depth,
+        friction=values.friction, gamma=values.gamma,
         raster=values.current_raster, points=values.current_points))
 
 
@@ -62,16 +64,53 @@ PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length", "passes", "
 
 def plan_survey(channel, values, progress=None):
     """(plan, current, vehicle): the survey `values.method` plans, and the models it was planned and is timed with."""
+    from .coverage.lanes import survey_spacing
     from .coverage.planners import make_plan
 
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
     options = {k: getattr(values, k) for k in PLANNER_OPTIONS if getattr(values, k, None) is not None}
-    plan = make_plan(channel, values.method, values.spacing, start_lonlat=values.start, clearance=values.clearance,
+    spacing = survey_spacing(channel, values.spacing, sensor_of(values))
+    plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
                      max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
                      **options)
     return plan, current, vehicle
 
 
+SENSOR_OPTIONS = ("standard", "swath_angle", "depth_raster")
+
+
+def sensor_of(values):
+    """The sensor options of `values`, or None when no sensor is named (then the spacing is given)."""
+    from .model.sensors import SensorOptions
+
+    if getattr(values, "sensor", None) is None:
+        for name in SENSOR_OPTIONS:
+            if getattr(values, name, None) is not None:
+                raise RiverCoverError(f"--{name.replace('_', '-')} belongs to a sensor; give --sensor singlebeam or "
+                                      f"multibeam with it, or leave it out and give --spacing")
+        return None
+    return SensorOptions(sensor=values.sensor, standard=values.standard, swath_angle=values.swath_angle,
+                         overlap=values.overlap, depth=values.depth, depth_raster=values.depth_raster,
+                         min_depth=values.min_depth)
+
+
+def shallow_path(output: str) -> str:
+    """Where the shallow-water layer goes: beside the plan, OUT_shallow.geojson."""
+    import os
+
+    return os.path.splitext(output)[0] + "_shallow.geojson"
+
+
+def write_shallow(plan, path: str) -> str:
+    import json
+
+    from .coverage.plan import shallow_feature
+    from .fileio import atomic_write
+
+    doc = {"type": "FeatureCollection", "name": "rivercover shallow water", "features": [shallow_feature(plan)]}
+    with atomic_write(path) as fh:
+        json.dump(doc, fh)
+    return path
 def write_plan(plan, values, log=None, water=None) -> list[str]:
     """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
     return write_plan_files(plan, values, log, water).paths
@@ -82,8 +121,11 @@ def write_plan_files(plan, values, log=None, water=None, rally_xy=None):
     values.no_fence is not set; rally points at `rally_xy` (default: the launch point)."""
     from .mission.output import export_plan
 
-    return export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
-                       fence=fence_settings(values), rally_xy=rally_xy)
+    written = export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
+                          fence=fence_settings(values), rally_xy=rally_xy)
+    if plan.shallow is not None and not plan.shallow.is_empty:  # the water too shallow to plan, beside it
+        written.paths.append(write_shallow(plan, shallow_path(values.output)))
+    return written
 
 
 def export_settings(plan, values):
@@ -159,6 +201,8 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
         "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
+        "spacing_m": round(plan.spacing, 2), "clearance_m": round(plan.info["clearance_m"], 2),
+        **{k: plan.info[k] for k in DESIGN_KEYS if k in plan.info},
     }
     if channel.river.water_rule:
         out["water"] = channel.river.water_rule
@@ -176,6 +220,9 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
     sim = simulate_summary(plan, channel, current, vehicle)
     out.update({k: v for k, v in sim.items() if k not in out})
     return out
+
+
+DESIGN_KEYS = ("spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
 
 
 def check_extension(path: str, option) -> None:

@@ -186,6 +186,11 @@ def main() -> int:
         {"color": "#a5d8ff", "outline_color": "#1c7ed6", "outline_width": "0.4"})))
     save(lyr, "water")
 
+    lyr = layer("MultiPolygon", "field=area_m2:double&field=min_depth_m:double")  # water too shallow to plan
+    lyr.setRenderer(QgsSingleSymbolRenderer(QgsFillSymbol.createSimple(
+        {"color": "#e8d9a8", "outline_color": "#b08d3c", "outline_width": "0.3"})))
+    save(lyr, "shallow")
+
     # survey results: the track, the soundings by depth, the passes by cross-track error, swath and gaps
     lyr = layer("LineString", "field=piece:integer")
     lyr.setRenderer(QgsSingleSymbolRenderer(QgsLineSymbol.createSimple({"color": "#111827", "width": "0.35"})))

@@ -61,6 +61,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.add_layer_output("WAYPOINTS", "Mission waypoints", QgsProcessing.TypeVectorPoint)
         self.add_layer_output("TIES", "Tie lines (TIE_SPACING or TIE_RATIO)", QgsProcessing.TypeVectorLine,
                               by_default=False)
+        self.add_layer_output("SHALLOW", "Water too shallow to plan (with DEPTH_RASTER and MIN_DEPTH)",
+                              QgsProcessing.TypeVectorPolygon)
         self.add_layer_output("REACH_WATER", "Water of the reach", QgsProcessing.TypeVectorPolygon, by_default=False)
         self.add_layer_output("CENTRELINE", "Centreline of the reach", QgsProcessing.TypeVectorLine, by_default=False)
         self.add_layer_output("REACH_ENDS", "Reach ends and launch point", QgsProcessing.TypeVectorPoint,
@@ -147,6 +149,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs)
         results["TIES"] = self.write_ties(parameters, context, plan, route, channel, crs)
         results.update(self.write_reach(parameters, context, channel, plan, crs))
+        results["SHALLOW"] = self.write_shallow(parameters, context, plan, crs)
         seconds = summary.get("time_s")
         self.finished_message = (f"RiverCover {plan.method}: survey time {pipeline.duration_text(seconds)}, "
                                  f"path {plan.length / 1000:.2f} km, coverage {summary['coverage']:.1%}; "
@@ -225,6 +228,20 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         ends = (("upstream", channel.upstream), ("downstream", channel.downstream), ("launch", plan.start))
         self.add_features(sink, [feature(spec, point(xy), [role]) for role, xy in ends])
         return out
+
+    def write_shallow(self, parameters, context, plan, crs):
+        """The water the depth raster says is shallower than MIN_DEPTH (none without a depth layout)."""
+        import shapely
+
+        from rivercover_core.geo.river import polygons_of
+
+        spec = fields(("area_m2", DOUBLE), ("min_depth_m", DOUBLE))
+        sink, dest = self.sink(parameters, "SHALLOW", context, spec, QgsWkbTypes.MultiPolygon, crs, "shallow",
+                               "Too shallow to plan")
+        parts = polygons_of(plan.shallow) if plan.shallow is not None else []
+        self.add_features(sink, [feature(spec, qgs_geometry(shapely.MultiPolygon(parts)),
+                                         [round(plan.shallow.area, 1), plan.info.get("min_depth_m")])] if parts else [])
+        return dest
 
     def postProcessAlgorithm(self, context, feedback):  # noqa: N802
         """In the desktop, the survey's numbers and the mission file in the message bar (main thread)."""

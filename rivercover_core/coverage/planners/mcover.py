@@ -37,7 +37,8 @@ def segment_spans(request) -> list[Span]:
     out = []
     for sp in spans:
         sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
-        k = 1 if request.spacing >= float(ch.width.max()) else passes_needed(ch.width[sel], request.spacing)
+        lane_width = request.geometry.lane_width
+        k = 1 if request.spacing >= float(lane_width.max()) else passes_needed(lane_width[sel], request.spacing)
         out.append(Span(sp.s0, sp.s1, request.passes(k, even=True), sp.index, sp.side, sp.width))
     return out
 
@@ -104,7 +105,7 @@ class MeanderLayout:
 
     @cached_property
     def centre_only(self) -> bool:
-        return self.request.spacing >= float(self.request.channel.width.max())
+        return self.request.spacing >= float(self.request.geometry.lane_width.max())
 
     def crossing(self, i: int, j: int) -> bool:
         a, b = self.spans[i].side, self.spans[j].side
@@ -142,7 +143,7 @@ class MeanderLayout:
         s_to = s_join - h_c if up else s_join + h_c
         ss = g.stations_between(s_from, s_to)
         frac = fa + (fc - fa) * (ss - s_from) / (s_to - s_from)
-        for piece in g.clip(g.at_fraction(ss, frac)):
+        for piece in g.clip(g.at_lane(ss, frac)):
             builder.survey(piece, pass_id=pid, cluster=c.index, direction=UP if up else DOWN, bend="crossing")
 
 
