@@ -57,6 +57,13 @@ def add_quiet(parser) -> None:
     parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
 
 
+def stderr_printer(args, prefix: str):
+    """A function printing `prefix: message` lines on stderr, or None with --quiet."""
+    if getattr(args, "quiet", False):
+        return None
+    return lambda message: print(f"{prefix}: {message}", file=sys.stderr)
+
+
 def add_options(parser, options) -> None:
     """argparse arguments for options of rivercover_core.options, one argument group per option group."""
     from ..options import BOOL, FLOATS, POINTS

@@ -2,10 +2,9 @@
 (a mission file to the vehicle over MAVLink)."""
 from __future__ import annotations
 
-import argparse
 import sys
 
-from . import number_arg
+from . import add_quiet, number_arg, stderr_printer
 from ..mission import FORMATS
 from ..mission.output import ExportSettings, export_plan
 from ..pipeline import fence_settings
@@ -15,17 +14,6 @@ from ..coverage.plan import read_plan
 def register(subparsers) -> None:
     _register_export(subparsers)
     _register_upload(subparsers)
-
-
-def _add_quiet(parser) -> None:
-    # SUPPRESS keeps `rivercover --quiet export ...` working: the subparser does not overwrite it.
-    parser.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
-
-
-def _stderr_printer(args, prefix: str):
-    if getattr(args, "quiet", False):
-        return None
-    return lambda message: print(f"{prefix}: {message}", file=sys.stderr)
 
 
 # ---------------------------------------------------------------- export
@@ -39,7 +27,7 @@ def _register_export(subparsers) -> None:
                               description=f"Write a saved plan (rivercover plan ... -o plan.geojson) to a file "
                                           f"chosen by its extension: {formats}.")
     add_options(p, EXPORT)
-    _add_quiet(p)
+    add_quiet(p)
     p.set_defaults(func=_export)
 
 
@@ -52,7 +40,7 @@ def _export(args) -> int:
         water = load_river(args.water, epsg=plan.epsg).water
     written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, args.max_deviation, args.rtl,
                                                             args.transit_speed),
-                          log=_stderr_printer(args, "export"), water=water, fence=fence_settings(args))
+                          log=stderr_printer(args, "export"), water=water, fence=fence_settings(args))
     for path in written.paths:
         print(path)
     return 0
@@ -84,7 +72,7 @@ def _register_upload(subparsers) -> None:
     p.add_argument("--signing-key", metavar="FILE",
                    help="sign every message (MAVLink 2 signing) with the vehicle's key: a file of the 32-byte "
                         "secret or its 64 hex digits")
-    _add_quiet(p)
+    add_quiet(p)
     p.set_defaults(func=_upload)
 
 
@@ -94,7 +82,7 @@ def _upload(args) -> int:
 
     key = None if args.signing_key is None else read_signing_key(args.signing_key)
     mission = load_mission_file(args.mission, fence=not args.no_fence)
-    say = _stderr_printer(args, "upload")
+    say = stderr_printer(args, "upload")
     result = upload_file(mission, args.connection,
                          timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
                          options=UploadOptions(clear=args.clear, verify=not args.no_verify, part=args.part,

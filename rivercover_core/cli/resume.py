@@ -10,7 +10,8 @@ import numpy as np
 def cmd_resume(args) -> int:
     from . import print_json
     from .. import pipeline
-    from .survey import _say, read_log_of
+    from . import stderr_printer
+    from .survey import read_log_of
     from ..coverage.plan import plan_in_crs, read_plan
     from ..objectives.simulate import summary as simulate_summary
     from ..options import RESUME, by_name
@@ -25,7 +26,7 @@ def cmd_resume(args) -> int:
     landings = pipeline.landings_of(channel, args, launch=plan.start)
     start = None if args.start is None else resume_start(
         channel.river.water, channel.river.from_lonlat(np.asarray(args.start, float)), given=True)
-    track = read_log_of(args, _say(args, "resume")).track
+    track = read_log_of(args, stderr_printer(args, "resume")).track
     rest, current, vehicle = pipeline.rest_of(plan, channel, args, track, landings, start=start)
     output = pipeline.write_plan_files(rest.plan, args, water=channel.river.water, rally_xy=list(landings),
                                        log=None if getattr(args, "quiet", False) else

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 
+from . import add_quiet, stderr_printer
 from ..errors import RiverCoverError
 
 POSITION_SOURCES = ("AUTO", "GLOBAL_POSITION_INT", "GPS_RAW_INT", "GPS", "POS")
@@ -39,16 +39,6 @@ def _orientation(text: str) -> int | None:
         return int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a MAV_SENSOR_ORIENTATION number (25 = down) or 'any'") from None
-
-
-def _add_quiet(p) -> None:
-    p.add_argument("--quiet", "-q", action="store_true", default=argparse.SUPPRESS, help="no progress output")
-
-
-def _say(args, prefix: str):
-    if getattr(args, "quiet", False):
-        return None
-    return lambda message: print(f"{prefix}: {message}", file=sys.stderr)
 
 
 def _progress(say):
@@ -125,7 +115,7 @@ def cmd_importlog(args) -> int:
     _check_ext(args.output, (".geojson", ".json"), "-o")
     if args.csv:
         _check_ext(args.csv, (".csv",), "--csv")
-    say = _say(args, "importlog")
+    say = stderr_printer(args, "importlog")
     log = read_log_of(args, say)
     if args.csv and len(log.soundings) == 0:
         raise RiverCoverError(f"log {args.log!r} has no soundings to write to {args.csv!r}")
@@ -160,7 +150,7 @@ def cmd_report(args) -> int:
         from ..geo.river import load_river
 
         water = load_river(args.water, epsg=plan.epsg).water
-    say = _say(args, "report")
+    say = stderr_printer(args, "report")
     log = read_log_of(args, say)
     rep = report_track(plan, log.track, water, max_offset=args.max_offset,
                        heading_tolerance_deg=args.heading_tolerance)
@@ -185,7 +175,7 @@ def cmd_depth(args) -> int:
         _check_ext(args.png, (".png",), "--png")
     if (args.upstream is None) != (args.downstream is None):
         raise RiverCoverError("give both --upstream and --downstream (the channel's ends), or neither")
-    say = _say(args, "depth")
+    say = stderr_printer(args, "depth")
     soundings, notes = read_soundings(args.log, csv_epsg=args.csv_epsg, **log_options(args))
     for note in notes:
         if say is not None:
@@ -219,7 +209,7 @@ def register(sub) -> None:
                    help="GeoJSON (WGS84) with the track and one point a sounding")
     p.add_argument("--csv", metavar="SOUNDINGS.csv", help="also write the soundings as lon, lat, depth, time")
     p.add_argument("--no-soundings", action="store_true", help="leave the sounding points out of the GeoJSON")
-    _add_quiet(p)
+    add_quiet(p)
     p.set_defaults(func=cmd_importlog)
 
     p = sub.add_parser("report", help="planned vs flown: cross-track error, time, speed and coverage per pass",
@@ -237,7 +227,7 @@ def register(sub) -> None:
                    help="farthest a point may be from a pass to count as on it (default: the plan's spacing)")
     p.add_argument("--heading-tolerance", type=_positive, default=45.0, metavar="DEG",
                    help="largest angle between the track and a pass for a point to count as on it (default 45)")
-    _add_quiet(p)
+    add_quiet(p)
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("depth", help="depth map (GeoTIFF: mean and std) of the soundings by Gaussian-process regression",
@@ -256,5 +246,5 @@ def register(sub) -> None:
     p.add_argument("--holdout", type=_share, default=0.1, metavar="F",
                    help="share of soundings held out to measure the error (default 0.1)")
     p.add_argument("--seed", type=int, default=0, help="seed of the hold-out draw and the fitting subsample")
-    _add_quiet(p)
+    add_quiet(p)
     p.set_defaults(func=cmd_depth)
