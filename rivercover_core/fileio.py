@@ -18,21 +18,10 @@ def _umask() -> int:
 @contextlib.contextmanager
 def atomic_write(path: str, mode: str = "w", **kwargs):
     """Open a temporary file beside `path`; rename it over `path` only if the block succeeds."""
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".rivercover-", suffix=os.path.splitext(path)[1], dir=folder)
-    os.close(fd)
-    os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; outputs are ordinary files
-    try:
-        if "b" not in mode:
-            kwargs.setdefault("encoding", "utf-8")
-        with open(tmp, mode, **kwargs) as fh:
-            yield fh
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    if "b" not in mode:
+        kwargs.setdefault("encoding", "utf-8")
+    with atomic_path(path) as tmp, open(tmp, mode, **kwargs) as fh:  # closed before atomic_path renames it
+        yield fh
 
 
 @contextlib.contextmanager
