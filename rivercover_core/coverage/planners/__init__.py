@@ -49,6 +49,11 @@ class PlanRequest:
                                      turn_radius=min(self.turn_radius, 0.75 * self.spacing), layout=self.choice.layout)
         self.router = Router(self.geometry)
 
+    @property
+    def centre_only(self) -> bool:
+        """The spacing is at least the widest lane span: one pass down the middle is the survey."""
+        return self.spacing >= float(self.geometry.lane_width.max())
+
     def builder(self) -> RouteBuilder:
         # full coverage needs about area / spacing metres of line: the progress scale
         return RouteBuilder(self.router, self.start, progress=self.progress,

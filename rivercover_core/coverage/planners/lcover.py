@@ -23,7 +23,7 @@ def plan(request):
     ch, g = request.channel, request.geometry
     clusters = width_clusters(ch, request.spacing, min_length=request.options.get("min_cluster_length"),
                               widths=g.lane_width)
-    one_pass = request.spacing >= float(g.lane_width.max())
+    one_pass = request.centre_only
     clusters = [c.__class__(s0=c.s0, s1=c.s1, k=1 if one_pass else request.passes(c.k), index=c.index, width=c.width)
                 for c in clusters]
     b = request.builder()

@@ -20,6 +20,6 @@ def plan(request):
         for bend in bends:
             s0, s1 = max(c.s0, bend.s0), min(c.s1, bend.s1)
             if s1 - s0 > 1e-6:
-                k = 1 if request.spacing >= float(lane_width.max()) else c.k
+                k = 1 if request.centre_only else c.k
                 pieces.append(Span(s0, s1, request.passes(k, even=True), len(pieces), bend.side, c.width))
     return meander_tour(request, pieces, "lmcover", clusters=clusters)

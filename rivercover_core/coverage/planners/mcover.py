@@ -37,8 +37,7 @@ def segment_spans(request) -> list[Span]:
     out = []
     for sp in spans:
         sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
-        lane_width = request.geometry.lane_width
-        k = 1 if request.spacing >= float(lane_width.max()) else passes_needed(lane_width[sel], request.spacing)
+        k = 1 if request.centre_only else passes_needed(request.geometry.lane_width[sel], request.spacing)
         out.append(Span(sp.s0, sp.s1, request.passes(k, even=True), sp.index, sp.side, sp.width))
     return out
 
@@ -105,7 +104,7 @@ class MeanderLayout:
 
     @cached_property
     def centre_only(self) -> bool:
-        return self.request.spacing >= float(self.request.geometry.lane_width.max())
+        return self.request.centre_only
 
     def crossing(self, i: int, j: int) -> bool:
         a, b = self.spans[i].side, self.spans[j].side

@@ -124,8 +124,8 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None
     its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
     widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
     `passes` option's. On wide water (more than WIDE_LANES) only its cluster's: one lane more or less
-    changes little there, and every option's lanes are laid, clipped and routed round islands. `widths`: what the counts read (default the water's;
-    a depth layout's lane widths)."""
+    changes little there, and every option's lanes are laid, clipped and routed round islands.
+    `widths`: what the counts read (default the water's; a depth layout's lane widths)."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     widths = channel.width if widths is None else widths
