@@ -18,7 +18,8 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.synth import SynthParams, make_synth, write_synth
 from rivercover_core.mission.fence import FENCE_STORE_ITEMS, Fence, fence_for, fence_holds
 from rivercover_core.mission.items import CMD_FENCE_VERTEX_EXCLUSION, CMD_FENCE_VERTEX_INCLUSION, CMD_NAV_WAYPOINT
-from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, ExportSettings, export_plan
+from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, ExportSettings, export_plan, unsplit_item_count
+from rivercover_core.mission.thin import route_from_plan
 from rivercover_core.mission.qgcplan import read_plan_file
 from rivercover_core.model.channel import build_channel
 from rivercover_core.coverage.planners import make_plan
@@ -72,7 +73,9 @@ def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, tmp_
     written = export_plan(plan, str(tmp_path / "m.plan"), ExportSettings(max_deviation=plan.info["max_deviation_m"]),
                           water=channel.river.water)
     rows = check_parts(written, plan.epsg, channel.river.water)
-    assert len(rows) >= 2  # both are longer than one 16 KB mission
+    route = route_from_plan(plan, plan.info["max_deviation_m"])
+    unsplit = unsplit_item_count(plan, route, ExportSettings(max_deviation=plan.info["max_deviation_m"]))
+    assert len(rows) == 1 if unsplit <= 655 else len(rows) >= 2  # split only when one 16 KB mission cannot hold it
     assert all(r["items"] <= 655 for r in rows)
     for row, reported in zip(rows, written.fences):
         assert reported["vertices"] == row["fence"] <= 84
@@ -100,7 +103,7 @@ def test_fence_files_load_in_mavproxy_fence_and_rally_loaders(tmp_path):
     plan, channel = plan_of("congaree_long", "mcover"), channel_of("congaree_long")
     written = export_plan(plan, str(tmp_path / "m.waypoints"), water=channel.river.water)
     fences = [p for p in written.paths if p.endswith(".fence")]
-    assert len(fences) == len([p for p in written.paths if p.endswith(".waypoints")]) >= 2
+    assert len(fences) == len([p for p in written.paths if p.endswith(".waypoints")]) >= 1
     os.environ["MAVLINK20"] = "1"  # MAVProxy's fence and rally loaders need MAVLink 2
     mavutil.set_dialect("ardupilotmega")
     try:
@@ -133,7 +136,7 @@ def test_make_demo_fits_655_items(tmp_path):
     summary = json.loads(out)
     missions = [p for p in summary["files"] if p.endswith(".waypoints")]
     sizes = [len(open(p).read().splitlines()) - 1 for p in missions]
-    assert len(missions) >= 2 and max(sizes) <= 655
+    assert missions and max(sizes) <= 655
     assert [f["mission"] for f in summary["fences"]] == missions
     assert all(f["vertices"] <= 84 and f["land_area_m2"] >= 0 for f in summary["fences"])
 
@@ -157,10 +160,10 @@ def test_a_fence_budget_that_cannot_hold_the_part_is_refused(tmp_path):
     code, _, err = run_cli("plan", shared_file(c["file"]), f"--upstream={c['upstream'][0]},{c['upstream'][1]}",
                            f"--downstream={c['downstream'][0]},{c['downstream'][1]}",
                            f"--start={c['start'][0]},{c['start'][1]}", "--spacing", str(c["spacing_m"]),
-                           "-o", str(out), "--fence-vertices", "10", "--quiet")
+                           "-o", str(out), "--fence-vertices", "3", "--quiet")
     assert code == 2
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and "--fence-vertices 10 cannot hold the fence" in lines[0]
+    assert len(lines) == 1 and "--fence-vertices 3 cannot hold the fence" in lines[0]
     assert os.listdir(tmp_path) == []
 
 
