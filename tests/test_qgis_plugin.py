@@ -314,7 +314,7 @@ def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path
     from pymavlink import mavwp
 
     result = run("plan", plan_params(congaree, tmp_path, MAX_ITEMS=300))
-    files = result["MISSION_FILES"].split(";")
+    files = [f for f in result["MISSION_FILES"].split(";") if f.endswith(".waypoints")]  # each with .fence, .rally
     assert len(files) >= 2 and result["MISSION"] == files[0]
     assert [os.path.basename(f) for f in files] == [f"mission_{k:02d}.waypoints" for k in range(1, len(files) + 1)]
     loaders = []

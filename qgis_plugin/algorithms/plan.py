@@ -66,8 +66,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.addOutput(QgsProcessingOutputBoolean("FEASIBLE", "Every leg can be driven against the current"))
         self.add_number_outputs(("COVERAGE", "Coverage of the reach's water (0..1)"),
                                 ("PASS_COUNT", "Survey legs"), ("WAYPOINT_COUNT", "Mission waypoints"))
-        self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Mission files written (';'-separated; "
-                                                                    "each one's .fence and .rally beside it)"))
+        self.addOutput(QgsProcessingOutputString("MISSION_FILES", "Files written (';'-separated: each mission, "
+                                                                    "then its .fence and .rally)"))
         self.addOutput(QgsProcessingOutputString("METHOD_NAME", "Method"))
         self.addOutput(QgsProcessingOutputString("SORTIES", "Sorties with ENDURANCE (JSON, as the CLI's summary)"))
         self.add_number_outputs(("SORTIE_COUNT", "Sorties"), ("SORTIES_TIME_S", "Time of all sorties (s)"))
@@ -133,10 +133,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                        "SORTIE_COUNT": len(split.sorties), "SORTIES_TIME_S": split.total_time_s}
         for path in written:
             feedback.pushInfo(f"wrote {path}")
-        from rivercover_core.mission.output import FENCE_SUFFIX, RALLY_SUFFIX
-
-        missions = [p for p in written if not p.endswith((FENCE_SUFFIX, RALLY_SUFFIX))]  # fences: beside each
-        results = {"MISSION": missions[0], "MISSION_FILES": ";".join(missions), "METHOD_NAME": plan.method,
+        results = {"MISSION": written[0], "MISSION_FILES": ";".join(written), "METHOD_NAME": plan.method,
                    **sorties}
         crs = utm_crs(plan.epsg)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
