@@ -66,10 +66,12 @@ def check_parts(written, epsg: int, water) -> list[dict]:
     return rows
 
 
-@pytest.mark.parametrize("name, method", [("congaree_long", "mcover"), ("jurua_2017_30km", "optimal")])
-def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, tmp_path):
+# the Congaree M-cover mission has 427 items since its survey lines are whole (issue 14): split at 400
+@pytest.mark.parametrize("name, method, items", [("congaree_long", "mcover", 400), ("jurua_2017_30km", "optimal", 655)])
+def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, items, tmp_path):
     plan, channel = plan_of(name, method), channel_of(name)
-    written = export_plan(plan, str(tmp_path / "m.plan"), ExportSettings(max_deviation=plan.info["max_deviation_m"]),
+    written = export_plan(plan, str(tmp_path / "m.plan"),
+                          ExportSettings(max_deviation=plan.info["max_deviation_m"], max_items=items),
                           water=channel.river.water)
     rows = check_parts(written, plan.epsg, channel.river.water)
     assert len(rows) >= 2  # both are longer than one 16 KB mission
@@ -98,7 +100,8 @@ def test_a_synthetic_river_with_islands_gets_exclusions(tmp_path):
 
 def test_fence_files_load_in_mavproxy_fence_and_rally_loaders(tmp_path):
     plan, channel = plan_of("congaree_long", "mcover"), channel_of("congaree_long")
-    written = export_plan(plan, str(tmp_path / "m.waypoints"), water=channel.river.water)
+    written = export_plan(plan, str(tmp_path / "m.waypoints"), ExportSettings(max_items=400),  # 427 items: 2 parts
+                          water=channel.river.water)
     fences = [p for p in written.paths if p.endswith(".fence")]
     assert len(fences) == len([p for p in written.paths if p.endswith(".waypoints")]) >= 2
     os.environ["MAVLINK20"] = "1"  # MAVProxy's fence and rally loaders need MAVLink 2
