@@ -136,7 +136,8 @@ def test_make_demo_fits_655_items(tmp_path):
     summary = json.loads(out)
     missions = [p for p in summary["files"] if p.endswith(".waypoints")]
     sizes = [len(open(p).read().splitlines()) - 1 for p in missions]
-    assert len(missions) >= 2 and max(sizes) <= 655
+    # whole survey lines (issue 14) take fewer waypoints: the demo may now fit one mission
+    assert len(missions) >= 1 and max(sizes) <= 655
     assert [f["mission"] for f in summary["fences"]] == missions
     assert all(f["vertices"] <= 84 and f["land_area_m2"] >= 0 for f in summary["fences"])
 
