@@ -15,7 +15,7 @@ from shapely.geometry import LineString, Polygon
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.geo.synth import SynthParams, make_synth, write_synth
+from rivercover_core.geo.synth import SynthParams, make_synth
 from rivercover_core.mission.fence import FENCE_STORE_ITEMS, Fence, fence_for, fence_holds
 from rivercover_core.mission.items import CMD_FENCE_VERTEX_EXCLUSION, CMD_FENCE_VERTEX_INCLUSION, CMD_NAV_WAYPOINT
 from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, ExportSettings, export_plan
@@ -161,10 +161,10 @@ def test_a_fence_budget_that_cannot_hold_the_part_is_refused(tmp_path):
     code, _, err = run_cli("plan", shared_file(c["file"]), f"--upstream={c['upstream'][0]},{c['upstream'][1]}",
                            f"--downstream={c['downstream'][0]},{c['downstream'][1]}",
                            f"--start={c['start'][0]},{c['start'][1]}", "--spacing", str(c["spacing_m"]),
-                           "-o", str(out), "--fence-vertices", "10", "--quiet")
+                           "-o", str(out), "--fence-vertices", "3", "--quiet")
     assert code == 2
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and "--fence-vertices 10 cannot hold the fence" in lines[0]
+    assert len(lines) == 1 and "--fence-vertices 3 cannot hold the fence" in lines[0]
     assert os.listdir(tmp_path) == []
 
 
