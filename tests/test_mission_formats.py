@@ -541,10 +541,11 @@ def test_survey_lines_have_unique_names_in_every_format(congaree_mcover, tmp_pat
     expected = [leg_names(plan.legs)[i] for i in survey]
     assert names["gpx"] == names["lnw"] == names["kml"] == expected
     assert len(set(expected)) == len(expected) == len(plan.passes)
-    # a pass driven in pieces: one name per piece, in driving order
-    pieces = [i for i in survey if plan.legs[i].pass_id == 24]
-    assert len(pieces) > 1
-    assert [expected[survey.index(i)] for i in pieces][:3] == ["P024_a", "P024_b", "P024_c"]
+    # a pass driven in pieces (round the clearance at a bank corner): one name per piece, in driving order
+    ids = [plan.legs[i].pass_id for i in survey]
+    split = next(p for p in ids if ids.count(p) > 1)
+    pieces = [i for i in survey if plan.legs[i].pass_id == split]
+    assert [expected[survey.index(i)] for i in pieces][:2] == [f"P{split:03d}_a", f"P{split:03d}_b"]
 
 
 def test_leg_names_per_kind_are_unique_and_numbered_in_order():
