@@ -174,7 +174,7 @@ def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     assert results["PASS_COUNT"] == len(plan.passes)
 
     mission = results["MISSION"]
-    assert mission == str(tmp_path / "mission.waypoints") and results["MISSION_FILES"] == mission
+    assert mission == str(tmp_path / "mission.waypoints") and results["MISSION_FILES"].split(";")[0] == mission  # then its .fence, .rally
     loader = mavwp.MAVWPLoader()
     count = loader.load(mission)
     assert count == loader.count() > results["WAYPOINT_COUNT"]
