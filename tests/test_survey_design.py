@@ -7,6 +7,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 import rasterio
+import shapely
 
 from conftest import cases, channel_of, shared_file
 from rivercover_core.cli import main
@@ -78,6 +79,17 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     ks = [c["k"] for c in plan.info["clusters"]]
     assert len(set(ks)) > 1
     assert 0.05 < plan.info["shallow_share"] < 0.15  # measured 9.2%
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover"])
+def test_joined_survey_lines_do_not_cross_shallow_water(method):
+    """A lane cut by water shallower than --min-depth stays cut: its pieces are joined only over water
+    deep enough to survey (before, 243-458 m of the Congaree's survey lines ran over it)."""
+    ch, choice, _ = congaree_adaptive()
+    plan = make_plan(ch, method, choice, start_lonlat=cases()["congaree_long"]["start"])
+    deep = choice.layout.deep_water.buffer(plan.info["max_deviation_m"] + 0.01)  # the waypoint thinning's leeway
+    assert sum(shapely.difference(leg.line, deep).length for leg in plan.passes) == 0.0, method
 
 
 def test_lanes_are_closer_in_shallow_water_than_over_the_thalweg():

@@ -59,6 +59,17 @@ class PassGeometry:
         g = g if not g.is_empty else self.channel.water
         shapely.prepare(g)
         return g
+
+    @cached_property
+    def join_water(self):
+        """Where a lane's pieces may be joined into one survey line: the transits' water, and with a depth
+        layout only where it is at least the minimum depth (a joined line is survey, not transit)."""
+        if self.layout is None or self.layout.deep_water is None:
+            return self.joinable
+        g = shapely.intersection(self.joinable, self.layout.deep_water)
+        shapely.prepare(g)
+        return g
+
     @property
     def lane_width(self) -> np.ndarray:
         """Per station, the width the pass counts read: the water's, or lanes needed x spacing (depth layout)."""
@@ -117,7 +128,7 @@ class PassGeometry:
             return []
         line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius))
         safe = self.safe if safe is None else safe
-        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
+        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.join_water)
         pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
                              self.smoothing_radius) for p in pieces]
         pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
