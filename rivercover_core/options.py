@@ -278,7 +278,7 @@ PLAN = (
                must="a positive line spacing in metres (the sensor footprint)"),
         Option("method", CHOICE, "Coverage method", DEFAULT_METHOD, choices=tuple(METHODS), group="survey"),
         Option("clearance", FLOAT, f"Survey passes keep this far off the banks (default {DEFAULT_CLEARANCE:g} m, at "
-               "most half the narrowest swath less the waypoint deviation)", unit="m", minimum=0.0,
+               "most half the narrowest swath less twice the waypoint deviation)", unit="m", minimum=0.0,
                metavar="M", group="survey"),
         Option("angle", FLOAT, "Z-cover: zig-zag angle to the flow (default 30)", unit="deg", minimum=0.0,
                above=True, maximum=89.0, metavar="DEG", advanced=True, group="survey"),

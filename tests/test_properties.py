@@ -68,9 +68,7 @@ def check_every_planner(case, folder):
     river = water_of(sr, mask, speckle, folder)
     channel = build_channel(river, sr.upstream, sr.downstream)
     for method, needed in COVERAGE.items():
-        # min(5, spacing / 4), not the default (at most half the swath less the deviation): with the default,
-        # 10 m rivers at 3-4.5 m spacing fall to 95.6-95.9% (issue 14, left open; make fuzz finds them)
-        plan = make_plan(channel, method, spacing, clearance=min(5.0, spacing / 4))
+        plan = make_plan(channel, method, spacing)  # the default clearance: at most half the swath less the deviation
         clearance = plan.info["clearance_m"]
         assert clearance <= spacing / 2 and "bank_strips_m2" not in plan.info, method
         path = plan.path
@@ -105,9 +103,20 @@ def check_every_planner(case, folder):
 @example(case=(SynthParams(seed=44, width=19.8, length=550.0, theta0=1.2), "utm", 0.02, 4.2))
 @example(case=(SynthParams(seed=1, width=251.0, length=3800.0, islands=2, theta0=0.59, lat=-48.2, lon=44.2), "geographic", 0.005, 90.3))
 # optimal (seed 3) turned and crossed at an island, where the lanes it joins are broken: 95.9% (pieces and
-# bends now end off the islands). The same river with seed 4 is the known island gap of the README (LM-cover
-# 95.9% with whole survey lines and the half-swath clearance): it returns here when lanes split round islands.
+# bends now end off the islands). The same river with seed 4 was the README's island gap (LM-cover 95.9% with
+# a clearance of half the swath less one deviation); 96.2% with the default that leaves two.
 @example(case=(SynthParams(seed=3, length=360.0, width=30.0, width_variation=0.0, theta0=1.0, skewness=0.0, flatness=0.0,
                            islands=1, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 7.2727272727272725))
+@example(case=(SynthParams(seed=4, length=360.0, width=30.0, width_variation=0.0, theta0=1.0, skewness=0.0, flatness=0.0,
+                           islands=1, lon=-84.00216216216216, lat=0.0), "polygon", 0.0, 7.2727272727272725))
+# make fuzz's first failures with the default clearance: a 23 m river from a speckled geographic mask at
+# 9.2 m spacing, L-cover 95.1% (the swaths' edges touched only the nearest bank pixels; 99.8% now), and a
+# 14 m river widening downstream, M-cover 95.98% (96.06%: one segment of 2 passes)
+@example(case=(SynthParams(seed=808, width=22.771131835172056, length=500.0801579353556, width_variation=0.15266476472619425,
+                           theta0=0.7257867950729593, skewness=0.02212418719096913, flatness=0.029122038868673726,
+                           heading=-2.6065256839141884, lon=-115.9115704131948, lat=-16.52079602115321),
+               "geographic", 0.02, 9.214033624009813))
+@example(case=(SynthParams(seed=0, length=228.375, width=14.0, width_variation=0.296875, theta0=0.3046875, skewness=0.0,
+                           flatness=0.0, lon=-84.00100900900901, lat=0.0), "polygon", 0.0, 6.3602484472049685))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))

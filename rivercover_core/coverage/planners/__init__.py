@@ -126,7 +126,7 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
     """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
 
     spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). clearance: default
-    lanes.default_clearance (5 m, at most half the narrowest swath less the waypoint deviation)."""
+    lanes.default_clearance (5 m, at most half the narrowest swath less twice the waypoint deviation)."""
     if method not in METHODS:
         raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     choice = spacing if isinstance(spacing, SpacingChoice) else None
