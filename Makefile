@@ -41,8 +41,9 @@ demo: venv
 test: venv qgis
 	$(PY) -m pytest -q -p no:cacheprovider tests
 
+# make fuzz [FUZZ_SEED=N]: 400 random rivers per run; a seed repeats a run
 fuzz: venv
-	RIVERCOVER_FUZZ=1 $(PY) -m pytest -q -p no:cacheprovider tests/test_properties.py
+	RIVERCOVER_FUZZ=1 $(PY) -m pytest -q -p no:cacheprovider tests/test_properties.py $(if $(FUZZ_SEED),--hypothesis-seed=$(FUZZ_SEED))
 
 bench: venv
 	$(PY) bench/run_all.py
