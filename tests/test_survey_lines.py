@@ -33,24 +33,59 @@ def tied():
     return congaree("mcover", tie_spacing=150.0)
 
 
-def test_congaree_ties_every_150_m_across_the_channel(tied, artifacts):
+def check_congaree_ties(tied, method: str) -> float:
+    """The must-show of the ties on the Congaree; returns the metres the ties add beyond their own length."""
     ch = channel_of("congaree_long")
     ties = tied.ties
     s = np.sort([float(np.mean(ch.to_sn(np.asarray(t.coords))[0])) for t in ties])
     gaps = np.diff(s)
     widths = ch.at(s, "width") - 2 * tied.info["clearance_m"]
     lengths = np.array([t.length for t in sorted(ties, key=lambda t: float(np.mean(ch.to_sn(t.coords)[0])))])
-    print(f"{len(ties)} ties, {gaps.min():.1f}-{gaps.max():.1f} m apart, length / (width - 2 clearance) "
-          f"{(lengths / widths).min():.3f}-{(lengths / widths).max():.3f}")
     assert len(ties) == 28
     assert gaps.max() <= 165.0 and s[0] <= 165.0 and ch.length - s[-1] <= 165.0
     assert (lengths >= 0.85 * widths).all()
     assert length_outside(tied.path, ch.river.water) == 0.0
     # the ties are flown: the simulator and the coverage count their metres
-    plain = plan_of("congaree_long", "mcover")
-    assert tied.length > plain.length + sum(t.length for t in ties)
+    plain = plan_of("congaree_long", method)
+    extra = tied.length - plain.length - lengths.sum()
+    print(f"{method}: {len(ties)} ties, {gaps.min():.1f}-{gaps.max():.1f} m apart, length / (width - 2 clearance) "
+          f"{(lengths / widths).min():.3f}-{(lengths / widths).max():.3f}; path {plain.length / 1000:.2f} -> "
+          f"{tied.length / 1000:.2f} km, {extra / lengths.sum():.2f} x the ties' length beyond them")
+    assert extra > 0.0
     assert reach_coverage(tied.path, ch.water, tied.spacing) >= reach_coverage(plain.path, ch.water, plain.spacing)
-    plot_plan(tied, ch.river.water, os.path.join(artifacts, "plan_congaree_ties.png"), reach=ch.water)
+    return extra / lengths.sum()
+
+
+def test_congaree_ties_every_150_m_across_the_channel(tied, artifacts):
+    # M-cover's passes run the whole reach in their directions: each tie is flown out and back from a
+    # pass, or on the turns at the reach's ends (measured 0.98 x the ties' length beyond them)
+    assert check_congaree_ties(tied, "mcover") < 1.05
+    plot_plan(tied, channel_of("congaree_long").river.water, os.path.join(artifacts, "plan_congaree_ties.png"),
+              reach=channel_of("congaree_long").water)
+
+
+def test_congaree_lcover_flies_ties_on_its_transit_back():
+    """L-cover transits 1.46 km down the middle of an odd cluster: the ties there are flown as a zigzag
+    instead, across on one, along the bank, back on the next (measured 0.61 x the ties' length beyond
+    them; out and back everywhere, 1.0)."""
+    tied = congaree("lcover", tie_spacing=150.0)
+    assert check_congaree_ties(tied, "lcover") < 0.7
+    kinds = [leg.kind for leg in tied.legs]
+    # 9 ties in a row joined by 8 runs along the banks (measured)
+    assert sum(a == TIE and b == "transit" and c == TIE for a, b, c in zip(kinds, kinds[1:], kinds[2:])) >= 8
+
+
+def test_ties_wider_than_their_interval_are_flown_in_pairs():
+    """A 200 m river, ties every 100 m: over on one tie, 100 m along the bank, back on the next costs less
+    than two crossings back (M-cover measured 0.56 x the ties' length beyond them, 14 pairs of 30 ties)."""
+    sr = make_synth(SynthParams(seed=2, width=200.0, length=3000.0, width_variation=0.0))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    plain, tied = make_plan(ch, "mcover", 40.0), make_plan(ch, "mcover", 40.0, tie_spacing=100.0)
+    lengths = sum(t.length for t in tied.ties)
+    assert 0.0 < tied.length - plain.length - lengths < 0.65 * lengths
+    kinds = [leg.kind for leg in tied.legs]
+    assert sum(a == TIE and b == "transit" and c == TIE for a, b, c in zip(kinds, kinds[1:], kinds[2:])) >= 10
+    assert length_outside(tied.path, ch.river.water) == 0.0
 
 
 def test_tie_names_in_line_files(tmp_path):

@@ -4,9 +4,13 @@ IHO S-44 (5th edition, 2008) asks for cross lines at intervals of at most 15 tim
 spacing; US Army Corps of Engineers practice (EM 1110-2-1003, Hydrographic Surveying) is about five
 times. A tie runs across the channel from clearance to clearance, perpendicular to the centreline,
 at stations equally spaced no further apart than the tie interval. Each is flown where it costs
-least in the tour: at the point of the route nearest to one of its ends, the boat leaves the route,
-flies the tie and comes back (the detour is counted against the straight distances; the transits
-to and from it are routed on the water).
+least in the tour (costs counted on straight distances; the transits to and from ties are routed on
+the water):
+- on a transit of the route that runs along the river past tie stations, the ties are flown in turn
+  instead, crossing over on one and back on the next with a run along the bank between (a zigzag
+  that costs about the ties' length more than the transit), where that beats flying them apart;
+- every other tie from the point of the route nearest to one of its ends: the boat leaves the route,
+  flies the tie and comes back.
 """
 from __future__ import annotations
 
@@ -57,28 +61,107 @@ def tie_lines(geometry, interval: float) -> list[tuple[float, np.ndarray]]:
 
 
 def with_ties(legs: list[Leg], ties: list[tuple[float, np.ndarray]], router) -> list[Leg]:
-    """The legs with each tie flown from the point of the route nearest to one of its ends and back."""
-    legs = list(legs)
-    for number, (_, tie) in enumerate(ties):
-        i, at, reverse = _cheapest_insertion(legs, tie)
-        at = _off_the_ends(at, legs[i].length)
-        legs[i:i + 1] = _insert(legs[i], at, tie[::-1] if reverse else tie, number, router)
+    """The legs with the ties flown where they cost least: zigzags on transits along the river, then
+    the others out from the route and back, neighbouring ties paired where that is shorter."""
+    legs, left = _zigzags(list(legs), ties, router)
+    for flown in _excursions(legs, ties, left):
+        i, at, reverse, _ = _cheapest_insertion(legs, flown[0][1][0], flown[-1][1][-1])
+        flown = [(n, tie[::-1]) for n, tie in flown[::-1]] if reverse else flown
+        legs[i:i + 1] = _insert(legs[i], _off_the_ends(at, legs[i].length), flown, router)
     return legs
 
 
-def _cheapest_insertion(legs: list[Leg], tie: np.ndarray) -> tuple[int, float, bool]:
-    """(leg index, distance along it, fly the tie reversed) minimising leave + tie + come back."""
+def _zigzags(legs: list[Leg], ties, router) -> tuple[list[Leg], list[int]]:
+    """Transit legs replaced by zigzags over the ties they pass where that is cheaper than flying those
+    ties out and back; the numbers of the ties left to fly out and back."""
+    stations = np.array([s for s, _ in ties])
+    left = set(range(len(ties)))
+    out = []
+    for leg in legs:
+        chain = _passed_ties(leg, router.channel, stations, left) if leg.kind == TRANSIT else []
+        flown = _zigzag(leg.coords[0], [(n, ties[n][1]) for n in chain])
+        zigzag = _length(np.vstack([leg.coords[0], *[t[[0, -1]] for _, t in flown], leg.coords[-1]]))
+        if chain and zigzag - leg.length < sum(_out_and_back(legs, [(n, ties[n][1])]) for n in chain):
+            out += _excursion_legs(flown, router, leg.coords[0], leg.coords[-1])
+            left -= set(chain)
+        else:
+            out.append(leg)
+    return out, sorted(left)
+
+
+def _passed_ties(leg: Leg, channel, stations: np.ndarray, left: set) -> list[int]:
+    """The tie numbers (not yet placed) whose stations a transit passes along the river, or comes within
+    half a tie step of (the first station is half a step from the reach's end), in its order."""
+    s = channel.to_sn(np.asarray(leg.coords, float)[[0, -1]])[0]
+    reach = stations[0]
+    inside = [n for n in sorted(left) if min(s) - reach <= stations[n] <= max(s) + reach]
+    return inside if s[1] >= s[0] else inside[::-1]
+
+
+def _zigzag(position: np.ndarray, chain: list[tuple[int, np.ndarray]]) -> list[tuple[int, np.ndarray]]:
+    """The ties of a chain as flown from `position`: each entered at its end nearer the boat."""
+    flown = []
+    for number, tie in chain:
+        tie = tie if np.hypot(*(tie[0] - position)) <= np.hypot(*(tie[-1] - position)) else tie[::-1]
+        flown.append((number, tie))
+        position = tie[-1]
+    return flown
+
+
+def _excursions(legs: list[Leg], ties, left: list[int]) -> list[list[tuple[int, np.ndarray]]]:
+    """The ties left, each flown alone or, where shorter, with its neighbour: over on one, a run along
+    the bank, back on the other."""
+    out, queue = [], list(left)
+    while queue:
+        number = queue.pop(0)
+        single = [(number, ties[number][1])]
+        if queue and queue[0] == number + 1:
+            after = ties[number + 1][1]
+            pairs = [[(number, a), (number + 1, b)] for a, b in ((single[0][1], after[::-1]), (single[0][1][::-1], after))]
+            pair = min(pairs, key=lambda p: _out_and_back(legs, p))
+            if _out_and_back(legs, pair) < _out_and_back(legs, single) + _out_and_back(legs, [(number + 1, after)]):
+                out.append(pair)
+                queue.pop(0)
+                continue
+        out.append(single)
+    return out
+
+
+def _out_and_back(legs: list[Leg], flown: list[tuple[int, np.ndarray]]) -> float:
+    """Metres an excursion over these ties (straight between them) adds to the route, flown from its best point."""
+    inside = _length(np.vstack([t[[0, -1]] for _, t in flown]))
+    return inside + _cheapest_insertion(legs, flown[0][1][0], flown[-1][1][-1])[3]
+
+
+def _excursion_legs(flown: list[tuple[int, np.ndarray]], router, start: np.ndarray, end: np.ndarray) -> list[Leg]:
+    """The legs from `start` over the ties in turn to `end`: ties, and transits routed on the water."""
+    out, position = [], np.asarray(start, float)
+    for number, tie in flown:
+        out += [Leg(kind=TRANSIT, coords=c) for c in (router.connect(position, tie[0]),) if len(c) > 1]
+        out.append(Leg(kind=TIE, coords=tie, pass_id=number + 1, direction=None, bend=None))
+        position = tie[-1]
+    out += [Leg(kind=TRANSIT, coords=c) for c in (router.connect(position, end),) if len(c) > 1]
+    return out
+
+
+def _length(xy: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(np.asarray(xy, float), axis=0).T).sum())
+
+
+def _cheapest_insertion(legs: list[Leg], first: np.ndarray, last: np.ndarray) -> tuple[int, float, bool, float]:
+    """(leg index, distance along it, fly the excursion reversed, leave + come back) for an excursion
+    from `first` to `last`, minimising leave + come back."""
     lines = np.array([shapely.LineString(np.repeat(np.asarray(leg.coords, float), 2, axis=0) if len(leg.coords) < 2
                                          else leg.coords) for leg in legs], dtype=object)
     best = None
-    for reverse, near, far in ((False, tie[0], tie[-1]), (True, tie[-1], tie[0])):
+    for reverse, near, far in ((False, first, last), (True, last, first)):
         along = shapely.line_locate_point(lines, shapely.Point(near))
         points = shapely.get_coordinates(shapely.line_interpolate_point(lines, along))
         cost = np.hypot(*(points - near).T) + np.hypot(*(points - far).T)
         i = int(np.argmin(cost))
         if best is None or cost[i] < best[0]:
             best = (cost[i], i, float(along[i]), reverse)
-    return best[1], best[2], best[3]
+    return best[1], best[2], best[3], float(best[0])
 
 
 def _off_the_ends(at: float, length: float) -> float:
@@ -88,15 +171,11 @@ def _off_the_ends(at: float, length: float) -> float:
     return length if length - at < MIN_PIECE else at
 
 
-def _insert(leg: Leg, at: float, tie: np.ndarray, number: int, router) -> list[Leg]:
-    """Leg split at `at` metres: its first part, out to the tie, the tie, back, its second part."""
+def _insert(leg: Leg, at: float, flown: list[tuple[int, np.ndarray]], router) -> list[Leg]:
+    """Leg split at `at` metres: its first part, out over the ties and back, its second part."""
     first, second = _split(np.asarray(leg.coords, float), at)
-    point = first[-1]
     out = [leg.__class__(**{**leg.__dict__, "coords": first})] if len(first) > 1 else []
-    going, coming = router.connect(point, tie[0]), router.connect(tie[-1], point)
-    out += [Leg(kind=TRANSIT, coords=c) for c in (going,) if len(c) > 1]
-    out.append(Leg(kind=TIE, coords=tie, pass_id=number + 1, direction=None, bend=None))
-    out += [Leg(kind=TRANSIT, coords=c) for c in (coming,) if len(c) > 1]
+    out += _excursion_legs(flown, router, first[-1], first[-1])
     out += [leg.__class__(**{**leg.__dict__, "coords": second})] if len(second) > 1 else []
     return out
 
