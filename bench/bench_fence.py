@@ -42,7 +42,7 @@ def markdown(header: list[str], rows: list[list]) -> str:
 def rows_of(name: str, method: str, case: dict) -> list[list[str]]:
     channel = channel_of(case)
     plan = make_plan(channel, method, case["spacing_m"], start_lonlat=case["start"])
-    settings = ExportSettings(max_items=DEFAULT_MAX_ITEMS, max_deviation=plan.info["max_deviation_m"])
+    settings = ExportSettings(max_items=DEFAULT_MAX_ITEMS, max_deviation=plan.design.max_deviation)
     route = route_from_plan(plan, settings.max_deviation)
     rows = []
     for k, (items, (a, b)) in enumerate(_missions_and_ranges(plan, route, settings), start=1):

@@ -67,6 +67,7 @@ def case_of(name: str, folder: str) -> dict:
 
 
 def run_case(name: str, method: str) -> dict:
+    from rivercover_core.coverage.plan import Search
     from rivercover_core.coverage.planners import make_plan
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel
@@ -85,7 +86,7 @@ def run_case(name: str, method: str) -> dict:
     total = time.perf_counter() - STARTED
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     out = summary(plan, channel, current, vehicle)
-    search = plan.info.get("search", {})
+    search = plan.details.search if isinstance(plan.details, Search) else {}
     return {"reach_km": channel.length / 1000, "width_m": channel.median_width, "plan_s": seconds, "total_s": total, "peak_mb": peak,
             "time_s": out["time_s"], "coverage": out["coverage"], "passes": out["passes"],
             "states": search.get("states_max"), "bound_gap": search.get("bound_gap"),

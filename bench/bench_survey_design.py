@@ -48,7 +48,7 @@ def row(name, label, plan, raster, channel, seconds) -> str:
     seen = swath_coverage(plan.path, raster, channel.water, ANGLE, OVERLAP / 100, MIN_DEPTH)
     return (f"| {name} | {label} | {plan.spacing:.1f} | {plan.length / 1000:.2f} | {seen.ideal_length_m / 1000:.2f} | "
             f"{plan.length / seen.ideal_length_m:.3f} | {100 * seen.coverage:.1f}% | "
-            f"{100 * plan.info.get('shallow_share', 0):.1f}% | {seconds:.1f} |")
+            f"{100 * plan.design.shallow_share:.1f}% | {seconds:.1f} |")
 
 
 def main() -> int:

@@ -132,7 +132,7 @@ def export_settings(plan, values):
     """The mission options of `values`, with the plan's own waypoint thinning."""
     from .mission.output import ExportSettings
 
-    return ExportSettings(values.speed, values.max_items, plan.info["max_deviation_m"], values.rtl, values.transit_speed)
+    return ExportSettings(values.speed, values.max_items, plan.design.max_deviation, values.rtl, values.transit_speed)
 
 
 def fence_settings(values):
@@ -187,7 +187,7 @@ def rest_of(plan, channel, values, track, landings, start=None):
     from .survey.resume import plan_rest
 
     report = report_track(plan, track, channel.water)
-    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
+    router = Router(PassGeometry(channel, plan.design.clearance, plan.design.max_deviation))
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
     rest = plan_rest(plan, report, router, current, vehicle, landings, start=start, min_seen=values.min_seen)
     return rest, current, vehicle
@@ -195,31 +195,38 @@ def rest_of(plan, channel, values, track, landings, start=None):
 
 def plan_summary(plan, channel, current, vehicle) -> dict:
     """What a user reads after planning: lengths, the simulator's time and coverage, clusters and segments."""
+    from .coverage.plan import Search, Spans
     from .objectives.simulate import summary as simulate_summary
 
     out = {
         "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),
         "survey_legs": len(plan.passes), "reach_length_m": round(channel.length, 1),
         "median_width_m": round(channel.median_width, 1), "closed": plan.closed,
-        "spacing_m": round(plan.spacing, 2), "clearance_m": round(plan.info["clearance_m"], 2),
-        **{k: plan.info[k] for k in DESIGN_KEYS if k in plan.info},
+        "spacing_m": round(plan.spacing, 2), "clearance_m": round(plan.design.clearance, 2),
+        **{k: v for k, v in plan.design.facts().items() if k in DESIGN_KEYS},
     }
     if channel.river.water_rule:
         out["water"] = channel.river.water_rule
     if plan.ties:
         out.update(tie_lines=len(plan.ties), tie_length_m=round(sum(t.length for t in plan.ties), 1),
-                   tie_interval_m=round(plan.info["tie_interval_m"], 1))
+                   tie_interval_m=round(plan.design.tie_interval_m, 1))
     from .coverage.lines import plan_line_quality
 
     out.update(plan_line_quality(plan).as_dict())
-    for key in ("clusters", "segments"):
-        if key in plan.info:
-            out[key] = [{k: (round(v, 1) if isinstance(v, float) else v) for k, v in c.items()} for c in plan.info[key]]
-    if "search" in plan.info:  # optimal: the search's size, its lower bound and the plan's gap to it
-        out["search"] = plan.info["search"]
+    if isinstance(plan.details, Spans):
+        if plan.details.clusters:
+            out["clusters"] = [span_summary(c) for c in plan.details.clusters]
+        if plan.details.segments:
+            out["segments"] = [{**span_summary(sp), "inner": sp.inner} for sp in plan.details.segments]
+    if isinstance(plan.details, Search):  # optimal: the search's size, its lower bound and the plan's gap to it
+        out["search"] = plan.details.search
     sim = simulate_summary(plan, channel, current, vehicle)
     out.update({k: v for k, v in sim.items() if k not in out})
     return out
+
+
+def span_summary(span) -> dict:
+    return {"s0": round(span.s0, 1), "s1": round(span.s1, 1), "k": span.k, "width": round(span.width, 1)}
 
 
 DESIGN_KEYS = ("spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")

@@ -14,6 +14,10 @@ ARTIFACTS = os.path.join(ROOT, "test-artifacts")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
+NEEDS_RIVERS = pytest.mark.skipif(not os.path.exists(os.path.join(SHARED_RIVERS, "cases.json")),
+                                  reason="the real rivers (../shared/rivers beside the checkout) are missing")
+
+
 def shared_file(name: str) -> str:
     path = os.path.join(SHARED_RIVERS, name)
     if not os.path.exists(path):
@@ -56,6 +60,12 @@ def plan_of(name: str, method: str):
 
     c = cases()[name]
     return make_plan(channel_of(name), method, c["spacing_m"], start_lonlat=c.get("start"))
+
+
+@pytest.fixture(scope="module")
+def congaree():
+    """The Congaree's channel and its case."""
+    return channel_of("congaree_long"), cases()["congaree_long"]
 
 
 @pytest.fixture(scope="session")

@@ -11,8 +11,8 @@ from rivercover_core.model.currents import (GeometricCurrent, bank_excess, curre
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.objectives.simulate import simulate
 from rivercover_core.model.vehicle import Vehicle
-from test_simulate import congaree  # noqa: F401 (a fixture)
-from test_simulate import NEEDS_RIVERS, arc_channel, straight_channel, write_uv_raster
+from channels import arc_channel, straight_channel, write_uv_raster
+from conftest import NEEDS_RIVERS
 
 # a straight reach flowing grid-east, 2.4 degrees east of UTM 17N's central meridian (-81):
 # the grid north there is turned about 1.5 degrees from true north

@@ -71,7 +71,7 @@ def check_parts(written, epsg: int, water) -> list[dict]:
 def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, items, tmp_path):
     plan, channel = plan_of(name, method), channel_of(name)
     written = export_plan(plan, str(tmp_path / "m.plan"),
-                          ExportSettings(max_deviation=plan.info["max_deviation_m"], max_items=items),
+                          ExportSettings(max_deviation=plan.design.max_deviation, max_items=items),
                           water=channel.river.water)
     rows = check_parts(written, plan.epsg, channel.river.water)
     assert len(rows) >= 2  # both are longer than one 16 KB mission

@@ -18,7 +18,9 @@ from rivercover_core.coverage.planners.mcover import round_tour
 from rivercover_core.coverage.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
 from rivercover_core.objectives.simulate import simulate, summary
 from rivercover_core.model.vehicle import Vehicle
-from test_simulate import RIVERS, X0, Y0, sine_channel, straight_channel
+from channels import X0, Y0, sine_channel, straight_channel
+from conftest import SHARED_RIVERS as RIVERS
+from helpers import assert_valid_plan
 
 VEHICLE = Vehicle(speed=1.5)
 
@@ -175,12 +177,12 @@ def test_planner_result_is_its_own_simulated_optimum_on_the_toy():
     current = GeometricCurrent(ch)
     plan = make_plan(ch, "optimal", 20.0, current=current, vehicle=VEHICLE)
     sim = simulate(plan, current, VEHICLE)
-    assert sim.total_time == pytest.approx(plan.info["optimum_s"], abs=1e-3)
+    assert sim.total_time == pytest.approx(plan.details.optimum_s, abs=1e-3)
     assert sim.feasible and plan.closed and plan.end == pytest.approx(plan.start)
     assert {leg.direction for leg in plan.passes} == {UP, DOWN}
     saved = plan_from_geojson(json.loads(json.dumps(plan_to_geojson(plan))))
     assert simulate(saved, current, VEHICLE).total_time == pytest.approx(sim.total_time, rel=1e-4)  # WGS84, 9 decimals
-    assert saved.info["optimum_s"] == plan.info["optimum_s"]
+    assert saved.details.optimum_s == plan.details.optimum_s
 
 
 # ---------------------------------------------------------------- the real reaches
@@ -231,10 +233,10 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     _, _, results = reach
     plan, out = results["optimal"]
     exact = simulate(plan, GeometricCurrent(reach[1]), VEHICLE).total_time
-    assert exact == pytest.approx(plan.info["optimum_s"], abs=2e-3)  # optimum_s is rounded to the ms
+    assert exact == pytest.approx(plan.details.optimum_s, abs=2e-3)  # optimum_s is rounded to the ms
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
-    search = plan.info["search"]
-    assert search["lower_bound_s"] < plan.info["optimum_s"] and 0.005 < search["bound_gap"] < 0.025  # 1.2-1.9%
+    search = plan.details.search
+    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.2-1.9%
 
 
 def test_the_beam_loses_nothing_on_the_real_reaches(reach):
@@ -242,12 +244,12 @@ def test_the_beam_loses_nothing_on_the_real_reaches(reach):
     case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
     plan = results["optimal"][0]
     request = PlanRequest(channel=ch, spacing=case["spacing_m"], start=np.asarray(plan.start),
-                          max_deviation=plan.info["max_deviation_m"],
+                          max_deviation=plan.design.max_deviation,
                           options={"current": GeometricCurrent(ch), "vehicle": VEHICLE})
     problem = op.prepare(request)
     whole = op.solve(problem.states, problem.tables)
-    assert not whole.narrowed and plan.info["search"]["narrowed"]  # the plan's search did leave states out
-    assert whole.cost == pytest.approx(plan.info["optimum_s"], abs=1e-3)
+    assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
+    assert whole.cost == pytest.approx(plan.details.optimum_s, abs=1e-3)
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
@@ -276,7 +278,7 @@ def test_a_rapid_faster_than_the_vehicle_is_run_downstream_only_and_named():
     plan = make_plan(ch, "optimal", 20.0, current=rapid, vehicle=VEHICLE)
     sim = simulate(plan, rapid, VEHICLE)
     assert sim.feasible and np.isfinite(sim.total_time)
-    notes = [w for w in plan.info["warnings"] if "beats the vehicle" in w]
+    notes = [w for w in plan.warnings if "beats the vehicle" in w]
     assert len(notes) == 1 and "going upstream" in notes[0] and "downstream only" in notes[0]
     named = [int(x) for x in notes[0].split("pass")[1].split("there")[0].strip(" es").split(", ")]
     for leg in plan.passes:
@@ -299,11 +301,11 @@ def test_a_rapid_across_the_whole_river_is_an_error():
 def test_options_pick_the_current_and_vehicle():
     ch = straight_channel(length=1500.0, width=100.0)
     still = make_plan(ch, "optimal", 20.0, current=UniformCurrent(), vehicle=Vehicle(speed=2.0))
-    assert still.info["current"]["model"] == "uniform" and still.info["vehicle"]["speed"] == 2.0
+    assert still.details.current["model"] == "uniform" and still.details.vehicle["speed"] == 2.0
     default = make_plan(ch, "optimal", 20.0)
-    assert default.info["current"]["model"] == "geometric" and default.info["current"]["mean_speed_m_s"] == 0.5
+    assert default.details.current["model"] == "geometric" and default.details.current["mean_speed_m_s"] == 0.5
     quick = make_plan(ch, "optimal", 20.0, current_speed=0.3, vehicle_speed=1.8)
-    assert quick.info["current"]["mean_speed_m_s"] == 0.3 and quick.info["vehicle"]["speed"] == 1.8
+    assert quick.details.current["mean_speed_m_s"] == 0.3 and quick.details.vehicle["speed"] == 1.8
     # with no current the tour is as short a drive as L-cover's, give or take the joins
     lc = make_plan(ch, "lcover", 20.0)
     t_opt = simulate(still, UniformCurrent(), Vehicle(speed=2.0)).total_time
@@ -322,10 +324,7 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
     """Joins are tested along their segments (not at their vertices) and lane ends over an island are
     moved to open water, so no leg cuts across land; the stretches labelled survey keep the clearance;
     and the plan is still timed on the geometry it is built from."""
-    import shapely
-
     from rivercover_core.model.channel import build_channel
-    from rivercover_core.coverage.passes import length_outside
     from rivercover_core.geo.synth import SynthParams, make_synth
 
     sr = make_synth(SynthParams(**params))
@@ -333,12 +332,8 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
     clearance = min(5.0, spacing / 4)
     current = GeometricCurrent(ch)
     plan = make_plan(ch, "optimal", spacing, clearance=clearance, current=current, vehicle=VEHICLE)
-    assert length_outside(plan.path, sr.river.water, 0.5) == 0.0
-    for before, after in zip(plan.legs[:-1], plan.legs[1:]):
-        assert np.hypot(*(np.asarray(after.coords[0]) - before.coords[-1])) < 0.01
-    keep_off = ch.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
-    assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01
-    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)
+    assert_valid_plan(plan, ch)
+    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)
 
 
 # ---------------------------------------------------------------- wide water
@@ -358,12 +353,12 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     lcover = summary(make_plan(ch, "lcover", 25.0), ch, current, VEHICLE)
     plan = make_plan(ch, "optimal", 25.0, current=current, vehicle=VEHICLE)
     best = summary(plan, ch, current, VEHICLE)
-    search = plan.info["search"]
+    search = plan.details.search
     print(f"\nwide: optimal / L-cover time {best['time_s'] / lcover['time_s']:.3f}, coverage {best['coverage']} / "
           f"{lcover['coverage']}, gap {search['bound_gap']}")
-    assert search["narrowed"] and any("split their lanes" in w for w in plan.info["warnings"])
+    assert search["narrowed"] and any("split their lanes" in w for w in plan.warnings)
     assert best["time_s"] < 0.97 * lcover["time_s"]  # 0.951
     assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.005  # 0.9889 / 0.9935
     assert best["on_land_m"] == 0.0
     assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.8  # 0.636: turns of narrowed pieces count 0
-    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)
+    assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)

@@ -4,12 +4,10 @@ import os
 
 import numpy as np
 import pytest
-import shapely
 
 from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_file
+from helpers import assert_valid_plan
 from rivercover_core.model.channel import build_channel
-from rivercover_core.errors import RiverCoverError
-from rivercover_core.coverage.passes import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.coverage.plan import read_plan
 from rivercover_core.views.render import plot_plan
@@ -20,30 +18,10 @@ COMPLETE = ["tcover", "lcover", "mcover", "lmcover"]
 ALL = ["zcover", *COMPLETE]
 
 
-def check_plan(plan, channel, clearance=5.0, label=""):
-    """The properties every plan must have; returns its coverage."""
-    path = plan.path
-    on_land = length_outside(path, channel.river.water, tolerance=0.5)
-    # survey legs keep the clearance (up to the 1 m thinning deviation)
-    keep_off = channel.water.buffer(-(clearance - plan_deviation(plan)) + 0.01)
-    too_close = sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes)
-    coverage = reach_coverage(path, channel.water, plan.spacing)
-    print(f"{label} {plan.method}: {plan.length / 1000:.2f} km, coverage {coverage:.3f}, "
-          f"on land {on_land:.2f} m, inside clearance {too_close:.2f} m")
-    assert on_land == 0.0
-    assert too_close < 0.01
-    assert np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01 if plan.closed else True
-    return coverage
-
-
-def plan_deviation(plan):
-    return plan.info["max_deviation_m"]
-
-
 @pytest.mark.parametrize("name", reach_cases())
 @pytest.mark.parametrize("method", ALL)
 def test_real_rivers(name, method):
-    coverage = check_plan(plan_of(name, method), channel_of(name), label=name)
+    coverage = assert_valid_plan(plan_of(name, method), channel_of(name), label=name)
     if method in COMPLETE:
         assert coverage >= 0.97
 
@@ -51,16 +29,16 @@ def test_real_rivers(name, method):
 def test_congaree_lcover_and_mcover_against_the_paper(artifacts):
     ch = channel_of("congaree_long")
     lc, mc = plan_of("congaree_long", "lcover"), plan_of("congaree_long", "mcover")
-    clusters = lc.info["clusters"]
-    four = sum(c["s1"] - c["s0"] for c in clusters if c["k"] == 4)
-    print(f"L-cover clusters {[c['k'] for c in clusters]}, 4 passes over {four / ch.length:.0%}; "
+    clusters = lc.details.clusters
+    four = sum(c.s1 - c.s0 for c in clusters if c.k == 4)
+    print(f"L-cover clusters {[c.k for c in clusters]}, 4 passes over {four / ch.length:.0%}; "
           f"L {lc.length / 1000:.2f} km, M {mc.length / 1000:.2f} km (paper 16.3 / 16.6 km)")
     assert four / ch.length > 0.5  # four passes over most of the reach
     # 97% coverage of 0.447 km^2 at 28 m needs >= 15.5 km of swath; width changes cost more
     assert 15.5e3 <= lc.length <= 21e3
     assert 15.5e3 <= mc.length <= 25e3
     assert mc.closed and np.hypot(*(np.asarray(mc.end) - mc.start)) < 0.01
-    assert all(seg["k"] % 2 == 0 for seg in mc.info["segments"])
+    assert all(seg.k % 2 == 0 for seg in mc.details.segments)
 
 
 def test_congaree_pictures(artifacts):
@@ -75,13 +53,13 @@ def test_mcover_directions_follow_the_bends():
     """Up passes keep to the inner bank, down passes to the outer."""
     ch = channel_of("congaree_long")
     plan = plan_of("congaree_long", "mcover")
-    segs = plan.info["segments"]
+    segs = plan.details.segments
     for leg in plan.passes:
         if leg.bend in ("inner", "outer"):
             mid = np.asarray(leg.coords)[len(leg.coords) // 2]
             s, n = ch.to_sn(mid)
-            seg = next(x for x in segs if x["s0"] <= s[0] <= x["s1"])
-            inner_sign = 1 if seg["inner"] == "left" else -1
+            seg = next(x for x in segs if x.s0 <= s[0] <= x.s1)
+            inner_sign = 1 if seg.inner == "left" else -1
             assert np.sign(n[0]) == (inner_sign if leg.direction == "up" else -inner_sign)
 
 
@@ -103,7 +81,7 @@ def test_fifty_synthetic_rivers(seed):
     clearance = min(5.0, spacing / 4)
     for method in ALL:
         plan = make_plan(ch, method, spacing, clearance=clearance)
-        coverage = check_plan(plan, ch, clearance=clearance, label=f"synth {seed} W={sr.params.width:.0f}")
+        coverage = assert_valid_plan(plan, ch, label=f"synth {seed} W={sr.params.width:.0f}")
         if method in COMPLETE:
             assert coverage >= 0.97
 
@@ -152,7 +130,7 @@ def test_plan_command_and_saved_plan_round_trip(tmp_path):
 def test_spacing_wider_than_the_river_plans_one_centre_pass():
     ch = channel_of("congaree_long")
     plan = make_plan(ch, "lcover", 400.0)
-    assert any("wider than the river" in w for w in plan.info["warnings"])
+    assert any("wider than the river" in w for w in plan.warnings)
     s, n = ch.to_sn(np.concatenate([leg.coords for leg in plan.passes]))
     assert np.percentile(np.abs(n), 95) < 0.1 * ch.median_width
 

@@ -10,7 +10,6 @@ import os
 
 import numpy as np
 import pytest
-import shapely
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from pymavlink import mavwp
@@ -18,10 +17,10 @@ from pymavlink import mavwp
 from rivercover_core.model.channel import build_channel
 from rivercover_core.mission import write_output
 from rivercover_core.mission.waypoints import format_waypoints, read_waypoints
-from rivercover_core.coverage.passes import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, write_mask
+from helpers import assert_valid_plan
 
 FUZZ = bool(os.environ.get("RIVERCOVER_FUZZ"))
 PROFILE = settings(max_examples=400 if FUZZ else 12, deadline=None, derandomize=not FUZZ,
@@ -71,15 +70,10 @@ def check_every_planner(case, folder):
         # min(5, spacing / 4), not the default (at most half the swath less the deviation): with the default,
         # 10 m rivers at 3-4.5 m spacing fall to 95.6-95.9% (issue 14, left open; make fuzz finds them)
         plan = make_plan(channel, method, spacing, clearance=min(5.0, spacing / 4))
-        clearance = plan.info["clearance_m"]
-        assert clearance <= spacing / 2 and "bank_strips_m2" not in plan.info, method
-        path = plan.path
-        assert length_outside(path, river.water, tolerance=0.5) == 0.0, method
-        keep_off = channel.water.buffer(-(clearance - plan.info["max_deviation_m"]) + 0.01)
-        assert sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes) < 0.01, method
-        coverage = reach_coverage(path, channel.water, spacing)
+        assert plan.design.clearance <= spacing / 2 and plan.design.bank_strips_m2 == 0, method
+        coverage = assert_valid_plan(plan, channel, water=river.water)
         assert coverage >= needed, f"{method} covers {coverage:.3f}"
-        assert plan.closed and np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01, method
+        assert plan.closed, method
         if method == "mcover":
             out = os.path.join(folder, "m.waypoints")
             written = write_output(plan, out, max_items=10_000)

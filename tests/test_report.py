@@ -227,7 +227,7 @@ def test_the_plans_own_way_back_over_a_pass_is_not_a_second_visit():
     synth = make_synth(SynthParams(seed=2, length=2000.0, width=100.0, width_variation=0.0))
     channel = build_channel(synth.river, synth.upstream, synth.downstream)
     plan = make_plan(channel, "lcover", 20.0, start_lonlat=synth.downstream)
-    assert [c["k"] for c in plan.info["clusters"]] == [5]
+    assert [c.k for c in plan.details.clusters] == [5]
     way_back = max((leg for leg in plan.legs if leg.kind == "transit"), key=lambda leg: leg.length)
     middle = plan.passes[2]
     on_it = shapely.intersection(way_back.line, middle.line.buffer(2.0)).length / way_back.length

@@ -41,7 +41,7 @@ def congaree_stopped(tmp_path_factory):
 def rest_of(plan, log_path, **kw):
     channel = channel_of(CONGAREE)
     report = report_track(plan, read_log(log_path).track, channel.water)
-    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
+    router = Router(PassGeometry(channel, plan.design.clearance, plan.design.max_deviation))
     return channel, plan_rest(plan, report, router, current_model(channel, CurrentOptions()), Vehicle(),
                               landing_points(channel, plan.start), **kw)
 

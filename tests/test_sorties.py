@@ -35,7 +35,7 @@ def jurua_split():
     channel, landings_ll = jurua_landings()
     plan = plan_of(JURUA, "optimal")
     current, vehicle = current_model(channel, CurrentOptions()), Vehicle()
-    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
+    router = Router(PassGeometry(channel, plan.design.clearance, plan.design.max_deviation))
     settings = so.SortieSettings(ENDURANCE_MIN * 60.0, so.landing_points(channel, plan.start, landings_ll))
     return plan, channel, current, vehicle, so.split_into_sorties(plan, router, current, vehicle, settings)
 
@@ -87,7 +87,7 @@ def test_jurua_sorties_added_time_against_the_lower_bound(jurua_split):
 def test_jurua_from_the_launch_alone_300_minutes_cannot_reach_the_upstream_passes():
     channel = channel_of(JURUA)
     plan = plan_of(JURUA, "optimal")
-    router = Router(PassGeometry(channel, plan.info["clearance_m"], plan.info["max_deviation_m"]))
+    router = Router(PassGeometry(channel, plan.design.clearance, plan.design.max_deviation))
     settings = so.SortieSettings(ENDURANCE_MIN * 60.0, so.landing_points(channel, plan.start))
     with pytest.raises(RiverCoverError, match=r"cannot reach the survey pass .* km from the upstream end.*--landing"):
         so.split_into_sorties(plan, router, current_model(channel, CurrentOptions()), Vehicle(), settings)

@@ -75,9 +75,9 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
     assert constant.length > 1.5 * plan.length
     # lane counts follow the depth, not the width alone
-    ks = [c["k"] for c in plan.info["clusters"]]
+    ks = [c.k for c in plan.details.clusters]
     assert len(set(ks)) > 1
-    assert 0.05 < plan.info["shallow_share"] < 0.15  # measured 9.2%
+    assert 0.05 < plan.design.shallow_share < 0.15  # measured 9.2%
 
 
 def test_lanes_are_closer_in_shallow_water_than_over_the_thalweg():
@@ -128,7 +128,7 @@ def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_
     assert seen.coverage >= 0.95, method  # measured 0.995-0.998
     # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
     assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
-    assert plan.shallow is not None and plan.info["shallow_m2"] == pytest.approx(plan.shallow.area, abs=0.1)
+    assert plan.shallow is not None and plan.design.shallow_m2 == pytest.approx(plan.shallow.area, abs=0.1)
 
 
 def test_shallow_water_is_written_beside_the_plan_and_in_it(tmp_path, capsys):
@@ -155,17 +155,17 @@ def test_default_clearance_keeps_a_narrow_river_covered():
     sr = make_synth(SynthParams(seed=1, width=25.0, length=600.0, width_variation=0.0))
     ch = build_channel(sr.river, sr.upstream, sr.downstream)
     wide = make_plan(ch, "lcover", 8.0, clearance=5.0)
-    assert 0.04 < wide.info["bank_strips_share"] < 0.12  # measured 8.5% (1,268 m^2); coverage 90.3% against 99.4%
-    assert any("stay unsurveyed" in w and "--clearance" in w for w in wide.info["warnings"])
+    assert 0.04 < wide.design.bank_strips_share < 0.12  # measured 8.5% (1,268 m^2); coverage 90.3% against 99.4%
+    assert any("stay unsurveyed" in w and "--clearance" in w for w in wide.warnings)
     default = make_plan(ch, "lcover", 8.0)
-    assert default.info["clearance_m"] <= 4.0 and "bank_strips_m2" not in default.info
+    assert default.design.clearance <= 4.0 and default.design.bank_strips_m2 == 0
     assert reach_coverage(default.path, ch.water, 8.0) > reach_coverage(wide.path, ch.water, 8.0) + 0.03
 
 
 def test_real_reaches_keep_the_5_m_default_clearance():
     for name in ("congaree_long",):
         plan = make_plan(channel_of(name), "lcover", cases()[name]["spacing_m"])
-        assert plan.info["clearance_m"] == 5.0
+        assert plan.design.clearance == 5.0
 
 
 def shifted_raster(tmp_path, dx: float) -> str:

@@ -38,7 +38,7 @@ def test_congaree_ties_every_150_m_across_the_channel(tied, artifacts):
     ties = tied.ties
     s = np.sort([float(np.mean(ch.to_sn(np.asarray(t.coords))[0])) for t in ties])
     gaps = np.diff(s)
-    widths = ch.at(s, "width") - 2 * tied.info["clearance_m"]
+    widths = ch.at(s, "width") - 2 * tied.design.clearance
     lengths = np.array([t.length for t in sorted(ties, key=lambda t: float(np.mean(ch.to_sn(t.coords)[0])))])
     print(f"{len(ties)} ties, {gaps.min():.1f}-{gaps.max():.1f} m apart, length / (width - 2 clearance) "
           f"{(lengths / widths).min():.3f}-{(lengths / widths).max():.3f}")
@@ -109,12 +109,12 @@ def test_passes_only_for_lane_methods():
 def test_congaree_mcover_four_passes_as_in_the_paper():
     plan = congaree("mcover", passes=4)
     print(f"M-cover --passes 4: {plan.length / 1000:.2f} km (paper 16.6 km), segments "
-          f"{[s['k'] for s in plan.info['segments']]}")
-    assert all(seg["k"] == 4 for seg in plan.info["segments"])
+          f"{[s.k for s in plan.details.segments]}")
+    assert all(seg.k == 4 for seg in plan.details.segments)
     assert 15.5e3 <= plan.length <= 18e3
     ch = channel_of("congaree_long")
-    for seg in plan.info["segments"]:  # four lanes along the middle of every segment
-        mid = 0.5 * (seg["s0"] + seg["s1"])
+    for seg in plan.details.segments:  # four lanes along the middle of every segment
+        mid = 0.5 * (seg.s0 + seg.s1)
         lanes = {leg.pass_id for leg in plan.passes if leg.bend != "crossing"
                  and _spans(ch, leg, mid)}
         assert len(lanes) == 4
@@ -127,10 +127,10 @@ def _spans(ch, leg, s):
 
 def test_odd_passes_in_mcover_run_one_more_and_say_so():
     plan = congaree("mcover", passes=3)
-    assert all(seg["k"] == 4 for seg in plan.info["segments"])
-    assert any("--passes 3" in w and "4 passes" in w for w in plan.info["warnings"])
+    assert all(seg.k == 4 for seg in plan.details.segments)
+    assert any("--passes 3" in w and "4 passes" in w for w in plan.warnings)
     lc = congaree("lcover", passes=3)
-    assert all(c["k"] == 3 for c in lc.info["clusters"])
+    assert all(c.k == 3 for c in lc.details.clusters)
 
 
 # ---------------------------------------------------------------- whole and smooth lines

@@ -116,13 +116,13 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             plan, current, vehicle = pipeline.plan_survey(channel, values, progress=progress.part(0.4, 0.8))
             progress(0.8, "simulated time, coverage and waypoints")
             summary = pipeline.plan_summary(plan, channel, current, vehicle)
-            route = route_from_plan(plan, plan.info["max_deviation_m"])
+            route = route_from_plan(plan, plan.design.max_deviation)
             split = None
             if values.endurance is not None:
                 progress(0.85, "cutting the tour into sorties")
                 split = pipeline.split_sorties(plan, channel, current, vehicle, values,
                                                pipeline.landings_of(channel, values))
-        for note in list(plan.info.get("warnings", [])) + list(summary.get("warnings", [])):
+        for note in list(plan.warnings) + list(summary.get("warnings", [])):
             feedback.reportError(f"warning: {note}", False)
 
         # Nothing is written before here: a cancel above leaves no file and no layer behind.
@@ -192,7 +192,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         sink, dest = self.sink(parameters, "WAYPOINTS", context, spec, QgsWkbTypes.Point, crs, "waypoints",
                                f"Waypoints ({plan.method})")
         settings = ExportSettings(speed=values.speed, max_items=values.max_items, rtl=values.rtl,
-                                  transit_speed=values.transit_speed, max_deviation=plan.info["max_deviation_m"])
+                                  transit_speed=values.transit_speed, max_deviation=plan.design.max_deviation)
         part, item = waypoint_items(plan, route, settings)
         lonlat = plan.to_lonlat(route.xy) if len(route.xy) else np.empty((0, 2))
         legs = plan.legs
@@ -237,7 +237,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                                "Too shallow to plan")
         parts = polygons_of(plan.shallow) if plan.shallow is not None else []
         self.add_features(sink, [feature(spec, qgs_geometry(shapely.MultiPolygon(parts)),
-                                         [round(plan.shallow.area, 1), plan.info.get("min_depth_m")])] if parts else [])
+                                         [round(plan.shallow.area, 1), plan.design.min_depth_m])] if parts else [])
         return dest
 
     def postProcessAlgorithm(self, context, feedback):  # noqa: N802

@@ -21,7 +21,7 @@ def cmd_plan(args) -> int:
     plan, current, vehicle = pipeline.plan_survey(channel, args, progress=progress)
     if progress:
         sys.stderr.write("\n")
-    for note in plan.info.get("warnings", []):
+    for note in plan.warnings:
         print(f"rivercover: warning: {note}", file=sys.stderr)
     log = None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr))
     summary = pipeline.plan_summary(plan, channel, current, vehicle)

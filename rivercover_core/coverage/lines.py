@@ -258,7 +258,7 @@ def plan_line_quality(plan) -> LineQuality:
     """line_quality of a plan's survey lines (and ties) as the vehicle gets them (thinned waypoints)."""
     from ..mission.thin import route_from_plan
 
-    route = route_from_plan(plan, plan.info.get("max_deviation_m", 1.0))
+    route = route_from_plan(plan, plan.design.max_deviation)
     return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])
 
 

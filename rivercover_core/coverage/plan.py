@@ -17,6 +17,7 @@ from pyproj import Transformer
 from ..errors import RiverCoverError
 from ..fileio import read_json
 from ..geo.river import transform_points
+from ..model.segments import Span
 
 SURVEY, TRANSIT, TIE = "survey", "transit", "tie"  # a tie is a survey line across the channel (ties.py)
 SHALLOW = "shallow"  # a polygon feature of a saved plan: water too shallow to plan
@@ -49,6 +50,79 @@ class Leg:
 
 
 @dataclass(frozen=True)
+class Design:
+    """How the survey was laid out: what every plan of a planner has."""
+
+    clearance: float = 5.0  # metres from the banks to the lanes
+    max_deviation: float = 1.0  # metres a thinned waypoint line may leave the planned one
+    spacing_rule: str | None = None  # what set the line spacing: "given: --spacing 28 m", an IHO rule, a sensor
+    bank_strips_m2: float = 0.0  # water along the banks left unsurveyed by the clearance
+    bank_strips_share: float = 0.0
+    shallow_m2: float = 0.0  # water shallower than min_depth_m, not planned
+    shallow_share: float = 0.0
+    min_depth_m: float | None = None
+    tie_interval_m: float | None = None  # tie (cross) lines every this many metres along the centreline
+    tie_stations_m: tuple[float, ...] = ()
+
+    def facts(self) -> dict:
+        """The design as the summary and the saved plan state it: zero areas and unset options left out."""
+        out = {"clearance_m": self.clearance, "max_deviation_m": self.max_deviation, "spacing_rule": self.spacing_rule}
+        if self.bank_strips_m2 > 0:
+            out.update(bank_strips_m2=self.bank_strips_m2, bank_strips_share=self.bank_strips_share)
+        if self.min_depth_m is not None:
+            out.update(shallow_m2=self.shallow_m2, shallow_share=self.shallow_share, min_depth_m=self.min_depth_m)
+        if self.tie_interval_m is not None:
+            out.update(tie_interval_m=self.tie_interval_m, tie_stations_m=list(self.tie_stations_m))
+        return out
+
+
+@dataclass(frozen=True)
+class Spans:
+    """L-, LM- and M-cover's record: the width clusters and the meander segments they planned."""
+
+    clusters: tuple[Span, ...] = ()
+    segments: tuple[Span, ...] = ()
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """Z- and T-cover's record: lines across the river."""
+
+    lines: int  # lines across the water
+    angle_deg: float | None = None  # Z-cover: the zig-zag's angle to the banks
+    return_direction: str | None = None  # Z-cover: how it comes home
+
+
+@dataclass(frozen=True)
+class Search:
+    """The optimal planner's record: its pieces, the optimum it found and how its search went."""
+
+    optimum_s: float  # the tour's survey time under the planning current, seconds
+    pieces: tuple[Span, ...] = ()  # the reach's pieces with the passes the tour gave them
+    through_below: tuple[int | None, ...] = ()  # per piece: the passes that run on into the piece below
+    search: dict = field(default_factory=dict)  # states, beam, narrowed, lower_bound_s, bound_gap
+    current: dict = field(default_factory=dict)  # the current model it planned against (describe())
+    vehicle: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Origin:
+    """Where a plan that no planner laid came from: a mission file, a resumed run, a sortie of a split."""
+
+    source: str | None = None  # the mission file read back as a plan
+    waypoints: int | None = None
+    resumed: bool = False  # the rest of an interrupted run
+    min_seen: float | None = None
+    sortie: int | None = None  # a sortie of a split plan, from landing to landing
+    start_landing: int | None = None
+    end_landing: int | None = None
+
+
+Details = Spans | Sweep | Search | None
+DETAIL_TYPES = {"spans": Spans, "sweep": Sweep, "search": Search}
+
+
+@dataclass(frozen=True)
 class Plan:
     """An ordered route from the launch point, in the metric CRS `epsg`."""
 
@@ -58,7 +132,10 @@ class Plan:
     spacing: float
     start: tuple[float, float]  # launch point, metres
     closed: bool = False  # the method promises to end at the launch point
-    info: dict = field(default_factory=dict)  # method-specific facts (clusters, segments, ...)
+    design: Design = Design()
+    warnings: tuple[str, ...] = ()  # what the user is told about this plan
+    details: Details = None  # the method's own record
+    origin: Origin | None = None
     shallow: object = None  # water too shallow to plan (shapely polygons, metres), or None
 
     @property
@@ -130,9 +207,9 @@ def plan_to_geojson(plan: Plan) -> dict:
         "name": f"rivercover {plan.method} plan",
         "rivercover": {
             "format": PLAN_FORMAT, "version": 1, "method": plan.method, "epsg": plan.epsg,
-            "spacing_m": plan.spacing, "spacing_rule": plan.info.get("spacing_rule"), "closed": plan.closed,
+            "spacing_m": plan.spacing, "spacing_rule": plan.design.spacing_rule, "closed": plan.closed,
             "start": [round(float(v), 9) for v in start_ll],
-            "length_m": round(plan.length, 3), "info": _jsonable(plan.info),
+            "length_m": round(plan.length, 3), **records_to_json(plan),
         },
         "features": features,
     }
@@ -159,8 +236,8 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
     shallow = [shapely.transform(shapely.geometry.shape(f["geometry"]), xy) for f in doc["features"]
                if f.get("properties", {}).get("kind") == SHALLOW]
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
-                start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")), info=meta.get("info", {}),
-                shallow=shapely.union_all(shallow) if shallow else None)
+                start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")),
+                shallow=shapely.union_all(shallow) if shallow else None, **records_from_json(meta))
 
 
 def shallow_feature(plan: Plan) -> dict:
@@ -179,6 +256,40 @@ def plan_in_crs(plan: Plan, epsg: int) -> Plan:
     shallow = None if plan.shallow is None else shapely.transform(plan.shallow, lambda xy: transform_points(move, xy))
     return replace(plan, legs=legs, epsg=epsg, start=tuple(transform_points(move, np.asarray(plan.start, float))),
                    shallow=shallow)
+
+
+def records_to_json(plan: Plan) -> dict:
+    """The plan's typed records as the saved plan's JSON members (read back by records_from_json)."""
+    out = {"design": _jsonable(plan.design.facts()), "warnings": list(plan.warnings)}
+    if plan.details is not None:
+        kind = next(k for k, t in DETAIL_TYPES.items() if isinstance(plan.details, t))
+        out["details"] = {"kind": kind, **_jsonable(plan.details)}
+    if plan.origin is not None:
+        out["origin"] = _jsonable(plan.origin)
+    return out
+
+
+FACT_FIELDS = {"clearance_m": "clearance", "max_deviation_m": "max_deviation"}  # Design.facts() names them with units
+
+
+def records_from_json(meta: dict) -> dict:
+    """Plan fields from a saved plan's members; plans saved before the typed records kept them in "info"."""
+    info = meta.get("info") or {}
+    facts = meta.get("design") or info
+    design = {FACT_FIELDS.get(k, k): v for k, v in facts.items() if FACT_FIELDS.get(k, k) in Design.__dataclass_fields__}
+    design["tie_stations_m"] = tuple(design.get("tie_stations_m", ()))
+    details = meta.get("details")
+    return {"design": Design(**design), "warnings": tuple(meta.get("warnings", info.get("warnings", ()))),
+            "details": details_from_json(details) if details else None,
+            "origin": Origin(**meta["origin"]) if meta.get("origin") else None}
+
+
+def details_from_json(doc: dict) -> Details:
+    fields = {k: v for k, v in doc.items() if k != "kind"}
+    for name in ("clusters", "segments", "pieces"):
+        if name in fields:
+            fields[name] = tuple(Span(**span) for span in fields[name])
+    return DETAIL_TYPES[doc["kind"]](**fields)
 
 
 def read_plan(path: str) -> Plan:

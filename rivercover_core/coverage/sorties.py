@@ -21,7 +21,7 @@ from ..errors import RiverCoverError
 from ..model.channel import snap_to_water
 from ..options import LANDING_TOLERANCE
 from ..objectives.simulate import Ragged, simulate, travel, turn_times
-from .plan import SURVEY, TRANSIT, Leg, Plan
+from .plan import SURVEY, TRANSIT, Leg, Origin, Plan
 
 PIECE_LENGTH = 1000.0  # m, longest survey piece between two possible cuts
 PIECES_PER_ENDURANCE = 10  # a piece takes at most about a tenth of the endurance to survey
@@ -100,7 +100,7 @@ def split_plan(plan: Plan, channel, current, vehicle, endurance_s: float, landin
     from .passes import PassGeometry
     from .route import Router
 
-    router = Router(PassGeometry(channel, plan.info.get("clearance_m", 5.0), plan.info.get("max_deviation_m", 1.0)))
+    router = Router(PassGeometry(channel, plan.design.clearance, plan.design.max_deviation))
     return split_into_sorties(plan, router, current, vehicle, SortieSettings(float(endurance_s), tuple(landings)))
 
 
@@ -213,8 +213,8 @@ class SortieCosts:
         legs = [Leg(kind=TRANSIT, coords=self.leave_path[i]), *merged_legs(pieces[a:b + 1]),
                 Leg(kind=TRANSIT, coords=self.back_path[j])]
         legs = [leg for leg in legs if len(leg.coords) >= 2]
-        info = {**plan.info, "sortie": number, "start_landing": start, "end_landing": end}
-        sortie_plan = replace(plan, legs=tuple(legs), start=self.landings[start], closed=start == end, info=info)
+        origin = Origin(sortie=number, start_landing=start, end_landing=end)
+        sortie_plan = replace(plan, legs=tuple(legs), start=self.landings[start], closed=start == end, origin=origin)
         return Sortie(plan=sortie_plan, time_s=simulate(sortie_plan, current, vehicle).total_time,
                       start_landing=start, end_landing=end)
 

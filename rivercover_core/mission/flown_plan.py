@@ -17,7 +17,7 @@ import os
 import numpy as np
 from pyproj import Transformer
 
-from ..coverage.plan import SURVEY, TRANSIT, Leg, Plan, read_plan
+from ..coverage.plan import SURVEY, TRANSIT, Leg, Origin, Plan, read_plan
 from ..errors import RiverCoverError
 from ..geo.river import utm_epsg
 from .items import CMD_DO_CHANGE_SPEED, CMD_NAV_RETURN_TO_LAUNCH, CMD_NAV_WAYPOINT, MissionItem
@@ -97,4 +97,4 @@ def plan_from_mission(items: list[MissionItem], spacing: float, source: str = "m
             number += 1
     closed = bool(np.hypot(*(xy[-1] - xy[0])) <= spacing)
     return Plan(method="mission", legs=tuple(legs), epsg=epsg, spacing=float(spacing), start=(float(xy[0, 0]), float(xy[0, 1])),
-                closed=closed, info={"source": str(source), "waypoints": int(len(xy) - 1)})
+                closed=closed, origin=Origin(source=str(source), waypoints=int(len(xy) - 1)))

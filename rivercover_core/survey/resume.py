@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 
 from ..coverage.passes import reach_coverage
-from ..coverage.plan import SURVEY, Leg, Plan
+from ..coverage.plan import SURVEY, Leg, Origin, Plan
 from ..coverage.route import RouteBuilder
 from ..coverage.sorties import LANDING_TOLERANCE, quickest_transits
 from ..errors import RiverCoverError
@@ -115,8 +115,8 @@ def plan_rest(plan: Plan, report: FlownReport, router, current, vehicle, landing
         builder.survey(leg.coords, pass_id=leg.pass_id, cluster=leg.cluster, direction=leg.direction, bend=leg.bend)
     _, landing, _ = quickest_transits(builder.position[None], landings, router, current, vehicle, outbound=False)
     builder.goto(landings[int(landing[0])])
-    info = {**plan.info, "resumed": True, "min_seen": min_seen}
     rest = Plan(method=plan.method, legs=tuple(builder.legs), epsg=plan.epsg, spacing=plan.spacing,
-                start=tuple(map(float, here)), closed=False, info=info)
+                start=tuple(map(float, here)), closed=False, design=plan.design,
+                origin=Origin(resumed=True, min_seen=min_seen))
     left = tuple(sorted({leg.pass_id for leg in order if leg.pass_id is not None}))
     return Rest(plan=rest, report=report, passes=left, end_landing=int(landing[0]))

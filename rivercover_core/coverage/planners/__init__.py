@@ -17,7 +17,7 @@ from ..lines import MIN_TURN_RADIUS, tight_turns
 from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
-from ..plan import Plan
+from ..plan import Design, Details, Plan
 from ...progress import ProgressFn, report
 from ..lanes import SpacingChoice, bank_strips, default_clearance
 from ..route import RouteBuilder, Router
@@ -71,27 +71,24 @@ class PlanRequest:
             k += 1
         return max(2, k) if even else k
 
-    def plan(self, method: str, legs, closed: bool, **info) -> Plan:
+    def plan(self, method: str, legs, closed: bool, details: Details = None) -> Plan:
         """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""
-        info = {**info, "warnings": list(self.warnings), "clearance_m": self.clearance,
-                "max_deviation_m": self.max_deviation, **self.design}
         return Plan(method=method, legs=tuple(legs), epsg=self.channel.river.epsg, spacing=self.spacing,
-                    start=tuple(map(float, self.start)), closed=closed, info=info, shallow=self.choice.shallow)
+                    start=tuple(map(float, self.start)), closed=closed, design=self.design,
+                    warnings=tuple(self.warnings), details=details, shallow=self.choice.shallow)
 
     @cached_property
-    def design(self) -> dict:
-        """The spacing rule, the bank strips the clearance leaves and the water too shallow to plan."""
-        out = {"spacing_rule": self.choice.rule}
+    def design(self) -> Design:
+        """The clearance, the spacing rule, the bank strips the clearance leaves and the water too shallow to plan."""
         water = float(self.channel.water.area)
-        strips = bank_strips(self.geometry, self.choice.half_swath)
-        if strips > 0:
-            out["bank_strips_m2"] = round(strips, 1)
-            out["bank_strips_share"] = round(strips / water, 4)
+        strips = round(bank_strips(self.geometry, self.choice.half_swath), 1)
+        shallow = {}
         if self.choice.shallow is not None:
-            out["shallow_m2"] = round(float(self.choice.shallow.area), 1)
-            out["shallow_share"] = round(float(self.choice.shallow.area) / water, 4)
-            out["min_depth_m"] = self.choice.min_depth
-        return out
+            area = float(self.choice.shallow.area)
+            shallow = dict(shallow_m2=round(area, 1), shallow_share=round(area / water, 4),
+                           min_depth_m=self.choice.min_depth)
+        return Design(clearance=self.clearance, max_deviation=self.max_deviation, spacing_rule=self.choice.rule,
+                      bank_strips_m2=strips, bank_strips_share=round(strips / water, 4), **shallow)
 
 
 def check_passes(method: str, passes) -> None:
@@ -112,8 +109,8 @@ def with_tie_lines(plan: Plan, request: PlanRequest) -> Plan:
         return plan
     ties = tie_lines(request.geometry, interval)
     legs = with_ties(list(plan.legs), ties, request.router)
-    info = {**plan.info, "tie_interval_m": interval, "tie_stations_m": [round(s, 1) for s, _ in ties]}
-    return replace(plan, legs=tuple(legs), info=info)
+    design = replace(plan.design, tie_interval_m=interval, tie_stations_m=tuple(round(s, 1) for s, _ in ties))
+    return replace(plan, legs=tuple(legs), design=design)
 
 
 def snap_launch(channel, start_xy) -> np.ndarray:
@@ -161,7 +158,7 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
     module = importlib.import_module(f"{__name__}.{METHODS[method]}")
     report(progress, 0.0, f"planning {method}")
     plan = with_tie_lines(module.plan(request), request)
-    plan.info["warnings"].extend(tight_turns(plan, channel, request.turn_radius))
+    plan = replace(plan, warnings=plan.warnings + tuple(tight_turns(plan, channel, request.turn_radius)))
     report(progress, 1.0, "plan done")
     return plan
 
@@ -172,14 +169,14 @@ def design_warnings(request: PlanRequest, method: str) -> list[str]:
     notes = list(request.choice.notes)
     half = request.choice.half_swath
     design = request.design
-    if "bank_strips_m2" in design:
+    if design.bank_strips_m2 > 0:
         notes.append(f"--clearance {request.clearance:g} m keeps the lanes more than half a swath ({half:.2f} m) off "
-                     f"the banks: strips along them, {design['bank_strips_m2']:,.0f} m^2 "
-                     f"({100 * design['bank_strips_share']:.1f}% of the water), stay unsurveyed; "
+                     f"the banks: strips along them, {design.bank_strips_m2:,.0f} m^2 "
+                     f"({100 * design.bank_strips_share:.1f}% of the water), stay unsurveyed; "
                      f"lower --clearance to {half:.2f} m or less to cover them")
-    if "shallow_m2" in design:
+    if design.min_depth_m is not None:
         notes.append(f"water shallower than {request.choice.min_depth:g} m is not planned: "
-                     f"{design['shallow_m2']:,.0f} m^2 ({100 * design['shallow_share']:.1f}% of the reach)")
+                     f"{design.shallow_m2:,.0f} m^2 ({100 * design.shallow_share:.1f}% of the reach)")
     if request.choice.layout is not None and method in ("zcover", "tcover"):
         notes.append(f"{method} lays its lines a constant spacing apart: {request.spacing:.1f} m, the lane spacing at "
                      f"the 10th-percentile depth; lcover, mcover, lmcover and optimal place lanes by the depth")

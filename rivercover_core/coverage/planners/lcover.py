@@ -8,7 +8,7 @@ the return to the launch point is survey wherever a pass is left and transit els
 """
 from __future__ import annotations
 
-from ..plan import DOWN, UP
+from ..plan import DOWN, UP, Spans
 from ..passes import strip_fraction
 from ...model.segments import width_clusters
 
@@ -48,5 +48,4 @@ def plan(request):
             b.survey(piece, pass_id=pid, cluster=c.index, direction=DOWN)
         pid += 1
     b.home()
-    return request.plan("lcover", b.legs, closed=True,
-                        clusters=[{"s0": c.s0, "s1": c.s1, "k": c.k, "width": c.width} for c in clusters])
+    return request.plan("lcover", b.legs, closed=True, details=Spans(clusters=tuple(clusters)))

@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
-from ..plan import DOWN, UP
+from ..plan import DOWN, UP, Spans
 from ..passes import strip_fraction
 from ...model.segments import LEFT_INNER, STRAIGHT, Span, meander_segments, passes_needed
 
@@ -161,10 +161,7 @@ def meander_tour(request, spans: list[Span], method: str, clusters=None):
             layout.cross(b, pid, i, j, r, up)
             pid += 1
     b.home()
-    info = {"segments": [{"s0": sp.s0, "s1": sp.s1, "k": sp.k, "inner": sp.inner, "width": sp.width} for sp in spans]}
-    if clusters is not None:
-        info["clusters"] = [{"s0": c.s0, "s1": c.s1, "k": c.k, "width": c.width} for c in clusters]
-    return request.plan(method, b.legs, closed=True, **info)
+    return request.plan(method, b.legs, closed=True, details=Spans(clusters=tuple(clusters or ()), segments=tuple(spans)))
 
 
 def plan(request):

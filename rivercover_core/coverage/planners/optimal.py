@@ -30,7 +30,7 @@ their ends): each part is timed once by the simulator on its exact geometry, and
 the chain of pieces (Viterbi, states x states per boundary, minimised over p) finds the least total.
 The plan is then built from the same geometry, so its simulated time is the optimum found. The whole
 search is exact over this family (tests enumerate every assignment of small instances); the planner
-narrows it in three places and says so (plan.info["search"]): a beam (each piece passes on its BEAM
+narrows it in three places and says so (plan.details.search): a beam (each piece passes on its BEAM
 states of least time so far plus a bound of their joins below; the same optimum as the whole search on
 the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
 alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
@@ -62,10 +62,10 @@ from ...model.currents import current_from_options
 from ...errors import RiverCoverError
 from ..lines import smooth_stations
 from ..passes import strip_fraction
-from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg
+from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
-from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, island_spans, meander_segments, off_islands,
-                        passes_needed, width_clusters)
+from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, Span, island_spans, meander_segments,
+                               off_islands, passes_needed, width_clusters)
 from ...objectives.simulate import STEP, Ragged, dedupe, travel, turn_times
 from ...model.vehicle import vehicle_from_options
 from .mcover import even, round_tour
@@ -1206,8 +1206,7 @@ def plan(request):
         request.warnings.append(narrowed_warning(pieces, search, options_max_states(request)))
     ks = [int(states[i].k[c]) for i, c in enumerate(solution.states)]
     through = list(solution.through) + [None]
-    return request.plan(
-        "optimal", legs, closed=True, optimum_s=round(solution.cost, 3),
-        pieces=[{"s0": p.s0, "s1": p.s1, "k": k, "through_below": p_below}
-                for p, k, p_below in zip(pieces, ks, through)],
-        search=search, current=problem.current.describe(), vehicle=problem.vehicle.describe())
+    return request.plan("optimal", legs, closed=True, details=Search(
+        optimum_s=round(solution.cost, 3),
+        pieces=tuple(Span(p.s0, p.s1, k, p.index, p.side) for p, k in zip(pieces, ks)), through_below=tuple(through),
+        search=search, current=problem.current.describe(), vehicle=problem.vehicle.describe()))

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..plan import Sweep
+
 
 def plan(request):
     ch, g, sp = request.channel, request.geometry, request.spacing
@@ -26,4 +28,4 @@ def plan(request):
             b.survey(piece, pass_id=pid, cluster=0, direction=None, bend=None)
             pid += 1
     b.home()
-    return request.plan("tcover", b.legs, closed=True, lines=int(n))
+    return request.plan("tcover", b.legs, closed=True, details=Sweep(lines=int(n)))

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...errors import RiverCoverError
-from ..plan import DOWN, UP
+from ..plan import DOWN, UP, Sweep
 
 
 def plan(request):
@@ -32,5 +32,5 @@ def plan(request):
         for piece in g.clip(g.at_fraction(ss, frac)):
             b.survey(piece, pass_id=n, cluster=0, direction=UP)
     b.home()
-    return request.plan("zcover", b.legs, closed=True, angle_deg=angle, legs_across=len(vertices) - 1,
-                        return_direction=DOWN)
+    return request.plan("zcover", b.legs, closed=True,
+                        details=Sweep(lines=len(vertices) - 1, angle_deg=angle, return_direction=DOWN))

@@ -1,0 +1,31 @@
+"""Checks shared by the test modules (imported as `from helpers import ...`)."""
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from rivercover_core.coverage.passes import length_outside, reach_coverage
+
+LAND_TOLERANCE = 0.5  # metres: the summary's tolerance for a path on the land's edge
+
+
+def assert_valid_plan(plan, channel, water=None, label: str = "") -> float:
+    """What every plan must be, whatever its method: not one metre on the land of `water` (default the
+    river's water), survey lines outside the clearance band along the banks (less the waypoint deviation),
+    legs that join end to start, and back at the launch point when the method promises it. Returns the
+    plan's coverage of the reach at its spacing."""
+    water = channel.river.water if water is None else water
+    path = plan.path
+    on_land = length_outside(path, water, tolerance=LAND_TOLERANCE)
+    keep_off = channel.water.buffer(-(plan.design.clearance - plan.design.max_deviation) + 0.01)
+    inside_clearance = sum(shapely.difference(leg.line, keep_off).length for leg in plan.passes)
+    coverage = reach_coverage(path, channel.water, plan.spacing)
+    print(f"{label} {plan.method}: {plan.length / 1000:.2f} km, coverage {coverage:.4f}, on land {on_land:.2f} m, "
+          f"inside the clearance {inside_clearance:.2f} m")
+    assert on_land == 0.0, f"{label} {plan.method}: {on_land:.2f} m on land"
+    assert inside_clearance < 0.01, f"{label} {plan.method}: {inside_clearance:.2f} m inside the clearance"
+    for before, after in zip(plan.legs[:-1], plan.legs[1:]):
+        assert np.hypot(*(np.asarray(after.coords[0]) - before.coords[-1])) < 0.01, f"{label} {plan.method}: a gap"
+    if plan.closed:
+        assert np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01, f"{label} {plan.method}: not back at the launch"
+    return coverage
