@@ -9,7 +9,7 @@ from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_fi
 from helpers import assert_valid_plan
 from rivercover_core.model.channel import build_channel
 from rivercover_core.coverage.planners import make_plan
-from rivercover_core.coverage.plan import read_plan
+from rivercover_core.coverage.plan import plan_from_geojson, plan_to_geojson, read_plan
 from rivercover_core.views.render import plot_plan
 from rivercover_core.model.segments import bank_vertices, meander_segments, width_clusters
 from rivercover_core.geo.synth import SynthParams, make_synth
@@ -125,6 +125,34 @@ def test_plan_command_and_saved_plan_round_trip(tmp_path):
     assert plan.method == "lcover" and plan.closed
     assert plan.length == pytest.approx(summary["path_length_m"], abs=1.0)
     assert summary["coverage"] >= 0.97 and summary["on_land_m"] == 0 and summary["time_s"] > plan.length / 2.5
+
+
+@pytest.mark.parametrize("method", ["lcover", "mcover", "zcover"])
+def test_saved_plans_keep_the_typed_records(method):
+    """Design, warnings and the method's record come back from the saved GeoJSON as they went in."""
+    plan = plan_of("congaree_long", method)
+    again = plan_from_geojson(json.loads(json.dumps(plan_to_geojson(plan))))
+    assert again.design == plan.design and again.warnings == plan.warnings and again.details == plan.details
+    assert again.design.clearance == 5.0 and again.design.spacing_rule == "given: --spacing 28 m"
+    if method == "lcover":
+        assert [c.k for c in again.details.clusters] == [c.k for c in plan.details.clusters] and not again.details.segments
+    if method == "mcover":
+        assert again.details.segments and all(sp.k % 2 == 0 for sp in again.details.segments)
+    if method == "zcover":
+        assert again.details.lines >= 10 and 0 < again.details.angle_deg < 90
+
+
+def test_plans_saved_with_an_info_member_still_load():
+    """Saved plans written before the typed records kept clearance, deviation and warnings in "info"."""
+    doc = plan_to_geojson(plan_of("congaree_long", "lcover"))
+    meta = doc["rivercover"]
+    for key in ("design", "warnings", "details"):
+        meta.pop(key)
+    meta["info"] = {"clearance_m": 4.0, "max_deviation_m": 0.5, "spacing_rule": "given: --spacing 28 m",
+                    "warnings": ["a note"], "clusters": [{"s0": 0.0, "s1": 10.0, "k": 4, "width": 20.0}]}
+    plan = plan_from_geojson(doc)
+    assert (plan.design.clearance, plan.design.max_deviation, plan.warnings) == (4.0, 0.5, ("a note",))
+    assert plan.details is None and len(plan.legs) == len(plan_of("congaree_long", "lcover").legs)
 
 
 def test_spacing_wider_than_the_river_plans_one_centre_pass():
