@@ -55,6 +55,36 @@ def check_spacing(spacing: float) -> None:
         raise RiverCoverError(f"--spacing must be a positive line spacing in metres (the sensor footprint), not {spacing}")
 
 
+def station_runs(labels: np.ndarray) -> list[list[int]]:
+    """Runs [start, stop, label] of consecutive stations with the same label (stop exclusive)."""
+    cuts = np.flatnonzero(np.diff(labels)) + 1
+    return [[int(a), int(b), int(labels[a])] for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(labels)])]
+
+
+def merge_short_runs(s: np.ndarray, runs: list[list[int]], min_length: float, neighbour, join_equal: bool):
+    """The runs with every run shorter than min_length (metres along s) merged into a neighbour, shortest
+    first: the only one at either end, else the one `neighbour(runs, lengths, i)` picks. The merged run
+    keeps the neighbour's label; with join_equal, neighbours left with the same label join too."""
+    runs = [list(r) for r in runs]
+    while len(runs) > 1:
+        lengths = [s[min(r[1], len(s) - 1)] - s[r[0]] for r in runs]
+        i = int(np.argmin(lengths))
+        if lengths[i] >= min_length:
+            break
+        j = 1 if i == 0 else i - 1 if i == len(runs) - 1 else neighbour(runs, lengths, i)
+        a, b = sorted((i, j))
+        runs[a:b + 1] = [[runs[a][0], runs[b][1], runs[j][2]]]
+        if join_equal:
+            joined = [runs[0]]
+            for r in runs[1:]:
+                if r[2] == joined[-1][2]:
+                    joined[-1][1] = r[1]
+                else:
+                    joined.append(r)
+            runs = joined
+    return runs
+
+
 def width_clusters(channel, spacing: float, min_length: float | None = None, target: float | None = None,
                    widths: np.ndarray | None = None) -> list[Span]:
     """Spans of about the same width, each with one pass count k.
@@ -71,30 +101,12 @@ def width_clusters(channel, spacing: float, min_length: float | None = None, tar
     min_length = float(min_length if min_length is not None else 5.0 * float(np.mean(w)))
     smooth = ndimage.gaussian_filter1d(lw, max(1.0, np.mean(w) / ds), mode="nearest")
     k_station = np.maximum(1, np.ceil(smooth / spacing)).astype(int)
-    # runs as [start, stop) station index ranges
-    cuts = np.flatnonzero(np.diff(k_station)) + 1
-    runs = [[a, b] for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(s)])]
 
-    def run_len(r):
-        return s[min(r[1], len(s) - 1)] - s[r[0]]
+    def closer_in_width(runs, lengths, i):
+        mean = [float(np.mean(lw[r[0]:r[1]])) for r in runs[i - 1:i + 2]]
+        return i - 1 if abs(mean[0] - mean[1]) <= abs(mean[2] - mean[1]) else i + 1
 
-    def mean_w(r):
-        return float(np.mean(lw[r[0]:r[1]]))
-
-    while len(runs) > 1:
-        lengths = [run_len(r) for r in runs]
-        i = int(np.argmin(lengths))
-        if lengths[i] >= min_length:
-            break
-        if i == 0:
-            j = 1
-        elif i == len(runs) - 1:
-            j = i - 1
-        else:
-            wi = mean_w(runs[i])
-            j = i - 1 if abs(mean_w(runs[i - 1]) - wi) <= abs(mean_w(runs[i + 1]) - wi) else i + 1
-        a, b = sorted((i, j))
-        runs[a:b + 1] = [[runs[a][0], runs[b][1]]]
+    runs = merge_short_runs(s, station_runs(k_station), min_length, closer_in_width, join_equal=False)
     spans = []
     for r in runs:
         k = passes_needed(lw[r[0]:r[1]], spacing, target or COVERAGE_TARGET)
@@ -190,25 +202,11 @@ def meander_segments(channel, min_length: float | None = None, vertices: list[Ba
         nz = side[side != 0]
         side[:] = np.where(side == 0, nz[0] if len(nz) else LEFT_INNER, side)
     min_length = float(min_length if min_length is not None else 2.0 * channel.median_width)
-    cuts = np.flatnonzero(np.diff(side)) + 1
-    runs = [[a, b, int(side[a])] for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(s)])]
-    while len(runs) > 1:
-        lengths = [s[min(r[1], len(s) - 1)] - s[r[0]] for r in runs]
-        i = int(np.argmin(lengths))
-        if lengths[i] >= min_length:
-            break
-        j = 1 if i == 0 else (i - 1 if i == len(runs) - 1 or lengths[i - 1] <= lengths[i + 1] else i + 1)
-        a, b = sorted((i, j))
-        keep_side = runs[j][2]
-        runs[a:b + 1] = [[runs[a][0], runs[b][1], keep_side]]
-        # neighbours of equal side join
-        merged = [runs[0]]
-        for r in runs[1:]:
-            if r[2] == merged[-1][2]:
-                merged[-1][1] = r[1]
-            else:
-                merged.append(r)
-        runs = merged
+
+    def shorter(runs, lengths, i):
+        return i - 1 if lengths[i - 1] <= lengths[i + 1] else i + 1
+
+    runs = merge_short_runs(s, station_runs(side), min_length, shorter, join_equal=True)
     runs = bends_off_islands(channel, runs)
     w = channel.width
     return [Span(s0=float(s[a]), s1=float(s[b]) if b < len(s) else float(s[-1]), k=0, index=n, side=sd,
