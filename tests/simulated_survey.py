@@ -23,6 +23,8 @@ EPSG = 32617  # UTM 17N (the Congaree's zone)
 ORIGIN = (500_000.0, 3_740_000.0)
 UNIX_START = 1_700_000_000.0  # receive time of the first message, UNIX seconds
 BOOT_AT_START = 73.25  # autopilot uptime when the run starts, seconds
+SIGMA = 0.8  # GPS noise of the noisy survey, metres (per axis)
+SPEED = 1.5  # its vehicle speed, m/s
 
 
 # ---------------------------------------------------------------- the reach
@@ -176,6 +178,17 @@ def simulate_run(plan: Plan, reach: SyntheticReach, *, speed: float = 1.5, gps_h
                         sonar_time=sonar_time, sonar_true_xy=sonar_xy, sonar_true_depth=depth,
                         range_cm=range_cm, dropout=dropout, draft=draft, min_range_cm=min_cm,
                         max_range_cm=max_cm, gps_sigma=gps_sigma, depth_sigma=depth_sigma)
+
+
+def noisy_survey(folder):
+    """(reach, plan, run, tlog path): a boustrophedon plan of the synthetic reach driven at SPEED with
+    SIGMA of GPS noise, logged to `folder`/run.tlog."""
+    reach = make_reach()
+    plan = boustrophedon_plan(reach)
+    run = simulate_run(plan, reach, gps_sigma=SIGMA, speed=SPEED)
+    tlog = str(folder / "run.tlog")
+    write_tlog(run, tlog)
+    return reach, plan, run, tlog
 
 
 def stopped_after(run: SimulatedRun, seconds: float) -> SimulatedRun:

@@ -13,13 +13,14 @@ from rivercover_core.mission import write_output
 from rivercover_core.mission.flown_plan import load_plan
 from rivercover_core.mission.upload import load_mission
 
-from test_report import SIGMA, SPEED, survey  # noqa: F401 (the noisy run of a boustrophedon plan)
+from simulated_survey import SIGMA, SPEED, noisy_survey
 
 
 @pytest.fixture(scope="module")
-def flown(survey):  # noqa: F811
+def flown(tmp_path_factory):
     """The plan, its missions (one speed; survey 1.5 and transit 2.5 m/s) and the noisy run's log."""
-    _reach, plan, _run, tlog, folder = survey
+    folder = tmp_path_factory.mktemp("flown")
+    _reach, plan, _run, tlog = noisy_survey(folder)
     write_output(plan, str(folder / "one_speed.waypoints"), speed=SPEED)
     write_output(plan, str(folder / "two_speeds.plan"), speed=SPEED, transit_speed=2.5)
     (folder / "plan.geojson").write_text(json.dumps(plan_to_geojson(plan)))

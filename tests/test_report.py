@@ -14,21 +14,14 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.fileio import atomic_write
 from rivercover_core.coverage.plan import plan_to_geojson
 
-from simulated_survey import EPSG, boustrophedon_plan, make_reach, simulate_run, write_short_tlog, write_tlog
-
-SIGMA = 0.8
-SPEED = 1.5
+from simulated_survey import (EPSG, SIGMA, SPEED, boustrophedon_plan, make_reach, noisy_survey, simulate_run,
+                              write_short_tlog)
 
 
 @pytest.fixture(scope="module")
 def survey(tmp_path_factory):
-    reach = make_reach()
-    plan = boustrophedon_plan(reach)
-    run = simulate_run(plan, reach, gps_sigma=SIGMA, speed=SPEED)
     folder = tmp_path_factory.mktemp("report")
-    tlog = str(folder / "run.tlog")
-    write_tlog(run, tlog)
-    return reach, plan, run, tlog, folder
+    return *noisy_survey(folder), folder
 
 
 def leg_of_fix(plan, run) -> np.ndarray:
