@@ -14,21 +14,14 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.fileio import atomic_write
 from rivercover_core.coverage.plan import plan_to_geojson
 
-from simulated_survey import EPSG, boustrophedon_plan, make_reach, simulate_run, write_short_tlog, write_tlog
-
-SIGMA = 0.8
-SPEED = 1.5
+from simulated_survey import (EPSG, SIGMA, SPEED, boustrophedon_plan, make_reach, noisy_survey, simulate_run,
+                              write_short_tlog)
 
 
 @pytest.fixture(scope="module")
 def survey(tmp_path_factory):
-    reach = make_reach()
-    plan = boustrophedon_plan(reach)
-    run = simulate_run(plan, reach, gps_sigma=SIGMA, speed=SPEED)
     folder = tmp_path_factory.mktemp("report")
-    tlog = str(folder / "run.tlog")
-    write_tlog(run, tlog)
-    return reach, plan, run, tlog, folder
+    return *noisy_survey(folder), folder
 
 
 def leg_of_fix(plan, run) -> np.ndarray:
@@ -227,7 +220,7 @@ def test_the_plans_own_way_back_over_a_pass_is_not_a_second_visit():
     synth = make_synth(SynthParams(seed=2, length=2000.0, width=100.0, width_variation=0.0))
     channel = build_channel(synth.river, synth.upstream, synth.downstream)
     plan = make_plan(channel, "lcover", 20.0, start_lonlat=synth.downstream)
-    assert [c["k"] for c in plan.info["clusters"]] == [5]
+    assert [c.k for c in plan.details.clusters] == [5]
     way_back = max((leg for leg in plan.legs if leg.kind == "transit"), key=lambda leg: leg.length)
     middle = plan.passes[2]
     on_it = shapely.intersection(way_back.line, middle.line.buffer(2.0)).length / way_back.length
