@@ -63,6 +63,8 @@ def tie_lines(geometry, interval: float) -> list[tuple[float, np.ndarray]]:
 def with_ties(legs: list[Leg], ties: list[tuple[float, np.ndarray]], router) -> list[Leg]:
     """The legs with the ties flown where they cost least: zigzags on transits along the river, then
     the others out from the route and back, neighbouring ties paired where that is shorter."""
+    if not ties:
+        return list(legs)
     legs, left = _zigzags(list(legs), ties, router)
     for flown in _excursions(legs, ties, left):
         i, at, reverse, _ = _cheapest_insertion(legs, flown[0][1][0], flown[-1][1][-1])
