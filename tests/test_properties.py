@@ -112,5 +112,10 @@ def check_every_planner(case, folder):
                "geographic", 0.02, 9.214033624009813))
 @example(case=(SynthParams(seed=0, length=228.375, width=14.0, width_variation=0.296875, theta0=0.3046875, skewness=0.0,
                            flatness=0.0, lon=-84.00100900900901, lat=0.0), "polygon", 0.0, 6.3602484472049685))
+# make fuzz (seed 101): M-cover's pass 29 started where the boat was (no sub-metre hop onto it) and its new
+# first segment cut 0.11 m of the clearance band of a speckled 10 m river; the start moves only when it keeps it
+@example(case=(SynthParams(seed=7654, length=120.0, width=10.0, width_variation=0.1314238678351867, theta0=0.958984375,
+                           skewness=0.01171875, flatness=0.0, heading=0.9921875, lon=70.125, lat=0.0),
+               "geographic", 0.02, 2.5))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))

@@ -53,6 +53,15 @@ class PassGeometry:
         return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
 
     @cached_property
+    def shores(self):
+        """Every bank and island shore of the river: what the clearance is kept from."""
+        return self.channel.river.water.boundary
+
+    def keeps_clearance(self, line: shapely.LineString) -> bool:
+        """Whether a survey line keeps the clearance, less the waypoint deviation, from every shore."""
+        return keeps_clearance(line, self.safe, self.shores, self.clearance - self.max_deviation)
+
+    @cached_property
     def joinable(self):
         """Water half the clearance off the banks: where transits run, and so where a lane's pieces may join."""
         g = self.channel.water.buffer(-self.clearance / 2.0, quad_segs=4)
@@ -137,7 +146,7 @@ class PassGeometry:
     def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
         """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
         line = shapely.LineString(xy)
-        if keeps_clearance(line, self.safe, self.channel.river.water.boundary, self.clearance - self.max_deviation):
+        if self.keeps_clearance(line):
             return [xy]
         return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 

@@ -170,7 +170,7 @@ class RouteBuilder:
         coords = np.asarray(coords, float)
         if len(coords) < 2:
             return
-        if np.hypot(*(coords[0] - self.position)) < MIN_HOP and self._surveyable(self.position):
+        if np.hypot(*(coords[0] - self.position)) < MIN_HOP and self._surveyable(self.position, coords[1]):
             coords = np.vstack([self.position, coords[1:]])  # no sub-metre hop onto a line
         self.goto(coords[0])
         leg = Leg(kind=SURVEY, coords=coords, **labels)
@@ -180,8 +180,12 @@ class RouteBuilder:
         if self.expected_survey > 0:  # also where a cancel (QGIS) is noticed
             report(self.progress, min(0.99, self.surveyed / self.expected_survey), "laying survey lines")
 
-    def _surveyable(self, xy) -> bool:
-        return bool(shapely.contains_xy(self.router.geometry.safe, *np.asarray(xy, float)))
+    def _surveyable(self, xy, towards) -> bool:
+        """Whether a survey line may start at xy instead: on the survey water, its first segment (to
+        `towards`) keeping the clearance less the deviation, as the line it replaces does."""
+        g = self.router.geometry
+        xy = np.asarray(xy, float)
+        return bool(shapely.contains_xy(g.safe, *xy)) and g.keeps_clearance(shapely.LineString([xy, towards]))
 
     def transit(self, coords) -> None:
         """Drive along a given line without surveying, kept on the water."""
