@@ -117,5 +117,9 @@ def check_every_planner(case, folder):
 @example(case=(SynthParams(seed=7654, length=120.0, width=10.0, width_variation=0.1314238678351867, theta0=0.958984375,
                            skewness=0.01171875, flatness=0.0, heading=0.9921875, lon=70.125, lat=0.0),
                "geographic", 0.02, 2.5))
+# make fuzz (seed 202), the same start moved onto the boat: a Z-cover leg of a 499 m river 4 m off a bank (clearance 5 m)
+@example(case=(SynthParams(seed=10000, length=12475.0, width=499.0, width_variation=0.33203125, theta0=1.35, skewness=0.0,
+                           flatness=0.03, islands=2, heading=0.17103554711293287, lon=-169.0, lat=0.0), "utm", 0.0,
+               166.33333333333334))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))
