@@ -88,6 +88,7 @@ class Option:
     group: str = ""
     must: str | None = None  # what the value must be, in words, when the range alone says too little
     cli_only: bool = False  # how a terminal run reports, with a QGIS output of its own instead
+    none_words: tuple = ()  # command-line words that mean "no value" (None), e.g. --orientation any
 
     @property
     def cli_flag(self) -> str:
@@ -119,15 +120,17 @@ class Option:
         if self.kind == FLOATS:
             one = replace(self, kind=FLOAT)
             return [one.parse(part) for part in re.split(r"[,;\s]+", str(text).strip()) if part]
+        if self.none_words and str(text).strip().lower() in self.none_words:
+            return None
         if self.kind in (FLOAT, INT):
             try:
                 value = int(text) if self.kind == INT else float(text)
             except ValueError:
                 raise ValueError(f"{text!r} is not a {'whole ' if self.kind == INT else ''}number") from None
             return self.check(value, ValueError, quote=repr(text))
-        if self.kind == CHOICE:
-            value = str(text).strip().lower()
-            if value not in self.choices:
+        if self.kind == CHOICE:  # in any case; the choice as declared (ArduPilot's message names are capitals)
+            value = {c.lower(): c for c in self.choices}.get(str(text).strip().lower())
+            if value is None:
                 raise ValueError(f"{text!r} is not one of {', '.join(self.choices)}")
             return value
         return text
@@ -363,3 +366,117 @@ WATERMASK = WATER + with_changes(
     downstream={"required": False, "help": "Downstream end of the reach"}) + IMAGERY + (
     replace(GEOJSON_OUT, help="GeoJSON to write (with --index also a water-mask GeoTIFF)",
             extensions=(".geojson", ".json", ".tif", ".tiff")),)
+
+
+# ---------------------------------------------------------------- after the survey: logs, report, depth map
+
+POSITION_SOURCES = ("auto", "GLOBAL_POSITION_INT", "GPS_RAW_INT", "GPS", "POS")
+DEPTH_SOURCES = ("auto", "DISTANCE_SENSOR", "RANGEFINDER", "RFND")
+DOWNWARD = 25  # MAV_SENSOR_ROTATION_PITCH_270: a rangefinder looking down (RNGFND1_ORIENT = 25)
+MAX_GAP_S = 2.0  # s: a range is positioned only between fixes at most this far apart
+LOG_EXTENSIONS = (".tlog", ".bin", ".log")
+SOUNDING_TABLE_EXTENSIONS = (".csv", ".tsv", ".txt", ".xyz")
+HEADING_TOLERANCE = 45.0  # deg: report counts a track point on a pass heading within this of it
+DEPTH_RESOLUTION = 2.0  # m, depth-map cell
+HOLDOUT = 0.1  # share of the soundings held out to measure the depth map's error
+FIT_SOUNDINGS = 800  # soundings the depth kernel is fitted on (survey/bathymetry.py's n_fit)
+
+LOG_FILE = Option("log", FILE, "ArduPilot telemetry log (.tlog) or DataFlash log (.bin)", positional=True,
+                  required=True, metavar="LOG", extensions=LOG_EXTENSIONS)
+LOG_TRACK = (
+    LOG_FILE,
+    Option("position_source", CHOICE, "Position messages (auto: GLOBAL_POSITION_INT, else GPS_RAW_INT; GPS, else "
+           "POS in .bin)", "auto", choices=POSITION_SOURCES, metavar="MSG", advanced=True, group="log"),
+    Option("sysid", INT, "The vehicle's MAVLink system id in a .tlog (default: the one sending most positions)",
+           minimum=1, maximum=255, metavar="N", advanced=True, group="log"),
+    Option("max_gap", FLOAT, "A range is positioned only between fixes at most this far apart in time", MAX_GAP_S,
+           unit="s", minimum=0.0, above=True, metavar="S", advanced=True, group="log"),
+)
+LOG_RANGES = (
+    Option("depth_source", CHOICE, "Range messages (auto: DISTANCE_SENSOR, else RANGEFINDER; RFND in .bin)", "auto",
+           choices=DEPTH_SOURCES, metavar="MSG", advanced=True, group="log"),
+    Option("draft", FLOAT, "Added to every range: the transducer's depth below the surface, or any offset", 0.0,
+           unit="m", metavar="M", group="log"),
+    Option("min_range", FLOAT, "Ranges at or below this are dropouts (default: the sensor's own minimum, else 0)",
+           unit="m", minimum=0.0, metavar="M", advanced=True, group="log"),
+    Option("max_range", FLOAT, "Ranges at or above this are dropouts (default: the sensor's own maximum)", unit="m",
+           minimum=0.0, metavar="M", advanced=True, group="log"),
+    Option("orientation", INT, f"Rangefinder orientation to keep (MAV_SENSOR_ORIENTATION, {DOWNWARD} = looking "
+           "down; any or -1: every one)", DOWNWARD, minimum=-1, maximum=100, metavar="N|any", advanced=True,
+           group="log", none_words=("any", "all")),
+    Option("sensor_id", INT, "Keep only this rangefinder id / instance", minimum=0, metavar="N", advanced=True,
+           group="log"),
+)
+LOG_READING = LOG_TRACK + LOG_RANGES
+FLOWN_PLAN = (
+    Option("plan", FILE, "The saved plan (.geojson written by rivercover plan), or the mission that flew "
+           "(.waypoints, .plan)", required=True, flag="--plan", metavar="PLAN",
+           extensions=(".geojson", ".json", ".waypoints", ".plan")),
+    SIMULATE[1],  # --spacing of a mission file
+)
+OPTIONAL_WATER = with_changes(WATER, water={"positional": False, "flag": "--water", "required": False,
+                                            "help": "Water mask or polygon file: coverage is clipped to it and "
+                                                    "also given for it"})
+
+IMPORTLOG = LOG_READING + (
+    replace(GEOJSON_OUT, help="GeoJSON (WGS84) with the track and one point a sounding (QGIS: the TRACK and "
+            "SOUNDINGS layers)", metavar="OUT.geojson", cli_only=True),
+    Option("csv", OUTPUT, "Also write the soundings as lon, lat, depth, time", extensions=(".csv",),
+           metavar="SOUNDINGS.csv", cli_only=True),
+    Option("no_soundings", BOOL, "Leave the sounding points out of the GeoJSON", False, cli_only=True),
+)
+REPORT = FLOWN_PLAN + with_changes(LOG_READING, draft={"advanced": True}) + OPTIONAL_WATER + (
+    Option("max_offset", FLOAT, "Farthest a point may be from a pass to count as on it (default: the plan's "
+           "spacing)", unit="m", minimum=0.0, above=True, metavar="M"),
+    Option("heading_tolerance", FLOAT, "Largest angle between the track and a pass for a point to count as on it",
+           HEADING_TOLERANCE, unit="deg", minimum=0.0, above=True, maximum=180.0, metavar="DEG"),
+    replace(GEOJSON_OUT, help="Report GeoJSON (WGS84) to write (QGIS: the PASSES, SWATH and GAPS layers)",
+            metavar="REPORT.geojson", cli_only=True),
+    replace(PNG_OUT, help="Also draw the report to this PNG", metavar="REPORT.png", cli_only=True),
+)
+DEPTH = (
+    replace(LOG_FILE, help=LOG_FILE.help + " or sounding CSV (lon, lat, depth[, time])", metavar="LOG_OR_CSV",
+            extensions=LOG_EXTENSIONS + SOUNDING_TABLE_EXTENSIONS),
+) + LOG_READING[1:] + (
+    Option("csv_epsg", INT, "CRS of a CSV's x/y (easting/northing) columns when they are not lon/lat degrees",
+           minimum=1024, metavar="EPSG", advanced=True, group="log"),
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + with_changes(
+    REACH, upstream={"required": False, "help": "Upstream end of the reach: the kernel follows the channel (else "
+                                                "the soundings' principal axis)"},
+    downstream={"required": False, "help": "Downstream end of the reach"}) + (
+    Option("resolution", FLOAT, "Grid cell size", DEPTH_RESOLUTION, unit="m", minimum=0.0, above=True, metavar="M"),
+    Option("holdout", FLOAT, "Share of soundings held out to measure the error", HOLDOUT, unit="1", minimum=0.0,
+           maximum=0.5, metavar="F"),
+    Option("seed", INT, "Seed of the hold-out draw and the fitting subsample", 0, minimum=0, metavar="N",
+           advanced=True),
+    Option("fit_soundings", INT, "Soundings the kernel is fitted on (a subsample; fewer is faster)", FIT_SOUNDINGS,
+           minimum=50, metavar="N", advanced=True),
+    Option("output", OUTPUT, "Depth GeoTIFF to write (2 bands, float32: mean and standard deviation)",
+           required=True, short="-o", extensions=(".tif", ".tiff"), metavar="DEPTH.tif", group="output"),
+    replace(PNG_OUT, help="Also draw the mean depth and its standard deviation to this PNG", metavar="DEPTH.png",
+            cli_only=True),
+)
+
+# ---------------------------------------------------------------- upload
+
+DEFAULT_CONNECTION = "udpin:0.0.0.0:14550"  # where a ground station listens for a vehicle's (or SITL's) telemetry
+CONNECTIONS = ("udpout:HOST:PORT | udpin:HOST:PORT | tcp:HOST:PORT | serial:DEVICE:BAUD (e.g. tcp:127.0.0.1:5760 "
+               "for SITL, serial:/dev/ttyACM0:115200)")
+UPLOAD = (
+    Option("mission", FILE, "Mission file (.waypoints or .plan)", positional=True, required=True, metavar="MISSION",
+           extensions=(".waypoints", ".plan", ".txt")),
+    Option("connection", TEXT, f"MAVLink connection: {CONNECTIONS}", DEFAULT_CONNECTION, metavar="LINK"),
+    Option("timeout", FLOAT, "Seconds to wait for the vehicle's heartbeat", 10.0, unit="s", minimum=0.0, above=True,
+           metavar="S"),
+    Option("item_timeout", FLOAT, "Seconds to wait for each reply before resending", 1.5, unit="s", minimum=0.0,
+           above=True, metavar="S", advanced=True),
+    Option("retries", INT, "Resends after silence before giving up", 5, minimum=0, metavar="N", advanced=True),
+    Option("clear", BOOL, "Send MISSION_CLEAR_ALL before uploading", False),
+    Option("no_verify", BOOL, "Do not read the mission back and compare it", False),
+    Option("part", INT, "When the vehicle holds fewer items than the mission, the parts that fit are written beside "
+           "it as MISSION_01, MISSION_02, ... and part N is uploaded", 1, minimum=1, metavar="N", advanced=True),
+    Option("no_fence", BOOL, "Upload the mission only, not its geofence and rally points (those of a .plan, or the "
+           ".fence and .rally files beside a .waypoints)", False, advanced=True),
+    Option("signing_key", FILE, "Sign every message (MAVLink 2 signing) with the vehicle's key: a file of the "
+           "32-byte secret or its 64 hex digits", metavar="FILE", advanced=True),
+)

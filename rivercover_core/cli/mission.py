@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from . import add_quiet, number_arg, stderr_printer
+from . import add_quiet, stderr_printer
 from ..mission import FORMATS
 from ..mission.output import ExportSettings, export_plan
 from ..pipeline import fence_settings
@@ -49,29 +49,13 @@ def _export(args) -> int:
 # ---------------------------------------------------------------- upload
 
 def _register_upload(subparsers) -> None:
+    from . import add_options
+    from ..options import UPLOAD
+
     p = subparsers.add_parser("upload", help="upload a mission to the vehicle over MAVLink and verify it",
                               description="Upload a .waypoints or .plan mission over MAVLink (pymavlink), then read "
                                           "it back and compare it item by item.")
-    p.add_argument("mission", metavar="MISSION", help="mission file (.waypoints or .plan)")
-    p.add_argument("--connection", required=True, metavar="LINK",
-                   help="udpout:HOST:PORT | udpin:HOST:PORT | tcp:HOST:PORT | serial:DEVICE:BAUD "
-                        "(e.g. tcp:127.0.0.1:5760 for SITL, udpin:0.0.0.0:14550)")
-    p.add_argument("--timeout", type=number_arg("number", 0.0, strict=True), default=10.0, metavar="S",
-                   help="seconds to wait for the vehicle's heartbeat (default 10)")
-    p.add_argument("--item-timeout", type=number_arg("number", 0.0, strict=True), default=1.5, metavar="S",
-                   help="seconds to wait for each reply before resending (default 1.5)")
-    p.add_argument("--retries", type=number_arg("count", 0, integer=True), default=5, metavar="N",
-                   help="resends after silence before giving up (default 5)")
-    p.add_argument("--clear", action="store_true", help="send MISSION_CLEAR_ALL before uploading")
-    p.add_argument("--no-verify", action="store_true", help="do not read the mission back")
-    p.add_argument("--part", type=number_arg("count", 1, integer=True), metavar="N",
-                   help="when the vehicle holds fewer items than the mission, the parts that fit are written beside "
-                        "it as MISSION_01, MISSION_02, ... and part N is uploaded (default 1)")
-    p.add_argument("--no-fence", action="store_true", help="upload the mission only, not the fence and rally points "
-                                                           "of a .plan")
-    p.add_argument("--signing-key", metavar="FILE",
-                   help="sign every message (MAVLink 2 signing) with the vehicle's key: a file of the 32-byte "
-                        "secret or its 64 hex digits")
+    add_options(p, UPLOAD)
     add_quiet(p)
     p.set_defaults(func=_upload)
 

@@ -56,6 +56,6 @@ def register(sub) -> None:
                                    "re-planned where the run did not fly it, from where the log ends (or --start) "
                                    "to the launch or a --landing point.")
     add_quiet(p)
-    add_log_args(p, flag=True)
+    add_log_args(p)
     add_options(p, RESUME)
     p.set_defaults(func=cmd_resume)

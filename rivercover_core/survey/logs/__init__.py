@@ -20,8 +20,8 @@ from ...errors import RiverCoverError
 from .dataflash import read_dataflash
 from .records import (  # noqa: F401 (the package's public names)
     BIN_POSITIONS, BIN_RANGES, DOWNWARD, MAX_GAP_S, MIN_FIX, TLOG_POSITIONS, TLOG_RANGES, LogOptions,
-    RangeReadings, Soundings, SurveyLog, Track, empty_soundings, interpolate_track, make_track, position_ranges,
-    track_xy, within_sensor_range,
+    RangeReadings, Soundings, SurveyLog, Track, empty_soundings, interpolate_track, log_options_of, make_track,
+    position_ranges, track_xy, within_sensor_range,
 )
 from .soundings_csv import read_soundings_csv
 from .tlog import read_tlog, read_tlog_messages  # noqa: F401

@@ -7,9 +7,9 @@ import numpy as np
 
 from ...errors import RiverCoverError
 
-DOWNWARD = 25  # MAV_SENSOR_ROTATION_PITCH_270: a rangefinder looking down (RNGFND1_ORIENT = 25)
+from ...options import DOWNWARD, MAX_GAP_S  # noqa: F401 (the options' defaults are the readers' defaults)
+
 MIN_FIX = 3  # GPS fix type / status: 3D fix or better
-MAX_GAP_S = 2.0  # a range is positioned only between fixes at most this far apart
 TLOG_POSITIONS = ("GLOBAL_POSITION_INT", "GPS_RAW_INT")
 TLOG_RANGES = ("DISTANCE_SENSOR", "RANGEFINDER")
 BIN_POSITIONS = ("GPS", "POS")
@@ -163,6 +163,18 @@ class LogOptions:
     sensor_id: int | None = None
     system_id: int | None = None
     max_gap_s: float = MAX_GAP_S
+
+
+def log_options_of(values) -> dict:
+    """read_log's keyword arguments from option values (options.LOG_READING: the CLI's namespace or the one
+    the QGIS plugin builds); a report's log needs only the track options, so the range ones may be absent."""
+    chosen = {"position_source": values.position_source, "system_id": values.sysid, "max_gap_s": values.max_gap}
+    for name in ("depth_source", "draft", "min_range", "max_range", "orientation", "sensor_id"):
+        if hasattr(values, name):
+            chosen[name] = getattr(values, name)
+    if chosen.get("orientation") is not None and chosen["orientation"] < 0:  # -1: any orientation
+        chosen["orientation"] = None
+    return chosen
 
 
 def choose_source(source: str, available: dict[str, int], preference: tuple[str, ...], what: str, path: str,
