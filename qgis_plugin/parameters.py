@@ -16,11 +16,20 @@ from qgis.core import (
     QgsProcessingParameterMapLayer,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
+    QgsProcessingParameterRasterDestination,
     QgsProcessingParameterString,
 )
 
 WATER_LAYER = "water"  # the one FILE option that is a map layer in QGIS (raster or polygons)
 TEMPORARY_OUTPUTS = ("", "TEMPORARY_OUTPUT", None)
+RASTER_EXTENSIONS = (".tif", ".tiff")
+
+
+def is_raster_output(option) -> bool:
+    """An OUTPUT that is only ever a GeoTIFF: a raster destination, which QGIS loads as a layer."""
+    from rivercover_core import options as o
+
+    return option.kind == o.OUTPUT and bool(option.extensions) and set(option.extensions) <= set(RASTER_EXTENSIONS)
 
 
 def parameter_of(option):
@@ -53,6 +62,8 @@ def parameter_of(option):
         param = QgsProcessingParameterFile(name, label, QgsProcessingParameterFile.File, extension, None, optional,
                                            f"{option.metavar or name} ({patterns})" if len(option.extensions) > 1
                                            else "")
+    elif is_raster_output(option):
+        param = QgsProcessingParameterRasterDestination(name, label, None, optional, createByDefault=True)
     elif option.kind == o.OUTPUT:
         filters = ";;".join(f"{ext[1:].upper()} (*{ext})" for ext in option.extensions)
         param = QgsProcessingParameterFileDestination(name, label, filters, None, optional, createByDefault=False)
@@ -87,7 +98,8 @@ def value_of(algorithm, option, parameters, context):
     if option.kind == o.POINT:
         return algorithm.lonlat(parameters, name, context)
     if option.kind == o.OUTPUT:
-        path = algorithm.parameterAsFileOutput(parameters, name, context) if _given(parameters, name) else None
+        as_path = algorithm.parameterAsOutputLayer if is_raster_output(option) else algorithm.parameterAsFileOutput
+        path = as_path(parameters, name, context) if _given(parameters, name) else None
         return None if path in TEMPORARY_OUTPUTS else path
     if not _given(parameters, name):
         return option.default

@@ -162,6 +162,37 @@ def test_plan_has_a_parameter_for_every_cli_option_with_its_default(plugin):
             "CENTRELINE", "REACH_ENDS"} <= outputs
 
 
+# the command line's name of each algorithm built from an option table, and the table
+TABLE_COMMANDS = {"importlog": ("importlog", "IMPORTLOG"), "report": ("report", "REPORT"),
+                  "depth": ("depthmap", "DEPTH"), "export": ("exportmission", "EXPORT"),
+                  "upload": ("uploadmission", "UPLOAD")}
+
+
+@pytest.mark.parametrize("command", sorted(TABLE_COMMANDS))
+def test_other_commands_have_a_parameter_for_every_cli_option_with_its_default(plugin, command):
+    """As for plan: every option of the command's table that is not cli_only is a parameter of its
+    algorithm, same name in capitals, same default; the CLI's options are the table's."""
+    from rivercover_core import options
+    from rivercover_core.cli import build_parser
+
+    algorithm, table_name = TABLE_COMMANDS[command]
+    table = getattr(options, table_name)
+    parser = build_parser()._subparsers._group_actions[0].choices[command]
+    assert {a.dest for a in parser._actions} - {"help", "quiet"} == {o.name for o in table}
+    alg = QgsApplication.processingRegistry().algorithmById(f"rivercover:{algorithm}")
+    shared = [o for o in table if not o.cli_only]
+    assert len(shared) >= 4
+    for option in shared:
+        param = alg.parameterDefinition(option.qgis)
+        assert param is not None, (command, option.qgis)
+        assert param.defaultValue() == option.default, (command, option.name)
+        if option.default is None:  # an option without a default may be left out unless it is required
+            assert bool(param.flags() & param.FlagOptional) == (not option.required), (command, option.name)
+    flags = [o for o in shared if not o.positional]
+    cli_defaults = {a.dest: a.default for a in parser._actions if a.dest in {o.name for o in flags}}
+    assert cli_defaults == {o.name: (False if o.kind == "bool" else o.default) for o in flags}
+
+
 # ---------------------------------------------------------------- algorithms
 
 

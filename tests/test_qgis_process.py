@@ -149,6 +149,25 @@ def test_help_lists_a_parameter_for_every_plan_option(installed):
     assert "optimal" in out.stdout and "(default 500 m)" in out.stdout
 
 
+@pytest.mark.parametrize("command, algorithm, table", [
+    ("importlog", "importlog", "IMPORTLOG"), ("report", "report", "REPORT"), ("depth", "depthmap", "DEPTH"),
+    ("export", "exportmission", "EXPORT"), ("upload", "uploadmission", "UPLOAD")])
+def test_help_of_the_other_commands_lists_their_options_with_the_defaults(installed, command, algorithm, table):
+    """`qgis_process help rivercover:NAME` lists every option of the command's table that is not cli_only,
+    with the table's default in its help text."""
+    from rivercover_core import options
+
+    out = installed.run("help", f"rivercover:{algorithm}")
+    assert out.returncode == 0, out.stderr
+    blocks = dict(re.findall(r"^([A-Z][A-Z0-9_]+): (.*?)(?=^[A-Z][A-Z0-9_]+: |^-{5,}|\Z)", out.stdout, re.M | re.S))
+    shared = [o for o in getattr(options, table) if not o.cli_only]
+    assert {o.qgis for o in shared} <= set(blocks), out.stdout
+    for option in shared:  # the help QGIS 3.22 prints has no default value: the one the table gives is in the text
+        assert option.describe_default() in blocks[option.qgis], (option.qgis, blocks[option.qgis])
+        if option.kind != "output":  # an output's block in the help is its layer, without the parameter's help
+            assert f"on the command line {option.cli_flag}" in blocks[option.qgis]
+
+
 def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
     import pyogrio
     from pymavlink import mavwp

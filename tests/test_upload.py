@@ -20,8 +20,8 @@ from rivercover_core.mission.qgcplan import read_plan_file
 from rivercover_core.mission.signing import next_timestamp, read_signing_key
 from rivercover_core.mission.waypoints import format_waypoints
 from rivercover_core.mission.output import ExportSettings
-from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, parse_connection,
-                                            upload_mission)
+from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, load_mission_file,
+                                            parse_connection, upload_mission)
 from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan
 
 FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
@@ -402,6 +402,44 @@ def test_a_fence_the_vehicle_cannot_hold_leaves_its_mission_alone(fenced_plan_fi
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "fence store has no room" in err[0] and "--fence-vertices" in err[0]
     assert vehicle.stored == [] and vehicle.fence == []
+
+
+@pytest.fixture
+def fenced_waypoints_file(tmp_path):
+    plan = small_plan()
+    water = shapely.box(499_950.0, 3_739_900.0, 500_450.0, 3_740_120.0)
+    written = write_output(plan, str(tmp_path / "fenced.waypoints"), max_deviation=0.0, water=water)
+    assert sorted(os.path.basename(p) for p in written) == ["fenced.fence", "fenced.rally", "fenced.waypoints"]
+    return written[0]
+
+
+def test_waypoints_upload_sends_the_fence_and_rally_files_beside_it(fenced_waypoints_file, capsys):
+    """A .waypoints carries no fence: the .fence and .rally files written beside it go up as the
+    FENCE and RALLY mission types, each read back, as a .plan's do."""
+    fence = load_mission_file(fenced_waypoints_file).fence
+    fence_file = fenced_waypoints_file.replace(".waypoints", ".fence")
+    with open(fence_file) as fh:  # the fence file's items, as MAVProxy's `fence load` reads them
+        assert len(fh.read().strip().splitlines()) == 1 + len(fence) >= 5
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(fenced_waypoints_file, vehicle, "--quiet")) == 0
+    assert f"{len(fence)} fence items, 1 rally items" in capsys.readouterr().out
+    assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
+        [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in fence]
+    assert {f.command for f in vehicle.fence} == {5001}  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION
+    assert [r.command for r in vehicle.rally] == [5100]
+    assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
+    assert_stored_exactly(vehicle, load_mission(fenced_waypoints_file))
+
+
+def test_waypoints_upload_without_the_fence(fenced_waypoints_file, tmp_path):
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(fenced_waypoints_file, vehicle, "--quiet", "--no-fence")) == 0
+    assert vehicle.fence == [] and vehicle.rally == [] and vehicle.stored
+    for suffix in (".fence", ".rally"):  # a .waypoints alone (as other planners write it): the mission only
+        os.remove(fenced_waypoints_file.replace(".waypoints", suffix))
+    with VehicleEmulator() as vehicle:
+        assert cli.main(_cli_args(fenced_waypoints_file, vehicle, "--quiet")) == 0
+    assert vehicle.fence == [] and vehicle.rally == [] and vehicle.stored
 
 
 # ---------------------------------------------------------------- signed links

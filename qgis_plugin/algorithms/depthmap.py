@@ -3,15 +3,9 @@ from __future__ import annotations
 
 import os
 
-from qgis.core import (
-    QgsProcessingParameterNumber,
-    QgsProcessingParameterRasterDestination,
-)
-
+from ..parameters import add_parameters, values_of
 from .base import RiverCoverAlgorithm
-from .logoptions import add_log_parameters, log_options
-
-FIT_SOUNDINGS = 800  # the core's default subsample for fitting the kernel (bathymetry.depth_map n_fit)
+from .logoptions import log_options
 
 
 class DepthMapAlgorithm(RiverCoverAlgorithm):
@@ -29,22 +23,9 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        add_log_parameters(self, with_csv=True)
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "CSV_EPSG", "EPSG code of a CSV's x/y columns when they are not lon/lat degrees",
-            QgsProcessingParameterNumber.Integer, optional=True, minValue=1024)))
-        self.add_water_parameters(with_ends=True, ends_optional=True)
-        self.addParameter(QgsProcessingParameterNumber(
-            "RESOLUTION", "Grid cell size (m)", QgsProcessingParameterNumber.Double, 2.0, minValue=0.05))
-        self.addParameter(QgsProcessingParameterNumber(
-            "HOLDOUT", "Share of soundings held out to measure the error", QgsProcessingParameterNumber.Double,
-            0.1, minValue=0.0, maxValue=0.5))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "SEED", "Seed of the hold-out draw", QgsProcessingParameterNumber.Integer, 0, minValue=0)))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "FIT_SOUNDINGS", "Soundings the kernel is fitted on (a subsample; fewer is faster)",
-            QgsProcessingParameterNumber.Integer, FIT_SOUNDINGS, minValue=50)))
-        self.addParameter(QgsProcessingParameterRasterDestination("OUTPUT", "Depth map (GeoTIFF)"))
+        from rivercover_core.options import DEPTH
+
+        add_parameters(self, DEPTH)
         self.add_number_outputs(("HOLDOUT_RMSE_M", "Hold-out RMSE (m)"), ("SOUNDINGS_USED", "Soundings used"),
                                 ("DEPTH_MIN_M", "Shallowest (m)"), ("DEPTH_MAX_M", "Deepest (m)"),
                                 ("WATER_CELLS", "Cells in the water"))
@@ -60,25 +41,23 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.survey.bathymetry import depth_map_from_soundings, write_depth_geotiff
+        from rivercover_core.options import DEPTH
         from rivercover_core.survey.logs import read_soundings
 
-        out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
-        options = log_options(self, parameters, context)
-        csv_epsg = self.parameterAsInt(parameters, "CSV_EPSG", context) if parameters.get("CSV_EPSG") else None
+        values = values_of(self, DEPTH, parameters, context)
+        out = values.output
         progress = self.progress(feedback)
         with self.cancellable(feedback):
             progress(0.0, "reading the soundings")
-            soundings, notes = read_soundings(self.parameterAsFile(parameters, "LOG", context), csv_epsg=csv_epsg,
-                                              **options)
+            soundings, notes = read_soundings(values.log, csv_epsg=values.csv_epsg,
+                                              **log_options(self, parameters, context))
             river = self.river(parameters, context, feedback, progress.part(0.05, 0.1))
             to_sn = None
             if parameters.get("UPSTREAM") not in (None, ""):
                 to_sn = self.channel(parameters, context, feedback, river, progress.part(0.1, 0.2)).to_sn
             dmap = depth_map_from_soundings(
-                soundings, river, to_sn=to_sn, resolution=self.parameterAsDouble(parameters, "RESOLUTION", context),
-                holdout=self.parameterAsDouble(parameters, "HOLDOUT", context),
-                seed=self.parameterAsInt(parameters, "SEED", context),
-                n_fit=self.parameterAsInt(parameters, "FIT_SOUNDINGS", context), progress=progress.part(0.2, 0.95))
+                soundings, river, to_sn=to_sn, resolution=values.resolution, holdout=values.holdout, seed=values.seed,
+                n_fit=values.fit_soundings, progress=progress.part(0.2, 0.95))
         for note in notes:
             feedback.pushInfo(note)
         write_depth_geotiff(dmap, out)

@@ -4,8 +4,9 @@ from __future__ import annotations
 from qgis.core import QgsProcessing, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, WGS84, feature, fields, point, polyline
+from ..parameters import add_parameters
 from .base import RiverCoverAlgorithm
-from .logoptions import add_log_parameters, log_options
+from .logoptions import log_options
 
 TRACK_GAP_S = 10.0  # the track line is broken where fixes are further apart in time
 
@@ -25,7 +26,9 @@ class ImportLogAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        add_log_parameters(self)
+        from rivercover_core.options import IMPORTLOG
+
+        add_parameters(self, IMPORTLOG)
         self.add_layer_output("TRACK", "Track", QgsProcessing.TypeVectorLine)
         self.add_layer_output("SOUNDINGS", "Soundings", QgsProcessing.TypeVectorPoint)
         self.add_number_outputs(("TRACK_POINTS", "Track positions"), ("SOUNDING_COUNT", "Soundings"),

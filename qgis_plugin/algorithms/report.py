@@ -1,15 +1,12 @@
 """rivercover:report: planned versus flown -- cross-track error, time, speed and coverage per pass."""
 from __future__ import annotations
 
-from qgis.core import (
-    QgsProcessing,
-    QgsProcessingParameterNumber,
-    QgsWkbTypes,
-)
+from qgis.core import QgsProcessing, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, feature, fields, polyline, qgs_geometry, utm_crs
+from ..parameters import add_parameters, values_of
 from .base import RiverCoverAlgorithm
-from .logoptions import add_log_parameters, log_options
+from .logoptions import log_options
 
 
 class ReportAlgorithm(RiverCoverAlgorithm):
@@ -28,15 +25,9 @@ class ReportAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.add_flown_plan_parameters()
-        add_log_parameters(self, with_depth=False)
-        self.add_water_parameters(with_ends=False, optional=True)
-        self.addParameter(QgsProcessingParameterNumber(
-            "MAX_OFFSET", "Farthest a position may be from a pass to count as on it (m; default: the spacing)",
-            QgsProcessingParameterNumber.Double, optional=True, minValue=0.01))
-        self.addParameter(QgsProcessingParameterNumber(
-            "HEADING_TOLERANCE", "Largest angle between track and pass for a position to count (degrees)",
-            QgsProcessingParameterNumber.Double, 45.0, minValue=1.0, maxValue=180.0))
+        from rivercover_core.options import REPORT
+
+        add_parameters(self, REPORT)
         self.add_layer_output("PASSES", "Passes with statistics", QgsProcessing.TypeVectorLine)
         self.add_layer_output("SWATH", "Flown swath", QgsProcessing.TypeVectorPolygon)
         self.add_layer_output("GAPS", "Coverage gaps", QgsProcessing.TypeVectorPolygon)
@@ -46,22 +37,23 @@ class ReportAlgorithm(RiverCoverAlgorithm):
                                 ("SURVEY_TIME_S", "Time on the passes (s)"), ("GAP_AREA_M2", "Area of the gaps (m²)"))
 
     def perform(self, parameters, context, feedback):
+        from rivercover_core.mission.flown_plan import load_plan
+        from rivercover_core.options import REPORT
         from rivercover_core.survey.logs import read_log
         from rivercover_core.survey.report import report_track
 
-        plan = self.flown_plan(parameters, context)
+        values = values_of(self, REPORT, parameters, context)
+        plan = load_plan(values.plan, values.spacing)
         progress = self.progress(feedback)
         with self.cancellable(feedback):
             water = None
             if parameters.get("WATER") not in (None, ""):
                 water = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg).water
             progress(0.2, "reading the log")
-            log = read_log(self.parameterAsFile(parameters, "LOG", context), **log_options(self, parameters, context))
+            log = read_log(values.log, **log_options(self, parameters, context))
             progress(0.4, "matching the track with the passes")
-            max_offset = (self.parameterAsDouble(parameters, "MAX_OFFSET", context)
-                          if parameters.get("MAX_OFFSET") not in (None, "") else None)
-            rep = report_track(plan, log.track, water, max_offset=max_offset,
-                               heading_tolerance_deg=self.parameterAsDouble(parameters, "HEADING_TOLERANCE", context))
+            rep = report_track(plan, log.track, water, max_offset=values.max_offset,
+                               heading_tolerance_deg=values.heading_tolerance)
         for note in log.notes:
             feedback.pushInfo(note)
         summary = rep.summary()

@@ -1,20 +1,10 @@
 """rivercover:uploadmission: a mission file to the vehicle over MAVLink, read back and compared."""
 from __future__ import annotations
 
-from qgis.core import (
-    QgsProcessingOutputBoolean,
-    QgsProcessingOutputNumber,
-    QgsProcessingOutputString,
-    QgsProcessingParameterBoolean,
-    QgsProcessingParameterFile,
-    QgsProcessingParameterNumber,
-    QgsProcessingParameterString,
-)
+from qgis.core import QgsProcessingOutputBoolean, QgsProcessingOutputNumber, QgsProcessingOutputString
 
+from ..parameters import add_parameters, values_of
 from .base import RiverCoverAlgorithm
-
-CONNECTION_HELP = ("udpout:HOST:PORT, udpin:HOST:PORT, tcp:HOST:PORT or serial:DEVICE:BAUD (e.g. tcp:127.0.0.1:5760 "
-                   "for SITL, udpin:0.0.0.0:14550, serial:/dev/ttyACM0:115200)")
 
 
 class UploadMissionAlgorithm(RiverCoverAlgorithm):
@@ -26,8 +16,10 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
         "<p>Uploads a .waypoints or .plan mission to an ArduPilot vehicle over MAVLink (MISSION_COUNT, "
         "MISSION_REQUEST(_INT), MISSION_ITEM_INT, MISSION_ACK), then reads it back and compares it item by "
         "item (item 0, home, only by command: ArduPilot keeps its own).</p>"
-        f"<p><b>CONNECTION</b>: {CONNECTION_HELP}. Silent links are retried <b>RETRIES</b> times, "
-        "<b>ITEM_TIMEOUT</b> seconds each. A .plan's geofence and rally points go first (unless "
+        "<p><b>CONNECTION</b>: udpout:HOST:PORT, udpin:HOST:PORT, tcp:HOST:PORT or serial:DEVICE:BAUD (e.g. "
+        "tcp:127.0.0.1:5760 for SITL, udpin:0.0.0.0:14550, serial:/dev/ttyACM0:115200). Silent links are retried "
+        "<b>RETRIES</b> times, <b>ITEM_TIMEOUT</b> seconds each; <b>NO_VERIFY</b> skips the read-back. A .plan's "
+        "geofence and rally points, or the .fence and .rally files beside a .waypoints, go first (unless "
         "<b>NO_FENCE</b>). A vehicle that holds fewer items than the mission answers NO_SPACE at once: its "
         "capacity is found by further counts, the parts that fit are written beside the mission as MISSION_01, "
         "MISSION_02, ... and part <b>PART</b> is uploaded. <b>SIGNING_KEY</b>: a file of the vehicle's 32-byte "
@@ -35,29 +27,9 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        self.addParameter(QgsProcessingParameterFile(
-            "MISSION", "Mission file (.waypoints or .plan)", QgsProcessingParameterFile.File,
-            fileFilter="Missions (*.waypoints *.plan *.txt)"))
-        self.addParameter(QgsProcessingParameterString("CONNECTION", f"MAVLink connection: {CONNECTION_HELP}",
-                                                       "udpin:0.0.0.0:14550"))
-        self.addParameter(QgsProcessingParameterNumber(
-            "TIMEOUT", "Seconds to wait for the vehicle's heartbeat", QgsProcessingParameterNumber.Double, 10.0,
-            minValue=0.1))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "ITEM_TIMEOUT", "Seconds to wait for each reply before resending", QgsProcessingParameterNumber.Double, 1.5,
-            minValue=0.05)))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "RETRIES", "Resends after silence before giving up", QgsProcessingParameterNumber.Integer, 5, minValue=0)))
-        self.addParameter(QgsProcessingParameterBoolean("CLEAR", "Clear the vehicle's mission first", False))
-        self.addParameter(QgsProcessingParameterBoolean("VERIFY", "Read the mission back and compare", True))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
-            "PART", "Part to upload when the vehicle holds fewer items than the mission",
-            QgsProcessingParameterNumber.Integer, 1, minValue=1)))
-        self.addParameter(self.advanced(QgsProcessingParameterBoolean(
-            "NO_FENCE", "Upload the mission only, not the fence and rally points of a .plan", False)))
-        self.addParameter(self.advanced(QgsProcessingParameterFile(
-            "SIGNING_KEY", "MAVLink 2 signing key file (32 bytes or 64 hex digits)", QgsProcessingParameterFile.File,
-            optional=True)))
+        from rivercover_core.options import UPLOAD
+
+        add_parameters(self, UPLOAD)
         self.addOutput(QgsProcessingOutputNumber("ITEMS", "Items uploaded"))
         self.addOutput(QgsProcessingOutputBoolean("VERIFIED", "Read back and verified"))
         self.addOutput(QgsProcessingOutputString("SUMMARY", "Summary"))
@@ -66,7 +38,9 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
     def check(self, parameters, context):
         text = (self.parameterAsString(parameters, "CONNECTION", context) or "").strip()
         if not text:
-            return f"CONNECTION is empty; give {CONNECTION_HELP}"
+            from rivercover_core.options import CONNECTIONS
+
+            return f"CONNECTION is empty; give {CONNECTIONS}"
         from rivercover_core.errors import RiverCoverError
         from rivercover_core.mission.upload import parse_connection
 
@@ -80,19 +54,16 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
         from rivercover_core.mission.signing import read_signing_key
         from rivercover_core.mission.upload import LinkTimeouts, UploadOptions, load_mission_file, upload_file
 
-        path = self.parameterAsFile(parameters, "MISSION", context)
-        connection = self.parameterAsString(parameters, "CONNECTION", context).strip()
-        key_path = self.parameterAsFile(parameters, "SIGNING_KEY", context) if parameters.get("SIGNING_KEY") else ""
-        key = read_signing_key(key_path) if key_path else None
-        mission = load_mission_file(path, fence=not self.parameterAsBool(parameters, "NO_FENCE", context))
+        from rivercover_core.options import UPLOAD
+
+        values = values_of(self, UPLOAD, parameters, context)
+        connection = values.connection.strip()
+        key = read_signing_key(values.signing_key) if values.signing_key else None
+        mission = load_mission_file(values.mission, fence=not values.no_fence)
         feedback.pushInfo(f"{len(mission.mission)} items, {len(mission.fence)} fence items, {len(mission.rally)} "
-                          f"rally points from {path}; connecting to {connection}")
-        timeouts = LinkTimeouts(heartbeat=self.parameterAsDouble(parameters, "TIMEOUT", context),
-                                item=self.parameterAsDouble(parameters, "ITEM_TIMEOUT", context),
-                                retries=self.parameterAsInt(parameters, "RETRIES", context))
-        options = UploadOptions(clear=self.parameterAsBool(parameters, "CLEAR", context),
-                                verify=self.parameterAsBool(parameters, "VERIFY", context),
-                                part=self.parameterAsInt(parameters, "PART", context), signing_key=key)
+                          f"rally points from {values.mission}; connecting to {connection}")
+        timeouts = LinkTimeouts(heartbeat=values.timeout, item=values.item_timeout, retries=values.retries)
+        options = UploadOptions(clear=values.clear, verify=not values.no_verify, part=values.part, signing_key=key)
         with self.cancellable(feedback):  # upload_file closes the link however it ends
             report = upload_file(mission, connection, timeouts=timeouts, options=options,
                                  progress=self.progress(feedback))

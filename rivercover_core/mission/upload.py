@@ -31,9 +31,9 @@ from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
 from . import qgcplan, signing, waypoints
 from .items import MissionItem, float32_equal, split_items
-from .output import MIN_MAX_ITEMS, numbered_paths, write_all
+from .output import FENCE_SUFFIX, MIN_MAX_ITEMS, RALLY_SUFFIX, numbered_paths, write_all
 from .qgcplan import read_plan_file
-from .waypoints import read_waypoints
+from .waypoints import HEADER as WAYPOINTS_HEADER, parse_waypoints, read_waypoints
 
 GCS_SYSTEM = 255
 GCS_COMPONENT = mavlink2.MAV_COMP_ID_MISSIONPLANNER
@@ -100,10 +100,14 @@ def load_mission(path: str) -> list[MissionItem]:
 
 
 def load_mission_file(path: str, fence: bool = True) -> MissionFile:
-    """The mission of a .waypoints or .plan file, with the .plan's fence and rally points if `fence`."""
+    """The mission of a .waypoints or .plan file with, if `fence`, its fence and rally points: those of the
+    .plan, or of the .fence and .rally files beside a .waypoints (as `rivercover plan` and `export` write them)."""
     lowered = str(path).lower()
     if lowered.endswith(".waypoints") or lowered.endswith(".txt"):
-        return MissionFile(str(path), read_waypoints(path))
+        mission = read_waypoints(path)
+        if not fence:
+            return MissionFile(str(path), mission)
+        return MissionFile(str(path), mission, _items_beside(path, FENCE_SUFFIX), _items_beside(path, RALLY_SUFFIX))
     if lowered.endswith(".plan"):
         contents = read_plan_file(path)
         if not fence:
@@ -111,6 +115,18 @@ def load_mission_file(path: str, fence: bool = True) -> MissionFile:
         return MissionFile(str(path), contents.mission, contents.fence, contents.rally)
     raise RiverCoverError(f"cannot upload {path!r}: give a .waypoints or .plan mission "
                           "(write one with 'rivercover export PLAN -o mission.waypoints')")
+
+
+def _items_beside(path: str, suffix: str) -> list[MissionItem]:
+    """The items (QGC WPL 110) of the .fence or .rally file beside a .waypoints mission; none without one."""
+    beside = os.path.splitext(str(path))[0] + suffix
+    if not os.path.isfile(beside):
+        return []
+    with open(beside, encoding="utf-8") as fh:
+        text = fh.read()
+    if text.strip() == WAYPOINTS_HEADER:  # a file with no items: no rally point was written
+        return []
+    return parse_waypoints(text, source=repr(beside))
 
 
 @dataclass(frozen=True)
