@@ -91,6 +91,31 @@ def test_utm_zone_numbers():
     assert utm_epsg(179.9, 10) == 32660 and utm_epsg(-180, 10) == 32601
 
 
+def test_one_transformer_per_pair_and_thread_and_points_of_any_shape():
+    """geo/crs.py: every part of the core goes through it; a transformer is made once per CRS pair in
+    a thread (QGIS's worker threads get their own), and points keep their array's shape."""
+    import threading
+
+    from rivercover_core.geo import crs
+
+    assert crs.transformer(4326, 32617) is crs.transformer(4326, 32617)
+    assert crs.transformer(4326, 32617) is not crs.transformer(32617, 4326)
+    other = []
+    worker = threading.Thread(target=lambda: other.append(crs.transformer(4326, 32617)))
+    worker.start()
+    worker.join()
+    assert other[0] is not crs.transformer(4326, 32617)
+    congaree = np.array([[-80.66, 33.77], [-80.65, 33.78]])
+    xy = crs.to_metric(congaree, 32617)
+    # zone 17's central meridian, 81 W, is easting 500 km; the equator is northing 0 (south: 10,000 km)
+    assert crs.to_metric((-81.0, 0.0), 32617) == pytest.approx([500_000.0, 0.0], abs=1e-6)
+    assert crs.to_metric((-69.0, -1e-9), 32719) == pytest.approx([500_000.0, 10_000_000.0], abs=1e-3)
+    assert xy[0, 0] > 500_000 and crs.to_metric((-81.0, 33.77), 32617)[0] == pytest.approx(500_000.0, abs=1e-6)
+    assert crs.to_metric(congaree[0], 32617).shape == (2,) and crs.to_metric(congaree[None], 32617).shape == (1, 2, 2)
+    assert np.abs(crs.to_lonlat(xy, 32617) - congaree).max() < 1e-9
+    assert crs.to_metric(congaree[:0], 32617).shape == (0, 2)
+
+
 def test_multipolygon_and_invalid_polygon_repaired_with_warning(tmp_path):
     bowtie = [[-80.0, 33.0], [-79.99, 33.01], [-79.99, 33.0], [-80.0, 33.01], [-80.0, 33.0]]
     square = [[-79.98, 33.0], [-79.97, 33.0], [-79.97, 33.01], [-79.98, 33.01], [-79.98, 33.0]]

@@ -7,16 +7,14 @@ from __future__ import annotations
 
 import json
 from dataclasses import asdict, dataclass, field, replace
-from functools import cached_property
 
 import numpy as np
 import shapely
 import shapely.geometry
-from pyproj import Transformer
 
 from ..errors import RiverCoverError
 from ..fileio import read_json
-from ..geo.river import transform_points
+from ..geo import crs
 
 SURVEY, TRANSIT, TIE = "survey", "transit", "tie"  # a tie is a survey line across the channel (ties.py)
 SHALLOW = "shallow"  # a polygon feature of a saved plan: water too shallow to plan
@@ -99,13 +97,8 @@ class Plan:
     def end(self) -> tuple[float, float]:
         return tuple(np.asarray(self.legs[-1].coords, float)[-1]) if self.legs else self.start
 
-    @cached_property
-    def _to_wgs84(self) -> Transformer:
-        return Transformer.from_crs(self.epsg, 4326, always_xy=True)
-
     def to_lonlat(self, xy) -> np.ndarray:
-        xy = np.asarray(xy, dtype=float)
-        return transform_points(self._to_wgs84, xy)
+        return crs.to_lonlat(xy, self.epsg)
 
 
 # ---------------------------------------------------------------- saved plans (GeoJSON, WGS84)
@@ -143,12 +136,9 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
     if not meta or meta.get("format") != PLAN_FORMAT:
         raise RiverCoverError(f"{source} is not a RiverCover plan; make one with 'rivercover plan ... -o plan.geojson'")
     epsg = int(meta["epsg"])
-    fwd = Transformer.from_crs(4326, epsg, always_xy=True)
 
     def xy(coords):
-        a = np.asarray(coords, dtype=float)
-        x, y = fwd.transform(a[..., 0], a[..., 1])
-        return np.stack([x, y], axis=-1)
+        return crs.to_metric(coords, epsg)
 
     legs = []
     leg_features = [f for f in doc["features"] if f.get("properties", {}).get("kind") in (SURVEY, TRANSIT, TIE)]
@@ -174,10 +164,9 @@ def plan_in_crs(plan: Plan, epsg: int) -> Plan:
     """The plan with its coordinates in another metric CRS (a river loaded in a different UTM zone)."""
     if plan.epsg == epsg:
         return plan
-    move = Transformer.from_crs(plan.epsg, epsg, always_xy=True)
-    legs = tuple(replace(leg, coords=transform_points(move, np.asarray(leg.coords, float))) for leg in plan.legs)
-    shallow = None if plan.shallow is None else shapely.transform(plan.shallow, lambda xy: transform_points(move, xy))
-    return replace(plan, legs=legs, epsg=epsg, start=tuple(transform_points(move, np.asarray(plan.start, float))),
+    legs = tuple(replace(leg, coords=crs.points(plan.epsg, epsg, leg.coords)) for leg in plan.legs)
+    shallow = None if plan.shallow is None else shapely.transform(plan.shallow, lambda xy: crs.points(plan.epsg, epsg, xy))
+    return replace(plan, legs=legs, epsg=epsg, start=tuple(crs.points(plan.epsg, epsg, plan.start)),
                    shallow=shallow)
 
 

@@ -4,9 +4,10 @@ the problem and the fix."""
 from __future__ import annotations
 
 import numpy as np
-from pyproj import CRS, Transformer
+from pyproj import CRS
 
 from ..errors import RiverCoverError
+from .crs import WGS84, points
 
 # First bytes of formats a water file is mistaken for, and what they are.
 MAGIC = (
@@ -74,10 +75,9 @@ def check_crs_range(xs: np.ndarray, ys: np.ndarray, crs: CRS, name: str, assumed
             raise RiverCoverError(
                 f"{name}: coordinates ({where}) are outside {crs.name} ({how}: lon -180..180, lat -90..90){hint}; {fix}")
         return
-    to_ll = Transformer.from_crs(crs, 4326, always_xy=True)
     gx = np.array([x0, x1, x0, x1, (x0 + x1) / 2])
     gy = np.array([y0, y0, y1, y1, (y0 + y1) / 2])
-    lon, lat = to_ll.transform(gx, gy)
+    lon, lat = points(crs, WGS84, np.column_stack([gx, gy])).T
     inside = np.isfinite(lon) & np.isfinite(lat) & (np.abs(np.asarray(lat)) <= 90) & (np.abs(np.asarray(lon)) <= 360)
     if not inside.all():
         hint = "; they look like degrees" if max(abs(x0), abs(x1), abs(y0), abs(y1)) <= 360 else ""

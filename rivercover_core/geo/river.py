@@ -12,12 +12,13 @@ from functools import cached_property
 import cv2
 import numpy as np
 import shapely
-from pyproj import CRS, Transformer
+from pyproj import CRS
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.validation import make_valid
 
 from ..errors import RiverCoverError
 from .checks import check_crs_range, not_this_format
+from .crs import WGS84, points, to_lonlat, to_metric, transform_points, transformer, utm_epsg  # noqa: F401
 from .window import ReachPoints, Window, reach_window, whole_raster
 
 RASTER_EXTENSIONS = {".tif", ".tiff", ".gtiff", ".vrt", ".img"}
@@ -39,21 +40,11 @@ class River:
     def crs(self) -> CRS:
         return CRS.from_epsg(self.epsg)
 
-    @cached_property
-    def _to_wgs84(self) -> Transformer:
-        return Transformer.from_crs(self.epsg, 4326, always_xy=True)
-
-    @cached_property
-    def _from_wgs84(self) -> Transformer:
-        return Transformer.from_crs(4326, self.epsg, always_xy=True)
-
     def to_lonlat(self, xy) -> np.ndarray:
-        xy = np.asarray(xy, dtype=float)
-        return transform_points(self._to_wgs84, xy)
+        return to_lonlat(xy, self.epsg)
 
     def from_lonlat(self, lonlat) -> np.ndarray:
-        lonlat = np.asarray(lonlat, dtype=float)
-        return transform_points(self._from_wgs84, lonlat)
+        return to_metric(lonlat, self.epsg)
 
     @property
     def islands(self) -> int:
@@ -64,27 +55,18 @@ class RasterFrame:
     """For a raster (fields `transform`, an affine, and `crs_wkt`) sampled at points of a river's metric
     CRS (field `river_epsg`): the transformers both ways and the cell coordinates of points."""
 
-    @cached_property
-    def _to_raster(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_epsg(self.river_epsg), CRS.from_wkt(self.crs_wkt), always_xy=True)
+    @property
+    def _to_raster(self):
+        return transformer(self.river_epsg, self.crs_wkt)
 
-    @cached_property
-    def _to_river(self) -> Transformer:
-        return Transformer.from_crs(CRS.from_wkt(self.crs_wkt), CRS.from_epsg(self.river_epsg), always_xy=True)
+    @property
+    def _to_river(self):
+        return transformer(self.crs_wkt, self.river_epsg)
 
     def fractional_cells(self, raster_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(col, row) of points (in the raster's CRS) in cell units, cell centres at integers."""
         col, row = (~self.transform) * (raster_xy[:, 0], raster_xy[:, 1])
         return np.asarray(col, float) - 0.5, np.asarray(row, float) - 0.5
-
-
-def transform_points(transformer: Transformer, xy: np.ndarray) -> np.ndarray:
-    """Points (..., 2) through a pyproj transformer, any shape."""
-    flat = xy.reshape(-1, 2)
-    if len(flat) == 1:  # pyproj's scalar path wants plain floats
-        return np.asarray(transformer.transform(float(flat[0, 0]), float(flat[0, 1])), float).reshape(xy.shape)
-    x, y = transformer.transform(flat[:, 0], flat[:, 1])
-    return np.column_stack([x, y]).reshape(xy.shape)
 
 
 def polygons_of(geom) -> list[Polygon]:
@@ -94,12 +76,6 @@ def polygons_of(geom) -> list[Polygon]:
     if isinstance(geom, Polygon):
         return [geom]
     return [g for part in getattr(geom, "geoms", []) for g in polygons_of(part)]
-
-
-def utm_epsg(lon: float, lat: float) -> int:
-    """EPSG code of the WGS84 UTM zone holding (lon, lat)."""
-    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
-    return (32600 if lat >= 0 else 32700) + zone
 
 
 @dataclass(frozen=True)
@@ -176,17 +152,15 @@ def load_river(
 def project_to_utm(geom, src_crs: CRS, source: str = "", epsg: int | None = None, notes=()) -> River:
     """Project water geometry from its CRS to a metric one (UTM of its centre unless epsg given)."""
     src_crs = CRS.from_user_input(src_crs)
-    to_ll = Transformer.from_crs(src_crs, 4326, always_xy=True)
     c = geom.representative_point()
-    lon, lat = to_ll.transform(c.x, c.y)
+    lon, lat = points(src_crs, WGS84, (c.x, c.y))
     if not (np.isfinite(lon) and np.isfinite(lat)):
         raise RiverCoverError(f"{source}: its coordinates do not fit its CRS ({src_crs.name}); check the CRS")
     epsg = epsg or utm_epsg(lon, lat)
     if src_crs.to_epsg() == epsg:
         water = geom
     else:
-        fwd = Transformer.from_crs(src_crs, epsg, always_xy=True)
-        water = shapely.transform(geom, lambda xy: np.column_stack(fwd.transform(xy[:, 0], xy[:, 1])))
+        water = shapely.transform(geom, lambda xy: points(src_crs, epsg, xy))
     water = _valid(water)
     if water.area < 1.0:
         raise RiverCoverError(

@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
-from pyproj import Transformer
 from shapely.geometry import Polygon
 
 from ..fileio import atomic_path, atomic_write
-from .river import River, polygons_of, utm_epsg
+from .crs import to_metric, utm_epsg
+from .river import River, polygons_of
 
 
 @dataclass(frozen=True)
@@ -76,7 +76,7 @@ def make_synth(p: SynthParams) -> SynthRiver:
     phase = rng.uniform(0, 2 * np.pi)
     width = p.width * (1 + p.width_variation * np.sin(2 * np.pi * s_all / (3.1 * p.wavelength_widths * p.width) + phase))
     origin_epsg = utm_epsg(p.lon, p.lat)
-    x0, y0 = Transformer.from_crs(4326, origin_epsg, always_xy=True).transform(p.lon, p.lat)
+    x0, y0 = to_metric((p.lon, p.lat), origin_epsg)
     xy = xy - xy[np.searchsorted(s_all, 0.0)] + (x0, y0)
     return _finish(p, rng, s_all, xy, width, curv, theta, origin_epsg)
 

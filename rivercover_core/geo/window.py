@@ -14,10 +14,11 @@ from typing import Callable, Protocol
 
 import cv2
 import numpy as np
-from pyproj import CRS, Transformer
+from pyproj import CRS
 
 from ..errors import RiverCoverError
 from ..options import SNAP_TOLERANCE
+from .crs import WGS84, points
 
 GROWTH_LIMIT = 16  # the window may grow to 16 times the pixels of the first one (4 times each way)
 MAX_WINDOW_PIXELS = 150_000_000  # about 1.2 GB of working arrays
@@ -117,9 +118,8 @@ def read_checked(source: RasterSource, window: Window) -> np.ma.MaskedArray:
 
 def points_in_pixels(source: RasterSource, lonlat: np.ndarray) -> np.ndarray:
     """(col, row) of WGS84 points in the raster's pixel grid (fractional)."""
-    to_raster = Transformer.from_crs(4326, source.crs, always_xy=True)
-    x, y = to_raster.transform(lonlat[:, 0], lonlat[:, 1])
-    cols, rows = ~source.transform * (np.asarray(x, float), np.asarray(y, float))
+    x, y = points(WGS84, source.crs, lonlat).T
+    cols, rows = ~source.transform * (x, y)
     return np.column_stack([cols, rows])
 
 

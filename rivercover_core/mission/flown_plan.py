@@ -15,11 +15,10 @@ import math
 import os
 
 import numpy as np
-from pyproj import Transformer
 
 from ..coverage.plan import SURVEY, TRANSIT, Leg, Plan, read_plan
 from ..errors import RiverCoverError
-from ..geo.river import utm_epsg
+from ..geo.crs import to_metric, utm_epsg
 from .items import CMD_DO_CHANGE_SPEED, CMD_NAV_RETURN_TO_LAUNCH, CMD_NAV_WAYPOINT, MissionItem
 from .output import MISSION_EXTENSIONS
 
@@ -77,8 +76,7 @@ def plan_from_mission(items: list[MissionItem], spacing: float, source: str = "m
     if len(lonlat) < 2:
         raise RiverCoverError(f"{source!r} holds fewer than two distinct waypoints; there is no route in it")
     epsg = utm_epsg(*lonlat[0])
-    to_utm = Transformer.from_crs(4326, epsg, always_xy=True)
-    xy = np.column_stack(to_utm.transform(lonlat[:, 0], lonlat[:, 1]))
+    xy = to_metric(lonlat, epsg)
     keep = np.r_[True, np.hypot(*np.diff(xy, axis=0).T) > SAME_POINT_M]
     xy, speeds = xy[keep], speeds[keep]
     if len(xy) < 2:

@@ -21,12 +21,12 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from pyproj import Transformer
 from scipy import ndimage
 from scipy.signal import lfilter
 from scipy.spatial import cKDTree
 
 from ..errors import RiverCoverError
+from ..geo.crs import WGS84, transform_points, transform_xy, transformer
 from ..geo.river import RasterFrame
 from ..options import CURRENT_SPEED, FLOW_DEPTH, FRICTION, GAMMA
 
@@ -224,17 +224,7 @@ def check_positive(name: str, value, allow_zero: bool = False) -> None:
 # ---------------------------------------------------------------- vectors between CRSs
 
 
-def transform_xy(transformer: Transformer, x, y) -> tuple[np.ndarray, np.ndarray]:
-    """Transformed coordinate arrays (pyproj takes one-element arrays for scalars; give it floats then)."""
-    x, y = np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
-    if x.size == 1:
-        a, b = transformer.transform(float(x[0]), float(y[0]))
-        return np.array([a]), np.array([b])
-    a, b = transformer.transform(x, y)
-    return np.asarray(a, float), np.asarray(b, float)
-
-
-def north_in(points_src: np.ndarray, to_dst: Transformer, delta: float) -> np.ndarray:
+def north_in(points_src: np.ndarray, to_dst, delta: float) -> np.ndarray:
     """Unit vectors in the destination CRS along the source CRS's +y (north) at each source point."""
     x, y = points_src[:, 0], points_src[:, 1]
     x0, y0 = transform_xy(to_dst, x, y)
@@ -278,7 +268,7 @@ class RasterCurrent(RasterFrame, CurrentModel):
 
     def raster_points(self, xy) -> np.ndarray:
         p = _points(xy)
-        return np.column_stack(transform_xy(self._to_raster, p[:, 0], p[:, 1])) if len(p) else np.empty((0, 2))
+        return transform_points(self._to_raster, p) if len(p) else np.empty((0, 2))
 
     def sample_grid(self, raster_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         col, row = self.fractional_cells(raster_xy)
@@ -485,8 +475,8 @@ def read_current_points(path: str, channel, neighbours: int = 8, power: float = 
     table = read_point_table(path)
     lonlat = table[:, :2]
     east, north = speed_direction_to_east_north(table[:, 2], table[:, 3])
-    to_river = Transformer.from_crs(4326, channel.river.epsg, always_xy=True)
-    xy = np.column_stack(transform_xy(to_river, lonlat[:, 0], lonlat[:, 1]))
+    to_river = transformer(WGS84, channel.river.epsg)
+    xy = transform_points(to_river, lonlat)
     vectors = rotate_east_north(east, north, north_in(lonlat, to_river, 1e-6))
     s, n = channel.to_sn(xy)
     near = np.abs(n) <= channel.at(s, "width") + 1.0

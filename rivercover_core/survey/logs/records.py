@@ -132,11 +132,9 @@ def empty_soundings(source: str = "") -> Soundings:
 
 def track_xy(track_or_soundings, epsg: int) -> np.ndarray:
     """Positions (N, 2) in the metric CRS `epsg`."""
-    from pyproj import Transformer
+    from ...geo.crs import to_metric
 
-    fwd = Transformer.from_crs(4326, epsg, always_xy=True)
-    x, y = fwd.transform(track_or_soundings.lon, track_or_soundings.lat)
-    return np.column_stack([x, y])
+    return to_metric(np.column_stack([track_or_soundings.lon, track_or_soundings.lat]), epsg)
 
 
 @dataclass(frozen=True)

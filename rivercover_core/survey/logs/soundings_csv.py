@@ -35,9 +35,9 @@ def read_soundings_csv(path: str, *, draft: float = 0.0, epsg: int | None = None
     projected = table.name("lon") in ("x", "easting") or table.name("lat") in ("y", "northing")
     in_degrees = bool(np.all(np.abs(a) <= 180) and np.all(np.abs(b) <= 90))
     if epsg is not None and (projected or not in_degrees):
-        from pyproj import Transformer
+        from ...geo.crs import to_lonlat
 
-        a, b = Transformer.from_crs(int(epsg), 4326, always_xy=True).transform(a, b)
+        a, b = to_lonlat(np.column_stack([a, b]), int(epsg)).T
     elif not in_degrees:
         raise RiverCoverError(
             f"sounding CSV {path!r}: the coordinates are not WGS84 degrees (lon -180..180, lat -90..90); "
