@@ -346,7 +346,7 @@ EXPORT = (
                                          "help": "Waypoint thinning: largest cross-track deviation (0 keeps every vertex)"}
                  ) + FENCE + (
     Option("water", FILE, "The river (mask GeoTIFF or polygon file) for the geofence of .waypoints and .plan "
-           "missions; without it no fence is written", flag="--water", metavar="WATER", cli_only=True),
+           "missions; without it no fence is written", flag="--water", metavar="WATER"),
     Option("output", OUTPUT, "Output file; its extension picks the format", required=True, short="-o",
            qgis_name="OUTPUT", extensions=tuple(FORMATS), metavar="OUT", group="output"),
 )

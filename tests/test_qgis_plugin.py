@@ -381,6 +381,28 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
     assert speeds and speeds[0] == pytest.approx(2.0)
 
 
+def test_exportmission_with_the_water_writes_the_geofence_as_the_cli_does(plugin, congaree, tmp_path):
+    """FENCE_VERTICES, FENCE_MARGIN and NO_FENCE act in QGIS too: with WATER a .waypoints gets its .fence
+    and .rally beside it, the same files `rivercover export --water` writes."""
+    from rivercover_core.cli import main
+
+    saved = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "plan.geojson")))
+    out = str(tmp_path / "qgis.waypoints")
+    result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "WATER": congaree["path"],
+                                   "FENCE_VERTICES": 40})
+    assert result["FILES"].split(";") == [out, str(tmp_path / "qgis.fence"), str(tmp_path / "qgis.rally")]
+    assert main(["export", saved["MISSION"], "-o", str(tmp_path / "cli.waypoints"), "--water", congaree["path"],
+                 "--fence-vertices", "40", "-q"]) == 0
+    for suffix in (".waypoints", ".fence", ".rally"):
+        with open(tmp_path / f"qgis{suffix}") as a, open(tmp_path / f"cli{suffix}") as b:
+            assert a.read() == b.read(), suffix
+    with open(tmp_path / "qgis.fence") as fh:
+        assert 3 < len(fh.read().strip().splitlines()) - 1 <= 40  # QGC WPL header, then the fence's vertices
+    bare = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": str(tmp_path / "bare.waypoints"),
+                                 "WATER": congaree["path"], "NO_FENCE": True})
+    assert bare["FILES"] == str(tmp_path / "bare.waypoints")
+
+
 def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
     from mavlink_emulator import VehicleEmulator
 

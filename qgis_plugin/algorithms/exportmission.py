@@ -18,7 +18,9 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         "format follows the extension of <b>OUTPUT</b>: .waypoints (ArduPilot, QGC WPL 110), .plan "
         "(QGroundControl), .gpx, .kml, .geojson, .csv, .lnw (HYPACK).</p>"
         "<p>Waypoints are thinned to <b>MAX_DEVIATION</b> metres of cross-track error; a mission of more "
-        "than <b>MAX_ITEMS</b> items is split into OUTPUT_01, OUTPUT_02, ... (listed in FILES).</p>"
+        "than <b>MAX_ITEMS</b> items is split into OUTPUT_01, OUTPUT_02, ... (listed in FILES). With the river's "
+        "<b>WATER</b> every .waypoints or .plan mission gets its geofence and a rally point at the launch (in the "
+        ".plan, and as OUTPUT.fence and OUTPUT.rally beside a .waypoints) unless <b>NO_FENCE</b>.</p>"
     )
 
     def define(self):
@@ -41,16 +43,23 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core.coverage.plan import read_plan
-        from rivercover_core.mission import write_output
+        from rivercover_core.mission.output import ExportSettings, export_plan
         from rivercover_core.options import EXPORT
+        from rivercover_core.pipeline import fence_settings
 
         values = values_of(self, EXPORT, parameters, context)
         plan = read_plan(values.plan)
         feedback.pushInfo(f"{plan.method} plan: {len(plan.legs)} legs, {plan.length:,.0f} m")
-        self.progress(feedback)(0.3, "writing")
-        written = write_output(plan, values.output, speed=values.speed, max_items=values.max_items,
-                               max_deviation=values.max_deviation, rtl=values.rtl,
-                               transit_speed=values.transit_speed, log=feedback.pushInfo)
+        progress = self.progress(feedback)
+        water = None
+        if parameters.get("WATER") not in (None, ""):
+            with self.cancellable(feedback):
+                water = self.river(parameters, context, feedback, progress.part(0.0, 0.3), epsg=plan.epsg).water
+        progress(0.3, "writing")
+        settings = ExportSettings(values.speed, values.max_items, values.max_deviation, values.rtl,
+                                  values.transit_speed)
+        written = export_plan(plan, values.output, settings, log=feedback.pushInfo, water=water,
+                              fence=fence_settings(values)).paths
         for p in written:
             feedback.pushInfo(f"wrote {p}")
         feedback.setProgress(100)
