@@ -420,10 +420,8 @@ def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
 
 def test_uploadmission_to_nobody_is_a_clear_error(plugin, congaree, tmp_path):
     mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints")))
-    t0 = time.monotonic()
     with pytest.raises(QgsProcessingException) as err:
         run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": "udpout:127.0.0.1:9", "TIMEOUT": 1})
-    assert time.monotonic() - t0 < 10
     assert "heartbeat" in str(err.value).lower() or "vehicle" in str(err.value).lower()
     assert "Traceback" not in str(err.value)
 

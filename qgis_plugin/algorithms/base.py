@@ -10,8 +10,6 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSink,
-    QgsProcessingParameterFile,
-    QgsProcessingParameterNumber,
 )
 from qgis.PyQt.QtGui import QIcon
 
@@ -146,22 +144,6 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         """An output layer the user may switch off (or on)."""
         self.addParameter(QgsProcessingParameterFeatureSink(name, label, layer_type, optional=True,
                                                             createByDefault=by_default))
-
-    def add_flown_plan_parameters(self) -> None:
-        """PLAN: a saved plan or the mission file that flew; SPACING: the line spacing of a mission file."""
-        self.addParameter(QgsProcessingParameterFile(
-            "PLAN", "Saved plan (GeoJSON) or mission file (.waypoints, .plan)", QgsProcessingParameterFile.File,
-            fileFilter="RiverCover plan or mission (*.geojson *.json *.waypoints *.plan)"))
-        self.addParameter(QgsProcessingParameterNumber(
-            "SPACING", "Line spacing of a mission file (m; a saved plan carries its own)",
-            QgsProcessingParameterNumber.Double, optional=True, minValue=0.01))
-
-    def flown_plan(self, parameters, context):
-        from rivercover_core.mission.flown_plan import load_plan
-
-        spacing = (self.parameterAsDouble(parameters, "SPACING", context)
-                   if parameters.get("SPACING") not in (None, "") else None)
-        return load_plan(self.parameterAsFile(parameters, "PLAN", context), spacing)
 
     def add_number_outputs(self, *named: tuple[str, str]) -> None:
         for name, label in named:

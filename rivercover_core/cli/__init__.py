@@ -12,7 +12,6 @@ import sys
 import warnings
 from dataclasses import replace
 
-import numpy as np
 
 from ..errors import RiverCoverError
 
@@ -35,21 +34,6 @@ def parse_lonlat(text: str) -> tuple[float, float]:
         return parse(text)
     except ValueError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
-
-
-def number_arg(kind: str, minimum: float | None = None, strict: bool = False, integer: bool = False):
-    """An argparse type: a finite number (or whole number) at or above `minimum` (above it if strict)."""
-    def parse(text: str):
-        try:
-            value = int(text) if integer else float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if integer else ''}number") from None
-        low_ok = minimum is None or (value > minimum if strict else value >= minimum)
-        if not np.isfinite(value) or not low_ok:
-            bound = "" if minimum is None else f" {'>' if strict else '>='} {minimum:g}"
-            raise argparse.ArgumentTypeError(f"{text!r} must be a finite {kind}{bound}")
-        return value
-    return parse
 
 
 def add_quiet(parser) -> None:
