@@ -121,5 +121,9 @@ def check_every_planner(case, folder):
 @example(case=(SynthParams(seed=10000, length=12475.0, width=499.0, width_variation=0.33203125, theta0=1.35, skewness=0.0,
                            flatness=0.03, islands=2, heading=0.17103554711293287, lon=-169.0, lat=0.0), "utm", 0.0,
                166.33333333333334))
+# make fuzz (seed 505): optimal's route on a 10 m river buffered into an invalid swath, and the coverage raised
+@example(case=(SynthParams(seed=503, length=120.0, width=10.0, width_variation=0.19190523208513316, theta0=1.35,
+                           skewness=0.0, flatness=0.0, heading=-0.11661945075842615, lon=-78.00072072072072, lat=0.001953125),
+               "geographic", 0.0, 2.0))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))

@@ -191,6 +191,8 @@ def _ordered_parts(geom, line) -> list[np.ndarray]:
 def reach_coverage(path_xy: np.ndarray, water, spacing: float) -> float:
     """Share of the water inside the swath (the route buffered by spacing / 2)."""
     swath = shapely.buffer(shapely.LineString(path_xy), spacing / 2.0, quad_segs=4)
+    if not shapely.is_valid(swath):  # GEOS can buffer a route with millimetre zigzags into a self-touching polygon
+        swath = shapely.make_valid(swath)
     return float(shapely.intersection(water, swath).area / water.area)
 
 
