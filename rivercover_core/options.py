@@ -57,6 +57,9 @@ SENSORS = ("singlebeam", "multibeam")
 STANDARDS = ("iho-1b", "iho-2")  # IHO S-44 5th ed. orders (model/sensors.py holds their Table 1 rules)
 SWATH_OVERLAP = 10.0  # %, of neighbouring multibeam swaths
 MIN_DEPTH = 1.0  # m: with a depth raster, shallower water is not planned
+OPTIMAL_BEAM = 64  # optimal: states each piece passes on to the next in the search
+OPTIMAL_MAX_JUMP = 1.0  # optimal: spacings a pass-through may move across on wide water
+OPTIMAL_MAX_STATES = 3000  # optimal: lane splits a piece may take before they are narrowed
 
 FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
     "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points")
@@ -289,6 +292,15 @@ PLAN = (
         Option("passes", INT, "lcover, mcover, lmcover, optimal: exactly K passes in every cluster or segment "
                "(M-cover keeps it even: an odd K runs K + 1)", minimum=1, metavar="K", group="survey",
                qgis_name="FIXED_PASSES"),  # PASSES is the plan algorithm's layer of legs
+        Option("beam", INT, "optimal: states each channel piece passes on to the next in the search (the cheapest "
+               "so far; more is slower, closer to the exact optimum; the plan reports its bound gap)", OPTIMAL_BEAM,
+               minimum=1, metavar="N", advanced=True, group="survey"),
+        Option("max_jump", FLOAT, "optimal: on wide water (more than 8 lanes) a pass-through between pieces moves "
+               "at most this many line spacings across (longer diagonals leave end-zone corners unsurveyed)",
+               OPTIMAL_MAX_JUMP, minimum=0.0, above=True, metavar="SPACINGS", advanced=True, group="survey"),
+        Option("max_states", INT, "optimal: lane splits (states) a piece may take; above it the splits of wide "
+               "pieces are narrowed to blocks, bank blocks and alternations", OPTIMAL_MAX_STATES, minimum=1,
+               metavar="N", advanced=True, group="survey"),
         Option("tie_spacing", FLOAT, "Tie (cross) lines at most this far apart along the centreline", unit="m",
                minimum=0.0, above=True, metavar="M", group="survey"),
         Option("tie_ratio", FLOAT, f"Tie lines at most R x the line spacing apart (IHO S-44 5th ed.: at most "
