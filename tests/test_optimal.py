@@ -365,5 +365,83 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     assert best["time_s"] < 0.97 * lcover["time_s"]  # 0.951
     assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.005  # 0.9889 / 0.9935
     assert best["on_land_m"] == 0.0
-    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.8  # 0.636: turns of narrowed pieces count 0
+    # 0.261: the turns of narrowed pieces count at least their fastest end zones (0.636 when they counted 0)
+    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.4
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.info["optimum_s"], abs=2e-3)
+
+
+def test_the_turn_floor_of_narrowed_pieces_is_below_every_turn_they_time():
+    """The bound's floor of a turn (the fastest end zone each way) is below every turn the tables timed."""
+    problem, _ = toy_problem([(5, 6), (5, 6)])
+    narrowed = [op.piece_states(p, max_states=40) for p in problem.pieces]
+    floors = op.turn_floors(problem.geometry, op.Timer(problem.current, problem.vehicle), narrowed)
+    for i, (bottom, top) in enumerate(floors):
+        assert 0 < bottom <= np.nanmin(problem.tables.bottom[i][np.isfinite(problem.tables.bottom[i])])
+        assert 0 < top <= np.nanmin(problem.tables.top[i][np.isfinite(problem.tables.top[i])])
+    problem.tables.turn_floor = floors
+    tightened = op.lower_bound(problem.pieces, narrowed, problem.tables, op.joins_below(narrowed, problem.tables))
+    problem.tables.turn_floor = None
+    loose = op.lower_bound(problem.pieces, narrowed, problem.tables, op.joins_below(narrowed, problem.tables))
+    assert loose < tightened <= op.solve(problem.states, problem.tables).cost
+
+
+def island_river():
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
+
+    sr = make_synth(SynthParams(seed=3, length=3000.0, width=150.0, width_variation=0.1, islands=6, theta0=0.8))
+    return sr, build_channel(sr.river, sr.upstream, sr.downstream)
+
+
+def test_transits_go_round_islands_on_their_shores_and_stay_on_the_water():
+    import shapely
+
+    sr, ch = island_river()
+    request = PlanRequest(channel=ch, spacing=20.0, start=np.asarray(ch.downstream), options={})
+    geo = op.Geometry(request, op.make_pieces(ch, 20.0, {}))
+    holes, _ = geo.islands
+    assert len(holes) >= 4
+    rounded = 0
+    for hole in holes:  # a hop across the middle of each island, from bank side to bank side of it
+        c = np.asarray(hole.centroid.coords)[0]
+        s, n = ch.to_sn(c[None])
+        a, b = ch.to_xy(s - 1.5 * np.sqrt(hole.area), n)[0], ch.to_xy(s + 1.5 * np.sqrt(hole.area), n)[0]
+        if not (geo.router.water.covers(shapely.Point(a)) and geo.router.water.covers(shapely.Point(b))):
+            continue
+        path = geo.detour(a, b, grid=False)
+        assert path is not None and np.allclose(path[0], a) and np.allclose(path[-1], b)
+        assert geo.router.water.covers(shapely.LineString(path))
+        assert shapely.LineString(path).distance(hole) >= 0.7 * geo.g.clearance  # on its shore pushed out
+        rounded += 1
+    assert rounded >= 3
+
+
+def test_joins_timed_round_islands_give_a_plan_timed_exactly_and_on_the_water():
+    """The delta fallback (no tour without joins across land): every join across land timed round the
+    islands; the plan built from the solution drives the same transits, so its time is the optimum."""
+    from rivercover_core.coverage.passes import length_outside
+
+    sr, ch = island_river()
+    current = GeometricCurrent(ch)
+    plan = make_plan(ch, "optimal", 20.0, current=current, vehicle=VEHICLE)
+    request = PlanRequest(channel=ch, spacing=20.0, start=np.asarray(plan.start),
+                          max_deviation=plan.info["max_deviation_m"], options={"current": current, "vehicle": VEHICLE})
+    problem = op.joins_routed(op.prepare(request), request, op.ISLANDS_ONLY)
+    solution = op.solve(problem.states, problem.tables, beam=op.BEAM,
+                        ahead=op.joins_below(problem.states, problem.tables))
+    assert np.isfinite(solution.cost) and solution.cost <= plan.info["optimum_s"] + 1e-6  # more joins, no slower
+    routed = Plan(method="optimal", legs=tuple(problem.legs(solution)), epsg=plan.epsg, spacing=20.0,
+                  start=plan.start, closed=True)
+    assert length_outside(routed.path, sr.river.water, 0.5) == 0.0
+    assert simulate(routed, current, VEHICLE).total_time == pytest.approx(solution.cost, abs=2e-3)
+
+
+def test_the_search_options_are_plan_options():
+    from rivercover_core import options
+    from rivercover_core.pipeline import PLANNER_OPTIONS
+
+    declared = {o.name: o for o in options.PLAN}
+    for name, default in (("beam", op.BEAM), ("max_jump", op.MAX_JUMP_SPACINGS), ("max_states", op.MAX_STATES)):
+        assert declared[name].default == default and name in PLANNER_OPTIONS
+    ch = straight_channel(length=1500.0, width=100.0)
+    assert make_plan(ch, "optimal", 20.0, beam=2).info["search"]["beam"] == 2

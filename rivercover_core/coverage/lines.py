@@ -107,15 +107,16 @@ def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
     return smooth
 
 
-def smooth_in_frame(xy: np.ndarray, channel, radius: float) -> np.ndarray:
+def smooth_in_frame(xy: np.ndarray, channel, radius: float, sn=None) -> np.ndarray:
     """A line along the channel with the wiggle of its offset across the channel smoothed away (as
     smooth_line, over half the turn radius), the channel's own bends kept: pixel steps and bank jitter
     go, and a lane is not pulled inside a bend. Lines that do not run along the channel (ties, T-cover
-    lines, crossings that turn back) are smoothed in the plane."""
+    lines, crossings that turn back) are smoothed in the plane. `sn`: the points' channel.to_sn, when
+    known (many lines projected at once)."""
     xy = np.asarray(xy, float)
     if radius <= 0 or len(xy) < 3:
         return xy
-    s, n = channel.to_sn(xy)
+    s, n = channel.to_sn(xy) if sn is None else sn
     ds = np.diff(s)
     if not (np.all(ds > 0) or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
         return smooth_line(xy, radius)

@@ -59,6 +59,11 @@ class PassGeometry:
         g = g if not g.is_empty else self.channel.water
         shapely.prepare(g)
         return g
+    @cached_property
+    def shores(self):
+        """Every shore of the river's water, islands' too: what a survey line keeps its clearance from."""
+        return self.channel.river.water.boundary
+
     @property
     def lane_width(self) -> np.ndarray:
         """Per station, the width the pass counts read: the water's, or lanes needed x spacing (depth layout)."""
@@ -110,12 +115,12 @@ class PassGeometry:
             out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
         return out
 
-    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None) -> list[np.ndarray]:
+    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None, sn=None) -> list[np.ndarray]:
         """Smooth, cut to the safe water (or `safe`), join what the water allows, thin: the pieces in
-        driving order (lines.py)."""
+        driving order (lines.py). `sn`: xy's channel.to_sn when known."""
         if len(xy) < 2:
             return []
-        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius))
+        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius, sn))
         safe = self.safe if safe is None else safe
         pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
         pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
@@ -126,7 +131,7 @@ class PassGeometry:
     def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
         """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
         line = shapely.LineString(xy)
-        if keeps_clearance(line, self.safe, self.channel.river.water.boundary, self.clearance - self.max_deviation):
+        if keeps_clearance(line, self.safe, self.shores, self.clearance - self.max_deviation):
             return [xy]
         return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
 

@@ -50,7 +50,7 @@ passes (force the pass counts), max_states (per piece, default 3000), step (inte
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from itertools import combinations
 from math import comb
@@ -68,13 +68,14 @@ from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, is
                         passes_needed, width_clusters)
 from ...objectives.simulate import STEP, Ragged, dedupe, travel, turn_times
 from ...model.vehicle import vehicle_from_options
+from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS, OPTIMAL_MAX_STATES as MAX_STATES
 from .mcover import even, round_tour
 
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
-MAX_STATES = 3000  # per piece; above it the lane subsets are narrowed (reported in the plan)
-BEAM = 64  # states each piece passes on to the next in the search (the cheapest so far, joins below bounded)
-MAX_JUMP_SPACINGS = 1.0  # on wide water a pass-through moves at most this many spacings across (None: any)
+# per piece, the lane subsets above MAX_STATES are narrowed (reported in the plan); the search passes on
+# BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
+# most MAX_JUMP_SPACINGS across (None: any). Declared with the plan options (options.py).
 WIDE_LANES = 8  # pieces with more lanes than this are wide water
 NOT_LANE = -1
 SAFE_BLOCK = 32  # pieces whose survey water is clipped from one block's
@@ -246,15 +247,18 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
 class Geometry:
     """The exact polylines of every part of a tour (shared by the cost tables and the plan)."""
 
-    def __init__(self, request, pieces: list[Piece], route_joins: bool = False):
+    def __init__(self, request, pieces: list[Piece], route_joins: bool | str = False):
         self.request = request
-        self.route_joins = route_joins  # time joins that cross land as the transit round it (or leave them out)
+        self.route_joins = route_joins  # time joins that cross land as the transit round it (True), round one
+        # island only (ISLANDS_ONLY), or leave them out (False)
         self.g = request.geometry
         self.router = request.router
         self.pieces = pieces
         self.length = float(request.channel.length)
+        self.ds = request.channel.ds  # a median over every station: once
         self._middles: dict = {}
         self._safe: dict = {}
+        self._routes: dict = {}  # transits that replace joins across land, by their ends
         jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
         self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
 
@@ -279,7 +283,7 @@ class Geometry:
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
         xy = self.g.at_lane(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
-        xy = smooth_stations(xy, self.g.smoothing_radius / max(self.request.channel.ds, 1e-9))
+        xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
         xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
         xy[:, -1] = self.node(xy[:, -1])
         return xy
@@ -294,13 +298,17 @@ class Geometry:
     def lay_middles(self, pieces: list[Piece]) -> None:
         """The middles of every lane of these pieces, their survey lines laid and clipped all at once."""
         keys = [(p, x) for p in pieces for x in range(len(p.lines))]
+        if not keys:
+            return
         s0 = [p.s0 + p.h for p, _ in keys]
         s1 = [p.s1 - p.h for p, _ in keys]
         f = [p.lines[x] for p, x in keys]
         dense = self.g.lines(s0, s1, f)
+        sizes = np.cumsum([len(xy) for xy in dense])[:-1]
+        s, n = (np.split(v, sizes) for v in self.request.channel.to_sn(np.concatenate(dense)))  # one projection
         # each cut to the survey water about its piece, smoothed and made whole as every planner's lanes are
-        parts = [self.g.clip(xy, min_length=2 * self.g.max_deviation, safe=self.safe_near(p))
-                 for xy, (p, _) in zip(dense, keys)]
+        parts = [self.g.clip(xy, min_length=2 * self.g.max_deviation, safe=self.safe_near(p), sn=sn)
+                 for xy, (p, _), sn in zip(dense, keys, zip(s, n))]
         starts, ends = self.point_pairs(s0, s1, f)
         for (p, x), cut, start, end in zip(keys, parts, starts, ends):
             self._middles[(p.index, x)] = self.joined_up(cut, start, end)
@@ -328,7 +336,7 @@ class Geometry:
     def box(self, s0: float, s1: float) -> tuple[float, float, float, float]:
         """A rectangle holding the banks from chainage s0 to s1 (a station's spacing and 10 m more)."""
         ch = self.request.channel
-        sel = (ch.s >= s0 - ch.ds) & (ch.s <= s1 + ch.ds)
+        sel = (ch.s >= s0 - self.ds) & (ch.s <= s1 + self.ds)
         banks = np.vstack([ch.left_points[sel], ch.right_points[sel]])
         (x0, y0), (x1, y1) = banks.min(axis=0) - 10.0, banks.max(axis=0) + 10.0
         return x0, y0, x1, y1
@@ -340,13 +348,13 @@ class Geometry:
         for part in parts:
             part = np.asarray(part, float).copy()
             if np.hypot(*(part[0] - position)) >= 0.01:
-                legs.append((TRANSIT, self.router.connect(position, part[0])))
+                legs.append((TRANSIT, self.detour(position, part[0])))
             else:
                 part[0] = position
             legs.append((SURVEY, part))
             position = part[-1]
         if np.hypot(*(end - position)) >= 0.01 or not legs:
-            legs.append((TRANSIT, self.router.connect(position, end)))
+            legs.append((TRANSIT, self.detour(position, end)))
         else:
             kind, coords = legs[-1]
             coords[-1] = end
@@ -420,9 +428,86 @@ class Geometry:
         coords = dedupe(np.asarray(coords, float))
         return len(coords) >= 2 and bool(self.survey_water.covers(shapely.LineString(coords)))
 
-    def routed(self, coords: np.ndarray) -> np.ndarray:
-        """A join that would cross land, replaced by a transit on the water between its ends."""
-        return dedupe(self.router.connect(coords[0], coords[-1]))
+    def replacement(self, core: np.ndarray, turn: bool, grid: bool = True) -> list[tuple[str, np.ndarray]] | None:
+        """What replaces a join that would cross land: for a turn whose end zones stay on the water, the zones
+        (surveyed as they were) and its crossing of the section routed between them; else one transit
+        between the join's ends. None without `grid` where that needs a grid path."""
+        if turn:
+            half = len(core) // 2
+            zones = (core[:half], core[half:])
+            if not any(self.off_water(z[None])[0] for z in zones):
+                crossing = self.routed(np.vstack([zones[0][-1], zones[1][0]]), grid)
+                return None if crossing is None else [("zone", zones[0]), (TRANSIT, crossing), ("zone", zones[1])]
+        line = self.routed(core, grid)
+        return None if line is None else [(TRANSIT, line)]
+
+    def routed(self, coords: np.ndarray, grid: bool = True) -> np.ndarray | None:
+        """A join that would cross land, replaced by a transit on the water between its ends (without
+        `grid`: straight or round islands only, else None). Kept: the plan drives the transit it was timed on."""
+        key = tuple(np.round(np.r_[coords[0], coords[-1]], 6))
+        if key not in self._routes:
+            line = self.detour(coords[0], coords[-1], grid)
+            if line is None:
+                return None
+            self._routes[key] = dedupe(line)
+        return self._routes[key]
+
+    @cached_property
+    def islands(self) -> tuple[np.ndarray, shapely.STRtree]:
+        """The reach's islands (its water's holes) and a tree of them."""
+        holes = [shapely.polygons(shapely.get_interior_ring(p, j)) for p in shapely.get_parts(self.request.channel.water)
+                 for j in range(shapely.get_num_interior_rings(p))]
+        holes = np.asarray(holes, dtype=object)
+        return holes, shapely.STRtree(holes)
+
+    def detour(self, a: np.ndarray, b: np.ndarray, grid: bool = True) -> np.ndarray | None:
+        """A transit from a to b: the router's, but where the straight hop crosses one island only, the
+        shorter way round that island (its shore pushed out by 3/4 of the clearance) when that stays on the
+        water: one ring per island gap, not a grid path each (a delta's lanes cross hundreds). Without
+        `grid`, None where that ring does not do."""
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        straight = shapely.LineString([a, b]) if np.hypot(*(b - a)) > 1e-6 else None
+        if straight is None or self.router.water.covers(straight):
+            return self.router.connect(a, b) if grid or straight is None else np.array([a, b])
+        holes, tree = self.islands
+        hit = tree.query(straight, predicate="intersects")
+        rings = shapely.get_exterior_ring(shapely.buffer(holes[hit], 0.75 * self.g.clearance, quad_segs=4))
+        if len(hit) == 1:
+            ways = [np.vstack([a, arc, b]) for arc in ring_arcs(rings[0], a, b)]
+        else:  # each island in turn, the shorter way round it from where the hop meets its ring to where it leaves
+            ways = [np.vstack([a, *islands_in_turn(straight, rings), b])]
+        ways = [w for w in ways if self.router.water.covers(shapely.LineString(w))]
+        if ways:
+            return min(ways, key=lambda w: float(np.hypot(*np.diff(w, axis=0).T).sum()))
+        return self.router.connect(a, b) if grid else None
+
+
+def islands_in_turn(straight, rings) -> list[np.ndarray]:
+    """Round each ring the straight hop meets, in its order along the hop, the shorter way."""
+    out = []
+    for ring in sorted(rings, key=lambda r: straight.project(shapely.centroid(shapely.polygons(r)))):
+        meets = shapely.get_coordinates(shapely.intersection(straight, ring))
+        if len(meets) < 2:
+            continue
+        along = shapely.line_locate_point(straight, shapely.points(meets))
+        entry, leave = meets[np.argmin(along)], meets[np.argmax(along)]
+        arc = min(ring_arcs(ring, entry, leave), key=lambda c: float(np.hypot(*np.diff(np.vstack([entry, c, leave]), axis=0).T).sum()))
+        out += [entry[None], arc, leave[None]]
+    return out
+
+
+def ring_arcs(ring, a: np.ndarray, b: np.ndarray) -> list[np.ndarray]:
+    """The vertices of a closed ring between the points nearest to a and to b, both ways round, each
+    ordered from a's end to b's."""
+    xy = shapely.get_coordinates(ring)
+    pos = np.r_[0.0, np.cumsum(np.hypot(*np.diff(xy, axis=0).T))]
+    la, lb = (float(v) for v in shapely.line_locate_point(ring, shapely.points([a, b])))
+    lo, hi = min(la, lb), max(la, lb)
+    inner = xy[(pos > lo) & (pos < hi)]
+    outer = np.vstack([xy[(pos > hi) & (pos < pos[-1])], xy[pos < lo]])
+    if la <= lb:
+        return [inner, outer[::-1]]
+    return [inner[::-1], outer]
 
 
 # ---------------------------------------------------------------- cost tables
@@ -447,6 +532,8 @@ class Tables:
     top: list
     launch_out: np.ndarray
     launch_in: np.ndarray
+    turn_floor: list | None = None  # [i] = (bottom, top): no turn at piece i's lower / upper end is faster
+
 
 
 class Timer:
@@ -497,18 +584,33 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
         if bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
             out[bad] = np.inf
         elif bad.any():
-            lines = [geo.routed(c) for c in core[bad]]
-            out[bad] = timer.travel(lines) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(lines, ext[bad])])
+            turns = np.concatenate([np.full(len(blocks[n].x), blocks[n].table in TURNS) for n in members])
+            out[bad] = routed_seconds(timer, geo, core[bad], ext[bad], turns[bad], grid=geo.route_joins is True)
         for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
             seconds[n] = part
     for n, b in enumerate(blocks):
-        rows = np.empty(0, np.int64) if geo.route_joins else stranded(b, seconds[n], b.table in ("top", "bottom"))
+        rows = np.empty(0, np.int64) if geo.route_joins is True else stranded(b, seconds[n], b.table in ("top", "bottom"))
         rows = rows[geo.off_water(b.core[rows])] if len(rows) else rows  # not those the current blocks
         if len(rows):
             seconds[n] = route_joins(timer, geo, b, rows, seconds[n])
     return seconds
 
 
+def routed_seconds(timer: Timer, geo: Geometry, core, ext, turns, grid: bool) -> np.ndarray:
+    """Seconds of joins across land driven as what replaces them (Geometry.replacement; without `grid`,
+    those that need a grid path are infinite). ext: each join with the points before and after it."""
+    parts = [geo.replacement(c, turn, grid) for c, turn in zip(core, turns)]
+    ok = np.array([p is not None for p in parts], bool)
+    out = np.full(len(core), np.inf)
+    if ok.any():
+        kept = [joined(p) for p in parts if p is not None]
+        out[ok] = timer.travel(kept) + timer.turning([np.vstack([e[0], c, e[-1]]) for c, e in zip(kept, ext[ok])])
+    return out
+
+
+ISLANDS_ONLY = "islands"  # Geometry.route_joins: time joins across land round islands only (no grid paths)
+LAND_JOINS = {False: "left out", ISLANDS_ONLY: "as transits round the islands (grid paths only for lines with no "
+              "other join)", True: "as transits on the water (grid paths)"}
 STRANDED_ROUTES = 2  # joins across land routed for a line that has no other: its shortest ones
 ROUTED_TURNS = 2000  # a narrowed piece's turns across land are all routed when it makes no more turns
 
@@ -532,11 +634,13 @@ def stranded(block: JoinBlock, seconds: np.ndarray, turns: bool = False) -> np.n
 
 def route_joins(timer: Timer, geo: Geometry, block: JoinBlock, rows: np.ndarray, seconds: np.ndarray) -> np.ndarray:
     """These joins of the block timed as the transits round the land they cross (the others as they were)."""
-    lines = [geo.routed(c) for c in block.core[rows]]
-    ends = [np.vstack([p, c, q]) for c, p, q in zip(lines, block.before[rows], block.after[rows])]
+    ext = np.concatenate([block.before[rows][:, None], block.core[rows], block.after[rows][:, None]], axis=1)
     out = seconds.copy()
-    out[rows] = timer.travel(lines) + timer.turning(ends)
+    out[rows] = routed_seconds(timer, geo, block.core[rows], ext, [block.table in TURNS] * len(rows), grid=True)
     return out
+
+
+TURNS = ("top", "bottom")
 
 
 def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
@@ -609,7 +713,7 @@ class LaneEnds:
 def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
     """middle[i][line, up?]: seconds of every lane middle both ways (its legs' travel and its turning)."""
     pieces = geo.pieces
-    geo.lay_middles(pieces)
+    geo.lay_middles([p for p in pieces if (p.index, 0) not in geo._middles])  # laid once, if timed again
     keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
     paths = {key: geo.middle_path(pieces[key[0]], key[1], key[2]) for key in keys}
     legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
@@ -659,7 +763,28 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
         report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
     flush()
     launch_out, launch_in = launch_tables(geo, timer, ends)
-    return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, **tables)
+    return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
+                  **tables)
+
+
+ZONE_FLOOR_SHARE = 0.999  # a turn's zones timed apart: a hair below their share of the whole turn's time
+
+
+def turn_floors(geo: Geometry, timer: Timer, states: list[States] | None) -> list[tuple[float, float]]:
+    """Per piece, the least time of any turn at its lower and its upper end (for the bound of pieces whose
+    turns are not all timed): a turn drives one lane's end zone to the section and another's back, so it
+    takes at least the fastest zone each way (0 where a zone crosses land: its turn is a transit then)."""
+    floors = []
+    for i, p in enumerate(geo.pieces):
+        if states is None or not states[i].narrowed:
+            floors.append((0.0, 0.0))
+            continue
+        f = np.asarray(p.lines)
+        zones = [geo.sf_lines(p.s1 - p.h, f, p.s1, f), geo.sf_lines(p.s1, f, p.s1 - p.h, f),  # bottom: down, up
+                 geo.sf_lines(p.s0 + p.h, f, p.s0, f), geo.sf_lines(p.s0, f, p.s0 + p.h, f)]  # top: up, down
+        least = [float(np.where(geo.off_water(z), 0.0, timer.travel(z)).min()) for z in zones]
+        floors.append((ZONE_FLOOR_SHARE * (least[0] + least[1]), ZONE_FLOOR_SHARE * (least[2] + least[3])))
+    return floors
 
 
 def joined(legs) -> np.ndarray:
@@ -847,7 +972,7 @@ def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
     """A lower bound of the joins at both ends of piece i for any state of `rounds` rounds on these lanes:
     p rounds passing each boundary at its cheapest lines (half of each join), the others turning."""
     m = len(tables.middle)
-    bottom = top = 0.0  # only the states' own turns are timed: nothing known of the others
+    bottom, top = tables.turn_floor[i] if tables.turn_floor else (0.0, 0.0)  # not every turn is timed: their floor
     if i == 0:
         above = rounds * top
     else:
@@ -1008,8 +1133,9 @@ class TourParts:
         geo, fa, fb = self.geo, self.frac(a), self.frac(b)
         core = join_polyline(geo, kind, a, b, fa, fb)
         if geo.off_water(core[None])[0]:
-            return [hop(geo.routed(core))]
-        if kind in ("top", "bottom"):  # zone, across the section, zone
+            parts = geo.replacement(core, kind in TURNS)
+            return [hop(c) if what == TRANSIT else self.along(t, c) for (what, c), t in zip(parts, (a, None, b))]
+        if kind in TURNS:  # zone, across the section, zone
             half = len(core) // 2
             return [self.along(a, core[:half]), hop(core[half - 1:half + 1]), self.along(b, core[half:])]
         if fa == fb and self.kind_of(a) == self.kind_of(b):  # straight on along one lane
@@ -1161,6 +1287,13 @@ def prepare(request, route_joins: bool = False) -> Problem:
     return Problem(pieces=pieces, states=states, geometry=geo, tables=tables, current=current, vehicle=vehicle)
 
 
+def joins_routed(problem: Problem, request, route_joins) -> Problem:
+    """The problem with its joins across land timed as `route_joins` says (the lanes as they were laid)."""
+    problem.geometry.route_joins = route_joins
+    timer = Timer(problem.current, problem.vehicle, float(request.options.get("step") or STEP))
+    return replace(problem, tables=build_tables(problem.geometry, timer, request.progress, problem.states))
+
+
 def search_facts(problem: Problem, solution: Solution, beam: int | None, below: list[np.ndarray]) -> dict:
     """How the search went: its size, whether it was narrowed, and how far the plan can be from the best
     tour of the whole family (the gap to lower_bound, 0 or more)."""
@@ -1187,9 +1320,10 @@ def plan(request):
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
     solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
-    if not np.isfinite(solution.cost):  # no tour without joins across land: time those too
-        problem = prepare(request, route_joins=True)
-        pieces, states = problem.pieces, problem.states
+    for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
+        if np.isfinite(solution.cost):
+            break
+        problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
         solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
     if not np.isfinite(solution.cost):
@@ -1200,6 +1334,10 @@ def plan(request):
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
     search = search_facts(problem, solution, beam, below)
+    search["land_joins"] = LAND_JOINS[problem.geometry.route_joins]
+    if problem.geometry.route_joins:
+        request.warnings.append(f"no tour of optimal's family avoids every join across land here (islands or bank "
+                                f"corners in the way): the search timed those joins {search['land_joins']}")
     request.warnings.extend(list(getattr(problem.current, "warnings", ())))
     request.warnings.extend(blocked_warnings(pieces, blocked, legs, problem.geometry, vehicle))
     if any(s.narrowed for s in states):
