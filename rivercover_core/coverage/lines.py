@@ -107,31 +107,64 @@ def smooth_line(xy: np.ndarray, radius: float) -> np.ndarray:
     return smooth
 
 
-def smooth_in_frame(xy: np.ndarray, channel, radius: float, sn=None) -> np.ndarray:
-    """A line along the channel with the wiggle of its offset across the channel smoothed away (as
+def smooth_many_in_frame(xys: list, channel, radius: float, sns: list) -> list[np.ndarray]:
+    """Lines along the channel with the wiggle of their offsets across the channel smoothed away (as
     smooth_line, over half the turn radius), the channel's own bends kept: pixel steps and bank jitter
     go, and a lane is not pulled inside a bend. Lines that do not run along the channel (ties, T-cover
-    lines, crossings that turn back) are smoothed in the plane. `sn`: the points' channel.to_sn, when
-    known (many lines projected at once)."""
-    xy = np.asarray(xy, float)
-    if radius <= 0 or len(xy) < 3:
-        return xy
-    s, n = channel.to_sn(xy) if sn is None else sn
+    lines, crossings that turn back) are smoothed in the plane. sns: the lines' channel.to_sn (or None
+    each). The offsets of many lines are filtered in one call and mapped back in one (the same numbers
+    as one by one)."""
+    out: list = [None] * len(xys)
+    runs = []  # (index, line, its (s, n) resampled along the channel)
+    for i, (xy, sn) in enumerate(zip(xys, sns)):
+        xy = np.asarray(xy, float)
+        if radius <= 0 or len(xy) < 3:
+            out[i] = xy
+            continue
+        samples = _frame_samples(xy, channel.to_sn(xy) if sn is None else sn, radius)
+        if samples is None:
+            out[i] = smooth_line(xy, radius)
+        else:
+            runs.append((i, xy, samples))
+    step = float(np.clip(radius / 6.0, 0.5, 5.0))
+    sigma = 0.5 * radius / step
+    full = int(np.ceil(4 * sigma))
+    whole = [r for r in runs if len(r[2][1]) - 1 >= full]  # padded by the filter's reach: filtered together
+    for group in [whole] + [[r] for r in runs if len(r[2][1]) - 1 < full]:
+        if group:
+            for (i, xy, _), line in zip(group, _filtered_offsets(group, channel, sigma, full)):
+                line[0], line[-1] = xy[0], xy[-1]
+                out[i] = line
+    return out
+
+
+def _frame_samples(xy: np.ndarray, sn, radius: float):
+    """(s, n, plane points) of a line resampled evenly along the channel, or None where it does not run
+    along it (it turns back, or runs more across than along)."""
+    s, n = sn
     ds = np.diff(s)
     if not (np.all(ds > 0) or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
-        return smooth_line(xy, radius)
+        return None
     step = float(np.clip(radius / 6.0, 0.5, 5.0))
     order = np.argsort(s)
     dense_s = np.linspace(s[0], s[-1], max(3, int(np.ceil(abs(s[-1] - s[0]) / step)) + 1))
     dense_n = np.interp(dense_s, s[order], n[order])
     along = np.column_stack([np.interp(dense_s, s[order], xy[order, 0]), np.interp(dense_s, s[order], xy[order, 1])])
-    sigma = 0.5 * radius / step
-    pad = min(len(dense_n) - 1, int(np.ceil(4 * sigma)))
-    padded = np.pad(dense_n, pad, mode="reflect", reflect_type="odd")
-    smooth_n = ndimage.gaussian_filter1d(padded, sigma, mode="nearest")[pad:pad + len(dense_n)]
-    out = along + channel.to_xy(dense_s, smooth_n) - channel.to_xy(dense_s, dense_n)
-    out[0], out[-1] = xy[0], xy[-1]
-    return out
+    return dense_s, dense_n, along
+
+
+def _filtered_offsets(group, channel, sigma: float, full: int) -> list[np.ndarray]:
+    """The lines of a group with their offsets Gaussian-filtered: each padded by odd reflection (by the
+    filter's reach, or its length less one), the padded runs side by side in one filter call."""
+    pads = [min(len(g[2][1]) - 1, full) for g in group]
+    padded = [np.pad(g[2][1], pad, mode="reflect", reflect_type="odd") for g, pad in zip(group, pads)]
+    smooth = ndimage.gaussian_filter1d(np.concatenate(padded), sigma, mode="nearest")
+    starts = np.cumsum([0] + [len(p) for p in padded])
+    smooth_n = np.concatenate([smooth[a + pad:a + pad + len(g[2][1])] for g, a, pad in zip(group, starts, pads)])
+    dense_s = np.concatenate([g[2][0] for g in group])
+    dense_n = np.concatenate([g[2][1] for g in group])
+    moved = np.concatenate([g[2][2] for g in group]) + channel.to_xy(dense_s, smooth_n) - channel.to_xy(dense_s, dense_n)
+    return np.split(moved, np.cumsum([len(g[2][0]) for g in group])[:-1])
 
 
 def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
@@ -201,6 +234,8 @@ def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -
 def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
     """Whether the line keeps `clearance` from the `shores`, looked up only about where it leaves `safe`
     (sampled every `step` m; a whole river's shores are large)."""
+    if shapely.contains_properly(safe, line):  # every sample inside: no look-up (most lanes)
+        return True
     points = shapely.segmentize(line, step).coords
     xy = np.asarray(points, float)
     outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
@@ -238,7 +273,7 @@ def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
         drop = drop[drop > 0]
         if not len(drop):
             break
-        drop = drop[np.r_[True, np.diff(drop) > 1]]  # never two neighbours at once
+        drop = drop[np.concatenate(([True], np.diff(drop) > 1))]  # never two neighbours at once
         xy = np.delete(xy, drop, axis=0)
     return xy
 
@@ -252,7 +287,7 @@ def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -
 def dedupe(xy: np.ndarray) -> np.ndarray:
     if len(xy) < 2:
         return xy
-    return xy[np.r_[True, np.hypot(*np.diff(xy, axis=0).T) > 1e-9]]
+    return xy[np.concatenate(([True], np.hypot(*np.diff(xy, axis=0).T) > 1e-9))]
 
 
 def plan_line_quality(plan) -> LineQuality:

@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_in_frame, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -82,7 +82,7 @@ class PassGeometry:
         lo, hi = sorted((s0, s1))
         stations = self.channel.s  # ascending: the stations strictly between lo and hi
         inner = stations[np.searchsorted(stations, lo, "right"):np.searchsorted(stations, hi, "left")]
-        s = np.r_[lo, inner, hi]
+        s = np.concatenate(([lo], inner, [hi]))
         return s if s0 <= s1 else s[::-1]
 
     def at_fraction(self, s: np.ndarray, fraction) -> np.ndarray:
@@ -118,10 +118,19 @@ class PassGeometry:
     def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None, sn=None) -> list[np.ndarray]:
         """Smooth, cut to the safe water (or `safe`), join what the water allows, thin: the pieces in
         driving order (lines.py). `sn`: xy's channel.to_sn when known."""
-        if len(xy) < 2:
-            return []
-        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius, sn))
-        safe = self.safe if safe is None else safe
+        return self.clip_many([xy], min_length, [safe], [sn])[0]
+
+    def clip_many(self, xys: list, min_length: float | None = None, safes=None, sns=None) -> list[list[np.ndarray]]:
+        """clip() of many lines (each with its own safe water and to_sn, or None), smoothed in one pass."""
+        safes, sns = safes or [None] * len(xys), sns or [None] * len(xys)
+        long = [i for i, xy in enumerate(xys) if len(xy) >= 2]
+        smooth = smooth_many_in_frame([xys[i] for i in long], self.channel, self.smoothing_radius, [sns[i] for i in long])
+        out: list = [[] for _ in xys]
+        for i, xy in zip(long, smooth):
+            out[i] = self._cut(shapely.LineString(xy), min_length, self.safe if safes[i] is None else safes[i])
+        return out
+
+    def _cut(self, line, min_length: float | None, safe) -> list[np.ndarray]:
         pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
         pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
                              self.smoothing_radius) for p in pieces]
@@ -155,7 +164,7 @@ def forward_only(channel, xy: np.ndarray, ascending: bool = True) -> np.ndarray:
 def forward_mask(s: np.ndarray, ascending: bool = True) -> np.ndarray:
     """Which points of a line with chainages s do not step back along the channel (its ends kept)."""
     s = s if ascending else -s
-    keep = np.r_[True, s[1:] > np.maximum.accumulate(s)[:-1]]
+    keep = np.concatenate(([True], s[1:] > np.maximum.accumulate(s)[:-1]))
     keep[-1] = True
     return keep
 

@@ -42,7 +42,7 @@ def dedupe(points: np.ndarray, tol: float = DUPLICATE) -> np.ndarray:
     p = np.asarray(points, float).reshape(-1, 2)
     if len(p) < 2:
         return p
-    keep = np.r_[True, np.hypot(*np.diff(p, axis=0).T) >= tol]
+    keep = np.concatenate(([True], np.hypot(*np.diff(p, axis=0).T) >= tol))  # not np.r_: a hot path
     if not keep[-1]:
         kept = np.flatnonzero(keep)
         keep[-1] = True

@@ -259,6 +259,7 @@ class Geometry:
         self._middles: dict = {}
         self._safe: dict = {}
         self._routes: dict = {}  # transits that replace joins across land, by their ends
+        self.joins: dict = {}  # (table, piece) -> (x, y, polylines) of the joins timed
         jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
         self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
 
@@ -307,8 +308,7 @@ class Geometry:
         sizes = np.cumsum([len(xy) for xy in dense])[:-1]
         s, n = (np.split(v, sizes) for v in self.request.channel.to_sn(np.concatenate(dense)))  # one projection
         # each cut to the survey water about its piece, smoothed and made whole as every planner's lanes are
-        parts = [self.g.clip(xy, min_length=2 * self.g.max_deviation, safe=self.safe_near(p), sn=sn)
-                 for xy, (p, _), sn in zip(dense, keys, zip(s, n))]
+        parts = self.g.clip_many(dense, 2 * self.g.max_deviation, [self.safe_near(p) for p, _ in keys], list(zip(s, n)))
         starts, ends = self.point_pairs(s0, s1, f)
         for (p, x), cut, start, end in zip(keys, parts, starts, ends):
             self._middles[(p.index, x)] = self.joined_up(cut, start, end)
@@ -754,6 +754,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
             table = np.full(b.shape, np.inf)
             table[b.x, b.y] = seconds
             tables[b.table][i] = table
+            geo.joins[(b.table, i)] = (b.x, b.y, b.core)  # the plan's joins: the polylines timed
         batch.clear()
 
     for i in range(m):
@@ -1078,8 +1079,14 @@ def bend_label(piece: Piece, f: float) -> str | None:
     return "inner" if on_left == (piece.side == LEFT_INNER) else "outer"
 
 
-def join_polyline(geo: Geometry, kind: str, a, b, f_a: float, f_b: float) -> np.ndarray:
-    """The join of one kind from traversal a (on fraction f_a) to traversal b (on f_b)."""
+def join_polyline(geo: Geometry, kind: str, a, b, f_a: float, f_b: float, lines=None) -> np.ndarray:
+    """The join of one kind from traversal a (on fraction f_a) to traversal b (on f_b): the one the tables
+    timed between these `lines` (x, y) where they kept it, else laid again."""
+    if lines is not None and (kind, (b if kind == "up" else a)[0]) in geo.joins:
+        x, y, cores = geo.joins[(kind, (b if kind == "up" else a)[0])]
+        row = np.flatnonzero((x == lines[0]) & (y == lines[1]))
+        if len(row):
+            return cores[row[0]]
     if kind == "up":
         return geo.across(b[0], [f_a], [f_b], up=True)[0]
     if kind == "down":
@@ -1131,7 +1138,8 @@ class TourParts:
 
     def join(self, kind: str, a, b) -> list[Part]:
         geo, fa, fb = self.geo, self.frac(a), self.frac(b)
-        core = join_polyline(geo, kind, a, b, fa, fb)
+        lines = (line_of(self.states, self.choice, a), line_of(self.states, self.choice, b))
+        core = join_polyline(geo, kind, a, b, fa, fb, lines)
         if geo.off_water(core[None])[0]:
             parts = geo.replacement(core, kind in TURNS)
             return [hop(c) if what == TRANSIT else self.along(t, c) for (what, c), t in zip(parts, (a, None, b))]
