@@ -253,7 +253,7 @@ def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) 
     if len(xy) < 3 or tolerance <= 0:
         return xy
     kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
-    index = np.unique(cKDTree(xy).query(kept)[1])
+    index = kept_vertices(xy, kept)
     index = np.union1d(index, [0, len(xy) - 1])
     while True:
         sharp = np.flatnonzero(heading_changes(xy[index]) > max_turn) + 1
@@ -262,6 +262,16 @@ def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) 
         if not len(new):
             return xy[index]
         index = np.union1d(index, new)
+
+
+def kept_vertices(xy: np.ndarray, kept: np.ndarray) -> np.ndarray:
+    """Indices of the vertices of xy that a simplification kept (it copies them exactly): matched by value,
+    or by the nearest vertex where values repeat."""
+    key, wanted = xy[:, 0] + 1j * xy[:, 1], kept[:, 0] + 1j * kept[:, 1]
+    index = np.flatnonzero(np.isin(key, wanted))
+    if len(index) == len(kept) == len(np.unique(wanted)):
+        return index
+    return np.unique(cKDTree(xy).query(kept)[1])
 
 
 def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:

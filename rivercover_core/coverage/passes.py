@@ -131,9 +131,12 @@ class PassGeometry:
         return out
 
     def _cut(self, line, min_length: float | None, safe) -> list[np.ndarray]:
-        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
-        pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
-                             self.smoothing_radius) for p in pieces]
+        if shapely.contains_properly(safe, line):  # most lanes: the cut is the line, nothing to join or move
+            pieces = [shapely.get_coordinates(line)]
+        else:
+            pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.joinable)
+            pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
+                                 self.smoothing_radius) for p in pieces]
         pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
         return [q for p in pieces for q in self._within_tolerance(p)]
 
