@@ -48,6 +48,16 @@ def stderr_printer(args, prefix: str):
     return lambda message: print(f"{prefix}: {message}", file=sys.stderr)
 
 
+def add_command(sub, name: str, options, func, help: str, description: str | None = None, quiet: bool = True):
+    """A subcommand whose arguments are an option table of rivercover_core.options (and --quiet), run by func."""
+    parser = sub.add_parser(name, help=help, description=description)
+    if quiet:
+        add_quiet(parser)
+    add_options(parser, options)
+    parser.set_defaults(func=func)
+    return parser
+
+
 def add_options(parser, options) -> None:
     """argparse arguments for options of rivercover_core.options, one argument group per option group."""
     from ..options import BOOL, FLOATS, POINTS
@@ -55,7 +65,7 @@ def add_options(parser, options) -> None:
     groups = {}
     for o in options:
         target = parser if not o.group else groups.setdefault(o.group, parser.add_argument_group(o.group))
-        text = o.help + o.describe_default()
+        text = (o.help + o.describe_default()).replace("%", "%%")  # argparse formats help with %
         if o.kind == BOOL:
             target.add_argument(o.cli_flag, dest=o.name, action="store_true", help=text)
             continue

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from . import add_quiet, stderr_printer
+from . import add_command, stderr_printer
 from ..mission import FORMATS
 from ..mission.output import ExportSettings, export_plan
 from ..pipeline import fence_settings
@@ -19,16 +19,12 @@ def register(subparsers) -> None:
 # ---------------------------------------------------------------- export
 
 def _register_export(subparsers) -> None:
-    from . import add_options
     from ..options import EXPORT
 
     formats = "; ".join(f"{ext} {desc}" for ext, desc in FORMATS.items())
-    p = subparsers.add_parser("export", help="write a saved plan as a mission or survey-line file",
-                              description=f"Write a saved plan (rivercover plan ... -o plan.geojson) to a file "
-                                          f"chosen by its extension: {formats}.")
-    add_options(p, EXPORT)
-    add_quiet(p)
-    p.set_defaults(func=_export)
+    add_command(subparsers, "export", EXPORT, _export, help="write a saved plan as a mission or survey-line file",
+                description=f"Write a saved plan (rivercover plan ... -o plan.geojson) to a file chosen by its "
+                            f"extension: {formats}.")
 
 
 def _export(args) -> int:
@@ -49,15 +45,11 @@ def _export(args) -> int:
 # ---------------------------------------------------------------- upload
 
 def _register_upload(subparsers) -> None:
-    from . import add_options
     from ..options import UPLOAD
 
-    p = subparsers.add_parser("upload", help="upload a mission to the vehicle over MAVLink and verify it",
-                              description="Upload a .waypoints or .plan mission over MAVLink (pymavlink), then read "
-                                          "it back and compare it item by item.")
-    add_options(p, UPLOAD)
-    add_quiet(p)
-    p.set_defaults(func=_upload)
+    add_command(subparsers, "upload", UPLOAD, _upload, help="upload a mission to the vehicle over MAVLink and verify it",
+                description="Upload a .waypoints or .plan mission over MAVLink (pymavlink), then read it back and "
+                            "compare it item by item.")
 
 
 def _upload(args) -> int:

@@ -66,10 +66,8 @@ def _terminal_progress():
 
 
 def register(sub) -> None:
-    from . import add_options, add_quiet
+    from . import add_command
     from ..options import PLAN, PLAN_CLI_ONLY
 
-    p = sub.add_parser("plan", help="plan a coverage survey of a reach and write it (mission, lines, GeoJSON)")
-    add_quiet(p)
-    add_options(p, PLAN + PLAN_CLI_ONLY)
-    p.set_defaults(func=cmd_plan)
+    add_command(sub, "plan", PLAN + PLAN_CLI_ONLY, cmd_plan,
+                help="plan a coverage survey of a reach and write it (mission, lines, GeoJSON)")

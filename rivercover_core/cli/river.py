@@ -114,19 +114,13 @@ def cmd_synth(args) -> int:
 
 
 def register(sub) -> None:
-    from . import add_options, add_quiet, parse_lonlat
+    from . import add_command, parse_lonlat
     from ..options import CHANNEL, WATERMASK
 
-    p = sub.add_parser("channel", help="channel model of a reach: centreline, widths, curvature, banks")
-    add_quiet(p)
-    add_options(p, CHANNEL)
-    p.set_defaults(func=cmd_channel)
+    add_command(sub, "channel", CHANNEL, cmd_channel, help="channel model of a reach: centreline, widths, curvature, banks")
 
-    p = sub.add_parser("watermask", help="water mask raster (or polygon, or a satellite scene) to a river polygon "
-                                         "GeoJSON, islands as holes")
-    add_quiet(p)
-    add_options(p, WATERMASK)
-    p.set_defaults(func=cmd_watermask)
+    add_command(sub, "watermask", WATERMASK, cmd_watermask,
+                help="water mask raster (or polygon, or a satellite scene) to a river polygon GeoJSON, islands as holes")
 
     p = sub.add_parser("synth", help="a synthetic meandering river (Kinoshita curve) with its truth")
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write into")

@@ -1,7 +1,7 @@
 """CLI: `importlog`, `report` and `depth`: what the vehicle brought back, against the plan and as a depth map."""
 from __future__ import annotations
 
-from . import add_options, add_quiet, stderr_printer
+from . import add_command, add_options, stderr_printer
 from ..errors import RiverCoverError
 from ..options import DEPTH, IMPORTLOG, LOG_READING, REPORT, by_name, with_changes
 from ..pipeline import check_extension
@@ -131,24 +131,16 @@ def _check_outputs(args, options, *names) -> None:
 
 
 def register(sub) -> None:
-    p = sub.add_parser("importlog", help="track and soundings of an ArduPilot log to GeoJSON (and a sounding CSV)",
-                       description="Read a .tlog or .bin: the track (positions) and the soundings (ranges + draft, "
-                                   "positioned by interpolation, dropouts removed).")
-    add_options(p, IMPORTLOG)
-    add_quiet(p)
-    p.set_defaults(func=cmd_importlog)
-
-    p = sub.add_parser("report", help="planned vs flown: cross-track error, time, speed and coverage per pass",
-                       description="Match the log's track to the plan's survey passes; per pass cross-track error, "
-                                   "time, speed, and the swath achieved (track buffered by spacing / 2) with its gaps.")
-    add_options(p, REPORT)
-    add_quiet(p)
-    p.set_defaults(func=cmd_report)
-
-    p = sub.add_parser("depth", help="depth map (GeoTIFF: mean and std) of the soundings by Gaussian-process regression",
-                       description="Gaussian-process depth map over the water: a kernel aligned with the channel "
-                                   "(the centreline between --upstream and --downstream, else the soundings' principal "
-                                   "axis), mean and standard deviation bands, hold-out RMSE reported.")
-    add_options(p, DEPTH)
-    add_quiet(p)
-    p.set_defaults(func=cmd_depth)
+    add_command(sub, "importlog", IMPORTLOG, cmd_importlog,
+                help="track and soundings of an ArduPilot log to GeoJSON (and a sounding CSV)",
+                description="Read a .tlog or .bin: the track (positions) and the soundings (ranges + draft, "
+                            "positioned by interpolation, dropouts removed).")
+    add_command(sub, "report", REPORT, cmd_report,
+                help="planned vs flown: cross-track error, time, speed and coverage per pass",
+                description="Match the log's track to the plan's survey passes; per pass cross-track error, "
+                            "time, speed, and the swath achieved (track buffered by spacing / 2) with its gaps.")
+    add_command(sub, "depth", DEPTH, cmd_depth,
+                help="depth map (GeoTIFF: mean and std) of the soundings by Gaussian-process regression",
+                description="Gaussian-process depth map over the water: a kernel aligned with the channel "
+                            "(the centreline between --upstream and --downstream, else the soundings' principal "
+                            "axis), mean and standard deviation bands, hold-out RMSE reported.")
