@@ -10,10 +10,11 @@ import json
 import os
 import platform
 import resource
-import subprocess
 import sys
 import tempfile
 import time
+
+from fresh_process import rivers_missing, row_in_fresh_process, serve_row
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(ROOT, "..", "shared", "rivers"))
@@ -55,11 +56,9 @@ def run_case(name: str, method: str) -> dict:
 
 
 def main() -> int:
-    if len(sys.argv) > 2 and sys.argv[1] == "--case":
-        print(json.dumps(run_case(sys.argv[2], sys.argv[3])))
+    if serve_row(run_case):
         return 0
-    if not os.path.exists(os.path.join(RIVERS, "cases.json")):
-        print(f"bench_pipeline: no river data at {RIVERS}; skipped")
+    if rivers_missing(RIVERS, __file__):
         return 0
     method = os.environ.get("RIVERCOVER_BENCH_METHOD", "lmcover")
     print(f"### Pipeline stages ({method}), {platform.processor() or platform.machine()}, "
@@ -67,11 +66,10 @@ def main() -> int:
     print("| reach | reach km | path km | " + " | ".join(f"{s} s / MB" for s in STAGES) + " |")
     print("|---|---:|---:|" + "---:|" * len(STAGES))
     for name in CASES:
-        proc = subprocess.run([sys.executable, __file__, "--case", name, method], capture_output=True, text=True)
-        if proc.returncode != 0:
-            print(f"| {name} | failed: {proc.stderr.strip().splitlines()[-1] if proc.stderr else '?'} |")
+        r = row_in_fresh_process(__file__, name, method)
+        if "error" in r:
+            print(f"| {name} | failed: {r['error']} |")
             continue
-        r = json.loads(proc.stdout.strip().splitlines()[-1])
         f = r["_facts"]
         cells = " | ".join(f"{r[s][0]:.2f} / {r[s][1]:.0f}" for s in STAGES)
         print(f"| {name} | {f['reach_km']:.1f} | {f['path_km']:.1f} | {cells} |")

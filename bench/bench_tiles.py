@@ -12,10 +12,11 @@ from __future__ import annotations
 import json
 import os
 import resource
-import subprocess
 import sys
 import tempfile
 import time
+
+from fresh_process import rivers_missing, row_in_fresh_process, serve_row
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(ROOT, "..", "shared", "rivers"))
@@ -98,15 +99,8 @@ def cut_window(tile: str, box, folder: str) -> str:
     return path
 
 
-def run(water: str, case_name: str) -> dict:
-    proc = subprocess.run([sys.executable, __file__, "--case", water, case_name], capture_output=True, text=True)
-    if proc.returncode != 0:
-        return {"error": (proc.stderr.strip().splitlines() or ["?"])[-1]}
-    return json.loads(proc.stdout.strip().splitlines()[-1])
-
-
 def row(label: str, water: str, case_name: str, small: dict | None) -> dict:
-    r = run(water, case_name)
+    r = row_in_fresh_process(__file__, water, case_name)
     if "error" in r:
         print(f"| {label} | failed: {r['error']} |")
         return r
@@ -119,11 +113,9 @@ def row(label: str, water: str, case_name: str, small: dict | None) -> dict:
 
 
 def main() -> int:
-    if len(sys.argv) > 3 and sys.argv[1] == "--case":
-        print(json.dumps(plan_case(sys.argv[2], sys.argv[3])))
+    if serve_row(plan_case):
         return 0
-    if not os.path.exists(os.path.join(RIVERS, "cases.json")):
-        print(f"bench_tiles: no river data at {RIVERS}; skipped")
+    if rivers_missing(RIVERS, __file__):
         return 0
     print(f"### A reach inside a water-product tile ({METHOD})\n")
     print("| water | file KB | window read px | time s | peak MB | reach km | path km | path vs small | coverage "

@@ -22,9 +22,11 @@ ICON = bootstrap.resource("icon.svg")
 
 
 class RiverCoverAlgorithm(QgsProcessingAlgorithm):
-    """Subclasses set NAME, DISPLAY, GROUP, HELP and implement define() and perform()."""
+    """Subclasses set NAME, DISPLAY, GROUP, HELP (and OPTIONS, the name of their option table in
+    rivercover_core.options, whose parameters are added before define()) and implement define() and perform()."""
 
     NAME = ""
+    OPTIONS = ""
     DISPLAY = ""
     GROUP = "Coverage planning"
     GROUP_ID = "planning"
@@ -53,7 +55,11 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
 
     def help_options(self):
         """The core options this algorithm's parameters are built from (their help and defaults are shown)."""
-        return ()
+        if not self.OPTIONS:
+            return ()
+        from rivercover_core import options
+
+        return getattr(options, self.OPTIONS)
 
     def options_help(self) -> str:
         rows = "".join(f"<li><b>{o.qgis}</b>: {o.label}{o.describe_default()}</li>" for o in self.help_options())
@@ -70,6 +76,10 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802
         try:
+            if self.OPTIONS:
+                from ..parameters import add_parameters
+
+                add_parameters(self, self.help_options())
             self.define()
         except ImportError:  # the core cannot load: dependency_problem() says why, and the algorithm refuses to run
             pass

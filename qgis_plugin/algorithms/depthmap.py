@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import os
 
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from .base import RiverCoverAlgorithm
 from .logoptions import log_options
 
@@ -13,6 +13,7 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Depth map from soundings"
     GROUP = "Survey results"
     GROUP_ID = "survey"
+    OPTIONS = "DEPTH"
     HELP = (
         "<p>Gaussian-process regression of the soundings of a survey log (or a sounding CSV: lon, lat, depth"
         "[, time]) over the river's water: band 1 the mean depth (m, positive down), band 2 its standard "
@@ -23,9 +24,6 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        from rivercover_core.options import DEPTH
-
-        add_parameters(self, DEPTH)
         self.add_number_outputs(("HOLDOUT_RMSE_M", "Hold-out RMSE (m)"), ("SOUNDINGS_USED", "Soundings used"),
                                 ("DEPTH_MIN_M", "Shallowest (m)"), ("DEPTH_MAX_M", "Deepest (m)"),
                                 ("WATER_CELLS", "Cells in the water"))

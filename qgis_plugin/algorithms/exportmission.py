@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from qgis.core import QgsProcessingOutputNumber, QgsProcessingOutputString
 
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from .base import RiverCoverAlgorithm
 
 
@@ -12,6 +12,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Export a saved plan as a mission"
     GROUP = "Mission"
     GROUP_ID = "mission"
+    OPTIONS = "EXPORT"
     HELP = (
         "<p>Writes a saved RiverCover plan (the .geojson that <i>Plan a coverage survey</i> or "
         "<code>rivercover plan -o plan.geojson</code> writes) as a mission or survey-line file; the "
@@ -24,9 +25,6 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        from rivercover_core.options import EXPORT
-
-        add_parameters(self, EXPORT)
         self.addOutput(QgsProcessingOutputString("FILES", "Files written (';'-separated)"))
         self.addOutput(QgsProcessingOutputNumber("FILE_COUNT", "Files written"))
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 from qgis.core import QgsProcessing, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, WGS84, feature, fields, point, polyline
-from ..parameters import add_parameters
 from .base import RiverCoverAlgorithm
 from .logoptions import log_options
 
@@ -16,6 +15,7 @@ class ImportLogAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Import a survey log (track and soundings)"
     GROUP = "Survey results"
     GROUP_ID = "survey"
+    OPTIONS = "IMPORTLOG"
     HELP = (
         "<p>Reads what the vehicle logged: an ArduPilot telemetry log (.tlog, as MAVProxy, Mission Planner or "
         "QGroundControl record it) or a DataFlash log (.bin from the autopilot's SD card).</p>"
@@ -26,9 +26,6 @@ class ImportLogAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        from rivercover_core.options import IMPORTLOG
-
-        add_parameters(self, IMPORTLOG)
         self.add_layer_output("TRACK", "Track", QgsProcessing.TypeVectorLine)
         self.add_layer_output("SOUNDINGS", "Soundings", QgsProcessing.TypeVectorPoint)
         self.add_number_outputs(("TRACK_POINTS", "Track positions"), ("SOUNDING_COUNT", "Soundings"),

@@ -4,7 +4,7 @@ from __future__ import annotations
 from qgis.core import QgsProcessing, QgsWkbTypes
 
 from ..qgis_io import DOUBLE, INT, STRING, feature, fields, polyline, qgs_geometry, utm_crs
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from .base import RiverCoverAlgorithm
 from .logoptions import log_options
 
@@ -14,6 +14,7 @@ class ReportAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Report: planned versus flown"
     GROUP = "Survey results"
     GROUP_ID = "survey"
+    OPTIONS = "REPORT"
     HELP = (
         "<p>Matches the track in the vehicle's log with the survey passes of the saved plan and reports, per "
         "pass, the cross-track error (mean, 95th percentile, RMS), the time on it, the speed made good, how "
@@ -25,9 +26,6 @@ class ReportAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        from rivercover_core.options import REPORT
-
-        add_parameters(self, REPORT)
         self.add_layer_output("PASSES", "Passes with statistics", QgsProcessing.TypeVectorLine)
         self.add_layer_output("SWATH", "Flown swath", QgsProcessing.TypeVectorPolygon)
         self.add_layer_output("GAPS", "Coverage gaps", QgsProcessing.TypeVectorPolygon)

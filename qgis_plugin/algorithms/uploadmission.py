@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from qgis.core import QgsProcessingOutputBoolean, QgsProcessingOutputNumber, QgsProcessingOutputString
 
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from .base import RiverCoverAlgorithm
 
 
@@ -12,6 +12,7 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
     DISPLAY = "Upload a mission to the vehicle (MAVLink)"
     GROUP = "Mission"
     GROUP_ID = "mission"
+    OPTIONS = "UPLOAD"
     HELP = (
         "<p>Uploads a .waypoints or .plan mission to an ArduPilot vehicle over MAVLink (MISSION_COUNT, "
         "MISSION_REQUEST(_INT), MISSION_ITEM_INT, MISSION_ACK), then reads it back and compares it item by "
@@ -27,9 +28,6 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
     )
 
     def define(self):
-        from rivercover_core.options import UPLOAD
-
-        add_parameters(self, UPLOAD)
         self.addOutput(QgsProcessingOutputNumber("ITEMS", "Items uploaded"))
         self.addOutput(QgsProcessingOutputBoolean("VERIFIED", "Read back and verified"))
         self.addOutput(QgsProcessingOutputString("SUMMARY", "Summary"))
