@@ -12,7 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_in_frame, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_pieces, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -52,11 +52,6 @@ class PassGeometry:
         """The river's outer shores (islands left out): what a joined lane is moved away from."""
         return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
 
-    @cached_property
-    def shores(self):
-        """Every bank and island shore of the river: what the clearance is kept from."""
-        return self.channel.river.water.boundary
-
     def keeps_clearance(self, line: shapely.LineString) -> bool:
         """Whether a survey line keeps the clearance, less the waypoint deviation, from every shore."""
         return keeps_clearance(line, self.safe, self.shores, self.clearance - self.max_deviation)
@@ -79,6 +74,11 @@ class PassGeometry:
         shapely.prepare(g)
         return g
 
+    @cached_property
+    def shores(self):
+        """Every shore of the river's water, islands' too: what a survey line keeps its clearance from."""
+        return self.channel.river.water.boundary
+
     @property
     def lane_width(self) -> np.ndarray:
         """Per station, the width the pass counts read: the water's, or lanes needed x spacing (depth layout)."""
@@ -97,7 +97,7 @@ class PassGeometry:
         lo, hi = sorted((s0, s1))
         stations = self.channel.s  # ascending: the stations strictly between lo and hi
         inner = stations[np.searchsorted(stations, lo, "right"):np.searchsorted(stations, hi, "left")]
-        s = np.r_[lo, inner, hi]
+        s = np.concatenate(([lo], inner, [hi]))
         return s if s0 <= s1 else s[::-1]
 
     def at_fraction(self, s: np.ndarray, fraction) -> np.ndarray:
@@ -130,16 +130,28 @@ class PassGeometry:
             out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
         return out
 
-    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None) -> list[np.ndarray]:
+    def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None, sn=None) -> list[np.ndarray]:
         """Smooth, cut to the safe water (or `safe`), join what the water allows, thin: the pieces in
-        driving order (lines.py)."""
-        if len(xy) < 2:
-            return []
-        line = shapely.LineString(smooth_in_frame(xy, self.channel, self.smoothing_radius))
-        safe = self.safe if safe is None else safe
-        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.join_water)
-        pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
-                             self.smoothing_radius) for p in pieces]
+        driving order (lines.py). `sn`: xy's channel.to_sn when known."""
+        return self.clip_many([xy], min_length, [safe], [sn])[0]
+
+    def clip_many(self, xys: list, min_length: float | None = None, safes=None, sns=None) -> list[list[np.ndarray]]:
+        """clip() of many lines (each with its own safe water and to_sn, or None), smoothed in one pass."""
+        safes, sns = safes or [None] * len(xys), sns or [None] * len(xys)
+        long = [i for i, xy in enumerate(xys) if len(xy) >= 2]
+        smooth = smooth_many_in_frame([xys[i] for i in long], self.channel, self.smoothing_radius, [sns[i] for i in long])
+        out: list = [[] for _ in xys]
+        for i, xy in zip(long, smooth):
+            out[i] = self._cut(shapely.LineString(xy), min_length, self.safe if safes[i] is None else safes[i])
+        return out
+
+    def _cut(self, line, min_length: float | None, safe) -> list[np.ndarray]:
+        if shapely.contains_properly(safe, line):  # most lanes: the cut is the line, nothing to join or move
+            pieces = [shapely.get_coordinates(line)]
+        else:
+            pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.join_water)
+            pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
+                                 self.smoothing_radius) for p in pieces]
         pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
         return [q for p in pieces for q in self._within_tolerance(p)]
 
@@ -170,7 +182,7 @@ def forward_only(channel, xy: np.ndarray, ascending: bool = True) -> np.ndarray:
 def forward_mask(s: np.ndarray, ascending: bool = True) -> np.ndarray:
     """Which points of a line with chainages s do not step back along the channel (its ends kept)."""
     s = s if ascending else -s
-    keep = np.r_[True, s[1:] > np.maximum.accumulate(s)[:-1]]
+    keep = np.concatenate(([True], s[1:] > np.maximum.accumulate(s)[:-1]))
     keep[-1] = True
     return keep
 
