@@ -78,9 +78,8 @@ def synthetic(seed):
 def test_fifty_synthetic_rivers(seed):
     sr, spacing = synthetic(seed)
     ch = build_channel(sr.river, sr.upstream, sr.downstream)
-    clearance = min(5.0, spacing / 4)
     for method in ALL:
-        plan = make_plan(ch, method, spacing, clearance=clearance)
+        plan = make_plan(ch, method, spacing)  # the default clearance
         coverage = assert_valid_plan(plan, ch, label=f"synth {seed} W={sr.params.width:.0f}")
         if method in COMPLETE:
             assert coverage >= 0.97
