@@ -440,3 +440,53 @@ def test_the_search_options_are_plan_options():
         assert declared[name].default == default and name in PLANNER_OPTIONS
     ch = straight_channel(length=1500.0, width=100.0)
     assert make_plan(ch, "optimal", 20.0, beam=2).details.search["beam"] == 2
+
+
+# ---------------------------------------------------------------- narrow rivers
+
+
+def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover():
+    """25 m wide at 8 m spacing: pieces of 1.5 widths (37 m) made every boundary cost turning at the 15 m
+    turn radius; they are now at least PIECE_TURN_RADII turn radii long, and the plan is no slower than the
+    best L-cover-like tour of the family (the guard) nor than L-cover itself."""
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
+
+    sr = make_synth(SynthParams(seed=6, length=3000.0, width=25.0, width_variation=0.2, theta0=1.1))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    current = GeometricCurrent(ch)
+    request = PlanRequest(channel=ch, spacing=8.0, start=np.asarray(ch.downstream),
+                          options={"current": current, "vehicle": VEHICLE})
+    problem = op.prepare(request)
+    cuts = [(p.s0, p.s1) for p in problem.pieces]
+    lengths = np.diff(np.unique(np.ravel(cuts)))
+    # between cluster and bend ends, equal pieces of at most 8 x 15 m (so more than half of it): 73 m, not 37 m
+    assert np.median(lengths) > 0.5 * op.PIECE_TURN_RADII * 15.0 > 1.5 * ch.median_width
+    below = op.joins_below(problem.states, problem.tables)
+    best = op.solve(problem.states, problem.tables, beam=op.BEAM, ahead=below)
+    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, op.BEAM, below)
+    assert np.isfinite(guard.cost) and best.cost <= guard.cost
+    assert problem.cost(guard.states, guard.through) == pytest.approx(guard.cost, rel=1e-9)
+    inside = [a.cluster == b.cluster for a, b in zip(problem.pieces[:-1], problem.pieces[1:])]
+    rounds = [int(st.rounds[c]) for st, c in zip(problem.states, guard.states)]
+    assert all(p == min(ra, rb) for p, ra, rb, same in zip(guard.through, rounds[:-1], rounds[1:], inside) if same)
+    plan = make_plan(ch, "optimal", 8.0, current=current, vehicle=VEHICLE)
+    assert_valid_plan(plan, ch)
+    lcover = summary(make_plan(ch, "lcover", 8.0, current=current, vehicle=VEHICLE), ch, current, VEHICLE)
+    best_plan = summary(plan, ch, current, VEHICLE)
+    print(f"\nnarrow: optimal {best_plan['time_s']} s {best_plan['coverage']}, L-cover {lcover['time_s']} s "
+          f"{lcover['coverage']}")
+    assert best_plan["time_s"] <= lcover["time_s"]  # 8745 s against 9519 s
+    assert best_plan["coverage"] >= lcover["coverage"]  # 0.9981 against 0.9977
+
+
+def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_round_through():
+    """Brute force on a toy of one cluster: lcover_solution is the least of the tours whose pieces take their
+    least pass count and pass every round through every boundary; the whole search is no slower."""
+    problem, _ = toy_problem([(3, 4), (3, 4), (3, 4)])
+    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, None, None)
+    costs = [problem.cost(c, t) for c, t in every_tour(problem)
+             if all(int(st.k[i]) == 3 for st, i in zip(problem.states, c)) and all(p == 2 for p in t)]
+    assert len(costs) > 100 and guard.cost == pytest.approx(min(costs), rel=1e-12)
+    assert problem.cost(guard.states, guard.through) == pytest.approx(guard.cost, rel=1e-12)
+    assert op.solve(problem.states, problem.tables).cost < guard.cost

@@ -72,6 +72,9 @@ from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACIN
 from .mcover import even, round_tour
 
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
+PIECE_TURN_RADII = 8.0  # and at least this many turn radii: a piece boundary where lanes change costs turning
+# at both ends of its joins, which on a narrow river (25 m at 8 m spacing, 37 m pieces) outweighed all the
+# pieces saved (18 h 46 m against L-cover's 16 h 25 m)
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 # per piece, the lane subsets above MAX_STATES are narrowed (reported in the plan); the search passes on
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
@@ -100,14 +103,15 @@ class Piece:
         return [self.lines.index(strip_fraction(j, k)) for j in range(k)]
 
 
-def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
+def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -> np.ndarray:
     """Chainages cutting the reach into pieces: the cluster and bend ends, then every piece_length
-    between them (or the `cuts` option's chainages)."""
+    (default the longer of PIECE_WIDTHS median widths and `min_step`) between them (or the `cuts`
+    option's chainages)."""
     if options.get("cuts") is not None:
         cuts = np.unique(np.r_[0.0, np.asarray(options["cuts"], float), channel.length])
         return cuts[(cuts >= 0) & (cuts <= channel.length)]
     keys = np.unique(np.r_[[c.s0 for c in clusters], [b.s0 for b in bends], channel.length])
-    step = float(options.get("piece_length") or PIECE_WIDTHS * channel.median_width)
+    step = float(options.get("piece_length") or max(PIECE_WIDTHS * channel.median_width, min_step))
     margin = ISLAND_MARGIN_WIDTHS * channel.median_width
     islands = island_spans(channel, margin)
     cuts = [keys[0]]
@@ -139,10 +143,10 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
 
 
-def make_pieces(channel, spacing: float, options: dict, widths=None) -> list[Piece]:
+def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius: float = 0.0) -> list[Piece]:
     clusters = width_clusters(channel, spacing, min_length=options.get("min_cluster_length"), widths=widths)
     bends = meander_segments(channel, min_length=options.get("min_segment_length"))
-    cuts = piece_cuts(channel, clusters, bends, options)
+    cuts = piece_cuts(channel, clusters, bends, options, PIECE_TURN_RADII * turn_radius)
     zone = ZONE_WIDTHS * channel.median_width
     pieces = []
     for i, (a, b) in enumerate(zip(cuts[:-1], cuts[1:])):
@@ -822,13 +826,15 @@ def bottom_costs(states: States, tables: Tables) -> np.ndarray:
     return out
 
 
-def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray):
+def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray,
+               all_through: bool = False):
     """(S_A, S_B) least join seconds between the states of piece A and of piece B below it, and the
     best p. With p rounds passing the boundary:
       rounds r < p - 1:   B.up[r] -> A.up[r]  and  A.down[r] -> B.down[r]
       round p - 1:        B.up[p-1] -> A.up[R_A - 1] (into A's deepest loop), A.down[p-1] -> B.down[p-1]
       A's loops ending here (r = p .. R_A - 1):   A.down[r] -> A.up[r - 1], a turn at A's lower end
       B's loops starting here (r = p .. R_B - 1): B.up[r] -> B.down[r], a turn at B's upper end
+    With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary).
     """
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
@@ -851,7 +857,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             for p in range(1, min(ra, rb) + 1):
                 last = up[ub[None, :, p - 1], ua[:, None, ra - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
                 c = passed + last + turn_a[p][:, None] + turn_b[p][None, :]
-                better = c < block
+                better = (c < block) & (not all_through or p == min(ra, rb))
                 block = np.where(better, c, block)
                 block_p = np.where(better, p, block_p)
                 passed += up[ub[None, :, p - 1], ua[:, None, p - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
@@ -876,10 +882,12 @@ def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
     return np.sort(np.argpartition(acc, beam - 1)[:beam])
 
 
-def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None) -> Solution:
+def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None,
+          all_through=None) -> Solution:
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
     piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
-    state's share of the joins below it), when it has more."""
+    state's share of the joins below it), when it has more. `all_through[i]`: every round that can
+    passes boundary i (edge_costs)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
@@ -887,7 +895,7 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
-                                  tables.bottom[i], tables.top[i + 1])
+                                  tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]))
         pairs += cost.size
         total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
@@ -906,6 +914,20 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         chosen.append(int(j[chosen[-1]]))
     return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]), pairs=pairs,
                     narrowed=narrowed)
+
+
+def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, beam: int | None, ahead) -> Solution:
+    """The best L-cover-like tour of the family: every piece on its cluster's pass count (its least option)
+    and, inside a cluster, every round passing every boundary (each lane runs the cluster's length, no
+    turning at its piece ends); free at the cluster ends. The plan is never slower than it (plan())."""
+    rows = [np.flatnonzero(st.k == min(p.ks)) for p, st in zip(pieces, states)]
+    kept = [st.take(r) for st, r in zip(states, rows)]
+    inside = [a.cluster == b.cluster for a, b in zip(pieces[:-1], pieces[1:])]
+    found = solve(kept, tables, beam=beam, ahead=None if ahead is None else [a[r] for a, r in zip(ahead, rows)],
+                  all_through=inside)
+    if not np.isfinite(found.cost):
+        return found
+    return replace(found, states=tuple(int(r[c]) for r, c in zip(rows, found.states)))
 
 
 # ---------------------------------------------------------------- a lower bound
@@ -1282,7 +1304,8 @@ def prepare(request, route_joins: bool = False) -> Problem:
     current = current_from_options(ch, options)
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
-    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width)
+    radius = max(request.turn_radius, vehicle.speed / vehicle.rate)  # the lanes' smoothing, the boat's own turn
+    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius)
     by_counts: dict = {}  # a piece's states depend only on its pass-count options: shared
     for p in pieces:
         if p.ks not in by_counts:
@@ -1334,6 +1357,9 @@ def plan(request):
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
         solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+    guard = lcover_solution(pieces, states, problem.tables, beam, below)
+    if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
+        solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
