@@ -445,15 +445,31 @@ def test_the_search_options_are_plan_options():
 # ---------------------------------------------------------------- narrow rivers
 
 
-def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover():
-    """25 m wide at 8 m spacing: pieces of 1.5 widths (37 m) made every boundary cost turning at the 15 m
-    turn radius; they are now at least PIECE_TURN_RADII turn radii long, and the plan is no slower than the
-    best L-cover-like tour of the family (the guard) nor than L-cover itself."""
-    from rivercover_core.model.channel import build_channel
-    from rivercover_core.geo.synth import SynthParams, make_synth
+def narrow_raster_river(tmp_path, length: float):
+    """A 25 m river as a classified mask (1.25 m pixels, UTM): its ragged banks move the lanes' clipped ends
+    off their lines, as bench_optimal.py's narrow_fine."""
+    import rasterio
 
-    sr = make_synth(SynthParams(seed=6, length=3000.0, width=25.0, width_variation=0.2, theta0=1.1))
-    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.geo.synth import SynthParams, make_synth, mask_raster
+    from rivercover_core.model.channel import build_channel
+
+    sr = make_synth(SynthParams(seed=6, length=length, width=25.0, width_variation=0.2, theta0=1.1))
+    mask, transform, crs = mask_raster(sr, pixel=1.25)
+    path = str(tmp_path / "narrow.tif")
+    with rasterio.open(path, "w", driver="GTiff", height=mask.shape[0], width=mask.shape[1], count=1, dtype="uint8",
+                       crs=crs, transform=transform) as ds:
+        ds.write(mask, 1)
+    return build_channel(load_river(path), sr.upstream, sr.downstream)
+
+
+def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(tmp_path):
+    """25 m wide at 8 m spacing, 4 km of a raster: pieces of 1.5 widths (37 m) made every boundary cost
+    turning at the 15 m turn radius, and each lane middle the clip had moved off a ragged bank met its end
+    points by a hop straight across (two right angles: 1,000 s of 1,700 s turning). Now pieces are at least
+    PIECE_TURN_RADII turn radii long, those ends are ramps, and the plan is no slower than the best
+    L-cover-like tour of the family (the guard) nor than L-cover itself (13,334 s against 12,849 s before)."""
+    ch = narrow_raster_river(tmp_path, 4000.0)
     current = GeometricCurrent(ch)
     request = PlanRequest(channel=ch, spacing=8.0, start=np.asarray(ch.downstream),
                           options={"current": current, "vehicle": VEHICLE})
@@ -476,8 +492,8 @@ def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(
     best_plan = summary(plan, ch, current, VEHICLE)
     print(f"\nnarrow: optimal {best_plan['time_s']} s {best_plan['coverage']}, L-cover {lcover['time_s']} s "
           f"{lcover['coverage']}")
-    assert best_plan["time_s"] <= lcover["time_s"]  # 8745 s against 9519 s
-    assert best_plan["coverage"] >= lcover["coverage"]  # 0.9981 against 0.9977
+    assert best_plan["time_s"] <= 0.95 * lcover["time_s"]  # 11,778 s against 12,849 s
+    assert best_plan["coverage"] >= lcover["coverage"]  # 0.9843 against 0.9785
 
 
 def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_round_through():
@@ -490,3 +506,12 @@ def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_ro
     assert len(costs) > 100 and guard.cost == pytest.approx(min(costs), rel=1e-12)
     assert problem.cost(guard.states, guard.through) == pytest.approx(guard.cost, rel=1e-12)
     assert op.solve(problem.states, problem.tables).cost < guard.cost
+
+
+def test_a_ramp_meets_the_clipped_lane_under_the_free_turn_angle():
+    part = np.column_stack([np.linspace(0.0, 40.0, 9), np.zeros(9)])
+    ramp, rest = op.ramped(np.array([0.0, 1.0]), part)
+    assert ramp[-1] == pytest.approx([op.RAMP_SLOPE, 0.0]) and rest[0] == pytest.approx(ramp[-1])
+    assert np.degrees(np.arctan2(1.0, op.RAMP_SLOPE)) < VEHICLE.free_turn
+    assert rest[-1] == pytest.approx(part[-1]) and len(rest) == 9  # the vertex at 5 m and on kept
+    assert op.ramped(np.array([0.0, 6.0]), part)[0] is None  # 24 m of 40: too short a part, the hop stays

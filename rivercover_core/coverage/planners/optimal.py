@@ -346,18 +346,31 @@ class Geometry:
         return x0, y0, x1, y1
 
     def joined_up(self, parts: list[np.ndarray], start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
-        """A lane's survey pieces from its start to its end point, the gaps between them transits."""
+        """A lane's survey pieces from its start to its end point, the gaps between them transits. Where the
+        clip moved the lane's ends off its line (off a bank), the first and last gaps are ramps (ramped)."""
+        parts = [np.asarray(part, float).copy() for part in parts]
+        head = tail = None
+        if parts and np.hypot(*(parts[0][0] - start)) >= 0.01:
+            head, rest = ramped(start, parts[0])
+            head, parts[0] = (None, parts[0]) if head is None or self.off_water(head[None])[0] else (head, rest)
+        if parts and np.hypot(*(parts[-1][-1] - end)) >= 0.01:
+            tail, rest = ramped(end, parts[-1][::-1])
+            tail, parts[-1] = (None, parts[-1]) if tail is None or self.off_water(tail[None])[0] else (tail[::-1], rest[::-1])
         legs: list[tuple[str, np.ndarray]] = []
         position = start
         for part in parts:
-            part = np.asarray(part, float).copy()
-            if np.hypot(*(part[0] - position)) >= 0.01:
+            if head is not None:
+                legs.append((SURVEY if self.surveyable(head) else TRANSIT, head))
+                head = None
+            elif np.hypot(*(part[0] - position)) >= 0.01:
                 legs.append((TRANSIT, self.detour(position, part[0])))
             else:
                 part[0] = position
             legs.append((SURVEY, part))
             position = part[-1]
-        if np.hypot(*(end - position)) >= 0.01 or not legs:
+        if tail is not None:
+            legs.append((SURVEY if self.surveyable(tail) else TRANSIT, tail))
+        elif np.hypot(*(end - position)) >= 0.01 or not legs:
             legs.append((TRANSIT, self.detour(position, end)))
         else:
             kind, coords = legs[-1]
@@ -484,6 +497,24 @@ class Geometry:
         if ways:
             return min(ways, key=lambda w: float(np.hypot(*np.diff(w, axis=0).T).sum()))
         return self.router.connect(a, b) if grid else None
+
+
+RAMP_SLOPE = 4.0  # a ramp runs this many times its offset along the lane: under 15 degrees, a free turn
+
+
+def ramped(point: np.ndarray, part: np.ndarray) -> tuple[np.ndarray | None, np.ndarray]:
+    """(ramp, rest): a lane part that begins a little off `point` (the clip moved it off a bank), joined to it
+    by a straight ramp to the part's point RAMP_SLOPE offsets along, not by a hop across (two right-angle
+    turns at every piece end: 1,000 s of a narrow 4 km river's turning). (None, part) where the part is too
+    short for it."""
+    gap = float(np.hypot(*(part[0] - point)))
+    along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(part, axis=0).T))]
+    reach = RAMP_SLOPE * gap
+    if reach > 0.5 * along[-1]:
+        return None, part
+    j = int(np.searchsorted(along, reach, side="right"))
+    meet = np.array([np.interp(reach, along, part[:, 0]), np.interp(reach, along, part[:, 1])])
+    return np.vstack([point, meet]), np.vstack([meet, part[j:]])
 
 
 def islands_in_turn(straight, rings) -> list[np.ndarray]:
