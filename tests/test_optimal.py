@@ -229,6 +229,14 @@ def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
     assert best["on_land_m"] == 0.0
 
 
+def test_optimal_covers_at_least_what_l_cover_does(reach):
+    """No two pass-throughs of a boundary cross (their X left unswept triangles in the end zones):
+    Congaree 98.82% against L-cover's 98.75% (98.72% with them), Jurua 30 km 99.28% / 99.28% (99.22%),
+    Tarauaca 99.23% / 99.00% (99.21%)."""
+    _, _, results = reach
+    assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
+
+
 def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     _, _, results = reach
     plan, out = results["optimal"]
@@ -236,10 +244,10 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     assert exact == pytest.approx(plan.details.optimum_s, abs=2e-3)  # optimum_s is rounded to the ms
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
     search = plan.details.search
-    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.2-1.9%
+    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.9-2.4%
 
 
-def test_the_beam_loses_nothing_on_the_real_reaches(reach):
+def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     name, ch, results = reach
     case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
     plan = results["optimal"][0]
@@ -247,9 +255,11 @@ def test_the_beam_loses_nothing_on_the_real_reaches(reach):
                           max_deviation=plan.design.max_deviation,
                           options={"current": GeometricCurrent(ch), "vehicle": VEHICLE})
     problem = op.prepare(request)
-    whole = op.solve(problem.states, problem.tables)
+    whole = op.solve(problem.states, problem.tables, uncrossed=True)  # the family the plan searches: no X's
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
-    assert whole.cost == pytest.approx(plan.details.optimum_s, abs=1e-3)
+    # the same optimum on the Congaree and the Jurua; 13 s of 71,349 s on the Tarauaca, where the beam's
+    # look-ahead (joins_below) does not know which joins would cross
+    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.0005
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
@@ -496,11 +506,34 @@ def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(
     assert best_plan["coverage"] >= lcover["coverage"]  # 0.9843 against 0.9785
 
 
+def crossed(problem, choice, through) -> bool:
+    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins."""
+    seq = round_tour([int(st.rounds[c]) for st, c in zip(problem.states, choice)], list(through))
+    ends = {}
+    for kind, a, b in op.joins_of(seq):
+        if kind in ("up", "down"):
+            above, below = (b, a) if kind == "up" else (a, b)
+            f = [problem.pieces[t[0]].lines[op.line_of(problem.states, choice, t)] for t in (above, below)]
+            ends.setdefault(above[0], []).append(f)
+    return any((a1 - a2) * (b1 - b2) < -1e-12 for joins in ends.values()
+               for (a1, b1), (a2, b2) in itertools.combinations(joins, 2))
+
+
+@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(4,), (4,), (4,)]])
+def test_the_uncrossed_search_is_the_least_of_every_tour_without_an_x(ks):
+    problem, _ = toy_problem(ks)
+    tours = [(problem.cost(c, t), crossed(problem, c, t)) for c, t in every_tour(problem)]
+    found = op.solve(problem.states, problem.tables, uncrossed=True)
+    assert any(x for _, x in tours) and not crossed(problem, found.states, found.through)
+    assert found.cost == pytest.approx(min(c for c, x in tours if not x), rel=1e-12)
+    assert found.cost >= min(c for c, _ in tours)
+
+
 def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_round_through():
     """Brute force on a toy of one cluster: lcover_solution is the least of the tours whose pieces take their
     least pass count and pass every round through every boundary; the whole search is no slower."""
     problem, _ = toy_problem([(3, 4), (3, 4), (3, 4)])
-    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, None, None)
+    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, None, None, uncrossed=False)
     costs = [problem.cost(c, t) for c, t in every_tour(problem)
              if all(int(st.k[i]) == 3 for st, i in zip(problem.states, c)) and all(p == 2 for p in t)]
     assert len(costs) > 100 and guard.cost == pytest.approx(min(costs), rel=1e-12)

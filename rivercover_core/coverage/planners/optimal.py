@@ -568,6 +568,7 @@ class Tables:
     launch_out: np.ndarray
     launch_in: np.ndarray
     turn_floor: list | None = None  # [i] = (bottom, top): no turn at piece i's lower / upper end is faster
+    fractions: list | None = None  # [i]: piece i's line fractions (from the right bank)
 
 
 
@@ -800,6 +801,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
     flush()
     launch_out, launch_in = launch_tables(geo, timer, ends)
     return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
+                  fractions=[np.asarray(p.lines) for p in geo.pieces],
                   **tables)
 
 
@@ -858,14 +860,15 @@ def bottom_costs(states: States, tables: Tables) -> np.ndarray:
 
 
 def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray,
-               all_through: bool = False):
+               all_through: bool = False, fractions=None):
     """(S_A, S_B) least join seconds between the states of piece A and of piece B below it, and the
     best p. With p rounds passing the boundary:
       rounds r < p - 1:   B.up[r] -> A.up[r]  and  A.down[r] -> B.down[r]
       round p - 1:        B.up[p-1] -> A.up[R_A - 1] (into A's deepest loop), A.down[p-1] -> B.down[p-1]
       A's loops ending here (r = p .. R_A - 1):   A.down[r] -> A.up[r - 1], a turn at A's lower end
       B's loops starting here (r = p .. R_B - 1): B.up[r] -> B.down[r], a turn at B's upper end
-    With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary).
+    With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary). With
+    `fractions` (A's and B's line fractions), no two pass-throughs may cross (Crossings).
     """
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
@@ -885,9 +888,14 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             passed = np.zeros((len(ia), len(ib)))  # rounds 0 .. p-2 passing straight through
             block = np.full((len(ia), len(ib)), np.inf)
             block_p = np.zeros((len(ia), len(ib)), np.int64)
+            crossings = None if fractions is None else Crossings(*fractions, (len(ia), len(ib)))
             for p in range(1, min(ra, rb) + 1):
                 last = up[ub[None, :, p - 1], ua[:, None, ra - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
                 c = passed + last + turn_a[p][:, None] + turn_b[p][None, :]
+                if crossings is not None:
+                    c = np.where(crossings.with_joins([(ua[:, ra - 1], ub[:, p - 1]), (da[:, p - 1], db[:, p - 1])]),
+                                 np.inf, c)
+                    crossings.add([(ua[:, p - 1], ub[:, p - 1]), (da[:, p - 1], db[:, p - 1])])
                 better = (c < block) & (not all_through or p == min(ra, rb))
                 block = np.where(better, c, block)
                 block_p = np.where(better, p, block_p)
@@ -895,6 +903,38 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             best[np.ix_(ia, ib)] = block
             best_p[np.ix_(ia, ib)] = block_p
     return best, best_p
+
+
+class Crossings:
+    """Whether pass-throughs at one boundary cross, for every pair of states (A's rows x B's columns): two
+    joins that swap sides between their ends cross in an X in the end zones, and the triangles between the
+    X and the lanes beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring
+    lanes cost 0.03% of its water). A join is (A's line, B's line), by rows and columns; `crossed` holds
+    the joins added so far (the rounds passing straight through)."""
+
+    def __init__(self, fa: np.ndarray, fb: np.ndarray, shape: tuple[int, int]):
+        self.fa, self.fb = np.asarray(fa, float), np.asarray(fb, float)
+        self.joins: list[tuple[np.ndarray, np.ndarray]] = []
+        self.crossed = np.zeros(shape, bool)
+
+    def ends(self, join) -> tuple[np.ndarray, np.ndarray]:
+        return self.fa[join[0]][:, None], self.fb[join[1]][None, :]
+
+    def cross(self, one, other) -> np.ndarray:
+        (a1, b1), (a2, b2) = self.ends(one), self.ends(other)
+        return (a1 - a2) * (b1 - b2) < -1e-12
+
+    def with_joins(self, new) -> np.ndarray:
+        """Whether the joins so far and these new ones would hold a crossing."""
+        out = self.crossed.copy()
+        for n, join in enumerate(new):
+            for other in self.joins + new[:n]:
+                out |= self.cross(join, other)
+        return out
+
+    def add(self, new) -> None:
+        self.crossed = self.with_joins(new)
+        self.joins += new
 
 
 @dataclass(frozen=True)
@@ -914,11 +954,11 @@ def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
 
 
 def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None,
-          all_through=None) -> Solution:
+          all_through=None, uncrossed: bool = False) -> Solution:
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
     piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
     state's share of the joins below it), when it has more. `all_through[i]`: every round that can
-    passes boundary i (edge_costs)."""
+    passes boundary i (edge_costs). `uncrossed`: no two pass-throughs of a boundary cross (Crossings)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
@@ -926,7 +966,8 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
-                                  tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]))
+                                  tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
+                                  tables.fractions[i:i + 2] if uncrossed else None)
         pairs += cost.size
         total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
@@ -947,7 +988,15 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
                     narrowed=narrowed)
 
 
-def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, beam: int | None, ahead) -> Solution:
+def uncrossed_solution(states: list[States], tables: Tables, progress, beam: int | None, ahead) -> Solution:
+    """The best tour whose pass-throughs never cross at a boundary (they leave water unswept between them),
+    or, if there is none, the best of all."""
+    found = solve(states, tables, progress, beam=beam, ahead=ahead, uncrossed=True)
+    return found if np.isfinite(found.cost) else solve(states, tables, progress, beam=beam, ahead=ahead)
+
+
+def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, beam: int | None, ahead,
+                    uncrossed: bool = True) -> Solution:
     """The best L-cover-like tour of the family: every piece on its cluster's pass count (its least option)
     and, inside a cluster, every round passing every boundary (each lane runs the cluster's length, no
     turning at its piece ends); free at the cluster ends. The plan is never slower than it (plan())."""
@@ -955,7 +1004,7 @@ def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, b
     kept = [st.take(r) for st, r in zip(states, rows)]
     inside = [a.cluster == b.cluster for a, b in zip(pieces[:-1], pieces[1:])]
     found = solve(kept, tables, beam=beam, ahead=None if ahead is None else [a[r] for a, r in zip(ahead, rows)],
-                  all_through=inside)
+                  all_through=inside, uncrossed=uncrossed)
     if not np.isfinite(found.cost):
         return found
     return replace(found, states=tuple(int(r[c]) for r, c in zip(rows, found.states)))
@@ -1381,13 +1430,13 @@ def plan(request):
     blocked = blocked_lanes(pieces, problem.tables)
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
-    solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+    solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
     for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
         if np.isfinite(solution.cost):
             break
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
-        solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+        solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
     guard = lcover_solution(pieces, states, problem.tables, beam, below)
     if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
         solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
