@@ -868,7 +868,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
       A's loops ending here (r = p .. R_A - 1):   A.down[r] -> A.up[r - 1], a turn at A's lower end
       B's loops starting here (r = p .. R_B - 1): B.up[r] -> B.down[r], a turn at B's upper end
     With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary). With
-    `fractions` (A's and B's line fractions), no two pass-throughs may cross (Crossings).
+    `fractions` (A's and B's line fractions), no two pass-throughs may cross (crossed).
     """
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
@@ -888,14 +888,13 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             passed = np.zeros((len(ia), len(ib)))  # rounds 0 .. p-2 passing straight through
             block = np.full((len(ia), len(ib)), np.inf)
             block_p = np.zeros((len(ia), len(ib)), np.int64)
-            crossings = None if fractions is None else Crossings(*fractions, (len(ia), len(ib)))
             for p in range(1, min(ra, rb) + 1):
                 last = up[ub[None, :, p - 1], ua[:, None, ra - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
                 c = passed + last + turn_a[p][:, None] + turn_b[p][None, :]
-                if crossings is not None:
-                    c = np.where(crossings.with_joins([(ua[:, ra - 1], ub[:, p - 1]), (da[:, p - 1], db[:, p - 1])]),
-                                 np.inf, c)
-                    crossings.add([(ua[:, p - 1], ub[:, p - 1]), (da[:, p - 1], db[:, p - 1])])
+                if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
+                    above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
+                    below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
+                    c = np.where(crossed(*fractions, above, below), np.inf, c)
                 better = (c < block) & (not all_through or p == min(ra, rb))
                 block = np.where(better, c, block)
                 block_p = np.where(better, p, block_p)
@@ -905,36 +904,19 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     return best, best_p
 
 
-class Crossings:
-    """Whether pass-throughs at one boundary cross, for every pair of states (A's rows x B's columns): two
-    joins that swap sides between their ends cross in an X in the end zones, and the triangles between the
-    X and the lanes beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring
-    lanes cost 0.03% of its water). A join is (A's line, B's line), by rows and columns; `crossed` holds
-    the joins added so far (the rounds passing straight through)."""
-
-    def __init__(self, fa: np.ndarray, fb: np.ndarray, shape: tuple[int, int]):
-        self.fa, self.fb = np.asarray(fa, float), np.asarray(fb, float)
-        self.joins: list[tuple[np.ndarray, np.ndarray]] = []
-        self.crossed = np.zeros(shape, bool)
-
-    def ends(self, join) -> tuple[np.ndarray, np.ndarray]:
-        return self.fa[join[0]][:, None], self.fb[join[1]][None, :]
-
-    def cross(self, one, other) -> np.ndarray:
-        (a1, b1), (a2, b2) = self.ends(one), self.ends(other)
-        return (a1 - a2) * (b1 - b2) < -1e-12
-
-    def with_joins(self, new) -> np.ndarray:
-        """Whether the joins so far and these new ones would hold a crossing."""
-        out = self.crossed.copy()
-        for n, join in enumerate(new):
-            for other in self.joins + new[:n]:
-                out |= self.cross(join, other)
-        return out
-
-    def add(self, new) -> None:
-        self.crossed = self.with_joins(new)
-        self.joins += new
+def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray) -> np.ndarray:
+    """(rows, cols) whether two of the joins cross, for every pair of states: join j runs from A's line
+    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb. Two joins that swap
+    sides between their ends cross in an X in the end zones, and the triangles between the X and the lanes
+    beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring lanes cost 0.03% of
+    its water). Counted for all pairs of joins at once: a product of the rows' and the columns' signs."""
+    j, k = np.triu_indices(above.shape[1], 1)
+    if not len(j):
+        return np.zeros((len(above), len(below)), bool)
+    da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
+    up_a, down_a = (da > 1e-12).astype(np.float32), (da < -1e-12).astype(np.float32)
+    up_b, down_b = (db > 1e-12).astype(np.float32), (db < -1e-12).astype(np.float32)
+    return (up_a @ down_b.T + down_a @ up_b.T) > 0
 
 
 @dataclass(frozen=True)
@@ -958,7 +940,7 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
     piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
     state's share of the joins below it), when it has more. `all_through[i]`: every round that can
-    passes boundary i (edge_costs). `uncrossed`: no two pass-throughs of a boundary cross (Crossings)."""
+    passes boundary i (edge_costs). `uncrossed`: no two pass-throughs of a boundary cross (crossed)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
