@@ -568,7 +568,8 @@ class Tables:
     launch_out: np.ndarray
     launch_in: np.ndarray
     turn_floor: list | None = None  # [i] = (bottom, top): no turn at piece i's lower / upper end is faster
-    fractions: list | None = None  # [i]: piece i's line fractions (from the right bank)
+    fractions: list | None = None  # [i]: piece i's line fractions (from the right bank); None on wide water, where
+    # pass-throughs move at most max_jump across and the search does not look for crossings (its states are many)
 
 
 
@@ -801,7 +802,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
     flush()
     launch_out, launch_in = launch_tables(geo, timer, ends)
     return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
-                  fractions=[np.asarray(p.lines) for p in geo.pieces],
+                  fractions=[None if max(p.ks) > WIDE_LANES else np.asarray(p.lines) for p in geo.pieces],
                   **tables)
 
 
@@ -949,7 +950,7 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         narrowed |= len(rows) < len(acc)
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
                                   tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
-                                  tables.fractions[i:i + 2] if uncrossed else None)
+                                  uncrossing(tables, i) if uncrossed else None)
         pairs += cost.size
         total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
@@ -968,6 +969,12 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         chosen.append(int(j[chosen[-1]]))
     return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]), pairs=pairs,
                     narrowed=narrowed)
+
+
+def uncrossing(tables: Tables, i: int):
+    """The line fractions of the pieces about boundary i, for edge_costs to rule out crossings; None on wide water."""
+    pair = tables.fractions[i:i + 2]
+    return None if any(f is None for f in pair) else pair
 
 
 def uncrossed_solution(states: list[States], tables: Tables, progress, beam: int | None, ahead) -> Solution:
