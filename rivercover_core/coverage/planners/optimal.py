@@ -3,7 +3,7 @@
 The search space (a family of tours that holds the structure of L-cover, M-cover and LM-cover):
 
 * Pieces. The reach is cut at the width-cluster ends (L-cover), at the meander-segment ends (M-cover)
-  and every `piece_length` (default 1.5 median widths) between them. A piece takes k lanes at the
+  and every `piece_length` (default 1.5 median widths, at least 8 turn radii) between them. A piece takes k lanes at the
   centres of k equal strips, with k from its width cluster (as L-cover), that k rounded up to even
   (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs.
 * Traversals. A closed tour drives every piece as often up as down, so a piece with k lanes is driven
@@ -34,7 +34,9 @@ narrows it in three places and says so (plan.details.search): a beam (each piece
 states of least time so far plus a bound of their joins below; the same optimum as the whole search on
 the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
 alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
-and joins that would cross land (left out unless a line would have no join at all). lower_bound()
+and joins that would cross land (left out unless a line would have no join at all). The plan's search also
+rules out pass-throughs that cross at a boundary (they leave water unswept; not on wide water) and is
+never slower than the family's best L-cover-like tour (lcover_solution). lower_bound()
 is a time no tour of the family beats (a relaxation: each piece's best lanes and its own turns, the
 joins between pieces at their cheapest lines), so bound_gap says how far the plan can be from the best.
 
