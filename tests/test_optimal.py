@@ -229,6 +229,14 @@ def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
     assert best["on_land_m"] == 0.0
 
 
+def test_optimal_covers_at_least_what_l_cover_does(reach):
+    """No two pass-throughs of a boundary cross (their X left unswept triangles in the end zones):
+    Congaree 98.82% against L-cover's 98.75% (98.72% with them), Jurua 30 km 99.28% / 99.28% (99.22%),
+    Tarauaca 99.23% / 99.00% (99.21%)."""
+    _, _, results = reach
+    assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
+
+
 def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     _, _, results = reach
     plan, out = results["optimal"]
@@ -236,10 +244,10 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     assert exact == pytest.approx(plan.details.optimum_s, abs=2e-3)  # optimum_s is rounded to the ms
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
     search = plan.details.search
-    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.2-1.9%
+    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.9-2.4%
 
 
-def test_the_beam_loses_nothing_on_the_real_reaches(reach):
+def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     name, ch, results = reach
     case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
     plan = results["optimal"][0]
@@ -247,9 +255,11 @@ def test_the_beam_loses_nothing_on_the_real_reaches(reach):
                           max_deviation=plan.design.max_deviation,
                           options={"current": GeometricCurrent(ch), "vehicle": VEHICLE})
     problem = op.prepare(request)
-    whole = op.solve(problem.states, problem.tables)
+    whole = op.solve(problem.states, problem.tables, uncrossed=True)  # the family the plan searches: no X's
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
-    assert whole.cost == pytest.approx(plan.details.optimum_s, abs=1e-3)
+    # the same optimum on the Congaree and the Jurua; 13 s of 71,349 s on the Tarauaca, where the beam's
+    # look-ahead (joins_below) does not know which joins would cross
+    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.0005
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
@@ -440,3 +450,101 @@ def test_the_search_options_are_plan_options():
         assert declared[name].default == default and name in PLANNER_OPTIONS
     ch = straight_channel(length=1500.0, width=100.0)
     assert make_plan(ch, "optimal", 20.0, beam=2).details.search["beam"] == 2
+
+
+# ---------------------------------------------------------------- narrow rivers
+
+
+def narrow_raster_river(tmp_path, length: float):
+    """A 25 m river as a classified mask (1.25 m pixels, UTM): its ragged banks move the lanes' clipped ends
+    off their lines, as bench_optimal.py's narrow_fine."""
+    import rasterio
+
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.geo.synth import SynthParams, make_synth, mask_raster
+    from rivercover_core.model.channel import build_channel
+
+    sr = make_synth(SynthParams(seed=6, length=length, width=25.0, width_variation=0.2, theta0=1.1))
+    mask, transform, crs = mask_raster(sr, pixel=1.25)
+    path = str(tmp_path / "narrow.tif")
+    with rasterio.open(path, "w", driver="GTiff", height=mask.shape[0], width=mask.shape[1], count=1, dtype="uint8",
+                       crs=crs, transform=transform) as ds:
+        ds.write(mask, 1)
+    return build_channel(load_river(path), sr.upstream, sr.downstream)
+
+
+def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(tmp_path):
+    """25 m wide at 8 m spacing, 4 km of a raster: pieces of 1.5 widths (37 m) made every boundary cost
+    turning at the 15 m turn radius, and each lane middle the clip had moved off a ragged bank met its end
+    points by a hop straight across (two right angles: 1,000 s of 1,700 s turning). Now pieces are at least
+    PIECE_TURN_RADII turn radii long, those ends are ramps, and the plan is no slower than the best
+    L-cover-like tour of the family (the guard) nor than L-cover itself (13,334 s against 12,849 s before)."""
+    ch = narrow_raster_river(tmp_path, 4000.0)
+    current = GeometricCurrent(ch)
+    request = PlanRequest(channel=ch, spacing=8.0, start=np.asarray(ch.downstream),
+                          options={"current": current, "vehicle": VEHICLE})
+    problem = op.prepare(request)
+    cuts = [(p.s0, p.s1) for p in problem.pieces]
+    lengths = np.diff(np.unique(np.ravel(cuts)))
+    # between cluster and bend ends, equal pieces of at most 8 x 15 m (so more than half of it): 73 m, not 37 m
+    assert np.median(lengths) > 0.5 * op.PIECE_TURN_RADII * 15.0 > 1.5 * ch.median_width
+    below = op.joins_below(problem.states, problem.tables)
+    best = op.solve(problem.states, problem.tables, beam=op.BEAM, ahead=below)
+    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, op.BEAM, below)
+    assert np.isfinite(guard.cost) and best.cost <= guard.cost
+    assert problem.cost(guard.states, guard.through) == pytest.approx(guard.cost, rel=1e-9)
+    inside = [a.cluster == b.cluster for a, b in zip(problem.pieces[:-1], problem.pieces[1:])]
+    rounds = [int(st.rounds[c]) for st, c in zip(problem.states, guard.states)]
+    assert all(p == min(ra, rb) for p, ra, rb, same in zip(guard.through, rounds[:-1], rounds[1:], inside) if same)
+    plan = make_plan(ch, "optimal", 8.0, current=current, vehicle=VEHICLE)
+    assert_valid_plan(plan, ch)
+    lcover = summary(make_plan(ch, "lcover", 8.0, current=current, vehicle=VEHICLE), ch, current, VEHICLE)
+    best_plan = summary(plan, ch, current, VEHICLE)
+    print(f"\nnarrow: optimal {best_plan['time_s']} s {best_plan['coverage']}, L-cover {lcover['time_s']} s "
+          f"{lcover['coverage']}")
+    assert best_plan["time_s"] <= 0.95 * lcover["time_s"]  # 11,778 s against 12,849 s
+    assert best_plan["coverage"] >= lcover["coverage"]  # 0.9843 against 0.9785
+
+
+def crossed(problem, choice, through) -> bool:
+    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins."""
+    seq = round_tour([int(st.rounds[c]) for st, c in zip(problem.states, choice)], list(through))
+    ends = {}
+    for kind, a, b in op.joins_of(seq):
+        if kind in ("up", "down"):
+            above, below = (b, a) if kind == "up" else (a, b)
+            f = [problem.pieces[t[0]].lines[op.line_of(problem.states, choice, t)] for t in (above, below)]
+            ends.setdefault(above[0], []).append(f)
+    return any((a1 - a2) * (b1 - b2) < -1e-12 for joins in ends.values()
+               for (a1, b1), (a2, b2) in itertools.combinations(joins, 2))
+
+
+@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(4,), (4,), (4,)]])
+def test_the_uncrossed_search_is_the_least_of_every_tour_without_an_x(ks):
+    problem, _ = toy_problem(ks)
+    tours = [(problem.cost(c, t), crossed(problem, c, t)) for c, t in every_tour(problem)]
+    found = op.solve(problem.states, problem.tables, uncrossed=True)
+    assert any(x for _, x in tours) and not crossed(problem, found.states, found.through)
+    assert found.cost == pytest.approx(min(c for c, x in tours if not x), rel=1e-12)
+    assert found.cost >= min(c for c, _ in tours)
+
+
+def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_round_through():
+    """Brute force on a toy of one cluster: lcover_solution is the least of the tours whose pieces take their
+    least pass count and pass every round through every boundary; the whole search is no slower."""
+    problem, _ = toy_problem([(3, 4), (3, 4), (3, 4)])
+    guard = op.lcover_solution(problem.pieces, problem.states, problem.tables, None, None, uncrossed=False)
+    costs = [problem.cost(c, t) for c, t in every_tour(problem)
+             if all(int(st.k[i]) == 3 for st, i in zip(problem.states, c)) and all(p == 2 for p in t)]
+    assert len(costs) > 100 and guard.cost == pytest.approx(min(costs), rel=1e-12)
+    assert problem.cost(guard.states, guard.through) == pytest.approx(guard.cost, rel=1e-12)
+    assert op.solve(problem.states, problem.tables).cost < guard.cost
+
+
+def test_a_ramp_meets_the_clipped_lane_under_the_free_turn_angle():
+    part = np.column_stack([np.linspace(0.0, 40.0, 9), np.zeros(9)])
+    ramp, rest = op.ramped(np.array([0.0, 1.0]), part)
+    assert ramp[-1] == pytest.approx([op.RAMP_SLOPE, 0.0]) and rest[0] == pytest.approx(ramp[-1])
+    assert np.degrees(np.arctan2(1.0, op.RAMP_SLOPE)) < VEHICLE.free_turn
+    assert rest[-1] == pytest.approx(part[-1]) and len(rest) == 9  # the vertex at 5 m and on kept
+    assert op.ramped(np.array([0.0, 6.0]), part)[0] is None  # 24 m of 40: too short a part, the hop stays

@@ -3,7 +3,7 @@
 The search space (a family of tours that holds the structure of L-cover, M-cover and LM-cover):
 
 * Pieces. The reach is cut at the width-cluster ends (L-cover), at the meander-segment ends (M-cover)
-  and every `piece_length` (default 1.5 median widths) between them. A piece takes k lanes at the
+  and every `piece_length` (default 1.5 median widths, at least 8 turn radii) between them. A piece takes k lanes at the
   centres of k equal strips, with k from its width cluster (as L-cover), that k rounded up to even
   (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs.
 * Traversals. A closed tour drives every piece as often up as down, so a piece with k lanes is driven
@@ -34,7 +34,9 @@ narrows it in three places and says so (plan.details.search): a beam (each piece
 states of least time so far plus a bound of their joins below; the same optimum as the whole search on
 the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
 alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
-and joins that would cross land (left out unless a line would have no join at all). lower_bound()
+and joins that would cross land (left out unless a line would have no join at all). The plan's search also
+rules out pass-throughs that cross at a boundary (they leave water unswept; not on wide water) and is
+never slower than the family's best L-cover-like tour (lcover_solution). lower_bound()
 is a time no tour of the family beats (a relaxation: each piece's best lanes and its own turns, the
 joins between pieces at their cheapest lines), so bound_gap says how far the plan can be from the best.
 
@@ -72,6 +74,9 @@ from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACIN
 from .mcover import even, round_tour
 
 PIECE_WIDTHS = 1.5  # default piece length, in median widths
+PIECE_TURN_RADII = 8.0  # and at least this many turn radii: a piece boundary where lanes change costs turning
+# at both ends of its joins, which on a narrow river (25 m at 8 m spacing, 37 m pieces) outweighed all the
+# pieces saved (18 h 46 m against L-cover's 16 h 25 m)
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
 # per piece, the lane subsets above MAX_STATES are narrowed (reported in the plan); the search passes on
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
@@ -100,14 +105,15 @@ class Piece:
         return [self.lines.index(strip_fraction(j, k)) for j in range(k)]
 
 
-def piece_cuts(channel, clusters, bends, options: dict) -> np.ndarray:
+def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -> np.ndarray:
     """Chainages cutting the reach into pieces: the cluster and bend ends, then every piece_length
-    between them (or the `cuts` option's chainages)."""
+    (default the longer of PIECE_WIDTHS median widths and `min_step`) between them (or the `cuts`
+    option's chainages)."""
     if options.get("cuts") is not None:
         cuts = np.unique(np.r_[0.0, np.asarray(options["cuts"], float), channel.length])
         return cuts[(cuts >= 0) & (cuts <= channel.length)]
     keys = np.unique(np.r_[[c.s0 for c in clusters], [b.s0 for b in bends], channel.length])
-    step = float(options.get("piece_length") or PIECE_WIDTHS * channel.median_width)
+    step = float(options.get("piece_length") or max(PIECE_WIDTHS * channel.median_width, min_step))
     margin = ISLAND_MARGIN_WIDTHS * channel.median_width
     islands = island_spans(channel, margin)
     cuts = [keys[0]]
@@ -139,10 +145,10 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
 
 
-def make_pieces(channel, spacing: float, options: dict, widths=None) -> list[Piece]:
+def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius: float = 0.0) -> list[Piece]:
     clusters = width_clusters(channel, spacing, min_length=options.get("min_cluster_length"), widths=widths)
     bends = meander_segments(channel, min_length=options.get("min_segment_length"))
-    cuts = piece_cuts(channel, clusters, bends, options)
+    cuts = piece_cuts(channel, clusters, bends, options, PIECE_TURN_RADII * turn_radius)
     zone = ZONE_WIDTHS * channel.median_width
     pieces = []
     for i, (a, b) in enumerate(zip(cuts[:-1], cuts[1:])):
@@ -342,18 +348,31 @@ class Geometry:
         return x0, y0, x1, y1
 
     def joined_up(self, parts: list[np.ndarray], start: np.ndarray, end: np.ndarray) -> list[tuple[str, np.ndarray]]:
-        """A lane's survey pieces from its start to its end point, the gaps between them transits."""
+        """A lane's survey pieces from its start to its end point, the gaps between them transits. Where the
+        clip moved the lane's ends off its line (off a bank), the first and last gaps are ramps (ramped)."""
+        parts = [np.asarray(part, float).copy() for part in parts]
+        head = tail = None
+        if parts and np.hypot(*(parts[0][0] - start)) >= 0.01:
+            head, rest = ramped(start, parts[0])
+            head, parts[0] = (None, parts[0]) if head is None or self.off_water(head[None])[0] else (head, rest)
+        if parts and np.hypot(*(parts[-1][-1] - end)) >= 0.01:
+            tail, rest = ramped(end, parts[-1][::-1])
+            tail, parts[-1] = (None, parts[-1]) if tail is None or self.off_water(tail[None])[0] else (tail[::-1], rest[::-1])
         legs: list[tuple[str, np.ndarray]] = []
         position = start
         for part in parts:
-            part = np.asarray(part, float).copy()
-            if np.hypot(*(part[0] - position)) >= 0.01:
+            if head is not None:
+                legs.append((SURVEY if self.surveyable(head) else TRANSIT, head))
+                head = None
+            elif np.hypot(*(part[0] - position)) >= 0.01:
                 legs.append((TRANSIT, self.detour(position, part[0])))
             else:
                 part[0] = position
             legs.append((SURVEY, part))
             position = part[-1]
-        if np.hypot(*(end - position)) >= 0.01 or not legs:
+        if tail is not None:
+            legs.append((SURVEY if self.surveyable(tail) else TRANSIT, tail))
+        elif np.hypot(*(end - position)) >= 0.01 or not legs:
             legs.append((TRANSIT, self.detour(position, end)))
         else:
             kind, coords = legs[-1]
@@ -482,6 +501,24 @@ class Geometry:
         return self.router.connect(a, b) if grid else None
 
 
+RAMP_SLOPE = 4.0  # a ramp runs this many times its offset along the lane: under 15 degrees, a free turn
+
+
+def ramped(point: np.ndarray, part: np.ndarray) -> tuple[np.ndarray | None, np.ndarray]:
+    """(ramp, rest): a lane part that begins a little off `point` (the clip moved it off a bank), joined to it
+    by a straight ramp to the part's point RAMP_SLOPE offsets along, not by a hop across (two right-angle
+    turns at every piece end: 1,000 s of a narrow 4 km river's turning). (None, part) where the part is too
+    short for it."""
+    gap = float(np.hypot(*(part[0] - point)))
+    along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(part, axis=0).T))]
+    reach = RAMP_SLOPE * gap
+    if reach > 0.5 * along[-1]:
+        return None, part
+    j = int(np.searchsorted(along, reach, side="right"))
+    meet = np.array([np.interp(reach, along, part[:, 0]), np.interp(reach, along, part[:, 1])])
+    return np.vstack([point, meet]), np.vstack([meet, part[j:]])
+
+
 def islands_in_turn(straight, rings) -> list[np.ndarray]:
     """Round each ring the straight hop meets, in its order along the hop, the shorter way."""
     out = []
@@ -533,6 +570,8 @@ class Tables:
     launch_out: np.ndarray
     launch_in: np.ndarray
     turn_floor: list | None = None  # [i] = (bottom, top): no turn at piece i's lower / upper end is faster
+    fractions: list | None = None  # [i]: piece i's line fractions (from the right bank); None on wide water, where
+    # pass-throughs move at most max_jump across and the search does not look for crossings (its states are many)
 
 
 
@@ -765,6 +804,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
     flush()
     launch_out, launch_in = launch_tables(geo, timer, ends)
     return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
+                  fractions=[None if max(p.ks) > WIDE_LANES else np.asarray(p.lines) for p in geo.pieces],
                   **tables)
 
 
@@ -822,13 +862,16 @@ def bottom_costs(states: States, tables: Tables) -> np.ndarray:
     return out
 
 
-def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray):
+def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray,
+               all_through: bool = False, fractions=None):
     """(S_A, S_B) least join seconds between the states of piece A and of piece B below it, and the
     best p. With p rounds passing the boundary:
       rounds r < p - 1:   B.up[r] -> A.up[r]  and  A.down[r] -> B.down[r]
       round p - 1:        B.up[p-1] -> A.up[R_A - 1] (into A's deepest loop), A.down[p-1] -> B.down[p-1]
       A's loops ending here (r = p .. R_A - 1):   A.down[r] -> A.up[r - 1], a turn at A's lower end
       B's loops starting here (r = p .. R_B - 1): B.up[r] -> B.down[r], a turn at B's upper end
+    With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary). With
+    `fractions` (A's and B's line fractions), no two pass-throughs may cross (crossed).
     """
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
@@ -851,13 +894,32 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             for p in range(1, min(ra, rb) + 1):
                 last = up[ub[None, :, p - 1], ua[:, None, ra - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
                 c = passed + last + turn_a[p][:, None] + turn_b[p][None, :]
-                better = c < block
+                if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
+                    above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
+                    below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
+                    c = np.where(crossed(*fractions, above, below), np.inf, c)
+                better = (c < block) & (not all_through or p == min(ra, rb))
                 block = np.where(better, c, block)
                 block_p = np.where(better, p, block_p)
                 passed += up[ub[None, :, p - 1], ua[:, None, p - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
             best[np.ix_(ia, ib)] = block
             best_p[np.ix_(ia, ib)] = block_p
     return best, best_p
+
+
+def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray) -> np.ndarray:
+    """(rows, cols) whether two of the joins cross, for every pair of states: join j runs from A's line
+    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb. Two joins that swap
+    sides between their ends cross in an X in the end zones, and the triangles between the X and the lanes
+    beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring lanes cost 0.03% of
+    its water). Counted for all pairs of joins at once: a product of the rows' and the columns' signs."""
+    j, k = np.triu_indices(above.shape[1], 1)
+    if not len(j):
+        return np.zeros((len(above), len(below)), bool)
+    da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
+    up_a, down_a = (da > 1e-12).astype(np.float32), (da < -1e-12).astype(np.float32)
+    up_b, down_b = (db > 1e-12).astype(np.float32), (db < -1e-12).astype(np.float32)
+    return (up_a @ down_b.T + down_a @ up_b.T) > 0
 
 
 @dataclass(frozen=True)
@@ -876,10 +938,12 @@ def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
     return np.sort(np.argpartition(acc, beam - 1)[:beam])
 
 
-def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None) -> Solution:
+def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None,
+          all_through=None, uncrossed: bool = False) -> Solution:
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
     piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
-    state's share of the joins below it), when it has more."""
+    state's share of the joins below it), when it has more. `all_through[i]`: every round that can
+    passes boundary i (edge_costs). `uncrossed`: no two pass-throughs of a boundary cross (crossed)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
@@ -887,7 +951,8 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
-                                  tables.bottom[i], tables.top[i + 1])
+                                  tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
+                                  uncrossing(tables, i) if uncrossed else None)
         pairs += cost.size
         total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
@@ -906,6 +971,34 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
         chosen.append(int(j[chosen[-1]]))
     return Solution(states=tuple(chosen[::-1]), through=tuple(through[::-1]), cost=float(acc[last]), pairs=pairs,
                     narrowed=narrowed)
+
+
+def uncrossing(tables: Tables, i: int):
+    """The line fractions of the pieces about boundary i, for edge_costs to rule out crossings; None on wide water."""
+    pair = tables.fractions[i:i + 2]
+    return None if any(f is None for f in pair) else pair
+
+
+def uncrossed_solution(states: list[States], tables: Tables, progress, beam: int | None, ahead) -> Solution:
+    """The best tour whose pass-throughs never cross at a boundary (they leave water unswept between them),
+    or, if there is none, the best of all."""
+    found = solve(states, tables, progress, beam=beam, ahead=ahead, uncrossed=True)
+    return found if np.isfinite(found.cost) else solve(states, tables, progress, beam=beam, ahead=ahead)
+
+
+def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, beam: int | None, ahead,
+                    uncrossed: bool = True) -> Solution:
+    """The best L-cover-like tour of the family: every piece on its cluster's pass count (its least option)
+    and, inside a cluster, every round passing every boundary (each lane runs the cluster's length, no
+    turning at its piece ends); free at the cluster ends. The plan is never slower than it (plan())."""
+    rows = [np.flatnonzero(st.k == min(p.ks)) for p, st in zip(pieces, states)]
+    kept = [st.take(r) for st, r in zip(states, rows)]
+    inside = [a.cluster == b.cluster for a, b in zip(pieces[:-1], pieces[1:])]
+    found = solve(kept, tables, beam=beam, ahead=None if ahead is None else [a[r] for a, r in zip(ahead, rows)],
+                  all_through=inside, uncrossed=uncrossed)
+    if not np.isfinite(found.cost):
+        return found
+    return replace(found, states=tuple(int(r[c]) for r, c in zip(rows, found.states)))
 
 
 # ---------------------------------------------------------------- a lower bound
@@ -1282,7 +1375,8 @@ def prepare(request, route_joins: bool = False) -> Problem:
     current = current_from_options(ch, options)
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
-    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width)
+    radius = max(request.turn_radius, vehicle.speed / vehicle.rate)  # the lanes' smoothing, the boat's own turn
+    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius)
     by_counts: dict = {}  # a piece's states depend only on its pass-count options: shared
     for p in pieces:
         if p.ks not in by_counts:
@@ -1327,13 +1421,16 @@ def plan(request):
     blocked = blocked_lanes(pieces, problem.tables)
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
-    solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+    solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
     for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
         if np.isfinite(solution.cost):
             break
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
-        solution = solve(states, problem.tables, request.progress, beam=beam, ahead=below)
+        solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
+    guard = lcover_solution(pieces, states, problem.tables, beam, below)
+    if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
+        solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
     if not np.isfinite(solution.cost):
         where = sorted({pieces[i].s0 for i, _, up in blocked if up}) or [pieces[0].s0]
         raise RiverCoverError(
