@@ -339,9 +339,8 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
 
     sr = make_synth(SynthParams(**params))
     ch = build_channel(sr.river, sr.upstream, sr.downstream)
-    clearance = min(5.0, spacing / 4)
     current = GeometricCurrent(ch)
-    plan = make_plan(ch, "optimal", spacing, clearance=clearance, current=current, vehicle=VEHICLE)
+    plan = make_plan(ch, "optimal", spacing, current=current, vehicle=VEHICLE)  # the default clearance
     assert_valid_plan(plan, ch)
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)
 

@@ -82,7 +82,7 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover"])
+@pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover", "optimal"])
 def test_joined_survey_lines_do_not_cross_shallow_water(method):
     """A lane cut by water shallower than --min-depth stays cut: its pieces are joined only over water
     deep enough to survey (before, 243-458 m of the Congaree's survey lines ran over it)."""
