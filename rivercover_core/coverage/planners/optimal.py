@@ -113,11 +113,14 @@ def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -
         cuts = np.unique(np.r_[0.0, np.asarray(options["cuts"], float), channel.length])
         return cuts[(cuts >= 0) & (cuts <= channel.length)]
     keys = np.unique(np.r_[[c.s0 for c in clusters], [b.s0 for b in bends], channel.length])
-    step = float(options.get("piece_length") or max(PIECE_WIDTHS * channel.median_width, min_step))
+    width_step = PIECE_WIDTHS * channel.median_width
     margin = ISLAND_MARGIN_WIDTHS * channel.median_width
     islands = island_spans(channel, margin)
     cuts = [keys[0]]
     for a, b in zip(keys[:-1], keys[1:]):
+        # the turn radii make a piece no longer than half its stretch: a short bend of a small river laid
+        # as one piece lost coverage (a 10 m river at 1.9 m spacing: 95.9% against 96.2% in two pieces)
+        step = float(options.get("piece_length") or max(width_step, min(min_step, 0.5 * (b - a))))
         n = max(1, int(np.ceil((b - a) / step - 1e-9)))
         between = off_islands(a + (b - a) * np.arange(1, n) / n, islands, a + margin, b - margin)
         cuts.extend([*between, b])
