@@ -54,8 +54,8 @@ class WaterImageAlgorithm(RiverCoverAlgorithm):
                                 ("AREA_M2", "Water area (m²)"))
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.geo.imagery import image_water, write_water_mask
-        from rivercover_core.geo.river import WaterRule, check_georeferencing, min_pixels, project_to_utm, water_polygons
+        from rivercover_core.geo.imagery import image_water, river_of_scene, write_water_mask
+        from rivercover_core.geo.river import check_georeferencing, min_pixels
         from rivercover_core.geo.window import Window, check_whole_size
 
         layer = self.parameterAsRasterLayer(parameters, "IMAGE", context)
@@ -73,8 +73,7 @@ class WaterImageAlgorithm(RiverCoverAlgorithm):
                             min_pixels(green.transform, green.crs, (green.height, green.width), area))
         feedback.pushInfo(f"{index.upper()} threshold {found.threshold:.4f} ({found.threshold_method}), "
                           f"{int(found.water.sum()):,} water pixels, {found.filled_nodata_px:,} nodata taken as water")
-        geom = water_polygons(found.water, green.transform, green.crs, WaterRule(), min_area_m2=0, name=green.name)
-        river = project_to_utm(geom, green.crs, source=layer.source())
+        river = river_of_scene(found, green.transform, green.crs, source=layer.source(), name=green.name)
         spec = fields(("area_m2", DOUBLE), ("islands", INT), ("epsg", INT), ("index", STRING), ("threshold", DOUBLE))
         sink, dest = self.sink(parameters, "OUTPUT", context, spec, QgsWkbTypes.MultiPolygon, utm_crs(river.epsg),
                                "water", "River water")

@@ -74,8 +74,7 @@ def cmd_watermask(args) -> int:
 def watermask_from_image(args) -> int:
     """`watermask IMAGE --index ndwi --bands G,NIR`: the scene's water as a mask GeoTIFF or a polygon."""
     from . import print_json
-    from ..geo.imagery import read_scene, write_water_mask
-    from ..geo.river import WaterRule, project_to_utm, water_polygons
+    from ..geo.imagery import read_scene, river_of_scene, write_water_mask
     from ..views.layers import feature_collection, water_feature
 
     if not args.bands:
@@ -85,8 +84,7 @@ def watermask_from_image(args) -> int:
     if args.output.lower().endswith((".tif", ".tiff")):
         write_water_mask(args.output, found, transform, crs)
     else:
-        geom = water_polygons(found.water, transform, crs, WaterRule(), min_area_m2=0, name=repr(args.water))
-        river = project_to_utm(geom, crs, source=args.water)
+        river = river_of_scene(found, transform, crs, source=args.water, name=repr(args.water))
         with atomic_write(args.output) as fh:
             json.dump(feature_collection([water_feature(river)], "rivercover water"), fh)
         summary.update({"area_m2": round(river.water.area, 1), "islands": river.islands, "epsg": river.epsg})

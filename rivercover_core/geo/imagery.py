@@ -163,6 +163,14 @@ def read_scene(path: str, index: str, bands_text: str, threshold=None, min_area_
     return image_water(a, b, index, threshold, min_pixels(transform, crs, a.shape, min_area_m2)), transform, crs
 
 
+def river_of_scene(found: ImageWater, transform, crs, source: str, name: str):
+    """The scene's water as a River in its UTM zone (the bodies were already filtered by size)."""
+    from .river import WaterRule, project_to_utm, water_polygons
+
+    geom = water_polygons(found.water, transform, crs, WaterRule(), min_area_m2=0, name=name)
+    return project_to_utm(geom, crs, source=source)
+
+
 def write_water_mask(path: str, found: ImageWater, transform, crs) -> None:
     """A uint8 GeoTIFF: 1 water, 0 land, 255 nodata (pixels without data that were not taken as water)."""
     import rasterio

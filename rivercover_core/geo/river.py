@@ -257,14 +257,6 @@ def check_georeferencing(crs, transform, name: str, width: int, height: int) -> 
                     fix=f"assign the right one (gdal_edit.py -a_srs EPSG:XXXX {name.strip(chr(39))})")
 
 
-def water_from_array(data: np.ndarray, transform, crs, water_values=None, min_area_m2=None, name: str = "the raster",
-                     water_min: float | None = None):
-    """Water polygons, in the array's CRS, of a mask band (NaN = nodata) georeferenced by an affine."""
-    rule = WaterRule(tuple(water_values) if water_values else None, water_min)
-    band = np.ma.masked_invalid(np.asarray(data, float))
-    return water_polygons(rule.water(band), transform, CRS.from_user_input(crs), rule, min_area_m2, name)
-
-
 def water_polygons(water: np.ndarray, transform, crs: CRS, rule: WaterRule, min_area_m2=None,
                    name: str = "the raster", offset=(0, 0)):
     """Water polygons, in the raster's CRS, of a boolean water array georeferenced by an affine (of the
