@@ -237,6 +237,45 @@ def test_optimal_covers_at_least_what_l_cover_does(reach):
     assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
 
 
+def zone_arms(plan, channel) -> list[list[tuple[float, float]]]:
+    """Per piece boundary of an optimal plan, the (n at the upper zone end, n at the lower) of every stretch of
+    its route that runs through both end zones (a pass-through), read off the route itself: the chainage
+    and offset of its vertices, the zones ZONE_WIDTHS median widths long (at most 0.3 of a piece)."""
+    path = np.asarray(plan.path, float)
+    s, n = channel.to_sn(path)
+    pieces = plan.details.pieces
+    zone = [min(op.ZONE_WIDTHS * channel.median_width, 0.3 * (p.s1 - p.s0)) for p in pieces]
+    out = []
+    for above, below, h_above, h_below in zip(pieces[:-1], pieces[1:], zone[:-1], zone[1:]):
+        lo, hi = above.s1 - h_above + 0.5, below.s0 + h_below - 0.5
+        inside = np.flatnonzero((s > lo) & (s < hi))
+        runs = np.split(inside, np.flatnonzero(np.diff(inside) > 1) + 1) if len(inside) else []
+        arms = []
+        for run in runs:
+            a, b = run[0] - 1, run[-1] + 1
+            if a < 0 or b >= len(s) or (s[a] <= lo) == (s[b] <= lo):
+                continue  # a turn, which comes back out of the zone it entered
+            idx = np.r_[a, run, b]
+            order = np.argsort(s[idx])
+            arms.append((float(np.interp(lo, s[idx][order], n[idx][order])),
+                         float(np.interp(hi, s[idx][order], n[idx][order]))))
+        out.append(arms)
+    return out
+
+
+def test_no_two_pass_throughs_of_the_plan_cross_in_the_end_zones(reach):
+    """The rule the search keeps (crossed), checked on the plan's own route: at every piece boundary the
+    stretches that run through both end zones leave them in the order they entered (an X leaves two
+    triangles unswept beside it; without the rule the Congaree plan had 5 of them at 2 boundaries)."""
+    _, ch, results = reach
+    plan = results["optimal"][0]
+    boundaries = zone_arms(plan, ch)
+    crossings = [(i, x, y) for i, arms in enumerate(boundaries) for x, y in itertools.combinations(arms, 2)
+                 if (x[0] - y[0]) * (x[1] - y[1]) < 0 and min(abs(x[0] - y[0]), abs(x[1] - y[1])) > 1.0]
+    assert sum(len(arms) for arms in boundaries) >= 2 * len(boundaries)  # every boundary is passed up and down
+    assert crossings == []
+
+
 def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     _, _, results = reach
     plan, out = results["optimal"]
