@@ -17,15 +17,8 @@ BIN_RANGES = ("RFND",)
 CSV_EXTENSIONS = {".csv", ".tsv", ".txt", ".xyz"}
 
 
-@dataclass(frozen=True)
-class Track:
-    """Positions of the vehicle in time order: time in seconds, WGS84 degrees."""
-
-    time: np.ndarray
-    lon: np.ndarray
-    lat: np.ndarray
-    time_base: str = "log"  # "boot": autopilot clock; "log": receive time (UNIX s); "csv": as given
-    source: str = ""
+class Positioned:
+    """What a record of positions in time (`time`, `lon`, `lat` arrays, WGS84 degrees) offers."""
 
     def __len__(self) -> int:
         return len(self.time)
@@ -34,13 +27,24 @@ class Track:
     def lonlat(self) -> np.ndarray:
         return np.column_stack([self.lon, self.lat])
 
+
+@dataclass(frozen=True)
+class Track(Positioned):
+    """Positions of the vehicle in time order: time in seconds, WGS84 degrees."""
+
+    time: np.ndarray
+    lon: np.ndarray
+    lat: np.ndarray
+    time_base: str = "log"  # "boot": autopilot clock; "log": receive time (UNIX s); "csv": as given
+    source: str = ""
+
     @property
     def duration(self) -> float:
         return float(self.time[-1] - self.time[0]) if len(self.time) else 0.0
 
 
 @dataclass(frozen=True)
-class Soundings:
+class Soundings(Positioned):
     """Depths (metres, positive down) at positions (WGS84 degrees) and times (s; NaN if unknown)."""
 
     time: np.ndarray
@@ -48,13 +52,6 @@ class Soundings:
     lat: np.ndarray
     depth: np.ndarray
     source: str = ""
-
-    def __len__(self) -> int:
-        return len(self.depth)
-
-    @property
-    def lonlat(self) -> np.ndarray:
-        return np.column_stack([self.lon, self.lat])
 
 
 @dataclass(frozen=True)
