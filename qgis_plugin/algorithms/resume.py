@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from qgis.core import QgsProcessing, QgsProcessingOutputString, QgsWkbTypes
 
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from ..qgis_io import DOUBLE, INT, STRING, feature, fields, polyline, utm_crs
 from .base import RiverCoverAlgorithm
 from .logoptions import add_log_parameters, log_options
@@ -16,6 +16,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
     NAME = "resume"
     DISPLAY = "Resume an interrupted survey"
     GROUP = "Survey results"
+    OPTIONS = "RESUME"
     GROUP_ID = "survey"
     INTRO = (
         "<p>As <code>rivercover resume</code>: compares the run's <b>LOG</b> with the saved <b>PLAN</b> (as "
@@ -27,13 +28,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
         "UNION_COVERAGE: the share of the reach's water inside the flown swath or the rest's.</p>"
     )
 
-    def help_options(self):
-        from rivercover_core.options import RESUME
-
-        return RESUME
-
     def define(self):
-        add_parameters(self, self.help_options())
         add_log_parameters(self, with_depth=False)
         self.add_layer_output("REST", "Rest of the survey", QgsProcessing.TypeVectorLine)
         self.add_number_outputs(("PASSES_LEFT", "Passes surveyed again"), ("TIME_S", "Time of the rest (s)"),

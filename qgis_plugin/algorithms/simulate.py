@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 from qgis.core import QgsProcessing, QgsProcessingOutputBoolean, QgsWkbTypes
 
-from ..parameters import add_parameters, values_of
+from ..parameters import values_of
 from ..qgis_io import BOOL, DOUBLE, INT, STRING, feature, fields, polyline, utm_crs
 from .base import RiverCoverAlgorithm
 
@@ -13,6 +13,7 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
     NAME = "simulate"
     DISPLAY = "Simulate a saved plan"
     GROUP = "Coverage planning"
+    OPTIONS = "SIMULATE"
     GROUP_ID = "planning"
     INTRO = (
         "<p>Drives a saved plan, or the mission file that flew (.waypoints, .plan, with its line <b>SPACING</b>), "
@@ -24,13 +25,7 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
         "Results: TIME_S (total), TRAVEL_S, TURN_S, FEASIBLE, COVERAGE, ON_LAND_M.</p>"
     )
 
-    def help_options(self):
-        from rivercover_core.options import SIMULATE
-
-        return SIMULATE
-
     def define(self):
-        add_parameters(self, self.help_options())
         self.add_layer_output("LEGS", "Simulated legs", QgsProcessing.TypeVectorLine)
         self.add_number_outputs(("TIME_S", "Total time (s)"), ("TRAVEL_S", "Travel time (s)"), ("TURN_S", "Turn time (s)"),
                                 ("COVERAGE", "Coverage of the reach"), ("ON_LAND_M", "Metres on land"),
