@@ -14,7 +14,7 @@ import sys
 import tempfile
 import time
 
-from fresh_process import rivers_missing, row_in_fresh_process, serve_row
+from fresh_process import print_table_head, row_in_fresh_process, served_or_skipped
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(ROOT, "..", "shared", "rivers"))
@@ -56,15 +56,12 @@ def run_case(name: str, method: str) -> dict:
 
 
 def main() -> int:
-    if serve_row(run_case):
-        return 0
-    if rivers_missing(RIVERS, __file__):
+    if served_or_skipped(run_case, RIVERS, __file__):
         return 0
     method = os.environ.get("RIVERCOVER_BENCH_METHOD", "lmcover")
-    print(f"### Pipeline stages ({method}), {platform.processor() or platform.machine()}, "
-          f"{os.cpu_count()} cores, Python {platform.python_version()}\n")
-    print("| reach | reach km | path km | " + " | ".join(f"{s} s / MB" for s in STAGES) + " |")
-    print("|---|---:|---:|" + "---:|" * len(STAGES))
+    print_table_head(f"### Pipeline stages ({method}), {platform.processor() or platform.machine()}, "
+                     f"{os.cpu_count()} cores, Python {platform.python_version()}",
+                     ["reach", "reach km", "path km"] + [f"{s} s / MB" for s in STAGES])
     for name in CASES:
         r = row_in_fresh_process(__file__, name, method)
         if "error" in r:

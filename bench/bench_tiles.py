@@ -16,7 +16,7 @@ import sys
 import tempfile
 import time
 
-from fresh_process import rivers_missing, row_in_fresh_process, serve_row
+from fresh_process import print_table_head, row_in_fresh_process, served_or_skipped
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(ROOT, "..", "shared", "rivers"))
@@ -113,14 +113,11 @@ def row(label: str, water: str, case_name: str, small: dict | None) -> dict:
 
 
 def main() -> int:
-    if serve_row(plan_case):
+    if served_or_skipped(plan_case, RIVERS, __file__):
         return 0
-    if rivers_missing(RIVERS, __file__):
-        return 0
-    print(f"### A reach inside a water-product tile ({METHOD})\n")
-    print("| water | file KB | window read px | time s | peak MB | reach km | path km | path vs small | coverage "
-          "| time / small |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print_table_head(f"### A reach inside a water-product tile ({METHOD})",
+                     ["water", "file KB", "window read px", "time s", "peak MB", "reach km", "path km",
+                      "path vs small", "coverage", "time / small"])
     with tempfile.TemporaryDirectory(prefix="rivercover-tiles-") as folder:
         small = row("Congaree mask (615 x 491)", os.path.join(RIVERS, "congaree_long_mask.tif"), "congaree_long", None)
         for size in SIZES:

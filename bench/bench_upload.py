@@ -22,7 +22,7 @@ from rivercover_core.errors import RiverCoverError  # noqa: E402
 from rivercover_core.mission.output import ExportSettings, plan_missions  # noqa: E402
 from rivercover_core.mission.thin import route_from_plan  # noqa: E402
 from rivercover_core.mission.upload import LinkTimeouts, upload_mission  # noqa: E402
-from test_upload import small_plan  # noqa: E402
+from helpers import small_plan  # noqa: E402
 
 FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
 SILENT = FAST.item * (FAST.retries + 1)

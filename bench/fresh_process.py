@@ -32,3 +32,15 @@ def rivers_missing(rivers: str, script: str) -> bool:
         return False
     print(f"{os.path.basename(script)}: no river data at {rivers}; skipped")
     return True
+
+
+def served_or_skipped(run_case, rivers: str, script: str) -> bool:
+    """The script has nothing more to do: it was called to serve one row, or the real rivers are missing."""
+    return serve_row(run_case) or rivers_missing(rivers, script)
+
+
+def print_table_head(title: str, columns: list[str], text_columns: int = 1) -> None:
+    """A markdown table's title and header; the first `text_columns` columns are text, the rest numbers."""
+    print(f"{title}\n")
+    print("| " + " | ".join(columns) + " |")
+    print("|" + "---|" * text_columns + "---:|" * (len(columns) - text_columns))
