@@ -82,3 +82,34 @@ def run_cli(*argv) -> tuple[int, str, str]:
     cmd = [exe, *argv] if os.path.exists(exe) else [sys.executable, "-m", "rivercover_core.cli", *argv]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=ROOT)
     return proc.returncode, proc.stdout, proc.stderr
+
+
+QGIS_PLUGINS = "/usr/share/qgis/python/plugins"  # Debian's: Processing itself
+
+
+@pytest.fixture(scope="session")
+def qgis_app():
+    """QGIS in this process (offscreen) with Processing started: for the in-process plugin tests."""
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    from qgis.testing import start_app
+
+    app = start_app()
+    if QGIS_PLUGINS not in sys.path:
+        sys.path.append(QGIS_PLUGINS)
+    from processing.core.Processing import Processing
+
+    Processing.initialize()
+    return app
+
+
+@pytest.fixture(scope="session")
+def plugin(qgis_app):
+    """The plugin loaded from the repository, its provider registered (shared by every in-process test)."""
+    if ROOT not in sys.path:
+        sys.path.insert(0, ROOT)
+    import qgis_plugin
+
+    instance = qgis_plugin.classFactory(None)  # as qgis_process does: no iface
+    instance.initProcessing()
+    yield instance
+    instance.unload()

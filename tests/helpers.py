@@ -5,6 +5,7 @@ import numpy as np
 import shapely
 
 from rivercover_core.coverage.passes import length_outside, reach_coverage
+from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan
 
 LAND_TOLERANCE = 0.5  # metres: the summary's tolerance for a path on the land's edge
 
@@ -29,3 +30,16 @@ def assert_valid_plan(plan, channel, water=None, label: str = "") -> float:
     if plan.closed:
         assert np.hypot(*(np.asarray(plan.end) - plan.start)) < 0.01, f"{label} {plan.method}: not back at the launch"
     return coverage
+
+
+def small_plan(n_passes: int = 2, points_per_pass: int = 12) -> Plan:
+    """A made-up plan of wavy passes 400 m long (UTM 17N), for mission and upload tests that need no river."""
+    x0, y0 = 500_000.0, 3_740_000.0
+    legs, here = [], np.array([x0, y0 - 20])
+    for k in range(n_passes):
+        x = np.linspace(x0, x0 + 400, points_per_pass)
+        xy = np.c_[x, y0 + 20 * k + 30 * np.sin(x / 40)]
+        xy = xy if k % 2 == 0 else xy[::-1]
+        legs += [Leg(TRANSIT, np.array([here, xy[0]])), Leg(SURVEY, xy, pass_id=k + 1, direction="up")]
+        here = xy[-1]
+    return Plan(method="test", legs=tuple(legs), epsg=32617, spacing=20, start=(x0, y0 - 20), closed=False)

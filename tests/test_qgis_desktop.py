@@ -18,7 +18,7 @@ import pytest
 pytestmark = pytest.mark.qgis
 
 from conftest import cases, shared_file  # noqa: E402
-from test_qgis_process import install  # noqa: E402
+from qgis_install import install  # noqa: E402
 
 DESKTOP_TIMEOUT = 150
 

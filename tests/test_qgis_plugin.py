@@ -35,8 +35,8 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
                 f"from a venv made with --system-site-packages", allow_module_level=True)
 
 from conftest import ROOT, cases, shared_file  # noqa: E402
+from qgis_inprocess import layer_of, plan_params, point, rows, run  # noqa: E402
 
-QGIS_PLUGINS = "/usr/share/qgis/python/plugins"
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
 SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
 
@@ -45,70 +45,10 @@ SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
 
 
 @pytest.fixture(scope="session")
-def qgis_app():
-    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from qgis.testing import start_app
-
-    app = start_app()
-    if QGIS_PLUGINS not in sys.path:
-        sys.path.append(QGIS_PLUGINS)
-    from processing.core.Processing import Processing
-
-    Processing.initialize()
-    return app
-
-
-@pytest.fixture(scope="session")
-def plugin(qgis_app):
-    if ROOT not in sys.path:
-        sys.path.insert(0, ROOT)
-    import qgis_plugin
-
-    instance = qgis_plugin.classFactory(None)  # as qgis_process does: no iface
-    instance.initProcessing()
-    yield instance
-    instance.unload()
-
-
-@pytest.fixture(scope="session")
 def congaree(plugin):
     c = dict(cases()["congaree_long"])
     c["path"] = shared_file(c["file"])
     return c
-
-
-def point(lonlat) -> str:
-    return f"{lonlat[0]},{lonlat[1]} [EPSG:4326]"
-
-
-def run(alg: str, params: dict, feedback=None, context=None):
-    import processing
-
-    return processing.run(f"rivercover:{alg}", params, feedback=feedback or QgsProcessingFeedback(),
-                          context=context)
-
-
-def layer_of(value, context=None):
-    if isinstance(value, (QgsVectorLayer, QgsRasterLayer)):
-        return value
-    if context is not None:
-        found = context.getMapLayer(value)
-        if found is not None:
-            return found
-    return QgsVectorLayer(value, "out", "ogr")
-
-
-def rows(layer) -> list[dict]:
-    names = layer.fields().names()
-    return [dict(zip(names, f.attributes())) for f in layer.getFeatures()]
-
-
-def plan_params(c, tmp_path, **extra) -> dict:
-    params = {"WATER": c["path"], "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
-              "START": point(c["start"]), "SPACING": c["spacing_m"], "METHOD": "mcover", "SPEED": 1.5,
-              "MISSION": str(tmp_path / "mission.waypoints"), "PASSES": "memory:", "WAYPOINTS": "memory:"}
-    params.update(extra)
-    return params
 
 
 @pytest.fixture(scope="session")

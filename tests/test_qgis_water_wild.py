@@ -12,24 +12,8 @@ pytestmark = pytest.mark.qgis
 pytest.importorskip("qgis.core", reason="QGIS Python bindings are not importable; install python3-qgis (make qgis)")
 
 from conftest import cases, shared_file  # noqa: E402
-from test_qgis_plugin import layer_of, plan_params, qgis_app, rows, run  # noqa: E402,F401
+from qgis_inprocess import layer_of, plan_params, rows, run  # noqa: E402
 from tiles import embed_mask  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def plugin(qgis_app):
-    """The plugin's provider: test_qgis_plugin's when it is loaded already, else one of this module's own."""
-    from qgis.core import QgsApplication
-
-    if QgsApplication.processingRegistry().providerById("rivercover") is not None:
-        yield None
-        return
-    import qgis_plugin
-
-    instance = qgis_plugin.classFactory(None)
-    instance.initProcessing()
-    yield instance
-    instance.unload()
 
 
 def test_plan_on_a_tile_reads_a_window_through_qgis(plugin, tmp_path):

@@ -8,7 +8,7 @@ import rasterio
 import shapely
 from rasterio.transform import from_origin
 
-from conftest import cases, river_of, run_cli, shared_file
+from conftest import river_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river, polygons_of, utm_epsg
 

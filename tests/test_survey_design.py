@@ -1,7 +1,6 @@
 """Survey design (issue 14, items 1, 2, 6): spacing from the sensor and a standard, depth-adaptive
 multibeam lanes, clearance that keeps coverage, and the bad input of those options."""
 import json
-import os
 from functools import lru_cache
 
 import numpy as np

@@ -4,10 +4,9 @@ import os
 
 import numpy as np
 import pytest
-import shapely
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
-from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, line_quality,
+from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes,
                                             plan_line_quality, smooth_line, thin_line, turn_radii)
 from rivercover_core.coverage.passes import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan

@@ -11,6 +11,7 @@ import pytest
 import shapely
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
+from helpers import small_plan
 from mavlink_emulator import ARDUPILOT_HOME, Faults, VehicleEmulator
 from rivercover_core import cli
 from rivercover_core.errors import RiverCoverError
@@ -22,21 +23,8 @@ from rivercover_core.mission.waypoints import format_waypoints
 from rivercover_core.mission.output import ExportSettings
 from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, load_mission_file,
                                             parse_connection, upload_mission)
-from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan
 
 FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
-
-
-def small_plan(n_passes: int = 2, points_per_pass: int = 12) -> Plan:
-    x0, y0 = 500_000.0, 3_740_000.0
-    legs, here = [], np.array([x0, y0 - 20])
-    for k in range(n_passes):
-        x = np.linspace(x0, x0 + 400, points_per_pass)
-        xy = np.c_[x, y0 + 20 * k + 30 * np.sin(x / 40)]
-        xy = xy if k % 2 == 0 else xy[::-1]
-        legs += [Leg(TRANSIT, np.array([here, xy[0]])), Leg(SURVEY, xy, pass_id=k + 1, direction="up")]
-        here = xy[-1]
-    return Plan(method="test", legs=tuple(legs), epsg=32617, spacing=20, start=(x0, y0 - 20), closed=False)
 
 
 @pytest.fixture(scope="module")
