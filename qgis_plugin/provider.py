@@ -1,7 +1,6 @@
 """The RiverCover Processing provider (id "rivercover")."""
 from __future__ import annotations
 
-import os
 
 from qgis.core import Qgis, QgsMessageLog, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon

@@ -2,7 +2,6 @@
 meander vertices)."""
 from __future__ import annotations
 
-import numpy as np
 from qgis.core import (
     QgsProcessing,
     QgsProcessingParameterNumber,

@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
-from shapely.geometry import Polygon
 
 from ..fileio import atomic_path, atomic_write
 from .crs import to_metric, utm_epsg
