@@ -12,6 +12,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
+from ..model.channel import Channel
 from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_pieces, whole_pieces
 
 
@@ -19,7 +20,7 @@ from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_
 class PassGeometry:
     """The shared geometry every planner uses to lay lines on a channel."""
 
-    channel: object
+    channel: Channel
     clearance: float = 5.0
     max_deviation: float = 1.0
     turn_radius: float = MIN_TURN_RADIUS  # survey lines are smoothed to it (lines.smooth_line)

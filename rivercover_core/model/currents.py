@@ -29,6 +29,7 @@ from ..errors import RiverCoverError
 from ..geo.crs import WGS84, transform_points, transform_xy, transformer
 from ..geo.river import RasterFrame
 from ..options import CURRENT_SPEED, FLOW_DEPTH, FRICTION, GAMMA
+from .channel import Channel
 
 # Congaree field-trial defaults (PAPER.md; the bench's reference scenario)
 MEAN_SPEED, DEPTH = CURRENT_SPEED, FLOW_DEPTH  # the options' defaults, as FRICTION and GAMMA
@@ -135,7 +136,7 @@ class GeometricCurrent(CurrentModel):
     the value at the nearest bank.
     """
 
-    channel: object
+    channel: Channel
     mean_speed: float = MEAN_SPEED
     depth: float = DEPTH
     friction: float = FRICTION
@@ -398,7 +399,7 @@ class PointCurrent(CurrentModel):
     bends. A query on a measurement returns it exactly.
     """
 
-    channel: object
+    channel: Channel
     xy: np.ndarray  # (M, 2) measurement points, river CRS
     vectors: np.ndarray  # (M, 2) measured velocities, river CRS
     neighbours: int = 8

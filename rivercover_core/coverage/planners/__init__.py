@@ -10,7 +10,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ...model.channel import snap_to_water
+from ...model.channel import Channel, snap_to_water
 from ... import options
 from ...errors import RiverCoverError
 from ..lines import MIN_TURN_RADIUS, tight_turns
@@ -30,7 +30,7 @@ PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --pas
 
 @dataclass
 class PlanRequest:
-    channel: object
+    channel: Channel
     spacing: float
     start: np.ndarray  # launch point, metres
     clearance: float = 5.0
