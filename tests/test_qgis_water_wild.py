@@ -72,3 +72,16 @@ def test_waterimage_traces_a_synthetic_scene(plugin, tmp_path):
     assert result["AREA_M2"] == pytest.approx(traced.water.area, rel=1e-6)
     (row,) = rows(layer_of(result["OUTPUT"]))
     assert row["index"] == "ndwi" and -1 < row["threshold"] < 1
+
+
+def test_exportmission_reads_only_the_plans_part_of_a_huge_water_raster(plugin, tmp_path):
+    from rivercover_core.cli import main
+
+    c = dict(cases()["congaree_long"], path=shared_file("congaree_long_mask.tif"))
+    huge = str(tmp_path / "huge.tif")
+    embed_mask(c["path"], huge, 12_000)  # too large to read whole
+    saved = run("plan", plan_params(c, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "plan.geojson")))
+    run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": str(tmp_path / "qgis.waypoints"), "WATER": huge})
+    assert main(["export", saved["MISSION"], "-o", str(tmp_path / "cli.waypoints"), "--water", c["path"], "-q"]) == 0
+    with open(tmp_path / "qgis.fence") as a, open(tmp_path / "cli.fence") as b:
+        assert a.read() == b.read()

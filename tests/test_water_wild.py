@@ -91,6 +91,36 @@ def test_huge_raster_read_whole_fails_naming_its_size(tmp_path):
     assert json.loads(stdout)["area_m2"] == pytest.approx(load_river(shared_file(c["file"])).water.area, rel=1e-6)
 
 
+@pytest.fixture(scope="module")
+def congaree_huge_tile(tmp_path_factory):
+    """The Congaree mask in a 12,000 x 12,000 tile: too large to read whole."""
+    path = str(tmp_path_factory.mktemp("huge") / "congaree_12000.tif")
+    embed_mask(shared_file("congaree_long_mask.tif"), path, 12_000)
+    return path
+
+
+def test_a_saved_plan_reads_only_its_own_part_of_a_huge_raster(congaree_huge_tile):
+    plan = plan_of(CONGAREE, "mcover")
+    small = load_river(shared_file("congaree_long_mask.tif"), epsg=plan.epsg)
+    river = load_river(congaree_huge_tile, epsg=plan.epsg, around=plan.reach_points())
+    print(f"window {river.window} of 12000 x 12000")
+    assert river.window.pixels < 3 * 615 * 491 and not river.warnings
+    assert shapely.symmetric_difference(small.water, river.water).area < 1e-3
+
+
+def test_export_with_a_huge_water_raster_writes_the_fence_of_the_small_mask(congaree_huge_tile, tmp_path):
+    code, _, stderr = run_cli(*plan_args(shared_file("congaree_long_mask.tif"), str(tmp_path / "plan.geojson")))
+    assert code == 0, stderr
+    fences = []
+    for name, water in (("small", shared_file("congaree_long_mask.tif")), ("huge", congaree_huge_tile)):
+        out = tmp_path / name / "mission.waypoints"
+        out.parent.mkdir()
+        code, _, stderr = run_cli("export", str(tmp_path / "plan.geojson"), "-o", str(out), "--water", water, "-q")
+        assert code == 0, stderr  # before: "too large to read whole; give the reach's ends", which export has not
+        fences.append((out.parent / "mission.fence").read_text())
+    assert fences[0] == fences[1] and len(fences[0].splitlines()) > 10
+
+
 def write_mask(path, data, transform=None, crs="EPSG:32617", nodata=None):
     transform = transform or from_origin(500000.0, 3700000.0, 10.0, 10.0)
     with rasterio.open(path, "w", driver="GTiff", width=data.shape[1], height=data.shape[0], count=1,

@@ -288,11 +288,13 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
                 return f"{name} {why}"
         return None
 
-    def river(self, parameters, context, feedback, progress: CoreProgress, epsg=None):
+    def river(self, parameters, context, feedback, progress: CoreProgress, epsg=None, around=None):
+        """The water of the WATER layer; read only round `around` (the core's ReachPoints) or else round the
+        UPSTREAM and DOWNSTREAM ends when the algorithm has them."""
         layer = self.water_layer(parameters, context)
         progress(0.0, f"reading the water of {layer.name()}")
         river = river_from_layer(layer, self.water_values(parameters, context), self.min_area(parameters, context),
-                                 feedback, epsg=epsg, around=self.reach_points(parameters, context),
+                                 feedback, epsg=epsg, around=around or self.reach_points(parameters, context),
                                  water_min=self.water_min(parameters, context))
         for note in river.warnings:
             feedback.reportError(note, False)

@@ -52,7 +52,8 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         water = None
         if parameters.get("WATER") not in (None, ""):
             with self.cancellable(feedback):
-                water = self.river(parameters, context, feedback, progress.part(0.0, 0.3), epsg=plan.epsg).water
+                water = self.river(parameters, context, feedback, progress.part(0.0, 0.3), epsg=plan.epsg,
+                                   around=plan.reach_points()).water
         progress(0.3, "writing")
         settings = ExportSettings(values.speed, values.max_items, values.max_deviation, values.rtl,
                                   values.transit_speed)

@@ -46,7 +46,8 @@ class ReportAlgorithm(RiverCoverAlgorithm):
         with self.cancellable(feedback):
             water = None
             if parameters.get("WATER") not in (None, ""):
-                water = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg).water
+                water = self.river(parameters, context, feedback, progress.part(0.0, 0.2), epsg=plan.epsg,
+                                   around=plan.reach_points()).water
             progress(0.2, "reading the log")
             log = read_log(values.log, **log_options(self, parameters, context))
             progress(0.4, "matching the track with the passes")

@@ -33,7 +33,7 @@ def _export(args) -> int:
     if args.water:
         from ..geo.river import load_river
 
-        water = load_river(args.water, epsg=plan.epsg).water
+        water = load_river(args.water, epsg=plan.epsg, around=plan.reach_points()).water
     written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, args.max_deviation, args.rtl,
                                                             args.transit_speed),
                           log=stderr_printer(args, "export"), water=water, fence=fence_settings(args))

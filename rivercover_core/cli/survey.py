@@ -77,7 +77,7 @@ def cmd_report(args) -> int:
         from ..geo.river import load_river
 
         water = load_river(args.water, water_values=args.water_values, min_area_m2=args.min_area, epsg=plan.epsg,
-                           water_min=args.water_min).water
+                           water_min=args.water_min, around=plan.reach_points()).water
     say = stderr_printer(args, "report")
     log = read_log_of(args, say)
     rep = report_track(plan, log.track, water, max_offset=args.max_offset,

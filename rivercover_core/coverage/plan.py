@@ -15,6 +15,7 @@ import shapely.geometry
 from ..errors import RiverCoverError
 from ..fileio import read_json
 from ..geo import crs
+from ..geo.window import ReachPoints
 from ..model.segments import Span
 
 SURVEY, TRANSIT, TIE = "survey", "transit", "tie"  # a tie is a survey line across the channel (ties.py)
@@ -176,6 +177,16 @@ class Plan:
 
     def to_lonlat(self, xy) -> np.ndarray:
         return crs.to_lonlat(xy, self.epsg)
+
+    def reach_points(self) -> ReachPoints:
+        """Where the plan lies, so that only that part of a large water raster is read for it: the ends
+        of its first and last survey lines (on the water) and the corners of its path's bounding box."""
+        lines = self.passes or list(self.legs)
+        path = self.path
+        (x0, y0), (x1, y1) = path.min(axis=0), path.max(axis=0)
+        ends = self.to_lonlat(np.array([lines[0].coords[0], lines[-1].coords[-1]], float))
+        corners = self.to_lonlat(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]))
+        return ReachPoints(ends=tuple(map(tuple, ends)), others=tuple(map(tuple, corners)))
 
 
 # ---------------------------------------------------------------- saved plans (GeoJSON, WGS84)
