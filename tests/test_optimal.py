@@ -237,11 +237,20 @@ def test_optimal_covers_at_least_what_l_cover_does(reach):
     assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
 
 
+def route_with_kinds(plan) -> tuple[np.ndarray, np.ndarray]:
+    """The plan's route as one polyline and, per vertex, whether the leg it ends is a survey line."""
+    coords = [np.asarray(plan.legs[0].coords, float)] + [np.asarray(leg.coords, float)[1:] for leg in plan.legs[1:]]
+    kinds = [np.full(len(c), leg.kind == "survey") for c, leg in zip(coords, plan.legs)]
+    return np.concatenate(coords), np.concatenate(kinds)
+
+
 def zone_arms(plan, channel) -> list[list[tuple[float, float]]]:
     """Per piece boundary of an optimal plan, the (n at the upper zone end, n at the lower) of every stretch of
-    its route that runs through both end zones (a pass-through), read off the route itself: the chainage
-    and offset of its vertices, the zones ZONE_WIDTHS median widths long (at most 0.3 of a piece)."""
-    path = np.asarray(plan.path, float)
+    its route that runs through both end zones from a survey line to a survey line (a pass-through; one to
+    or from a deadhead, a transit along a line a survey lane drives too, is left out), read off the route
+    itself: the chainage and offset of its vertices, the zones ZONE_WIDTHS median widths long (at most 0.3
+    of a piece)."""
+    path, survey = route_with_kinds(plan)
     s, n = channel.to_sn(path)
     pieces = plan.details.pieces
     zone = [min(op.ZONE_WIDTHS * channel.median_width, 0.3 * (p.s1 - p.s0)) for p in pieces]
@@ -253,8 +262,8 @@ def zone_arms(plan, channel) -> list[list[tuple[float, float]]]:
         arms = []
         for run in runs:
             a, b = run[0] - 1, run[-1] + 1
-            if a < 0 or b >= len(s) or (s[a] <= lo) == (s[b] <= lo):
-                continue  # a turn, which comes back out of the zone it entered
+            if a < 0 or b >= len(s) or (s[a] <= lo) == (s[b] <= lo) or not (survey[a] and survey[b + 1 if b + 1 < len(s) else b]):
+                continue  # a turn, which comes back out of the zone it entered, or a deadhead's join
             idx = np.r_[a, run, b]
             order = np.argsort(s[idx])
             arms.append((float(np.interp(lo, s[idx][order], n[idx][order])),
@@ -264,9 +273,10 @@ def zone_arms(plan, channel) -> list[list[tuple[float, float]]]:
 
 
 def test_no_two_pass_throughs_of_the_plan_cross_in_the_end_zones(reach):
-    """The rule the search keeps (crossed), checked on the plan's own route: at every piece boundary the
-    stretches that run through both end zones leave them in the order they entered (an X leaves two
-    triangles unswept beside it; without the rule the Congaree plan had 5 of them at 2 boundaries)."""
+    """The rule the search keeps (crossed, survey_joins), checked on the plan's own route: at every piece
+    boundary the stretches from survey line to survey line that run through both end zones leave them in
+    the order they entered (an X leaves two triangles unswept beside it; without the rule the Congaree
+    plan had such X's at 2 boundaries)."""
     _, ch, results = reach
     plan = results["optimal"][0]
     boundaries = zone_arms(plan, ch)
@@ -545,11 +555,13 @@ def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(
 
 
 def crossed(problem, choice, through) -> bool:
-    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins."""
+    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins; a deadhead's
+    join (to or from the transit of an odd pass count's slot 0) does not count."""
     seq = round_tour([int(st.rounds[c]) for st, c in zip(problem.states, choice)], list(through))
+    tour = op.TourParts(problem.geometry, problem.states, tuple(choice))
     ends = {}
     for kind, a, b in op.joins_of(seq):
-        if kind in ("up", "down"):
+        if kind in ("up", "down") and not (tour.is_dead(a) or tour.is_dead(b)):
             above, below = (b, a) if kind == "up" else (a, b)
             f = [problem.pieces[t[0]].lines[op.line_of(problem.states, choice, t)] for t in (above, below)]
             ends.setdefault(above[0], []).append(f)

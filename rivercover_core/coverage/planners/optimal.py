@@ -286,11 +286,16 @@ class Geometry:
         out[off] = self.router.onto_open_water(xy[off])
         return out
 
-    def sf_lines(self, s_from: float, f_from, s_to: float, f_to) -> np.ndarray:
-        """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i])."""
+    def sf_lines(self, s_from: float, f_from, s_to: float, f_to, moving=None) -> np.ndarray:
+        """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i]), moving
+        across between the chainages `moving` (a, b) only (default: all the way)."""
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
+        a, b = (s_from, s_to) if moving is None else moving
         ss = self.g.stations_between(s_from, s_to)
-        t = (ss - s_from) / (s_to - s_from)
+        if moving is not None:  # a vertex where the line starts and stops moving across
+            ss = np.unique(np.r_[ss, a, b])
+            ss = ss if s_from < s_to else ss[::-1]
+        t = np.clip((ss - a) / (b - a), 0.0, 1.0)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
         xy = self.g.at_lane(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
         xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
@@ -388,10 +393,19 @@ class Geometry:
 
     # joins between pieces; each returns (P, n, 2) for pairs of fractions (vectorised)
     def across(self, b: int, f_from, f_to, up: bool) -> np.ndarray:
-        """Pass-through at the boundary below piece b: up from piece b+1's line to piece b's, or down."""
+        """Pass-through at the boundary below piece b: up from piece b+1's line to piece b's, or down. Where the
+        clusters' pass counts change, it moves across in the end zone of the piece with fewer lanes and runs
+        straight on through the other's: with the deadheads' joins free to cross (survey_joins), laying the
+        change over both zones left the Jurua 30 km at 99.27% against L-cover's 99.28% (the lanes fanned
+        below the change from 5 to 4 passes at 5.3 km); so laid, 99.28%, and the other reaches keep L-cover's
+        coverage too."""
         above, below = self.pieces[b], self.pieces[b + 1]
         s_above, s_below = above.s1 - above.h, below.s0 + below.h
-        return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
+        few_above, few_below = min(above.ks), min(below.ks)
+        moving = None if few_above == few_below else (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
+        if up:
+            return self.sf_lines(s_below, f_from, s_above, f_to, None if moving is None else moving[::-1])
+        return self.sf_lines(s_above, f_from, s_below, f_to, moving)
 
     def turn_at_bottom(self, piece: Piece, f_down, f_up) -> np.ndarray:
         """From piece's down lane to the section at its lower end, across it, and up the up lane."""
@@ -904,7 +918,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
                 if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
                     above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
                     below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-                    c = np.where(crossed(*fractions, above, below), np.inf, c)
+                    c = np.where(crossed(*fractions, *survey_joins(above, below, A.dead[ia], B.dead[ib], p, ra)), np.inf, c)
                 better = (c < block) & (not all_through or p == min(ra, rb))
                 block = np.where(better, c, block)
                 block_p = np.where(better, p, block_p)
@@ -914,15 +928,34 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     return best, best_p
 
 
+def survey_joins(above: np.ndarray, below: np.ndarray, dead_a: np.ndarray, dead_b: np.ndarray, p: int, ra: int):
+    """edge_costs' pass-through ends (above per row, below per column; p rounds through, A's rows of ra rounds)
+    with those of the deadheads (States.dead: up or down slot 0 of an odd pass count) made NOT_LANE, so that
+    crossed leaves their joins out. A deadhead drives a line that a survey lane drives too: the survey
+    lanes' joins, which crossed keeps apart, sweep the end zones without it, and its diagonal across them
+    (an L-cover-like return to the far bank) leaves nothing unswept. Measured: 706 s of the 774 s the
+    crossing rule cost on the Jurua 30 km (51 of 55 s on the Congaree, 174 of 233 s on the Tarauaca)."""
+    above, below = above.copy(), below.copy()
+    up0 = 0 if p >= 2 else (0 if ra == 1 else None)  # A's up slot 0 is a join only if it passes or is the deepest
+    if up0 is not None:
+        above[dead_a > 0, up0] = NOT_LANE
+    above[dead_a < 0, p] = NOT_LANE  # the down joins follow the p up joins
+    below[dead_b > 0, 0] = NOT_LANE
+    below[dead_b < 0, p] = NOT_LANE
+    return above, below
+
+
 def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray) -> np.ndarray:
     """(rows, cols) whether two of the joins cross, for every pair of states: join j runs from A's line
-    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb. Two joins that swap
-    sides between their ends cross in an X in the end zones, and the triangles between the X and the lanes
-    beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring lanes cost 0.03% of
-    its water). Counted for all pairs of joins at once: a product of the rows' and the columns' signs."""
+    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb; a NOT_LANE end leaves
+    its join out. Two joins that swap sides between their ends cross in an X in the end zones, and the
+    triangles between the X and the lanes beside it go unswept (Congaree: 170 m2 each; on the Jurua even
+    X's of neighbouring lanes cost 0.03% of its water). Counted for all pairs of joins at once: a product
+    of the rows' and the columns' signs."""
     j, k = np.triu_indices(above.shape[1], 1)
     if not len(j):
         return np.zeros((len(above), len(below)), bool)
+    fa, fb = np.r_[fa, np.nan], np.r_[fb, np.nan]  # NOT_LANE (-1) reads the NaN: no sign, no crossing
     da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
     up_a, down_a = (da > 1e-12).astype(np.float32), (da < -1e-12).astype(np.float32)
     up_b, down_b = (db > 1e-12).astype(np.float32), (db < -1e-12).astype(np.float32)
