@@ -230,9 +230,10 @@ def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
 
 
 def test_optimal_covers_at_least_what_l_cover_does(reach):
-    """No two pass-throughs of a boundary cross (their X left unswept triangles in the end zones):
-    Congaree 98.82% against L-cover's 98.75% (98.72% with them), Jurua 30 km 99.28% / 99.28% (99.22%),
-    Tarauaca 99.23% / 99.00% (99.21%)."""
+    """No two pass-throughs of a boundary cross but a deadhead's (their X left unswept triangles in the end
+    zones): Congaree 98.79% against L-cover's 98.75% (98.72% with X's), Jurua 30 km 99.28% / 99.28%
+    (99.22%; 99.27% with the pass-throughs at a change of pass count laid across both zones), Tarauaca
+    99.12% / 99.00% (99.21%)."""
     _, _, results = reach
     assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
 
@@ -306,8 +307,8 @@ def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     problem = op.prepare(request)
     whole = op.solve(problem.states, problem.tables, uncrossed=True)  # the family the plan searches: no X's
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
-    # the same optimum on the Congaree and the Jurua; 13 s of 71,349 s on the Tarauaca, where the beam's
-    # look-ahead (joins_below) does not know which joins would cross
+    # the same optimum on all three (13 s of 71,349 s on the Tarauaca before a deadhead's joins were let
+    # cross: the beam's look-ahead, joins_below, does not know which joins would cross)
     assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.0005
 
 
