@@ -288,15 +288,16 @@ class Geometry:
 
     def sf_lines(self, s_from: float, f_from, s_to: float, f_to, moving=None) -> np.ndarray:
         """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i]), moving
-        across between the chainages `moving` (a, b) only (default: all the way)."""
+        across between the chainages `moving` (a, b) only, scalars or one per line (default: all the way)."""
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
         a, b = (s_from, s_to) if moving is None else moving
         ss = self.g.stations_between(s_from, s_to)
-        if moving is not None:  # a vertex where the line starts and stops moving across
-            ss = np.unique(np.r_[ss, a, b])
+        if moving is not None:  # vertices where the lines start and stop moving across
+            ss = np.unique(np.r_[ss, np.ravel(a), np.ravel(b)])
             ss = ss if s_from < s_to else ss[::-1]
-        t = np.clip((ss - a) / (b - a), 0.0, 1.0)
-        ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
+        a, b = np.reshape(a, (-1, 1)), np.reshape(b, (-1, 1))  # one span for all lines, or one each
+        t = np.clip((ss[None, :] - a) / (b - a), 0.0, 1.0)
+        ff = f_from[:, None] + (f_to - f_from)[:, None] * t
         xy = self.g.at_lane(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
         xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
         xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
@@ -398,14 +399,19 @@ class Geometry:
         straight on through the other's: with the deadheads' joins free to cross (survey_joins), laying the
         change over both zones left the Jurua 30 km at 99.27% against L-cover's 99.28% (the lanes fanned
         below the change from 5 to 4 passes at 5.3 km); so laid, 99.28%, and the other reaches keep L-cover's
-        coverage too."""
+        coverage too. A move across of more than FEW_ZONE_SLOPE zone lengths is laid over both zones."""
         above, below = self.pieces[b], self.pieces[b + 1]
         s_above, s_below = above.s1 - above.h, below.s0 + below.h
         few_above, few_below = min(above.ks), min(below.ks)
-        moving = None if few_above == few_below else (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
+        if few_above == few_below:
+            return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
+        start, end = (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
+        move = np.abs(np.asarray(f_to, float) - np.asarray(f_from, float)) * float(self.request.channel.at(above.s1, "width"))
+        steep = move > FEW_ZONE_SLOPE * (end - start)  # squeezed into one zone it would turn a survey line sharply
+        start, end = np.where(steep, s_above, start), np.where(steep, s_below, end)
         if up:
-            return self.sf_lines(s_below, f_from, s_above, f_to, None if moving is None else moving[::-1])
-        return self.sf_lines(s_above, f_from, s_below, f_to, moving)
+            return self.sf_lines(s_below, f_from, s_above, f_to, (end, start))
+        return self.sf_lines(s_above, f_from, s_below, f_to, (start, end))
 
     def turn_at_bottom(self, piece: Piece, f_down, f_up) -> np.ndarray:
         """From piece's down lane to the section at its lower end, across it, and up the up lane."""
@@ -522,6 +528,7 @@ class Geometry:
         return self.router.connect(a, b) if grid else None
 
 
+FEW_ZONE_SLOPE = 0.6  # Geometry.across: a pass-through moves across in one zone by at most this share of its length
 RAMP_SLOPE = 4.0  # a ramp runs this many times its offset along the lane: under 15 degrees, a free turn
 
 
