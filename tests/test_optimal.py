@@ -233,7 +233,7 @@ def test_optimal_covers_at_least_what_l_cover_does(reach):
     """No two pass-throughs of a boundary cross but a deadhead's (their X left unswept triangles in the end
     zones): Congaree 98.79% against L-cover's 98.75% (98.72% with X's), Jurua 30 km 99.28% / 99.28%
     (99.22%; 99.27% with the pass-throughs at a change of pass count laid across both zones), Tarauaca
-    99.12% / 99.00% (99.21%)."""
+    99.11% / 99.00% (99.21%)."""
     _, _, results = reach
     assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
 
