@@ -35,40 +35,52 @@ SMOOTHING = 0.15  # Gaussian sigma of the centreline, in widths: removes the gri
 
 
 def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndarray, tree: cKDTree,
-                           extend_ends: bool = False) -> tuple[np.ndarray, np.ndarray]:
+                          extend_ends: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Chainage and signed offset (left positive) of plane points on the polyline xy (chainages s, unit
     left normals at its vertices, a KD-tree of its vertices); `extend_ends` projects points beyond the
-    ends onto the end segments' extensions instead of the end points."""
+    ends onto the end segments' extensions instead of the end points. Worked on x and y columns apart
+    (the velocity of every simulated sub-segment comes through here: millions of points a plan)."""
     p = np.atleast_2d(np.asarray(points, dtype=float))
     _, i = tree.query(p)
+    px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
+    x, y = np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1])
+    abx_all, aby_all = x[1:] - x[:-1], y[1:] - y[:-1]
+    seg2 = abx_all * abx_all + aby_all * aby_all
     best_s = np.full(len(p), np.nan)
     best_d = np.full(len(p), np.inf)
     best_n = np.zeros(len(p))
     last_segment = len(s) - 2
     for lo in (i - 1, i):  # the segments either side of the nearest station
         a_idx = np.clip(lo, 0, last_segment)
-        a, b = xy[a_idx], xy[a_idx + 1]
-        ab = b - a
-        seg2 = np.einsum("ij,ij->i", ab, ab)
-        t = np.einsum("ij,ij->i", p - a, ab) / np.where(seg2 > 0, seg2, 1)
-        open_start = extend_ends & (a_idx == 0)
-        open_end = extend_ends & (a_idx == last_segment)
-        t = np.where(open_start, t, np.maximum(t, 0.0))
-        t = np.where(open_end, t, np.minimum(t, 1.0))
-        foot = a + ab * t[:, None]
-        d = np.hypot(*(p - foot).T)
-        cross = ab[:, 0] * (p - foot)[:, 1] - ab[:, 1] * (p - foot)[:, 0]
-        # at the foot on a segment the sign comes from the segment; at a vertex, from its normal
-        side = np.sign(cross)
-        at_vertex = ((t <= 0) & ~open_start) | ((t >= 1) & ~open_end)
-        if at_vertex.any():
-            k = np.where(t <= 0, a_idx, a_idx + 1)
-            side = np.where(at_vertex, np.sign(np.einsum("ij,ij->i", p - foot, normal[k])), side)
+        ax, ay = x[a_idx], y[a_idx]
+        dx, dy = px - ax, py - ay
+        abx, aby, sq = abx_all[a_idx], aby_all[a_idx], seg2[a_idx]
+        t = (dx * abx + dy * aby) / np.where(sq > 0, sq, 1)
+        t = clamped(t, extend_ends & (a_idx == 0), extend_ends & (a_idx == last_segment))
+        ox, oy = px - (ax + abx * t), py - (ay + aby * t)  # from the foot to the point
+        d = np.hypot(ox, oy)
+        side = np.sign(abx * oy - aby * ox)  # at the foot on a segment the sign comes from the segment
+        at_start, at_end = t <= 0, t >= 1
+        if extend_ends:
+            at_start, at_end = at_start & (a_idx != 0), at_end & (a_idx != last_segment)
+        at_vertex = at_start | at_end
+        if at_vertex.any():  # at a vertex, from its normal
+            k = np.where(t <= 0, a_idx, a_idx + 1)[at_vertex]
+            side[at_vertex] = np.sign(ox[at_vertex] * normal[k, 0] + oy[at_vertex] * normal[k, 1])
+        chainage = s[a_idx] + t * np.sqrt(sq)
         better = d < best_d
         best_d = np.where(better, d, best_d)
-        best_s = np.where(better, s[a_idx] + t * np.sqrt(seg2), best_s)
+        best_s = np.where(better, chainage, best_s)
         best_n = np.where(better, side * d, best_n)
     return best_s, best_n
+
+
+def clamped(t: np.ndarray, open_start, open_end) -> np.ndarray:
+    """t kept within [0, 1] of its segment, except below 0 where open_start and above 1 where open_end."""
+    if not np.any(open_start) and not np.any(open_end):
+        return np.minimum(np.maximum(t, 0.0), 1.0)
+    t = np.where(open_start, t, np.maximum(t, 0.0))
+    return np.where(open_end, t, np.minimum(t, 1.0))
 
 
 @dataclass(frozen=True)
