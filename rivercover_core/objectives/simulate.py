@@ -120,10 +120,21 @@ class Travel:
         return self.blocked == 0.0
 
 
-def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
-    """Travel time of every polyline, one current evaluation for all their sub-segments."""
+@dataclass(frozen=True)
+class Steps:
+    """The sub-segments of polylines (at most `step` long, the current taken at their midpoints), in order."""
+
+    leg: np.ndarray  # (S,) the polyline of each
+    length: np.ndarray  # (S,) metres
+    dt: np.ndarray  # (S,) seconds, inf where the current beats the vehicle
+    ok: np.ndarray  # (S,) where it does not
+    current: np.ndarray  # (S, 2) the current at the midpoint
+    along: np.ndarray  # (S,) its component along the track
+
+
+def steps(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[Steps, np.ndarray, np.ndarray]:
+    """Every sub-segment of the polylines, one current evaluation for all; and their segments' lengths and owners."""
     a, b, owner = lines.segments()
-    k = lines.count
     seg = b - a
     length = np.hypot(*seg.T)
     n_sub = np.maximum(1, np.ceil(length / step)).astype(np.int64)
@@ -136,7 +147,14 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     g, ok, along_track = _ground_speed_and_along(c, tangent[sub_owner], speed)
     piece = (length / n_sub)[sub_owner]
     dt = np.where(ok, piece / np.where(ok, g, 1.0), np.inf)
-    leg = owner[sub_owner]
+    return Steps(leg=owner[sub_owner], length=piece, dt=dt, ok=ok, current=c, along=along_track), length, owner
+
+
+def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
+    """Travel time of every polyline, one current evaluation for all their sub-segments."""
+    k = lines.count
+    sub, length, owner = steps(lines, current, speed, step)
+    leg, piece, dt, ok, c = sub.leg, sub.length, sub.dt, sub.ok, sub.current
     time = np.bincount(leg, weights=np.where(np.isinf(dt), 0.0, dt), minlength=k)
     blocked = np.bincount(leg, weights=np.where(ok, 0.0, piece), minlength=k)
     time = np.where(blocked > 0, np.inf, time)
@@ -144,7 +162,7 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     if (~ok).any():
         np.maximum.at(worst, leg[~ok], np.hypot(*c[~ok].T))
     total = np.bincount(owner, weights=length, minlength=k)
-    pushed = np.bincount(leg, weights=along_track * piece, minlength=k)
+    pushed = np.bincount(leg, weights=sub.along * piece, minlength=k)
     along = np.divide(pushed, total, out=np.zeros(k), where=total > 0)
     return Travel(time=time, length=total, blocked=blocked, worst_current=worst, along_current=along)
 

@@ -68,7 +68,7 @@ from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, Span, island_spans, meander_segments,
                                off_islands, passes_needed, width_clusters)
-from ...objectives.simulate import STEP, Ragged, dedupe, travel, turn_times
+from ...objectives.simulate import DUPLICATE, STEP, Ragged, dedupe, steps, travel, turn_times
 from ...model.vehicle import vehicle_from_options
 from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS, OPTIMAL_MAX_STATES as MAX_STATES
 from .mcover import even, round_tour
@@ -289,6 +289,10 @@ class Geometry:
     def sf_lines(self, s_from: float, f_from, s_to: float, f_to) -> np.ndarray:
         """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i])."""
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
+        if len(f_from) > 1 and np.array_equal(f_from, f_to):  # a turn's zone, the same for every lane it turns to
+            lines, inverse = np.unique(f_from, return_inverse=True)
+            if len(lines) < len(f_from):  # laid once a line (each row is computed on its own: the same numbers)
+                return self.sf_lines(s_from, lines, s_to, lines)[inverse.ravel()]
         ss = self.g.stations_between(s_from, s_to)
         t = (ss - s_from) / (s_to - s_from)
         ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
@@ -594,6 +598,57 @@ class Timer:
     def turning(self, polylines) -> np.ndarray:
         return turn_times(Ragged.of(polylines), self.vehicle)
 
+    def travel_halves(self, polylines: np.ndarray, half: int) -> np.ndarray:
+        """travel() of (P, n, 2) polylines whose first `half` vertices repeat from row to row and whose
+        others do too (a turn's two end zones, the same for every lane it turns to): each distinct half
+        sampled once, every row's seconds summed in travel()'s order (the same numbers bit for bit).
+        Rows where travel() would drop a near-duplicate vertex are timed by travel() itself."""
+        if half < 2 or polylines.shape[1] - half < 2:
+            return self.travel(polylines)
+        heads, head_of = unique_rows(polylines[:, :half])
+        tails, tail_of = unique_rows(polylines[:, half:])
+        gap = np.hypot(*(polylines[:, half] - polylines[:, half - 1]).T)
+        split = distinct_vertices(heads)[head_of] & distinct_vertices(tails)[tail_of] & ((gap == 0) | (gap >= DUPLICATE))
+        out = np.empty(len(polylines))
+        if (~split).any():
+            out[~split] = self.travel(polylines[~split])
+        if not split.any():
+            return out
+        rows, bridged = np.flatnonzero(split), np.flatnonzero(split & (gap > 0))  # bridged: zones that do not meet
+        parts = [(heads, rows, head_of[rows]), (tails, rows, tail_of[rows])]
+        if len(bridged):  # the crossing between them, after the first zone
+            parts.insert(1, (polylines[bridged][:, half - 1:half + 1], bridged, np.arange(len(bridged))))
+        seconds, blocked = np.zeros(len(polylines)), np.zeros(len(polylines), bool)
+        for lines, at, of in parts:
+            table, stuck = self.step_seconds(lines)
+            for column in table.T:  # one sub-segment after another, as travel()'s bincount adds them
+                seconds[at] += column[of]
+            blocked[at] |= stuck[of]
+        out[rows] = np.where(blocked[rows], np.inf, seconds[rows])
+        return out
+
+    def step_seconds(self, polylines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(L, K) seconds of each polyline's sub-segments in order (0 past its last) and (L,) whether the
+        current beats the vehicle on any of them."""
+        sub, _, _ = steps(Ragged.of(polylines), self.current, self.vehicle.speed, self.step)
+        start = np.searchsorted(sub.leg, np.arange(len(polylines)))
+        position = np.arange(len(sub.leg)) - start[sub.leg]
+        table = np.zeros((len(polylines), int(position.max()) + 1 if len(position) else 0))
+        table[sub.leg, position] = np.where(np.isinf(sub.dt), 0.0, sub.dt)
+        return table, np.bincount(sub.leg, weights=(~sub.ok).astype(float), minlength=len(polylines)) > 0
+
+
+def unique_rows(polylines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct (n, 2) rows of (P, n, 2) polylines and, for each row, the index of its distinct one."""
+    flat = polylines.reshape(len(polylines), -1)
+    rows, inverse = np.unique(flat, axis=0, return_inverse=True)
+    return rows.reshape(-1, *polylines.shape[1:]), inverse.ravel()
+
+
+def distinct_vertices(polylines: np.ndarray) -> np.ndarray:
+    """Which (P, n, 2) polylines have no two consecutive vertices closer than the simulator's DUPLICATE."""
+    return (np.hypot(*np.diff(polylines, axis=1).transpose(2, 0, 1)) >= DUPLICATE).all(axis=1)
+
 
 JOIN_BATCH_POINTS = 400_000  # vertices of joins timed in one simulator call (bounds the memory)
 
@@ -625,12 +680,13 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
                               np.concatenate([blocks[n].after for n in members])[:, None, :]], axis=1)
         bad = geo.off_water(core)
         out = np.empty(len(core))
-        if (~bad).any():
-            out[~bad] = timer.travel(core[~bad]) + timer.turning(ext[~bad])
+        turns = np.concatenate([np.full(len(blocks[n].x), blocks[n].table in TURNS) for n in members])
+        for rows, travel in ((~bad & turns, lambda c: timer.travel_halves(c, c.shape[1] // 2)), (~bad & ~turns, timer.travel)):
+            if rows.any():  # a turn's two end zones are the same for every lane it turns to: sampled once
+                out[rows] = travel(core[rows]) + timer.turning(ext[rows])
         if bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
             out[bad] = np.inf
         elif bad.any():
-            turns = np.concatenate([np.full(len(blocks[n].x), blocks[n].table in TURNS) for n in members])
             out[bad] = routed_seconds(timer, geo, core[bad], ext[bad], turns[bad], grid=geo.route_joins is True)
         for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
             seconds[n] = part
@@ -882,6 +938,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     """
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
+    up_t = np.ascontiguousarray(up.T)  # up_t[A's line, B's line]: the gathers below take rows, then columns
     for ra in np.unique(A.rounds):
         ia = np.flatnonzero(A.rounds == ra)
         ua, da = A.up[ia], A.down[ia]
@@ -891,27 +948,40 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             turn_a[r] = turn_a[r + 1] + bottom_a[da[:, r], ua[:, r - 1]]
         for rb in np.unique(B.rounds):
             ib = np.flatnonzero(B.rounds == rb)
-            ub, db = B.up[ib], B.down[ib]
-            turn_b = np.zeros((rb + 1, len(ib)))
-            for r in range(rb - 1, -1, -1):
-                turn_b[r] = turn_b[r + 1] + top_b[ub[:, r], db[:, r]]
-            passed = np.zeros((len(ia), len(ib)))  # rounds 0 .. p-2 passing straight through
-            block = np.full((len(ia), len(ib)), np.inf)
-            block_p = np.zeros((len(ia), len(ib)), np.int64)
-            for p in range(1, min(ra, rb) + 1):
-                last = up[ub[None, :, p - 1], ua[:, None, ra - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
-                c = passed + last + turn_a[p][:, None] + turn_b[p][None, :]
-                if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
-                    above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
-                    below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-                    c = np.where(crossed(*fractions, above, below), np.inf, c)
-                better = (c < block) & (not all_through or p == min(ra, rb))
-                block = np.where(better, c, block)
-                block_p = np.where(better, p, block_p)
-                passed += up[ub[None, :, p - 1], ua[:, None, p - 1]] + down[da[:, None, p - 1], db[None, :, p - 1]]
+            block, block_p = round_block(ua, da, B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
+                                         all_through, fractions)
             best[np.ix_(ia, ib)] = block
             best_p[np.ix_(ia, ib)] = block_p
     return best, best_p
+
+
+def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, fractions):
+    """edge_costs of A's states of ra rounds (lanes ua, da) against B's of rb rounds (ub, db): the least
+    join seconds over p and the p, summed in the same order for every p (the same numbers bit for bit)."""
+    turn_b = np.zeros((rb + 1, len(ub)))
+    for r in range(rb - 1, -1, -1):
+        turn_b[r] = turn_b[r + 1] + top_b[ub[:, r], db[:, r]]
+    passed = np.zeros((len(ua), len(ub)))  # rounds 0 .. p-2 passing straight through
+    block = np.full((len(ua), len(ub)), np.inf)
+    block_p = np.zeros((len(ua), len(ub)), np.int64)
+    deepest = up_t[ua[:, ra - 1]]  # (A's states, B's lines): B's lane up into A's deepest loop
+    last_p = min(ra, rb)
+    for p in range(1, last_p + 1):
+        through_down = down[da[:, p - 1]][:, db[:, p - 1]]
+        if not all_through or p == last_p:
+            c = passed + (np.take(deepest, ub[:, p - 1], axis=1) + through_down)
+            c += turn_a[p][:, None]
+            c += turn_b[p][None, :]
+            if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
+                above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
+                below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
+                c[crossed(*fractions, above, below)] = np.inf
+            better = c < block
+            np.copyto(block, c, where=better)
+            np.copyto(block_p, p, where=better)
+        if p < last_p:
+            passed += up_t[ua[:, p - 1]][:, ub[:, p - 1]] + through_down
+    return block, block_p
 
 
 def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray) -> np.ndarray:
