@@ -253,15 +253,20 @@ def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) 
     if len(xy) < 3 or tolerance <= 0:
         return xy
     kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
-    index = kept_vertices(xy, kept)
-    index = np.union1d(index, [0, len(xy) - 1])
+    chosen = np.zeros(len(xy), bool)  # the kept vertices as a mask: the set operations below are its updates
+    chosen[kept_vertices(xy, kept)] = True
+    chosen[[0, -1]] = True
+    index = np.flatnonzero(chosen)
     while True:
         sharp = np.flatnonzero(heading_changes(xy[index]) > max_turn) + 1
-        halves = np.r_[(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2]
-        new = np.setdiff1d(halves, index)
+        if not len(sharp):
+            return xy[index]
+        halves = np.concatenate([(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2])
+        new = halves[~chosen[halves]]
         if not len(new):
             return xy[index]
-        index = np.union1d(index, new)
+        chosen[new] = True
+        index = np.flatnonzero(chosen)
 
 
 def kept_vertices(xy: np.ndarray, kept: np.ndarray) -> np.ndarray:

@@ -268,6 +268,8 @@ class Geometry:
         self._middles: dict = {}
         self._safe: dict = {}
         self._routes: dict = {}  # transits that replace joins across land, by their ends
+        self._laid: dict = {}  # sf_lines laid ahead (prefetch_joins), until asked for
+        self._wanted: list | None = None  # sf_lines asked for while prefetching
         self.joins: dict = {}  # (table, piece) -> (x, y, polylines) of the joins timed
         jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
         self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
@@ -293,14 +295,47 @@ class Geometry:
             lines, inverse = np.unique(f_from, return_inverse=True)
             if len(lines) < len(f_from):  # laid once a line (each row is computed on its own: the same numbers)
                 return self.sf_lines(s_from, lines, s_to, lines)[inverse.ravel()]
-        ss = self.g.stations_between(s_from, s_to)
-        t = (ss - s_from) / (s_to - s_from)
-        ff = f_from[:, None] + (f_to - f_from)[:, None] * t[None, :]
-        xy = self.g.at_lane(np.broadcast_to(ss, ff.shape).ravel(), ff.ravel()).reshape(len(f_from), len(ss), 2)
-        xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
-        xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
-        xy[:, -1] = self.node(xy[:, -1])
-        return xy
+        key = (s_from, s_to, f_from.tobytes(), f_to.tobytes())
+        if key in self._laid:
+            return self._laid.pop(key)
+        if self._wanted is not None:  # only noting what is asked (prefetch_joins): lines of the right shape
+            self._wanted.append((s_from, f_from, s_to, f_to))
+            return np.zeros((len(f_from), len(self.g.stations_between(s_from, s_to)), 2))
+        return self.lay_sf_lines([(s_from, f_from, s_to, f_to)])[0]
+
+    def lay_sf_lines(self, specs: list) -> list[np.ndarray]:
+        """sf_lines of many (s_from, f_from, s_to, f_to), those of one station count in one call: every row is
+        computed on its own (pointwise, and smoothed along itself), so the same numbers as one by one."""
+        out: list = [None] * len(specs)
+        stations = [self.g.stations_between(s_from, s_to) for s_from, _, s_to, _ in specs]
+        by_count: dict[int, list[int]] = {}
+        for n, ss in enumerate(stations):
+            by_count.setdefault(len(ss), []).append(n)
+        for members in by_count.values():
+            ff = [specs[n][1][:, None] + (specs[n][3] - specs[n][1])[:, None] * ((stations[n] - specs[n][0])
+                                                                                  / (specs[n][2] - specs[n][0]))[None, :]
+                  for n in members]
+            ss = [np.broadcast_to(stations[n], f.shape) for n, f in zip(members, ff)]
+            xy = self.g.at_lane(np.concatenate(ss).ravel(), np.concatenate(ff).ravel()).reshape(-1, len(stations[members[0]]), 2)
+            xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
+            xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
+            xy[:, -1] = self.node(xy[:, -1])
+            for n, part in zip(members, np.split(xy, np.cumsum([len(f) for f in ff])[:-1])):
+                out[n] = part
+        return out
+
+    def prefetch_joins(self, make) -> None:
+        """Lay at once every sf_lines that `make()` asks for (its results are thrown away), for the calls
+        that ask again: a piece's joins are a few small arrays each, laid one by one they cost their overheads."""
+        self._wanted = []
+        try:
+            make()
+            specs = self._wanted
+        finally:
+            self._wanted = None
+        unique = {(s_from, s_to, f_from.tobytes(), f_to.tobytes()): (s_from, f_from, s_to, f_to)
+                  for s_from, f_from, s_to, f_to in specs}
+        self._laid.update(zip(unique, self.lay_sf_lines(list(unique.values()))))
 
     # middles: a lane between its end zones, down the river; up is the same reversed
     def middle(self, piece: Piece, line: int) -> list[tuple[str, np.ndarray]]:
@@ -651,6 +686,7 @@ def distinct_vertices(polylines: np.ndarray) -> np.ndarray:
 
 
 JOIN_BATCH_POINTS = 400_000  # vertices of joins timed in one simulator call (bounds the memory)
+PREFETCH_PIECES = 64  # pieces whose join polylines are laid in one go
 
 
 @dataclass(frozen=True)
@@ -860,6 +896,9 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
         batch.clear()
 
     for i in range(m):
+        if i % PREFETCH_PIECES == 0:
+            ahead = range(i, min(m, i + PREFETCH_PIECES))
+            geo.prefetch_joins(lambda: [join_blocks(geo, ends, j, None if states is None else states[j]) for j in ahead])
         batch += [(i, b) for b in join_blocks(geo, ends, i, None if states is None else states[i])]
         if sum(b.core.shape[0] * b.core.shape[1] for _, b in batch) >= JOIN_BATCH_POINTS:
             flush()
