@@ -547,3 +547,46 @@ def test_a_ramp_meets_the_clipped_lane_under_the_free_turn_angle():
     assert np.degrees(np.arctan2(1.0, op.RAMP_SLOPE)) < VEHICLE.free_turn
     assert rest[-1] == pytest.approx(part[-1]) and len(rest) == 9  # the vertex at 5 m and on kept
     assert op.ramped(np.array([0.0, 6.0]), part)[0] is None  # 24 m of 40: too short a part, the hop stays
+
+
+# ---------------------------------------------------------------- the tables' shortcuts (the same numbers)
+
+
+@pytest.fixture(scope="module")
+def congaree_geometry(congaree):
+    """The Congaree's pieces and lane middles under a current strong enough to beat the vehicle in places."""
+    ch, case = congaree
+    current = GeometricCurrent(ch, mean_speed=1.6)
+    request = PlanRequest(channel=ch, spacing=case["spacing_m"], start=np.asarray(ch.downstream),
+                          options={"current": current, "vehicle": VEHICLE})
+    pieces = op.make_pieces(ch, request.spacing, request.options, widths=request.geometry.lane_width)
+    geo, timer = op.Geometry(request, pieces), op.Timer(current, VEHICLE)
+    _, ends = op.middle_tables(geo, timer)
+    return geo, timer, ends
+
+
+def test_a_turn_timed_zone_by_zone_is_the_whole_turn_timed_bit_for_bit(congaree_geometry):
+    """travel_halves samples each end zone once for all the lanes it turns to: its seconds are travel()'s
+    to the last bit, also where a zone has a vertex within the simulator's duplicate distance (travel drops
+    it) or the zones nearly meet, and where the current beats the vehicle (infinite)."""
+    geo, timer, ends = congaree_geometry
+    turns = [b.core for i in range(len(geo.pieces)) for b in op.join_blocks(geo, ends, i) if b.table in op.TURNS]
+    core = np.concatenate([c for c in turns if c.shape[1] == turns[0].shape[1]])
+    half = core.shape[1] // 2
+    odd = core[np.isfinite(timer.travel(core))][:2].copy()
+    odd[0, half - 1] = odd[0, half - 2] + 4e-7  # a near-duplicate vertex at the end of a zone
+    odd[1, half] = odd[1, half - 1] + [3e-7, 0.0]  # zones 0.3 um apart
+    core = np.concatenate([core, odd])
+    whole = timer.travel(core)
+    assert np.isinf(whole).any() and np.isfinite(whole).sum() > 100
+    assert np.array_equal(timer.travel_halves(core, half), whole)
+
+
+def test_join_polylines_laid_ahead_are_those_laid_one_by_one(congaree_geometry):
+    geo, _, ends = congaree_geometry
+    ahead = op.Geometry(geo.request, geo.pieces)
+    ahead.prefetch_joins(lambda: [op.join_blocks(ahead, ends, i) for i in range(len(geo.pieces))])
+    assert len(ahead._laid) > 4 * len(geo.pieces)
+    for i in range(len(geo.pieces)):
+        for one, laid in zip(op.join_blocks(geo, ends, i), op.join_blocks(ahead, ends, i)):
+            assert one.table == laid.table and np.array_equal(one.core, laid.core)

@@ -77,6 +77,9 @@ class UniformCurrent(CurrentModel):
 
 # ---------------------------------------------------------------- geometric (IPS bend flow)
 
+VELOCITY_CHUNK = 32_768  # points looked up at a time: a simulation samples millions, whose temporaries (tens a
+# point) as whole arrays cost more in memory traffic than in arithmetic (the 517 km Jurua's joins: about 30% more)
+
 
 def lateral_profile(eta, bank_depth: float = BANK_DEPTH, exponent: float = 2.0) -> np.ndarray:
     """f(eta): depth-averaged speed across the section relative to the section mean (mean 1 over [-1, 1]).
@@ -194,6 +197,8 @@ class GeometricCurrent(CurrentModel):
         p = _points(xy)
         if len(p) == 0:
             return np.empty((0, 2))
+        if len(p) > VELOCITY_CHUNK:  # pointwise: the same numbers, its temporaries kept small
+            return np.concatenate([self.velocity(p[i:i + VELOCITY_CHUNK]) for i in range(0, len(p), VELOCITY_CHUNK)])
         s, n = ch.to_sn(p)
         left, right = ch.at(s, "left"), ch.at(s, "right")
         eta = np.where(n >= 0, n / np.maximum(left, 1e-9), n / np.maximum(right, 1e-9))
