@@ -758,6 +758,8 @@ def stranded(block: JoinBlock, seconds: np.ndarray, turns: bool = False) -> np.n
     without crossing land, its STRANDED_ROUTES shortest joins (end to end); of narrowed turns (only
     those the states make), all."""
     finite = np.isfinite(seconds)
+    if finite.all():  # no join crosses land (most blocks)
+        return np.empty(0, np.int64)
     if turns and len(block.x) < block.shape[0] * block.shape[1] and len(block.x) <= ROUTED_TURNS:
         return np.flatnonzero(~finite)
     span = np.hypot(*(block.core[:, -1] - block.core[:, 0]).T)
@@ -853,7 +855,9 @@ def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEn
     pieces = geo.pieces
     geo.lay_middles([p for p in pieces if (p.index, 0) not in geo._middles])  # laid once, if timed again
     keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
-    paths = {key: geo.middle_path(pieces[key[0]], key[1], key[2]) for key in keys}
+    paths = {}
+    for i, line, up in keys:  # up is down reversed
+        paths[(i, line, up)] = paths[(i, line, False)][::-1] if up else geo.middle_path(pieces[i], line, False)
     legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
     flat = [c[::-1] if up else c for (_, _, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
     owner = np.repeat(np.arange(len(keys)), [len(cs) for cs in legs])
@@ -1008,7 +1012,9 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
     for p in range(1, last_p + 1):
         through_down = down[da[:, p - 1]][:, db[:, p - 1]]
         if not all_through or p == last_p:
-            c = passed + (np.take(deepest, ub[:, p - 1], axis=1) + through_down)
+            c = np.take(deepest, ub[:, p - 1], axis=1)
+            c += through_down
+            np.add(passed, c, out=c)  # passed + (up + down), as one sum would
             c += turn_a[p][:, None]
             c += turn_b[p][None, :]
             if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
@@ -1019,7 +1025,9 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
             np.copyto(block, c, where=better)
             np.copyto(block_p, p, where=better)
         if p < last_p:
-            passed += up_t[ua[:, p - 1]][:, ub[:, p - 1]] + through_down
+            step = up_t[ua[:, p - 1]][:, ub[:, p - 1]]
+            step += through_down
+            passed += step
     return block, block_p
 
 
