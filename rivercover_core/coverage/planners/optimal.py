@@ -52,9 +52,9 @@ passes (force the pass counts), max_states (per piece, default 3000), step (inte
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import cached_property
-from itertools import combinations
+from itertools import combinations, count
 from math import comb
 
 import numpy as np
@@ -842,12 +842,21 @@ class LaneEnds:
     """The points next to the ends of every lane middle, for the turning where a join meets it."""
 
     paths: dict  # (piece, line, up?) -> the middle's polyline in driving order
+    _points: dict = field(default_factory=dict, repr=False, compare=False)  # (piece, up?, vertex) -> (lines, 2)
 
     def second(self, i: int, lines, up: bool) -> np.ndarray:
-        return np.array([self.paths[(i, x, up)][1] for x in lines])
+        return self.points(i, up, 1)[np.asarray(lines, np.int64)]
 
     def last(self, i: int, lines, up: bool) -> np.ndarray:
-        return np.array([self.paths[(i, x, up)][-2] for x in lines])
+        return self.points(i, up, -2)[np.asarray(lines, np.int64)]
+
+    def points(self, i: int, up: bool, vertex: int) -> np.ndarray:
+        """That vertex of every lane middle of piece i, by line (gathered once: every join of the piece asks)."""
+        key = (i, up, vertex)
+        if key not in self._points:
+            lines = next(x for x in count() if (i, x, up) not in self.paths)
+            self._points[key] = np.array([self.paths[(i, x, up)][vertex] for x in range(lines)])
+        return self._points[key]
 
 
 def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
