@@ -41,7 +41,7 @@ def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndar
     ends onto the end segments' extensions instead of the end points. Worked on x and y columns apart
     (the velocity of every simulated sub-segment comes through here: millions of points a plan)."""
     p = np.atleast_2d(np.asarray(points, dtype=float))
-    _, i = tree.query(p)
+    i = nearest_station(tree, p, NEAR_SEGMENTS * float(np.median(np.hypot(*np.diff(xy, axis=0).T))) if len(xy) > 1 else np.inf)
     px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
     x, y = np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1])
     abx_all, aby_all = x[1:] - x[:-1], y[1:] - y[:-1]
@@ -73,6 +73,19 @@ def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndar
         best_s = np.where(better, chainage, best_s)
         best_n = np.where(better, side * d, best_n)
     return best_s, best_n
+
+
+NEAR_SEGMENTS = 20  # the KD search for a point's nearest station is first bounded to this many segment lengths
+
+
+def nearest_station(tree: cKDTree, p: np.ndarray, bound: float) -> np.ndarray:
+    """Index of the nearest tree point to each of p: searched within `bound` (a bounded search visits fewer
+    cells; the same neighbour), then without for those that have none that near."""
+    _, i = tree.query(p, distance_upper_bound=bound)
+    far = i >= tree.n
+    if far.any():
+        _, i[far] = tree.query(p[far])
+    return i
 
 
 def clamped(t: np.ndarray, open_start, open_end) -> np.ndarray:
