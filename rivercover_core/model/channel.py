@@ -41,21 +41,19 @@ def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndar
     ends onto the end segments' extensions instead of the end points. Worked on x and y columns apart
     (the velocity of every simulated sub-segment comes through here: millions of points a plan)."""
     p = np.atleast_2d(np.asarray(points, dtype=float))
-    i = nearest_station(tree, p, NEAR_SEGMENTS * float(np.median(np.hypot(*np.diff(xy, axis=0).T))) if len(xy) > 1 else np.inf)
+    i = nearest_station(tree, p, NEAR_SEGMENTS * float(s[-1] - s[0]) / (len(s) - 1) if len(s) > 1 else np.inf)
     px, py = np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])
     x, y = np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1])
     abx_all, aby_all = x[1:] - x[:-1], y[1:] - y[:-1]
     seg2 = abx_all * abx_all + aby_all * aby_all
-    best_s = np.full(len(p), np.nan)
-    best_d = np.full(len(p), np.inf)
-    best_n = np.zeros(len(p))
+    divisor, seg_length = np.where(seg2 > 0, seg2, 1), np.sqrt(seg2)  # per segment, not per point
+    best_s = best_n = best_d = None
     last_segment = len(s) - 2
     for lo in (i - 1, i):  # the segments either side of the nearest station
         a_idx = np.clip(lo, 0, last_segment)
         ax, ay = x[a_idx], y[a_idx]
-        dx, dy = px - ax, py - ay
-        abx, aby, sq = abx_all[a_idx], aby_all[a_idx], seg2[a_idx]
-        t = (dx * abx + dy * aby) / np.where(sq > 0, sq, 1)
+        abx, aby = abx_all[a_idx], aby_all[a_idx]
+        t = ((px - ax) * abx + (py - ay) * aby) / divisor[a_idx]
         t = clamped(t, extend_ends & (a_idx == 0), extend_ends & (a_idx == last_segment))
         ox, oy = px - (ax + abx * t), py - (ay + aby * t)  # from the foot to the point
         d = np.hypot(ox, oy)
@@ -67,15 +65,17 @@ def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndar
         if at_vertex.any():  # at a vertex, from its normal
             k = np.where(t <= 0, a_idx, a_idx + 1)[at_vertex]
             side[at_vertex] = np.sign(ox[at_vertex] * normal[k, 0] + oy[at_vertex] * normal[k, 1])
-        chainage = s[a_idx] + t * np.sqrt(sq)
+        chainage, offset = s[a_idx] + t * seg_length[a_idx], side * d
+        if best_d is None:  # the points are finite (the KD search takes no other): every distance is
+            best_d, best_s, best_n = d, chainage, offset
+            continue
         better = d < best_d
-        best_d = np.where(better, d, best_d)
         best_s = np.where(better, chainage, best_s)
-        best_n = np.where(better, side * d, best_n)
+        best_n = np.where(better, offset, best_n)
     return best_s, best_n
 
 
-NEAR_SEGMENTS = 20  # the KD search for a point's nearest station is first bounded to this many segment lengths
+NEAR_SEGMENTS = 20  # the KD search for a point's nearest station is first bounded to this many mean segment lengths
 
 
 def nearest_station(tree: cKDTree, p: np.ndarray, bound: float) -> np.ndarray:
