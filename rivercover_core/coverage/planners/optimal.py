@@ -651,8 +651,9 @@ class Timer:
             return out
         rows, bridged = np.flatnonzero(split), np.flatnonzero(split & (gap > 0))  # bridged: zones that do not meet
         parts = [(heads, rows, head_of[rows]), (tails, rows, tail_of[rows])]
-        if len(bridged):  # the crossing between them, after the first zone
-            parts.insert(1, (polylines[bridged][:, half - 1:half + 1], bridged, np.arange(len(bridged))))
+        if len(bridged):  # the crossing between them, after the first zone (a section's crossings repeat: the
+            crossings, crossing_of = unique_rows(polylines[bridged][:, half - 1:half + 1])  # pieces on both sides)
+            parts.insert(1, (crossings, bridged, crossing_of))
         seconds, blocked = np.zeros(len(polylines)), np.zeros(len(polylines), bool)
         for lines, at, of in parts:
             table, stuck = self.step_seconds(lines)
