@@ -230,11 +230,61 @@ def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
 
 
 def test_optimal_covers_at_least_what_l_cover_does(reach):
-    """No two pass-throughs of a boundary cross (their X left unswept triangles in the end zones):
-    Congaree 98.82% against L-cover's 98.75% (98.72% with them), Jurua 30 km 99.28% / 99.28% (99.22%),
-    Tarauaca 99.23% / 99.00% (99.21%)."""
+    """No two pass-throughs of a boundary cross but a deadhead's (their X left unswept triangles in the end
+    zones): Congaree 98.79% against L-cover's 98.75% (98.72% with X's), Jurua 30 km 99.28% / 99.28%
+    (99.22%; 99.27% with the pass-throughs at a change of pass count laid across both zones), Tarauaca
+    99.11% / 99.00% (99.21%)."""
     _, _, results = reach
     assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
+
+
+def route_with_kinds(plan) -> tuple[np.ndarray, np.ndarray]:
+    """The plan's route as one polyline and, per vertex, whether the leg it ends is a survey line."""
+    coords = [np.asarray(plan.legs[0].coords, float)] + [np.asarray(leg.coords, float)[1:] for leg in plan.legs[1:]]
+    kinds = [np.full(len(c), leg.kind == "survey") for c, leg in zip(coords, plan.legs)]
+    return np.concatenate(coords), np.concatenate(kinds)
+
+
+def zone_arms(plan, channel) -> list[list[tuple[float, float]]]:
+    """Per piece boundary of an optimal plan, the (n at the upper zone end, n at the lower) of every stretch of
+    its route that runs through both end zones from a survey line to a survey line (a pass-through; one to
+    or from a deadhead, a transit along a line a survey lane drives too, is left out), read off the route
+    itself: the chainage and offset of its vertices, the zones ZONE_WIDTHS median widths long (at most 0.3
+    of a piece)."""
+    path, survey = route_with_kinds(plan)
+    s, n = channel.to_sn(path)
+    pieces = plan.details.pieces
+    zone = [min(op.ZONE_WIDTHS * channel.median_width, 0.3 * (p.s1 - p.s0)) for p in pieces]
+    out = []
+    for above, below, h_above, h_below in zip(pieces[:-1], pieces[1:], zone[:-1], zone[1:]):
+        lo, hi = above.s1 - h_above + 0.5, below.s0 + h_below - 0.5
+        inside = np.flatnonzero((s > lo) & (s < hi))
+        runs = np.split(inside, np.flatnonzero(np.diff(inside) > 1) + 1) if len(inside) else []
+        arms = []
+        for run in runs:
+            a, b = run[0] - 1, run[-1] + 1
+            if a < 0 or b >= len(s) or (s[a] <= lo) == (s[b] <= lo) or not (survey[a] and survey[b + 1 if b + 1 < len(s) else b]):
+                continue  # a turn, which comes back out of the zone it entered, or a deadhead's join
+            idx = np.r_[a, run, b]
+            order = np.argsort(s[idx])
+            arms.append((float(np.interp(lo, s[idx][order], n[idx][order])),
+                         float(np.interp(hi, s[idx][order], n[idx][order]))))
+        out.append(arms)
+    return out
+
+
+def test_no_two_pass_throughs_of_the_plan_cross_in_the_end_zones(reach):
+    """The rule the search keeps (crossed, survey_joins), checked on the plan's own route: at every piece
+    boundary the stretches from survey line to survey line that run through both end zones leave them in
+    the order they entered (an X leaves two triangles unswept beside it; without the rule the Congaree
+    plan had such X's at 2 boundaries)."""
+    _, ch, results = reach
+    plan = results["optimal"][0]
+    boundaries = zone_arms(plan, ch)
+    crossings = [(i, x, y) for i, arms in enumerate(boundaries) for x, y in itertools.combinations(arms, 2)
+                 if (x[0] - y[0]) * (x[1] - y[1]) < 0 and min(abs(x[0] - y[0]), abs(x[1] - y[1])) > 1.0]
+    assert sum(len(arms) for arms in boundaries) >= 2 * len(boundaries)  # every boundary is passed up and down
+    assert crossings == []
 
 
 def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
@@ -257,8 +307,8 @@ def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     problem = op.prepare(request)
     whole = op.solve(problem.states, problem.tables, uncrossed=True)  # the family the plan searches: no X's
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
-    # the same optimum on the Congaree and the Jurua; 13 s of 71,349 s on the Tarauaca, where the beam's
-    # look-ahead (joins_below) does not know which joins would cross
+    # the same optimum on all three (13 s of 71,349 s on the Tarauaca before a deadhead's joins were let
+    # cross: the beam's look-ahead, joins_below, does not know which joins would cross)
     assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.0005
 
 
@@ -506,11 +556,13 @@ def test_on_a_narrow_river_pieces_are_turn_radii_long_and_optimal_beats_l_cover(
 
 
 def crossed(problem, choice, through) -> bool:
-    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins."""
+    """Whether two pass-throughs of a boundary of this tour swap sides (an X), from its joins; a deadhead's
+    join (to or from the transit of an odd pass count's slot 0) does not count."""
     seq = round_tour([int(st.rounds[c]) for st, c in zip(problem.states, choice)], list(through))
+    tour = op.TourParts(problem.geometry, problem.states, tuple(choice))
     ends = {}
     for kind, a, b in op.joins_of(seq):
-        if kind in ("up", "down"):
+        if kind in ("up", "down") and not (tour.is_dead(a) or tour.is_dead(b)):
             above, below = (b, a) if kind == "up" else (a, b)
             f = [problem.pieces[t[0]].lines[op.line_of(problem.states, choice, t)] for t in (above, below)]
             ends.setdefault(above[0], []).append(f)

@@ -253,6 +253,22 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
 # ---------------------------------------------------------------- geometry of the parts
 
 
+def spec_key(spec) -> tuple:
+    """A hashable key of an sf_lines spec (s_from, f_from, s_to, f_to, moving)."""
+    s_from, f_from, s_to, f_to, moving = spec
+    span = None if moving is None else tuple(np.asarray(m, float).tobytes() for m in moving)
+    return s_from, s_to, f_from.tobytes(), f_to.tobytes(), span
+
+
+def spec_fractions(spec, stations: np.ndarray) -> np.ndarray:
+    """(P, n) the lane fractions of an sf_lines spec's lines at its vertices' chainages."""
+    s_from, f_from, s_to, f_to, moving = spec
+    if moving is None:
+        return f_from[:, None] + (f_to - f_from)[:, None] * ((stations - s_from) / (s_to - s_from))[None, :]
+    a, b = (np.reshape(np.asarray(m, float), (-1, 1)) for m in moving)  # one span for all lines, or one each
+    return f_from[:, None] + (f_to - f_from)[:, None] * np.clip((stations[None, :] - a) / (b - a), 0.0, 1.0)
+
+
 class Geometry:
     """The exact polylines of every part of a tour (shared by the cost tables and the plan)."""
 
@@ -288,33 +304,43 @@ class Geometry:
         out[off] = self.router.onto_open_water(xy[off])
         return out
 
-    def sf_lines(self, s_from: float, f_from, s_to: float, f_to) -> np.ndarray:
-        """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i])."""
+    def sf_lines(self, s_from: float, f_from, s_to: float, f_to, moving=None) -> np.ndarray:
+        """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i]), moving
+        across between the chainages `moving` (a, b) only, scalars or one per line (default: all the way)."""
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
-        if len(f_from) > 1 and np.array_equal(f_from, f_to):  # a turn's zone, the same for every lane it turns to
+        if moving is None and len(f_from) > 1 and np.array_equal(f_from, f_to):  # a turn's zone, the same for every lane it turns to
             lines, inverse = np.unique(f_from, return_inverse=True)
             if len(lines) < len(f_from):  # laid once a line (each row is computed on its own: the same numbers)
                 return self.sf_lines(s_from, lines, s_to, lines)[inverse.ravel()]
-        key = (s_from, s_to, f_from.tobytes(), f_to.tobytes())
+        spec = (s_from, f_from, s_to, f_to, moving)
+        key = spec_key(spec)
         if key in self._laid:
             return self._laid.pop(key)
         if self._wanted is not None:  # only noting what is asked (prefetch_joins): lines of the right shape
-            self._wanted.append((s_from, f_from, s_to, f_to))
-            return np.zeros((len(f_from), len(self.g.stations_between(s_from, s_to)), 2))
-        return self.lay_sf_lines([(s_from, f_from, s_to, f_to)])[0]
+            self._wanted.append(spec)
+            return np.zeros((len(f_from), len(self.spec_stations(spec)), 2))
+        return self.lay_sf_lines([spec])[0]
+
+    def spec_stations(self, spec) -> np.ndarray:
+        """The chainages of an sf_lines spec's vertices: every station between its ends, and where its lines
+        start and stop moving across."""
+        s_from, _, s_to, _, moving = spec
+        ss = self.g.stations_between(s_from, s_to)
+        if moving is None:
+            return ss
+        ss = np.unique(np.r_[ss, np.ravel(moving[0]), np.ravel(moving[1])])
+        return ss if s_from < s_to else ss[::-1]
 
     def lay_sf_lines(self, specs: list) -> list[np.ndarray]:
-        """sf_lines of many (s_from, f_from, s_to, f_to), those of one station count in one call: every row is
-        computed on its own (pointwise, and smoothed along itself), so the same numbers as one by one."""
+        """sf_lines of many (s_from, f_from, s_to, f_to, moving), those of one station count in one call: every
+        row is computed on its own (pointwise, and smoothed along itself), so the same numbers as one by one."""
         out: list = [None] * len(specs)
-        stations = [self.g.stations_between(s_from, s_to) for s_from, _, s_to, _ in specs]
+        stations = [self.spec_stations(spec) for spec in specs]
         by_count: dict[int, list[int]] = {}
         for n, ss in enumerate(stations):
             by_count.setdefault(len(ss), []).append(n)
         for members in by_count.values():
-            ff = [specs[n][1][:, None] + (specs[n][3] - specs[n][1])[:, None] * ((stations[n] - specs[n][0])
-                                                                                  / (specs[n][2] - specs[n][0]))[None, :]
-                  for n in members]
+            ff = [spec_fractions(specs[n], stations[n]) for n in members]
             ss = [np.broadcast_to(stations[n], f.shape) for n, f in zip(members, ff)]
             xy = self.g.at_lane(np.concatenate(ss).ravel(), np.concatenate(ff).ravel()).reshape(-1, len(stations[members[0]]), 2)
             xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
@@ -333,8 +359,7 @@ class Geometry:
             specs = self._wanted
         finally:
             self._wanted = None
-        unique = {(s_from, s_to, f_from.tobytes(), f_to.tobytes()): (s_from, f_from, s_to, f_to)
-                  for s_from, f_from, s_to, f_to in specs}
+        unique = {spec_key(spec): spec for spec in specs}
         self._laid.update(zip(unique, self.lay_sf_lines(list(unique.values()))))
 
     # middles: a lane between its end zones, down the river; up is the same reversed
@@ -427,10 +452,24 @@ class Geometry:
 
     # joins between pieces; each returns (P, n, 2) for pairs of fractions (vectorised)
     def across(self, b: int, f_from, f_to, up: bool) -> np.ndarray:
-        """Pass-through at the boundary below piece b: up from piece b+1's line to piece b's, or down."""
+        """Pass-through at the boundary below piece b: up from piece b+1's line to piece b's, or down. Where the
+        clusters' pass counts change, it moves across in the end zone of the piece with fewer lanes and runs
+        straight on through the other's: with the deadheads' joins free to cross (survey_joins), laying the
+        change over both zones left the Jurua 30 km at 99.27% against L-cover's 99.28% (the lanes fanned
+        below the change from 5 to 4 passes at 5.3 km); so laid, 99.28%, and the other reaches keep L-cover's
+        coverage too. A move across of more than FEW_ZONE_SLOPE zone lengths is laid over both zones."""
         above, below = self.pieces[b], self.pieces[b + 1]
         s_above, s_below = above.s1 - above.h, below.s0 + below.h
-        return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
+        few_above, few_below = min(above.ks), min(below.ks)
+        if few_above == few_below:
+            return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
+        start, end = (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
+        move = np.abs(np.asarray(f_to, float) - np.asarray(f_from, float)) * float(self.request.channel.at(above.s1, "width"))
+        steep = move > FEW_ZONE_SLOPE * (end - start)  # squeezed into one zone it would turn a survey line sharply
+        start, end = np.where(steep, s_above, start), np.where(steep, s_below, end)
+        if up:
+            return self.sf_lines(s_below, f_from, s_above, f_to, (end, start))
+        return self.sf_lines(s_above, f_from, s_below, f_to, (start, end))
 
     def turn_at_bottom(self, piece: Piece, f_down, f_up) -> np.ndarray:
         """From piece's down lane to the section at its lower end, across it, and up the up lane."""
@@ -547,6 +586,7 @@ class Geometry:
         return self.router.connect(a, b) if grid else None
 
 
+FEW_ZONE_SLOPE = 0.6  # Geometry.across: a pass-through moves across in one zone by at most this share of its length
 RAMP_SLOPE = 4.0  # a ramp runs this many times its offset along the lane: under 15 degrees, a free turn
 
 
@@ -1002,15 +1042,17 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
         for rb in np.unique(B.rounds):
             ib = np.flatnonzero(B.rounds == rb)
             block, block_p = round_block(ua, da, B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
-                                         all_through, fractions)
+                                         all_through, fractions, (A.dead[ia], B.dead[ib]))
             best[np.ix_(ia, ib)] = block
             best_p[np.ix_(ia, ib)] = block_p
     return best, best_p
 
 
-def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, fractions):
+def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, fractions,
+                dead):
     """edge_costs of A's states of ra rounds (lanes ua, da) against B's of rb rounds (ub, db): the least
-    join seconds over p and the p, summed in the same order for every p (the same numbers bit for bit)."""
+    join seconds over p and the p, summed in the same order for every p (the same numbers bit for bit).
+    dead: A's and B's States.dead of these rows (survey_joins)."""
     turn_b = np.zeros((rb + 1, len(ub)))
     for r in range(rb - 1, -1, -1):
         turn_b[r] = turn_b[r + 1] + top_b[ub[:, r], db[:, r]]
@@ -1030,7 +1072,7 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
             if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
                 above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
                 below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-                c[crossed(*fractions, above, below)] = np.inf
+                c[crossed(*fractions, *survey_joins(above, below, *dead, p, ra))] = np.inf
             better = c < block
             np.copyto(block, c, where=better)
             np.copyto(block_p, p, where=better)
@@ -1041,15 +1083,34 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
     return block, block_p
 
 
+def survey_joins(above: np.ndarray, below: np.ndarray, dead_a: np.ndarray, dead_b: np.ndarray, p: int, ra: int):
+    """edge_costs' pass-through ends (above per row, below per column; p rounds through, A's rows of ra rounds)
+    with those of the deadheads (States.dead: up or down slot 0 of an odd pass count) made NOT_LANE, so that
+    crossed leaves their joins out. A deadhead drives a line that a survey lane drives too: the survey
+    lanes' joins, which crossed keeps apart, sweep the end zones without it, and its diagonal across them
+    (an L-cover-like return to the far bank) leaves nothing unswept. Measured: 706 s of the 774 s the
+    crossing rule cost on the Jurua 30 km (51 of 55 s on the Congaree, 174 of 233 s on the Tarauaca)."""
+    above, below = above.copy(), below.copy()
+    up0 = 0 if p >= 2 else (0 if ra == 1 else None)  # A's up slot 0 is a join only if it passes or is the deepest
+    if up0 is not None:
+        above[dead_a > 0, up0] = NOT_LANE
+    above[dead_a < 0, p] = NOT_LANE  # the down joins follow the p up joins
+    below[dead_b > 0, 0] = NOT_LANE
+    below[dead_b < 0, p] = NOT_LANE
+    return above, below
+
+
 def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray) -> np.ndarray:
     """(rows, cols) whether two of the joins cross, for every pair of states: join j runs from A's line
-    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb. Two joins that swap
-    sides between their ends cross in an X in the end zones, and the triangles between the X and the lanes
-    beside it go unswept (Congaree: 170 m2 each; on the Jurua even X's of neighbouring lanes cost 0.03% of
-    its water). Counted for all pairs of joins at once: a product of the rows' and the columns' signs."""
+    above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb; a NOT_LANE end leaves
+    its join out. Two joins that swap sides between their ends cross in an X in the end zones, and the
+    triangles between the X and the lanes beside it go unswept (Congaree: 170 m2 each; on the Jurua even
+    X's of neighbouring lanes cost 0.03% of its water). Counted for all pairs of joins at once: a product
+    of the rows' and the columns' signs."""
     j, k = np.triu_indices(above.shape[1], 1)
     if not len(j):
         return np.zeros((len(above), len(below)), bool)
+    fa, fb = np.r_[fa, np.nan], np.r_[fb, np.nan]  # NOT_LANE (-1) reads the NaN: no sign, no crossing
     da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
     up_a, down_a = (da > 1e-12).astype(np.float32), (da < -1e-12).astype(np.float32)
     up_b, down_b = (db > 1e-12).astype(np.float32), (db < -1e-12).astype(np.float32)
