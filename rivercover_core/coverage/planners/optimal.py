@@ -848,8 +848,16 @@ def used_turns(st: States, at_top: bool) -> tuple[np.ndarray, np.ndarray]:
         x, y = st.up, st.down
     else:
         x, y = st.down[:, 1:], st.up[:, :-1]
-    pairs = np.unique(np.column_stack([x.ravel(), y.ravel()])[(x.ravel() >= 0) & (y.ravel() >= 0)], axis=0)
-    return pairs[:, 0], pairs[:, 1]
+    x, y = x.ravel(), y.ravel()
+    both = (x >= 0) & (y >= 0)
+    x, y = x[both].astype(np.int64), y[both].astype(np.int64)
+    if not len(x):
+        return x, y
+    lines = int(max(x.max(), y.max())) + 1
+    used = np.zeros(lines * lines, dtype=bool)  # a flag per pair: unique(axis=0)'s sort took minutes of rows
+    used[x * lines + y] = True
+    pairs = np.flatnonzero(used)  # ascending: (x, y) in the lexicographic order unique(axis=0) gives
+    return pairs // lines, pairs % lines
 
 
 def join_blocks(geo: Geometry, ends: "LaneEnds", i: int, st: States | None = None) -> list[JoinBlock]:
