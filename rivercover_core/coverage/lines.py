@@ -249,10 +249,26 @@ def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, st
 def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) -> np.ndarray:
     """Douglas-Peucker within `tolerance`, then vertices put back where a kept vertex turns more than
     `max_turn` degrees (a bend thinned to a few long chords), as long as the dense line has them."""
-    xy = dedupe(np.asarray(xy, float))
-    if len(xy) < 3 or tolerance <= 0:
-        return xy
-    kept = shapely.get_coordinates(shapely.simplify(shapely.LineString(xy), tolerance, preserve_topology=False))
+    return thin_lines([xy], tolerance, max_turn)[0]
+
+
+def thin_lines(lines: list, tolerance: float, max_turn: float = MAX_TURN_DEG) -> list[np.ndarray]:
+    """thin_line of many lines, their Douglas-Peucker in one shapely call (GEOS simplifies each alone:
+    the same vertices as one call a line)."""
+    xys = [dedupe(np.asarray(xy, float)) for xy in lines]
+    busy = [i for i, xy in enumerate(xys) if len(xy) >= 3] if tolerance > 0 else []
+    if not busy:
+        return xys
+    sizes = [len(xys[i]) for i in busy]
+    geoms = shapely.linestrings(np.concatenate([xys[i] for i in busy]), indices=np.repeat(np.arange(len(busy)), sizes))
+    coords, owner = shapely.get_coordinates(shapely.simplify(geoms, tolerance, preserve_topology=False), return_index=True)
+    for i, kept in zip(busy, np.split(coords, np.searchsorted(owner, np.arange(1, len(busy))))):
+        xys[i] = _turn_aware(xys[i], kept, max_turn)
+    return xys
+
+
+def _turn_aware(xy: np.ndarray, kept: np.ndarray, max_turn: float) -> np.ndarray:
+    """The simplified line's vertices `kept`, with dense vertices put back where it turns more than max_turn."""
     chosen = np.zeros(len(xy), bool)  # the kept vertices as a mask: the set operations below are its updates
     chosen[kept_vertices(xy, kept)] = True
     chosen[[0, -1]] = True
@@ -272,10 +288,11 @@ def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) 
 def kept_vertices(xy: np.ndarray, kept: np.ndarray) -> np.ndarray:
     """Indices of the vertices of xy that a simplification kept (it copies them exactly): matched by value,
     or by the nearest vertex where values repeat."""
-    key, wanted = xy[:, 0] + 1j * xy[:, 1], kept[:, 0] + 1j * kept[:, 1]
-    index = np.flatnonzero(np.isin(key, wanted))
-    if len(index) == len(kept) == len(np.unique(wanted)):
-        return index
+    key, wanted = xy[:, 0] + 1j * xy[:, 1], np.sort(kept[:, 0] + 1j * kept[:, 1])
+    if len(wanted) and not np.any(wanted[1:] == wanted[:-1]):  # each kept value once: find them by bisection
+        index = np.flatnonzero(wanted[np.minimum(np.searchsorted(wanted, key), len(wanted) - 1)] == key)
+        if len(index) == len(kept):
+            return index
     return np.unique(cKDTree(xy).query(kept)[1])
 
 
@@ -295,8 +312,17 @@ def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
 
 def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -> list[np.ndarray]:
     """Each piece thinned (turn-aware), without hops, and only those at least `min_length` long."""
-    out = [drop_hops(thin_line(p, tolerance)) for p in pieces]
-    return [p for p in out if len(p) >= 2 and segment_lengths(p).sum() >= min_length]
+    return tidy_many([pieces], tolerance, min_length)[0]
+
+
+def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: float) -> list[list[np.ndarray]]:
+    """tidy_pieces of many lists of pieces, thinned in one thin_lines call."""
+    thinned = iter(thin_lines([p for pieces in groups for p in pieces], tolerance))
+    out = []
+    for pieces in groups:
+        tidied = [drop_hops(next(thinned)) for _ in pieces]
+        out.append([p for p in tidied if len(p) >= 2 and segment_lengths(p).sum() >= min_length])
+    return out
 
 
 def dedupe(xy: np.ndarray) -> np.ndarray:

@@ -13,7 +13,7 @@ import numpy as np
 import shapely
 
 from ..model.channel import Channel
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_pieces, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_many, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -142,19 +142,23 @@ class PassGeometry:
         long = [i for i, xy in enumerate(xys) if len(xy) >= 2]
         smooth = smooth_many_in_frame([xys[i] for i in long], self.channel, self.smoothing_radius, [sns[i] for i in long])
         out: list = [[] for _ in xys]
-        for i, xy in zip(long, smooth):
-            out[i] = self._cut(shapely.LineString(xy), min_length, self.safe if safes[i] is None else safes[i])
+        if not long:
+            return out
+        safe = np.empty(len(long), dtype=object)
+        safe[:] = [self.safe if safes[i] is None else safes[i] for i in long]
+        lines = shapely.linestrings(np.concatenate(smooth), indices=np.repeat(np.arange(len(long)), [len(xy) for xy in smooth]))
+        inside = shapely.contains_properly(safe, lines)  # most lanes: the cut is the line, nothing to join or move
+        raw = [[xy] if ok else self._cut(line, where) for xy, line, ok, where in zip(smooth, lines, inside, safe)]
+        tidied = tidy_many(raw, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        for i, pieces in zip(long, tidied):
+            out[i] = [q for p in pieces for q in self._within_tolerance(p)]
         return out
 
-    def _cut(self, line, min_length: float | None, safe) -> list[np.ndarray]:
-        if shapely.contains_properly(safe, line):  # most lanes: the cut is the line, nothing to join or move
-            pieces = [shapely.get_coordinates(line)]
-        else:
-            pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.join_water)
-            pieces = [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
-                                 self.smoothing_radius) for p in pieces]
-        pieces = tidy_pieces(pieces, self.max_deviation, MIN_HOP if min_length is None else min_length)
-        return [q for p in pieces for q in self._within_tolerance(p)]
+    def _cut(self, line, safe) -> list[np.ndarray]:
+        """The pieces of a line that leaves the safe water: joined where the water allows, off the banks."""
+        pieces = whole_pieces(line, _ordered_parts(shapely.intersection(line, safe), line), self.join_water)
+        return [off_banks(p, self.channel, safe, self.banks, self.clearance + self.max_deviation,
+                          self.smoothing_radius) for p in pieces]
 
     def _within_tolerance(self, xy: np.ndarray) -> list[np.ndarray]:
         """A joined line that still runs into the clearance (an oblique bank) is cut there after all."""
