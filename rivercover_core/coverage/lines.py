@@ -143,13 +143,15 @@ def _frame_samples(xy: np.ndarray, sn, radius: float):
     along it (it turns back, or runs more across than along)."""
     s, n = sn
     ds = np.diff(s)
-    if not (np.all(ds > 0) or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
+    ascending = bool(np.all(ds > 0))
+    if not (ascending or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
         return None
     step = float(np.clip(radius / 6.0, 0.5, 5.0))
-    order = np.argsort(s)
+    order = slice(None) if ascending else slice(None, None, -1)  # what argsort gives a strictly monotonic s
     dense_s = np.linspace(s[0], s[-1], max(3, int(np.ceil(abs(s[-1] - s[0]) / step)) + 1))
-    dense_n = np.interp(dense_s, s[order], n[order])
-    along = np.column_stack([np.interp(dense_s, s[order], xy[order, 0]), np.interp(dense_s, s[order], xy[order, 1])])
+    s_up, x_up, y_up = s[order], xy[order, 0], xy[order, 1]
+    dense_n = np.interp(dense_s, s_up, n[order])
+    along = np.column_stack([np.interp(dense_s, s_up, x_up), np.interp(dense_s, s_up, y_up)])
     return dense_s, dense_n, along
 
 
