@@ -261,12 +261,16 @@ def thin_lines(lines: list, tolerance: float, max_turn: float = MAX_TURN_DEG) ->
     busy = [i for i, xy in enumerate(xys) if len(xy) >= 3] if tolerance > 0 else []
     if not busy:
         return xys
-    sizes = [len(xys[i]) for i in busy]
-    geoms = shapely.linestrings(np.concatenate([xys[i] for i in busy]), indices=np.repeat(np.arange(len(busy)), sizes))
+    geoms = linestrings_of([xys[i] for i in busy])
     coords, owner = shapely.get_coordinates(shapely.simplify(geoms, tolerance, preserve_topology=False), return_index=True)
     for i, kept in zip(busy, np.split(coords, np.searchsorted(owner, np.arange(1, len(busy))))):
         xys[i] = _turn_aware(xys[i], kept, max_turn)
     return xys
+
+
+def linestrings_of(xys: list) -> np.ndarray:
+    """Shapely line strings of many (n_i >= 2, 2) arrays, made in one call."""
+    return shapely.linestrings(np.concatenate(xys), indices=np.repeat(np.arange(len(xys)), [len(xy) for xy in xys]))
 
 
 def _turn_aware(xy: np.ndarray, kept: np.ndarray, max_turn: float) -> np.ndarray:

@@ -13,7 +13,7 @@ import numpy as np
 import shapely
 
 from ..model.channel import Channel
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, smooth_many_in_frame, tidy_many, whole_pieces
+from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, linestrings_of, smooth_many_in_frame, tidy_many, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -146,12 +146,14 @@ class PassGeometry:
             return out
         safe = np.empty(len(long), dtype=object)
         safe[:] = [self.safe if safes[i] is None else safes[i] for i in long]
-        lines = shapely.linestrings(np.concatenate(smooth), indices=np.repeat(np.arange(len(long)), [len(xy) for xy in smooth]))
+        lines = linestrings_of(smooth)
         inside = shapely.contains_properly(safe, lines)  # most lanes: the cut is the line, nothing to join or move
         raw = [[xy] if ok else self._cut(line, where) for xy, line, ok, where in zip(smooth, lines, inside, safe)]
         tidied = tidy_many(raw, self.max_deviation, MIN_HOP if min_length is None else min_length)
-        for i, pieces in zip(long, tidied):
-            out[i] = [q for p in pieces for q in self._within_tolerance(p)]
+        flat = [p for pieces in tidied for p in pieces]
+        clear = iter(shapely.contains_properly(self.safe, linestrings_of(flat)) if flat else [])
+        for i, pieces in zip(long, tidied):  # a piece inside the safe water keeps the clearance: no look-up
+            out[i] = [q for p in pieces for q in ([p] if next(clear) else self._within_tolerance(p))]
         return out
 
     def _cut(self, line, safe) -> list[np.ndarray]:
