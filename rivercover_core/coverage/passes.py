@@ -121,11 +121,17 @@ class PassGeometry:
         return forward_only(self.channel, xy, ascending=s1 >= s0)
 
     def lines(self, s0, s1, fractions) -> list[np.ndarray]:
-        """line() of many (s0, s1, constant fraction) at once: one projection on the centreline for all."""
+        """line() of many (s0, s1, constant fraction) at once: one projection on the centreline for all.
+        A point whose projection lands more than a median width from its own station (on a delta, a
+        lane out in a side arm is nearer the centreline kilometres on) is ordered by its station: by
+        the projection it would drop every later point of its line up to there (on the Colville delta
+        a lane leaving an arm at 36.0 km lost all its water to 36.5 km, the line cut straight across land)."""
         stations = [self.stations_between(float(a), float(b)) for a, b in zip(s0, s1)]
         sizes = [len(s) for s in stations]
-        xy = self.at_lane(np.concatenate(stations), np.repeat(np.asarray(fractions, float), sizes))
+        own = np.concatenate(stations)
+        xy = self.at_lane(own, np.repeat(np.asarray(fractions, float), sizes))
         chainage, _ = self.channel.to_sn(xy)
+        chainage = np.where(np.abs(chainage - own) > self.channel.median_width, own, chainage)
         out = []
         for a, b, lo, hi in zip(s0, s1, np.cumsum(sizes) - sizes, np.cumsum(sizes)):
             out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
