@@ -642,3 +642,69 @@ def test_join_polylines_laid_ahead_are_those_laid_one_by_one(congaree_geometry):
     for i in range(len(geo.pieces)):
         for one, laid in zip(op.join_blocks(geo, ends, i), op.join_blocks(ahead, ends, i)):
             assert one.table == laid.table and np.array_equal(one.core, laid.core)
+
+
+# ---------------------------------------------------------------- where a delta's sections converge
+
+
+@pytest.fixture(scope="module")
+def colville():
+    from conftest import shared_file
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.model.channel import build_channel
+    from test_channel import COLVILLE_DOWN, COLVILLE_UP
+
+    return build_channel(load_river(shared_file("colville_islands_mask.tif")), COLVILLE_UP, COLVILLE_DOWN)
+
+
+@pytest.mark.parametrize("lane", [5, 10, 15])
+def test_a_lane_leaving_a_delta_arm_surveys_the_channel_it_comes_back_to(colville, lane):
+    """At 36.0 km on the Colville delta the sections reach 3.1 km out into a side arm, at 36.05 km 480 m:
+    the lanes of the piece 34.36-36.81 km (47 of them) leave the arm there, along the oblique section, for
+    the main channel. The centreline projects their last points in the arm to 38.4-38.5 km; ordered by that
+    projection (as before) every later point of the middle was dropped, the lane cut straight across land
+    to its end at 36.46 km, 86-334 m of it in the main channel and 147,000-159,000 m2 swept (the 111,755 m2
+    unswept there). Ordered by their stations, each sweeps more than 220,000 m2, 450 m of it in the channel
+    (with those points left out instead, 208,000-224,000 m2, but the arm beyond them at 38.6 km, 364,000 m2,
+    went unswept: 96.37% of the reach against 97.16%)."""
+    import shapely
+
+    from rivercover_core.coverage.passes import strip_fraction
+
+    ch = colville
+    g = PlanRequest(channel=ch, spacing=60.0, start=np.asarray(ch.downstream)).geometry
+    middle = g.lines([34705.0], [36459.0], [strip_fraction(lane, 47)])[0]
+    lines = shapely.multilinestrings([shapely.LineString(p) for p in g.clip(middle)])
+    inside = (ch.s > 36050.0) & (ch.s < 36460.0)
+    channel = shapely.Polygon(np.vstack([ch.right_points[inside], ch.left_points[inside][::-1]]))
+    assert shapely.intersection(lines, channel).length > 440.0
+    assert shapely.intersection(shapely.buffer(lines, 30.0), ch.water).area > 215_000.0
+
+
+def test_a_turn_across_land_keeps_the_end_zone_that_stays_on_the_water():
+    """A turn at the top of a piece from a lane whose end zone runs over an island to a lane whose zone is
+    open water: the island's side is routed as a transit, the other zone is surveyed as it was timed (it
+    was dropped with the whole turn, as at 0.5-0.9 km on the Colville delta: 72,000 m2 unswept)."""
+    from dataclasses import replace as replaced
+
+    import shapely
+
+    ch = straight_channel(length=1500.0, width=100.0)
+    island = shapely.box(X0 + 305.0, Y0 + 33.0, X0 + 320.0, Y0 + 44.0)  # over lane 4 of 5 (90 m off the right bank)
+    ch = replaced(ch, water=ch.water.difference(island), river=replaced(ch.river, water=ch.river.water.difference(island)))
+    request = PlanRequest(channel=ch, spacing=20.0, start=np.asarray(ch.downstream))
+    geo = op.Geometry(request, op.make_pieces(ch, 20.0, {"cuts": [300.0, 600.0, 900.0, 1200.0]}))
+    piece = geo.pieces[1]  # 300-600 m, its upper end zone 300-325 m
+    lanes = piece.lanes(5)
+    f_up, f_down = piece.lines[lanes[4]], piece.lines[lanes[0]]
+    core = geo.turn_at_top(piece, [f_up], [f_down])[0]
+    assert geo.off_water(core[None])[0]
+    parts = geo.replacement(core, turn=True)
+    assert [what for what, _ in parts] == [op.TRANSIT, op.TO_ZONE]
+    transit, zone = parts[0][1], parts[1][1]
+    assert np.array_equal(zone, core[len(core) // 2:])  # the open lane's zone as laid
+    assert shapely.LineString(zone).length == pytest.approx(piece.h, rel=0.01)
+    assert geo.router.water.covers(shapely.LineString(transit)) and not shapely.LineString(transit).intersects(island)
+    assert np.allclose(transit[0], core[0]) and np.allclose(transit[-1], zone[0])
+    swept = shapely.buffer(shapely.LineString(op.joined(parts)), 10.0).intersection(ch.water).area
+    assert swept > shapely.buffer(shapely.LineString(transit), 10.0).intersection(ch.water).area + 0.9 * 20.0 * piece.h

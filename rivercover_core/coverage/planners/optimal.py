@@ -534,16 +534,35 @@ class Geometry:
 
     def replacement(self, core: np.ndarray, turn: bool, grid: bool = True) -> list[tuple[str, np.ndarray]] | None:
         """What replaces a join that would cross land: for a turn whose end zones stay on the water, the zones
-        (surveyed as they were) and its crossing of the section routed between them; else one transit
-        between the join's ends. None without `grid` where that needs a grid path."""
+        (surveyed as they were: FROM_ZONE, TO_ZONE) and its crossing of the section routed between them; for a
+        turn with one zone on the water, that zone and a transit between it and the join's other end, where
+        that transit needs no grid path; else one transit between the join's ends. None without `grid` where
+        that needs a grid path. (One transit for a turn whose other zone crossed land left the zone on the
+        water unswept: 72,000 m2 of the Colville delta at 0.5-0.9 km.)"""
         if turn:
             half = len(core) // 2
             zones = (core[:half], core[half:])
-            if not any(self.off_water(z[None])[0] for z in zones):
+            wet = [not self.off_water(z[None])[0] for z in zones]
+            if all(wet):
                 crossing = self.routed(np.vstack([zones[0][-1], zones[1][0]]), grid)
-                return None if crossing is None else [("zone", zones[0]), (TRANSIT, crossing), ("zone", zones[1])]
+                return None if crossing is None else [(FROM_ZONE, zones[0]), (TRANSIT, crossing), (TO_ZONE, zones[1])]
+            if any(wet):
+                return self.one_zone_kept(core, zones, wet[0], grid)
         line = self.routed(core, grid)
         return None if line is None else [(TRANSIT, line)]
+
+    def one_zone_kept(self, core: np.ndarray, zones, first: bool, grid: bool) -> list[tuple[str, np.ndarray]] | None:
+        """A turn's replacement that keeps its zone on the water (the first or the second): a transit between
+        that zone's end at the section and the join's other end, round islands; where that needs a grid path
+        (thousands of a delta's turns would), the transit between the join's ends and back along the zone."""
+        kept = zones[0] if first else zones[1]
+        hop = self.routed(np.vstack([kept[-1], core[-1]] if first else [core[0], kept[0]]), grid=False)
+        if hop is None:
+            line = self.routed(core, grid)
+            if line is None:
+                return None
+            hop = np.vstack([kept[::-1], line[1:]]) if first else np.vstack([line, kept[::-1][1:]])
+        return [(FROM_ZONE, kept), (TRANSIT, hop)] if first else [(TRANSIT, hop), (TO_ZONE, kept)]
 
     def routed(self, coords: np.ndarray, grid: bool = True) -> np.ndarray | None:
         """A join that would cross land, replaced by a transit on the water between its ends (without
@@ -586,6 +605,7 @@ class Geometry:
         return self.router.connect(a, b) if grid else None
 
 
+FROM_ZONE, TO_ZONE = "from zone", "to zone"  # Geometry.replacement: a turn's end zones it keeps
 FEW_ZONE_SLOPE = 0.6  # Geometry.across: a pass-through moves across in one zone by at most this share of its length
 RAMP_SLOPE = 4.0  # a ramp runs this many times its offset along the lane: under 15 degrees, a free turn
 
@@ -1438,7 +1458,8 @@ class TourParts:
         core = join_polyline(geo, kind, a, b, fa, fb, lines)
         if geo.off_water(core[None])[0]:
             parts = geo.replacement(core, kind in TURNS)
-            return [hop(c) if what == TRANSIT else self.along(t, c) for (what, c), t in zip(parts, (a, None, b))]
+            return [self.along({FROM_ZONE: a, TO_ZONE: b}[what], c) if what in (FROM_ZONE, TO_ZONE) else hop(c)
+                    for what, c in parts]
         if kind in TURNS:  # zone, across the section, zone
             half = len(core) // 2
             return [self.along(a, core[:half]), hop(core[half - 1:half + 1]), self.along(b, core[half:])]
