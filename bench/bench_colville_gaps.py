@@ -6,7 +6,8 @@ sweeps and optimal does not is cut into its parts, each placed by its centroid's
 (channel.to_sn) and measured: by km, by distance to optimal's piece boundaries (one end zone:
 ZONE_WIDTHS median widths), by whether an optimal transit runs beside it, and the largest parts.
 
-Not a test: `.venv/bin/python bench/bench_colville_gaps.py` (about 2 minutes; needs ../shared/rivers).
+Not a test: `.venv/bin/python bench/bench_colville_gaps.py [--png PATH KM0 KM1]` (about 2 minutes; needs
+../shared/rivers); --png renders both plans from chainage KM0 to KM1 side by side (the lost water red).
 """
 from __future__ import annotations
 
@@ -49,6 +50,36 @@ def plans():
 
 def km_of(legs, kinds) -> float:
     return sum(leg.length for leg in legs if (leg.kind == "survey") == (kinds == "survey")) / 1000.0
+
+
+def render(path: str, channel, by_method: dict, lost, km0: float, km1: float) -> None:
+    """Both plans' routes (survey blue, transit orange) over the water from km0 to km1, the lost water red."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from shapely.plotting import plot_polygon
+
+    inside = (channel.s >= 1000 * km0) & (channel.s <= 1000 * km1)
+    banks = np.vstack([channel.left_points[inside], channel.right_points[inside]])
+    (x0, y0), (x1, y1) = banks.min(axis=0) - 100, banks.max(axis=0) + 100
+    box = shapely.box(x0, y0, x1, y1)
+    polygons = lambda g: shapely.multipolygons([q for q in shapely.get_parts(g) if q.geom_type == "Polygon"])
+    fig, axes = plt.subplots(1, len(by_method), figsize=(11 * len(by_method), 11), sharex=True, sharey=True)
+    for ax, (method, plan) in zip(axes, by_method.items()):
+        plot_polygon(polygons(shapely.intersection(channel.water, box)), ax=ax, add_points=False,
+                     facecolor="#cfe8ff", edgecolor="k", linewidth=0.3)
+        plot_polygon(polygons(shapely.intersection(lost, box)), ax=ax, add_points=False, facecolor="red",
+                     edgecolor="none", alpha=0.5)
+        for leg in plan.legs:
+            xy = np.asarray(leg.coords)
+            ax.plot(xy[:, 0], xy[:, 1], color="b" if leg.kind == "survey" else "orange", lw=0.6)
+        ax.set_title(method)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect("equal")
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
 
 
 def main() -> int:
@@ -94,6 +125,9 @@ def main() -> int:
     print("\n| largest lost part m2 | at km | km to the nearest piece boundary |\n|---:|---:|---:|")
     for i in np.argsort(-area)[:TOP]:
         print(f"| {area[i]:,.0f} | {s[i] / 1000:.2f} | {np.min(np.abs(cuts - s[i])) / 1000:.2f} |")
+    if "--png" in sys.argv:
+        at = sys.argv.index("--png")
+        render(sys.argv[at + 1], channel, by_method, shapely.union_all(lost), float(sys.argv[at + 2]), float(sys.argv[at + 3]))
     return 0
 
 
