@@ -15,7 +15,7 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.coverage.planners import PlanRequest, make_plan
 from rivercover_core.coverage.planners import optimal as op
 from rivercover_core.coverage.planners.mcover import round_tour
-from rivercover_core.coverage.plan import DOWN, UP, Plan, plan_from_geojson, plan_to_geojson
+from rivercover_core.coverage.plan import DOWN, TRANSIT, UP, Plan, plan_from_geojson, plan_to_geojson
 from rivercover_core.objectives.simulate import simulate, summary
 from rivercover_core.model.vehicle import Vehicle
 from channels import X0, Y0, sine_channel, straight_channel
@@ -69,20 +69,49 @@ def test_states_hold_every_lane_once():
         assert sorted(drive) == sorted(lanes)
 
 
+def test_upstream_deadheads_drive_the_slack_lines_and_every_lane_is_driven_once():
+    lanes = {(j + 0.5) / k for k in (5, 6) for j in range(k)}
+    lines = tuple(sorted(lanes | {0.05, 0.95}))
+    piece = op.Piece(index=0, s0=0, s1=100, h=10, cluster=0, ks=(5, 6), side=0, lines=lines,
+                     slack=(lines.index(0.05), lines.index(0.95)))
+    st = op.piece_states(piece)
+    assert st.count == 200 + 80 + 80 and not st.narrowed  # up deadheads: 2 slack lines instead of 5 lanes
+    for i in range(st.count):
+        k, R = int(st.k[i]), int(st.rounds[i])
+        drive = list(st.up[i, :R]) + list(st.down[i, :R])
+        if st.dead[i]:
+            dead = st.up[i, 0] if st.dead[i] > 0 else st.down[i, 0]
+            drive.remove(dead)
+            assert dead in (piece.slack if st.dead[i] > 0 else piece.lanes(k))
+        assert sorted(drive) == sorted(piece.lanes(k))
+
+
+def test_slack_lines_lie_between_the_outer_lane_and_the_bank_or_not_at_all():
+    ch = sine_channel()
+    width = float(np.median(ch.width))
+    f = op.slack_fractions(ch, 0.0, ch.length, 3, clearance=2.0)
+    assert f == pytest.approx((1 / 12, 11 / 12))  # halfway to the bank from the lanes at 1/6 and 5/6
+    assert op.slack_fractions(ch, 0.0, ch.length, 3, clearance=0.9 * width / 6 / op.SLACK_CLEARANCES) == ()
+
+
 # ---------------------------------------------------------------- exact on small instances
 
 
-def toy_problem(ks, current=None, cuts=None):
-    """A sine-shaped reach cut into len(ks) pieces, piece i with the pass counts ks[i]."""
+def toy_problem(ks, current=None, cuts=None, slack=()):
+    """A sine-shaped reach cut into len(ks) pieces, piece i with the pass counts ks[i] (and the slack lines
+    at these fractions where it has an odd count)."""
     ch = sine_channel()
     current = current or GeometricCurrent(ch, mean_speed=0.5)
     request = PlanRequest(channel=ch, spacing=20.0, start=np.asarray(ch.downstream),
                           options={"current": current, "vehicle": VEHICLE})
     cuts = np.linspace(0.0, ch.length, len(ks) + 1) if cuts is None else cuts
     zone = op.ZONE_WIDTHS * ch.median_width
-    pieces = [op.Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))), cluster=0,
-                       ks=tuple(k), side=0, lines=tuple(sorted({(j + 0.5) / q for q in k for j in range(q)})))
-              for i, (a, b, k) in enumerate(zip(cuts[:-1], cuts[1:], ks))]
+    pieces = []
+    for i, (a, b, k) in enumerate(zip(cuts[:-1], cuts[1:], ks)):
+        bank = tuple(slack) if any(q % 2 for q in k) else ()
+        lines = tuple(sorted({(j + 0.5) / q for q in k for j in range(q)} | set(bank)))
+        pieces.append(op.Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))), cluster=0,
+                               ks=tuple(k), side=0, lines=lines, slack=tuple(lines.index(f) for f in bank)))
     geo = op.Geometry(request, pieces)
     tables = op.build_tables(geo, op.Timer(current, VEHICLE))
     problem = op.Problem(pieces=pieces, states=[op.piece_states(p) for p in pieces], geometry=geo, tables=tables,
@@ -116,9 +145,10 @@ def test_brute_force_by_simulating_every_plan_of_a_small_instance():
     assert max(times.values()) > 1.02 * best.cost  # the choice matters
 
 
-@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(2,), (4,), (3,)], [(4,), (4,), (4,)]])
-def test_dynamic_program_finds_the_least_of_every_tour(ks):
-    problem, _ = toy_problem(ks)
+@pytest.mark.parametrize("ks, slack", [([(3, 4), (3, 4)], ()), ([(2,), (4,), (3,)], ()), ([(4,), (4,), (4,)], ()),
+                                       ([(3, 4), (3,)], (0.08, 0.92))])
+def test_dynamic_program_finds_the_least_of_every_tour(ks, slack):
+    problem, _ = toy_problem(ks, slack=slack)
     costs = [(problem.cost(c, t), c, t) for c, t in every_tour(problem)]
     best = op.solve(problem.states, problem.tables)
     least = min(costs)[0]
@@ -127,9 +157,9 @@ def test_dynamic_program_finds_the_least_of_every_tour(ks):
     assert len(costs) > 1000
 
 
-@pytest.mark.parametrize("ks", [[(3, 4), (3, 4)], [(2,), (4,), (3,)]])
-def test_the_lower_bound_is_below_every_tour_and_close_to_the_best(ks):
-    problem, _ = toy_problem(ks)
+@pytest.mark.parametrize("ks, slack", [([(3, 4), (3, 4)], ()), ([(2,), (4,), (3,)], ()), ([(3, 4), (3,)], (0.08, 0.92))])
+def test_the_lower_bound_is_below_every_tour_and_close_to_the_best(ks, slack):
+    problem, _ = toy_problem(ks, slack=slack)
     least = min(problem.cost(c, t) for c, t in every_tour(problem))
     below = op.joins_below(problem.states, problem.tables)
     bound = op.lower_bound(problem.pieces, problem.states, problem.tables, below)
@@ -152,8 +182,9 @@ def test_a_narrow_beam_is_never_better_than_the_whole_search_and_a_wide_one_is_i
     assert costs[1] > whole.cost  # the beam does narrow the search
 
 
-def test_the_bound_of_narrowed_lane_splits_holds_for_every_split():
-    problem, _ = toy_problem([(5, 6), (5, 6)])
+@pytest.mark.parametrize("slack", [(), (0.05, 0.95)])
+def test_the_bound_of_narrowed_lane_splits_holds_for_every_split(slack):
+    problem, _ = toy_problem([(5, 6), (5, 6)], slack=slack)
     whole = op.solve(problem.states, problem.tables).cost
     narrowed = [op.piece_states(p, max_states=40) for p in problem.pieces]
     assert all(st.narrowed and st.count < full.count for st, full in zip(narrowed, problem.states))
@@ -162,8 +193,9 @@ def test_the_bound_of_narrowed_lane_splits_holds_for_every_split():
     assert op.solve(narrowed, problem.tables).cost >= whole
 
 
-def test_the_time_model_is_the_simulated_time_of_any_tour():
-    problem, request = toy_problem([(2,), (4,), (3,)])
+@pytest.mark.parametrize("slack", [(), (0.08, 0.92)])
+def test_the_time_model_is_the_simulated_time_of_any_tour(slack):
+    problem, request = toy_problem([(2,), (3,), (3,)] if slack else [(2,), (4,), (3,)], slack=slack)
     tours = list(every_tour(problem))
     rng = np.random.default_rng(3)
     for i in rng.choice(len(tours), 25, replace=False):
@@ -295,6 +327,32 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
     search = plan.details.search
     assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.9-2.4%
+
+
+def bank_share(ch, coords) -> np.ndarray:
+    """|eta| of points: 0 on the centreline, 1 on its bank."""
+    s, n = ch.to_sn(coords)
+    return np.abs(n) / np.where(n >= 0, ch.at(s, "left"), ch.at(s, "right"))
+
+
+def test_upstream_deadheads_run_in_the_slack_water_near_the_banks():
+    from conftest import cases, channel_of
+
+    case, ch = cases()["jurua_2017_30km"], channel_of("jurua_2017_30km")
+    current = GeometricCurrent(ch)
+    runs = {slack: make_plan(ch, "optimal", case["spacing_m"], start_lonlat=case["start"], current=current,
+                             vehicle=VEHICLE, slack=slack) for slack in (True, False)}
+    facts = {slack: summary(plan, ch, current, VEHICLE) for slack, plan in runs.items()}
+    # 22.8 minutes of 32.8 h: the deadheads' 22.6 km upstream meet a weaker current near the banks
+    assert facts[True]["time_s"] < facts[False]["time_s"] - 1200
+    assert simulate(runs[True], current, VEHICLE).total_time == pytest.approx(runs[True].details.optimum_s, abs=2e-3)
+    assert facts[True]["coverage"] >= facts[False]["coverage"] and facts[True]["on_land_m"] == 0.0
+    deadheads = [leg.coords for leg in runs[True].legs if leg.kind == TRANSIT and len(leg.coords) > 5]
+    lanes = np.concatenate([bank_share(ch, leg.coords) for leg in runs[True].passes])
+    slack = np.median(np.concatenate([bank_share(ch, c) for c in deadheads]))
+    assert slack > np.percentile(lanes, 95) + 0.05  # 0.90 against the survey lanes' 0.82
+    on_lanes = [leg.coords for leg in runs[False].legs if leg.kind == TRANSIT and len(leg.coords) > 5]
+    assert np.median(np.concatenate([bank_share(ch, c) for c in on_lanes])) < np.percentile(lanes, 95)
 
 
 def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):

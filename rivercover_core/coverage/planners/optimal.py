@@ -8,7 +8,9 @@ The search space (a family of tours that holds the structure of L-cover, M-cover
   (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs.
 * Traversals. A closed tour drives every piece as often up as down, so a piece with k lanes is driven
   2R times, R = ceil(k / 2): R times up and R times down, in slots r = 0..R-1. With k odd one slot-0
-  traversal is a deadhead (a transit on one of the lane lines), as L-cover's return along the centre.
+  traversal is a deadhead, as L-cover's return along the centre: downstream on one of the lane lines,
+  upstream on a slack line near either bank where the current is weakest (halfway from the outermost
+  lane to the bank, at least 1.5 clearances off it; lane lines where there is no room or on wide water).
   A piece's state says which lanes go up and which down, in which slots (each side in lateral order,
   from the left or from the right bank) and, for odd k, which line and direction the deadhead takes.
 * Rounds. Round r is a loop: up through a run of pieces on their up-slot r lanes, back down on their
@@ -47,7 +49,8 @@ warning naming the pass. A reach no tour can cover raises RiverCoverError.
 Options (request.options): current (a currents model) or current_speed, depth, friction, gamma,
 current_raster, current_points (default: the geometric model, Congaree defaults); vehicle (a
 vehicle.Vehicle) or vehicle_speed, turn_rate; piece_length (m), cuts (explicit piece ends, m),
-passes (force the pass counts), max_states (per piece, default 3000), step (integration, m), beam
+passes (force the pass counts), slack (False: upstream deadheads on lane lines, not the slack lines),
+max_states (per piece, default 3000), step (integration, m), beam
 (default 64), max_jump (spacings a pass-through may move across on wide water, default 1; None: any).
 """
 from __future__ import annotations
@@ -82,6 +85,8 @@ ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
 # most MAX_JUMP_SPACINGS across (None: any). Declared with the plan options (options.py).
 WIDE_LANES = 8  # pieces with more lanes than this are wide water
+SLACK_SHARE = 0.5  # a slack line lies this share of the outermost lane's offset from its bank
+SLACK_CLEARANCES = 1.5  # and at least this many clearances off it (the survey lanes keep one)
 NOT_LANE = -1
 SAFE_BLOCK = 32  # pieces whose survey water is clipped from one block's
 
@@ -97,8 +102,9 @@ class Piece:
     h: float  # end-zone length at each end
     cluster: int
     ks: tuple[int, ...]  # pass-count options
-    lines: tuple[float, ...]  # lane fractions from the right bank over all options, ascending
+    lines: tuple[float, ...]  # lane fractions from the right bank over all options (and slack lines), ascending
     side: int  # inner bank of its bend (segments.LEFT_INNER / RIGHT_INNER / STRAIGHT), for labels
+    slack: tuple[int, ...] = ()  # line indices of the slack-water lines near each bank (upstream deadheads)
 
     def lanes(self, k: int) -> list[int]:
         """Line indices of the k lanes, from the right bank."""
@@ -148,7 +154,19 @@ def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
 
 
-def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius: float = 0.0) -> list[Piece]:
+def slack_fractions(channel, s0: float, s1: float, k: int, clearance: float) -> tuple[float, ...]:
+    """The lines an upstream deadhead of a k-lane option drives near each bank, out of the current: halfway
+    from the outermost lane to the bank, at least SLACK_CLEARANCES clearances off it (the bank's own water is
+    the slowest: u ~ h^(2/3)); none where that is not nearer the bank than the lane by a fifth of its offset."""
+    sel = (channel.s >= s0) & (channel.s <= s1)
+    width = float(np.median(channel.width[sel])) if sel.any() else float(channel.at(0.5 * (s0 + s1), "width"))
+    outer = 0.5 / k
+    f = max(SLACK_SHARE * outer, SLACK_CLEARANCES * clearance / max(width, 1e-9))
+    return () if f > 0.8 * outer else (f, 1.0 - f)
+
+
+def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius: float = 0.0,
+                clearance: float | None = None) -> list[Piece]:
     clusters = width_clusters(channel, spacing, min_length=options.get("min_cluster_length"), widths=widths)
     bends = meander_segments(channel, min_length=options.get("min_segment_length"))
     cuts = piece_cuts(channel, clusters, bends, options, PIECE_TURN_RADII * turn_radius)
@@ -159,9 +177,15 @@ def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius
         cluster = next((c for c in clusters if c.s0 <= mid <= c.s1), clusters[-1])
         bend = next((c for c in bends if c.s0 <= mid <= c.s1), bends[-1])
         ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths)
-        lines = tuple(sorted({strip_fraction(j, k) for k in ks for j in range(k)}))
+        # only odd pass counts have a deadhead; on wide water pass-throughs move at most max_jump across, which
+        # would tie a deadhead on the bank to the lanes beside it (the wide analogue: 14 min slower)
+        odd = [k for k in ks if k % 2] if max(ks) <= WIDE_LANES else []
+        slack = (slack_fractions(channel, float(a), float(b), max(odd), clearance)
+                 if clearance is not None and odd else ())
+        lines = tuple(sorted({strip_fraction(j, k) for k in ks for j in range(k)} | set(slack)))
         pieces.append(Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))),
-                            cluster=cluster.index, ks=ks, lines=lines, side=bend.side))
+                            cluster=cluster.index, ks=ks, lines=lines, side=bend.side,
+                            slack=tuple(lines.index(f) for f in slack)))
     return pieces
 
 
@@ -214,6 +238,18 @@ def subset_budget(k: int, max_states: int) -> int:
     return max(1, max_states // (4 * (2 * k if k % 2 else 1)))
 
 
+def on_slack(piece: Piece, fractions: np.ndarray) -> np.ndarray:
+    """Which of these line fractions of the piece are its slack lines."""
+    return np.isin(fractions, [piece.lines[x] for x in piece.slack])
+
+
+def deadhead_lines(piece: Piece, k: int, up: bool) -> list[int]:
+    """The lines a deadhead of a k-lane option may drive: upstream the slack lines near the banks where the
+    piece has them (the slow water: on the Jurua 30 km its deadheads' 20 km upstream took 5.5 h on lane
+    lines), downstream any lane (the fast water is mid-river)."""
+    return list(piece.slack) if up and piece.slack else piece.lanes(k)
+
+
 def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
     rows = []  # (k, R, up slots, down slots, dead)
     narrowed = False
@@ -233,7 +269,7 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
         for dead_dir, size in ((-1, R), (+1, R - 1)):
             for ups in lane_subsets(lanes, size, budget):
                 downs = tuple(x for x in lanes if x not in ups)
-                for line in lanes:
+                for line in deadhead_lines(piece, k, up=dead_dir > 0):
                     for uo in lateral_orders(ups):
                         for do in lateral_orders(downs):
                             if dead_dir < 0:
@@ -460,13 +496,23 @@ class Geometry:
         coverage too. A move across of more than FEW_ZONE_SLOPE zone lengths is laid over both zones."""
         above, below = self.pieces[b], self.pieces[b + 1]
         s_above, s_below = above.s1 - above.h, below.s0 + below.h
+        f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
+        on_above, on_below = (f_to, f_from) if up else (f_from, f_to)
+        slack_above, slack_below = on_slack(above, on_above), on_slack(below, on_below)
         few_above, few_below = min(above.ks), min(below.ks)
-        if few_above == few_below:
+        if few_above == few_below and not (slack_above | slack_below).any():
             return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
-        start, end = (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
-        move = np.abs(np.asarray(f_to, float) - np.asarray(f_from, float)) * float(self.request.channel.at(above.s1, "width"))
-        steep = move > FEW_ZONE_SLOPE * (end - start)  # squeezed into one zone it would turn a survey line sharply
-        start, end = np.where(steep, s_above, start), np.where(steep, s_below, end)
+        if few_above == few_below:
+            start, end = np.full(len(f_from), s_above), np.full(len(f_from), s_below)
+        else:
+            start, end = (s_above, above.s1) if few_above < few_below else (above.s1, s_below)
+            move = np.abs(f_to - f_from) * float(self.request.channel.at(above.s1, "width"))
+            steep = move > FEW_ZONE_SLOPE * (end - start)  # squeezed into one zone it would turn a survey line sharply
+            start, end = np.where(steep, s_above, start), np.where(steep, s_below, end)
+        # a deadhead on a slack line moves to (or from) a survey lane in its own piece's zone: the lane's zone is
+        # driven along the lane (a diagonal there would leave it unswept)
+        start = np.where(slack_below & ~slack_above, above.s1, np.where(slack_above & ~slack_below, s_above, start))
+        end = np.where(slack_below & ~slack_above, s_below, np.where(slack_above & ~slack_below, above.s1, end))
         if up:
             return self.sf_lines(s_below, f_from, s_above, f_to, (end, start))
         return self.sf_lines(s_above, f_from, s_below, f_to, (start, end))
@@ -825,8 +871,13 @@ TURNS = ("top", "bottom")
 
 
 def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
-    """(x, y) line pairs a turn within the piece can join: lanes of one pass count (a state has one)."""
-    pairs = sorted({(x, y) for k in piece.ks for x in piece.lanes(k) for y in piece.lanes(k)})
+    """(x, y) line pairs a turn within the piece can join: lanes of one pass count (a state has one), and
+    for odd counts their upstream deadhead's lines."""
+    pairs = set()
+    for k in piece.ks:
+        lines = set(piece.lanes(k)) | (set(deadhead_lines(piece, k, up=True)) if k % 2 else set())
+        pairs |= {(x, y) for x in lines for y in lines}
+    pairs = sorted(pairs)
     return np.array([x for x, _ in pairs]), np.array([y for _, y in pairs])
 
 
@@ -839,6 +890,12 @@ def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump:
         return x, y
     near = np.abs(f_from[x] - f_to[y]) * width <= max_jump + 1e-9
     return x[near], y[near]
+
+
+def off_slack(x: np.ndarray, y: np.ndarray, slack_x, slack_y) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs (x, y) with neither end on a slack line."""
+    keep = ~np.isin(x, slack_x) & ~np.isin(y, slack_y)
+    return x[keep], y[keep]
 
 
 def used_turns(st: States, at_top: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -881,6 +938,7 @@ def join_blocks(geo: Geometry, ends: "LaneEnds", i: int, st: States | None = Non
         blocks.append(JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True),
                                 ends.last(i + 1, x, True), ends.second(i, y, True)))
         x, y = crossing_pairs(f, fq, width, jump)  # down: from this piece's lane x to the one below's lane y
+        x, y = off_slack(x, y, p.slack, geo.pieces[i + 1].slack)  # no deadhead drives a slack line down
         blocks.append(JoinBlock("down", (n, len(fq)), x, y, geo.across(i, f[x], fq[y], up=False),
                                 ends.last(i, x, False), ends.second(i + 1, y, False)))
     return blocks
@@ -1262,7 +1320,8 @@ def split_bound(piece: Piece, middle: np.ndarray, k: int) -> float:
     R = (k + 1) // 2
     if k % 2 == 0:
         return float(down.sum() + extra[:R].sum())
-    return float(min(down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + up.min()))
+    dead_up = middle[deadhead_lines(piece, k, up=True), 1].min()
+    return float(min(down.sum() + extra[:R].sum() + down.min(), down.sum() + extra[:R - 1].sum() + dead_up))
 
 
 def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
@@ -1286,8 +1345,8 @@ def least_joins(i: int, tables: Tables, lanes: list[int], rounds: int) -> float:
 def narrowed_bound(piece: Piece, i: int, tables: Tables) -> float:
     """lower_bound's share of a piece whose lane splits were narrowed: for every pass-count option the
     best split's lanes and least_joins."""
-    return min(split_bound(piece, tables.middle[i], k) + least_joins(i, tables, piece.lanes(k), (k + 1) // 2)
-               for k in piece.ks)
+    return min(split_bound(piece, tables.middle[i], k)
+               + least_joins(i, tables, sorted(set(piece.lanes(k)) | set(piece.slack)), (k + 1) // 2) for k in piece.ks)
 
 
 def joins_below(states: list[States], tables: Tables) -> list[np.ndarray]:
@@ -1579,12 +1638,14 @@ def prepare(request, route_joins: bool = False) -> Problem:
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
     radius = max(request.turn_radius, vehicle.speed / vehicle.rate)  # the lanes' smoothing, the boat's own turn
-    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius)
-    by_counts: dict = {}  # a piece's states depend only on its pass-count options: shared
+    slack = options.get("slack", True)  # False: deadheads on the lane lines only (to measure what the slack lines buy)
+    pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius,
+                         clearance=request.geometry.clearance if slack else None)
+    by_counts: dict = {}  # a piece's states depend only on its pass-count options and slack lines: shared
     for p in pieces:
-        if p.ks not in by_counts:
-            by_counts[p.ks] = piece_states(p, options_max_states(request))
-    states = [by_counts[p.ks] for p in pieces]
+        if (p.ks, p.slack) not in by_counts:
+            by_counts[(p.ks, p.slack)] = piece_states(p, options_max_states(request))
+    states = [by_counts[(p.ks, p.slack)] for p in pieces]
     geo = Geometry(request, pieces, route_joins)
     timer = Timer(current, vehicle, float(options.get("step") or STEP))
     report(request.progress, 0.05, "timing the lanes")
