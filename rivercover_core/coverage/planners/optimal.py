@@ -1152,9 +1152,9 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
 def survey_joins(above: np.ndarray, below: np.ndarray, dead_a: np.ndarray, dead_b: np.ndarray, p: int, ra: int):
     """edge_costs' pass-through ends (above per row, below per column; p rounds through, A's rows of ra rounds)
     with those of the deadheads (States.dead: up or down slot 0 of an odd pass count) made NOT_LANE, so that
-    crossed leaves their joins out. A deadhead drives a line that a survey lane drives too: the survey
-    lanes' joins, which crossed keeps apart, sweep the end zones without it, and its diagonal across them
-    (an L-cover-like return to the far bank) leaves nothing unswept. Measured: 706 s of the 774 s the
+    crossed leaves their joins out. A deadhead surveys nothing (it doubles a survey lane's line, or runs a
+    slack line by a bank): the survey lanes' joins, which crossed keeps apart, sweep the end zones without
+    it, and its diagonal across them (an L-cover-like return to the far bank) leaves nothing unswept. Measured: 706 s of the 774 s the
     crossing rule cost on the Jurua 30 km (51 of 55 s on the Congaree, 174 of 233 s on the Tarauaca)."""
     above, below = above.copy(), below.copy()
     up0 = 0 if p >= 2 else (0 if ra == 1 else None)  # A's up slot 0 is a join only if it passes or is the deepest
@@ -1545,6 +1545,9 @@ def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
             merged.append(Part(part.kind, coords, part.key, part.traversal, part.bend))
     legs, pid = [], 0
     for part in merged:
+        if part.kind != SURVEY and legs and legs[-1].kind == TRANSIT:  # one transit leg from survey line to survey line
+            legs[-1] = Leg(kind=TRANSIT, coords=dedupe(np.vstack([legs[-1].coords, part.coords])))
+            continue
         if part.kind != SURVEY:
             legs.append(Leg(kind=TRANSIT, coords=part.coords))
             continue
