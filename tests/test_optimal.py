@@ -766,3 +766,16 @@ def test_a_turn_across_land_keeps_the_end_zone_that_stays_on_the_water():
     assert np.allclose(transit[0], core[0]) and np.allclose(transit[-1], zone[0])
     swept = shapely.buffer(shapely.LineString(op.joined(parts)), 10.0).intersection(ch.water).area
     assert swept > shapely.buffer(shapely.LineString(transit), 10.0).intersection(ch.water).area + 0.9 * 20.0 * piece.h
+
+
+def test_only_short_runs_of_far_projected_points_are_ordered_by_their_stations():
+    """PassGeometry.lines: a lane's points projected far from their stations are ordered by their stations only
+    in runs spanning less than the limit, one line at a time (at 1-6 km on the Colville delta lanes run in the
+    north branch for 5-100 stations: ordered by their stations, 40 h more survey for the same coverage)."""
+    from rivercover_core.coverage.passes import short_runs
+
+    s = np.arange(12) * 50.0
+    far = np.array([0, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 0], bool)
+    line = np.array([0] * 6 + [1] * 6)  # the run 4-10 is cut by the line boundary at 6
+    assert short_runs(far, s, line, 120.0).tolist() == [0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0, 0]
+    assert not short_runs(np.zeros(12, bool), s, line, 120.0).any()

@@ -123,15 +123,20 @@ class PassGeometry:
     def lines(self, s0, s1, fractions) -> list[np.ndarray]:
         """line() of many (s0, s1, constant fraction) at once: one projection on the centreline for all.
         A point whose projection lands more than a median width from its own station (on a delta, a
-        lane out in a side arm is nearer the centreline kilometres on) is ordered by its station: by
-        the projection it would drop every later point of its line up to there (on the Colville delta
-        a lane leaving an arm at 36.0 km lost all its water to 36.5 km, the line cut straight across land)."""
+        lane out in a side arm is nearer the centreline kilometres on) is ordered by its station where
+        it is one of a run spanning less than a median width: by the projection it dropped every later
+        point of its line up to there (on the Colville delta a lane leaving an arm at 36.0 km lost all
+        its water to 36.5 km, cut straight across land). Longer runs (a lane in another branch for km)
+        keep the projection's order: by their stations, Colville's lanes at 1-6 km drove back into water
+        others sweep (97.16% either way, 535 h 21 m against 494 h 55 m of survey)."""
         stations = [self.stations_between(float(a), float(b)) for a, b in zip(s0, s1)]
         sizes = [len(s) for s in stations]
         own = np.concatenate(stations)
         xy = self.at_lane(own, np.repeat(np.asarray(fractions, float), sizes))
         chainage, _ = self.channel.to_sn(xy)
-        chainage = np.where(np.abs(chainage - own) > self.channel.median_width, own, chainage)
+        away = short_runs(np.abs(chainage - own) > self.channel.median_width, own, np.repeat(np.arange(len(sizes)), sizes),
+                          self.channel.median_width)
+        chainage = np.where(away, own, chainage)
         out = []
         for a, b, lo, hi in zip(s0, s1, np.cumsum(sizes) - sizes, np.cumsum(sizes)):
             out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
@@ -177,6 +182,19 @@ class PassGeometry:
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
+
+
+def short_runs(flags: np.ndarray, s: np.ndarray, line: np.ndarray, limit: float) -> np.ndarray:
+    """The flags of the runs of consecutive flagged points of one line that span less than `limit` of chainage s."""
+    idx = np.flatnonzero(flags)
+    out = np.zeros(len(flags), bool)
+    if not len(idx):
+        return out
+    cut = np.flatnonzero((np.diff(idx) > 1) | (np.diff(line[idx]) != 0))
+    starts, ends = np.r_[idx[0], idx[cut + 1]], np.r_[idx[cut], idx[-1]]
+    for a, b in zip(starts, ends):
+        out[a:b + 1] = abs(s[b] - s[a]) < limit
+    return out
 
 
 def strip_fraction(j: int, k: int) -> float:
