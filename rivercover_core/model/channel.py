@@ -27,6 +27,7 @@ from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
 from ..options import SNAP_TOLERANCE
 from ..geo.river import River, polygons_of
+from ..threads import parallel_map
 
 
 MAX_GRID_CELLS = 60_000_000
@@ -75,6 +76,7 @@ def project_on_centreline(points, xy: np.ndarray, s: np.ndarray, normal: np.ndar
     return best_s, best_n
 
 
+PROJECTION_CHUNK = 65_536  # points projected at a time by Channel.to_sn
 NEAR_SEGMENTS = 20  # the KD search for a point's nearest station is first bounded to this many mean segment lengths
 
 
@@ -154,8 +156,14 @@ class Channel:
         return cKDTree(self.xy)
 
     def to_sn(self, xy) -> tuple[np.ndarray, np.ndarray]:
-        """Chainage and signed offset (left positive) of plane points, by projection on the centreline."""
-        return project_on_centreline(xy, self.xy, self.s, self.normal, self._tree)
+        """Chainage and signed offset (left positive) of plane points, by projection on the centreline
+        (many points in chunks, shared out to the worker threads: pointwise, so the same numbers)."""
+        p, tree = np.atleast_2d(np.asarray(xy, dtype=float)), self._tree
+        if len(p) <= PROJECTION_CHUNK:
+            return project_on_centreline(p, self.xy, self.s, self.normal, tree)
+        parts = parallel_map(lambda q: project_on_centreline(q, self.xy, self.s, self.normal, tree),
+                             [p[i:i + PROJECTION_CHUNK] for i in range(0, len(p), PROJECTION_CHUNK)])
+        return np.concatenate([s for s, _ in parts]), np.concatenate([n for _, n in parts])
 
     def to_xy(self, s, n) -> np.ndarray:
         """Plane points at chainage s and signed offset n."""

@@ -29,6 +29,7 @@ from ..errors import RiverCoverError
 from ..geo.crs import WGS84, transform_points, transform_xy, transformer
 from ..geo.river import RasterFrame
 from ..options import CURRENT_SPEED, FLOW_DEPTH, FRICTION, GAMMA
+from ..threads import parallel_map
 from .channel import Channel
 
 # Congaree field-trial defaults (PAPER.md; the bench's reference scenario)
@@ -79,7 +80,8 @@ class UniformCurrent(CurrentModel):
 # ---------------------------------------------------------------- geometric (IPS bend flow)
 
 VELOCITY_CHUNK = 32_768  # points looked up at a time: a simulation samples millions, whose temporaries (tens a
-# point) as whole arrays cost more in memory traffic than in arithmetic (the 517 km Jurua's joins: about 30% more)
+# point) as whole arrays cost more in memory traffic than in arithmetic (the 517 km Jurua's joins: about 30% more);
+# the chunks are shared out to the worker threads (threads.py)
 
 
 def lateral_profile(eta, bank_depth: float = BANK_DEPTH, exponent: float = 2.0) -> np.ndarray:
@@ -198,8 +200,8 @@ class GeometricCurrent(CurrentModel):
         p = _points(xy)
         if len(p) == 0:
             return np.empty((0, 2))
-        if len(p) > VELOCITY_CHUNK:  # pointwise: the same numbers, its temporaries kept small
-            return np.concatenate([self.velocity(p[i:i + VELOCITY_CHUNK]) for i in range(0, len(p), VELOCITY_CHUNK)])
+        if len(p) > VELOCITY_CHUNK:  # pointwise: the same numbers, its temporaries kept small, chunks on the threads
+            return np.concatenate(parallel_map(self.velocity, [p[i:i + VELOCITY_CHUNK] for i in range(0, len(p), VELOCITY_CHUNK)]))
         s, n = ch.to_sn(p)
         left, right = ch.at(s, "left"), ch.at(s, "right")
         eta = np.where(n >= 0, n / np.maximum(left, 1e-9), n / np.maximum(right, 1e-9))

@@ -61,6 +61,7 @@ import numpy as np
 import shapely
 
 from ...model.currents import current_from_options
+from ...threads import Task
 from ...errors import RiverCoverError
 from ..lines import smooth_stations
 from ..passes import strip_fraction
@@ -747,25 +748,67 @@ def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.
     """Seconds of every block's joins: travel plus turning at their vertices and at both ends, the joins
     of one vertex count in one simulator call. A join that would cross land is timed as the transit
     that replaces it."""
-    seconds = [np.empty(len(b.x)) for b in blocks]
+    return finish_joins(timer, geo, blocks, start_joins(timer, geo, blocks))
+
+
+TRAVEL_TASK_POINTS = 100_000  # vertices of joins timed by one task (start_joins: a worker thread's share)
+
+
+@dataclass(frozen=True)
+class JoinGroup:
+    """The joins of one vertex count of a batch of blocks, their travel on the water being timed."""
+
+    members: list[int]  # the blocks, in order
+    core: np.ndarray  # (P, n, 2)
+    ext: np.ndarray  # (P, n + 2, 2): with the points before and after each
+    bad: np.ndarray  # (P,) those that would cross land
+    turns: np.ndarray  # (P,) those that are turns
+    tasks: list  # (rows, threads.Task of their seconds)
+
+
+def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[JoinGroup]:
+    """time_joins' first half on this thread (the shapely tests of which joins cross land), the travel of
+    those on the water handed to the worker threads (numpy alone) in tasks of about TRAVEL_TASK_POINTS."""
     by_size: dict[int, list[int]] = {}
     for n, b in enumerate(blocks):
         by_size.setdefault(b.core.shape[1], []).append(n)
+    groups = []
     for members in by_size.values():
         core = np.concatenate([blocks[n].core for n in members])
         ext = np.concatenate([np.concatenate([blocks[n].before for n in members])[:, None, :], core,
                               np.concatenate([blocks[n].after for n in members])[:, None, :]], axis=1)
         bad = geo.off_water(core)
-        out = np.empty(len(core))
         turns = np.concatenate([np.full(len(blocks[n].x), blocks[n].table in TURNS) for n in members])
-        for rows, travel in ((~bad & turns, lambda c: timer.travel_halves(c, c.shape[1] // 2)), (~bad & ~turns, timer.travel)):
-            if rows.any():  # a turn's two end zones are the same for every lane it turns to: sampled once
-                out[rows] = travel(core[rows]) + timer.turning(ext[rows])
-        if bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
-            out[bad] = np.inf
-        elif bad.any():
-            out[bad] = routed_seconds(timer, geo, core[bad], ext[bad], turns[bad], grid=geo.route_joins is True)
-        for n, part in zip(members, np.split(out, np.cumsum([len(blocks[n].x) for n in members])[:-1])):
+        size, tasks = max(1, TRAVEL_TASK_POINTS // core.shape[1]), []
+        for turn in (True, False):  # a turn's two end zones are the same for every lane it turns to: sampled once
+            rows = np.flatnonzero(~bad & (turns == turn))
+            tasks += [(part, Task(joins_on_water, timer, core[part], ext[part], turn))
+                      for part in (rows[a:a + size] for a in range(0, len(rows), size))]
+        groups.append(JoinGroup(members, core, ext, bad, turns, tasks))
+    return groups
+
+
+def joins_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray, turn: bool) -> np.ndarray:
+    """Seconds of joins that stay on the water, all turns or none: travel plus turning (each row on its own)."""
+    travel = timer.travel_halves(core, core.shape[1] // 2) if turn else timer.travel(core)
+    return travel + timer.turning(ext)
+
+
+def finish_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock], groups: list[JoinGroup]) -> list[np.ndarray]:
+    """time_joins' second half: the seconds of start_joins' tasks (those not yet started run here, the last
+    first), joins across land left out or routed round it (shapely: on this thread)."""
+    for _, task in reversed([t for g in groups for t in g.tasks]):
+        task.result()
+    seconds = [np.empty(len(b.x)) for b in blocks]
+    for g in groups:
+        out = np.empty(len(g.core))
+        for rows, task in g.tasks:
+            out[rows] = task.result()
+        if g.bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
+            out[g.bad] = np.inf
+        elif g.bad.any():
+            out[g.bad] = routed_seconds(timer, geo, g.core[g.bad], g.ext[g.bad], g.turns[g.bad], grid=geo.route_joins is True)
+        for n, part in zip(g.members, np.split(out, np.cumsum([len(blocks[n].x) for n in g.members])[:-1])):
             seconds[n] = part
     for n, b in enumerate(blocks):
         rows = np.empty(0, np.int64) if geo.route_joins is True else stranded(b, seconds[n], b.table in ("top", "bottom"))
@@ -910,6 +953,13 @@ class LaneEnds:
 
 def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEnds]:
     """middle[i][line, up?]: seconds of every lane middle both ways (its legs' travel and its turning)."""
+    keys, tasks, ends = start_middles(geo, timer)
+    return finish_middles(geo.pieces, keys, tasks), ends
+
+
+def start_middles(geo: Geometry, timer: Timer) -> tuple[list[tuple], list, LaneEnds]:
+    """The lane middles laid (on this thread) and their timing handed to the worker threads, in tasks of
+    about 2 TRAVEL_TASK_POINTS vertices: (piece, line, up?) keys, the tasks of their seconds, the lane ends."""
     pieces = geo.pieces
     geo.lay_middles([p for p in pieces if (p.index, 0) not in geo._middles])  # laid once, if timed again
     keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
@@ -917,13 +967,29 @@ def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEn
     for i, line, up in keys:  # up is down reversed
         paths[(i, line, up)] = paths[(i, line, False)][::-1] if up else geo.middle_path(pieces[i], line, False)
     legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
-    flat = [c[::-1] if up else c for (_, _, up), cs in zip(keys, legs) for c in (cs[::-1] if up else cs)]
-    owner = np.repeat(np.arange(len(keys)), [len(cs) for cs in legs])
-    cost = np.bincount(owner, weights=timer.travel(flat), minlength=len(keys)) + timer.turning(list(paths.values()))
+    legs = [[c[::-1] for c in cs[::-1]] if up else cs for (_, _, up), cs in zip(keys, legs)]
+    points = np.cumsum([len(paths[key]) for key in keys], dtype=np.int64)
+    cuts = np.searchsorted(points, np.arange(2 * TRAVEL_TASK_POINTS, points[-1] if len(keys) else 0, 2 * TRAVEL_TASK_POINTS))
+    bounds = np.unique(np.r_[0, cuts, len(keys)].astype(np.int64))
+    tasks = [Task(middle_seconds, timer, legs[a:b], [paths[key] for key in keys[a:b]])
+             for a, b in zip(bounds[:-1], bounds[1:])]
+    return keys, tasks, LaneEnds(paths)
+
+
+def middle_seconds(timer: Timer, legs: list[list[np.ndarray]], paths: list[np.ndarray]) -> np.ndarray:
+    """Seconds of lane middles driven as these legs (travel) along these paths (turning): each on its own."""
+    owner = np.repeat(np.arange(len(legs)), [len(cs) for cs in legs])
+    travel = timer.travel([c for cs in legs for c in cs])
+    return np.bincount(owner, weights=travel, minlength=len(legs)) + timer.turning(paths)
+
+
+def finish_middles(pieces: list[Piece], keys: list[tuple], tasks: list) -> list[np.ndarray]:
+    """middle_tables from start_middles' tasks (those not yet started run here, the last first)."""
+    cost = np.concatenate([t.result() for t in reversed(tasks)][::-1]) if tasks else np.zeros(0)
     middle = [np.zeros((len(p.lines), 2)) for p in pieces]
     for (i, line, up), c in zip(keys, cost):
         middle[i][line, int(up)] = c
-    return middle, LaneEnds(paths)
+    return middle
 
 
 def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarray, np.ndarray]:
@@ -944,17 +1010,22 @@ def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarr
 def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States] | None = None) -> Tables:
     """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices."""
     m = len(geo.pieces)
-    middle, ends = middle_tables(geo, timer)
+    keys, middle_tasks, ends = start_middles(geo, timer)  # timed on the worker threads while the joins are laid
     report(progress, 0.35, "timing the lanes")
     tables = {"up": [None] * (m - 1), "down": [None] * (m - 1), "bottom": [None] * m, "top": [None] * m}
     batch: list[tuple[int, JoinBlock]] = []
+    timing: list = []  # the batch before, timed on the worker threads while this one is laid
 
     def flush():
-        for (i, b), seconds in zip(batch, time_joins(timer, geo, [b for _, b in batch])):
-            table = np.full(b.shape, np.inf)
-            table[b.x, b.y] = seconds
-            tables[b.table][i] = table
-            geo.joins[(b.table, i)] = (b.x, b.y, b.core)  # the plan's joins: the polylines timed
+        if timing:
+            done, groups = timing.pop()
+            for (i, b), seconds in zip(done, finish_joins(timer, geo, [b for _, b in done], groups)):
+                table = np.full(b.shape, np.inf)
+                table[b.x, b.y] = seconds
+                tables[b.table][i] = table
+                geo.joins[(b.table, i)] = (b.x, b.y, b.core)  # the plan's joins: the polylines timed
+        if batch:
+            timing.append((list(batch), start_joins(timer, geo, [b for _, b in batch])))
         batch.clear()
 
     for i in range(m):
@@ -966,6 +1037,8 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
             flush()
         report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
     flush()
+    flush()
+    middle = finish_middles(geo.pieces, keys, middle_tasks)
     launch_out, launch_in = launch_tables(geo, timer, ends)
     return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
                   fractions=[None if max(p.ks) > WIDE_LANES else np.asarray(p.lines) for p in geo.pieces],
@@ -1599,10 +1672,9 @@ def joins_routed(problem: Problem, request, route_joins) -> Problem:
     return replace(problem, tables=build_tables(problem.geometry, timer, request.progress, problem.states))
 
 
-def search_facts(problem: Problem, solution: Solution, beam: int | None, below: list[np.ndarray]) -> dict:
+def search_facts(problem: Problem, solution: Solution, beam: int | None, bound: float) -> dict:
     """How the search went: its size, whether it was narrowed, and how far the plan can be from the best
-    tour of the whole family (the gap to lower_bound, 0 or more)."""
-    bound = lower_bound(problem.pieces, problem.states, problem.tables, below)
+    tour of the whole family (the gap to the lower_bound, 0 or more)."""
     states = problem.states
     return {"pieces": len(states), "states": int(sum(s.count for s in states)),
             "states_max": int(max(s.count for s in states)), "beam": beam, "pairs": solution.pairs,
@@ -1624,14 +1696,17 @@ def plan(request):
     blocked = blocked_lanes(pieces, problem.tables)
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
+    guard = Task(lcover_solution, pieces, states, problem.tables, beam, below)  # on a worker thread meanwhile
     solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
     for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
         if np.isfinite(solution.cost):
             break
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
+        guard = Task(lcover_solution, pieces, states, problem.tables, beam, below)
         solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
-    guard = lcover_solution(pieces, states, problem.tables, beam, below)
+    bound = Task(lower_bound, pieces, states, problem.tables, below)  # while the legs are built
+    guard = guard.result()
     if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
         solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
     if not np.isfinite(solution.cost):
@@ -1641,7 +1716,7 @@ def plan(request):
             f"upstream across the whole river near {where[0] / 1000:.2f} km from the upstream end; "
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
-    search = search_facts(problem, solution, beam, below)
+    search = search_facts(problem, solution, beam, bound.result())
     search["land_joins"] = LAND_JOINS[problem.geometry.route_joins]
     if problem.geometry.route_joins:
         request.warnings.append(f"no tour of optimal's family avoids every join across land here (islands or bank "
