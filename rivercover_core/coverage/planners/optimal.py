@@ -61,7 +61,7 @@ import numpy as np
 import shapely
 
 from ...model.currents import current_from_options
-from ...threads import Task
+from ...threads import Task, parallel_map, thread_count
 from ...errors import RiverCoverError
 from ..lines import smooth_stations
 from ..passes import strip_fraction
@@ -1113,6 +1113,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
     up_t = np.ascontiguousarray(up.T)  # up_t[A's line, B's line]: the gathers below take rows, then columns
+    jobs = []  # (A's rows, B's columns, A's turns at its lower end, ra, rb)
     for ra in np.unique(A.rounds):
         ia = np.flatnonzero(A.rounds == ra)
         ua, da = A.up[ia], A.down[ia]
@@ -1122,11 +1123,21 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             turn_a[r] = turn_a[r + 1] + bottom_a[da[:, r], ua[:, r - 1]]
         for rb in np.unique(B.rounds):
             ib = np.flatnonzero(B.rounds == rb)
-            block, block_p = round_block(ua, da, B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
-                                         all_through, fractions, (A.dead[ia], B.dead[ib]))
-            best[np.ix_(ia, ib)] = block
-            best_p[np.ix_(ia, ib)] = block_p
+            parts = max(1, min(thread_count(), len(ia) * len(ib) // EDGE_TASK_PAIRS))  # each column on its own
+            jobs += [(ia, cols, turn_a, ra, rb) for cols in np.array_split(ib, parts)]
+
+    def block_of(job):
+        ia, ib, turn_a, ra, rb = job
+        return round_block(A.up[ia], A.down[ia], B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
+                           all_through, fractions, (A.dead[ia], B.dead[ib]))
+
+    for (ia, ib, *_), (block, block_p) in zip(jobs, parallel_map(block_of, jobs)):
+        best[np.ix_(ia, ib)] = block
+        best_p[np.ix_(ia, ib)] = block_p
     return best, best_p
+
+
+EDGE_TASK_PAIRS = 32_768  # edge_costs: state pairs of one round_block on the worker threads (at least)
 
 
 def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, fractions,
@@ -1186,16 +1197,24 @@ def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray
     above[:, j] (per row) to B's line below[:, j] (per column), fractions fa and fb; a NOT_LANE end leaves
     its join out. Two joins that swap sides between their ends cross in an X in the end zones, and the
     triangles between the X and the lanes beside it go unswept (Congaree: 170 m2 each; on the Jurua even
-    X's of neighbouring lanes cost 0.03% of its water). Counted for all pairs of joins at once: a product
-    of the rows' and the columns' signs."""
+    X's of neighbouring lanes cost 0.03% of its water). Counted for all pairs of joins at once: each row's
+    and each column's signs as the bits of a word (a pair of joins a bit), crossed where they oppose in any
+    bit. Not a matrix product: OpenBLAS's threads, spinning on a busy machine, made the search 2.3x slower."""
     j, k = np.triu_indices(above.shape[1], 1)
-    if not len(j):
-        return np.zeros((len(above), len(below)), bool)
+    out = np.zeros((len(above), len(below)), bool)
     fa, fb = np.r_[fa, np.nan], np.r_[fb, np.nan]  # NOT_LANE (-1) reads the NaN: no sign, no crossing
     da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
-    up_a, down_a = (da > 1e-12).astype(np.float32), (da < -1e-12).astype(np.float32)
-    up_b, down_b = (db > 1e-12).astype(np.float32), (db < -1e-12).astype(np.float32)
-    return (up_a @ down_b.T + down_a @ up_b.T) > 0
+    for lo in range(0, len(j), 64):
+        bits = np.left_shift(np.uint64(1), np.arange(min(64, len(j) - lo), dtype=np.uint64))
+        up_a, down_a = (sign_bits(da[:, lo:lo + 64] > 1e-12, bits), sign_bits(da[:, lo:lo + 64] < -1e-12, bits))
+        up_b, down_b = (sign_bits(db[:, lo:lo + 64] > 1e-12, bits), sign_bits(db[:, lo:lo + 64] < -1e-12, bits))
+        out |= ((up_a[:, None] & down_b[None, :]) | (down_a[:, None] & up_b[None, :])) != 0
+    return out
+
+
+def sign_bits(signs: np.ndarray, bits: np.ndarray) -> np.ndarray:
+    """(N,) words with the bit of each column where `signs` (N, <= 64) holds."""
+    return np.bitwise_or.reduce(np.where(signs, bits, np.uint64(0)), axis=1) if signs.shape[1] else np.zeros(len(signs), np.uint64)
 
 
 @dataclass(frozen=True)
