@@ -2,9 +2,10 @@
 the QGIS plugin runs the planner in a QgsTask thread inside QGIS).
 
 RIVERCOVER_THREADS=N says how many threads may work at once, the caller's included (default: the machine's
-cores, at most MAX_THREADS); 1 runs everything on the calling thread, in the order it is asked. What is handed to the pool
-is pure (numpy ufuncs and cKDTree queries, which release the GIL; no shapely, whose prepared geometries are
-not safe to share between threads), so the numbers are the same on any number of threads.
+cores that other programs leave idle, looked at once a second, at most MAX_THREADS); 1 runs everything on
+the calling thread. What is handed to the pool is pure (numpy ufuncs and cKDTree queries, which release the
+GIL; no shapely, whose prepared geometries are not safe to share between threads), so the numbers are the
+same on any number of threads.
 
 A caller never waits for work that has not started: it takes it back and runs it itself (Task.result), so
 work handed out from inside the pool's own threads cannot deadlock, however it nests, and a caller with
@@ -14,32 +15,63 @@ from __future__ import annotations
 
 import os
 import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 THREADS_ENV = "RIVERCOVER_THREADS"
 MAX_THREADS = 4  # numpy's memory traffic, not its arithmetic, bounds these loops: more threads add little
+LOAD_SAMPLE_S = 1.0  # how long a look at the machine's other work holds
 
-_pools: dict[int, ThreadPoolExecutor] = {}
+_pool: list[ThreadPoolExecutor] = []
 _lock = threading.Lock()
+_busy = [0]  # pool workers running a task now
+_sampled = [-LOAD_SAMPLE_S, 1]  # (when, threads) of the last look
 
 
 def thread_count() -> int:
-    """Threads that may work at once: RIVERCOVER_THREADS, else the cores (at most MAX_THREADS)."""
-    value = os.environ.get(THREADS_ENV, "").strip()
-    if value:
-        try:
-            return max(1, int(value))
-        except ValueError:
-            pass
-    return max(1, min(MAX_THREADS, os.cpu_count() or 1))
-
-
-def pool(size: int) -> ThreadPoolExecutor:
-    """The shared pool of `size` workers (made once)."""
+    """Threads that may work at once: RIVERCOVER_THREADS, else the cores (at most MAX_THREADS) that no other
+    program keeps busy. On a machine whose cores are all busy a second thread only slows the first (measured
+    on the 517 km Jurua with another process on one of 2 cores: plan 35.9 s with 2 threads, 32.0 s with 1)."""
+    forced = forced_threads()
+    if forced:
+        return forced
+    now = time.monotonic()
     with _lock:
-        if size not in _pools:
-            _pools[size] = ThreadPoolExecutor(size, thread_name_prefix="rivercover")
-        return _pools[size]
+        if now - _sampled[0] >= LOAD_SAMPLE_S:
+            _sampled[:] = [now, max(1, min(MAX_THREADS, usable_cores() - others_running()))]
+        return _sampled[1]
+
+
+def forced_threads() -> int | None:
+    """RIVERCOVER_THREADS as a count (at least 1), or None where it is unset or not a number."""
+    try:
+        return max(1, int(os.environ.get(THREADS_ENV, "")))
+    except ValueError:
+        return None
+
+
+def usable_cores() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+
+
+def others_running() -> int:
+    """Threads of other programs running or ready to run now (Linux's /proc/loadavg; 0 where it is not):
+    all that do, less this one and the pool's busy workers."""
+    try:
+        with open("/proc/loadavg") as f:
+            runnable = int(f.read().split()[3].split("/")[0])
+    except (OSError, ValueError, IndexError):
+        return 0
+    return max(0, runnable - 1 - _busy[0])
+
+
+def pool() -> ThreadPoolExecutor:
+    """The shared pool: a worker for every thread but the caller's (made once, as many as may ever work)."""
+    with _lock:
+        if not _pool:
+            most = forced_threads() or min(MAX_THREADS, usable_cores())
+            _pool.append(ThreadPoolExecutor(max(1, most - 1), thread_name_prefix="rivercover"))
+        return _pool[0]
 
 
 class Task:
@@ -48,7 +80,7 @@ class Task:
     def __init__(self, fn, *args):
         self.fn, self.args, self.done, self.value = fn, args, False, None
         threads = thread_count()
-        self.future = pool(threads - 1).submit(fn, *args) if threads > 1 else None
+        self.future = pool().submit(busy, fn, *args) if threads > 1 else None
 
     def result(self):
         if not self.done:
@@ -57,6 +89,17 @@ class Task:
             self.value = self.fn(*self.args) if ran_here else self.future.result()
             self.done, self.future, self.args = True, None, ()
         return self.value
+
+
+def busy(fn, *args):
+    """fn(*args) on a pool worker, counted busy meanwhile (others_running)."""
+    with _lock:
+        _busy[0] += 1
+    try:
+        return fn(*args)
+    finally:
+        with _lock:
+            _busy[0] -= 1
 
 
 def parallel_map(fn, items: list) -> list:
