@@ -1164,7 +1164,7 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
             if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
                 above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
                 below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-                c[crossed(*fractions, *survey_joins(above, below, *dead, p, ra))] = np.inf
+                np.copyto(c, np.inf, where=crossed(*fractions, *survey_joins(above, below, *dead, p, ra)))
             better = c < block
             np.copyto(block, c, where=better)
             np.copyto(block_p, p, where=better)
@@ -1204,17 +1204,18 @@ def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray
     out = np.zeros((len(above), len(below)), bool)
     fa, fb = np.r_[fa, np.nan], np.r_[fb, np.nan]  # NOT_LANE (-1) reads the NaN: no sign, no crossing
     da, db = fa[above[:, j]] - fa[above[:, k]], fb[below[:, j]] - fb[below[:, k]]
-    for lo in range(0, len(j), 64):
-        bits = np.left_shift(np.uint64(1), np.arange(min(64, len(j) - lo), dtype=np.uint64))
-        up_a, down_a = (sign_bits(da[:, lo:lo + 64] > 1e-12, bits), sign_bits(da[:, lo:lo + 64] < -1e-12, bits))
-        up_b, down_b = (sign_bits(db[:, lo:lo + 64] > 1e-12, bits), sign_bits(db[:, lo:lo + 64] < -1e-12, bits))
-        out |= ((up_a[:, None] & down_b[None, :]) | (down_a[:, None] & up_b[None, :])) != 0
+    for lo in range(0, len(j), 32):  # a row's word: its rising pairs, then its falling ones; a column's the other way
+        a, b = da[:, lo:lo + 32], db[:, lo:lo + 32]
+        rows, columns = sign_words(np.hstack([a > 1e-12, a < -1e-12])), sign_words(np.hstack([b < -1e-12, b > 1e-12]))
+        if a.shape[1] <= 16:  # 32 bits hold them: half the memory traffic of the (rows, columns) words
+            rows, columns = rows.astype(np.uint32), columns.astype(np.uint32)
+        out |= (rows[:, None] & columns[None, :]) != 0
     return out
 
 
-def sign_bits(signs: np.ndarray, bits: np.ndarray) -> np.ndarray:
-    """(N,) words with the bit of each column where `signs` (N, <= 64) holds."""
-    return np.bitwise_or.reduce(np.where(signs, bits, np.uint64(0)), axis=1) if signs.shape[1] else np.zeros(len(signs), np.uint64)
+def sign_words(signs: np.ndarray) -> np.ndarray:
+    """(N,) words with the bit of each column where `signs` (N, <= 64) holds (an integer product: no BLAS)."""
+    return signs.astype(np.uint64) @ np.left_shift(np.uint64(1), np.arange(signs.shape[1], dtype=np.uint64))
 
 
 @dataclass(frozen=True)
