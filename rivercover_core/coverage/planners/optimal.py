@@ -1132,8 +1132,9 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
                            all_through, fractions, (A.dead[ia], B.dead[ib]))
 
     for (ia, ib, *_), (block, block_p) in zip(jobs, parallel_map(block_of, jobs)):
-        best[np.ix_(ia, ib)] = block
-        best_p[np.ix_(ia, ib)] = block_p
+        at = tuple(slice(i[0], i[-1] + 1) if i[-1] - i[0] + 1 == len(i) else i for i in (ia, ib))  # runs of states
+        at = at if all(isinstance(a, slice) for a in at) else np.ix_(ia, ib)
+        best[at], best_p[at] = block, block_p
     return best, best_p
 
 
