@@ -1475,6 +1475,11 @@ class TourParts:
         d = int(self.states[i].dead[self.choice[i]])
         return r == 0 and ((d > 0 and up) or (d < 0 and not up))
 
+    def on_slack(self, t) -> bool:
+        """Whether traversal t is a deadhead on one of its piece's slack lines."""
+        line = line_of(self.states, self.choice, t)
+        return self.is_dead(t) and line in self.geo.pieces[t[0]].slack
+
     def frac(self, t) -> float:
         return self.geo.pieces[t[0]].lines[line_of(self.states, self.choice, t)]
 
@@ -1503,6 +1508,13 @@ class TourParts:
             return [self.along(a, core[:half]), hop(core[half - 1:half + 1]), self.along(b, core[half:])]
         if fa == fb and self.kind_of(a) == self.kind_of(b):  # straight on along one lane
             return [self.along(a, core)]
+        if self.on_slack(a) != self.on_slack(b):  # a slack deadhead moved across in its own zone (Geometry.across):
+            # the survey lane's part begins past the section by the smoothing that rounds the bend there
+            s, _ = geo.request.channel.to_sn(core)
+            lane = b if self.on_slack(a) else a
+            past = geo.g.smoothing_radius * (1.0 if lane[0] > min(a[0], b[0]) else -1.0)
+            at = int(np.argmin(np.abs(s - (geo.pieces[min(a[0], b[0])].s1 + past))))
+            return [self.along(a, core[:at + 1]), self.along(b, core[at:])]
         surveyed = SURVEY in (self.kind_of(a), self.kind_of(b)) and geo.surveyable(core)
         return [Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
                      "crossing" if fa != fb else None)]
