@@ -3,7 +3,6 @@ optimal planner's tables and plan on the Congaree are the same with RIVERCOVER_T
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from rivercover_core import threads
 from rivercover_core.coverage.planners import make_plan
