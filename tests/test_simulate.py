@@ -12,7 +12,7 @@ from rivercover_core import cli
 from rivercover_core.model.currents import CurrentModel, GeometricCurrent, UniformCurrent
 from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
 from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
-                                      summary, travel)
+                                      summary, travel, travel_both_ways)
 from rivercover_core.model.vehicle import Vehicle
 from rivercover_core.options import MIN_TURN_RADIUS
 from channels import EPSG, X0, Y0, straight_channel, write_uv_raster
@@ -223,3 +223,22 @@ def test_simulate_command(congaree, tmp_path, monkeypatch, capsys):
     assert "does not overlap the reach" in capsys.readouterr().err
     assert cli.main(["simulate", str(tmp_path / "none.geojson"), "--water", water, *ends]) == 2
     assert "plan file not found" in capsys.readouterr().err
+
+
+def test_one_current_look_up_times_a_polyline_both_ways():
+    """travel_both_ways: the reverse's time is travel() of the reversed polyline (optimal's down pass-throughs
+    are its up ones reversed, their time taken from the up ones' look-ups)."""
+    from channels import sine_channel
+
+    ch = sine_channel()
+    current = GeometricCurrent(ch, mean_speed=0.6)
+    rng = np.random.default_rng(5)
+    lines = [ch.to_xy(np.sort(rng.uniform(0, ch.length, 12)), rng.uniform(-0.4, 0.4, 12) * 40.0) for _ in range(30)]
+    lines.append(ch.to_xy(np.array([10.0, 400.0]), np.array([0.0, 5.0])))
+    forward, backward = travel_both_ways(Ragged.of(lines), current, 1.5)
+    assert forward == pytest.approx(travel(Ragged.of(lines), current, 1.5).time, rel=1e-12)
+    assert backward == pytest.approx(travel(Ragged.of([c[::-1] for c in lines]), current, 1.5).time, rel=1e-9)
+    assert (backward > 1.2 * forward).mean() > 0.9  # upstream against the current, most of them
+    slow = travel_both_ways(Ragged.of(lines), current, 0.5)  # where the current beats a slow boat, either way
+    assert np.isinf(slow[1]).all() and np.isfinite(slow[0]).sum() >= 5
+    assert np.array_equal(np.isinf(slow[0]), np.isinf(travel(Ragged.of(lines), current, 0.5).time))

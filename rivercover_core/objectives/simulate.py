@@ -130,6 +130,7 @@ class Steps:
     ok: np.ndarray  # (S,) where it does not
     current: np.ndarray  # (S, 2) the current at the midpoint
     along: np.ndarray  # (S,) its component along the track
+    tangent: np.ndarray  # (S, 2) the unit track direction
 
 
 def steps(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[Steps, np.ndarray, np.ndarray]:
@@ -147,7 +148,26 @@ def steps(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[Ste
     g, ok, along_track = _ground_speed_and_along(c, tangent[sub_owner], speed)
     piece = (length / n_sub)[sub_owner]
     dt = np.where(ok, piece / np.where(ok, g, 1.0), np.inf)
-    return Steps(leg=owner[sub_owner], length=piece, dt=dt, ok=ok, current=c, along=along_track), length, owner
+    return (Steps(leg=owner[sub_owner], length=piece, dt=dt, ok=ok, current=c, along=along_track,
+                  tangent=tangent[sub_owner]), length, owner)
+
+
+def leg_times(leg: np.ndarray, piece: np.ndarray, dt: np.ndarray, ok: np.ndarray, k: int) -> np.ndarray:
+    """Seconds of each of k polylines from its sub-segments' (inf where the current beats the vehicle)."""
+    time = np.bincount(leg, weights=np.where(np.isinf(dt), 0.0, dt), minlength=k)
+    blocked = np.bincount(leg, weights=np.where(ok, 0.0, piece), minlength=k)
+    return np.where(blocked > 0, np.inf, time)
+
+
+def travel_both_ways(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[np.ndarray, np.ndarray]:
+    """travel().time of every polyline and of its reverse, from one current evaluation: the reverse's
+    sub-segments are the same with the track turned round (its numbers differ from travel() of the
+    reversed polyline only in the last bits: the midpoints are computed from the other end)."""
+    sub, _, _ = steps(lines, current, speed, step)
+    back, ok_back, _ = _ground_speed_and_along(sub.current, -sub.tangent, speed)
+    dt_back = np.where(ok_back, sub.length / np.where(ok_back, back, 1.0), np.inf)
+    return (leg_times(sub.leg, sub.length, sub.dt, sub.ok, lines.count),
+            leg_times(sub.leg, sub.length, dt_back, ok_back, lines.count))
 
 
 def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
@@ -155,9 +175,8 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     k = lines.count
     sub, length, owner = steps(lines, current, speed, step)
     leg, piece, dt, ok, c = sub.leg, sub.length, sub.dt, sub.ok, sub.current
-    time = np.bincount(leg, weights=np.where(np.isinf(dt), 0.0, dt), minlength=k)
+    time = leg_times(leg, piece, dt, ok, k)
     blocked = np.bincount(leg, weights=np.where(ok, 0.0, piece), minlength=k)
-    time = np.where(blocked > 0, np.inf, time)
     worst = np.zeros(k)
     if (~ok).any():
         np.maximum.at(worst, leg[~ok], np.hypot(*c[~ok].T))

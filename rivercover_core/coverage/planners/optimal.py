@@ -72,7 +72,7 @@ from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, Span, island_spans, meander_segments,
                                off_islands, passes_needed, width_clusters)
-from ...objectives.simulate import DUPLICATE, STEP, Ragged, dedupe, steps, travel, turn_times
+from ...objectives.simulate import DUPLICATE, STEP, Ragged, dedupe, steps, travel, travel_both_ways, turn_times
 from ...model.vehicle import vehicle_from_options
 from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS, OPTIMAL_MAX_STATES as MAX_STATES
 from .mcover import even, round_tour
@@ -740,6 +740,9 @@ class Timer:
     def turning(self, polylines) -> np.ndarray:
         return turn_times(Ragged.of(polylines), self.vehicle)
 
+    def travel_both_ways(self, polylines) -> tuple[np.ndarray, np.ndarray]:
+        return travel_both_ways(Ragged.of(polylines), self.current, self.vehicle.speed, self.step)
+
     def travel_halves(self, polylines: np.ndarray, half: int) -> np.ndarray:
         """travel() of (P, n, 2) polylines whose first `half` vertices repeat from row to row and whose
         others do too (a turn's two end zones, the same for every lane it turns to): each distinct half
@@ -808,6 +811,8 @@ class JoinBlock:
     core: np.ndarray  # (P, n, 2) the joins' polylines
     before: np.ndarray  # (P, 2) the previous part's last but one point (for the turning at the join's start)
     after: np.ndarray  # (P, 2) the next part's second point
+    mirror: "JoinBlock | None" = None  # a down block's up block: its joins are those rows of it reversed
+    mirror_rows: np.ndarray | None = None
 
 
 def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.ndarray]:
@@ -830,11 +835,16 @@ class JoinGroup:
     bad: np.ndarray  # (P,) those that would cross land
     turns: np.ndarray  # (P,) those that are turns
     tasks: list  # (rows, threads.Task of their seconds)
+    both: list  # (rows, Task of their seconds and of their reverses' travel): the up pass-throughs
+    reversed_rows: np.ndarray  # rows of down pass-throughs that are up ones reversed (JoinBlock.mirror)
+    reversed_of: np.ndarray  # the up rows they reverse
+    reversed_turning: object  # Task of their turning
 
 
 def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[JoinGroup]:
     """time_joins' first half on this thread (the shapely tests of which joins cross land), the travel of
-    those on the water handed to the worker threads (numpy alone) in tasks of about TRAVEL_TASK_POINTS."""
+    those on the water handed to the worker threads (numpy alone) in tasks of about TRAVEL_TASK_POINTS. A down
+    pass-through that is an up one reversed takes its travel from the up one's current look-ups."""
     by_size: dict[int, list[int]] = {}
     for n, b in enumerate(blocks):
         by_size.setdefault(b.core.shape[1], []).append(n)
@@ -843,15 +853,39 @@ def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[Jo
         core = np.concatenate([blocks[n].core for n in members])
         ext = np.concatenate([np.concatenate([blocks[n].before for n in members])[:, None, :], core,
                               np.concatenate([blocks[n].after for n in members])[:, None, :]], axis=1)
-        bad = geo.off_water(core)
         turns = np.concatenate([np.full(len(blocks[n].x), blocks[n].table in TURNS) for n in members])
-        size, tasks = max(1, TRAVEL_TASK_POINTS // core.shape[1]), []
+        down, of = reversed_rows(blocks, members)
+        again = np.zeros(len(core), bool)
+        again[down] = True
+        bad = np.zeros(len(core), bool)
+        bad[~again] = geo.off_water(core[~again])
+        bad[down] = bad[of]
+        size, tasks, both = max(1, TRAVEL_TASK_POINTS // core.shape[1]), [], []
         for turn in (True, False):  # a turn's two end zones are the same for every lane it turns to: sampled once
-            rows = np.flatnonzero(~bad & (turns == turn))
-            tasks += [(part, Task(joins_on_water, timer, core[part], ext[part], turn))
-                      for part in (rows[a:a + size] for a in range(0, len(rows), size))]
-        groups.append(JoinGroup(members, core, ext, bad, turns, tasks))
+            rows = np.flatnonzero(~bad & (turns == turn) & ~again)
+            for part in (rows[a:a + size] for a in range(0, len(rows), size)):
+                if turn:
+                    tasks.append((part, Task(joins_on_water, timer, core[part], ext[part], True)))
+                else:
+                    both.append((part, Task(passes_on_water, timer, core[part], ext[part])))
+        groups.append(JoinGroup(members, core, ext, bad, turns, tasks, both, down, of,
+                                Task(timer.turning, ext[down]) if len(down) else None))
     return groups
+
+
+def reversed_rows(blocks: list[JoinBlock], members: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    """The rows of a group (its member blocks end to end) that reverse an up pass-through of the same group,
+    and the rows of those up ones."""
+    start = dict(zip((id(blocks[n]) for n in members), np.cumsum([0] + [len(blocks[n].x) for n in members[:-1]])))
+    down, of = [], []
+    for n in members:
+        b = blocks[n]
+        if b.mirror is not None and id(b.mirror) in start:
+            down.append(start[id(b)] + np.arange(len(b.x)))
+            of.append(start[id(b.mirror)] + b.mirror_rows)
+    if not down:
+        return np.empty(0, np.int64), np.empty(0, np.int64)
+    return np.concatenate(down), np.concatenate(of)
 
 
 def joins_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray, turn: bool) -> np.ndarray:
@@ -860,16 +894,26 @@ def joins_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray, turn: bool) 
     return travel + timer.turning(ext)
 
 
+def passes_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """joins_on_water of pass-throughs, and the travel of each driven the other way."""
+    forward, backward = timer.travel_both_ways(core)
+    return forward + timer.turning(ext), backward
+
+
 def finish_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock], groups: list[JoinGroup]) -> list[np.ndarray]:
     """time_joins' second half: the seconds of start_joins' tasks (those not yet started run here, the last
     first), joins across land left out or routed round it (shapely: on this thread)."""
-    for _, task in reversed([t for g in groups for t in g.tasks]):
+    for _, task in reversed([t for g in groups for t in g.tasks + g.both]):
         task.result()
     seconds = [np.empty(len(b.x)) for b in blocks]
     for g in groups:
-        out = np.empty(len(g.core))
+        out, back = np.empty(len(g.core)), np.full(len(g.core), np.inf)
         for rows, task in g.tasks:
             out[rows] = task.result()
+        for rows, task in g.both:
+            out[rows], back[rows] = task.result()
+        if len(g.reversed_rows):
+            out[g.reversed_rows] = back[g.reversed_of] + g.reversed_turning.result()
         if g.bad.any() and not geo.route_joins:  # left out of the search (prepare() retries with them)
             out[g.bad] = np.inf
         elif g.bad.any():
@@ -998,12 +1042,15 @@ def join_blocks(geo: Geometry, ends: "LaneEnds", i: int, st: States | None = Non
         wide = max(*p.ks, *geo.pieces[i + 1].ks) > WIDE_LANES
         jump = geo.max_jump if wide else None
         x, y = crossing_pairs(fq, f, width, jump)  # up: from the piece below's lane x to this one's lane y
-        blocks.append(JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True),
-                                ends.last(i + 1, x, True), ends.second(i, y, True)))
+        up = JoinBlock("up", (len(fq), n), x, y, geo.across(i, fq[x], f[y], up=True), ends.last(i + 1, x, True),
+                       ends.second(i, y, True))
         x, y = crossing_pairs(f, fq, width, jump)  # down: from this piece's lane x to the one below's lane y
         x, y = off_slack(x, y, p.slack, geo.pieces[i + 1].slack)  # no deadhead drives a slack line down
-        blocks.append(JoinBlock("down", (n, len(fq)), x, y, geo.across(i, f[x], fq[y], up=False),
-                                ends.last(i, x, False), ends.second(i + 1, y, False)))
+        row = np.full((len(fq), n), -1, np.int64)
+        row[up.x, up.y] = np.arange(len(up.x))
+        rows = row[y, x]  # the up join from y to x is the down one from x to y, reversed: laid and sampled once
+        blocks += [up, JoinBlock("down", (n, len(fq)), x, y, up.core[rows][:, ::-1], ends.last(i, x, False),
+                                 ends.second(i + 1, y, False), mirror=up, mirror_rows=rows)]
     return blocks
 
 
