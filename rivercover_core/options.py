@@ -301,6 +301,9 @@ PLAN = (
         Option("max_jump", FLOAT, "optimal: on wide water (more than 8 lanes) a pass-through between pieces moves "
                "at most this many line spacings across (longer diagonals leave end-zone corners unsurveyed)",
                OPTIMAL_MAX_JUMP, minimum=0.0, above=True, metavar="SPACINGS", advanced=True, group="survey"),
+        Option("lane_deadheads", BOOL, "optimal: upstream deadheads on the survey lanes' lines, not on the slack "
+               "lines near the banks (halfway from the outermost lane to the bank, at least 1.5 clearances off it, "
+               "where the current is weakest): for shallow or obstructed banks", False, advanced=True, group="survey"),
         Option("max_states", INT, "optimal: lane splits (states) a piece may take; above it the splits of wide "
                "pieces are narrowed to blocks, bank blocks and alternations", OPTIMAL_MAX_STATES, minimum=1,
                metavar="N", advanced=True, group="survey"),

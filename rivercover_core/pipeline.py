@@ -59,7 +59,7 @@ def vehicle_of(values, speed: float | None = None):
 
 
 PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length", "passes", "tie_spacing", "tie_ratio",
-                   "min_turn_radius", "beam", "max_jump", "max_states")
+                   "min_turn_radius", "beam", "max_jump", "max_states", "lane_deadheads")
 
 
 def plan_survey(channel, values, progress=None):

@@ -341,7 +341,7 @@ def test_upstream_deadheads_run_in_the_slack_water_near_the_banks():
     case, ch = cases()["jurua_2017_30km"], channel_of("jurua_2017_30km")
     current = GeometricCurrent(ch)
     runs = {slack: make_plan(ch, "optimal", case["spacing_m"], start_lonlat=case["start"], current=current,
-                             vehicle=VEHICLE, slack=slack) for slack in (True, False)}
+                             vehicle=VEHICLE, lane_deadheads=not slack) for slack in (True, False)}
     facts = {slack: summary(plan, ch, current, VEHICLE) for slack, plan in runs.items()}
     # 22.8 minutes of 32.8 h: the deadheads' 22.6 km upstream meet a weaker current near the banks
     assert facts[True]["time_s"] < facts[False]["time_s"] - 1200
@@ -553,10 +553,14 @@ def test_the_search_options_are_plan_options():
     from rivercover_core.pipeline import PLANNER_OPTIONS
 
     declared = {o.name: o for o in options.PLAN}
-    for name, default in (("beam", op.BEAM), ("max_jump", op.MAX_JUMP_SPACINGS), ("max_states", op.MAX_STATES)):
+    for name, default in (("beam", op.BEAM), ("max_jump", op.MAX_JUMP_SPACINGS), ("max_states", op.MAX_STATES),
+                          ("lane_deadheads", False)):
         assert declared[name].default == default and name in PLANNER_OPTIONS
     ch = straight_channel(length=1500.0, width=100.0)
     assert make_plan(ch, "optimal", 20.0, beam=2).details.search["beam"] == 2
+    slack, lanes = (make_plan(ch, "optimal", 20.0, current=GeometricCurrent(ch), vehicle=VEHICLE, lane_deadheads=on)
+                    for on in (False, True))  # 5 lanes: a deadhead, on a slack line 7.5 m off a bank or on a lane
+    assert slack.details.optimum_s < lanes.details.optimum_s
 
 
 # ---------------------------------------------------------------- narrow rivers

@@ -49,7 +49,7 @@ warning naming the pass. A reach no tour can cover raises RiverCoverError.
 Options (request.options): current (a currents model) or current_speed, depth, friction, gamma,
 current_raster, current_points (default: the geometric model, Congaree defaults); vehicle (a
 vehicle.Vehicle) or vehicle_speed, turn_rate; piece_length (m), cuts (explicit piece ends, m),
-passes (force the pass counts), slack (False: upstream deadheads on lane lines, not the slack lines),
+passes (force the pass counts), lane_deadheads (upstream deadheads on lane lines, not the slack lines),
 max_states (per piece, default 3000), step (integration, m), beam
 (default 64), max_jump (spacings a pass-through may move across on wide water, default 1; None: any).
 """
@@ -1815,7 +1815,7 @@ def prepare(request, route_joins: bool = False) -> Problem:
     vehicle = vehicle_from_options(options)
     report(request.progress, 0.0, "cutting the reach into pieces")
     radius = max(request.turn_radius, vehicle.speed / vehicle.rate)  # the lanes' smoothing, the boat's own turn
-    slack = options.get("slack", True)  # False: deadheads on the lane lines only (to measure what the slack lines buy)
+    slack = not options.get("lane_deadheads")
     pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius,
                          clearance=request.geometry.clearance if slack else None)
     by_counts: dict = {}  # a piece's states depend only on its pass-count options and slack lines: shared
