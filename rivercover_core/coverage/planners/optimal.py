@@ -861,13 +861,10 @@ def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[Jo
         bad[~again] = geo.off_water(core[~again])
         bad[down] = bad[of]
         size, tasks, both = max(1, TRAVEL_TASK_POINTS // core.shape[1]), [], []
-        for turn in (True, False):  # a turn's two end zones are the same for every lane it turns to: sampled once
+        for turn, work, out in ((True, turns_on_water, tasks), (False, passes_on_water, both)):
             rows = np.flatnonzero(~bad & (turns == turn) & ~again)
-            for part in (rows[a:a + size] for a in range(0, len(rows), size)):
-                if turn:
-                    tasks.append((part, Task(joins_on_water, timer, core[part], ext[part], True)))
-                else:
-                    both.append((part, Task(passes_on_water, timer, core[part], ext[part])))
+            out += [(rows[a:a + size], Task(work, timer, core[rows[a:a + size]], ext[rows[a:a + size]]))
+                    for a in range(0, len(rows), size)]
         groups.append(JoinGroup(members, core, ext, bad, turns, tasks, both, down, of,
                                 Task(timer.turning, ext[down]) if len(down) else None))
     return groups
@@ -888,14 +885,15 @@ def reversed_rows(blocks: list[JoinBlock], members: list[int]) -> tuple[np.ndarr
     return np.concatenate(down), np.concatenate(of)
 
 
-def joins_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray, turn: bool) -> np.ndarray:
-    """Seconds of joins that stay on the water, all turns or none: travel plus turning (each row on its own)."""
-    travel = timer.travel_halves(core, core.shape[1] // 2) if turn else timer.travel(core)
-    return travel + timer.turning(ext)
+def turns_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> np.ndarray:
+    """Seconds of turns that stay on the water: travel plus turning (each row on its own; a turn's two end
+    zones, the same for every lane it turns to, sampled once)."""
+    return timer.travel_halves(core, core.shape[1] // 2) + timer.turning(ext)
 
 
 def passes_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """joins_on_water of pass-throughs, and the travel of each driven the other way."""
+    """Seconds of pass-throughs that stay on the water (travel plus turning), and the travel of each driven
+    the other way."""
     forward, backward = timer.travel_both_ways(core)
     return forward + timer.turning(ext), backward
 
