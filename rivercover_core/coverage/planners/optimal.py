@@ -815,13 +815,6 @@ class JoinBlock:
     mirror_rows: np.ndarray | None = None
 
 
-def time_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[np.ndarray]:
-    """Seconds of every block's joins: travel plus turning at their vertices and at both ends, the joins
-    of one vertex count in one simulator call. A join that would cross land is timed as the transit
-    that replaces it."""
-    return finish_joins(timer, geo, blocks, start_joins(timer, geo, blocks))
-
-
 TRAVEL_TASK_POINTS = 100_000  # vertices of joins timed by one task (start_joins: a worker thread's share)
 
 
@@ -842,9 +835,10 @@ class JoinGroup:
 
 
 def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[JoinGroup]:
-    """time_joins' first half on this thread (the shapely tests of which joins cross land), the travel of
-    those on the water handed to the worker threads (numpy alone) in tasks of about TRAVEL_TASK_POINTS. A down
-    pass-through that is an up one reversed takes its travel from the up one's current look-ups."""
+    """The seconds of every block's joins, first half (finish_joins the second): travel plus turning at their
+    vertices and at both ends, a join that would cross land timed as the transit that replaces it. On this
+    thread the shapely tests of which joins cross land; the travel of those on the water handed to the worker
+    threads (numpy alone) in tasks of about TRAVEL_TASK_POINTS. A down pass-through that is an up one reversed takes its travel from the up one's current look-ups."""
     by_size: dict[int, list[int]] = {}
     for n, b in enumerate(blocks):
         by_size.setdefault(b.core.shape[1], []).append(n)
@@ -899,7 +893,7 @@ def passes_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> tuple[np
 
 
 def finish_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock], groups: list[JoinGroup]) -> list[np.ndarray]:
-    """time_joins' second half: the seconds of start_joins' tasks (those not yet started run here, the last
+    """start_joins' second half: the seconds of its tasks (those not yet started run here, the last
     first), joins across land left out or routed round it (shapely: on this thread)."""
     for _, task in reversed([t for g in groups for t in g.tasks + g.both]):
         task.result()
