@@ -152,11 +152,13 @@ def steps(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[Ste
                   tangent=tangent[sub_owner]), length, owner)
 
 
-def leg_times(leg: np.ndarray, piece: np.ndarray, dt: np.ndarray, ok: np.ndarray, k: int) -> np.ndarray:
-    """Seconds of each of k polylines from its sub-segments' (inf where the current beats the vehicle)."""
+def leg_times(leg: np.ndarray, piece: np.ndarray, dt: np.ndarray, ok: np.ndarray,
+              k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Seconds of each of k polylines from its sub-segments' (inf where the current beats the vehicle), and
+    the metres where it does."""
     time = np.bincount(leg, weights=np.where(np.isinf(dt), 0.0, dt), minlength=k)
     blocked = np.bincount(leg, weights=np.where(ok, 0.0, piece), minlength=k)
-    return np.where(blocked > 0, np.inf, time)
+    return np.where(blocked > 0, np.inf, time), blocked
 
 
 def travel_both_ways(lines: Ragged, current, speed: float, step: float = STEP) -> tuple[np.ndarray, np.ndarray]:
@@ -166,8 +168,8 @@ def travel_both_ways(lines: Ragged, current, speed: float, step: float = STEP) -
     sub, _, _ = steps(lines, current, speed, step)
     back, ok_back, _ = _ground_speed_and_along(sub.current, -sub.tangent, speed)
     dt_back = np.where(ok_back, sub.length / np.where(ok_back, back, 1.0), np.inf)
-    return (leg_times(sub.leg, sub.length, sub.dt, sub.ok, lines.count),
-            leg_times(sub.leg, sub.length, dt_back, ok_back, lines.count))
+    return (leg_times(sub.leg, sub.length, sub.dt, sub.ok, lines.count)[0],
+            leg_times(sub.leg, sub.length, dt_back, ok_back, lines.count)[0])
 
 
 def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
@@ -175,8 +177,7 @@ def travel(lines: Ragged, current, speed: float, step: float = STEP) -> Travel:
     k = lines.count
     sub, length, owner = steps(lines, current, speed, step)
     leg, piece, dt, ok, c = sub.leg, sub.length, sub.dt, sub.ok, sub.current
-    time = leg_times(leg, piece, dt, ok, k)
-    blocked = np.bincount(leg, weights=np.where(ok, 0.0, piece), minlength=k)
+    time, blocked = leg_times(leg, piece, dt, ok, k)
     worst = np.zeros(k)
     if (~ok).any():
         np.maximum.at(worst, leg[~ok], np.hypot(*c[~ok].T))
