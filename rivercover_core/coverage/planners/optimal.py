@@ -239,7 +239,7 @@ def subset_budget(k: int, max_states: int) -> int:
     return max(1, max_states // (4 * (2 * k if k % 2 else 1)))
 
 
-def on_slack(piece: Piece, fractions: np.ndarray) -> np.ndarray:
+def slack_mask(piece: Piece, fractions: np.ndarray) -> np.ndarray:
     """Which of these line fractions of the piece are its slack lines."""
     return np.isin(fractions, [piece.lines[x] for x in piece.slack])
 
@@ -499,7 +499,7 @@ class Geometry:
         s_above, s_below = above.s1 - above.h, below.s0 + below.h
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
         on_above, on_below = (f_to, f_from) if up else (f_from, f_to)
-        slack_above, slack_below = on_slack(above, on_above), on_slack(below, on_below)
+        slack_above, slack_below = slack_mask(above, on_above), slack_mask(below, on_below)
         few_above, few_below = min(above.ks), min(below.ks)
         if few_above == few_below and not (slack_above | slack_below).any():
             return self.sf_lines(s_below, f_from, s_above, f_to) if up else self.sf_lines(s_above, f_from, s_below, f_to)
