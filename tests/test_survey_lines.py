@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
-from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes,
-                                            plan_line_quality, smooth_line, thin_line, turn_radii)
+from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, plan_line_quality,
+                                            smooth_line, smooth_many_in_frame, thin_line, tidy_many, turn_radii)
 from rivercover_core.coverage.passes import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.coverage.plan import TIE, read_plan
@@ -184,6 +184,33 @@ def test_line_metrics_on_known_shapes():
     assert 5.0 < turn_radii(corner).min() < 15.0
     for line in (smooth, corner):
         assert heading_changes(thin_line(line, 1.0)).max() <= MAX_TURN_DEG
+
+
+def test_lines_done_many_at_once_are_the_lines_done_one_at_a_time():
+    """smooth_many_in_frame and tidy_many work on all their lines end to end (the optimal planner lays 16,000
+    lane middles on the 517 km Jurua): no line may feel its neighbours, bit for bit."""
+    ch = channel_of("congaree_long")
+    rng = np.random.default_rng(7)
+    lines = []
+    for n in range(40):
+        s = np.sort(rng.uniform(0, ch.length, 2))
+        stations = np.linspace(*(s if n % 3 else s[::-1]), int(rng.integers(2, 60)))
+        xy = ch.to_xy(stations, rng.uniform(-0.3, 0.3) * ch.at(stations, "width") + rng.normal(0, 2.0, len(stations)))
+        if n % 5 == 0:  # hops, repeated points and a turn back along the channel
+            xy = np.vstack([xy[:1], xy[:1], xy[:1] + 0.3, xy[1:], xy[-3:-1]])
+        lines.append(xy)
+    lines += [np.array([[0.0, 0.0]]), np.array([[0.0, 0.0], [0.5, 0.0]])]
+    sns = [ch.to_sn(xy) if i % 2 else None for i, xy in enumerate(lines)]
+    together = smooth_many_in_frame(lines, ch, 20.0, sns)
+    alone = [smooth_many_in_frame([xy], ch, 20.0, [sn])[0] for xy, sn in zip(lines, sns)]
+    assert all(np.array_equal(a, b) for a, b in zip(together, alone))
+    groups = [together[i:i + 3] for i in range(0, len(together), 3)]
+    tidied = tidy_many(groups, 0.5, 10.0)
+    assert [len(g) for g in tidied] == [len(tidy_many([g], 0.5, 10.0)[0]) for g in groups]
+    assert all(np.array_equal(a, b) for g, t in zip(groups, tidied) for a, b in zip(t, tidy_many([g], 0.5, 10.0)[0]))
+    kept = sum(len(g) for g in tidied)
+    assert 25 <= kept < len(lines), kept  # some too short, most kept
+    assert min(np.hypot(*np.diff(xy, axis=0).T).min() for g in tidied for xy in g if len(xy) > 2) >= 1.0  # no hops
 
 
 @pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover", "optimal"])

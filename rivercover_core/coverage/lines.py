@@ -16,7 +16,6 @@ import numpy as np
 import shapely
 import shapely.ops
 from scipy import ndimage
-from scipy.spatial import cKDTree
 
 from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
 
@@ -114,18 +113,17 @@ def smooth_many_in_frame(xys: list, channel, radius: float, sns: list) -> list[n
     lines, crossings that turn back) are smoothed in the plane. sns: the lines' channel.to_sn (or None
     each). The offsets of many lines are filtered in one call and mapped back in one (the same numbers
     as one by one)."""
-    out: list = [None] * len(xys)
+    xys = [np.asarray(xy, float) for xy in xys]
+    out: list = [xy if radius <= 0 or len(xy) < 3 else None for xy in xys]
+    busy = [i for i, line in enumerate(out) if line is None]
     runs = []  # (index, line, its (s, n) resampled along the channel)
-    for i, (xy, sn) in enumerate(zip(xys, sns)):
-        xy = np.asarray(xy, float)
-        if radius <= 0 or len(xy) < 3:
-            out[i] = xy
-            continue
-        samples = _frame_samples(xy, channel.to_sn(xy) if sn is None else sn, radius)
-        if samples is None:
-            out[i] = smooth_line(xy, radius)
-        else:
-            runs.append((i, xy, samples))
+    if busy:
+        sns = [channel.to_sn(xys[i]) if sns[i] is None else sns[i] for i in busy]
+        for i, samples in zip(busy, _frame_samples_many([xys[i] for i in busy], sns, radius)):
+            if samples is None:
+                out[i] = smooth_line(xys[i], radius)
+            else:
+                runs.append((i, xys[i], samples))
     step = float(np.clip(radius / 6.0, 0.5, 5.0))
     sigma = 0.5 * radius / step
     full = int(np.ceil(4 * sigma))
@@ -138,35 +136,89 @@ def smooth_many_in_frame(xys: list, channel, radius: float, sns: list) -> list[n
     return out
 
 
-def _frame_samples(xy: np.ndarray, sn, radius: float):
-    """(s, n, plane points) of a line resampled evenly along the channel, or None where it does not run
-    along it (it turns back, or runs more across than along)."""
-    s, n = sn
-    ds = np.diff(s)
-    ascending = bool(np.all(ds > 0))
-    if not (ascending or np.all(ds < 0)) or abs(s[-1] - s[0]) < 0.5 * segment_lengths(xy).sum():
-        return None
+def _frame_samples_many(xys: list, sns: list, radius: float) -> list:
+    """Per line (of 3 points or more): (s, n, plane points) resampled evenly along the channel, or None where
+    it does not run along it (it turns back, or runs more across than along). All of them end to end in a
+    few numpy calls: np.linspace's and np.interp's arithmetic done per sample (their numbers, bit for bit)."""
+    sizes = np.array([len(xy) for xy in xys], np.int64)
+    start, count = run_starts(sizes), len(xys)
+    xy = np.concatenate(xys)
+    s = np.concatenate([np.asarray(sn[0], float) for sn in sns])
+    n = np.concatenate([np.asarray(sn[1], float) for sn in sns])
+    owner = np.repeat(np.arange(count), sizes)
+    within = owner[1:] == owner[:-1]
+    ds, seg_owner = np.diff(s)[within], owner[:-1][within]
+    ascending = np.bincount(seg_owner, weights=~(ds > 0), minlength=count) == 0
+    descending = np.bincount(seg_owner, weights=~(ds < 0), minlength=count) == 0
+    first, last = s[start[:-1]], s[start[1:] - 1]
+    run = np.abs(last - first)
+    length = np.bincount(seg_owner, weights=np.hypot(*np.diff(xy, axis=0)[within].T), minlength=count)
+    ok = np.flatnonzero((ascending | descending) & ~(run < 0.5 * length))
+    out: list = [None] * count
+    if not len(ok):
+        return out
     step = float(np.clip(radius / 6.0, 0.5, 5.0))
-    order = slice(None) if ascending else slice(None, None, -1)  # what argsort gives a strictly monotonic s
-    dense_s = np.linspace(s[0], s[-1], max(3, int(np.ceil(abs(s[-1] - s[0]) / step)) + 1))
-    s_up, x_up, y_up = s[order], xy[order, 0], xy[order, 1]
-    dense_n = np.interp(dense_s, s_up, n[order])
-    along = np.column_stack([np.interp(dense_s, s_up, x_up), np.interp(dense_s, s_up, y_up)])
-    return dense_s, dense_n, along
+    m = np.maximum(3, np.ceil(run[ok] / step).astype(np.int64) + 1)
+    q_start = run_starts(m)
+    q_line = np.repeat(np.arange(len(ok)), m)
+    k = (np.arange(q_start[-1]) - q_start[q_line]).astype(float)
+    line = ok[q_line]
+    q = k * ((last[ok] - first[ok]) / (m - 1))[q_line] + first[line]  # np.linspace: k * step + start, then the end
+    q[q_start[1:] - 1] = last[ok]
+    local = np.arange(len(s)) - start[owner]
+    order = np.where(ascending[owner], np.arange(len(s)), start[owner] + sizes[owner] - 1 - local)
+    xp = s[order]
+    right = np.empty(len(q), np.int64)  # searchsorted(xp, q, "right") within each line
+    for t, i in enumerate(ok):
+        right[q_start[t]:q_start[t + 1]] = np.searchsorted(xp[start[i]:start[i + 1]], q[q_start[t]:q_start[t + 1]], "right")
+    below, beyond = right == 0, right >= sizes[line]
+    j = start[line] + np.clip(right - 1, 0, sizes[line] - 2)  # the segment's first point (np.interp's j)
+    on_point = xp[j] == q
+    dense = []
+    for values in (n[order], xy[order, 0], xy[order, 1]):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            slope = (values[j + 1] - values[j]) / (xp[j + 1] - xp[j])
+            v = slope * (q - xp[j]) + values[j]
+        v = np.where(on_point, values[j], v)
+        v = np.where(below, values[start[line]], np.where(beyond, values[start[line] + sizes[line] - 1], v))
+        dense.append(v)
+    cuts = q_start[1:-1]
+    for i, ds_, dn, ax, ay in zip(ok, np.split(q, cuts), *(np.split(v, cuts) for v in dense)):
+        out[i] = (ds_, dn, np.column_stack([ax, ay]))
+    return out
 
 
 def _filtered_offsets(group, channel, sigma: float, full: int) -> list[np.ndarray]:
     """The lines of a group with their offsets Gaussian-filtered: each padded by odd reflection (by the
     filter's reach, or its length less one), the padded runs side by side in one filter call."""
-    pads = [min(len(g[2][1]) - 1, full) for g in group]
-    padded = [np.pad(g[2][1], pad, mode="reflect", reflect_type="odd") for g, pad in zip(group, pads)]
-    smooth = ndimage.gaussian_filter1d(np.concatenate(padded), sigma, mode="nearest")
-    starts = np.cumsum([0] + [len(p) for p in padded])
-    smooth_n = np.concatenate([smooth[a + pad:a + pad + len(g[2][1])] for g, a, pad in zip(group, starts, pads)])
+    sizes = np.array([len(g[2][1]) for g in group], np.int64)
+    pads = np.minimum(sizes - 1, full)
     dense_s = np.concatenate([g[2][0] for g in group])
     dense_n = np.concatenate([g[2][1] for g in group])
+    smooth = ndimage.gaussian_filter1d(odd_padded(dense_n, sizes, pads), sigma, mode="nearest")
+    starts = run_starts(sizes + 2 * pads)
+    owner = np.repeat(np.arange(len(group)), sizes)
+    smooth_n = smooth[starts[owner] + pads[owner] + np.arange(len(dense_n)) - run_starts(sizes)[owner]]
     moved = np.concatenate([g[2][2] for g in group]) + channel.to_xy(dense_s, smooth_n) - channel.to_xy(dense_s, dense_n)
     return np.split(moved, np.cumsum([len(g[2][0]) for g in group])[:-1])
+
+
+def run_starts(sizes) -> np.ndarray:
+    """Where each of runs of these sizes laid end to end starts, and (last) where the last one ends."""
+    return np.concatenate(([0], np.cumsum(sizes))).astype(np.int64)
+
+
+def odd_padded(values: np.ndarray, sizes: np.ndarray, pads: np.ndarray) -> np.ndarray:
+    """Runs of `values` laid end to end, each padded by odd reflection about its ends by its pad (at most
+    its size less one): np.pad(run, pad, mode="reflect", reflect_type="odd") of each, end to end."""
+    out_sizes = sizes + 2 * pads
+    owner = np.repeat(np.arange(len(sizes)), out_sizes)
+    pos = np.arange(int(out_sizes.sum())) - run_starts(out_sizes)[owner]
+    p, m, first = pads[owner], sizes[owner], run_starts(sizes)[owner]
+    left, right = pos < p, pos >= p + m
+    source = first + np.where(left, p - pos, np.where(right, 2 * m + p - 2 - pos, pos - p))
+    edge = values[np.where(left, first, first + m - 1)]
+    return np.where(left | right, 2 * edge - values[source], values[source])
 
 
 def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
@@ -255,16 +307,26 @@ def thin_line(xy: np.ndarray, tolerance: float, max_turn: float = MAX_TURN_DEG) 
 
 
 def thin_lines(lines: list, tolerance: float, max_turn: float = MAX_TURN_DEG) -> list[np.ndarray]:
-    """thin_line of many lines, their Douglas-Peucker in one shapely call (GEOS simplifies each alone:
-    the same vertices as one call a line)."""
-    xys = [dedupe(np.asarray(xy, float)) for xy in lines]
+    """thin_line of many lines, all of them end to end: their Douglas-Peucker in one shapely call (GEOS
+    simplifies each alone: the same vertices as one call a line; each vertex carries its index as z, which
+    GEOS keeps with it and does not read), the turns put back on all at once."""
+    xys = dedupe_many([np.asarray(xy, float) for xy in lines])
     busy = [i for i, xy in enumerate(xys) if len(xy) >= 3] if tolerance > 0 else []
     if not busy:
         return xys
-    geoms = linestrings_of([xys[i] for i in busy])
-    coords, owner = shapely.get_coordinates(shapely.simplify(geoms, tolerance, preserve_topology=False), return_index=True)
-    for i, kept in zip(busy, np.split(coords, np.searchsorted(owner, np.arange(1, len(busy))))):
-        xys[i] = _turn_aware(xys[i], kept, max_turn)
+    sizes = np.array([len(xys[i]) for i in busy], np.int64)
+    start = run_starts(sizes)
+    xy = np.concatenate([xys[i] for i in busy])
+    owner = np.repeat(np.arange(len(busy)), sizes)
+    numbered = np.column_stack([xy, np.arange(len(xy)) - start[owner]])
+    thinned = shapely.simplify(shapely.linestrings(numbered, indices=owner), tolerance, preserve_topology=False)
+    kept, kept_owner = shapely.get_coordinates(thinned, include_z=True, return_index=True)
+    chosen = np.zeros(len(xy), bool)
+    chosen[start[kept_owner] + kept[:, 2].astype(np.int64)] = True
+    chosen[start[:-1]] = chosen[start[1:] - 1] = True
+    _put_back_turns(xy, owner, chosen, max_turn)
+    for i, line in zip(busy, np.split(xy[chosen], np.cumsum(np.bincount(owner[chosen], minlength=len(busy)))[:-1])):
+        xys[i] = line
     return xys
 
 
@@ -273,33 +335,24 @@ def linestrings_of(xys: list) -> np.ndarray:
     return shapely.linestrings(np.concatenate(xys), indices=np.repeat(np.arange(len(xys)), [len(xy) for xy in xys]))
 
 
-def _turn_aware(xy: np.ndarray, kept: np.ndarray, max_turn: float) -> np.ndarray:
-    """The simplified line's vertices `kept`, with dense vertices put back where it turns more than max_turn."""
-    chosen = np.zeros(len(xy), bool)  # the kept vertices as a mask: the set operations below are its updates
-    chosen[kept_vertices(xy, kept)] = True
-    chosen[[0, -1]] = True
-    index = np.flatnonzero(chosen)
+def _put_back_turns(xy: np.ndarray, owner: np.ndarray, chosen: np.ndarray, max_turn: float) -> None:
+    """Lines end to end (owner: each vertex's line) thinned to the `chosen` vertices: where a chosen vertex
+    turns more than max_turn, the dense vertices halfway to its chosen neighbours are chosen too, again
+    until none is left to choose (updates `chosen`)."""
     while True:
-        sharp = np.flatnonzero(heading_changes(xy[index]) > max_turn) + 1
+        index = np.flatnonzero(chosen)
+        line = owner[index]
+        d = np.diff(xy[index], axis=0)
+        turn = np.degrees(np.abs(np.angle(np.exp(1j * np.diff(np.arctan2(d[:, 1], d[:, 0]))))))
+        one_line = (line[:-2] == line[1:-1]) & (line[1:-1] == line[2:])
+        sharp = np.flatnonzero(one_line & (turn > max_turn)) + 1
         if not len(sharp):
-            return xy[index]
+            return
         halves = np.concatenate([(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2])
         new = halves[~chosen[halves]]
         if not len(new):
-            return xy[index]
+            return
         chosen[new] = True
-        index = np.flatnonzero(chosen)
-
-
-def kept_vertices(xy: np.ndarray, kept: np.ndarray) -> np.ndarray:
-    """Indices of the vertices of xy that a simplification kept (it copies them exactly): matched by value,
-    or by the nearest vertex where values repeat."""
-    key, wanted = xy[:, 0] + 1j * xy[:, 1], np.sort(kept[:, 0] + 1j * kept[:, 1])
-    if len(wanted) and not np.any(wanted[1:] == wanted[:-1]):  # each kept value once: find them by bisection
-        index = np.flatnonzero(wanted[np.minimum(np.searchsorted(wanted, key), len(wanted) - 1)] == key)
-        if len(index) == len(kept):
-            return index
-    return np.unique(cKDTree(xy).query(kept)[1])
 
 
 def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
@@ -322,13 +375,69 @@ def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -
 
 
 def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: float) -> list[list[np.ndarray]]:
-    """tidy_pieces of many lists of pieces, thinned in one thin_lines call."""
-    thinned = iter(thin_lines([p for pieces in groups for p in pieces], tolerance))
-    out = []
+    """tidy_pieces of many lists of pieces, all of them end to end."""
+    tidied = drop_hops_many(thin_lines([p for pieces in groups for p in pieces], tolerance))
+    sizes = np.array([len(p) for p in tidied], np.int64)
+    long = np.zeros(len(tidied), bool)
+    if (sizes >= 2).any():
+        lines = [p for p in tidied if len(p) >= 2]
+        owner = np.repeat(np.arange(len(lines)), [len(p) for p in lines])
+        xy = np.concatenate(lines)
+        within = owner[1:] == owner[:-1]
+        length = np.bincount(owner[:-1][within], weights=np.hypot(*np.diff(xy, axis=0)[within].T), minlength=len(lines))
+        long[sizes >= 2] = length >= min_length
+    return _regrouped(groups, tidied, long)
+
+
+def _regrouped(groups: list[list], flat: list, keep: np.ndarray) -> list[list]:
+    """The flat list cut back into the groups' sizes, only those kept."""
+    out, at = [], 0
     for pieces in groups:
-        tidied = [drop_hops(next(thinned)) for _ in pieces]
-        out.append([p for p in tidied if len(p) >= 2 and segment_lengths(p).sum() >= min_length])
+        out.append([p for p, ok in zip(flat[at:at + len(pieces)], keep[at:at + len(pieces)]) if ok])
+        at += len(pieces)
     return out
+
+
+def dedupe_many(xys: list) -> list[np.ndarray]:
+    """dedupe of many lines, all of them end to end."""
+    busy = [i for i, xy in enumerate(xys) if len(xy) >= 2]
+    if not busy:
+        return list(xys)
+    xy = np.concatenate([xys[i] for i in busy])
+    owner = np.repeat(np.arange(len(busy)), [len(xys[i]) for i in busy])
+    keep = np.ones(len(xy), bool)
+    keep[1:] = (owner[1:] != owner[:-1]) | (np.hypot(*np.diff(xy, axis=0).T) > 1e-9)
+    out = list(xys)
+    for i, line in zip(busy, np.split(xy[keep], np.cumsum(np.bincount(owner[keep], minlength=len(busy)))[:-1])):
+        out[i] = line
+    return out
+
+
+def drop_hops_many(xys: list, min_hop: float = MIN_HOP) -> list[np.ndarray]:
+    """drop_hops of many lines, all of them end to end (each line's rounds as its own)."""
+    xys = [np.asarray(xy, float) for xy in xys]
+    busy = [i for i, xy in enumerate(xys) if len(xy) > 2]
+    if not busy:
+        return xys
+    xy = np.concatenate([xys[i] for i in busy])
+    owner = np.repeat(np.arange(len(busy)), [len(xys[i]) for i in busy])
+    alive = np.ones(len(xy), bool)
+    while True:
+        index = np.flatnonzero(alive)
+        line = owner[index]
+        same = line[:-1] == line[1:]
+        many = np.bincount(line, minlength=len(busy))[line] > 2  # a line of two points keeps both
+        short = np.flatnonzero(same & many[:-1] & (np.hypot(*np.diff(xy[index], axis=0).T) < min_hop))
+        next_is_end = np.r_[line[2:] != line[1:-1], True][short]  # the point after the short segment ends its line
+        drop = np.where(next_is_end, short, short + 1)
+        drop = drop[np.r_[True, line[1:] != line[:-1]][drop] == False]  # never the first point of a line
+        if not len(drop):
+            break
+        drop = drop[np.concatenate(([True], np.diff(drop) > 1))]  # never two neighbours at once
+        alive[index[drop]] = False
+    for i, line in zip(busy, np.split(xy[alive], np.cumsum(np.bincount(owner[alive], minlength=len(busy)))[:-1])):
+        xys[i] = line
+    return xys
 
 
 def dedupe(xy: np.ndarray) -> np.ndarray:
