@@ -56,7 +56,7 @@ max_states (per piece, default 3000), step (integration, m), beam
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from functools import cached_property
+from functools import cached_property, lru_cache
 from itertools import combinations, count
 from math import comb
 
@@ -66,7 +66,7 @@ import shapely
 from ...model.currents import current_from_options
 from ...threads import Task, parallel_map, thread_count
 from ...errors import RiverCoverError
-from ..lines import smooth_stations
+from ..lines import linestrings_of, smooth_stations
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
@@ -554,6 +554,12 @@ class Geometry:
         shapely.prepare(water)
         return water
 
+    def off_water_lines(self, lines: list) -> np.ndarray:
+        """off_water of polylines of any lengths (each of 2 vertices or more)."""
+        if not lines:
+            return np.zeros(0, bool)
+        return ~shapely.covers(self.water, linestrings_of(lines))
+
     def off_water(self, polylines: np.ndarray) -> np.ndarray:
         """Which of the (P, n, 2) polylines leave the water anywhere along them (an island or a bank
         corner in the way): their segments, not only their vertices, are tested."""
@@ -576,8 +582,19 @@ class Geometry:
         return g
 
     def surveyable(self, coords: np.ndarray) -> bool:
-        coords = dedupe(np.asarray(coords, float))
-        return len(coords) >= 2 and bool(self.survey_water.covers(shapely.LineString(coords)))
+        return bool(self.surveyable_many([coords])[0])
+
+    def surveyable_many(self, lines: list) -> np.ndarray:
+        """Which polylines may be labelled survey lines: the survey water covers them (and they are not one point)."""
+        ragged = Ragged.of(lines)  # consecutive duplicates dropped (simulate.dedupe)
+        sizes = np.diff(ragged.start)
+        out = sizes >= 2
+        if out.any():
+            owner = np.repeat(np.arange(len(sizes)), sizes)
+            kept = out[owner]
+            lines = shapely.linestrings(ragged.points[kept], indices=(np.cumsum(out) - 1)[owner[kept]])
+            out[out] = shapely.covers(self.survey_water, lines)
+        return out
 
     def replacement(self, core: np.ndarray, turn: bool, grid: bool = True) -> list[tuple[str, np.ndarray]] | None:
         """What replaces a join that would cross land: for a turn whose end zones stay on the water, the zones
@@ -972,19 +989,37 @@ TURNS = ("top", "bottom")
 def turn_pairs(piece: Piece) -> tuple[np.ndarray, np.ndarray]:
     """(x, y) line pairs a turn within the piece can join: lanes of one pass count (a state has one), and
     for odd counts their upstream deadhead's lines."""
+    return _turn_pairs(piece.ks, piece.lines, piece.slack)
+
+
+@lru_cache(maxsize=256)
+def _turn_pairs(ks: tuple, lines: tuple, slack: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """turn_pairs of every piece with these pass counts, lines and slack lines (a reach has a few kinds;
+    the arrays are shared, never written)."""
+    piece = Piece(index=0, s0=0.0, s1=0.0, h=0.0, cluster=0, ks=ks, lines=lines, side=0, slack=slack)
     pairs = set()
-    for k in piece.ks:
-        lines = set(piece.lanes(k)) | (set(deadhead_lines(piece, k, up=True)) if k % 2 else set())
-        pairs |= {(x, y) for x in lines for y in lines}
+    for k in ks:
+        lanes = set(piece.lanes(k)) | (set(deadhead_lines(piece, k, up=True)) if k % 2 else set())
+        pairs |= {(x, y) for x in lanes for y in lanes}
     pairs = sorted(pairs)
-    return np.array([x for x, _ in pairs]), np.array([y for _, y in pairs])
+    return _frozen(np.array([x for x, _ in pairs])), _frozen(np.array([y for _, y in pairs]))
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+@lru_cache(maxsize=256)
+def _all_pairs(a: int, b: int) -> tuple[np.ndarray, np.ndarray]:
+    X, Y = np.meshgrid(np.arange(a), np.arange(b), indexing="ij")
+    return _frozen(X.ravel()), _frozen(Y.ravel())
 
 
 def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump: float | None):
     """(x, y) lines a pass-through can join: those at most max_jump metres apart across the river (a
     longer diagonal through the end zones leaves their corners unsurveyed), or all of them."""
-    X, Y = np.meshgrid(np.arange(len(f_from)), np.arange(len(f_to)), indexing="ij")
-    x, y = X.ravel(), Y.ravel()
+    x, y = _all_pairs(len(f_from), len(f_to))
     if max_jump is None:
         return x, y
     near = np.abs(f_from[x] - f_to[y]) * width <= max_jump + 1e-9
@@ -993,7 +1028,12 @@ def crossing_pairs(f_from: np.ndarray, f_to: np.ndarray, width: float, max_jump:
 
 def off_slack(x: np.ndarray, y: np.ndarray, slack_x, slack_y) -> tuple[np.ndarray, np.ndarray]:
     """The pairs (x, y) with neither end on a slack line."""
-    keep = ~np.isin(x, slack_x) & ~np.isin(y, slack_y)
+    if not len(slack_x) and not len(slack_y):
+        return x, y
+    on_x, on_y = np.zeros(int(x.max(initial=0)) + 1, bool), np.zeros(int(y.max(initial=0)) + 1, bool)
+    on_x[[s for s in slack_x if s < len(on_x)]] = True
+    on_y[[s for s in slack_y if s < len(on_y)]] = True
+    keep = ~on_x[x] & ~on_y[y]
     return x[keep], y[keep]
 
 
@@ -1613,6 +1653,8 @@ class Part:
     key: tuple | None  # (kind, up?, fraction) of the lane it runs along; None for crossings and hops
     traversal: tuple | None  # (piece, slot, up?) it belongs to, for the labels
     bend: str | None = None
+    check: bool = False  # a survey stretch only where the survey water covers it (looked up for the whole
+    # tour at once: checked_parts), else a transit
 
 
 @dataclass(frozen=True)
@@ -1641,19 +1683,22 @@ class TourParts:
 
     def along(self, t, coords) -> Part:
         """A stretch along traversal t's lane (a transit where it comes near a bank)."""
-        if self.kind_of(t) == SURVEY and not self.geo.surveyable(coords):
-            return hop(coords)
-        return Part(self.kind_of(t), coords, (self.kind_of(t), t[2], self.frac(t)), t)
+        kind = self.kind_of(t)
+        return Part(kind, coords, (kind, t[2], self.frac(t)), t, check=kind == SURVEY)
 
     def launch(self, kind: str, t) -> list[Part]:
         legs = self.geo.launch_out(self.frac(t)) if kind == "out" else self.geo.launch_in(self.frac(t))
         return [self.along(t, c) if what == "zone" else hop(c) for what, c in legs]
 
-    def join(self, kind: str, a, b) -> list[Part]:
-        geo, fa, fb = self.geo, self.frac(a), self.frac(b)
+    def join_core(self, kind: str, a, b) -> np.ndarray:
+        """The polyline of the join of this kind from traversal a to b."""
         lines = (line_of(self.states, self.choice, a), line_of(self.states, self.choice, b))
-        core = join_polyline(geo, kind, a, b, fa, fb, lines)
-        if geo.off_water(core[None])[0]:
+        return join_polyline(self.geo, kind, a, b, self.frac(a), self.frac(b), lines)
+
+    def join(self, kind: str, a, b, core: np.ndarray, off_water: bool) -> list[Part]:
+        """The parts of that join (its join_core; off_water: whether it crosses land)."""
+        geo, fa, fb = self.geo, self.frac(a), self.frac(b)
+        if off_water:
             parts = geo.replacement(core, kind in TURNS)
             return [self.along({FROM_ZONE: a, TO_ZONE: b}[what], c) if what in (FROM_ZONE, TO_ZONE) else hop(c)
                     for what, c in parts]
@@ -1669,9 +1714,9 @@ class TourParts:
             past = geo.g.smoothing_radius * (1.0 if lane[0] > min(a[0], b[0]) else -1.0)
             at = int(np.argmin(np.abs(s - (geo.pieces[min(a[0], b[0])].s1 + past))))
             return [self.along(a, core[:at + 1]), self.along(b, core[at:])]
-        surveyed = SURVEY in (self.kind_of(a), self.kind_of(b)) and geo.surveyable(core)
-        return [Part(SURVEY if surveyed else TRANSIT, core, None, b if surveyed else None,
-                     "crossing" if fa != fb else None)]
+        survey = SURVEY in (self.kind_of(a), self.kind_of(b))
+        return [Part(SURVEY if survey else TRANSIT, core, None, b if survey else None,
+                     "crossing" if fa != fb else None, check=survey)]
 
     def middle(self, t) -> list[Part]:
         """Traversal t's lane middle, which runs the other way when up."""
@@ -1689,12 +1734,25 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
     """The plan's legs for a solution, from the same geometry the tables timed."""
     rounds = [int(states[i].rounds[c]) for i, c in enumerate(solution.states)]
     tour = TourParts(geo, states, solution.states)
+    sequence = joins_of(round_tour(rounds, list(solution.through)))
+    cores = [None if kind in ("out", "in") else tour.join_core(kind, a, b) for kind, a, b in sequence]
+    off = iter(geo.off_water_lines([c for c in cores if c is not None]))  # one look-up for the tour's joins
     parts: list[Part] = []
-    for kind, a, b in joins_of(round_tour(rounds, list(solution.through))):
-        parts += tour.launch(kind, b if kind == "out" else a) if kind in ("out", "in") else tour.join(kind, a, b)
+    for (kind, a, b), core in zip(sequence, cores):
+        parts += tour.launch(kind, b if kind == "out" else a) if core is None else tour.join(kind, a, b, core, next(off))
         if b is not None:
             parts += tour.middle(b)
-    return legs_of(parts, geo.pieces, tour.frac)
+    return legs_of(checked_parts(geo, parts), geo.pieces, tour.frac)
+
+
+def checked_parts(geo: Geometry, parts: list[Part]) -> list[Part]:
+    """The parts, those to check (Part.check) transits where the survey water does not cover them."""
+    ask = [n for n, part in enumerate(parts) if part.check]
+    out = list(parts)
+    for n, ok in zip(ask, geo.surveyable_many([parts[n].coords for n in ask])):
+        part = parts[n]
+        out[n] = replace(part, check=False) if ok else Part(TRANSIT, part.coords, None, None, part.bend)
+    return out
 
 
 def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
