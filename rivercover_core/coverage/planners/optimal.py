@@ -323,6 +323,7 @@ class Geometry:
         self._routes: dict = {}  # transits that replace joins across land, by their ends
         self._laid: dict = {}  # sf_lines laid ahead (prefetch_joins), until asked for
         self._wanted: list | None = None  # sf_lines asked for while prefetching
+        self._distinct: dict = {}  # Geometry.distinct's answers
         self.joins: dict = {}  # (table, piece) -> (x, y, polylines) of the joins timed
         jump = request.options.get("max_jump", MAX_JUMP_SPACINGS)
         self.max_jump = None if jump is None else float(jump) * request.spacing  # metres across, per pass-through
@@ -346,9 +347,9 @@ class Geometry:
         across between the chainages `moving` (a, b) only, scalars or one per line (default: all the way)."""
         f_from, f_to = np.asarray(f_from, float), np.asarray(f_to, float)
         if moving is None and len(f_from) > 1 and np.array_equal(f_from, f_to):  # a turn's zone, the same for every lane it turns to
-            lines, inverse = np.unique(f_from, return_inverse=True)
+            lines, inverse = self.distinct(f_from)
             if len(lines) < len(f_from):  # laid once a line (each row is computed on its own: the same numbers)
-                return self.sf_lines(s_from, lines, s_to, lines)[inverse.ravel()]
+                return self.sf_lines(s_from, lines, s_to, lines)[inverse]
         spec = (s_from, f_from, s_to, f_to, moving)
         key = spec_key(spec)
         if key in self._laid:
@@ -357,6 +358,14 @@ class Geometry:
             self._wanted.append(spec)
             return np.zeros((len(f_from), len(self.spec_stations(spec)), 2))
         return self.lay_sf_lines([spec])[0]
+
+    def distinct(self, fractions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """np.unique(fractions, return_inverse=True), kept by value: every piece of a kind asks the same."""
+        key = fractions.tobytes()
+        if key not in self._distinct:
+            lines, inverse = np.unique(fractions, return_inverse=True)
+            self._distinct[key] = (_frozen(lines), _frozen(inverse.ravel()))
+        return self._distinct[key]
 
     def spec_stations(self, spec) -> np.ndarray:
         """The chainages of an sf_lines spec's vertices: every station between its ends, and where its lines
@@ -420,8 +429,24 @@ class Geometry:
         # each cut to the survey water about its piece, smoothed and made whole as every planner's lanes are
         parts = self.g.clip_many(dense, 2 * self.g.max_deviation, [self.safe_near(p) for p, _ in keys], list(zip(s, n)))
         starts, ends = self.point_pairs(s0, s1, f)
+        whole = [n for n, cut in enumerate(parts) if len(cut) == 1]  # most lanes: one survey line, end to end
+        if whole:
+            first = np.array([parts[n][0][0] for n in whole])
+            last = np.array([parts[n][0][-1] for n in whole])
+            meets = (np.hypot(*(first - starts[whole]).T) < 0.01) & (np.hypot(*(last - ends[whole]).T) < 0.01)
+            whole = [n for n, ok in zip(whole, meets) if ok]
+        lines = []
+        for n in whole:  # joined_up's one leg: the line, its ends moved onto the lane's end points
+            line = np.array(parts[n][0], float)
+            line[0], line[-1] = starts[n], ends[n]
+            lines.append(line)
+        ragged = Ragged.of(lines)  # simulate.dedupe of each
+        for n, a, b in zip(whole, ragged.start[:-1], ragged.start[1:]):
+            p, x = keys[n]
+            self._middles[(p.index, x)] = [(SURVEY, ragged.points[a:b])]
         for (p, x), cut, start, end in zip(keys, parts, starts, ends):
-            self._middles[(p.index, x)] = self.joined_up(cut, start, end)
+            if (p.index, x) not in self._middles:
+                self._middles[(p.index, x)] = self.joined_up(cut, start, end)
 
     def point_pairs(self, s0, s1, f) -> tuple[np.ndarray, np.ndarray]:
         """point(s0[i], f[i]) and point(s1[i], f[i]) of many lanes at once."""
