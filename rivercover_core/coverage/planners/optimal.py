@@ -59,6 +59,7 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property, lru_cache
 from itertools import combinations, count
 from math import comb
+import threading
 
 import numpy as np
 import shapely
@@ -1282,7 +1283,8 @@ def bottom_costs(states: States, tables: Tables) -> np.ndarray:
 
 
 def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a: np.ndarray, top_b: np.ndarray,
-               all_through: bool = False, fractions=None):
+               all_through: bool = False, fractions=None, crossings: "CrossingMasks | None" = None,
+               rows: np.ndarray | None = None):
     """(S_A, S_B) least join seconds between the states of piece A and of piece B below it, and the
     best p. With p rounds passing the boundary:
       rounds r < p - 1:   B.up[r] -> A.up[r]  and  A.down[r] -> B.down[r]
@@ -1290,8 +1292,11 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
       A's loops ending here (r = p .. R_A - 1):   A.down[r] -> A.up[r - 1], a turn at A's lower end
       B's loops starting here (r = p .. R_B - 1): B.up[r] -> B.down[r], a turn at B's upper end
     With `all_through`, only p = min(R_A, R_B) (every round that can passes the boundary). With
-    `fractions` (A's and B's line fractions), no two pass-throughs may cross (crossed).
+    `fractions` (A's and B's line fractions), no two pass-throughs may cross (crossed): looked up in
+    `crossings` (of the states A was taken from, at their `rows`) where given.
     """
+    if fractions is not None and crossings is None:
+        crossings, rows = CrossingMasks(A, B, fractions), np.arange(A.count)
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
     up_t = np.ascontiguousarray(up.T)  # up_t[A's line, B's line]: the gathers below take rows, then columns
@@ -1310,8 +1315,9 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
 
     def block_of(job):
         ia, ib, turn_a, ra, rb = job
+        crossing = None if crossings is None else (lambda p: crossings.mask(ra, rb, p, rows[ia], ib))
         return round_block(A.up[ia], A.down[ia], B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
-                           all_through, fractions, (A.dead[ia], B.dead[ib]))
+                           all_through, crossing)
 
     for (ia, ib, *_), (block, block_p) in zip(jobs, parallel_map(block_of, jobs)):
         at = tuple(slice(i[0], i[-1] + 1) if i[-1] - i[0] + 1 == len(i) else i for i in (ia, ib))  # runs of states
@@ -1323,11 +1329,10 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
 EDGE_TASK_PAIRS = 32_768  # edge_costs: state pairs of one round_block on the worker threads (at least)
 
 
-def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, fractions,
-                dead):
+def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, crossing):
     """edge_costs of A's states of ra rounds (lanes ua, da) against B's of rb rounds (ub, db): the least
     join seconds over p and the p, summed in the same order for every p (the same numbers bit for bit).
-    dead: A's and B's States.dead of these rows (survey_joins)."""
+    crossing(p): where two of the pass-throughs of p rounds cross (CrossingMasks.mask), or None."""
     turn_b = np.zeros((rb + 1, len(ub)))
     for r in range(rb - 1, -1, -1):
         turn_b[r] = turn_b[r + 1] + top_b[ub[:, r], db[:, r]]
@@ -1344,10 +1349,8 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
             np.add(passed, c, out=c)  # passed + (up + down), as one sum would
             c += turn_a[p][:, None]
             c += turn_b[p][None, :]
-            if fractions is not None:  # the joins: rounds r < p - 1 up, round p - 1 up into A's deepest, r < p down
-                above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
-                below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-                np.copyto(c, np.inf, where=crossed(*fractions, *survey_joins(above, below, *dead, p, ra)))
+            if crossing is not None:
+                np.copyto(c, np.inf, where=crossing(p))
             better = c < block
             np.copyto(block, c, where=better)
             np.copyto(block_p, p, where=better)
@@ -1356,6 +1359,44 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
             step += through_down
             passed += step
     return block, block_p
+
+
+class CrossingMasks:
+    """crossed() of the pass-throughs of every pair of states of two kinds of piece (their States and line
+    fractions), for each p: the same at every boundary between pieces of these kinds (most of a long reach's),
+    so each of A's states is worked out once, against all of B's, when the search first keeps it."""
+
+    def __init__(self, A: States, B: States, fractions):
+        self.A, self.B, self.fractions = A, B, fractions
+        self._entries: dict = {}
+        self._lock = threading.Lock()
+
+    def mask(self, ra: int, rb: int, p: int, a_rows: np.ndarray, b_rows: np.ndarray) -> np.ndarray:
+        """(len(a_rows), len(b_rows)) where two pass-throughs cross, p rounds through: A's states a_rows (of ra
+        rounds), B's b_rows (of rb)."""
+        with self._lock:  # a worker thread's block of columns and another's may ask for the same rows
+            key = (ra, rb, p)
+            if key not in self._entries:
+                a_all, b_all = np.flatnonzero(self.A.rounds == ra), np.flatnonzero(self.B.rounds == rb)
+                a_at, b_at = np.full(self.A.count, -1), np.full(self.B.count, -1)
+                a_at[a_all], b_at[b_all] = np.arange(len(a_all)), np.arange(len(b_all))
+                self._entries[key] = (a_all, a_at, b_all, b_at, np.zeros((len(a_all), len(b_all)), bool),
+                                      np.zeros(len(a_all), bool))
+            a_all, a_at, b_all, b_at, crossing, done = self._entries[key]
+            at = a_at[a_rows]
+            new = np.unique(at[~done[at]])
+            if len(new):
+                crossing[new] = self.worked_out(a_all[new], b_all, ra, p)
+                done[new] = True
+        return crossing[np.ix_(at, b_at[b_rows])]
+
+    def worked_out(self, a_rows: np.ndarray, b_rows: np.ndarray, ra: int, p: int) -> np.ndarray:
+        """crossed() of the joins: rounds r < p - 1 up, round p - 1 up into A's deepest loop, r < p down."""
+        A, B = self.A, self.B
+        ua, da, ub, db = A.up[a_rows], A.down[a_rows], B.up[b_rows], B.down[b_rows]
+        above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
+        below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
+        return crossed(*self.fractions, *survey_joins(above, below, A.dead[a_rows], B.dead[b_rows], p, ra))
 
 
 def survey_joins(above: np.ndarray, below: np.ndarray, dead_a: np.ndarray, dead_b: np.ndarray, p: int, ra: int):
@@ -1426,12 +1467,18 @@ def solve(states: list[States], tables: Tables, progress=None, beam: int | None 
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
+    masks: dict = {}  # CrossingMasks by the kinds of piece about a boundary (their States live as long as this)
     for i in range(m - 1):
         rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
+        fractions = uncrossing(tables, i) if uncrossed else None
+        crossings = None
+        if fractions is not None:
+            key = (id(states[i]), id(states[i + 1]), fractions[0].tobytes(), fractions[1].tobytes())
+            crossings = masks.setdefault(key, CrossingMasks(states[i], states[i + 1], fractions))
         cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
                                   tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
-                                  uncrossing(tables, i) if uncrossed else None)
+                                  fractions, crossings, rows)
         pairs += cost.size
         total = acc[rows, None] + cost
         j = np.argmin(total, axis=0)
@@ -1470,8 +1517,12 @@ def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, b
     """The best L-cover-like tour of the family: every piece on its cluster's pass count (its least option)
     and, inside a cluster, every round passing every boundary (each lane runs the cluster's length, no
     turning at its piece ends); free at the cluster ends. The plan is never slower than it (plan())."""
-    rows = [np.flatnonzero(st.k == min(p.ks)) for p, st in zip(pieces, states)]
-    kept = [st.take(r) for st, r in zip(states, rows)]
+    of_kind: dict = {}  # pieces that share their States share what is kept of them (CrossingMasks)
+    for p, st in zip(pieces, states):
+        if (id(st), min(p.ks)) not in of_kind:
+            r = np.flatnonzero(st.k == min(p.ks))
+            of_kind[(id(st), min(p.ks))] = (r, st.take(r))
+    rows, kept = zip(*(of_kind[(id(st), min(p.ks))] for p, st in zip(pieces, states)))
     inside = [a.cluster == b.cluster for a, b in zip(pieces[:-1], pieces[1:])]
     found = solve(kept, tables, beam=beam, ahead=None if ahead is None else [a[r] for a, r in zip(ahead, rows)],
                   all_through=inside, uncrossed=uncrossed)
