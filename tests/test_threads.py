@@ -66,7 +66,7 @@ def test_optimal_tables_and_plan_on_the_congaree_are_the_same_on_two_threads(mon
     for count in ("1", "2"):
         monkeypatch.setenv(threads.THREADS_ENV, count)
         plans[count] = make_plan(channel_of("congaree_long"), "optimal", case["spacing_m"], start_lonlat=case.get("start"))
-    assert {"turns_on_water", "middle_seconds", "lcover_solution"} <= set(on_workers)  # the threads did work
+    assert {"turns_on_water", "passes_on_water", "middle_seconds"} <= set(on_workers)  # the threads did work
     one, two = made["1"][-1], made["2"][-1]
     assert len(made["1"]) == len(made["2"])
     for name in ("middle", "up", "down", "bottom", "top"):

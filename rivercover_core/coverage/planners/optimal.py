@@ -59,13 +59,12 @@ from dataclasses import dataclass, field, replace
 from functools import cached_property, lru_cache
 from itertools import combinations, count
 from math import comb
-import threading
 
 import numpy as np
 import shapely
 
 from ...model.currents import current_from_options
-from ...threads import Task, parallel_map, thread_count
+from ...threads import Task
 from ...errors import RiverCoverError
 from ..lines import linestrings_of, smooth_stations
 from ..passes import strip_fraction
@@ -1300,7 +1299,6 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
     up_t = np.ascontiguousarray(up.T)  # up_t[A's line, B's line]: the gathers below take rows, then columns
-    jobs = []  # (A's rows, B's columns, A's turns at its lower end, ra, rb)
     for ra in np.unique(A.rounds):
         ia = np.flatnonzero(A.rounds == ra)
         ua, da = A.up[ia], A.down[ia]
@@ -1310,23 +1308,13 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             turn_a[r] = turn_a[r + 1] + bottom_a[da[:, r], ua[:, r - 1]]
         for rb in np.unique(B.rounds):
             ib = np.flatnonzero(B.rounds == rb)
-            parts = max(1, min(thread_count(), len(ia) * len(ib) // EDGE_TASK_PAIRS))  # each column on its own
-            jobs += [(ia, cols, turn_a, ra, rb) for cols in np.array_split(ib, parts)]
-
-    def block_of(job):
-        ia, ib, turn_a, ra, rb = job
-        crossing = None if crossings is None else (lambda p: crossings.mask(ra, rb, p, rows[ia], ib))
-        return round_block(A.up[ia], A.down[ia], B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
-                           all_through, crossing)
-
-    for (ia, ib, *_), (block, block_p) in zip(jobs, parallel_map(block_of, jobs)):
-        at = tuple(slice(i[0], i[-1] + 1) if i[-1] - i[0] + 1 == len(i) else i for i in (ia, ib))  # runs of states
-        at = at if all(isinstance(a, slice) for a in at) else np.ix_(ia, ib)
-        best[at], best_p[at] = block, block_p
+            crossing = None if crossings is None else (lambda p: crossings.mask(ra, rb, p, rows[ia], ib))
+            block, block_p = round_block(ua, da, B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
+                                         all_through, crossing)
+            at = tuple(slice(i[0], i[-1] + 1) if i[-1] - i[0] + 1 == len(i) else i for i in (ia, ib))  # runs of states
+            at = at if all(isinstance(a, slice) for a in at) else np.ix_(ia, ib)
+            best[at], best_p[at] = block, block_p
     return best, best_p
-
-
-EDGE_TASK_PAIRS = 32_768  # edge_costs: state pairs of one round_block on the worker threads (at least)
 
 
 def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all_through: bool, crossing):
@@ -1369,25 +1357,23 @@ class CrossingMasks:
     def __init__(self, A: States, B: States, fractions):
         self.A, self.B, self.fractions = A, B, fractions
         self._entries: dict = {}
-        self._lock = threading.Lock()
 
     def mask(self, ra: int, rb: int, p: int, a_rows: np.ndarray, b_rows: np.ndarray) -> np.ndarray:
         """(len(a_rows), len(b_rows)) where two pass-throughs cross, p rounds through: A's states a_rows (of ra
         rounds), B's b_rows (of rb)."""
-        with self._lock:  # a worker thread's block of columns and another's may ask for the same rows
-            key = (ra, rb, p)
-            if key not in self._entries:
-                a_all, b_all = np.flatnonzero(self.A.rounds == ra), np.flatnonzero(self.B.rounds == rb)
-                a_at, b_at = np.full(self.A.count, -1), np.full(self.B.count, -1)
-                a_at[a_all], b_at[b_all] = np.arange(len(a_all)), np.arange(len(b_all))
-                self._entries[key] = (a_all, a_at, b_all, b_at, np.zeros((len(a_all), len(b_all)), bool),
-                                      np.zeros(len(a_all), bool))
-            a_all, a_at, b_all, b_at, crossing, done = self._entries[key]
-            at = a_at[a_rows]
-            new = np.unique(at[~done[at]])
-            if len(new):
-                crossing[new] = self.worked_out(a_all[new], b_all, ra, p)
-                done[new] = True
+        key = (ra, rb, p)
+        if key not in self._entries:
+            a_all, b_all = np.flatnonzero(self.A.rounds == ra), np.flatnonzero(self.B.rounds == rb)
+            a_at, b_at = np.full(self.A.count, -1), np.full(self.B.count, -1)
+            a_at[a_all], b_at[b_all] = np.arange(len(a_all)), np.arange(len(b_all))
+            self._entries[key] = (a_all, a_at, b_all, b_at, np.zeros((len(a_all), len(b_all)), bool),
+                                  np.zeros(len(a_all), bool))
+        a_all, a_at, b_all, b_at, crossing, done = self._entries[key]
+        at = a_at[a_rows]
+        new = np.unique(at[~done[at]])
+        if len(new):
+            crossing[new] = self.worked_out(a_all[new], b_all, ra, p)
+            done[new] = True
         return crossing[np.ix_(at, b_at[b_rows])]
 
     def worked_out(self, a_rows: np.ndarray, b_rows: np.ndarray, ra: int, p: int) -> np.ndarray:
@@ -1987,17 +1973,17 @@ def plan(request):
     blocked = blocked_lanes(pieces, problem.tables)
     beam = int(request.options.get("beam") or BEAM)
     below = joins_below(states, problem.tables)
-    guard = Task(lcover_solution, pieces, states, problem.tables, beam, below)  # on a worker thread meanwhile
+    # the searches, the guard and the bound one after another: their numpy work is small arrays between lines
+    # of Python, so side by side on two threads each waited for the GIL (the 517 km Jurua: 3.2 s of search
+    # and 1.0 s of legs side by side against 2.3 + 0.9 s and 0.6 + 0.4 s one after another)
     solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
     for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
         if np.isfinite(solution.cost):
             break
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
-        guard = Task(lcover_solution, pieces, states, problem.tables, beam, below)
         solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
-    bound = Task(lower_bound, pieces, states, problem.tables, below)  # while the legs are built
-    guard = guard.result()
+    guard = lcover_solution(pieces, states, problem.tables, beam, below)
     if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
         solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
     if not np.isfinite(solution.cost):
@@ -2007,7 +1993,7 @@ def plan(request):
             f"upstream across the whole river near {where[0] / 1000:.2f} km from the upstream end; "
             f"give a faster vehicle (--vehicle-speed) or a reach without it")
     legs = problem.legs(solution)
-    search = search_facts(problem, solution, beam, bound.result())
+    search = search_facts(problem, solution, beam, lower_bound(pieces, states, problem.tables, below))
     search["land_joins"] = LAND_JOINS[problem.geometry.route_joins]
     if problem.geometry.route_joins:
         request.warnings.append(f"no tour of optimal's family avoids every join across land here (islands or bank "
