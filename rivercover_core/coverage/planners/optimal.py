@@ -1197,6 +1197,7 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
     tables = {"up": [None] * (m - 1), "down": [None] * (m - 1), "bottom": [None] * m, "top": [None] * m}
     batch: list[tuple[int, JoinBlock]] = []
     timing: list = []  # the batch before, timed on the worker threads while this one is laid
+    vertices = 0  # of the batch's joins
 
     def flush():
         if timing:
@@ -1214,9 +1215,12 @@ def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States
         if i % PREFETCH_PIECES == 0:
             ahead = range(i, min(m, i + PREFETCH_PIECES))
             geo.prefetch_joins(lambda: [join_blocks(geo, ends, j, None if states is None else states[j]) for j in ahead])
-        batch += [(i, b) for b in join_blocks(geo, ends, i, None if states is None else states[i])]
-        if sum(b.core.shape[0] * b.core.shape[1] for _, b in batch) >= JOIN_BATCH_POINTS:
+        blocks = join_blocks(geo, ends, i, None if states is None else states[i])
+        batch += [(i, b) for b in blocks]
+        vertices += sum(b.core.shape[0] * b.core.shape[1] for b in blocks)
+        if vertices >= JOIN_BATCH_POINTS:
             flush()
+            vertices = 0
         report(progress, 0.35 + 0.4 * (i + 1) / m, "timing the joins")
     flush()
     flush()
