@@ -21,6 +21,8 @@ from concurrent.futures import ThreadPoolExecutor
 THREADS_ENV = "RIVERCOVER_THREADS"
 MAX_THREADS = 4  # numpy's memory traffic, not its arithmetic, bounds these loops: more threads add little
 LOAD_SAMPLE_S = 1.0  # how long a look at the machine's other work holds
+WORKER_PREFIX = "rivercover"  # the pool's thread names
+WORKER_CHUNKS = 4  # a pool worker's chunks of pointwise numpy work, in the caller's (chunk_size)
 
 _pool: list[ThreadPoolExecutor] = []
 _lock = threading.Lock()
@@ -70,7 +72,7 @@ def pool() -> ThreadPoolExecutor:
     with _lock:
         if not _pool:
             most = forced_threads() or min(MAX_THREADS, usable_cores())
-            _pool.append(ThreadPoolExecutor(max(1, most - 1), thread_name_prefix="rivercover"))
+            _pool.append(ThreadPoolExecutor(max(1, most - 1), thread_name_prefix=WORKER_PREFIX))
         return _pool[0]
 
 
@@ -100,6 +102,15 @@ def busy(fn, *args):
     finally:
         with _lock:
             _busy[0] -= 1
+
+
+def chunk_size(points: int) -> int:
+    """Points a chunked pointwise numpy loop takes at a time on this thread: `points` on the caller's,
+    WORKER_CHUNKS times as many on a pool worker. A worker waits for the GIL at every numpy call while the
+    caller runs Python (the optimal planner lays its joins meanwhile), so it makes fewer, larger calls; the
+    caller's stay small for their memory traffic (on one thread, 4 times larger chunks cost the 517 km
+    Jurua's plan 1.2 s more; on two, 4 times larger on both threads saved about 1 s)."""
+    return points * WORKER_CHUNKS if threading.current_thread().name.startswith(WORKER_PREFIX) else points
 
 
 def parallel_map(fn, items: list) -> list:

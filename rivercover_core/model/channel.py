@@ -27,7 +27,7 @@ from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
 from ..options import SNAP_TOLERANCE
 from ..geo.river import River, polygons_of
-from ..threads import parallel_map
+from ..threads import chunk_size, parallel_map
 
 
 MAX_GRID_CELLS = 60_000_000
@@ -158,11 +158,11 @@ class Channel:
     def to_sn(self, xy) -> tuple[np.ndarray, np.ndarray]:
         """Chainage and signed offset (left positive) of plane points, by projection on the centreline
         (many points in chunks, shared out to the worker threads: pointwise, so the same numbers)."""
-        p, tree = np.atleast_2d(np.asarray(xy, dtype=float)), self._tree
-        if len(p) <= PROJECTION_CHUNK:
+        p, tree, chunk = np.atleast_2d(np.asarray(xy, dtype=float)), self._tree, chunk_size(PROJECTION_CHUNK)
+        if len(p) <= chunk:
             return project_on_centreline(p, self.xy, self.s, self.normal, tree)
         parts = parallel_map(lambda q: project_on_centreline(q, self.xy, self.s, self.normal, tree),
-                             [p[i:i + PROJECTION_CHUNK] for i in range(0, len(p), PROJECTION_CHUNK)])
+                             [p[i:i + chunk] for i in range(0, len(p), chunk)])
         return np.concatenate([s for s, _ in parts]), np.concatenate([n for _, n in parts])
 
     def to_xy(self, s, n) -> np.ndarray:

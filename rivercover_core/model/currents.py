@@ -29,7 +29,7 @@ from ..errors import RiverCoverError
 from ..geo.crs import WGS84, transform_points, transform_xy, transformer
 from ..geo.river import RasterFrame
 from ..options import CURRENT_SPEED, FLOW_DEPTH, FRICTION, GAMMA
-from ..threads import parallel_map
+from ..threads import chunk_size, parallel_map
 from .channel import Channel
 
 # Congaree field-trial defaults (PAPER.md; the bench's reference scenario)
@@ -200,8 +200,9 @@ class GeometricCurrent(CurrentModel):
         p = _points(xy)
         if len(p) == 0:
             return np.empty((0, 2))
-        if len(p) > VELOCITY_CHUNK:  # pointwise: the same numbers, its temporaries kept small, chunks on the threads
-            return np.concatenate(parallel_map(self.velocity, [p[i:i + VELOCITY_CHUNK] for i in range(0, len(p), VELOCITY_CHUNK)]))
+        chunk = chunk_size(VELOCITY_CHUNK)
+        if len(p) > chunk:  # pointwise: the same numbers, its temporaries kept small, chunks on the threads
+            return np.concatenate(parallel_map(self.velocity, [p[i:i + chunk] for i in range(0, len(p), chunk)]))
         s, n = ch.to_sn(p)
         left, right = ch.at(s, "left"), ch.at(s, "right")
         eta = np.where(n >= 0, n / np.maximum(left, 1e-9), n / np.maximum(right, 1e-9))
