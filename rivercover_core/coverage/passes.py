@@ -95,11 +95,20 @@ class PassGeometry:
 
     def stations_between(self, s0: float, s1: float) -> np.ndarray:
         """Chainages from s0 to s1 (either order): both ends and every station between."""
-        lo, hi = sorted((s0, s1))
+        return self.stations_between_many([s0], [s1])[0]
+
+    def stations_between_many(self, s0, s1) -> tuple[np.ndarray, np.ndarray]:
+        """stations_between of many (s0, s1), end to end, and how many chainages each has."""
+        s0, s1 = np.asarray(s0, float), np.asarray(s1, float)
+        lo, hi = np.minimum(s0, s1), np.maximum(s0, s1)
         stations = self.channel.s  # ascending: the stations strictly between lo and hi
-        inner = stations[np.searchsorted(stations, lo, "right"):np.searchsorted(stations, hi, "left")]
-        s = np.concatenate(([lo], inner, [hi]))
-        return s if s0 <= s1 else s[::-1]
+        first = np.searchsorted(stations, lo, "right")
+        sizes = np.maximum(np.searchsorted(stations, hi, "left") - first, 0) + 2
+        line = np.repeat(np.arange(len(s0)), sizes)
+        at = np.arange(int(sizes.sum())) - (np.cumsum(sizes) - sizes)[line]
+        at = np.where((s0 <= s1)[line], at, sizes[line] - 1 - at)  # from s1 back to s0 where s0 > s1
+        inner = stations[np.clip(first[line] + at - 1, 0, len(stations) - 1)]
+        return np.where(at == 0, lo[line], np.where(at == sizes[line] - 1, hi[line], inner)), sizes
 
     def at_fraction(self, s: np.ndarray, fraction) -> np.ndarray:
         """Points at chainage s, `fraction` of the way from the right bank to the left (clearance kept)."""
@@ -129,17 +138,18 @@ class PassGeometry:
         its water to 36.5 km, cut straight across land). Longer runs (a lane in another branch for km)
         keep the projection's order: by their stations, Colville's lanes at 1-6 km drove back into water
         others sweep (97.16% either way, 535 h 21 m against 494 h 55 m of survey)."""
-        stations = [self.stations_between(float(a), float(b)) for a, b in zip(s0, s1)]
-        sizes = [len(s) for s in stations]
-        own = np.concatenate(stations)
+        own, sizes = self.stations_between_many(s0, s1)
         xy = self.at_lane(own, np.repeat(np.asarray(fractions, float), sizes))
         chainage, _ = self.channel.to_sn(xy)
-        away = short_runs(np.abs(chainage - own) > self.channel.median_width, own, np.repeat(np.arange(len(sizes)), sizes),
-                          self.channel.median_width)
+        line = np.repeat(np.arange(len(sizes)), sizes)
+        away = short_runs(np.abs(chainage - own) > self.channel.median_width, own, line, self.channel.median_width)
         chainage = np.where(away, own, chainage)
-        out = []
-        for a, b, lo, hi in zip(s0, s1, np.cumsum(sizes) - sizes, np.cumsum(sizes)):
-            out.append(xy[lo:hi] if hi - lo < 3 else xy[lo:hi][forward_mask(chainage[lo:hi], b >= a)])
+        step = np.diff(chainage) * np.where(np.asarray(s1) >= np.asarray(s0), 1.0, -1.0)[line[1:]]
+        back = np.bincount(line[1:][(line[1:] == line[:-1]) & ~(step > 0)], minlength=len(sizes)) > 0
+        starts = np.cumsum(sizes) - sizes
+        out = np.split(xy, starts[1:])  # forward already where no point steps back
+        for n in np.flatnonzero(back & (sizes >= 3)):
+            out[n] = out[n][forward_mask(chainage[starts[n]:starts[n] + sizes[n]], s1[n] >= s0[n])]
         return out
 
     def clip(self, xy: np.ndarray, min_length: float | None = None, safe=None, sn=None) -> list[np.ndarray]:
