@@ -354,9 +354,9 @@ class Geometry:
         key = spec_key(spec)
         if key in self._laid:
             return self._laid.pop(key)
-        if self._wanted is not None:  # only noting what is asked (prefetch_joins): lines of the right shape
+        if self._wanted is not None:  # only noting what is asked (prefetch_joins): a stand-in, thrown away
             self._wanted.append(spec)
-            return np.zeros((len(f_from), len(self.spec_stations(spec)), 2))
+            return np.zeros((len(f_from), 2, 2))
         return self.lay_sf_lines([spec])[0]
 
     def distinct(self, fractions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -367,21 +367,22 @@ class Geometry:
             self._distinct[key] = (_frozen(lines), _frozen(inverse.ravel()))
         return self._distinct[key]
 
-    def spec_stations(self, spec) -> np.ndarray:
-        """The chainages of an sf_lines spec's vertices: every station between its ends, and where its lines
+    def spec_stations(self, specs: list) -> list[np.ndarray]:
+        """The chainages of each sf_lines spec's vertices: every station between its ends, and where its lines
         start and stop moving across."""
-        s_from, _, s_to, _, moving = spec
-        ss = self.g.stations_between(s_from, s_to)
-        if moving is None:
-            return ss
-        ss = np.unique(np.r_[ss, np.ravel(moving[0]), np.ravel(moving[1])])
-        return ss if s_from < s_to else ss[::-1]
+        ss, sizes = self.g.stations_between_many([spec[0] for spec in specs], [spec[2] for spec in specs])
+        out = np.split(ss, np.cumsum(sizes)[:-1])
+        for n, (s_from, _, s_to, _, moving) in enumerate(specs):
+            if moving is not None:
+                merged = np.unique(np.r_[out[n], np.ravel(moving[0]), np.ravel(moving[1])])
+                out[n] = merged if s_from < s_to else merged[::-1]
+        return out
 
     def lay_sf_lines(self, specs: list) -> list[np.ndarray]:
         """sf_lines of many (s_from, f_from, s_to, f_to, moving), those of one station count in one call: every
         row is computed on its own (pointwise, and smoothed along itself), so the same numbers as one by one."""
         out: list = [None] * len(specs)
-        stations = [self.spec_stations(spec) for spec in specs]
+        stations = self.spec_stations(specs)
         by_count: dict[int, list[int]] = {}
         for n, ss in enumerate(stations):
             by_count.setdefault(len(ss), []).append(n)
@@ -509,7 +510,11 @@ class Geometry:
         return [(kind, dedupe(coords)) for kind, coords in legs]
 
     def middle_path(self, piece: Piece, line: int, up: bool) -> np.ndarray:
-        pts = dedupe(np.concatenate([c if i == 0 else c[1:] for i, (_, c) in enumerate(self.middle(piece, line))]))
+        legs = self.middle(piece, line)
+        if len(legs) == 1:  # a middle's legs have no repeated points (joined_up, lay_middles)
+            pts = legs[0][1]
+        else:
+            pts = dedupe(np.concatenate([c if i == 0 else c[1:] for i, (_, c) in enumerate(legs)]))
         return pts[::-1] if up else pts
 
     # joins between pieces; each returns (P, n, 2) for pairs of fractions (vectorised)
