@@ -1379,10 +1379,13 @@ class CrossingMasks:
                                   np.zeros(len(a_all), bool))
         a_all, a_at, b_all, b_at, crossing, done = self._entries[key]
         at = a_at[a_rows]
-        new = np.unique(at[~done[at]])
-        if len(new):
+        todo = ~done[at]
+        if todo.any():
+            new = np.unique(at[todo])
             crossing[new] = self.worked_out(a_all[new], b_all, ra, p)
             done[new] = True
+        if len(b_rows) == len(b_all):  # all of B's states of rb rounds, in order (edge_costs)
+            return crossing[at]
         return crossing[np.ix_(at, b_at[b_rows])]
 
     def worked_out(self, a_rows: np.ndarray, b_rows: np.ndarray, ra: int, p: int) -> np.ndarray:
