@@ -790,15 +790,16 @@ class Timer:
     def travel_both_ways(self, polylines) -> tuple[np.ndarray, np.ndarray]:
         return travel_both_ways(Ragged.of(polylines), self.current, self.vehicle.speed, self.step)
 
-    def travel_halves(self, polylines: np.ndarray, half: int) -> np.ndarray:
+    def travel_halves(self, polylines: np.ndarray, half: int, halves=None) -> np.ndarray:
         """travel() of (P, n, 2) polylines whose first `half` vertices repeat from row to row and whose
         others do too (a turn's two end zones, the same for every lane it turns to): each distinct half
         sampled once, every row's seconds summed in travel()'s order (the same numbers bit for bit).
-        Rows where travel() would drop a near-duplicate vertex are timed by travel() itself."""
+        Rows where travel() would drop a near-duplicate vertex are timed by travel() itself. `halves`:
+        (P,) keys of each row's first half and (P,) of its second where known (turn_halves), else by value."""
         if half < 2 or polylines.shape[1] - half < 2:
             return self.travel(polylines)
-        heads, head_of = unique_rows(polylines[:, :half])
-        tails, tail_of = unique_rows(polylines[:, half:])
+        heads, head_of = unique_rows(polylines[:, :half]) if halves is None else keyed_rows(polylines[:, :half], halves[0])
+        tails, tail_of = unique_rows(polylines[:, half:]) if halves is None else keyed_rows(polylines[:, half:], halves[1])
         gap = np.hypot(*(polylines[:, half] - polylines[:, half - 1]).T)
         split = distinct_vertices(heads)[head_of] & distinct_vertices(tails)[tail_of] & ((gap == 0) | (gap >= DUPLICATE))
         out = np.empty(len(polylines))
@@ -836,6 +837,12 @@ def unique_rows(polylines: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     flat = polylines.reshape(len(polylines), -1)
     rows, inverse = np.unique(flat, axis=0, return_inverse=True)
     return rows.reshape(-1, *polylines.shape[1:]), inverse.ravel()
+
+
+def keyed_rows(polylines: np.ndarray, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """unique_rows of (P, n, 2) polylines whose rows are equal where their keys are (by construction)."""
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    return polylines[first], inverse.ravel()
 
 
 def distinct_vertices(polylines: np.ndarray) -> np.ndarray:
@@ -898,14 +905,19 @@ def start_joins(timer: Timer, geo: Geometry, blocks: list[JoinBlock]) -> list[Jo
         down, of = reversed_rows(blocks, members)
         again = np.zeros(len(core), bool)
         again[down] = True
+        halves = turn_halves(blocks, members)
         bad = np.zeros(len(core), bool)
-        bad[~again] = geo.off_water(core[~again])
+        plain, turned = ~again & ~turns, ~again & turns
+        bad[plain] = geo.off_water(core[plain])
+        bad[turned] = turns_off_water(geo, core[turned], halves[:, turned])
         bad[down] = bad[of]
         size, tasks, both = max(1, TRAVEL_TASK_POINTS // core.shape[1]), [], []
-        for turn, work, out in ((True, turns_on_water, tasks), (False, passes_on_water, both)):
+        for turn, out in ((True, tasks), (False, both)):
             rows = np.flatnonzero(~bad & (turns == turn) & ~again)
-            out += [(rows[a:a + size], Task(work, timer, core[rows[a:a + size]], ext[rows[a:a + size]]))
-                    for a in range(0, len(rows), size)]
+            for a in range(0, len(rows), size):
+                at = rows[a:a + size]
+                out.append((at, Task(turns_on_water, timer, core[at], ext[at], halves[:, at]) if turn else
+                            Task(passes_on_water, timer, core[at], ext[at])))
         groups.append(JoinGroup(members, core, ext, bad, turns, tasks, both, down, of,
                                 Task(timer.turning, ext[down]) if len(down) else None))
     return groups
@@ -926,10 +938,31 @@ def reversed_rows(blocks: list[JoinBlock], members: list[int]) -> tuple[np.ndarr
     return np.concatenate(down), np.concatenate(of)
 
 
-def turns_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> np.ndarray:
+def turns_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray, halves: np.ndarray) -> np.ndarray:
     """Seconds of turns that stay on the water: travel plus turning (each row on its own; a turn's two end
-    zones, the same for every lane it turns to, sampled once)."""
-    return timer.travel_halves(core, core.shape[1] // 2) + timer.turning(ext)
+    zones, the same for every lane it turns to, sampled once: `halves`, turn_halves)."""
+    return timer.travel_halves(core, core.shape[1] // 2, halves) + timer.turning(ext)
+
+
+def turn_halves(blocks: list[JoinBlock], members: list[int]) -> np.ndarray:
+    """(2, P) keys of the end zones of a group's turns (-1 for other rows): a turn block's rows with the
+    same x drive the same first zone, those with the same y the same second (Geometry.turn_at_bottom /
+    turn_at_top lay each zone once a line)."""
+    lines = 1 + max((int(max(blocks[n].x.max(initial=0), blocks[n].y.max(initial=0))) for n in members), default=0)
+    keys = [np.full((2, len(blocks[n].x)), -1, np.int64) if blocks[n].table not in TURNS else
+            np.stack([blocks[n].x, blocks[n].y]).astype(np.int64) + at * lines for at, n in enumerate(members)]
+    return np.concatenate(keys, axis=1)
+
+
+def turns_off_water(geo: Geometry, core: np.ndarray, halves: np.ndarray) -> np.ndarray:
+    """Geometry.off_water of turns, zone by zone: each distinct end zone (halves: turn_halves) and each
+    crossing of the section tested once (a polyline is on the water where all its segments are)."""
+    if not len(core):
+        return np.zeros(0, bool)
+    half = core.shape[1] // 2
+    heads, head_of = keyed_rows(core[:, :half], halves[0])
+    tails, tail_of = keyed_rows(core[:, half:], halves[1])
+    return geo.off_water(heads)[head_of] | geo.off_water(core[:, half - 1:half + 1]) | geo.off_water(tails)[tail_of]
 
 
 def passes_on_water(timer: Timer, core: np.ndarray, ext: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
