@@ -1179,28 +1179,35 @@ def middle_tables(geo: Geometry, timer: Timer) -> tuple[list[np.ndarray], LaneEn
 
 def start_middles(geo: Geometry, timer: Timer) -> tuple[list[tuple], list, LaneEnds]:
     """The lane middles laid (on this thread) and their timing handed to the worker threads, in tasks of
-    about 2 TRAVEL_TASK_POINTS vertices: (piece, line, up?) keys, the tasks of their seconds, the lane ends."""
+    about TRAVEL_TASK_POINTS vertices: (piece, line, up?) keys, the tasks of their seconds, the lane ends."""
     pieces = geo.pieces
     geo.lay_middles([p for p in pieces if (p.index, 0) not in geo._middles])  # laid once, if timed again
-    keys = [(i, line, up) for i, p in enumerate(pieces) for line in range(len(p.lines)) for up in (False, True)]
+    lanes = [(i, line) for i, p in enumerate(pieces) for line in range(len(p.lines))]
+    keys = [(i, line, up) for i, line in lanes for up in (False, True)]
     paths = {}
-    for i, line, up in keys:  # up is down reversed
-        paths[(i, line, up)] = paths[(i, line, False)][::-1] if up else geo.middle_path(pieces[i], line, False)
-    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line, _ in keys]
-    legs = [[c[::-1] for c in cs[::-1]] if up else cs for (_, _, up), cs in zip(keys, legs)]
-    points = np.cumsum([len(paths[key]) for key in keys], dtype=np.int64)
-    cuts = np.searchsorted(points, np.arange(2 * TRAVEL_TASK_POINTS, points[-1] if len(keys) else 0, 2 * TRAVEL_TASK_POINTS))
-    bounds = np.unique(np.r_[0, cuts, len(keys)].astype(np.int64))
-    tasks = [Task(middle_seconds, timer, legs[a:b], [paths[key] for key in keys[a:b]])
+    for i, line in lanes:  # up is down reversed
+        paths[(i, line, False)] = geo.middle_path(pieces[i], line, False)
+        paths[(i, line, True)] = paths[(i, line, False)][::-1]
+    legs = [[c for _, c in geo.middle(pieces[i], line)] for i, line in lanes]  # driven down the river
+    points = np.cumsum([len(paths[(i, line, False)]) for i, line in lanes], dtype=np.int64)
+    cuts = np.searchsorted(points, np.arange(TRAVEL_TASK_POINTS, points[-1] if len(lanes) else 0, TRAVEL_TASK_POINTS))
+    bounds = np.unique(np.r_[0, cuts, len(lanes)].astype(np.int64))
+    tasks = [Task(middle_seconds, timer, legs[a:b], [paths[key] for key in keys[2 * a:2 * b]])
              for a, b in zip(bounds[:-1], bounds[1:])]
     return keys, tasks, LaneEnds(paths)
 
 
 def middle_seconds(timer: Timer, legs: list[list[np.ndarray]], paths: list[np.ndarray]) -> np.ndarray:
-    """Seconds of lane middles driven as these legs (travel) along these paths (turning): each on its own."""
+    """Seconds of lane middles driven as these legs (travel, down the river) along these paths (turning), and
+    driven up the same legs reversed: down and up of each middle in turn (the travel both ways from one
+    look-up of the current, travel_both_ways)."""
     owner = np.repeat(np.arange(len(legs)), [len(cs) for cs in legs])
-    travel = timer.travel([c for cs in legs for c in cs])
-    return np.bincount(owner, weights=travel, minlength=len(legs)) + timer.turning(paths)
+    down, up = timer.travel_both_ways([c for cs in legs for c in cs])
+    turning = timer.turning(paths)
+    out = np.empty(2 * len(legs))
+    out[0::2] = np.bincount(owner, weights=down, minlength=len(legs)) + turning[0::2]
+    out[1::2] = np.bincount(owner[::-1], weights=up[::-1], minlength=len(legs)) + turning[1::2]  # up: the last leg first
+    return out
 
 
 def finish_middles(pieces: list[Piece], keys: list[tuple], tasks: list) -> list[np.ndarray]:
