@@ -1572,10 +1572,13 @@ def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, b
 # ---------------------------------------------------------------- a lower bound
 
 
-def slot_sums(lines: np.ndarray, rounds: np.ndarray, per_line: np.ndarray, upto: int) -> np.ndarray:
-    """(S,) sum over slots r < upto (and r < R) of per_line[line in slot r]."""
-    valid = (np.arange(lines.shape[1])[None, :] < np.minimum(rounds, upto)[:, None]) & (lines >= 0)
-    return np.where(valid, per_line[np.maximum(lines, 0)], 0.0).sum(axis=1)
+def slot_sums(lines: np.ndarray, rounds: np.ndarray, per_line: np.ndarray) -> np.ndarray:
+    """(S, Rmax + 1): column u the sum over slots r < u (and r < R) of per_line[line in slot r], added slot
+    after slot (as a sum along each row of so few adds them)."""
+    valid = (np.arange(lines.shape[1])[None, :] < rounds[:, None]) & (lines >= 0)
+    out = np.zeros((len(lines), lines.shape[1] + 1))
+    np.cumsum(np.where(valid, per_line[np.maximum(lines, 0)], 0.0), axis=1, out=out[:, 1:])
+    return out
 
 
 def bottom_turns(st: States, bottom: np.ndarray, p: int) -> np.ndarray:
@@ -1601,9 +1604,9 @@ def join_below(st: States, up: np.ndarray, down: np.ndarray, bottom: np.ndarray)
     col_up, row_down = 0.5 * up.min(axis=0), 0.5 * down.min(axis=1)
     deepest = st.up[np.arange(st.count), st.rounds - 1]
     best = np.full(st.count, np.inf)
+    ups, downs = slot_sums(st.up, st.rounds, col_up), slot_sums(st.down, st.rounds, row_down)
     for p in range(1, st.up.shape[1] + 1):
-        share = (slot_sums(st.up, st.rounds, col_up, p - 1) + col_up[deepest] + slot_sums(st.down, st.rounds, row_down, p)
-                 + bottom_turns(st, bottom, p))
+        share = ups[:, p - 1] + col_up[deepest] + downs[:, p] + bottom_turns(st, bottom, p)
         best = np.where(p <= st.rounds, np.minimum(best, share), best)
     return best
 
@@ -1612,8 +1615,9 @@ def join_above(st: States, up: np.ndarray, down: np.ndarray, top: np.ndarray) ->
     """join_below's counterpart for the boundary above a piece."""
     row_up, col_down = 0.5 * up.min(axis=1), 0.5 * down.min(axis=0)
     best = np.full(st.count, np.inf)
+    ups, downs = slot_sums(st.up, st.rounds, row_up), slot_sums(st.down, st.rounds, col_down)
     for p in range(1, st.up.shape[1] + 1):
-        share = slot_sums(st.up, st.rounds, row_up, p) + slot_sums(st.down, st.rounds, col_down, p) + top_turns(st, top, p)
+        share = ups[:, p] + downs[:, p] + top_turns(st, top, p)
         best = np.where(p <= st.rounds, np.minimum(best, share), best)
     return best
 
