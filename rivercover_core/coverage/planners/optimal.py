@@ -5,7 +5,8 @@ The search space (a family of tours that holds the structure of L-cover, M-cover
 * Pieces. The reach is cut at the width-cluster ends (L-cover), at the meander-segment ends (M-cover)
   and every `piece_length` (default 1.5 median widths, at least 8 turn radii) between them. A piece takes k lanes at the
   centres of k equal strips, with k from its width cluster (as L-cover), that k rounded up to even
-  (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs.
+  (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs (a wide piece
+  whose own water needs far more lanes than its cluster's takes those: wide_pass_count).
 * Traversals. A closed tour drives every piece as often up as down, so a piece with k lanes is driven
   2R times, R = ceil(k / 2): R times up and R times down, in slots r = 0..R-1. With k odd one slot-0
   traversal is a deadhead, as L-cover's return along the centre: downstream on one of the lane lines,
@@ -86,6 +87,7 @@ ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
 # most MAX_JUMP_SPACINGS across (None: any). Declared with the plan options (options.py).
 WIDE_LANES = 8  # pieces with more lanes than this are wide water
+WIDE_RAISE = 1.25  # a wide piece takes more lanes than its cluster where it needs this many times as many
 SLACK_SHARE = 0.5  # a slack line lies this share of the outermost lane's offset from its bank
 SLACK_CLEARANCES = 1.5  # and at least this many clearances off it (the survey lanes keep one)
 NOT_LANE = -1
@@ -136,23 +138,43 @@ def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -
     return cuts[np.r_[True, np.diff(cuts) > 1e-6]]
 
 
-def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None) -> tuple[int, ...]:
+def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None,
+                span: tuple[float, float] | None = None) -> tuple[int, ...]:
     """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and
     its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
     widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
-    `passes` option's. On wide water (more than WIDE_LANES) only its cluster's: one lane more or less
-    changes little there, and every option's lanes are laid, clipped and routed round islands.
-    `widths`: what the counts read (default the water's; a depth layout's lane widths)."""
+    `passes` option's. On wide water (more than WIDE_LANES) one count only (wide_pass_count): one lane
+    more or less changes little there, and every option's lanes are laid, clipped and routed round islands.
+    `widths`: what the counts read (default the water's; a depth layout's lane widths); `span`: the
+    piece's chainages (s0, s1)."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     widths = channel.width if widths is None else widths
     if spacing >= float(widths.max()):
         return (1,)
     if cluster.k > WIDE_LANES:
-        return (cluster.k,)
+        return (wide_pass_count(channel, spacing, cluster.k, widths, span),)
     sel = (channel.s >= bend.s0) & (channel.s <= bend.s1)
     k_bend = even(passes_needed(widths[sel], spacing)) if sel.any() else even(cluster.k)
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
+
+
+def wide_pass_count(channel, spacing: float, k_cluster: int, widths: np.ndarray, span=None) -> int:
+    """A wide piece's pass count: its cluster's, or what its own stations need where that is at least
+    WIDE_RAISE times as many. The cluster's count covers the cluster's water; a piece whose sections reach
+    into a side arm fans those lanes out over its width (on the Colville delta at 34.4-36.8 km 47 lanes
+    over sections up to 4.3 km wide, up to 91 m apart at 60 m spacing: stripes between the swaths, 184,000 m2
+    that L-cover's lanes, laid whole across the cluster, swept; with 61, 98.04% of the reach against 97.16%).
+    A few lanes more are not worth it: the neighbours' lanes no longer run straight on into the piece's, and
+    among a delta's islands the pass-throughs that move across cross land. Every Colville piece on what it
+    needs (five of them 1-5 lanes over their clusters' besides that one) left the search no tour without grid
+    paths round the islands, or (48 lanes, even: its lane splits turn between fewer than ROUTED_TURNS pairs)
+    routed 1,600 turns across land on the grid: more than 15 minutes."""
+    if span is None:
+        return k_cluster
+    own = (channel.s >= span[0]) & (channel.s <= span[1])
+    needed = passes_needed(widths[own], spacing) if own.any() else k_cluster
+    return needed if needed >= WIDE_RAISE * k_cluster else k_cluster
 
 
 def slack_fractions(channel, s0: float, s1: float, k: int, clearance: float) -> tuple[float, ...]:
@@ -177,7 +199,7 @@ def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius
         mid = 0.5 * (a + b)
         cluster = next((c for c in clusters if c.s0 <= mid <= c.s1), clusters[-1])
         bend = next((c for c in bends if c.s0 <= mid <= c.s1), bends[-1])
-        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths)
+        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths, (float(a), float(b)))
         # only odd pass counts have a deadhead; on wide water pass-throughs move at most max_jump across, which
         # would tie a deadhead on the bank to the lanes beside it (the wide analogue: 14 min slower)
         odd = [k for k in ks if k % 2] if max(ks) <= WIDE_LANES else []
