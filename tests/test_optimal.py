@@ -743,6 +743,25 @@ def test_a_lane_leaving_a_delta_arm_surveys_the_channel_it_comes_back_to(colvill
     assert shapely.intersection(shapely.buffer(lines, 30.0), ch.water).area > 215_000.0
 
 
+def test_a_wide_piece_reaching_into_a_side_arm_takes_the_lanes_its_own_water_needs(colville):
+    """At 34.4-36.8 km on the Colville delta the sections reach up to 4.3 km out into a side arm: the cluster's
+    47 lanes (26.8-40 km) were up to 91 m apart there at 60 m spacing, their strips covered 86% of the piece's
+    water and stripes between the swaths went unswept (184,000 m2 that L-cover swept). The piece takes the 61
+    its water needs; its neighbours, whose water the cluster's lanes cover, keep the 47."""
+    ch = colville
+    widths = PlanRequest(channel=ch, spacing=60.0, start=np.asarray(ch.downstream)).geometry.lane_width
+    pieces = op.make_pieces(ch, 60.0, {}, widths=widths)
+    piece = next(p for p in pieces if p.s0 <= 35000.0 <= p.s1)
+    assert piece.s0 < 34500.0 and piece.s1 > 36700.0
+    assert piece.ks == (61,)
+    w = widths[(ch.s >= piece.s0) & (ch.s <= piece.s1)]
+    assert w.max() > 4200.0
+    assert np.minimum(w, 47 * 60.0).sum() < 0.87 * w.sum()
+    assert np.minimum(w, 61 * 60.0).sum() >= 0.96 * w.sum()
+    assert np.median(w) / 61 < 50.0 < 60.0 < np.median(w) / 47
+    assert pieces[piece.index - 1].ks == pieces[piece.index + 1].ks == (47,)
+
+
 def test_a_turn_across_land_keeps_the_end_zone_that_stays_on_the_water():
     """A turn at the top of a piece from a lane whose end zone runs over an island to a lane whose zone is
     open water: the island's side is routed as a transit, the other zone is surveyed as it was timed (it
