@@ -83,6 +83,7 @@ PIECE_TURN_RADII = 8.0  # and at least this many turn radii: a piece boundary wh
 # at both ends of its joins, which on a narrow river (25 m at 8 m spacing, 37 m pieces) outweighed all the
 # pieces saved (18 h 46 m against L-cover's 16 h 25 m)
 ZONE_WIDTHS = 0.25  # end-zone length, in median widths (M-cover's crossing half-length)
+ZONE_SHARE = 0.3  # and at most this share of its piece's length
 # per piece, the lane subsets above MAX_STATES are narrowed (reported in the plan); the search passes on
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
 # most MAX_JUMP_SPACINGS across (None: any). Declared with the plan options (options.py).
@@ -169,8 +170,10 @@ def wide_pass_count(channel, spacing: float, k_cluster: int, widths: np.ndarray,
     among a delta's islands the pass-throughs that move across cross land. Every Colville piece on what it
     needs (five of them 1-5 lanes over their clusters' besides that one) left the search no tour without grid
     paths round the islands, or (48 lanes, even: its lane splits turn between fewer than ROUTED_TURNS pairs)
-    routed 1,600 turns across land on the grid: more than 15 minutes."""
-    if span is None:
+    routed 1,600 turns across land on the grid: more than 15 minutes. A piece too short for whole end zones
+    keeps its cluster's count: its lanes are mostly zones, and each round more turns across its sections (the
+    last 108 m of a 300 m wide river, its end sections flared to 700 m: 27 lanes where 13 ran, 11% slower)."""
+    if span is None or ZONE_SHARE * (span[1] - span[0]) < ZONE_WIDTHS * channel.median_width:
         return k_cluster
     own = (channel.s >= span[0]) & (channel.s <= span[1])
     needed = passes_needed(widths[own], spacing) if own.any() else k_cluster
@@ -206,7 +209,7 @@ def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius
         slack = (slack_fractions(channel, float(a), float(b), max(odd), clearance)
                  if clearance is not None and odd else ())
         lines = tuple(sorted({strip_fraction(j, k) for k in ks for j in range(k)} | set(slack)))
-        pieces.append(Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, 0.3 * (b - a))),
+        pieces.append(Piece(index=i, s0=float(a), s1=float(b), h=float(min(zone, ZONE_SHARE * (b - a))),
                             cluster=cluster.index, ks=ks, lines=lines, side=bend.side,
                             slack=tuple(lines.index(f) for f in slack)))
     return pieces
