@@ -482,6 +482,24 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)
 
 
+def test_a_wide_piece_too_short_for_whole_end_zones_keeps_its_clusters_lanes():
+    """The last 108 m of the 300 m river above: its end sections flare to 700 m, which would need 27 lanes;
+    with them (where the cluster runs 13) optimal was 5.7% slower than L-cover, not 4.9% faster."""
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
+    from rivercover_core.model.segments import passes_needed
+
+    sr = make_synth(SynthParams(seed=5, length=4000.0, width=300.0, width_variation=0.1, islands=2,
+                                wavelength_widths=10.0, theta0=0.9))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    widths = PlanRequest(channel=ch, spacing=25.0, start=np.asarray(ch.downstream)).geometry.lane_width
+    pieces = op.make_pieces(ch, 25.0, {}, widths=widths)
+    last = pieces[-1]
+    assert last.s1 - last.s0 < 120.0 and last.h < op.ZONE_WIDTHS * ch.median_width
+    assert passes_needed(widths[ch.s >= last.s0], 25.0) == 27
+    assert {p.ks for p in pieces} == {(13,)}
+
+
 def test_the_turn_floor_of_narrowed_pieces_is_below_every_turn_they_time():
     """The bound's floor of a turn (the fastest end zone each way) is below every turn the tables timed."""
     problem, _ = toy_problem([(5, 6), (5, 6)])
