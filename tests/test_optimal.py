@@ -482,6 +482,24 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)
 
 
+def test_a_wide_piece_too_short_for_whole_end_zones_keeps_its_clusters_lanes():
+    """The last 108 m of the 300 m river above: its end sections flare to 700 m, which would need 27 lanes;
+    with them (where the cluster runs 13) optimal was 5.7% slower than L-cover, not 4.9% faster."""
+    from rivercover_core.model.channel import build_channel
+    from rivercover_core.geo.synth import SynthParams, make_synth
+    from rivercover_core.model.segments import passes_needed
+
+    sr = make_synth(SynthParams(seed=5, length=4000.0, width=300.0, width_variation=0.1, islands=2,
+                                wavelength_widths=10.0, theta0=0.9))
+    ch = build_channel(sr.river, sr.upstream, sr.downstream)
+    widths = PlanRequest(channel=ch, spacing=25.0, start=np.asarray(ch.downstream)).geometry.lane_width
+    pieces = op.make_pieces(ch, 25.0, {}, widths=widths)
+    last = pieces[-1]
+    assert last.s1 - last.s0 < 120.0 and last.h < op.ZONE_WIDTHS * ch.median_width
+    assert passes_needed(widths[ch.s >= last.s0], 25.0) == 27
+    assert {p.ks for p in pieces} == {(13,)}
+
+
 def test_the_turn_floor_of_narrowed_pieces_is_below_every_turn_they_time():
     """The bound's floor of a turn (the fastest end zone each way) is below every turn the tables timed."""
     problem, _ = toy_problem([(5, 6), (5, 6)])
@@ -741,6 +759,25 @@ def test_a_lane_leaving_a_delta_arm_surveys_the_channel_it_comes_back_to(colvill
     channel = shapely.Polygon(np.vstack([ch.right_points[inside], ch.left_points[inside][::-1]]))
     assert shapely.intersection(lines, channel).length > 440.0
     assert shapely.intersection(shapely.buffer(lines, 30.0), ch.water).area > 215_000.0
+
+
+def test_a_wide_piece_reaching_into_a_side_arm_takes_the_lanes_its_own_water_needs(colville):
+    """At 34.4-36.8 km on the Colville delta the sections reach up to 4.3 km out into a side arm: the cluster's
+    47 lanes (26.8-40 km) were up to 91 m apart there at 60 m spacing, their strips covered 86% of the piece's
+    water and stripes between the swaths went unswept (184,000 m2 that L-cover swept). The piece takes the 61
+    its water needs; its neighbours, whose water the cluster's lanes cover, keep the 47."""
+    ch = colville
+    widths = PlanRequest(channel=ch, spacing=60.0, start=np.asarray(ch.downstream)).geometry.lane_width
+    pieces = op.make_pieces(ch, 60.0, {}, widths=widths)
+    piece = next(p for p in pieces if p.s0 <= 35000.0 <= p.s1)
+    assert piece.s0 < 34500.0 and piece.s1 > 36700.0
+    assert piece.ks == (61,)
+    w = widths[(ch.s >= piece.s0) & (ch.s <= piece.s1)]
+    assert w.max() > 4200.0
+    assert np.minimum(w, 47 * 60.0).sum() < 0.87 * w.sum()
+    assert np.minimum(w, 61 * 60.0).sum() >= 0.96 * w.sum()
+    assert np.median(w) / 61 < 50.0 < 60.0 < np.median(w) / 47
+    assert pieces[piece.index - 1].ks == pieces[piece.index + 1].ks == (47,)
 
 
 def test_a_turn_across_land_keeps_the_end_zone_that_stays_on_the_water():
