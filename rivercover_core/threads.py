@@ -14,20 +14,24 @@ nothing else to do works too.
 from __future__ import annotations
 
 import os
+import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 
 THREADS_ENV = "RIVERCOVER_THREADS"
 MAX_THREADS = 4  # numpy's memory traffic, not its arithmetic, bounds these loops: more threads add little
 LOAD_SAMPLE_S = 1.0  # how long a look at the machine's other work holds
 WORKER_PREFIX = "rivercover"  # the pool's thread names
 WORKER_CHUNKS = 4  # a pool worker's chunks of pointwise numpy work, in the caller's (chunk_size)
+HANDOFF_S = 0.001  # the GIL's switch interval while the pool works beside the caller's Python (quick_handoffs)
 
 _pool: list[ThreadPoolExecutor] = []
 _lock = threading.Lock()
 _busy = [0]  # pool workers running a task now
 _sampled = [-LOAD_SAMPLE_S, 1]  # (when, threads) of the last look
+_handoffs = [0, None]  # (callers inside quick_handoffs, the switch interval before the first)
 
 
 def thread_count() -> int:
@@ -111,6 +115,26 @@ def chunk_size(points: int) -> int:
     caller's stay small for their memory traffic (on one thread, 4 times larger chunks cost the 517 km
     Jurua's plan 1.2 s more; on two, 4 times larger on both threads saved about 1 s)."""
     return points * WORKER_CHUNKS if threading.current_thread().name.startswith(WORKER_PREFIX) else points
+
+
+@contextmanager
+def quick_handoffs():
+    """While the pool's numpy work runs beside this thread's Python (the optimal planner's tables): the GIL
+    handed over every HANDOFF_S rather than Python's 5 ms, so that a worker waiting for it between two numpy
+    calls waits less (the 517 km Jurua on 2 idle cores: plan 13.2-13.8 s -> 10.9-12.2 s, and less CPU). The
+    interval is the whole interpreter's: set for the first caller inside, put back after the last."""
+    with _lock:
+        if _handoffs[0] == 0:
+            _handoffs[1] = sys.getswitchinterval()
+            sys.setswitchinterval(min(_handoffs[1], HANDOFF_S))
+        _handoffs[0] += 1
+    try:
+        yield
+    finally:
+        with _lock:
+            _handoffs[0] -= 1
+            if _handoffs[0] == 0:
+                sys.setswitchinterval(_handoffs[1])
 
 
 def parallel_map(fn, items: list) -> list:

@@ -3,6 +3,7 @@ optimal planner's tables and plan on the Congaree are the same with RIVERCOVER_T
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from rivercover_core import threads
 from rivercover_core.coverage.planners import make_plan
@@ -95,3 +96,21 @@ def test_crossings_counted_in_words_are_the_matrix_products(monkeypatch):
         got = op.crossed(fa, fb, above, below)
         assert got.shape == (40, 55) and np.array_equal(got, product)
         assert joins == 1 or 0 < got.sum() < got.size
+
+
+def test_quick_handoffs_shorten_the_switch_interval_inside_and_put_it_back_after_the_last():
+    import sys
+
+    before = sys.getswitchinterval()
+    with threads.quick_handoffs():
+        assert sys.getswitchinterval() == pytest.approx(threads.HANDOFF_S)
+        with threads.quick_handoffs():  # a second planner (another QGIS task) inside the first
+            assert sys.getswitchinterval() == pytest.approx(threads.HANDOFF_S)
+        assert sys.getswitchinterval() == pytest.approx(threads.HANDOFF_S)
+    assert sys.getswitchinterval() == before
+    try:
+        with threads.quick_handoffs():
+            raise ValueError("a planner that fails")
+    except ValueError:
+        pass
+    assert sys.getswitchinterval() == before

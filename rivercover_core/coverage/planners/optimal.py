@@ -65,7 +65,7 @@ import numpy as np
 import shapely
 
 from ...model.currents import current_from_options
-from ...threads import Task
+from ...threads import Task, quick_handoffs
 from ...errors import RiverCoverError
 from ..lines import linestrings_of, smooth_stations
 from ..passes import strip_fraction
@@ -1260,7 +1260,13 @@ def launch_tables(geo: Geometry, timer: Timer, ends: LaneEnds) -> tuple[np.ndarr
 
 
 def build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States] | None = None) -> Tables:
-    """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices."""
+    """Every part's seconds; the joins in batches of about JOIN_BATCH_POINTS vertices (timed on the worker
+    threads while this one lays the next: quick_handoffs)."""
+    with quick_handoffs():
+        return _build_tables(geo, timer, progress, states)
+
+
+def _build_tables(geo: Geometry, timer: Timer, progress=None, states: list[States] | None = None) -> Tables:
     m = len(geo.pieces)
     keys, middle_tasks, ends = start_middles(geo, timer)  # timed on the worker threads while the joins are laid
     report(progress, 0.35, "timing the lanes")
