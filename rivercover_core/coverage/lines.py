@@ -342,10 +342,8 @@ def _put_back_turns(xy: np.ndarray, owner: np.ndarray, chosen: np.ndarray, max_t
     while True:
         index = np.flatnonzero(chosen)
         line = owner[index]
-        d = np.diff(xy[index], axis=0)
-        turn = np.degrees(np.abs(np.angle(np.exp(1j * np.diff(np.arctan2(d[:, 1], d[:, 0]))))))
         one_line = (line[:-2] == line[1:-1]) & (line[1:-1] == line[2:])
-        sharp = np.flatnonzero(one_line & (turn > max_turn)) + 1
+        sharp = np.flatnonzero(one_line & (heading_changes(xy[index]) > max_turn)) + 1
         if not len(sharp):
             return
         halves = np.concatenate([(index[sharp - 1] + index[sharp]) // 2, (index[sharp] + index[sharp + 1]) // 2])
@@ -357,16 +355,7 @@ def _put_back_turns(xy: np.ndarray, owner: np.ndarray, chosen: np.ndarray, max_t
 
 def drop_hops(xy: np.ndarray, min_hop: float = MIN_HOP) -> np.ndarray:
     """Drop waypoints closer than `min_hop` to the one before (the end points stay)."""
-    xy = np.asarray(xy, float)
-    while len(xy) > 2:
-        short = np.flatnonzero(segment_lengths(xy) < min_hop)
-        drop = np.where(short + 1 < len(xy) - 1, short + 1, short)
-        drop = drop[drop > 0]
-        if not len(drop):
-            break
-        drop = drop[np.concatenate(([True], np.diff(drop) > 1))]  # never two neighbours at once
-        xy = np.delete(xy, drop, axis=0)
-    return xy
+    return drop_hops_many([xy], min_hop)[0]
 
 
 def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -> list[np.ndarray]:
@@ -399,7 +388,7 @@ def _regrouped(groups: list[list], flat: list, keep: np.ndarray) -> list[list]:
 
 
 def dedupe_many(xys: list) -> list[np.ndarray]:
-    """dedupe of many lines, all of them end to end."""
+    """dedupe of many lines, all of them end to end (a line of fewer than 2 points as it is)."""
     busy = [i for i, xy in enumerate(xys) if len(xy) >= 2]
     if not busy:
         return list(xys)
@@ -414,7 +403,8 @@ def dedupe_many(xys: list) -> list[np.ndarray]:
 
 
 def drop_hops_many(xys: list, min_hop: float = MIN_HOP) -> list[np.ndarray]:
-    """drop_hops of many lines, all of them end to end (each line's rounds as its own)."""
+    """drop_hops of many lines, all of them end to end: rounds of dropping every other waypoint of a run closer
+    than min_hop (never two neighbours at once, never a line's ends) until none is left, each line's rounds its own."""
     xys = [np.asarray(xy, float) for xy in xys]
     busy = [i for i, xy in enumerate(xys) if len(xy) > 2]
     if not busy:
@@ -441,9 +431,8 @@ def drop_hops_many(xys: list, min_hop: float = MIN_HOP) -> list[np.ndarray]:
 
 
 def dedupe(xy: np.ndarray) -> np.ndarray:
-    if len(xy) < 2:
-        return xy
-    return xy[np.concatenate(([True], np.hypot(*np.diff(xy, axis=0).T) > 1e-9))]
+    """The line without consecutive points closer than a nanometre."""
+    return dedupe_many([xy])[0]
 
 
 def plan_line_quality(plan) -> LineQuality:
