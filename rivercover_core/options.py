@@ -38,7 +38,10 @@ USACE_RATIO = 5.0  # USACE EM 1110-2-1003: tie lines about 5 x the main line spa
 # BRD_SD_MISSION with an SD card, hold more.
 DEFAULT_MAX_ITEMS = 655
 MIN_MAX_ITEMS = 6  # home, speed, two waypoints, a speed change and RTL
-FENCE_STORE_ITEMS = 84  # ArduPilot Rover SITL, 16 KB storage: 85 fence items get NO_SPACE
+FENCE_STORE_ITEMS = 84  # ArduPilot Rover SITL, 16 KB storage: a MISSION_COUNT of 85 fence items gets NO_SPACE
+# ... but the fence store holds 672 bytes, counted per polygon (mission/items.py fence_store_bytes): one
+# 84-vertex polygon is refused after its last item ("Fence exceeds storage size"), 83 fit.
+FENCE_STORE_BYTES = 672
 DEFAULT_FENCE_MARGIN_M = 2.0  # ArduPilot's FENCE_MARGIN default
 MIN_POLYGON_VERTICES = 3
 LANDING_TOLERANCE = 50.0  # m: a landing point this close to the water is moved onto it

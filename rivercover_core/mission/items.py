@@ -20,13 +20,26 @@ FRAME_GLOBAL_RELATIVE_ALT = 3
 CMD_NAV_WAYPOINT = 16
 CMD_NAV_RETURN_TO_LAUNCH = 20
 CMD_DO_CHANGE_SPEED = 178
+CMD_FENCE_RETURN_POINT = 5000  # MAV_CMD_NAV_FENCE_RETURN_POINT
 CMD_FENCE_VERTEX_INCLUSION = 5001  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION, param1 = vertex count
 CMD_FENCE_VERTEX_EXCLUSION = 5002  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION
+CMD_FENCE_CIRCLE_INCLUSION = 5003  # MAV_CMD_NAV_FENCE_CIRCLE_INCLUSION, param1 = radius (m)
+CMD_FENCE_CIRCLE_EXCLUSION = 5004  # MAV_CMD_NAV_FENCE_CIRCLE_EXCLUSION, param1 = radius (m)
 CMD_RALLY_POINT = 5100  # MAV_CMD_NAV_RALLY_POINT
+POLYGON_COMMANDS = frozenset({CMD_FENCE_VERTEX_INCLUSION, CMD_FENCE_VERTEX_EXCLUSION})
+CIRCLE_COMMANDS = frozenset({CMD_FENCE_CIRCLE_INCLUSION, CMD_FENCE_CIRCLE_EXCLUSION})
 
 # Commands whose x / y / z are a position (compared and converted to degrees x 1e7).
-LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT, CMD_FENCE_VERTEX_INCLUSION, CMD_FENCE_VERTEX_EXCLUSION,
-                               CMD_RALLY_POINT})
+LOCATION_COMMANDS = frozenset({CMD_NAV_WAYPOINT, CMD_FENCE_RETURN_POINT, CMD_RALLY_POINT}
+                              | POLYGON_COMMANDS | CIRCLE_COMMANDS)
+
+# ArduPilot's fence store (AC_PolyFence_loader), measured on Rover SITL with 16 KB of storage: a header,
+# per polygon its type and vertex count then 8 bytes a vertex, per circle 13 (type, centre, radius),
+# per return point 9, and an end marker. 672 bytes in all; a fence of exactly 672 bytes before the end
+# marker passes ArduPilot's own check and then corrupts the store, so the end marker is counted.
+FENCE_HEADER_BYTES, FENCE_END_BYTES = 4, 1
+FENCE_POLYGON_BYTES, FENCE_VERTEX_BYTES = 2, 8
+FENCE_CIRCLE_BYTES, FENCE_RETURN_POINT_BYTES = 13, 9
 
 SPEED_TYPE_GROUND = 1.0
 THROTTLE_NO_CHANGE = -1.0
@@ -107,6 +120,30 @@ def fence_polygons(items: list[MissionItem]) -> list[tuple[bool, list[tuple[floa
         polygons.append((inclusion, [(i.lat, i.lon) for i in items[k:k + count]]))
         k += max(count, 1)
     return polygons
+
+
+def fence_store_bytes(polygon_sizes=(), circles: int = 0, return_points: int = 0) -> int:
+    """Bytes a fence takes in ArduPilot's fence store: polygons of these vertex counts, circles and
+    return points (the end marker included; a 16 KB board holds options.FENCE_STORE_BYTES)."""
+    sizes = [int(v) for v in polygon_sizes]
+    return (FENCE_HEADER_BYTES + sum(FENCE_POLYGON_BYTES + FENCE_VERTEX_BYTES * v for v in sizes)
+            + FENCE_CIRCLE_BYTES * int(circles) + FENCE_RETURN_POINT_BYTES * int(return_points) + FENCE_END_BYTES)
+
+
+def fence_items_bytes(items: list[MissionItem]) -> int:
+    """fence_store_bytes of fence items as they are uploaded (a polygon is param1 vertex items in a row)."""
+    sizes, circles, returns, k = [], 0, 0, 0
+    while k < len(items):
+        item = items[k]
+        if item.command in POLYGON_COMMANDS:
+            count = max(int(item.params[0]), 1)
+            sizes.append(count)
+            k += count
+            continue
+        circles += item.command in CIRCLE_COMMANDS
+        returns += item.command == CMD_FENCE_RETURN_POINT
+        k += 1
+    return fence_store_bytes(sizes, circles, returns)
 
 
 def rally_item(lat: float, lon: float) -> MissionItem:
