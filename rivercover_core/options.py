@@ -264,9 +264,12 @@ SENSOR = (
 )
 
 FENCE = (
-    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon round its stretch of water and "
-           f"the island exclusions together ({FENCE_STORE_ITEMS}: the fence store of a 16 KB board)",
+    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon's vertices and the island "
+           f"exclusions' together ({FENCE_STORE_ITEMS}: what a 16 KB board takes)",
            FENCE_STORE_ITEMS, minimum=MIN_POLYGON_VERTICES, metavar="N", advanced=True, group="fence"),
+    Option("fence_bytes", INT, f"Bytes of the vehicle's fence store ({FENCE_STORE_BYTES} on a 16 KB board: 4, then 2 "
+           "a polygon and 8 a vertex, 13 a circle, 1 at the end); each mission's fence is planned a vertex below it",
+           FENCE_STORE_BYTES, minimum=39, metavar="N", advanced=True, group="fence"),
     Option("fence_margin", FLOAT, "Every leg of the mission stays this far inside its fence (ArduPilot's "
            "FENCE_MARGIN)", DEFAULT_FENCE_MARGIN_M, unit="m", minimum=0.0, metavar="M", advanced=True, group="fence"),
     Option("no_fence", BOOL, "Write no geofence and no rally points with the mission", False, advanced=True,

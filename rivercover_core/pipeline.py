@@ -141,7 +141,8 @@ def fence_settings(values):
 
     return FenceSettings(enabled=not getattr(values, "no_fence", False),
                          vertices=getattr(values, "fence_vertices", FenceSettings.vertices),
-                         margin=getattr(values, "fence_margin", FenceSettings.margin))
+                         margin=getattr(values, "fence_margin", FenceSettings.margin),
+                         store_bytes=getattr(values, "fence_bytes", FenceSettings.store_bytes))
 
 
 def landings_of(channel, values, launch=None):

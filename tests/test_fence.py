@@ -14,58 +14,28 @@ from pyproj import Transformer
 from shapely.geometry import LineString, Polygon
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
+from mission_checks import check_missions
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.synth import SynthParams, make_synth
 from rivercover_core.mission.fence import FENCE_STORE_ITEMS, Fence, fence_for, fence_holds
 from rivercover_core.mission.items import CMD_FENCE_VERTEX_EXCLUSION, CMD_FENCE_VERTEX_INCLUSION, CMD_NAV_WAYPOINT
 from rivercover_core.mission.output import DEFAULT_MAX_ITEMS, ExportSettings, export_plan
+from rivercover_core.mission.parts import MAX_LAND_SHARE
 from rivercover_core.mission.qgcplan import read_plan_file
 from rivercover_core.model.channel import build_channel
 from rivercover_core.coverage.planners import make_plan
 
 MARGIN = 2.0
-# measured 0.012 and 0.317 at most: the Jurua part whose rounds span the whole 30 km reach drives its upstream
-# deadhead on a slack line 13 m off a bank, which 84 vertices kept 2 m outside cannot follow (0.191 on lane lines)
-LAND_SHARE = {"congaree_long": 0.02, "jurua_2017_30km": 0.33}
-
-
 def metres(epsg: int, latlon) -> np.ndarray:
     fwd = Transformer.from_crs(4326, epsg, always_xy=True)
     ll = np.asarray(latlon, float).reshape(-1, 2)
     return np.column_stack(fwd.transform(ll[:, 1], ll[:, 0]))
 
 
-def check_parts(written, epsg: int, water) -> list[dict]:
-    """Every part's route (the waypoints as the file stores them, and the legs between them) at least
-    MARGIN inside its inclusion polygon and off its exclusions; the fence within the store."""
-    rows = []
-    for path in [p for p in written.paths if p.endswith(".plan")]:
-        contents = read_plan_file(path)
-        assert len(contents.mission) <= DEFAULT_MAX_ITEMS
-        route = metres(epsg, [(i.lat, i.lon) for i in contents.mission[1:] if i.command == CMD_NAV_WAYPOINT])
-        assert len(contents.fence) <= FENCE_STORE_ITEMS
-        polygons, k = [], 0
-        while k < len(contents.fence):
-            n = int(contents.fence[k].params[0])
-            block = contents.fence[k:k + n]
-            assert len({i.command for i in block}) == 1 and all(int(i.params[0]) == n for i in block)
-            polygons.append((block[0].command, Polygon(metres(epsg, [(i.lat, i.lon) for i in block]))))
-            k += n
-        (command, inclusion), *exclusions = polygons
-        assert command == CMD_FENCE_VERTEX_INCLUSION
-        assert all(c == CMD_FENCE_VERTEX_EXCLUSION for c, _ in exclusions)
-        line = LineString(route)
-        assert inclusion.is_valid and inclusion.contains(line)
-        # 1e-7 degrees moves a vertex by up to 8 mm: the margin holds to that
-        assert line.distance(inclusion.exterior) >= MARGIN - 0.02
-        assert all(line.distance(e) >= MARGIN - 0.02 for _, e in exclusions)
-        assert shapely.points(route).tolist() and all(inclusion.contains(shapely.points(route)))
-        land = inclusion.difference(water)
-        if exclusions:
-            land = land.difference(shapely.union_all([e for _, e in exclusions]))
-        rows.append({"items": len(contents.mission), "fence": len(contents.fence), "exclusions": len(exclusions),
-                     "land": land.area, "enclosed": inclusion.area, "rally": contents.rally})
-    return rows
+def check_parts(written, epsg: int, water, max_items: int = DEFAULT_MAX_ITEMS) -> list[dict]:
+    """Every part's route at least MARGIN inside its fence, home and a rally point inside it, the fence
+    within the 16 KB board's store (tests/mission_checks.py, read from the files)."""
+    return check_missions(written.paths, water, epsg, max_items)
 
 
 # the Congaree M-cover mission has 427 items since its survey lines are whole (issue 14): split at 400
@@ -75,18 +45,14 @@ def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, item
     written = export_plan(plan, str(tmp_path / "m.plan"),
                           ExportSettings(max_deviation=plan.design.max_deviation, max_items=items),
                           water=channel.river.water)
-    rows = check_parts(written, plan.epsg, channel.river.water)
-    assert len(rows) >= 2  # both are longer than one 16 KB mission
-    assert all(r["items"] <= 655 for r in rows)
+    rows = check_parts(written, plan.epsg, channel.river.water, items)
+    assert len(rows) >= 2  # both are longer than one mission
     for row, reported in zip(rows, written.fences):
-        assert reported["vertices"] == row["fence"] <= 84
-        assert reported["land_area_m2"] == pytest.approx(row["land"], rel=0.02, abs=50)
-    start = plan.to_lonlat(np.asarray(plan.start))
-    assert all(len(r["rally"]) == 1 and (r["rally"][0].lon, r["rally"][0].lat) == pytest.approx(tuple(start), abs=1e-7)
-               for r in rows)
-    for row in rows:  # the fence hugs the water: land is a small share of what it encloses
-        print(name, row["items"], row["fence"], round(row["land"]), round(row["land"] / row["enclosed"], 4))
-        assert row["land"] < LAND_SHARE[name] * row["enclosed"]
+        assert reported["vertices"] == row["fence_items"] <= 84 and reported["bytes"] == row["fence_bytes"] <= 664
+        assert reported["land_share"] == pytest.approx(row["land_share"], abs=0.01)
+        print(name, row)
+        assert row["land_share"] <= MAX_LAND_SHARE + 1e-9
+    assert written.fences[0]["home_is_launch"]  # the first part starts at the launch
 
 
 def test_a_synthetic_river_with_islands_gets_exclusions(tmp_path):
@@ -95,9 +61,10 @@ def test_a_synthetic_river_with_islands_gets_exclusions(tmp_path):
     plan = make_plan(channel, "mcover", 20.0)
     written = export_plan(plan, str(tmp_path / "isl.plan"), water=synth.river.water)
     rows = check_parts(written, plan.epsg, synth.river.water)
-    assert sum(r["exclusions"] for r in rows) >= 3  # each island excluded from the part that surrounds it
+    # each island excluded from the part that surrounds it, by a polygon or by circles
+    assert sum(r["exclusions"] + r["circles"] for r in rows) >= 3
     for r in rows:
-        assert r["fence"] <= 84
+        assert r["fence_items"] <= 84 and r["fence_bytes"] <= 672
 
 
 def test_fence_files_load_in_mavproxy_fence_and_rally_loaders(tmp_path):
@@ -123,7 +90,7 @@ def _load_with_mavproxy_loaders(fences):
         assert commands <= {CMD_FENCE_VERTEX_INCLUSION, CMD_FENCE_VERTEX_EXCLUSION} and loader.count() <= 84
         rally = mavwp.MissionItemProtocol_Rally(target_system=1, target_component=1)
         rally.load(path[:-len(".fence")] + ".rally")
-        assert rally.count() == 1 and rally.item(0).command == 5100
+        assert rally.count() >= 1 and {rally.item(k).command for k in range(rally.count())} == {5100}
 
 
 def test_make_demo_fits_655_items(tmp_path):
@@ -150,7 +117,7 @@ def test_fence_holds_every_leg_not_only_the_waypoints():
     fence = fence_for(route, water, 84, MARGIN)
     assert fence_holds(fence, route, MARGIN) and fence.land_area_m2 == pytest.approx(0, abs=1.0)
     u_shape = Fence(Polygon([(0, 0), (300, 0), (300, 300), (200, 300), (200, 100), (100, 100), (100, 300), (0, 300)]),
-                    (), 0.0, 8)
+                    (), 0.0)
     tips = np.array([[50.0, 250.0], [250.0, 250.0]])  # both waypoints inside, the leg between them is not
     assert all(u_shape.inclusion.contains(shapely.points(tips)))
     assert not fence_holds(u_shape, tips, MARGIN)

@@ -178,7 +178,10 @@ def test_cli_writes_one_mission_per_sortie_with_its_fence_and_summarises_them(tm
         waypoints = [(i["params"][5], i["params"][4]) for i in doc["mission"]["items"] if i["command"] == 16]
         assert fence.contains(shapely.MultiPoint(waypoints)) and len(inclusion) <= 84
         assert sortie["fences"][0]["vertices"] <= 84 and sortie["fences"][0]["land_area_m2"] >= 0
-        assert len(doc["rallyPoints"]["points"]) == 2  # the launch and the landing point
+        # the launch and the landing point where this sortie's fence holds them (ArduPilot Rover ignores
+        # rally points outside the fence), and at least one
+        rally = shapely.MultiPoint([(lon, lat) for lat, lon, _ in doc["rallyPoints"]["points"]])
+        assert len(rally.geoms) >= 1 and fence.contains(rally)
 
 
 @pytest.mark.parametrize("extra, message", [

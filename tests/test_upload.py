@@ -358,14 +358,14 @@ def fenced_plan_file(tmp_path):
 
 def test_plan_upload_sends_fence_and_rally_and_reads_them_back(fenced_plan_file, capsys):
     contents = read_plan_file(fenced_plan_file)
-    assert contents.fence and len(contents.rally) == 1
+    assert contents.fence and len(contents.rally) == 2  # the launch and where the mission ends
     with VehicleEmulator() as vehicle:
         assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 0
     out = capsys.readouterr().out
-    assert f"{len(contents.fence)} fence items, 1 rally items" in out
+    assert f"{len(contents.fence)} fence items, 2 rally items" in out
     assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
         [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in contents.fence]
-    assert [(r.command, r.x, r.y) for r in vehicle.rally] == [(5100, contents.rally[0].lat_e7, contents.rally[0].lon_e7)]
+    assert [(r.command, r.x, r.y) for r in vehicle.rally] == [(5100, r.lat_e7, r.lon_e7) for r in contents.rally]
     assert_stored_exactly(vehicle, contents.mission)
     first = vehicle.received.index("MISSION_COUNT")
     assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
@@ -405,11 +405,11 @@ def test_waypoints_upload_sends_the_fence_and_rally_files_beside_it(fenced_waypo
         assert len(fh.read().strip().splitlines()) == 1 + len(fence) >= 5
     with VehicleEmulator() as vehicle:
         assert cli.main(_cli_args(fenced_waypoints_file, vehicle, "--quiet")) == 0
-    assert f"{len(fence)} fence items, 1 rally items" in capsys.readouterr().out
+    assert f"{len(fence)} fence items, 2 rally items" in capsys.readouterr().out
     assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
         [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in fence]
     assert {f.command for f in vehicle.fence} == {5001}  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION
-    assert [r.command for r in vehicle.rally] == [5100]
+    assert [r.command for r in vehicle.rally] == [5100, 5100]
     assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
     assert_stored_exactly(vehicle, load_mission(fenced_waypoints_file))
 

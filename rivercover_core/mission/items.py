@@ -100,14 +100,17 @@ def rtl_item() -> MissionItem:
     return MissionItem(CMD_NAV_RETURN_TO_LAUNCH, FRAME_MISSION)
 
 
-def fence_items(polygons_latlon) -> list[MissionItem]:
-    """Fence vertices (mission_type FENCE) of [(inclusion?, (N, 2) lat, lon), ...]: one item per
-    vertex, param1 the polygon's vertex count, as ArduPilot and MAVProxy store polygon fences."""
+def fence_items(polygons_latlon, circles_latlon=()) -> list[MissionItem]:
+    """Fence items (mission_type FENCE) of [(inclusion?, (N, 2) lat, lon), ...] polygons, one item per
+    vertex with param1 the polygon's vertex count, then of [(lat, lon, radius m), ...] circle
+    exclusions, one item each with param1 the radius: as ArduPilot and MAVProxy store fences."""
     items = []
     for inclusion, latlon in polygons_latlon:
         command = CMD_FENCE_VERTEX_INCLUSION if inclusion else CMD_FENCE_VERTEX_EXCLUSION
         items.extend(MissionItem(command, FRAME_GLOBAL, params=(float(len(latlon)), 0.0, 0.0, 0.0),
                                  lat=on_e7_grid(lat), lon=on_e7_grid(lon)) for lat, lon in latlon)
+    items.extend(MissionItem(CMD_FENCE_CIRCLE_EXCLUSION, FRAME_GLOBAL, params=(float(radius), 0.0, 0.0, 0.0),
+                             lat=on_e7_grid(lat), lon=on_e7_grid(lon)) for lat, lon, radius in circles_latlon)
     return items
 
 
@@ -115,11 +118,20 @@ def fence_polygons(items: list[MissionItem]) -> list[tuple[bool, list[tuple[floa
     """The polygons of fence items: [(inclusion?, [(lat, lon), ...]), ...] (inverse of fence_items)."""
     polygons, k = [], 0
     while k < len(items):
+        if items[k].command not in POLYGON_COMMANDS:
+            k += 1
+            continue
         count = int(items[k].params[0])
         inclusion = items[k].command == CMD_FENCE_VERTEX_INCLUSION
         polygons.append((inclusion, [(i.lat, i.lon) for i in items[k:k + count]]))
         k += max(count, 1)
     return polygons
+
+
+def fence_circles(items: list[MissionItem]) -> list[tuple[bool, float, float, float]]:
+    """The circles of fence items: [(inclusion?, lat, lon, radius m), ...]."""
+    return [(i.command == CMD_FENCE_CIRCLE_INCLUSION, i.lat, i.lon, float(i.params[0]))
+            for i in items if i.command in CIRCLE_COMMANDS]
 
 
 def fence_store_bytes(polygon_sizes=(), circles: int = 0, return_points: int = 0) -> int:

@@ -12,13 +12,14 @@ from typing import Callable, Optional
 import numpy as np
 
 from ..errors import RiverCoverError
-from ..options import DEFAULT_MAX_ITEMS, FORMATS, MIN_MAX_ITEMS  # noqa: F401 (re-exported)
+from ..options import DEFAULT_MAX_ITEMS, FENCE_STORE_BYTES, FORMATS, MIN_MAX_ITEMS  # noqa: F401 (re-exported)
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
-from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, Fence, fence_for, rally_points
+from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, Fence, FenceBudget, rally_points
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item
-from .thin import Route, route_from_plan, split_ranges
+from .parts import FenceRequest, Part, split_route
+from .thin import Route, route_from_plan
 
 MISSION_EXTENSIONS = (".waypoints", ".plan")
 FENCE_SUFFIX, RALLY_SUFFIX = ".fence", ".rally"
@@ -28,20 +29,27 @@ Log = Optional[Callable[[str], None]]
 
 @dataclass(frozen=True)
 class FenceSettings:
-    """The geofence of every mission part: `vertices` fence items in all (inclusion polygon and island
-    exclusions), the route `margin` metres inside; `enabled` False writes none."""
+    """The geofence of every mission part: at most `vertices` fence items and `store_bytes` bytes of the
+    vehicle's fence store in all (inclusion polygon and island exclusions), the route `margin` metres
+    inside; `enabled` False writes none."""
 
     enabled: bool = True
     vertices: int = FENCE_STORE_ITEMS
     margin: float = DEFAULT_FENCE_MARGIN_M
+    store_bytes: int = FENCE_STORE_BYTES
+
+    def request(self, water) -> FenceRequest:
+        return FenceRequest(water, FenceBudget(self.vertices, self.store_bytes), self.margin)
 
 
 @dataclass(frozen=True)
 class Written:
-    """The files an export wrote, and the fence of each mission part (empty without fences)."""
+    """The files an export wrote, the fence of each mission part (empty without fences) and the parts."""
 
     paths: list[str]
     fences: list[dict]
+    parts: list[Part] = ()
+    notes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -85,10 +93,10 @@ def export_plans(plans_and_paths, settings: ExportSettings = ExportSettings(), l
     settings = _checked_settings(*(getattr(settings, k) for k in
                                    ("speed", "max_items", "max_deviation", "rtl", "transit_speed")))
     exports = [_export_documents(plan, path, settings, water, fence, rally_xy) for plan, path in plans_and_paths]
-    write_all([doc for documents, _, _ in exports for doc in documents])
-    for _, note, _ in exports if log is not None else ():
-        log(note)
-    return [Written([p for p, _ in documents], fences) for documents, _, fences in exports]
+    write_all([doc for export in exports for doc in export.documents])
+    for export in exports if log is not None else ():
+        log(export.note)
+    return [Written([p for p, _ in e.documents], e.fences, e.parts, e.part_notes) for e in exports]
 
 
 def write_sorties(split, path: str, settings: ExportSettings = ExportSettings(), log: Log = None, water=None,
@@ -100,20 +108,36 @@ def write_sorties(split, path: str, settings: ExportSettings = ExportSettings(),
                         rally_xy=list(split.settings.landings))
 
 
-def _export_documents(plan: Plan, path: str, settings: ExportSettings, water, fence: FenceSettings, rally_xy):
-    """The (path, text) documents of `plan` written to `path`, a line saying what they are, and the
-    fence of each mission part."""
+@dataclass(frozen=True)
+class _Export:
+    documents: list  # (path, text)
+    note: str  # what was done, one line
+    fences: list  # the fence row of each mission part
+    parts: list  # the mission parts (mission formats)
+    part_notes: tuple = ()
+
+
+def _export_documents(plan: Plan, path: str, settings: ExportSettings, water, fence: FenceSettings,
+                      rally_xy) -> _Export:
+    """The (path, text) documents of `plan` written to `path`, a line saying what they are, the fence of
+    each mission part and the parts."""
     extension = output_extension(path)
     _check_plan(plan)
     route = route_from_plan(plan, settings.max_deviation)
-    fences: list[dict] = []
-    if extension in MISSION_EXTENSIONS:
-        fencing = fence if water is not None and fence.enabled else None
-        documents, summary, fences = _mission_documents(plan, route, path, extension, settings, fencing,
-                                                        water, rally_xy)
-    else:
+    if extension not in MISSION_EXTENSIONS:
         documents, summary = _other_documents(plan, route, path, extension)
-    return documents, f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}", fences
+        return _Export(documents, f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}", [], [])
+    fencing = fence.request(water) if water is not None and fence.enabled else None
+    rally = [plan.start] if rally_xy is None else rally_xy
+    try:
+        parts = mission_parts(plan, route, settings, fencing, rally)
+    except RiverCoverError as exc:
+        raise RiverCoverError(f"{os.path.basename(path)}: {exc}") from None
+    documents, summary, fences = _mission_documents(plan, route, path, extension, settings, parts,
+                                                    fencing is not None)
+    notes = tuple(n for p in parts for n in p.notes)
+    return _Export(documents, f"{_thinning_note(plan, route, settings.max_deviation)}; {summary}", fences, parts,
+                   notes)
 
 
 def output_extension(path: str) -> str:
@@ -148,30 +172,35 @@ def write_all(documents: list[tuple[str, str]]) -> None:
 
 # ---------------------------------------------------------------- missions
 
-def plan_missions(plan: Plan, route: Route, settings: ExportSettings) -> list[list[MissionItem]]:
-    """The route as one mission, or as consecutive missions of at most max_items items each."""
-    return [items for items, _ in _missions_and_ranges(plan, route, settings)]
-
-
-def _missions_and_ranges(plan: Plan, route: Route, settings: ExportSettings):
-    """(items, (first, last) waypoint of the route) of each mission part."""
-    is_transit = route.is_transit(plan)
-    home = plan.to_lonlat(np.asarray(plan.start, float))[::-1]
-    latlon = plan.to_lonlat(route.xy)[:, ::-1]
-    ranges = split_ranges(_items_per_waypoint(is_transit, settings), route.leg, settings.max_items,
-                          MISSION_HEAD_ITEMS)
-    last = len(ranges) - 1
-    return [(assemble_mission(home, latlon[a:b + 1], is_transit[a:b + 1], settings.speeds,
-                              settings.rtl and k == last), (a, b))
-            for k, (a, b) in enumerate(ranges)]
-
-
-def waypoint_items(plan: Plan, route: Route, settings: ExportSettings) -> tuple[np.ndarray, np.ndarray]:
-    """(mission part from 1, item number in that mission) of each route waypoint, as plan_missions numbers
-    them; a waypoint where one part ends and the next begins is given the next part's number."""
+def mission_parts(plan: Plan, route: Route, settings: ExportSettings, fencing: FenceRequest | None = None,
+                  rally_xy=()) -> list[Part]:
+    """The route cut into mission parts that fit max_items and, with `fencing`, the fence store (parts.py)."""
     steps = _items_per_waypoint(route.is_transit(plan), settings)
+    return split_route(route, steps, settings.max_items, MISSION_HEAD_ITEMS, plan.start, fencing, rally_xy)
+
+
+def plan_missions(plan: Plan, route: Route, settings: ExportSettings, parts: list[Part] | None = None
+                  ) -> list[list[MissionItem]]:
+    """The route as one mission, or as consecutive missions of at most max_items items each."""
+    parts = mission_parts(plan, route, settings) if parts is None else parts
+    is_transit = route.is_transit(plan)
+    latlon = plan.to_lonlat(route.xy)[:, ::-1]
+    last = len(parts) - 1
+    return [assemble_mission(plan.to_lonlat(np.asarray(p.home_xy, float))[::-1], latlon[p.first:p.last + 1],
+                             is_transit[p.first:p.last + 1], settings.speeds, settings.rtl and k == last)
+            for k, p in enumerate(parts)]
+
+
+def waypoint_items(plan: Plan, route: Route, settings: ExportSettings, parts: list[Part] | None = None
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(mission part from 1, item number in that mission) of each route waypoint, as plan_missions numbers
+    them (give the parts an export wrote: Written.parts); a waypoint where one part ends and the next
+    begins is given the next part's number."""
+    steps = _items_per_waypoint(route.is_transit(plan), settings)
+    parts = mission_parts(plan, route, settings) if parts is None else parts
     part, item = np.zeros(len(steps), int), np.zeros(len(steps), int)
-    for k, (a, b) in enumerate(split_ranges(steps, route.leg, settings.max_items, MISSION_HEAD_ITEMS)):
+    for k, p in enumerate(parts):
+        a, b = p.first, p.last
         added = steps[a:b + 1].copy()
         added[0] = 1  # a part's first waypoint follows its home and speed items
         item[a:b + 1] = MISSION_HEAD_ITEMS - 2 + np.cumsum(added)
@@ -193,46 +222,32 @@ def _items_per_waypoint(is_transit: np.ndarray, settings: ExportSettings) -> np.
     return steps
 
 
-def _mission_documents(plan, route, path, extension, settings, fencing, water, rally_xy):
-    parts = _missions_and_ranges(plan, route, settings)
-    missions = [items for items, _ in parts]
+def _mission_documents(plan, route, path, extension, settings, parts: list[Part], fenced: bool):
+    missions = plan_missions(plan, route, settings, parts)
     paths = [path] if len(parts) == 1 else numbered_paths(path, len(parts))
-    fences = [None] * len(parts)
-    rally: list[MissionItem] = []
-    if fencing is not None:
-        fences = [_part_fence(plan, route, a, b, k, fencing, water, paths[k]) for k, (_, (a, b)) in enumerate(parts)]
-        rally_ll = plan.to_lonlat(rally_points([plan.start] if rally_xy is None else rally_xy))
-        rally = [rally_item(lat, lon) for lon, lat in rally_ll]
     documents = []
-    for p, items, fence in zip(paths, missions, fences):
-        documents.extend(_part_documents(plan, p, extension, items, fence, rally, settings.speed))
+    for p, items, part in zip(paths, missions, parts):
+        rally = [rally_item(lat, lon) for lon, lat in plan.to_lonlat(rally_points(part.rally_xy))] if fenced else []
+        documents.extend(_part_documents(plan, p, extension, items, part.fence, rally, settings.speed))
     if len(parts) == 1:
         summary = f"wrote {path} ({len(missions[0])} items)"
     else:
         total = unsplit_item_count(plan, route, settings)
         pieces = ", ".join(f"{os.path.basename(p)} ({len(m)} items)" for p, m in zip(paths, missions))
-        summary = (f"the mission needs {total} items, more than --max-items {settings.max_items}, so it is split "
-                   f"into {len(missions)} missions to upload and run in order: {pieces}; each starts where the "
-                   f"previous one ended")
-    fence_rows = [] if fencing is None else [_fence_row(p, f) for p, f in zip(paths, fences)]
-    return documents, summary + _fence_note(fence_rows, len(rally)), fence_rows
-
-
-def _part_fence(plan, route, a, b, k, fencing: FenceSettings, water, path) -> Fence:
-    xy = route.xy[a:b + 1]
-    if k == 0:
-        xy = np.vstack([np.asarray(plan.start, float), xy])
-    try:
-        return fence_for(xy, water, fencing.vertices, fencing.margin)
-    except RiverCoverError as exc:
-        raise RiverCoverError(f"mission {os.path.basename(path)}: {exc}") from None
+        why = f"more than --max-items {settings.max_items}" if total > settings.max_items else \
+            "more than one fence holds"
+        summary = (f"the mission needs {total} items, {why}, so it is split into {len(missions)} missions to "
+                   f"upload and run in order: {pieces}; each starts where the previous one ended")
+    fence_rows = [_fence_row(plan, p, part) for p, part in zip(paths, parts)] if fenced else []
+    return documents, summary + _fence_note(fence_rows), fence_rows
 
 
 def _part_documents(plan, path, extension, items, fence, rally, speed) -> list[tuple[str, str]]:
     """The mission file of one part and, when it has a fence, its .fence and .rally files (QGC WPL 110
     with mission_type FENCE / RALLY items, as MAVProxy's `fence load` and `rally load` read them)."""
     fence_list = [] if fence is None else fence_items(
-        [(inclusion, plan.to_lonlat(xy)[:, ::-1]) for inclusion, xy in fence.polygons])
+        [(inclusion, plan.to_lonlat(xy)[:, ::-1]) for inclusion, xy in fence.polygons],
+        [(*plan.to_lonlat(np.array([c.x, c.y]))[::-1], c.radius) for c in fence.circles])
     if extension == ".waypoints":
         text = waypoints.format_waypoints(items)
     else:
@@ -245,19 +260,22 @@ def _part_documents(plan, path, extension, items, fence, rally, speed) -> list[t
     return documents
 
 
-def _fence_row(path: str, fence: Fence) -> dict:
+def _fence_row(plan: Plan, path: str, part: Part) -> dict:
+    fence = part.fence
     return {"mission": path, "fence": os.path.splitext(path)[0] + FENCE_SUFFIX, "vertices": fence.vertex_count,
-            "inclusion_vertices": len(fence.polygons[0][1]), "exclusions": len(fence.exclusions),
-            "land_area_m2": round(fence.land_area_m2, 1)}
+            "bytes": fence.store_bytes, "inclusion_vertices": len(fence.polygons[0][1]),
+            "exclusions": len(fence.exclusions), "circles": len(fence.circles),
+            "land_area_m2": round(fence.land_area_m2, 1), "land_share": round(fence.land_share, 4),
+            "home": np.round(plan.to_lonlat(np.asarray(part.home_xy, float)), 7).tolist(),
+            "home_is_launch": bool(np.allclose(part.home_xy, plan.start)), "rally_points": len(part.rally_xy)}
 
 
-def _fence_note(rows: list[dict], rally_count: int) -> str:
+def _fence_note(rows: list[dict]) -> str:
     if not rows:
         return ""
-    each = ", ".join(f"{r['vertices']} vertices ({r['exclusions']} island exclusions), "
-                     f"{r['land_area_m2']:,.0f} m2 of land inside" for r in rows)
-    return (f"; geofence per mission ({each}) in .fence files beside the missions, "
-            f"{rally_count} rally point{'s' if rally_count != 1 else ''} in .rally files")
+    each = ", ".join(f"{r['vertices']} items in {r['bytes']} bytes ({r['exclusions'] + r['circles']} island "
+                     f"exclusions), {100 * r['land_share']:.0f}% land" for r in rows)
+    return f"; geofence per mission ({each}) in .fence files beside the missions, rally points in .rally files"
 
 
 # ---------------------------------------------------------------- other formats

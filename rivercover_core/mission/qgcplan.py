@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from ..errors import RiverCoverError
 from ..fileio import read_json
-from .items import MissionItem, fence_items, fence_polygons, home_item, rally_item
+from .items import MissionItem, fence_circles, fence_items, fence_polygons, home_item, rally_item
 
 FIRMWARE_ARDUPILOT = 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
 VEHICLE_SURFACE_BOAT = 11  # MAV_TYPE_SURFACE_BOAT
@@ -28,6 +28,7 @@ REQUIRED_ITEM_KEYS = ("autoContinue", "command", "doJumpId", "frame", "params", 
 GEOFENCE_VERSION = 2
 RALLY_VERSION = 2
 POLYGON_VERSION = 1
+CIRCLE_VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,9 @@ def plan_document(items: list[MissionItem], speed: float, fence: list[MissionIte
             "plannedHomePosition": [home.lat, home.lon, home.alt],
             "items": [_simple_item(item, jump_id) for jump_id, item in enumerate(rest, start=1)],
         },
-        "geoFence": {"circles": [], "version": GEOFENCE_VERSION,
+        "geoFence": {"circles": [{"circle": {"center": [lat, lon], "radius": radius}, "inclusion": inclusion,
+                                  "version": CIRCLE_VERSION} for inclusion, lat, lon, radius in fence_circles(list(fence))],
+                     "version": GEOFENCE_VERSION,
                      "polygons": [{"inclusion": inclusion, "polygon": [[lat, lon] for lat, lon in vertices],
                                    "version": POLYGON_VERSION}
                                   for inclusion, vertices in fence_polygons(list(fence))]},

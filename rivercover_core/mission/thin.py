@@ -13,7 +13,6 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from ..errors import RiverCoverError
 from ..coverage.lines import thin_line
 from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
 
@@ -81,40 +80,3 @@ def line_name(leg, number: int) -> str:
     if leg.kind == TIE:
         return f"TIE_{leg.pass_id if leg.pass_id is not None else number:03d}"
     return str(leg.pass_id if leg.pass_id is not None else number)
-
-
-# ---------------------------------------------------------------- splitting
-
-def split_ranges(step_items: np.ndarray, leg: np.ndarray, capacity: int, head_items: int) -> list[tuple[int, int]]:
-    """Cut waypoints 0..N-1 into consecutive inclusive ranges [a, b] that share their end points.
-
-    A range costs head_items + sum(step_items[a+1 : b+1]) mission items (step_items[j] is what
-    waypoint j adds: itself plus any speed change or RTL that goes with it) and must fit in capacity.
-    Each range is filled greedily; the cut moves back to the last leg joint when one lies in the
-    second half of the range, so that passes are split between missions only when they must be.
-    """
-    n = len(step_items)
-    if n == 0:
-        return []
-    if capacity < head_items + int(np.max(step_items[1:], initial=0)):
-        raise RiverCoverError(f"--max-items {capacity} is too small for a mission; give at least "
-                              f"{head_items + int(np.max(step_items[1:], initial=0))}")
-    cost = np.concatenate([[0], np.cumsum(step_items[1:])])  # cost[j] = items of waypoints 1..j
-    joints = np.flatnonzero(leg[1:] != leg[:-1])  # j: the last waypoint of a leg
-    ranges, a = [], 0
-    while True:
-        b = int(np.searchsorted(cost, cost[a] + capacity - head_items, side="right")) - 1
-        if b >= n - 1:
-            ranges.append((a, n - 1))
-            return ranges
-        b = _prefer_leg_joint(joints, a, b)
-        ranges.append((a, b))
-        a = b
-
-
-def _prefer_leg_joint(joints: np.ndarray, a: int, b: int) -> int:
-    halfway = a + (b - a + 1) // 2
-    k = int(np.searchsorted(joints, b, side="right")) - 1
-    if k >= 0 and joints[k] >= max(halfway, a + 1):
-        return int(joints[k])
-    return b

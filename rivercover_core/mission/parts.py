@@ -1,0 +1,166 @@
+"""Mission parts that fit the vehicle: the route cut where each part's mission and its fence fit their stores.
+
+A route longer than one mission is cut into consecutive parts that share their end waypoints. A part's
+mission must fit `max_items`; with a fence, its fence must also fit the fence store (a FenceBudget: items
+and bytes) and leave at most MAX_LAND_SHARE of what it encloses on land. Parts are filled greedily: as
+many waypoints as the items allow and, where the fence of that stretch does not fit or leaves more land
+inside, the longest part from the same start whose fence does (a bisection on its last waypoint: a longer
+stretch of a winding river needs more vertices to follow, and its chords cut across more land). A cut
+moves back to the last leg joint where one lies in the second half of the part, so that survey lines are
+split between missions only when they must be.
+
+Every part gets a home and rally points inside its fence: the launch where the fence holds it, else the
+part's first waypoint (where the boat is armed for it: ArduPilot sets home where it arms); rally points at
+the launch and the landing points the fence holds, and at the part's last waypoint, so that an RTL where
+the part ends has a rally point on its own water (ArduPilot Rover ignores rally points outside the fence,
+and an RTL to a home outside it breaches it).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import RiverCoverError
+from .fence import Fence, FenceBudget, fence_or_none, why_no_fence
+from .thin import Route
+
+MAX_LAND_SHARE = 0.25  # of what a part's fence encloses
+# a part's end is searched to within 1/16 of what the items allow: parts a few waypoints short of the
+# longest that fits cost little, and every attempt fits a fence
+BISECTION_RESOLUTION = 16
+MIN_PART_SHARE = 0.1  # parts are not cut shorter than this share of what the items allow for land alone
+
+
+@dataclass(frozen=True)
+class FenceRequest:
+    """What every part's fence must be: within `budget`, the route `margin` metres inside, on `water`."""
+
+    water: object
+    budget: FenceBudget = FenceBudget()
+    margin: float = 2.0
+    max_land_share: float = MAX_LAND_SHARE
+
+
+@dataclass(frozen=True)
+class Part:
+    """Waypoints first..last (inclusive) of the route, their fence, the mission's home and rally points."""
+
+    first: int
+    last: int
+    fence: Fence | None = None
+    home_xy: tuple[float, float] | None = None
+    rally_xy: tuple[tuple[float, float], ...] = ()
+    notes: tuple[str, ...] = ()
+
+
+def split_route(route: Route, step_items: np.ndarray, capacity: int, head_items: int, launch_xy,
+                fencing: FenceRequest | None = None, rally_xy=()) -> list[Part]:
+    """The route cut into parts (see the module's docstring). step_items[j] is what waypoint j adds to a
+    mission (itself and any speed change or RTL that goes with it); a part costs head_items more.
+    `rally_xy`: the launch and landing points, the rally points a part's fence may hold."""
+    n = len(step_items)
+    if n == 0:
+        return []
+    if capacity < head_items + int(np.max(step_items[1:], initial=0)):
+        raise RiverCoverError(f"--max-items {capacity} is too small for a mission; give at least "
+                              f"{head_items + int(np.max(step_items[1:], initial=0))}")
+    cost = np.concatenate([[0], np.cumsum(step_items[1:])])  # cost[j] = items of waypoints 1..j
+    joints = np.flatnonzero(route.leg[1:] != route.leg[:-1])  # j: the last waypoint of a leg
+    launch = np.asarray(launch_xy, float)
+    parts, a = [], 0
+    while True:
+        b = min(int(np.searchsorted(cost, cost[a] + capacity - head_items, side="right")) - 1, n - 1)
+        if b < n - 1:
+            b = _prefer_leg_joint(joints, a, b)
+        fence = None
+        if fencing is not None:
+            b, fence = _fenced_end(route, a, b, joints, len(parts), launch, fencing, b == n - 1)
+        parts.append(_with_home_and_rally(Part(a, b, fence), route, launch, rally_xy, fencing, len(parts) + 1))
+        if b >= n - 1:
+            return parts
+        a = b
+
+
+def _prefer_leg_joint(joints: np.ndarray, a: int, b: int) -> int:
+    halfway = a + (b - a + 1) // 2
+    k = int(np.searchsorted(joints, b, side="right")) - 1
+    if k >= 0 and joints[k] >= max(halfway, a + 1):
+        return int(joints[k])
+    return b
+
+
+def part_route(route: Route, a: int, b: int, index: int, launch: np.ndarray) -> np.ndarray:
+    """The waypoints a part drives; the first part also drives from the launch to its first waypoint."""
+    xy = route.xy[a:b + 1]
+    return np.vstack([launch, xy]) if index == 0 else xy
+
+
+def _fenced_end(route: Route, a: int, b: int, joints, index: int, launch, fencing: FenceRequest, last: bool):
+    """(last waypoint, fence) of the part from waypoint a: b when its fence fits with little land, else the
+    longest part from a whose fence does (fits at all, where no part fits with little land)."""
+    def attempt(end: int):
+        return fence_or_none(part_route(route, a, end, index, launch), fencing.water, fencing.budget, fencing.margin)
+
+    def good(fence) -> bool:
+        return isinstance(fence, Fence) and fence.land_share <= fencing.max_land_share
+
+    first = attempt(b)
+    if good(first):
+        return b, first
+    tried = {b: first}
+    fitting = {end: f for end, f in tried.items() if isinstance(f, Fence)}
+    lo, hi = a + 1, b  # good(hi) is false; find the largest good end in [lo, hi)
+    floor = a + max(1, int(MIN_PART_SHARE * (b - a)))
+    best_good = None
+    resolution = max(1, (b - a) // BISECTION_RESOLUTION)
+    while hi - lo > resolution or (best_good is None and lo < hi):
+        mid = (lo + hi) // 2
+        fence = tried.setdefault(mid, attempt(mid))
+        if isinstance(fence, Fence):
+            fitting[mid] = fence
+        if good(fence):
+            best_good, lo = mid, mid + 1
+        else:
+            hi = mid
+    if best_good is not None and (best_good >= floor or not fitting or max(fitting) < floor):
+        end = _prefer_leg_joint(joints, a, best_good) if best_good < b else best_good
+        if end != best_good:
+            fence = attempt(end)
+            if good(fence):
+                return end, fence
+        return best_good, tried[best_good]
+    if fitting:  # no part from a has little land: the longest that fits at all, its land reported
+        end = max(fitting)
+        return end, fitting[end]
+    one = attempt(a + 1)
+    if isinstance(one, Fence):
+        return a + 1, one
+    why = why_no_fence(part_route(route, a, a + 1, index, launch), fencing.water, fencing.budget, fencing.margin)
+    raise RiverCoverError(why.replace("this part", f"part {index + 1:02d}", 1))
+
+
+def _with_home_and_rally(part: Part, route: Route, launch, rally_xy, fencing: FenceRequest | None,
+                         number: int) -> Part:
+    if part.fence is None:
+        return Part(part.first, part.last, None, tuple(map(float, launch)),
+                    tuple(tuple(map(float, p)) for p in np.asarray(rally_xy, float).reshape(-1, 2)))
+    fence, margin = part.fence, fencing.margin
+    candidates = np.asarray(rally_xy, float).reshape(-1, 2) if len(rally_xy) else launch.reshape(1, 2)
+    rally = [tuple(map(float, p)) for p in candidates if fence.holds_point(p, margin)]
+    end = tuple(map(float, route.xy[part.last]))
+    if not any(np.hypot(*(np.asarray(p) - end)) < 1.0 for p in rally):
+        rally.append(end)  # where the part ends: an RTL there stays on its water
+    notes = []
+    home = tuple(map(float, launch))
+    if not fence.holds_point(launch, margin):
+        home = tuple(map(float, route.xy[part.first]))
+        notes.append(f"part {number:02d}: the launch is {_outside_by(fence, launch):,.0f} m outside its fence, so its "
+                     "home is its first waypoint (arm the boat there: ArduPilot sets home where it arms)")
+    return Part(part.first, part.last, fence, home, tuple(rally), tuple(notes))
+
+
+def _outside_by(fence: Fence, xy) -> float:
+    from shapely.geometry import Point
+
+    return float(fence.inclusion.distance(Point(np.asarray(xy, float))))
