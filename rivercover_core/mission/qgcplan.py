@@ -9,11 +9,14 @@ cruiseSpeed, hoverSpeed, items and plannedHomePosition [lat, lon, AMSL alt]. Ite
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 
 from ..errors import RiverCoverError
 from ..fileio import read_json
-from .items import MissionItem, fence_items, fence_polygons, home_item, rally_item
+from .items import (CIRCLE_COMMANDS, CMD_FENCE_CIRCLE_EXCLUSION, CMD_FENCE_CIRCLE_INCLUSION, CMD_FENCE_RETURN_POINT,
+                    CMD_FENCE_VERTEX_INCLUSION, FRAME_GLOBAL, POLYGON_COMMANDS, MissionItem, fence_items, home_item,
+                    on_e7_grid, rally_item)
 
 FIRMWARE_ARDUPILOT = 3  # MAV_AUTOPILOT_ARDUPILOTMEGA
 VEHICLE_SURFACE_BOAT = 11  # MAV_TYPE_SURFACE_BOAT
@@ -28,6 +31,7 @@ REQUIRED_ITEM_KEYS = ("autoContinue", "command", "doJumpId", "frame", "params", 
 GEOFENCE_VERSION = 2
 RALLY_VERSION = 2
 POLYGON_VERSION = 1
+CIRCLE_VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -39,10 +43,49 @@ class PlanFile:
     rally: list[MissionItem]
 
 
+@dataclass(frozen=True)
+class FenceShapes:
+    """Fence items as the shapes they make: polygons [(inclusion?, [(lat, lon), ...])], circles
+    [(inclusion?, (lat, lon), radius m)] and return points [(lat, lon)]."""
+
+    polygons: list = field(default_factory=list)
+    circles: list = field(default_factory=list)
+    return_points: list = field(default_factory=list)
+
+
+def fence_shapes(items: list[MissionItem]) -> FenceShapes:
+    """The shapes of fence items in upload order (a polygon is param1 vertex items in a row; other
+    commands are skipped)."""
+    shapes, k = FenceShapes(), 0
+    while k < len(items):
+        item = items[k]
+        if item.command in POLYGON_COMMANDS:
+            count = max(int(item.params[0]), 1)
+            shapes.polygons.append((item.command == CMD_FENCE_VERTEX_INCLUSION,
+                                    [(i.lat, i.lon) for i in items[k:k + count]]))
+            k += count
+            continue
+        if item.command in CIRCLE_COMMANDS:
+            shapes.circles.append((item.command == CMD_FENCE_CIRCLE_INCLUSION, (item.lat, item.lon), item.params[0]))
+        elif item.command == CMD_FENCE_RETURN_POINT:
+            shapes.return_points.append((item.lat, item.lon))
+        k += 1
+    return shapes
+
+
+def fence_circle_item(inclusion: bool, lat: float, lon: float, radius: float) -> MissionItem:
+    """A circular fence (MAV_CMD_NAV_FENCE_CIRCLE_INCLUSION / EXCLUSION): the centre, param1 the radius in m."""
+    command = CMD_FENCE_CIRCLE_INCLUSION if inclusion else CMD_FENCE_CIRCLE_EXCLUSION
+    return MissionItem(command, FRAME_GLOBAL, params=(float(radius), 0.0, 0.0, 0.0), lat=on_e7_grid(lat),
+                       lon=on_e7_grid(lon))
+
+
 def plan_document(items: list[MissionItem], speed: float, fence: list[MissionItem] = (),
                   rally: list[MissionItem] = ()) -> dict:
-    """The .plan of a mission with its fence items (geoFence.polygons) and rally items (rallyPoints)."""
+    """The .plan of a mission with its fence items, polygons and circles mixed in upload order
+    (geoFence.polygons and geoFence.circles), and its rally items (rallyPoints)."""
     home, rest = items[0], items[1:]
+    shapes = fence_shapes(list(fence))
     return {
         "fileType": "Plan",
         "version": 1,
@@ -57,10 +100,12 @@ def plan_document(items: list[MissionItem], speed: float, fence: list[MissionIte
             "plannedHomePosition": [home.lat, home.lon, home.alt],
             "items": [_simple_item(item, jump_id) for jump_id, item in enumerate(rest, start=1)],
         },
-        "geoFence": {"circles": [], "version": GEOFENCE_VERSION,
+        "geoFence": {"circles": [{"circle": {"center": [lat, lon], "radius": float(radius)}, "inclusion": inclusion,
+                                  "version": CIRCLE_VERSION} for inclusion, (lat, lon), radius in shapes.circles],
+                     "version": GEOFENCE_VERSION,
                      "polygons": [{"inclusion": inclusion, "polygon": [[lat, lon] for lat, lon in vertices],
                                    "version": POLYGON_VERSION}
-                                  for inclusion, vertices in fence_polygons(list(fence))]},
+                                  for inclusion, vertices in shapes.polygons]},
         "rallyPoints": {"points": [[r.lat, r.lon, r.alt] for r in rally], "version": RALLY_VERSION},
     }
 
@@ -97,17 +142,29 @@ def read_plan_file(path: str) -> PlanFile:
 
 
 def plan_fence_items(doc: dict, source: str = "plan") -> list[MissionItem]:
-    """geoFence.polygons as fence items (circles are not written by RiverCover and are refused)."""
+    """geoFence.polygons then geoFence.circles as fence items (the order QGroundControl uploads them)."""
     fence = doc.get("geoFence") or {}
-    if fence.get("circles"):
-        raise RiverCoverError(f"{source}: circular fences are not supported; draw the fence as polygons")
     polygons = []
     for n, entry in enumerate(fence.get("polygons") or [], start=1):
         vertices = entry.get("polygon") if isinstance(entry, dict) else None
         if not isinstance(vertices, list) or len(vertices) < 3:
             raise RiverCoverError(f"{source}: fence polygon {n} needs at least 3 [lat, lon] vertices")
         polygons.append((bool(entry.get("inclusion", True)), [(float(v[0]), float(v[1])) for v in vertices]))
-    return fence_items(polygons)
+    circles = [_circle_from_json(entry, n, source) for n, entry in enumerate(fence.get("circles") or [], start=1)]
+    return fence_items(polygons) + circles
+
+
+def _circle_from_json(entry, n: int, source: str) -> MissionItem:
+    """One geoFence.circles entry, {"circle": {"center": [lat, lon], "radius": m}, "inclusion": bool}."""
+    circle = entry.get("circle") if isinstance(entry, dict) else None
+    center = circle.get("center") if isinstance(circle, dict) else None
+    radius = circle.get("radius") if isinstance(circle, dict) else None
+    numbers = (isinstance(center, list) and len(center) >= 2 and isinstance(radius, (int, float))
+               and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in center[:2]))
+    if not numbers or not (math.isfinite(float(radius)) and radius > 0) or not all(map(math.isfinite, center[:2])):
+        raise RiverCoverError(f"{source}: fence circle {n} needs a circle with a center [lat, lon] and a radius "
+                              "above 0 m")
+    return fence_circle_item(bool(entry.get("inclusion", True)), float(center[0]), float(center[1]), float(radius))
 
 
 def plan_rally_items(doc: dict, source: str = "plan") -> list[MissionItem]:
