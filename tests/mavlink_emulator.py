@@ -10,9 +10,16 @@ with its own home position when a mission is stored. It runs in a thread on 127.
 OS-chosen free port.
 
 Its stores are those of a 16 KB board (ArduPilot Rover SITL): 655 mission items (home included),
-84 fence items, 50 rally points; a count above one gets MISSION_ACK NO_SPACE at once. The fence
-(mission_type FENCE) and rally (RALLY) stores speak the same protocol. With `signing_key` it signs
-its messages and, like ArduPilot with signing on, ignores every message not signed with that key.
+84 fence items, 50 rally points; a count above one gets MISSION_ACK NO_SPACE at once, then the
+STATUSTEXT "Only N items are supported" (MissionItemProtocol::handle_mission_count). The fence
+(mission_type FENCE) and rally (RALLY) stores speak the same protocol. As ArduPilot does, mission
+and rally items are stored as they arrive (the store cut to the count first), so a transfer refused
+half-way leaves a half-written store; a fence is collected and written when its last item arrives,
+checked in bytes against the 672-byte fence store (AC_PolyFence_loader::write_fence): more than the
+store before the end marker -> MISSION_ACK ERROR and "Fence exceeds storage size", the previous fence
+kept; exactly the store (the end marker does not fit) -> accepted, then "Fence corrupt" and no fence.
+With `signing_key` it signs its messages and, like ArduPilot with signing on, ignores every message
+not signed with that key, unless `accepts_unsigned` (SERIAL0, the USB port, always lets them through).
 """
 from __future__ import annotations
 
@@ -22,6 +29,9 @@ from dataclasses import dataclass, field
 
 from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
+
+from rivercover_core.mission.items import FENCE_END_BYTES, MissionItem, fence_items_bytes
+from rivercover_core.options import FENCE_STORE_BYTES
 
 ARDUPILOT_HOME = (33.7712345, -80.6654321)  # where "the vehicle" believes it is
 MISSION = mavlink2.MAV_MISSION_TYPE_MISSION
@@ -36,9 +46,11 @@ class Faults:
     out_of_order: bool = False  # ask for items in swapped pairs: 1, 0, 3, 2, ...
     legacy_requests: bool = False  # MISSION_REQUEST (float) instead of MISSION_REQUEST_INT
     capacity: int | None = 655  # more mission items than this -> MISSION_ACK NO_SPACE (None: no limit)
-    fence_capacity: int = 84
+    fence_capacity: int = 84  # fence items a MISSION_COUNT may announce (the store's bytes / 8)
+    fence_store_bytes: int = FENCE_STORE_BYTES  # what the fence store holds, header and end marker included
     rally_capacity: int = 50
     signing_key: bytes | None = None  # accept only messages signed with this key, sign our own
+    accepts_unsigned: bool = False  # with signing_key: this link lets unsigned messages through (SERIAL0, USB)
     silent: bool = False  # heartbeats, but no answer to any mission message
     silent_after_item: int | None = None  # stops answering once this item has arrived (a link lost mid-upload)
     no_heartbeat: bool = False  # sends nothing at all
@@ -76,11 +88,12 @@ class VehicleEmulator:
         self.conn.first_byte = False
         if self.faults.signing_key is not None:
             self.conn.setup_signing(self.faults.signing_key, sign_outgoing=True, link_id=7,
-                                    allow_unsigned_callback=lambda _mav, _msg_id: False)  # refused, and counted
+                                    allow_unsigned_callback=lambda _mav, _msg_id: self.faults.accepts_unsigned)
         self.port = self.conn.port.getsockname()[1]
         self.stores: dict[int, list[StoredItem]] = {MISSION: [], FENCE: [], RALLY: []}
         self._type = MISSION  # mission type of the transfer under way
         self.received: list[str] = []  # types of the mission messages that arrived, in order
+        self.texts: list[tuple[int, str]] = []  # the STATUSTEXTs sent (severity, text), in order
         self.uploads_completed = 0
         self._incoming: dict[int, StoredItem] = {}
         self._order: list[int] = []  # seqs still to request during an upload, next first
@@ -161,6 +174,11 @@ class VehicleEmulator:
     def _ack(self, result: int, mission_type: int | None = None) -> None:
         self.conn.mav.mission_ack_send(255, 0, result, self._type if mission_type is None else mission_type)
 
+    def _say(self, severity: int, text: str) -> None:
+        """A STATUSTEXT, as ArduPilot queues it: on the wire after the MISSION_ACK sent just before."""
+        self.texts.append((severity, text))
+        self.conn.mav.statustext_send(severity, text.encode("ascii"))
+
     def _capacity(self, mission_type: int) -> int | None:
         return {MISSION: self.faults.capacity, FENCE: self.faults.fence_capacity,
                 RALLY: self.faults.rally_capacity}[mission_type]
@@ -171,9 +189,12 @@ class VehicleEmulator:
         capacity = self._capacity(msg.mission_type)
         if capacity is not None and msg.count > capacity:
             self._ack(mavlink2.MAV_MISSION_NO_SPACE, msg.mission_type)
+            self._say(mavlink2.MAV_SEVERITY_WARNING, f"Only {capacity} items are supported")
             return
         self._type = msg.mission_type
         self._incoming = {}
+        if self._type != FENCE:  # AP_Mission / AP_Rally truncate(count): a longer store is cut at once
+            self.stores[self._type] = self.stores[self._type][:msg.count]
         order = list(range(msg.count))
         if self.faults.out_of_order:
             order = [s for pair in zip(order[1::2], order[0::2]) for s in pair] + order[len(order) // 2 * 2:]
@@ -213,6 +234,8 @@ class VehicleEmulator:
             self._ack(self.faults.reject_item[1])
             return
         self._incoming[msg.seq] = _stored_from(msg)
+        if self._type != FENCE:  # written as it arrives (replace_item / append_item)
+            self._write_item(self.stores[self._type], self._incoming[msg.seq])
         self._order.pop(0)
         if msg.seq == self.faults.silent_after_item:
             self.faults.silent = True
@@ -223,11 +246,22 @@ class VehicleEmulator:
         self._expected = None
         self._store(self._incoming)
 
+    @staticmethod
+    def _write_item(store: list, item: StoredItem) -> None:
+        if item.seq < len(store):
+            store[item.seq] = item
+        else:
+            store.append(item)
+
     def _store(self, incoming: dict) -> None:
         items = [incoming[s] for s in sorted(incoming)]
-        if self._type != MISSION:
-            self.stores[self._type] = items
+        if self._type == FENCE:
+            self._store_fence(items)
+            return
+        if self._type == RALLY:
+            self.stores[RALLY] = items
             self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+            self._say(mavlink2.MAV_SEVERITY_INFO, "Rally points received")
             return
         if self.faults.overwrite_home and items:
             lat, lon = ARDUPILOT_HOME
@@ -243,6 +277,21 @@ class VehicleEmulator:
             self.faults.drop_final_ack = False
             return
         self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+        self._say(mavlink2.MAV_SEVERITY_INFO, "Flight plan received")
+
+    def _store_fence(self, items: list[StoredItem]) -> None:
+        """write_fence: refused whole when the fence's bytes before the end marker exceed the store
+        (the old fence stays); when only the end marker does not fit, written, and then unreadable."""
+        size = fence_items_bytes([MissionItem(i.command, i.frame, i.params) for i in items])
+        if size - FENCE_END_BYTES > self.faults.fence_store_bytes:
+            self._ack(mavlink2.MAV_MISSION_ERROR)
+            self._say(mavlink2.MAV_SEVERITY_WARNING, "Fence exceeds storage size")
+            return
+        corrupt = size > self.faults.fence_store_bytes
+        self.stores[FENCE] = [] if corrupt else items
+        self._ack(mavlink2.MAV_MISSION_ACCEPTED)
+        if corrupt:  # scan_eeprom finds no end marker: SITL panics, a board says so and holds no fence
+            self._say(mavlink2.MAV_SEVERITY_WARNING, "Fence corrupt")
 
     def _on_clear_all(self, msg) -> None:
         for mission_type in self.stores:
@@ -276,7 +325,9 @@ class VehicleEmulator:
 
 
 LOCATION_COMMANDS = (mavlink2.MAV_CMD_NAV_WAYPOINT, mavlink2.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION,
-                     mavlink2.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION, mavlink2.MAV_CMD_NAV_RALLY_POINT)
+                     mavlink2.MAV_CMD_NAV_FENCE_POLYGON_VERTEX_EXCLUSION, mavlink2.MAV_CMD_NAV_RALLY_POINT,
+                     mavlink2.MAV_CMD_NAV_FENCE_CIRCLE_INCLUSION, mavlink2.MAV_CMD_NAV_FENCE_CIRCLE_EXCLUSION,
+                     mavlink2.MAV_CMD_NAV_FENCE_RETURN_POINT)
 
 
 def _stored_from(msg) -> StoredItem:

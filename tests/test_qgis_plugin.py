@@ -348,7 +348,9 @@ def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
 
     from rivercover_core.mission.upload import load_mission
 
-    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints")))
+    # 83 vertices: 671 bytes, within the 672-byte fence store the emulator enforces (84 take 679 and are refused)
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints"),
+                                      FENCE_VERTICES=83))
     items = load_mission(mission["MISSION"])
     with VehicleEmulator() as vehicle:
         result = run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": vehicle.connection_string,
