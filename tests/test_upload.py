@@ -2,6 +2,7 @@
 fault ends with the mission stored exactly, or with a clear error (exit 2), in bounded time."""
 from __future__ import annotations
 
+import json
 import os
 import socket
 import time
@@ -16,13 +17,14 @@ from mavlink_emulator import ARDUPILOT_HOME, Faults, VehicleEmulator
 from rivercover_core import cli
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.mission import plan_missions, route_from_plan, write_output
-from rivercover_core.mission.items import float32_equal, split_items
-from rivercover_core.mission.qgcplan import read_plan_file
+from rivercover_core.mission.items import fence_items, fence_items_bytes, float32_equal, rally_item, split_items
+from rivercover_core.mission.qgcplan import fence_circle_item, format_plan, read_plan_file
 from rivercover_core.mission.signing import next_timestamp, read_signing_key
 from rivercover_core.mission.waypoints import format_waypoints
 from rivercover_core.mission.output import ExportSettings
-from rivercover_core.mission.upload import (LinkTimeouts, compare_missions, load_mission, load_mission_file,
-                                            parse_connection, upload_mission)
+from rivercover_core.mission.upload import (LinkTimeouts, MissionFile, UploadOptions, compare_missions, load_mission,
+                                            load_mission_file, parse_connection, upload_file, upload_mission)
+from rivercover_core.options import FENCE_STORE_BYTES
 
 FAST = LinkTimeouts(heartbeat=2.0, item=0.2, retries=3)
 
@@ -480,3 +482,255 @@ def test_a_raw_key_file_works_and_timestamps_only_move_forward(tmp_path):
     assert read_signing_key(str(raw)) == KEY
     first = next_timestamp()
     assert next_timestamp(now=time.time() - 3600) > first  # a clock set back does not move it back
+
+
+# ---------------------------------------------------------------- the fence store in bytes (issue 24)
+
+LAT0, LON0 = ARDUPILOT_HOME
+
+
+def _ring(n: int, radius_m: float, north_m: float = 0.0) -> list[tuple[float, float]]:
+    angles = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    lat = LAT0 + (north_m + radius_m * np.cos(angles)) / 111_320.0
+    lon = LON0 + radius_m * np.sin(angles) / (111_320.0 * np.cos(np.radians(LAT0)))
+    return list(zip(lat, lon))
+
+
+def fence_of(sizes, circles: int = 0, inclusion_circles: int = 0):
+    """An inclusion polygon of sizes[0] vertices, exclusions of the other sizes inside it, then
+    exclusion and inclusion circles (radii that float32 does not hold exactly)."""
+    polygons = [(True, _ring(sizes[0], 400.0))] + [(False, _ring(v, 20.0, north_m=60.0 * k))
+                                                   for k, v in enumerate(sizes[1:], start=1)]
+    items = fence_items(polygons)
+    items += [fence_circle_item(False, LAT0 - 0.001 + 0.0002 * k, LON0 + 1e-7 * k, 8.3 + 0.7 * k)
+              for k in range(circles)]
+    items += [fence_circle_item(True, LAT0, LON0, 450.1 + k) for k in range(inclusion_circles)]
+    return items
+
+
+def upload_fence(vehicle, fence, items, **options):
+    return upload_file(MissionFile("", list(items), list(fence)), vehicle.connection_string, FAST,
+                       UploadOptions(**options))
+
+
+def assert_fence_stored(vehicle, fence) -> None:
+    assert [(f.command, f.x, f.y) for f in vehicle.fence] == [(i.command, i.lat_e7, i.lon_e7) for i in fence]
+    assert all(float32_equal(f.params[0], i.params[0]) for f, i in zip(vehicle.fence, fence))
+
+
+@pytest.mark.parametrize("sizes, circles, expected_bytes", [([83], 0, 671), ([60], 10, 617), ([40, 4, 4], 3, 434)])
+def test_a_fence_within_the_672_byte_store_is_stored_and_read_back(items, sizes, circles, expected_bytes):
+    fence = fence_of(sizes, circles)
+    assert fence_items_bytes(fence) == expected_bytes <= FENCE_STORE_BYTES
+    with VehicleEmulator() as vehicle:
+        result = upload_fence(vehicle, fence, items)
+    assert result.verified and result.fence_items == len(fence)
+    assert_fence_stored(vehicle, fence)
+    assert_stored_exactly(vehicle, items)
+
+
+def test_one_84_vertex_polygon_is_refused_after_its_last_item_as_ardupilot_does(items):
+    """679 bytes: the count of 84 is accepted, every item is asked for, the last is answered with
+    MAV_MISSION_ERROR and "Fence exceeds storage size"; the vehicle keeps the fence it had."""
+    before = fence_of([20])
+    fence = fence_of([84])
+    assert fence_items_bytes(fence) == 679
+    with VehicleEmulator() as vehicle:
+        upload_fence(vehicle, before, items)
+        stored_before = list(vehicle.fence)
+        sent_before = vehicle.received.count("MISSION_ITEM_INT")
+        with pytest.raises(RiverCoverError) as error:
+            upload_fence(vehicle, fence, items)
+    assert vehicle.received.count("MISSION_ITEM_INT") - sent_before == 84  # every item asked for once
+    assert (mavlink2.MAV_SEVERITY_WARNING, "Fence exceeds storage size") in vehicle.texts
+    assert vehicle.fence == stored_before
+    message = str(error.value)
+    assert "\n" not in message
+    for part in ("refused the fence after item 83 of 84: MAV_MISSION_ERROR", 'it said "Fence exceeds storage size"',
+                 "679 bytes", "1 polygon of 84 vertices", "holds 672", "--fence-vertices 83 or fewer", "--no-fence",
+                 "nothing of this upload is on the vehicle (the mission was not sent)"):
+        assert part in message
+    assert "mission after" not in message and "is it running one" not in message
+
+
+def test_a_fence_of_exactly_672_bytes_before_its_end_marker_is_taken_and_then_corrupt(items):
+    """80 + 3 vertices in two polygons: 673 bytes with the end marker. ArduPilot's check passes (672 is
+    not more than 672), the ACK says accepted, then "Fence corrupt" and no usable fence."""
+    fence = fence_of([80, 3])
+    assert fence_items_bytes(fence) == FENCE_STORE_BYTES + 1
+    with VehicleEmulator() as vehicle:
+        with pytest.raises(RiverCoverError) as error:
+            upload_fence(vehicle, fence, items)
+    assert vehicle.fence == [] and vehicle.stored == []
+    assert (mavlink2.MAV_SEVERITY_WARNING, "Fence corrupt") in vehicle.texts
+    message = str(error.value)
+    for part in ('took the fence (83 items) and then said "Fence corrupt"', "no usable fence", "reads back 0 items",
+                 "673 bytes", "2 polygons of 80 + 3 vertices", "--fence-vertices 82 or fewer", "--no-fence"):
+        assert part in message
+
+
+def test_a_corrupt_fence_is_reported_without_the_read_back_too(items):
+    with VehicleEmulator() as vehicle:
+        with pytest.raises(RiverCoverError, match='then said "Fence corrupt": it holds no usable fence now; '):
+            upload_fence(vehicle, fence_of([80, 3]), items, verify=False)
+    assert "MISSION_REQUEST_LIST" not in vehicle.received
+
+
+def test_the_fence_count_handshake_takes_84_items_and_refuses_85_with_the_vehicles_words(items):
+    fence = fence_of([40, 40, 5])  # 85 items, 691 bytes
+    with VehicleEmulator() as vehicle:
+        with pytest.raises(RiverCoverError) as error:
+            upload_fence(vehicle, fence, items)
+    assert "MISSION_ITEM_INT" not in vehicle.received  # refused at the count, before any item
+    assert vehicle.texts == [(mavlink2.MAV_SEVERITY_WARNING, "Only 84 items are supported")]
+    message = str(error.value)
+    for part in ("fence store has no room for 85 fence items (MAV_MISSION_NO_SPACE)",
+                 'it said "Only 84 items are supported"', "691 bytes", "3 polygons of 40 + 40 + 5 vertices",
+                 "--fence-vertices 82 or fewer", "--no-fence"):
+        assert part in message
+
+
+def test_a_board_with_a_larger_fence_store_takes_what_a_16_kb_board_refuses(items):
+    fence = fence_of([84])
+    with VehicleEmulator(Faults(fence_store_bytes=1024)) as vehicle:
+        upload_fence(vehicle, fence, items)
+    assert_fence_stored(vehicle, fence)
+
+
+def test_the_vehicle_says_how_many_mission_items_it_holds_when_a_count_does_not_fit(long_mission):
+    with VehicleEmulator() as vehicle:
+        timed_upload(long_mission, vehicle)
+    assert (mavlink2.MAV_SEVERITY_WARNING, "Only 655 items are supported") in vehicle.texts
+    assert vehicle.texts[-1] == (mavlink2.MAV_SEVERITY_INFO, "Flight plan received")
+
+
+def test_a_fence_too_big_for_a_16_kb_board_is_said_before_it_is_sent(items):
+    said = []
+    with VehicleEmulator(Faults(fence_store_bytes=1024)) as vehicle:
+        upload_file(MissionFile("", list(items), fence_of([84])), vehicle.connection_string, FAST,
+                    progress=lambda _f, message="": said.append(message))
+    assert any("679 bytes" in m and "such a board will refuse it" in m for m in said)
+
+
+# ---------------------------------------------------------------- what a failed upload leaves on the vehicle
+
+def test_rally_points_refused_after_the_fence_say_the_fence_is_stored(fenced_plan_file, capsys):
+    contents = read_plan_file(fenced_plan_file)
+    with VehicleEmulator(Faults(rally_capacity=0)) as vehicle:
+        assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert "rally store has no room for 1 rally points" in err[0]
+    assert 'it said "Only 0 items are supported"' in err[0]
+    assert "--no-fence" in err[0] and "fence store" not in err[0]
+    assert err[0].endswith("the fence is on the vehicle, the rally points are not, and the mission was not sent")
+    assert [(f.x, f.y) for f in vehicle.fence] == [(i.lat_e7, i.lon_e7) for i in contents.fence]
+    assert vehicle.rally == [] and vehicle.stored == []
+
+
+def test_a_mission_refused_half_way_says_what_the_vehicle_now_holds(fenced_plan_file, capsys):
+    """ArduPilot stores mission items as they arrive: refused at item 4, it holds items 0-3 of this
+    mission, after the fence and rally points that went first."""
+    mission = read_plan_file(fenced_plan_file).mission
+    with VehicleEmulator(Faults(reject_item=(4, mavlink2.MAV_MISSION_ERROR))) as vehicle:
+        assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "refused the mission after item 4: MAV_MISSION_ERROR" in err[0]
+    assert err[0].endswith(f"the fence and the rally points are on the vehicle, and the vehicle holds 4 of the "
+                           f"{len(mission)} mission items of this upload (ArduPilot stores each as it arrives): "
+                           "upload again before it drives")
+    assert len(vehicle.stored) == 4 and vehicle.fence and vehicle.rally
+
+
+def test_a_link_lost_mid_mission_says_how_much_of_it_the_vehicle_holds(items):
+    with VehicleEmulator(Faults(silent_after_item=5)) as vehicle:
+        with pytest.raises(RiverCoverError) as error:
+            timed_upload(items, vehicle)
+    assert len(vehicle.stored) == 6
+    assert str(error.value).endswith(f"the link was lost; the vehicle holds 6 of the {len(items)} mission items "
+                                     "of this upload (ArduPilot stores each as it arrives): upload again before it "
+                                     "drives")
+
+
+def test_a_mission_only_refusal_adds_nothing_about_other_stores(items):
+    with VehicleEmulator(Faults(reject_item=(0, mavlink2.MAV_MISSION_UNSUPPORTED_FRAME))) as vehicle:
+        with pytest.raises(RiverCoverError) as error:
+            timed_upload(items, vehicle)
+    assert str(error.value).endswith("MAV_MISSION_UNSUPPORTED_FRAME (Coordinate frame is not supported)")
+
+
+# ---------------------------------------------------------------- a signing vehicle on a link that lets unsigned in
+
+def test_an_unsigned_upload_over_a_link_that_lets_it_through_warns_that_the_vehicle_signs(mission_file, capsys):
+    with VehicleEmulator(Faults(signing_key=KEY, accepts_unsigned=True)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--quiet")) == 0
+    assert_stored_exactly(vehicle, load_mission(mission_file))
+    assert vehicle.rejected_messages == 0
+    out, err = capsys.readouterr()
+    assert "read back and verified" in out
+    (warning,) = err.strip().splitlines()
+    assert warning.startswith("upload: warning: the vehicle signs its messages")
+    for part in ("USB port (SERIAL0)", "telemetry radio", "--signing-key"):
+        assert part in warning
+    with VehicleEmulator(Faults(signing_key=KEY, accepts_unsigned=True)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle)) == 0
+    err = capsys.readouterr().err.splitlines()
+    sending = next(k for k, line in enumerate(err) if line.startswith("upload: sending"))
+    assert err.count(warning) == 1 and err.index(warning) < sending  # said once, before anything is sent
+
+
+def test_no_signing_warning_with_the_key(mission_file, key_file, capsys):
+    with VehicleEmulator(Faults(signing_key=KEY, accepts_unsigned=True)) as vehicle:
+        assert cli.main(_cli_args(mission_file, vehicle, "--quiet", "--signing-key", key_file)) == 0
+    assert capsys.readouterr().err == ""
+
+
+# ---------------------------------------------------------------- fences with circles
+
+def test_plan_circles_are_read_as_fence_circle_items_and_written_back(tmp_path, items):
+    fence = fence_of([30, 5], circles=3, inclusion_circles=1)
+    path = tmp_path / "circles.plan"
+    path.write_text(format_plan(list(items), 1.5, fence, [rally_item(LAT0, LON0)]))
+    doc = json.loads(path.read_text())
+    circles = doc["geoFence"]["circles"]
+    assert [c["inclusion"] for c in circles] == [False, False, False, True]
+    assert circles[0] == {"circle": {"center": [fence[35].lat, fence[35].lon], "radius": 8.3}, "inclusion": False,
+                          "version": 1}
+    assert [len(p["polygon"]) for p in doc["geoFence"]["polygons"]] == [30, 5]
+    read = read_plan_file(str(path)).fence
+    assert [i.command for i in read] == [5001] * 30 + [5002] * 5 + [5004] * 3 + [5003]
+    assert compare_missions(fence, read, mission_type=mavlink2.MAV_MISSION_TYPE_FENCE) == []
+
+
+def test_a_plan_with_fence_circles_uploads_and_reads_back(tmp_path, items):
+    fence = fence_of([60], circles=10)
+    path = tmp_path / "circles.plan"
+    path.write_text(format_plan(list(items), 1.5, fence))
+    with VehicleEmulator() as vehicle:
+        result = upload_file(load_mission_file(str(path)), vehicle.connection_string, FAST)
+    assert result.verified and result.fence_items == 70
+    assert_fence_stored(vehicle, fence)
+    assert {f.command for f in vehicle.fence} == {5001, 5004}
+
+
+def test_a_fence_file_with_circles_beside_a_waypoints_mission_uploads(tmp_path, items):
+    fence = fence_of([20], circles=2, inclusion_circles=1)
+    (tmp_path / "m.waypoints").write_text(format_waypoints(list(items)))
+    (tmp_path / "m.fence").write_text(format_waypoints(fence))
+    mission = load_mission_file(str(tmp_path / "m.waypoints"))
+    assert [i.command for i in mission.fence][-3:] == [5004, 5004, 5003]
+    with VehicleEmulator() as vehicle:
+        upload_file(mission, vehicle.connection_string, FAST)
+    assert_fence_stored(vehicle, fence)
+
+
+@pytest.mark.parametrize("circle", [{"center": [33.7, -80.6], "radius": 0}, {"center": [33.7], "radius": 5},
+                                    {"radius": 5}, {"center": [33.7, -80.6], "radius": "5"}, None])
+def test_a_plan_circle_without_a_centre_or_a_positive_radius_is_one_line(tmp_path, items, circle):
+    doc = json.loads(format_plan(list(items), 1.5))
+    doc["geoFence"]["circles"] = [{"circle": circle, "inclusion": False, "version": 1}]
+    path = tmp_path / "bad.plan"
+    path.write_text(json.dumps(doc))
+    with pytest.raises(RiverCoverError, match=r"fence circle 1 needs a circle with a center \[lat, lon\] and a "
+                                              r"radius above 0 m"):
+        read_plan_file(str(path))

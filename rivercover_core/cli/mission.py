@@ -59,23 +59,27 @@ def _upload(args) -> int:
     key = None if args.signing_key is None else read_signing_key(args.signing_key)
     mission = load_mission_file(args.mission, fence=not args.no_fence)
     say = stderr_printer(args, "upload")
+    said: set[str] = set()
     result = upload_file(mission, args.connection,
                          timeouts=LinkTimeouts(heartbeat=args.timeout, item=args.item_timeout, retries=args.retries),
                          options=UploadOptions(clear=args.clear, verify=not args.no_verify, part=args.part,
                                                signing_key=key),
-                         progress=None if say is None else _distinct_messages(say))
-    for note in result.notes:  # what was done unusually (a part of the mission): said even with --quiet
-        print(f"upload: {note}", file=sys.stderr)
+                         progress=None if say is None else _distinct_messages(say, said))
+    for note in result.notes:  # what was done unusually (a part, an unsigned link): said even with --quiet, once
+        if note not in said:
+            print(f"upload: {note}", file=sys.stderr)
     print(result.summary())
     return 0
 
 
-def _distinct_messages(say):
+def _distinct_messages(say, said: set[str]):
+    """Progress that says each message once in a row, and remembers what it said."""
     last = []
 
     def progress(_fraction: float, message: str = "") -> None:
         if message and (not last or last[-1] != message):
             last[:] = [message]
+            said.add(message)
             say(message)
 
     return progress

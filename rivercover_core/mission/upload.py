@@ -15,6 +15,12 @@ and the part asked for is uploaded, never a mission the vehicle can only half st
 Every wait is bounded: a silent vehicle gets `retries` resends of `item_timeout` seconds each, and a
 whole transfer has an overall budget. ArduPilot answers a repeated item with MISSION_ACK
 INVALID_SEQUENCE and asks again by itself a second later, so that ACK is not an error here.
+
+What the vehicle says (STATUSTEXT) is kept: ArduPilot queues its reason for a refusal ("Fence
+exceeds storage size", "Only 84 items are supported") and sends it after the MISSION_ACK, so a
+refusal waits a moment for it and quotes it. A failed upload says which of fence, rally points and
+mission it was, and what this upload left on the vehicle (ArduPilot stores mission and rally items
+as they arrive, a fence only whole).
 """
 from __future__ import annotations
 
@@ -28,9 +34,10 @@ from pymavlink import mavutil
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2
 
 from ..errors import RiverCoverError
+from ..options import FENCE_STORE_BYTES
 from ..progress import ProgressFn, report
 from . import qgcplan, signing, waypoints
-from .items import MissionItem, float32_equal, split_items
+from .items import FENCE_VERTEX_BYTES, MissionItem, fence_items_bytes, fence_store_bytes, float32_equal, split_items
 from .output import FENCE_SUFFIX, MIN_MAX_ITEMS, RALLY_SUFFIX, numbered_paths, write_all
 from .qgcplan import read_plan_file
 from .waypoints import HEADER as WAYPOINTS_HEADER, parse_waypoints, read_waypoints
@@ -41,6 +48,7 @@ MISSION = mavlink2.MAV_MISSION_TYPE_MISSION
 FENCE = mavlink2.MAV_MISSION_TYPE_FENCE
 RALLY = mavlink2.MAV_MISSION_TYPE_RALLY
 TYPE_NAMES = {MISSION: "mission", FENCE: "fence", RALLY: "rally"}
+STORE_NAMES = {MISSION: "the mission", FENCE: "the fence", RALLY: "the rally points"}  # what a user calls them
 ACCEPTED = mavlink2.MAV_MISSION_ACCEPTED
 NO_SPACE = mavlink2.MAV_MISSION_NO_SPACE
 INVALID_SEQUENCE = mavlink2.MAV_MISSION_INVALID_SEQUENCE
@@ -56,6 +64,11 @@ _ACK_HINTS = {
                                               "perhaps with a larger --item-timeout",
     mavlink2.MAV_MISSION_ERROR: "; the vehicle is not accepting missions now (is it running one?)",
 }
+TEXT_WAIT_SETTLE = 0.1  # s: after a STATUSTEXT, how long to wait for the next one of the same burst
+SIGNING_WARNING = ("warning: the vehicle signs its messages (MAVLink 2 signing is on) and took this unsigned upload "
+                   "only because this link lets unsigned messages through, as ArduPilot's USB port (SERIAL0) always "
+                   "does; its other links (a telemetry radio) ignore a ground station that does not sign: give the "
+                   "vehicle's key with --signing-key FILE")
 
 
 @dataclass(frozen=True)
@@ -165,31 +178,185 @@ def upload_file(mission: MissionFile, connection: str, timeouts: LinkTimeouts = 
 
 def _upload_over(conn, mission: MissionFile, connection, timeouts, options: UploadOptions, progress) -> UploadReport:
     link = MissionLink.connect(conn, connection, timeouts, progress)
-    notes = []
-    for extra, mission_type in ((mission.fence, FENCE), (mission.rally, RALLY)):
-        if extra:
-            notes += _store(link.of_type(mission_type), extra, options, progress)
+    unsigned_to_a_signer = _warn_if_unsigned_to_a_signer(link, progress)
+    stages = [t for t, extra in ((FENCE, mission.fence), (RALLY, mission.rally)) if extra] + [MISSION]
+    notes, done, items = [], [], mission.mission
+    for k, mission_type in enumerate(stages):
+        try:
+            if mission_type == MISSION:
+                items, stage_notes = _mission_stage(link, mission, options, progress)
+            else:
+                stage_notes = _store(link.of_type(mission_type), _items_of(mission, mission_type), options, progress)
+        except RiverCoverError as exc:
+            kept, total = getattr(exc, "items_kept", 0), getattr(exc, "total", 0)
+            state = vehicle_state(done, mission_type, kept, total, stages[k + 1:], getattr(exc, "differs", False))
+            raise RiverCoverError(f"{exc}; {state}" if state else str(exc)) from None
+        notes += stage_notes
+        done.append(mission_type)
+    if unsigned_to_a_signer or (link.vehicle_signs and link.conn.mav.signing.secret_key is None):
+        notes.append(SIGNING_WARNING)
+    return UploadReport(connection, link.target_system, link.target_component, len(items), options.verify,
+                        tuple(notes), len(mission.fence), len(mission.rally))
+
+
+def _warn_if_unsigned_to_a_signer(link: "MissionLink", progress: ProgressFn) -> bool:
+    """Say at once when a vehicle that signs is sent unsigned messages (they get through only on a link
+    that lets them, such as USB); the report says it again at the end."""
+    if link.vehicle_signs and link.conn.mav.signing.secret_key is None:
+        report(progress, 0.02, SIGNING_WARNING)
+        return True
+    return False
+
+
+def _items_of(mission: MissionFile, mission_type: int) -> list[MissionItem]:
+    return {MISSION: mission.mission, FENCE: mission.fence, RALLY: mission.rally}[mission_type]
+
+
+def _mission_stage(link: "MissionLink", mission: MissionFile, options: UploadOptions, progress) -> tuple[list, list]:
+    """Clear if asked, find the part that fits, store it: (the items stored, notes)."""
     if options.clear:
         clear_mission(link, progress)
     items, split_notes = _part_that_fits(link, mission, options.part, progress)
-    notes += split_notes + _store(link, items, options, progress)
-    return UploadReport(connection, link.target_system, link.target_component, len(items), options.verify,
-                        tuple(notes), len(mission.fence), len(mission.rally))
+    return items, split_notes + _store(link, items, options, progress)
 
 
 def _store(link: "MissionLink", items: list[MissionItem], options: UploadOptions, progress) -> list[str]:
     """Upload items of the link's mission type and read them back; notes on what went unusually."""
     what = TYPE_NAMES[link.mission_type]
+    if link.mission_type == FENCE:
+        _warn_of_fence_size(items, progress)
+    texts_from = link.text_mark()
     acknowledged = send_mission(link, items, progress)
     notes = [] if acknowledged else [f"the vehicle never acknowledged the {what} upload; the read-back decided"]
     if not acknowledged and not options.verify:
         raise RiverCoverError(f"the vehicle took every {what} item but never acknowledged them; "
                               "upload again without --no-verify to check what it stored")
+    stored = None
+    if link.mission_type == FENCE and (not options.verify or fence_items_bytes(items) > FENCE_STORE_BYTES):
+        link.wait_for_texts(link.timeouts.item)  # "Fence corrupt" comes after the ACK: give it the time it takes
     if options.verify:
-        stored, tolerance_e7 = download_mission(link, progress)
-        _raise_on_differences(compare_missions(items, stored, tolerance_e7, link.mission_type), what)
+        try:
+            stored, tolerance_e7 = download_mission(link, progress)
+        except RiverCoverError:  # a board whose fence is corrupt may refuse to send it: say why first
+            if link.mission_type == FENCE:
+                _raise_if_fence_corrupt(items, link.texts_since(texts_from), None)
+            raise
+    if link.mission_type == FENCE:
+        _raise_if_fence_corrupt(items, link.texts_since(texts_from), stored)
+    if options.verify:
+        problems = compare_missions(items, stored, tolerance_e7, link.mission_type)
+        if problems and link.mission_type == FENCE and fence_items_bytes(items) > FENCE_STORE_BYTES:
+            problems.append(f"{fence_size_text(items)}; {smaller_fence_advice(items)}")
+        _raise_on_differences(problems, what)
         report(progress, 1.0, f"read back {len(stored)} {what} items; they match")
     return notes
+
+
+# ---------------------------------------------------------------- what the vehicle was left with
+
+def vehicle_state(done: list[int], failed: int, items_kept: int, total: int, not_sent: list[int],
+                  differs: bool = False) -> str:
+    """What a failed upload leaves on the vehicle, e.g. "the fence is on the vehicle, the rally points are
+    not, and the mission was not sent" ("" when the failed store is all there was and nothing of it is kept,
+    or it is kept but not as sent, which the error says)."""
+    clauses = []
+    if done:
+        clauses.append(f"{_joined(STORE_NAMES[t] for t in done)} {_is(done)} on the vehicle")
+    if differs:
+        if done or not_sent:
+            clauses.append(f"{STORE_NAMES[failed]} on {'it' if done else 'the vehicle'} is not the one sent")
+    elif items_kept:
+        noun = "mission items" if failed == MISSION else TYPE_NAMES[failed] + " items"
+        clauses.append(f"the vehicle holds {items_kept} of the {total} {noun} of this upload (ArduPilot stores each "
+                       "as it arrives): upload again before it drives")
+    elif done or not_sent:
+        clauses.append(f"{STORE_NAMES[failed]} {_is([failed])} not")
+    if not_sent:
+        clauses.append(f"{_joined(STORE_NAMES[t] for t in not_sent)} {'was' if len(not_sent) == 1 else 'were'} "
+                       "not sent")
+    if not clauses:
+        return ""
+    if not done and not items_kept and not differs:
+        return "nothing of this upload is on the vehicle (" + ", and ".join(clauses[1:]) + ")"
+    return ", ".join(clauses[:-1]) + (", and " if len(clauses) > 1 else "") + clauses[-1]
+
+
+def _joined(names) -> str:
+    names = list(names)
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def _is(types: list[int]) -> str:
+    return "are" if len(types) > 1 or types[0] == RALLY else "is"
+
+
+# ---------------------------------------------------------------- the fence store in bytes
+
+def fence_size_text(items: list[MissionItem], store_bytes: int = FENCE_STORE_BYTES) -> str:
+    """"the fence takes 679 bytes with its end marker (1 polygon of 84 vertices) where a 16 KB board's
+    fence store holds 672"."""
+    return (f"the fence takes {fence_items_bytes(items)} bytes with its end marker ({fence_contents(items)}) "
+            f"where a 16 KB board's fence store holds {store_bytes}")
+
+
+def fence_contents(items: list[MissionItem]) -> str:
+    """"1 polygon of 84 vertices", "2 polygons of 80 + 3 vertices and 10 circles"."""
+    shapes = qgcplan.fence_shapes(items)
+    sizes = [len(vertices) for _, vertices in shapes.polygons]
+    parts = []
+    if len(sizes) == 1:
+        parts.append(f"1 polygon of {sizes[0]} vertices")
+    elif sizes:
+        parts.append(f"{len(sizes)} polygons of {' + '.join(map(str, sizes))} vertices")
+    for count, noun in ((len(shapes.circles), "circle"), (len(shapes.return_points), "return point")):
+        if count:
+            parts.append(f"{count} {noun}{'s' if count != 1 else ''}")
+    return _joined(parts) if parts else "no polygon"
+
+
+def smaller_fence_advice(items: list[MissionItem], store_bytes: int = FENCE_STORE_BYTES,
+                         max_items: int | None = None) -> str:
+    """The one place that tells the user how to make a fence fit the store (the option to give, and its
+    value for a fence of these polygons and circles in `store_bytes`, and in `max_items` items if the
+    vehicle said so), or to leave the fence out."""
+    shapes = qgcplan.fence_shapes(items)
+    polygons = max(len(shapes.polygons), 1)
+    others = len(shapes.circles) + len(shapes.return_points)
+    overhead = fence_store_bytes([0] * polygons, len(shapes.circles), len(shapes.return_points))
+    vertices = (store_bytes - overhead) // FENCE_VERTEX_BYTES
+    room = f"{store_bytes} bytes"
+    if max_items is not None and max_items - others < vertices:
+        vertices, room = max_items - others, f"the vehicle's {max_items} fence items"
+    vertices = max(vertices, 3 * polygons)
+    return (f"plan or export the mission again with --fence-vertices {vertices} or fewer (the most "
+            f"{_polygons(polygons)}{_circles_with(len(shapes.circles))} can have in {room}), or upload it with "
+            "--no-fence")
+
+
+def _polygons(n: int) -> str:
+    return "1 polygon" if n == 1 else f"{n} polygons"
+
+
+def _circles_with(n: int) -> str:
+    return "" if n == 0 else f" with {n} circle{'s' if n != 1 else ''}"
+
+
+def _warn_of_fence_size(items: list[MissionItem], progress: ProgressFn) -> None:
+    if fence_items_bytes(items) > FENCE_STORE_BYTES:
+        report(progress, 0.04, f"{fence_size_text(items)}: such a board will refuse it (boards with more storage "
+                               "may take it)")
+
+
+def _raise_if_fence_corrupt(items: list[MissionItem], texts: list[str], stored) -> None:
+    """ArduPilot checks a fence against its store without the end marker: a fence that fills the store
+    exactly is accepted and then found corrupt (SITL panics "Fence corrupt (offset=672)")."""
+    corrupt = [t for t in texts if "corrupt" in t.lower()]
+    if not corrupt:
+        return
+    held = "" if stored is None else f" (it reads back {len(stored)} items)"
+    raise RiverCoverError(f"the vehicle took the fence ({len(items)} items) and then said {_quoted(corrupt)}: it "
+                          f"holds no usable fence now{held}; {fence_size_text(items)}, so its end marker did not fit; "
+                          f"{smaller_fence_advice(items)}")
 
 
 # ---------------------------------------------------------------- capacity
@@ -358,12 +525,40 @@ class MissionLink:
         self.target_component = target_component
         self.timeouts = timeouts
         self.mission_type = mission_type
-        self.vehicle_signs = vehicle_signs  # its heartbeat came signed
+        self.heartbeat_signed = vehicle_signs  # its heartbeat came signed
+        self.texts: list[tuple[int, str]] = []  # the vehicle's STATUSTEXTs (severity, text), shared by of_type
+
+    @property
+    def vehicle_signs(self) -> bool:
+        """The vehicle's messages carry MAVLink 2 signatures (pymavlink counts them, with or without a key)."""
+        return self.heartbeat_signed or self.conn.mav.signing.sig_count > 0
 
     def of_type(self, mission_type: int) -> "MissionLink":
         """The same link for another mission type (FENCE, RALLY)."""
-        return MissionLink(self.conn, self.target_system, self.target_component, self.timeouts, mission_type,
-                           self.vehicle_signs)
+        other = MissionLink(self.conn, self.target_system, self.target_component, self.timeouts, mission_type,
+                            self.heartbeat_signed)
+        other.texts = self.texts
+        return other
+
+    def text_mark(self) -> int:
+        return len(self.texts)
+
+    def texts_since(self, mark: int) -> list[str]:
+        """The vehicle's warnings and errors since `mark`, each once (its PreArm chatter left out)."""
+        out = []
+        for severity, text in self.texts[mark:]:
+            if severity <= mavlink2.MAV_SEVERITY_WARNING and not text.startswith(("PreArm:", "Arm:")) \
+                    and text not in out:
+                out.append(text)
+        return out
+
+    def wait_for_texts(self, timeout: float) -> None:
+        """Wait up to `timeout` for the STATUSTEXT that ArduPilot sends after an ACK, and for the rest of its burst."""
+        deadline = time.monotonic() + timeout
+        while (remaining := deadline - time.monotonic()) > 0:
+            if self.receive(("STATUSTEXT",), remaining) is None:
+                return
+            deadline = min(deadline, time.monotonic() + TEXT_WAIT_SETTLE)
 
     @classmethod
     def connect(cls, conn, connection: str, timeouts: LinkTimeouts, progress: ProgressFn) -> "MissionLink":
@@ -376,10 +571,19 @@ class MissionLink:
         return link
 
     def receive(self, types: tuple[str, ...], timeout: float):
+        """The next message of these types meant for us; the vehicle's STATUSTEXTs are kept on the way."""
         deadline = time.monotonic() + timeout
         while (remaining := deadline - time.monotonic()) > 0:
-            msg = self.conn.recv_match(type=list(types), blocking=True, timeout=remaining)
-            if msg is not None and self._meant_for_us(msg):
+            msg = self.conn.recv_match(type=[*types, "STATUSTEXT"], blocking=True, timeout=remaining)
+            if msg is None:
+                continue
+            if msg.get_type() == "STATUSTEXT":
+                if msg.get_srcSystem() == self.target_system:
+                    self.texts.append((int(msg.severity), str(msg.text)))
+                    if "STATUSTEXT" in types:
+                        return msg
+                continue
+            if self._meant_for_us(msg):
                 return msg
         return None
 
@@ -451,6 +655,7 @@ class _MissionSender:
 
     def __init__(self, link: MissionLink, items: list[MissionItem], progress: ProgressFn):
         self.link, self.items, self.n = link, items, len(items)
+        self.texts_from = link.text_mark()
         self.steps = _Steps(progress, self.n, "sent {done}/{total} items", 0.05, 0.6)
         self.progress = progress
         self.sent: set[int] = set()
@@ -482,7 +687,8 @@ class _MissionSender:
         if self.silences > self.link.timeouts.retries:
             if len(self.sent) == self.n:
                 return False
-            raise RiverCoverError(_silence_message(self.last_sent, self.n, self.link.timeouts, self.link))
+            raise TransferError(_silence_message(self.last_sent, self.n, self.link.timeouts, self.link),
+                                self._items_kept(len(self.sent)), self.n)
         if self.last_sent is None:
             self.link.send_count(self.n)
         else:
@@ -497,7 +703,14 @@ class _MissionSender:
             return self._send(self.last_sent + 1)
         if result in (ACCEPTED, INVALID_SEQUENCE):  # a stale ACK, or a duplicate item: it will ask again
             return None
-        raise RiverCoverError(ack_error(result, self.n, self.last_sent, self.link.mission_type))
+        self.link.wait_for_texts(self.link.timeouts.item)
+        raise TransferError(refusal_message(self.link.mission_type, self.items, result, self.last_sent,
+                                            self.link.texts_since(self.texts_from)),
+                            self._items_kept(len(self.sent) - 1 if self.last_sent is not None else 0), self.n)
+
+    def _items_kept(self, count: int) -> int:
+        """Items the vehicle already stored: ArduPilot writes mission and rally items as they arrive."""
+        return 0 if self.link.mission_type == FENCE else max(count, 0)
 
     def _send(self, seq: int) -> None:
         self.repeated = False
@@ -507,6 +720,15 @@ class _MissionSender:
             self.last_sent, self.silences = seq, 0
             self.steps.update(len(self.sent))
         return None
+
+
+class TransferError(RiverCoverError):
+    """A transfer of `total` items that failed, with how many of them the vehicle kept, or that it stored
+    something else than was sent (`differs`)."""
+
+    def __init__(self, message: str, items_kept: int = 0, total: int = 0, differs: bool = False):
+        super().__init__(message)
+        self.items_kept, self.total, self.differs = items_kept, total, differs
 
 
 def _transfer_budget(t: LinkTimeouts, n: int) -> float:
@@ -519,25 +741,68 @@ def _silence_message(last_sent: int | None, n: int, t: LinkTimeouts, link: "Miss
         return (f"the vehicle signs its messages and ignored the unsigned MISSION_COUNT ({waited}): it accepts only "
                 "signed commands; give its key with --signing-key FILE")
     if last_sent is None:
-        return (f"the vehicle never asked for the {n} mission items ({waited} after MISSION_COUNT); "
-                "another ground station may be busy with it, or the link only works one way")
-    return f"the vehicle stopped asking for items after item {last_sent} of {n} ({waited}); the link was lost"
+        return (f"the vehicle never asked for the {n} {TYPE_NAMES[link.mission_type]} items ({waited} after "
+                "MISSION_COUNT); another ground station may be busy with it, or the link only works one way")
+    return (f"the vehicle stopped asking for items after item {last_sent} of {n} {TYPE_NAMES[link.mission_type]} "
+            f"items ({waited}); the link was lost")
 
 
-def ack_error(result: int, n: int, last_sent: int | None, mission_type: int = MISSION) -> str:
+def refusal_message(mission_type: int, items: list[MissionItem], result: int, last_sent: int | None,
+                    texts: list[str]) -> str:
+    """Why the vehicle refused a fence, rally points or mission, in its own words, and what to do."""
+    said = f"; it said {_quoted(texts)}" if texts else ""
+    n = len(items)
+    if mission_type == FENCE:
+        why = f"; {fence_size_text(items)}" if fence_items_bytes(items) > FENCE_STORE_BYTES else ""
+        if result == NO_SPACE:
+            fix = smaller_fence_advice(items, max_items=_items_supported(texts))
+            return (f"the vehicle's fence store has no room for {n} fence items "
+                    f"({_enum_name('MAV_MISSION_RESULT', result)}){said}{why}; {fix}")
+        fix = f"; {smaller_fence_advice(items)}" if why else _ACK_HINTS_STORES.get(result, "")
+        return f"{_refused('fence', n, result, last_sent, explain=not (said or why))}{said}{why}{fix}"
+    if mission_type == RALLY:
+        if result == NO_SPACE:
+            return (f"the vehicle's rally store has no room for {n} rally points "
+                    f"({_enum_name('MAV_MISSION_RESULT', result)}){said}; give fewer landing points (--landing), "
+                    "or upload with --no-fence")
+        return f"{_refused('rally points', n, result, last_sent)}{said}{_ACK_HINTS_STORES.get(result, '')}"
+    return ack_error(result, n, last_sent, said)
+
+
+_ACK_HINTS_STORES = {result: hint for result, hint in _ACK_HINTS.items() if result != mavlink2.MAV_MISSION_ERROR}
+
+
+def _refused(what: str, n: int, result: int, last_sent: int | None, explain: bool = True) -> str:
+    """"the vehicle refused the fence after item 83 of 84: MAV_MISSION_ERROR", with MAVLink's description of
+    the result if `explain` (not when the vehicle's own words say more)."""
+    where = "" if last_sent is None else f" after item {last_sent} of {n}"
+    description = f" ({_enum_description('MAV_MISSION_RESULT', result)})" if explain else ""
+    return f"the vehicle refused the {what}{where}: {_enum_name('MAV_MISSION_RESULT', result)}{description}"
+
+
+def _items_supported(texts: list[str]) -> int | None:
+    """N of ArduPilot's "Only N items are supported" (its answer to a count that does not fit)."""
+    for text in texts:
+        match = re.fullmatch(r"Only (\d+) items are supported", text.strip())
+        if match:
+            return int(match.group(1))
+    return None
+
+
+def _quoted(texts: list[str]) -> str:
+    return ", ".join(f'"{t}"' for t in texts)
+
+
+def ack_error(result: int, n: int, last_sent: int | None, said: str = "") -> str:
+    """A mission refusal (`said`: "; it said ..." with the vehicle's words, if any)."""
     name = _enum_name("MAV_MISSION_RESULT", result)
-    if result == NO_SPACE and mission_type == FENCE:
-        return (f"the vehicle's fence store has no room for {n} fence items ({name}); export the mission again "
-                "with a smaller --fence-vertices (a 16 KB board holds 84), or upload with --no-fence")
-    if result == NO_SPACE and mission_type == RALLY:
-        return f"the vehicle's rally store has no room for {n} rally points ({name}); give fewer landing points"
     if result == NO_SPACE:
-        return (f"the vehicle has no room for {n} mission items ({name}); split the mission with "
+        return (f"the vehicle has no room for {n} mission items ({name}){said}; split the mission with "
                 "'rivercover export PLAN -o OUT.waypoints --max-items N' (N within the vehicle's limit, 655 "
                 "on a 16 KB board such as a Pixhawk 1) and upload the pieces in turn, or set BRD_SD_MISSION")
     where = "" if last_sent is None else f" after item {last_sent}"
     description = _enum_description("MAV_MISSION_RESULT", result)
-    return f"the vehicle refused the mission{where}: {name} ({description}){_ACK_HINTS.get(result, '')}"
+    return f"the vehicle refused the mission{where}: {name} ({description}){said}{_ACK_HINTS.get(result, '')}"
 
 
 def clear_mission(link: MissionLink, progress: ProgressFn) -> None:
@@ -581,7 +846,8 @@ def _request_count(link: MissionLink) -> int:
         if msg.get_type() == "MISSION_ACK":
             if msg.type == ACCEPTED:
                 continue
-            raise RiverCoverError(f"the vehicle would not send its mission back: {ack_error(msg.type, 0, None)}")
+            raise RiverCoverError(f"the vehicle would not send its {TYPE_NAMES[link.mission_type]} back: "
+                                  f"{_result_text(msg.type)}")
         return int(msg.count)
     raise RiverCoverError(f"the vehicle did not answer MISSION_REQUEST_LIST "
                           f"({link.timeouts.retries + 1} waits of {link.timeouts.item:g} s)")
@@ -598,7 +864,8 @@ def _request_item(link: MissionLink, seq: int):
             if msg.get_type() == "MISSION_ACK":
                 if msg.type in (ACCEPTED, INVALID_SEQUENCE):
                     continue
-                raise RiverCoverError(f"the vehicle would not send item {seq} back: {ack_error(msg.type, 0, None)}")
+                raise RiverCoverError(f"the vehicle would not send {TYPE_NAMES[link.mission_type]} item {seq} back: "
+                                      f"{_result_text(msg.type)}")
             if msg.seq == seq:
                 return msg
     raise RiverCoverError(f"the vehicle did not send item {seq} back "
@@ -653,8 +920,8 @@ def _item_differences(a: MissionItem, b: MissionItem, tolerance_e7: int, check_f
 def _raise_on_differences(problems: list[str], what: str = "mission") -> None:
     if problems:
         shown = "; ".join(problems[:5]) + (f"; and {len(problems) - 5} more" if len(problems) > 5 else "")
-        raise RiverCoverError(f"the {what} read back from the vehicle differs from the one sent: {shown}; "
-                              "upload it again")
+        raise TransferError(f"the {what} read back from the vehicle differs from the one sent: {shown}; "
+                            "upload it again", differs=True)
 
 
 # ---------------------------------------------------------------- small helpers
@@ -677,6 +944,11 @@ class _Steps:
 def _enum_name(enum: str, value: int) -> str:
     entry = mavlink2.enums.get(enum, {}).get(value)
     return entry.name if entry is not None else f"{enum} {value}"
+
+
+def _result_text(result: int) -> str:
+    """"MAV_MISSION_ERROR (Generic error / not accepting mission commands at all right now)"."""
+    return f"{_enum_name('MAV_MISSION_RESULT', result)} ({_enum_description('MAV_MISSION_RESULT', result)})"
 
 
 def _enum_description(enum: str, value: int) -> str:
