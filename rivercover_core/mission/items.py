@@ -114,26 +114,6 @@ def fence_items(polygons_latlon, circles_latlon=()) -> list[MissionItem]:
     return items
 
 
-def fence_polygons(items: list[MissionItem]) -> list[tuple[bool, list[tuple[float, float]]]]:
-    """The polygons of fence items: [(inclusion?, [(lat, lon), ...]), ...] (inverse of fence_items)."""
-    polygons, k = [], 0
-    while k < len(items):
-        if items[k].command not in POLYGON_COMMANDS:
-            k += 1
-            continue
-        count = int(items[k].params[0])
-        inclusion = items[k].command == CMD_FENCE_VERTEX_INCLUSION
-        polygons.append((inclusion, [(i.lat, i.lon) for i in items[k:k + count]]))
-        k += max(count, 1)
-    return polygons
-
-
-def fence_circles(items: list[MissionItem]) -> list[tuple[bool, float, float, float]]:
-    """The circles of fence items: [(inclusion?, lat, lon, radius m), ...]."""
-    return [(i.command == CMD_FENCE_CIRCLE_INCLUSION, i.lat, i.lon, float(i.params[0]))
-            for i in items if i.command in CIRCLE_COMMANDS]
-
-
 def fence_store_bytes(polygon_sizes=(), circles: int = 0, return_points: int = 0) -> int:
     """Bytes a fence takes in ArduPilot's fence store: polygons of these vertex counts, circles and
     return points (the end marker included; a 16 KB board holds options.FENCE_STORE_BYTES)."""
