@@ -130,8 +130,10 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         values.output = values.output or default_mission_path(self.water_layer(parameters, context).source(),
                                                               values.method)
         sorties = {"SORTIES": "", "SORTIE_COUNT": 0, "SORTIES_TIME_S": None}
+        parts = None
         if split is None:
-            written = pipeline.write_plan(plan, values, log=feedback.pushInfo, water=channel.river.water)
+            files = pipeline.write_plan_files(plan, values, log=feedback.pushInfo, water=channel.river.water)
+            written, parts = files.paths, files.parts or None
         else:
             outputs = pipeline.write_sorties_of(split, plan, values, water=river.water, log=feedback.pushInfo)
             written = [p for out in outputs for p in out.paths]
@@ -143,7 +145,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                    **sorties}
         crs = utm_crs(plan.epsg)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
-        results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs)
+        results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, values, crs, parts)
         results["TIES"] = self.write_ties(parameters, context, plan, route, channel, crs)
         results.update(self.write_reach(parameters, context, channel, plan, crs))
         results["SHALLOW"] = self.write_shallow(parameters, context, plan, crs)
@@ -184,7 +186,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             for n, (i, leg) in enumerate(ties, start=1)])
         return dest
 
-    def write_waypoints(self, parameters, context, plan, route, values, crs):
+    def write_waypoints(self, parameters, context, plan, route, values, crs, parts=None):
         from rivercover_core.mission.output import ExportSettings, waypoint_items
 
         spec = fields(("mission", INT), ("item", INT), ("leg", INT), ("kind", STRING), ("pass_id", INT),
@@ -193,7 +195,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                                f"Waypoints ({plan.method})")
         settings = ExportSettings(speed=values.speed, max_items=values.max_items, rtl=values.rtl,
                                   transit_speed=values.transit_speed, max_deviation=plan.design.max_deviation)
-        part, item = waypoint_items(plan, route, settings)
+        part, item = waypoint_items(plan, route, settings, parts)  # numbered as the missions written
         lonlat = plan.to_lonlat(route.xy) if len(route.xy) else np.empty((0, 2))
         legs = plan.legs
         self.add_features(sink, [
