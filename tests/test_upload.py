@@ -620,7 +620,7 @@ def test_rally_points_refused_after_the_fence_say_the_fence_is_stored(fenced_pla
         assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
-    assert "rally store has no room for 1 rally points" in err[0]
+    assert f"rally store has no room for {len(contents.rally)} rally points" in err[0]
     assert 'it said "Only 0 items are supported"' in err[0]
     assert "--no-fence" in err[0] and "fence store" not in err[0]
     assert err[0].endswith("the fence is on the vehicle, the rally points are not, and the mission was not sent")
