@@ -173,10 +173,19 @@ def write_sorties_of(split, plan, values, water=None, log=None):
                          fence=fence_settings(values))
 
 
-def sortie_summary(split, outputs) -> dict:
-    """The `sorties` and `sortie_totals` of a plan's summary."""
+def sortie_summary(split, outputs, channel=None) -> dict:
+    """The `sorties` (in the order they are flown), `carries` (by land, between landing points) and
+    `sortie_totals` of a plan's summary."""
     return {"sorties": split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
-            "sortie_totals": split.summary()}
+            "carries": split.carry_entries(channel), "sortie_totals": split.summary()}
+
+
+def carry_lines(split, channel=None) -> list[str]:
+    """One line a carry by land the sorties need, for the terminal and the QGIS log."""
+    return [f"carry the boat by land from {c['from'][0]:.6f},{c['from'][1]:.6f} to {c['to'][0]:.6f},{c['to'][1]:.6f} "
+            f"before sortie {c['before_sortie']:02d} ({c.get('along_river_m', c['straight_m']) / 1000:.1f} km "
+            f"{'along the river' if 'along_river_m' in c else 'apart'}): no order of the sorties chains them all there"
+            for c in split.carry_entries(channel)]
 
 
 def rest_of(plan, channel, values, track, landings, start=None):

@@ -137,7 +137,9 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         else:
             outputs = pipeline.write_sorties_of(split, plan, values, water=river.water, log=feedback.pushInfo)
             written = [p for out in outputs for p in out.paths]
-            sorties = {"SORTIES": json.dumps(pipeline.sortie_summary(split, outputs)),
+            for line in pipeline.carry_lines(split, channel):
+                feedback.pushInfo(line)
+            sorties = {"SORTIES": json.dumps(pipeline.sortie_summary(split, outputs, channel)),
                        "SORTIE_COUNT": len(split.sorties), "SORTIES_TIME_S": split.total_time_s}
         for path in written:
             feedback.pushInfo(f"wrote {path}")

@@ -39,7 +39,9 @@ def cmd_plan(args) -> int:
         split = pipeline.split_sorties(plan, channel, current, vehicle, args, landings)
         outputs = pipeline.write_sorties_of(split, plan, args, water=channel.river.water, log=log)
         written = [p for out in outputs for p in out.paths]
-        summary.update(pipeline.sortie_summary(split, outputs))
+        summary.update(pipeline.sortie_summary(split, outputs, channel))
+        for line in pipeline.carry_lines(split, channel) if log else ():
+            log(line)
         if args.png:
             from ..views.render import plot_sorties
 

@@ -10,6 +10,12 @@ taken as U-turns, so every sortie of a feasible split is within the endurance in
 A dynamic program over the cut positions finds the split of least total time. The same program
 with the endurance relaxed to "at least the fewest sorties" gives a lower bound on the total of any
 split at these cuts.
+
+Each sortie is a trip of its own, so they are flown in the order that chains them: each starts at the
+landing point where the last one ended, beginning at the launch, wherever the landings allow; where
+they do not, the boat is carried by land between two landing points, and the split names each carry
+(chain_order: the sorties as the edges of a multigraph over the landing points, made Eulerian by
+joining its unbalanced points to one extra point; the circuit from the launch, cut at that point).
 """
 from __future__ import annotations
 
@@ -53,11 +59,21 @@ class Sortie:
 
 
 @dataclass(frozen=True)
+class Carry:
+    """The boat carried by land from one landing point to another before sortie `before` (from 1)."""
+
+    before: int
+    from_landing: int  # index into SortieSettings.landings
+    to_landing: int
+
+
+@dataclass(frozen=True)
 class SortieSplit:
-    sorties: tuple[Sortie, ...]
+    sorties: tuple[Sortie, ...]  # in the order they are flown
     unsplit_time_s: float  # the whole tour in the simulator
     lower_bound_s: float  # no split at these cuts can take less in total
     settings: SortieSettings
+    carries: tuple[Carry, ...] = ()
 
     @property
     def total_time_s(self) -> float:
@@ -73,8 +89,27 @@ class SortieSplit:
                  **({"fences": fences[k]} if fences is not None and fences[k] else {})}
                 for k, (s, f) in enumerate(zip(self.sorties, files))]
 
+    def carry_entries(self, channel=None) -> list[dict]:
+        """Per carry: before which sortie, from and to which landing point (WGS84), how far apart
+        (straight, and along the centreline when the channel is given)."""
+        if not self.sorties:
+            return []
+        xy = np.asarray(self.settings.landings, float)
+        lonlat = self.sorties[0].plan.to_lonlat(xy)
+        out = []
+        for c in self.carries:
+            entry = {"before_sortie": c.before, "from": np.round(lonlat[c.from_landing], 7).tolist(),
+                     "to": np.round(lonlat[c.to_landing], 7).tolist(),
+                     "straight_m": round(float(np.hypot(*(xy[c.to_landing] - xy[c.from_landing]))), 1)}
+            if channel is not None:
+                s = channel.to_sn(xy[[c.from_landing, c.to_landing]])[0]
+                entry["along_river_m"] = round(float(abs(s[1] - s[0])), 1)
+            out.append(entry)
+        return out
+
     def summary(self) -> dict:
         return {"endurance_s": round(self.settings.endurance_s, 1), "landings": len(self.settings.landings),
+                "carries": len(self.carries),
                 "count": len(self.sorties), "unsplit_time_s": round(self.unsplit_time_s, 1),
                 "total_time_s": round(self.total_time_s, 1),
                 "added_time_s": round(self.total_time_s - self.unsplit_time_s, 1),
@@ -114,11 +149,83 @@ def split_into_sorties(plan: Plan, router, current, vehicle, settings: SortieSet
     costs = SortieCosts.of(plan, pieces, router, current, vehicle, settings.landings)
     _check_reachable(costs, settings, router.channel)
     groups = best_split(costs.matrix(bounded=True), settings.endurance_s)
-    sorties = tuple(costs.sortie(plan, pieces, i, j, current, vehicle, k + 1) for k, (i, j) in enumerate(groups))
+    trips = [(int(costs.leave_from[i]), int(costs.back_to[j])) for i, j in groups]
+    order, carries = chain_order(trips, len(settings.landings))
+    sorties = tuple(costs.sortie(plan, pieces, *groups[g], current, vehicle, k + 1) for k, g in enumerate(order))
     unsplit = simulate(plan, current, vehicle).total_time
     return SortieSplit(sorties=sorties, unsplit_time_s=unsplit,
                        lower_bound_s=lower_bound(costs.matrix(bounded=False), settings.endurance_s),
-                       settings=settings)
+                       settings=settings, carries=tuple(carries))
+
+
+# ---------------------------------------------------------------- the order they are flown in
+
+
+def chain_order(trips: list[tuple[int, int]], landings: int, launch: int = 0) -> tuple[list[int], list[Carry]]:
+    """The order to fly trips (start landing, end landing) in from the launch with the fewest carries by
+    land (each carry joins two landing points; see the module's docstring), and the carries. Among the
+    trips between the same landing points the tour's order is kept."""
+    if not trips:
+        return [], []
+    extra = landings  # the point every carry goes through
+    out_edges: dict[int, list[tuple[int, int]]] = {v: [] for v in range(landings + 1)}
+    balance = np.zeros(landings + 1, int)
+    for k, (a, b) in enumerate(trips):
+        out_edges[a].append((b, k))
+        balance[a] += 1
+        balance[b] -= 1
+    out_edges[extra].append((launch, -1))  # the boat starts at the launch
+    balance[launch] -= 1
+    for v in range(landings):  # carries in from, and out to, the unbalanced points
+        out_edges[extra] += [(v, -1)] * max(int(balance[v]), 0)
+        out_edges[v] += [(extra, -1)] * max(int(-balance[v]), 0)
+    reached = _reached(out_edges, extra)
+    for v in range(landings):  # a balanced group of trips the carries do not reach: one carry there and back
+        if out_edges[v] and v not in reached:
+            out_edges[extra].append((v, -1))
+            out_edges[v].append((extra, -1))
+            reached |= _reached(out_edges, extra)
+    for v in out_edges:  # Hierholzer pops from the end: keep the tour's order among parallel trips
+        out_edges[v].reverse()
+    circuit = _euler_circuit(out_edges, extra)  # [(from, to, trip or -1)], from the extra point back to it
+    first = next(i for i, (a, b, k) in enumerate(circuit) if a == extra and b == launch and k == -1)
+    circuit = circuit[first:] + circuit[:first]
+    order, carries, came_from = [], [], launch
+    for a, b, k in circuit:
+        if k < 0:
+            if a == extra and b != came_from and order is not None:
+                carries.append(Carry(before=len(order) + 1, from_landing=came_from, to_landing=b))
+            came_from = a if b == extra else b
+            continue
+        order.append(k)
+        came_from = b
+    return order, carries
+
+
+def _reached(out_edges, start) -> set:
+    seen, stack = {start}, [start]
+    while stack:
+        for b, _ in out_edges[stack.pop()]:
+            if b not in seen:
+                seen.add(b)
+                stack.append(b)
+    return seen
+
+
+def _euler_circuit(out_edges, start) -> list[tuple[int, int, int]]:
+    """Hierholzer's algorithm on a balanced, connected multigraph: every edge once, from start back to it."""
+    edges = {v: list(e) for v, e in out_edges.items()}
+    stack, path = [(start, None)], []
+    while stack:
+        v, via = stack[-1]
+        if edges[v]:
+            b, k = edges[v].pop()
+            stack.append((b, (v, b, k)))
+        else:
+            stack.pop()
+            if via is not None:
+                path.append(via)
+    return path[::-1]
 
 
 # ---------------------------------------------------------------- pieces

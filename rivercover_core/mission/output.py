@@ -96,6 +96,8 @@ def export_plans(plans_and_paths, settings: ExportSettings = ExportSettings(), l
     write_all([doc for export in exports for doc in export.documents])
     for export in exports if log is not None else ():
         log(export.note)
+        for note in export.part_notes:
+            log(note)
     return [Written([p for p, _ in e.documents], e.fences, e.parts, e.part_notes) for e in exports]
 
 
