@@ -2,7 +2,10 @@
 direction), a "Ties" folder (TIE_001, ...) and a "Transit" folder with the transit legs, each with its labels as ExtendedData.
 
 The labels are typed SchemaData of one <Schema> (seq, pass_id, cluster int; length_m double), so that
-GDAL and QGIS read numbers as numbers, not text. Placemark names are unique (names.leg_names)."""
+GDAL and QGIS read numbers as numbers, not text. Placemark names are unique (names.leg_names).
+The Document's children follow the order of the OGC KML 2.2 schema (ogckml22.xsd, DocumentType):
+name, description, the Styles (AbstractStyleSelectorGroup of AbstractFeatureType), then the Schema,
+then the features; strict readers (fastkml) refuse a Style after the Schema."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -45,9 +48,9 @@ def format_kml(plan: Plan, route: Route) -> str:
     _text(doc, "name", f"RiverCover {plan.method} plan")
     _text(doc, "description", f"{plan.pass_count} survey passes in {len(plan.passes)} survey legs, spacing "
                               f"{plan.spacing:g} m, {plan.length / 1000:.3f} km, EPSG:{plan.epsg}")
-    _add_schema(doc)
-    for style_id, (colour, width) in STYLES.items():
+    for style_id, (colour, width) in STYLES.items():  # the KML 2.2 schema: Styles before the Schema
         _add_line_style(doc, style_id, colour, width)
+    _add_schema(doc)
     _add_launch_point(doc, plan)
     folders = {SURVEY: _folder(doc, "Survey"), **({TIE: _folder(doc, "Ties")} if plan.ties else {}),
                TRANSIT: _folder(doc, "Transit")}
