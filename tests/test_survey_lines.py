@@ -41,6 +41,9 @@ def check_congaree_ties(tied, method: str) -> float:
     widths = ch.at(s, "width") - 2 * tied.design.clearance
     lengths = np.array([t.length for t in sorted(ties, key=lambda t: float(np.mean(ch.to_sn(t.coords)[0])))])
     assert len(ties) == 28
+    # numbered from the upstream end, a series of their own (no pass numbers)
+    order = np.argsort([float(np.mean(ch.to_sn(np.asarray(t.coords))[0])) for t in ties])
+    assert [ties[k].tie for k in order] == list(range(1, 29)) and all(t.pass_id is None for t in ties)
     assert gaps.max() <= 165.0 and s[0] <= 165.0 and ch.length - s[-1] <= 165.0
     assert (lengths >= 0.85 * widths).all()
     assert length_outside(tied.path, ch.river.water) == 0.0
@@ -99,6 +102,11 @@ def test_tie_names_in_line_files(tmp_path):
     ties = [n for n in names if n.startswith("TIE_")]
     assert summary["tie_lines"] == len(ties) == int(np.ceil(summary["reach_length_m"] / 140.0))
     assert sorted(ties) == [f"TIE_{k:03d}" for k in range(1, len(ties) + 1)]
+    # TIE_001 is the most upstream tie: its chainage (from the upstream end) is the smallest
+    channel = channel_of("congaree_long")
+    lines = {line.name: line.xy for line in parse_lnw(out.read_text())}
+    chainages = [float(np.mean(channel.to_sn(lines[name])[0])) for name in sorted(ties)]
+    assert np.all(np.diff(chainages) > 0)
     assert summary["tie_interval_m"] == 140.0 and summary["tie_length_m"] > 0.5 * len(ties) * 100
 
 

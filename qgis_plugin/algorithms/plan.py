@@ -161,27 +161,30 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         return results
 
     def write_passes(self, parameters, context, plan, crs):
-        spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("cluster", INT), ("direction", STRING),
-                      ("bend", STRING), ("length_m", DOUBLE))
+        from rivercover_core.mission.names import leg_names
+
+        spec = fields(("seq", INT), ("name", STRING), ("kind", STRING), ("pass_id", INT), ("tie", INT),
+                      ("cluster", INT), ("direction", STRING), ("bend", STRING), ("length_m", DOUBLE))
         sink, dest = self.sink(parameters, "PASSES", context, spec, QgsWkbTypes.LineString, crs, "passes",
                                f"Passes ({plan.method})")
         self.add_features(sink, [
-            feature(spec, polyline(leg.coords), [i, leg.kind, leg.pass_id, leg.cluster, leg.direction, leg.bend,
-                                                 round(leg.length, 3)])
-            for i, leg in enumerate(plan.legs) if len(leg.coords) >= 2])
+            feature(spec, polyline(leg.coords), [i, name, leg.kind, leg.pass_id, leg.tie, leg.cluster, leg.direction,
+                                                 leg.bend, round(leg.length, 3)])
+            for i, (leg, name) in enumerate(zip(plan.legs, leg_names(plan.legs))) if len(leg.coords) >= 2])
         return dest
 
     def write_ties(self, parameters, context, plan, route, channel, crs):
         """The tie lines as the vehicle gets them, named as in the line files (TIE_001, ...)."""
-        from rivercover_core.mission.thin import line_name
+        from rivercover_core.mission.names import leg_names
 
-        spec = fields(("name", STRING), ("s_m", DOUBLE), ("length_m", DOUBLE))
+        spec = fields(("name", STRING), ("tie", INT), ("s_m", DOUBLE), ("length_m", DOUBLE))
         sink, dest = self.sink(parameters, "TIES", context, spec, QgsWkbTypes.LineString, crs, "ties", "Tie lines")
-        ties = sorted(((i, leg) for i, leg in enumerate(plan.legs) if leg.kind == "tie"), key=lambda t: t[1].pass_id)
+        names = leg_names(plan.legs)
+        ties = sorted((i for i, leg in enumerate(plan.legs) if leg.kind == "tie"), key=lambda i: names[i])
         self.add_features(sink, [
-            feature(spec, polyline(route.legs_xy[i]), [line_name(leg, n), round(float(np.mean(
-                channel.to_sn(np.asarray(leg.coords))[0])), 1), round(leg.length, 3)])
-            for n, (i, leg) in enumerate(ties, start=1)])
+            feature(spec, polyline(route.legs_xy[i]), [names[i], plan.legs[i].tie, round(float(np.mean(
+                channel.to_sn(np.asarray(plan.legs[i].coords))[0])), 1), round(plan.legs[i].length, 3)])
+            for i in ties])
         return dest
 
     def write_waypoints(self, parameters, context, plan, route, values, crs):

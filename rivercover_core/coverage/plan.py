@@ -33,6 +33,7 @@ class Leg:
     cluster: int | None = None  # width cluster (or segment) it belongs to
     direction: str | None = None  # "up" (against the flow) | "down" | None (across)
     bend: str | None = None  # "inner" | "outer" | "crossing" | None
+    tie: int | None = None  # tie line number, 1 the most upstream (ties.py); its own series, not a pass_id
 
     @property
     def length(self) -> float:
@@ -44,7 +45,7 @@ class Leg:
         return shapely.LineString(self.coords)
 
     def attributes(self) -> dict:
-        return {"kind": self.kind, "pass_id": self.pass_id, "cluster": self.cluster,
+        return {"kind": self.kind, "pass_id": self.pass_id, "tie": self.tie, "cluster": self.cluster,
                 "direction": self.direction, "bend": self.bend}
 
 
@@ -232,8 +233,11 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
     leg_features = [f for f in doc["features"] if f.get("properties", {}).get("kind") in (SURVEY, TRANSIT, TIE)]
     for f in sorted(leg_features, key=lambda f: f["properties"]["seq"]):
         p = f["properties"]
-        legs.append(Leg(kind=p["kind"], coords=xy(f["geometry"]["coordinates"]), pass_id=p.get("pass_id"),
-                        cluster=p.get("cluster"), direction=p.get("direction"), bend=p.get("bend")))
+        numbers = {"pass_id": p.get("pass_id"), "tie": p.get("tie")}
+        if p["kind"] == TIE and "tie" not in p:  # plans saved before ties had numbers of their own
+            numbers = {"pass_id": None, "tie": p.get("pass_id")}
+        legs.append(Leg(kind=p["kind"], coords=xy(f["geometry"]["coordinates"]), cluster=p.get("cluster"),
+                        direction=p.get("direction"), bend=p.get("bend"), **numbers))
     shallow = [shapely.transform(shapely.geometry.shape(f["geometry"]), xy) for f in doc["features"]
                if f.get("properties", {}).get("kind") == SHALLOW]
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),

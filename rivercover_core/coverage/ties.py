@@ -11,6 +11,9 @@ the water):
   that costs about the ties' length more than the transit), where that beats flying them apart;
 - every other tie from the point of the route nearest to one of its ends: the boat leaves the route,
   flies the tie and comes back.
+Ties are numbered 1, 2, ... from the upstream end (the channel's chainage runs from it), whatever order
+they are flown in: Leg.tie, a series of their own beside the survey passes' pass_id (names.leg_names
+makes TIE_001 of tie 1).
 """
 from __future__ import annotations
 
@@ -140,7 +143,7 @@ def _excursion_legs(flown: list[tuple[int, np.ndarray]], router, start: np.ndarr
     out, position = [], np.asarray(start, float)
     for number, tie in flown:
         out += [Leg(kind=TRANSIT, coords=c) for c in (router.connect(position, tie[0]),) if len(c) > 1]
-        out.append(Leg(kind=TIE, coords=tie, pass_id=number + 1, direction=None, bend=None))
+        out.append(Leg(kind=TIE, coords=tie, tie=number + 1, direction=None, bend=None))
         position = tie[-1]
     out += [Leg(kind=TRANSIT, coords=c) for c in (router.connect(position, end),) if len(c) > 1]
     return out

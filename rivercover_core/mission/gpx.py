@@ -1,10 +1,14 @@
-"""GPX 1.1: one <rte> per survey pass or tie line (its thinned waypoints) and the whole route as one <trk>."""
+"""GPX 1.1: one <rte> per survey pass or tie line (its thinned waypoints) and the whole route as one <trk>.
+
+A route's <name> is the line's name in every format (names.leg_names: P024, P024_a, TIE_001); its
+<desc> says "pass 24, cluster 2, direction up" for a survey line and "tie 1" for a tie (ties have a
+series of their own, 1 the most upstream)."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..coverage.plan import Plan
-from .names import leg_names
+from ..coverage.plan import TIE, Plan
+from .names import leg_labels
 from .thin import Route, line_legs
 
 GPX_NS = "http://www.topografix.com/GPX/1/1"
@@ -24,24 +28,24 @@ def format_gpx(plan: Plan, route: Route) -> str:
     ET.SubElement(metadata, _tag("desc")).text = (
         f"{plan.pass_count} survey passes in {len(plan.passes)} survey legs, spacing {plan.spacing:g} m, "
         f"{plan.length / 1000:.3f} km")
-    names = leg_names(plan.legs)
+    labels = leg_labels(plan.legs)
     for number, (index, xy) in enumerate(line_legs(plan, route), start=1):
-        _add_route(root, plan, index, xy, number, names[index])
+        _add_route(root, plan, xy, number, labels[index])
     _add_track(root, plan, route)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _add_route(root: ET.Element, plan: Plan, index: int, xy, number: int, name: str) -> None:
-    leg = plan.legs[index]
+def _add_route(root: ET.Element, plan: Plan, xy, number: int, labels: dict) -> None:
     rte = ET.SubElement(root, _tag("rte"))
-    ET.SubElement(rte, _tag("name")).text = name
-    labels = ", ".join(f"{k} {v}" for k, v in (("pass", leg.pass_id), ("cluster", leg.cluster),
-                                                ("direction", leg.direction), ("bend", leg.bend)) if v is not None)
-    if labels:
-        ET.SubElement(rte, _tag("desc")).text = labels
+    ET.SubElement(rte, _tag("name")).text = labels["name"]
+    desc = ", ".join(f"{word} {labels[key]}" for word, key in (("pass", "pass_id"), ("tie", "tie"), ("cluster", "cluster"),
+                                                               ("direction", "direction"), ("bend", "bend"))
+                     if labels[key] is not None)
+    if desc:
+        ET.SubElement(rte, _tag("desc")).text = desc
     ET.SubElement(rte, _tag("number")).text = str(number)
-    ET.SubElement(rte, _tag("type")).text = "tie" if leg.kind == "tie" else (leg.direction or "survey")
+    ET.SubElement(rte, _tag("type")).text = TIE if labels["kind"] == TIE else (labels["direction"] or "survey")
     for lon, lat in plan.to_lonlat(xy):
         ET.SubElement(rte, _tag("rtept"), {"lat": f"{lat:.9f}", "lon": f"{lon:.9f}"})
 

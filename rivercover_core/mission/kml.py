@@ -1,7 +1,7 @@
 """KML 2.2: the launch point, a "Survey" folder with one styled LineString per pass (coloured by
 direction), a "Ties" folder (TIE_001, ...) and a "Transit" folder with the transit legs, each with its labels as ExtendedData.
 
-The labels are typed SchemaData of one <Schema> (seq, pass_id, cluster int; length_m double), so that
+The labels are typed SchemaData of one <Schema> (seq, pass_id, tie, cluster int; length_m double), so that
 GDAL and QGIS read numbers as numbers, not text. Placemark names are unique (names.leg_names).
 The Document's children follow the order of the OGC KML 2.2 schema (ogckml22.xsd, DocumentType):
 name, description, the Styles (AbstractStyleSelectorGroup of AbstractFeatureType), then the Schema,
@@ -11,15 +11,15 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 
 from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
-from .names import leg_names
+from .names import leg_labels
 from .thin import Route
 
 KML_NS = "http://www.opengis.net/kml/2.2"
 
 SCHEMA_ID = "rivercover_leg"
 # (field, KML SimpleField type) of every leg's ExtendedData
-FIELDS = (("seq", "int"), ("kind", "string"), ("pass_id", "int"), ("cluster", "int"), ("direction", "string"),
-          ("bend", "string"), ("length_m", "double"))
+FIELDS = (("seq", "int"), ("kind", "string"), ("pass_id", "int"), ("tie", "int"), ("cluster", "int"),
+          ("direction", "string"), ("bend", "string"), ("length_m", "double"))
 
 # KML colours are aabbggrr.
 STYLES = {
@@ -54,8 +54,8 @@ def format_kml(plan: Plan, route: Route) -> str:
     _add_launch_point(doc, plan)
     folders = {SURVEY: _folder(doc, "Survey"), **({TIE: _folder(doc, "Ties")} if plan.ties else {}),
                TRANSIT: _folder(doc, "Transit")}
-    for index, name in enumerate(leg_names(plan.legs)):
-        _add_leg(folders.get(plan.legs[index].kind, folders[TRANSIT]), plan, index, route.legs_xy[index], name)
+    for index, labels in enumerate(leg_labels(plan.legs)):
+        _add_leg(folders.get(plan.legs[index].kind, folders[TRANSIT]), plan, index, route.legs_xy[index], labels)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
@@ -93,14 +93,16 @@ def _style_of(leg) -> str:
     return {"up": "survey-up", "down": "survey-down"}.get(leg.direction, "survey-across")
 
 
-def _add_leg(folder: ET.Element, plan: Plan, index: int, xy, name: str) -> None:
+def _add_leg(folder: ET.Element, plan: Plan, index: int, xy, labels: dict) -> None:
     leg = plan.legs[index]
     placemark = ET.SubElement(folder, _tag("Placemark"))
-    _text(placemark, "name", name)
+    _text(placemark, "name", labels["name"])
     _text(placemark, "styleUrl", f"#{_style_of(leg)}")
     data = ET.SubElement(ET.SubElement(placemark, _tag("ExtendedData")), _tag("SchemaData"),
                          {"schemaUrl": f"#{SCHEMA_ID}"})
-    for key, value in {"seq": index, **leg.attributes(), "length_m": round(leg.length, 3)}.items():
+    values = {"seq": index, **labels, "length_m": round(leg.length, 3)}
+    for key, _ in FIELDS:
+        value = values[key]
         if value is not None:
             _text(data, "SimpleData", value).set("name", key)
     line = ET.SubElement(placemark, _tag("LineString"))

@@ -15,7 +15,7 @@ import shapely
 
 from ..errors import RiverCoverError
 from ..coverage.lines import thin_line
-from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
+from ..coverage.plan import SURVEY, TRANSIT, Plan
 
 _SAME_POINT_M = 1e-6
 POSITION_GRID_M = 0.008  # largest distance from a point to the nearest 1e-7 x 1e-7 degree grid point
@@ -74,13 +74,6 @@ def survey_legs(plan: Plan, route: Route) -> list[tuple[int, np.ndarray]]:
 def line_legs(plan: Plan, route: Route) -> list[tuple[int, np.ndarray]]:
     """(leg index, thinned coordinates) of each planned line a sonar logs: survey passes and ties."""
     return [(i, route.legs_xy[i]) for i, leg in enumerate(plan.legs) if leg.kind != TRANSIT]
-
-
-def line_name(leg, number: int) -> str:
-    """A planned line's name in LNW, GPX and KML: the pass number, or TIE_001, TIE_002, ... for ties."""
-    if leg.kind == TIE:
-        return f"TIE_{leg.pass_id if leg.pass_id is not None else number:03d}"
-    return str(leg.pass_id if leg.pass_id is not None else number)
 
 
 # ---------------------------------------------------------------- splitting
