@@ -52,7 +52,7 @@ FORMATS = {
     ".gpx": "GPX 1.1: a route per survey pass and tie line (TIE_001, ...) and the whole plan as a track",
     ".kml": "KML 2.2: styled lines per pass in Survey, Ties and Transit folders",
     ".geojson": "saved RiverCover plan (WGS84, loadable by read_plan) with the mission waypoints",
-    ".csv": "waypoint table: seq,lat,lon,pass,kind,direction",
+    ".csv": "waypoint points: seq,lat,lon,pass,kind,direction,tie,line (OUT.csvt and OUT.prj beside it for GDAL/QGIS)",
     ".lnw": "HYPACK planned lines, tie lines named TIE_001, ... (UTM metres; the CRS goes to OUT.lnw.prj beside it)",
 }
 DEFAULT_CLEARANCE = 5.0  # m, the most a default clearance keeps survey lanes off the banks

@@ -314,7 +314,8 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
         result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "SPEED": 2.0, "MAX_ITEMS": 5000})
         files = result["FILES"].split(";")
         assert files[0] == out and os.path.getsize(out) > 100, ext
-        assert files[1:] == ([out + ".prj"] if ext == ".lnw" else [])  # HYPACK: its CRS beside it, OUT.lnw.prj
+        companions = {".lnw": [out + ".prj"], ".csv": [out + "t", out[:-4] + ".prj"]}  # CRS (and CSV types) beside
+        assert files[1:] == companions.get(ext, [])
     loader = mavwp.MAVWPLoader()
     assert loader.load(str(tmp_path / "export.waypoints")) > 10
     speeds = [loader.wp(i).param2 for i in range(loader.count()) if loader.wp(i).command == 178]

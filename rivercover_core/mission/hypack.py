@@ -11,7 +11,8 @@ plan's UTM CRS as ESRI WKT. Not `OUT.prj`: GDAL's CSV and other drivers claim a 
 for a same-named `OUT.csv` beside it (which would then get UTM). Line names are unique
 (names.leg_names: P024, P024_a, ...): HYPACK names its raw files after them. The reader skips
 records it does not know (HYPACK writes more kinds than these) and takes the EPSG code from the
-companion (`OUT.lnw.prj`, or `OUT.prj` of files written before).
+companion (`OUT.lnw.prj`, or `OUT.prj` of files written before, unless that one is in degrees: then it
+is the CRS of an `OUT.csv` beside it, EPSG:4326, and not the line file's).
 """
 from __future__ import annotations
 
@@ -75,7 +76,10 @@ def read_lnw(path: str) -> LineFile:
         raise RiverCoverError(f"line file not found: {path!r}") from None
     companion = next((p for p in (companion_path(path), _old_companion_path(path)) if os.path.exists(p)),
                      companion_path(path))
-    return LineFile(parse_lnw(text, source=repr(path)), _read_companion_epsg(companion))
+    crs = _read_companion_crs(companion)
+    if crs is not None and crs.is_geographic and companion == _old_companion_path(path):
+        crs = None  # a CSV's OUT.prj beside OUT.lnw: the line file is in metres
+    return LineFile(parse_lnw(text, source=repr(path)), None if crs is None else crs.to_epsg())
 
 
 def parse_lnw(text: str, source: str = "line file") -> list[PlannedLine]:
@@ -129,10 +133,10 @@ def _point(record: list[str], source: str) -> tuple[float, float]:
     return easting, northing
 
 
-def _read_companion_epsg(path: str) -> int | None:
+def _read_companion_crs(path: str) -> CRS | None:
     try:
         with open(path, encoding="utf-8") as fh:
-            return CRS.from_wkt(fh.read()).to_epsg()
+            return CRS.from_wkt(fh.read())
     except FileNotFoundError:
         return None
     except Exception as exc:  # pyproj.exceptions.CRSError and friends

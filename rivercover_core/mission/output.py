@@ -268,8 +268,12 @@ def _other_documents(plan, route, path, extension):
         prj = hypack.companion_path(path)
         return ([(path, hypack.format_lnw(lines)), (prj, hypack.format_prj(plan.epsg))],
                 f"wrote {path} ({len(lines)} lines) and its CRS EPSG:{plan.epsg} to {prj}")
-    render = {".gpx": gpx.format_gpx, ".kml": kml.format_kml, ".geojson": geojson_out.format_geojson,
-              ".csv": csv_out.format_csv}[extension]
+    if extension == ".csv":
+        companions = csv_out.companion_documents(path)
+        return ([(path, csv_out.format_csv(plan, route)), *companions],
+                f"wrote {path} ({len(route)} waypoints) with its column types and CRS (EPSG:{csv_out.WGS84}) in "
+                f"{' and '.join(os.path.basename(p) for p, _ in companions)}")
+    render = {".gpx": gpx.format_gpx, ".kml": kml.format_kml, ".geojson": geojson_out.format_geojson}[extension]
     return [(path, render(plan, route))], f"wrote {path}"
 
 
