@@ -360,8 +360,9 @@ RESUME = (
 EXPORT = (
     Option("plan", FILE, "Saved plan (.geojson written by rivercover plan)", positional=True, required=True,
            metavar="PLAN", extensions=(".geojson", ".json"), qgis_name="INPUT"),
-) + with_changes(MISSION, max_deviation={"minimum": 0.0, "above": False,
-                                         "help": "Waypoint thinning: largest cross-track deviation (0 keeps every vertex)"}
+) + with_changes(MISSION, max_deviation={"minimum": 0.0, "above": False, "default": None,
+                                         "help": "Waypoint thinning: largest cross-track deviation (0 keeps every "
+                                                 "vertex; default: the plan's own, saved with it, as plan -o thins)"}
                  ) + FENCE + (
     Option("water", FILE, "The river (mask GeoTIFF or polygon file) for the geofence of .waypoints and .plan "
            "missions; without it no fence is written", flag="--water", metavar="WATER"),

@@ -18,7 +18,8 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         "<code>rivercover plan -o plan.geojson</code> writes) as a mission or survey-line file; the "
         "format follows the extension of <b>OUTPUT</b>: .waypoints (ArduPilot, QGC WPL 110), .plan "
         "(QGroundControl), .gpx, .kml, .geojson, .csv, .lnw (HYPACK).</p>"
-        "<p>Waypoints are thinned to <b>MAX_DEVIATION</b> metres of cross-track error; a mission of more "
+        "<p>Waypoints are thinned to <b>MAX_DEVIATION</b> metres of cross-track error (default: the plan's own, "
+        "as the plan algorithm thins); a mission of more "
         "than <b>MAX_ITEMS</b> items is split into OUTPUT_01, OUTPUT_02, ... (listed in FILES). With the river's "
         "<b>WATER</b> every .waypoints or .plan mission gets its geofence and a rally point at the launch (in the "
         ".plan, and as OUTPUT.fence and OUTPUT.rally beside a .waypoints) unless <b>NO_FENCE</b>.</p>"
@@ -55,8 +56,8 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
                 water = self.river(parameters, context, feedback, progress.part(0.0, 0.3), epsg=plan.epsg,
                                    around=plan.reach_points()).water
         progress(0.3, "writing")
-        settings = ExportSettings(values.speed, values.max_items, values.max_deviation, values.rtl,
-                                  values.transit_speed)
+        deviation = plan.design.max_deviation if values.max_deviation is None else values.max_deviation
+        settings = ExportSettings(values.speed, values.max_items, deviation, values.rtl, values.transit_speed)
         written = export_plan(plan, values.output, settings, log=feedback.pushInfo, water=water,
                               fence=fence_settings(values)).paths
         for p in written:

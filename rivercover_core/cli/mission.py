@@ -34,7 +34,8 @@ def _export(args) -> int:
         from ..geo.river import load_river
 
         water = load_river(args.water, epsg=plan.epsg, around=plan.reach_points()).water
-    written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, args.max_deviation, args.rtl,
+    deviation = plan.design.max_deviation if args.max_deviation is None else args.max_deviation
+    written = export_plan(plan, args.output, ExportSettings(args.speed, args.max_items, deviation, args.rtl,
                                                             args.transit_speed),
                           log=stderr_printer(args, "export"), water=water, fence=fence_settings(args))
     for path in written.paths:
