@@ -1,5 +1,6 @@
 """Mission and survey-line writers: each format read back by an independent parser (pymavlink's
-MAVWPLoader, json, lxml, csv) or by our reader, thinning bounds, splitting, and bad input."""
+MAVWPLoader, json, lxml, csv, and the real readers of tests/readers.py: the KML 2.2 schema, fastkml,
+gpxpy, GDAL, QGIS) or by our reader, thinning bounds, splitting, tie numbering, and bad input."""
 from __future__ import annotations
 
 import csv
@@ -27,7 +28,9 @@ from rivercover_core.mission.output import ExportSettings, unsplit_item_count
 from rivercover_core.mission.qgcplan import (REQUIRED_ITEM_KEYS, REQUIRED_MISSION_KEYS, REQUIRED_TOP_KEYS,
                                              read_qgc_plan)
 from rivercover_core.mission.waypoints import read_waypoints
-from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
+from rivercover_core.coverage.plan import SURVEY, TIE, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
+
+import readers
 
 EPSG = 32617  # UTM 17N (the Congaree)
 X0, Y0 = 500_000.0, 3_740_000.0
@@ -248,16 +251,42 @@ def test_geojson_without_waypoints_still_loads(small_plan, tmp_path):
 
 def test_csv_has_a_row_per_waypoint(small_plan, tmp_path):
     path = str(tmp_path / "waypoints.csv")
-    write_output(small_plan, path)
+    assert write_output(small_plan, path) == [path, str(tmp_path / "waypoints.csvt"), str(tmp_path / "waypoints.prj")]
     with open(path, newline="", encoding="utf-8") as fh:
         rows = list(csv.reader(fh))
-    assert rows[0] == ["seq", "lat", "lon", "pass", "kind", "direction"]
+    # the columns of before first, in their places; then the tie number and the line's name
+    assert rows[0] == ["seq", "lat", "lon", "pass", "kind", "direction", "tie", "line"]
     route = route_from_plan(small_plan, 1.0)
     assert len(rows) - 1 == len(route)
     expected_pass = [small_plan.legs[i].pass_id for i in route.leg]
     assert [r[3] for r in rows[1:]] == ["" if p is None else str(p) for p in expected_pass]
+    assert [r[7] for r in rows[1:]] == [leg_names(small_plan.legs)[i] for i in route.leg]
     lat_lon = np.array([(float(r[1]), float(r[2])) for r in rows[1:]])
     np.testing.assert_allclose(lat_lon, small_plan.to_lonlat(route.xy)[:, ::-1], atol=1e-8)
+
+
+def test_csv_opens_as_points_in_gdal_and_qgis(congaree_tied, qgis_app, tmp_path):
+    """Dropped on QGIS or opened by GDAL, the waypoint CSV is a Point layer in EPSG:4326 with numbers
+    as numbers (the .csvt and .prj beside it); before, a table of strings without geometry."""
+    from qgis.core import QgsVectorLayer, QgsWkbTypes
+
+    plan = congaree_tied
+    path = str(tmp_path / "waypoints.csv")
+    write_output(plan, path)
+    route = route_from_plan(plan, 1.0)
+    read = readers.read_csv(path)
+    assert len(read.layer.rows) == len(route) == 401
+    np.testing.assert_allclose(read.lonlat, plan.to_lonlat(route.xy), rtol=0, atol=1e-9)
+    assert {k: read.layer.field_types[k] for k in ("seq", "lat", "lon", "pass", "tie")} == {
+        "seq": "int32", "lat": "float64", "lon": "float64", "pass": "int32", "tie": "int32"}
+    layer = QgsVectorLayer(path, "waypoints", "ogr")
+    assert layer.isValid()
+    assert QgsWkbTypes.geometryType(layer.wkbType()) == QgsWkbTypes.PointGeometry
+    assert layer.featureCount() == len(route) and layer.crs().authid() == "EPSG:4326"
+    first = next(layer.getFeatures())
+    point = first.geometry().asPoint()
+    assert (point.x(), point.y()) == pytest.approx(tuple(plan.to_lonlat(route.xy[0])), abs=1e-9)
+    assert isinstance(first["seq"], int) and isinstance(first["lat"], float)
 
 
 # ---------------------------------------------------------------- HYPACK .lnw
@@ -499,6 +528,16 @@ def congaree_mcover():
     return plan_of("congaree_long", "mcover")
 
 
+@pytest.fixture(scope="module")
+def congaree_tied():
+    """L-cover of the Congaree with a tie every 300 m: 14 ties, flown from the downstream end."""
+    from conftest import cases, channel_of
+    from rivercover_core.coverage.planners import make_plan
+
+    c = cases()["congaree_long"]
+    return make_plan(channel_of("congaree_long"), "lcover", c["spacing_m"], start_lonlat=c["start"], tie_spacing=300.0)
+
+
 READ_KML_WITH_GDAL = """
 import json, sys
 from osgeo import ogr
@@ -554,6 +593,11 @@ def test_leg_names_per_kind_are_unique_and_numbered_in_order():
             Leg(SURVEY, line), Leg("tie", line), Leg(SURVEY, line, pass_id=1), Leg(TRANSIT, line)]
     assert leg_names(legs) == ["P003_a", "TRANSIT_001", "P003_b", "TIE_001", "L003", "TIE_002", "P001",
                                "TRANSIT_002"]
+    # ties named by their own numbers (1 the most upstream), not by the order they are flown; pass numbers
+    # and tie numbers are two series; a tie without a number follows the highest
+    flown = [Leg(TIE, line, tie=3), Leg(SURVEY, line, pass_id=3), Leg(TIE, line, tie=1), Leg(TIE, line),
+             Leg(TIE, line, tie=2)]
+    assert leg_names(flown) == ["TIE_003", "P003", "TIE_001", "TIE_004", "TIE_002"]
     many = [Leg(SURVEY, line, pass_id=7) for _ in range(28)]
     assert leg_names(many)[25:] == ["P007_z", "P007_aa", "P007_ab"]
 
@@ -573,15 +617,17 @@ def test_kml_numbers_stay_numbers_in_gdal(congaree_mcover, tmp_path):
 
 
 def test_the_hypack_crs_file_is_not_claimed_by_a_csv_beside_it(congaree_mcover, tmp_path):
-    import pyogrio
-
     write_output(congaree_mcover, str(tmp_path / "out.lnw"))
     write_output(congaree_mcover, str(tmp_path / "out.csv"))
-    assert sorted(os.listdir(tmp_path)) == ["out.csv", "out.lnw", "out.lnw.prj"]
-    # GDAL's CSV driver with lon/lat as the geometry takes a same-named out.prj as its CRS (UTM 17N then)
-    assert pyogrio.read_info(str(tmp_path / "out.csv"), X_POSSIBLE_NAMES="lon", Y_POSSIBLE_NAMES="lat")["crs"] is None
+    assert sorted(os.listdir(tmp_path)) == ["out.csv", "out.csvt", "out.lnw", "out.lnw.prj", "out.prj"]
+    # GDAL's CSV driver takes a same-named out.prj as the CSV's CRS: the CSV's own (WGS84), not HYPACK's UTM
+    assert readers.read_csv(str(tmp_path / "out.csv")).layer.epsg == 4326
     assert read_lnw(str(tmp_path / "out.lnw")).epsg == congaree_mcover.epsg
+    # the CSV's out.prj (in degrees) is not taken for a line file without its own out.lnw.prj
+    os.remove(tmp_path / "out.lnw.prj")
+    assert read_lnw(str(tmp_path / "out.lnw")).epsg is None
     # a line file written before, with its CRS in out.prj, still reads
+    write_output(congaree_mcover, str(tmp_path / "out.lnw"))
     os.replace(tmp_path / "out.lnw.prj", tmp_path / "out.prj")
     assert read_lnw(str(tmp_path / "out.lnw")).epsg == congaree_mcover.epsg
 
@@ -597,3 +643,263 @@ def test_the_json_summary_and_the_messages_count_the_same_passes():
     assert code == 0, err
     assert f"{summary['passes']} survey passes in {summary['survey_legs']} survey legs" in err
     assert summary["passes"] < summary["survey_legs"]  # M-cover drives some passes in pieces
+
+
+# ---------------------------------------------------------------- KML 2.2 schema, ties, names in GeoJSON
+
+def test_kml_is_valid_kml_2_2_with_and_without_ties(small_plan, congaree_tied, tmp_path):
+    """The OGC KML 2.2 schema puts a Document's Styles before its Schema (fastkml's strict parser refused
+    the files before; GDAL tolerated them): valid against ogckml22.xsd, read by fastkml strictly and GDAL."""
+    for name, plan in (("plain", small_plan), ("tied", congaree_tied)):
+        path = str(tmp_path / f"{name}.kml")
+        write_output(plan, path)
+        read = readers.read_kml(path)
+        survey = [i for i, leg in enumerate(plan.legs) if leg.kind == SURVEY]
+        assert read.names("Survey") == [leg_names(plan.legs)[i] for i in survey]
+        assert read.gdal_layers["Survey"] == len(survey)
+        assert [p.name for p in read.placemarks] == ["launch"]
+        assert len(read.folders.get("Ties", [])) == len(plan.ties) == (14 if name == "tied" else 0)
+        assert [p.data["seq"] for p in read.folders["Survey"]] == survey
+
+
+def _tie_chainages(plan) -> np.ndarray:
+    from conftest import channel_of
+
+    channel = channel_of("congaree_long")
+    return np.array([float(np.mean(channel.to_sn(np.asarray(leg.coords))[0])) for leg in plan.ties])
+
+
+def test_ties_are_numbered_from_upstream_with_numbers_of_their_own_in_every_format(congaree_tied, tmp_path):
+    """TIE_001 is the most upstream tie (chainage from the upstream end) in every format, and a tie has a
+    `tie` number, not a pass number: before, TIE_001 was the first tie flown (the most downstream, at
+    3,676 m of 4,117 m) and ties carried pass_id 1-14 beside survey passes 0-12."""
+    plan = congaree_tied
+    order = np.argsort(_tie_chainages(plan))
+    assert [plan.ties[k].tie for k in order] == list(range(1, 15))
+    assert all(leg.pass_id is None for leg in plan.ties)
+    by_number = {f"TIE_{leg.tie:03d}": leg.tie for leg in plan.ties}
+    for ext in ("gpx", "kml", "geojson", "csv", "lnw"):
+        write_output(plan, str(tmp_path / f"out.{ext}"))
+
+    gpx = readers.read_gpx(str(tmp_path / "out.gpx"))
+    ties = [r for r in gpx.routes if r.type == TIE]
+    assert sorted(r.name for r in ties) == sorted(by_number) and all(r.desc == f"tie {by_number[r.name]}" for r in ties)
+    assert not any("pass" in (r.desc or "") for r in ties)
+
+    kml = readers.read_kml(str(tmp_path / "out.kml"))
+    assert {p.name: p.data["tie"] for p in kml.folders["Ties"]} == by_number
+    assert not any("pass_id" in p.data for p in kml.folders["Ties"])
+    assert not any("tie" in p.data for p in kml.folders["Survey"])
+
+    layer = readers.read_geojson(str(tmp_path / "out.geojson")).layer
+    legs = [r for r in layer.rows if r["kind"] == TIE]
+    assert {r["name"]: r["tie"] for r in legs} == by_number and all(r["pass_id"] is None for r in legs)
+    points = [r for r in layer.rows if r["kind"] == "waypoint" and r["leg_kind"] == TIE]
+    assert points and all(by_number[r["line"]] == r["tie"] and r["pass_id"] is None for r in points)
+
+    rows = readers.read_csv(str(tmp_path / "out.csv")).layer.rows
+    on_ties = [r for r in rows if r["kind"] == TIE]
+    assert on_ties and all(r["pass"] is None and r["tie"] == by_number[r["line"]] for r in on_ties)
+    assert {r["pass"] for r in rows if r["kind"] == SURVEY} == {leg.pass_id for leg in plan.passes}
+
+    lnw = readers.read_lnw(str(tmp_path / "out.lnw"))
+    assert sorted(n for n in lnw.names if n.startswith("TIE_")) == sorted(by_number)
+    assert lnw.names == [n for n in gpx.route_names]
+
+
+def test_the_saved_plan_geojson_names_its_legs_as_the_line_files(congaree_tied, tmp_path):
+    """Leg features carry the name of the same line in the LNW/GPX/KML files (P024, P024_a, TIE_001,
+    TRANSIT_003), so GIS layers join to the sonar's lines; read_plan keeps working, and a plan saved
+    before (no names, ties numbered in pass_id) loads with the same names."""
+    plan = congaree_tied
+    path = str(tmp_path / "plan.geojson")
+    write_output(plan, path)
+    write_output(plan, str(tmp_path / "lines.lnw"))
+    read = readers.read_geojson(path)
+    names = [read.layer.rows[i]["name"] for i in read.legs]
+    assert names == leg_names(plan.legs)
+    lines = [read.layer.rows[i]["name"] for i in read.legs if read.layer.rows[i]["kind"] != TRANSIT]
+    assert lines == readers.read_lnw(str(tmp_path / "lines.lnw")).names
+    back = read_plan(path)
+    assert leg_names(back.legs) == names and [leg.tie for leg in back.legs] == [leg.tie for leg in plan.legs]
+
+    older = json.load(open(path, encoding="utf-8"))
+    for feature in older["features"]:
+        properties = feature["properties"]
+        properties.pop("name", None)
+        if properties.get("kind") == TIE:
+            properties["pass_id"] = properties.pop("tie")
+    (tmp_path / "older.geojson").write_text(json.dumps(older), encoding="utf-8")
+    again = read_plan(str(tmp_path / "older.geojson"))
+    assert leg_names(again.legs) == names
+    assert [(leg.pass_id, leg.tie) for leg in again.legs] == [(leg.pass_id, leg.tie) for leg in plan.legs]
+
+
+MULTIBEAM = ("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
+             "../shared/rivers/congaree_long_depth_synthetic.tif", "--min-depth", "1.5")
+
+
+def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
+    """A multibeam plan is thinned to at most a tenth of its spacing (0.71 m on the Congaree); `export`
+    of the saved plan thinned at the option's 1 m before (1,149 waypoints in 2 parts against plan -o's
+    1,503 in 3). Now it takes the plan's own: the same waypoints, every plan vertex within 0.71 m."""
+    from conftest import cases, shared_file
+
+    c = cases()["congaree_long"]
+    reach = [shared_file(c["file"]), "--upstream", "{},{}".format(*c["upstream"]), "--downstream",
+             "{},{}".format(*c["downstream"]), "--start", "{},{}".format(*c["start"]), *MULTIBEAM, "--quiet"]
+    saved, planned, exported = (str(tmp_path / name) for name in ("plan.geojson", "plan.waypoints", "export.waypoints"))
+    assert cli.main(["plan", *reach, "-o", saved]) == 0
+    assert cli.main(["plan", *reach, "-o", planned, "--no-fence"]) == 0
+    capsys.readouterr()
+    assert cli.main(["--quiet", "export", saved, "-o", exported]) == 0
+    exported_parts = capsys.readouterr().out.split()
+    plan = read_plan(saved)
+    assert 0.6 < plan.design.max_deviation < 0.8
+    planned_parts = sorted(str(p) for p in tmp_path.glob("plan_*.waypoints"))
+    assert len(planned_parts) == len(exported_parts) == 3
+    missions = [[readers.read_waypoints(p) for p in parts] for parts in (planned_parts, sorted(exported_parts))]
+    for a, b in zip(*missions):  # the saved plan keeps 1e-9 degrees: a waypoint may round to the next 1e-7
+        np.testing.assert_allclose(a.waypoints_lonlat, b.waypoints_lonlat, rtol=0, atol=1.01e-7)
+    route = np.vstack([m.waypoints_lonlat for m in missions[1]])
+    assert len(route) - 2 == len(route_from_plan(plan, plan.design.max_deviation)) > 1400  # parts share their ends
+    line = shapely.LineString(to_metres(route))
+    vertices = np.vstack([leg.coords for leg in plan.legs])
+    assert shapely.distance(shapely.points(vertices), line).max() <= plan.design.max_deviation
+    # an explicit --max-deviation still wins
+    assert cli.main(["--quiet", "export", saved, "-o", str(tmp_path / "coarse.waypoints"), "--max-deviation", "1"]) == 0
+    assert len(capsys.readouterr().out.split()) == 2
+
+
+def test_qgis_export_thins_a_saved_plan_with_its_own_deviation(plugin, tmp_path):
+    """The QGIS export algorithm resolves MAX_DEVIATION as the CLI does: left empty, the plan's own."""
+    from qgis_inprocess import run
+
+    from dataclasses import replace
+
+    built = build_plan(n_passes=3, pass_length=600.0, spacing=5.0)
+    path = _saved_plan(replace(built, design=replace(built.design, max_deviation=0.5)), tmp_path)  # 5 m / 10
+    plan = read_plan(path)
+    own, coarse = str(tmp_path / "own.waypoints"), str(tmp_path / "coarse.waypoints")
+    run("exportmission", {"INPUT": path, "OUTPUT": own})
+    run("exportmission", {"INPUT": path, "OUTPUT": coarse, "MAX_DEVIATION": 1.0})
+    assert len(readers.read_waypoints(own).waypoints_lonlat) == len(route_from_plan(plan, 0.5)) == 191
+    assert len(readers.read_waypoints(coarse).waypoints_lonlat) == len(route_from_plan(plan, 1.0)) == 131
+
+
+# ---------------------------------------------------------------- the real readers (tests/readers.py)
+
+def fenced_files(plan, folder) -> list[str]:
+    """Every format of `plan` written into `folder`, missions with a fence round its route."""
+    water = shapely.box(X0 - 200.0, Y0 - 200.0, X0 + 800.0, Y0 + 300.0)
+    paths = []
+    for extension in FORMATS:
+        paths += write_output(plan, str(folder / f"out{extension}"), water=water)
+    return paths
+
+
+def test_every_written_file_reads_back_in_its_real_reader(small_plan, tmp_path):
+    paths = fenced_files(small_plan, tmp_path)
+    # the .waypoints and the .plan each write the mission's out.fence and out.rally beside them
+    assert sorted({os.path.basename(p) for p in paths}) == sorted(
+        ["out.waypoints", "out.fence", "out.rally", "out.plan", "out.gpx", "out.kml", "out.geojson", "out.csv",
+         "out.csvt", "out.prj", "out.lnw", "out.lnw.prj"])
+    read = {os.path.splitext(p)[1]: readers.read_output(p) for p in paths}
+    route = route_from_plan(small_plan, 1.0)
+    lonlat = small_plan.to_lonlat(route.xy)
+    for mission in (read[".waypoints"], read[".plan"].mission):
+        np.testing.assert_allclose(mission.waypoints_lonlat, lonlat, rtol=0, atol=1e-7)
+        assert mission.item_count == len(route) + 2 and mission.commands[:2] == [16, 178]
+    for fence in (read[".fence"], read[".plan"].fence):
+        assert fence.contains(lonlat).all() and fence.contains([read[".waypoints"].home_lonlat]).all()
+        assert fence.store_bytes == 4 + 2 + 8 * fence.item_count + 1 <= readers.FENCE_STORE_BYTES
+    np.testing.assert_allclose(read[".rally"].points_lonlat, [read[".waypoints"].home_lonlat], atol=1e-7)
+    assert read[".gpx"].route_names == read[".lnw"].names == ["P001", "P002", "P003"]
+    assert read[".kml"].names("Survey") == ["P001", "P002", "P003"]
+    np.testing.assert_allclose(read[".csv"].lonlat, lonlat, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(read[".geojson"].waypoints_lonlat, lonlat, rtol=0, atol=1e-9)
+    assert read[".lnw"].epsg == EPSG
+
+
+def _edit(path: str, old: str, new: str, count: int = 1) -> None:
+    text = open(path, encoding="utf-8").read()
+    assert old in text, old
+    open(path, "w", encoding="utf-8").write(text.replace(old, new, count))
+
+
+def _kml_style_after_schema(path):
+    """The element order written before: the Schema first, then the Styles."""
+    from lxml import etree
+
+    tree = etree.parse(path)
+    doc = tree.getroot()[0]
+    schema = doc.find(f"{KML}Schema")
+    doc.remove(schema)
+    doc.insert(2, schema)
+    tree.write(path, xml_declaration=True, encoding="UTF-8")
+
+
+def _fence_vertex_count(path):
+    lines = open(path, encoding="utf-8").read().splitlines()
+    fields = lines[1].split("\t")
+    fields[4] = str(float(fields[4]) + 1)
+    open(path, "w", encoding="utf-8").write("\n".join([lines[0], "\t".join(fields), *lines[2:]]) + "\n")
+
+
+def _json_edit(change):
+    def edit(path):
+        doc = json.load(open(path, encoding="utf-8"))
+        change(doc)
+        open(path, "w", encoding="utf-8").write(json.dumps(doc))
+    return edit
+
+
+BROKEN = [
+    ("out.kml", _kml_style_after_schema, "not valid KML 2.2"),
+    ("out.kml", lambda p: _edit(p, "<name>P002</name>", "<name>P001</name>"), "placemark names repeat"),
+    ("out.gpx", lambda p: _edit(p, "<name>P002</name>", "<name>P001</name>"), "route names repeat"),
+    ("out.waypoints", lambda p: _edit(p, "\n2\t", "\n7\t"), "numbered '7'"),
+    ("out.waypoints", lambda p: _edit(p, "\t1\n", "\t0\n", 3), "autocontinue 0"),
+    ("out.fence", _fence_vertex_count, "polygon"),
+    ("out.rally", lambda p: _edit(p, "\t5100\t", "\t16\t"), "not a rally point"),
+    ("out.plan", _json_edit(lambda d: d.pop("geoFence")), "no 'geoFence'"),
+    ("out.plan", _json_edit(lambda d: d["mission"]["items"][0]["params"].pop()), "7 numbers or nulls"),
+    ("out.plan", _json_edit(lambda d: d["mission"]["items"][1].update(doJumpId=1)), "doJumpId values repeat"),
+    ("out.plan", _json_edit(lambda d: d["rallyPoints"].update(points=[[33.8, -81.0]])), "lat, lon, alt"),
+    ("out.csvt", os.remove, "not Point"),
+    ("out.prj", os.remove, "not EPSG:4326"),
+    ("out.geojson", _json_edit(lambda d: d["features"][1]["geometry"].update(coordinates=[[-81.0, 33.8]])),
+     "feature 1: GEOS cannot build its geometry"),
+    ("out.lnw", lambda p: _edit(p, "LNS 3", "LNS 4"), "expected 'LIN <count>'"),
+    ("out.lnw", lambda p: _edit(p, "LNN P002", "LNN P001"), "line names repeat"),
+]
+
+
+@pytest.mark.parametrize("name, breaks, message", BROKEN, ids=[f"{n}-{m}" for n, _, m in BROKEN])
+def test_the_readers_refuse_what_their_software_refuses(small_plan, tmp_path, name, breaks, message):
+    """Each reader fails on a file its real reader (or the vehicle, or QGroundControl) would refuse or
+    misread, with a message that names the rule."""
+    fenced_files(small_plan, tmp_path)
+    breaks(str(tmp_path / name))
+    target = str(tmp_path / name.replace(".csvt", ".csv").replace(".prj", ".csv"))
+    with pytest.raises(AssertionError, match=message):
+        readers.read_output(target)
+
+
+def test_the_fence_readers_take_circle_exclusions(small_plan, tmp_path):
+    """MAV_CMD_NAV_FENCE_CIRCLE_EXCLUSION (5004, param1 radius) in a .fence and geoFence.circles in a
+    .plan: read, counted 13 bytes each, and a point inside the circle is outside the fence."""
+    fenced_files(small_plan, tmp_path)
+    centre = small_plan.to_lonlat(np.array([X0 + 300.0, Y0 + 20.0]))
+    fence = str(tmp_path / "out.fence")
+    rows = open(fence, encoding="utf-8").read().splitlines()
+    circle = "\t".join(map(str, [len(rows) - 1, 0, 0, 5004, 25.0, 0, 0, 0, f"{centre[1]:.8f}", f"{centre[0]:.8f}", 0, 1]))
+    open(fence, "w", encoding="utf-8").write("\n".join([*rows, circle]) + "\n")
+    _json_edit(lambda d: d["geoFence"]["circles"].append(
+        {"circle": {"center": [centre[1], centre[0]], "radius": 25.0}, "inclusion": False, "version": 1}))(
+        str(tmp_path / "out.plan"))
+    near = small_plan.to_lonlat(np.array([[X0 + 300.0, Y0 + 30.0], [X0 + 300.0, Y0 + 60.0]]))  # 10 m and 40 m off
+    for read in (readers.read_fence(fence), readers.read_qgc_plan(str(tmp_path / "out.plan")).fence):
+        assert read.circles == [(False, pytest.approx(tuple(centre), abs=1e-8), 25.0)]
+        assert read.store_bytes == 4 + 2 + 8 * len(read.polygons[0][1]) + 13 + 1
+        assert read.contains(near).tolist() == [False, True]
