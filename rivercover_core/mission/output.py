@@ -16,7 +16,7 @@ from ..options import DEFAULT_MAX_ITEMS, FENCE_STORE_BYTES, FORMATS, MIN_MAX_ITE
 from ..fileio import atomic_write
 from ..coverage.plan import Plan
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
-from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, Fence, FenceBudget, rally_points
+from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, FenceBudget, rally_points  # noqa: F401
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item
 from .parts import FenceRequest, Part, split_route
 from .thin import Route, route_from_plan
@@ -288,8 +288,12 @@ def _other_documents(plan, route, path, extension):
         prj = hypack.companion_path(path)
         return ([(path, hypack.format_lnw(lines)), (prj, hypack.format_prj(plan.epsg))],
                 f"wrote {path} ({len(lines)} lines) and its CRS EPSG:{plan.epsg} to {prj}")
-    render = {".gpx": gpx.format_gpx, ".kml": kml.format_kml, ".geojson": geojson_out.format_geojson,
-              ".csv": csv_out.format_csv}[extension]
+    if extension == ".csv":
+        companions = csv_out.companion_documents(path)
+        return ([(path, csv_out.format_csv(plan, route)), *companions],
+                f"wrote {path} ({len(route)} waypoints) with its column types and CRS (EPSG:{csv_out.WGS84}) in "
+                f"{' and '.join(os.path.basename(p) for p, _ in companions)}")
+    render = {".gpx": gpx.format_gpx, ".kml": kml.format_kml, ".geojson": geojson_out.format_geojson}[extension]
     return [(path, render(plan, route))], f"wrote {path}"
 
 
