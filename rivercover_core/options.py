@@ -348,8 +348,11 @@ SIMULATE = (
 )
 
 RESUME = (
-    replace(SIMULATE[0], help="Saved plan of the interrupted run (.geojson written by rivercover plan)"),
-) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    replace(SIMULATE[0], help="The interrupted run's plan: the saved plan (.geojson), or the mission that flew (.plan, "
+                              ".waypoints) as rivercover plan wrote it; it carries the water, the ends, the landing "
+                              "points and the mission's options, so those need not be given again"),
+) + with_changes(WATER, water={"positional": False, "flag": "--water", "required": False}) + with_changes(
+    REACH, upstream={"required": False}, downstream={"required": False}) + (
     Option("min_seen", FLOAT, "A pass with less of its planned swath seen is surveyed again", MIN_SEEN, unit="1",
            minimum=0.0, above=True, maximum=1.0, metavar="F", must="a share of a pass's swath in (0, 1]"),
     Option("start", POINT, "Where the rest begins (default: where the log ends)", metavar="LON,LAT"),

@@ -111,6 +111,48 @@ def write_shallow(plan, path: str) -> str:
     with atomic_write(path) as fh:
         json.dump(doc, fh)
     return path
+# What a plan carries of the options it was written with, so that resume (and report, simulate) given the
+# saved plan or the mission that flew need none of them again: the reach, the landing points, the
+# mission's and the fence's settings, the current and the vehicle.
+CARRIED_SETTINGS = ("water", "water_values", "water_min", "min_area", "upstream", "downstream", "snap_tolerance", "ds",
+                    "start", "landing", "speed", "transit_speed", "max_items", "rtl", "fence_vertices", "fence_bytes",
+                    "fence_margin", "no_fence", "current_speed", "depth", "friction", "gamma", "current_raster",
+                    "current_points", "turn_rate", "min_turn_radius")
+PATH_SETTINGS = ("water", "current_raster", "current_points")
+
+
+def with_settings(plan, values):
+    """The plan carrying the CARRIED_SETTINGS of `values` (files as absolute paths)."""
+    import os
+    from dataclasses import replace
+
+    settings = {}
+    for name in CARRIED_SETTINGS:
+        value = getattr(values, name, None)
+        if value is None:
+            continue
+        if name in PATH_SETTINGS and isinstance(value, str) and os.path.exists(value):
+            value = os.path.abspath(value)
+        settings[name] = [list(v) for v in value] if name == "landing" else (
+            list(value) if isinstance(value, tuple) else value)
+    return replace(plan, settings=settings)
+
+
+def carried_value(values, name: str, plan, default=None):
+    """values.name where the user gave it (not None), else what the plan carries, else `default`."""
+    value = getattr(values, name, None)
+    if value is not None:
+        return value
+    carried = plan.settings.get(name)
+    if carried is None:
+        return default
+    if name in ("upstream", "downstream", "start"):
+        return tuple(carried)
+    if name == "landing":
+        return [tuple(p) for p in carried]
+    return carried
+
+
 def write_plan(plan, values, log=None, water=None) -> list[str]:
     """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
     return write_plan_files(plan, values, log, water).paths
@@ -121,6 +163,7 @@ def write_plan_files(plan, values, log=None, water=None, rally_xy=None):
     values.no_fence is not set; rally points at `rally_xy` (default: the launch point)."""
     from .mission.output import export_plan
 
+    plan = with_settings(plan, values)
     written = export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
                           fence=fence_settings(values), rally_xy=rally_xy)
     if plan.shallow is not None and not plan.shallow.is_empty:  # the water too shallow to plan, beside it
@@ -167,8 +210,12 @@ def split_sorties(plan, channel, current, vehicle, values, landings):
 def write_sorties_of(split, plan, values, water=None, log=None):
     """Each sortie as OUT_sNN.EXT (split further at values.max_items), with its fences (when `water` is
     given) and rally points at the landing points: the mission.output.Written of each sortie."""
+    from dataclasses import replace
+
     from .mission import write_sorties
 
+    carried = with_settings(plan, values).settings
+    split = replace(split, sorties=tuple(replace(s, plan=replace(s.plan, settings=carried)) for s in split.sorties))
     return write_sorties(split, values.output, export_settings(plan, values), log=log, water=water,
                          fence=fence_settings(values))
 

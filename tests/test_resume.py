@@ -110,7 +110,8 @@ def test_cli_writes_the_rest_mission(tmp_path, congaree_stopped):
     summary = json.loads(stdout)
     assert summary["union_coverage"] >= 0.96 and summary["on_land_m"] == 0.0
     assert summary["end"] == pytest.approx(list(cases()[CONGAREE]["start"]), abs=1e-3)
-    assert sorted(os.listdir(out.parent)) == ["rest.fence", "rest.png", "rest.rally", "rest.waypoints"]
+    assert sorted(os.listdir(out.parent)) == ["rest.fence", "rest.png", "rest.rally", "rest.rivercover.geojson",
+                                              "rest.waypoints"]
     lines = out.read_text().splitlines()
     assert lines[0] == "QGC WPL 110" and len(lines) > 20
     # its own fence round every waypoint of the rest, within the 84-item store
@@ -135,3 +136,48 @@ def test_cli_bad_resume_input_is_one_line_exit_2_nothing_written(tmp_path, conga
     assert code == 2 and stdout == ""
     assert len(stderr.strip().splitlines()) == 1 and message in stderr, stderr
     assert os.listdir(out) == []
+
+
+def test_resume_from_the_mission_that_flew_needs_no_option_again(tmp_path):
+    """The .plan a part flew carries its lines and the options it was planned with (the water, the ends, the
+    landing point, the fence's margin): `resume PART.plan --log RUN -o REST` re-plans that part's unseen lines
+    from where the log ends, ending at the landing point, within the margin, with no other option given."""
+    c = cases()[CONGAREE]
+    landing = "-80.659634,33.77282"  # on the centreline 0.6 km from the upstream end
+    code, stdout, stderr = run_cli(
+        "plan", shared_file(c["file"]), "--upstream={},{}".format(*c["upstream"]),
+        "--downstream={},{}".format(*c["downstream"]), "--start={},{}".format(*c["start"]), "--spacing", "28",
+        "--method", "mcover", "--max-items", "400", "--landing", landing, "--fence-margin", "3",
+        "-o", str(tmp_path / "m.plan"), "--quiet")
+    assert code == 0, stderr
+    parts = [p for p in json.loads(stdout)["files"] if p.endswith(".plan")]
+    assert len(parts) == 2
+    from rivercover_core.mission.flown_plan import load_plan
+
+    part = load_plan(parts[0])
+    assert part.origin.part == 1 and part.settings["landing"] == [[-80.659634, 33.77282]]
+    log_path = str(tmp_path / "run.tlog")
+    write_tlog(stopped_run(part, 0.5), log_path)
+    out = tmp_path / "rest"
+    out.mkdir()
+    code, stdout, stderr = run_cli("resume", parts[0], "--log", log_path, "-o", str(out / "rest.waypoints"), "--quiet")
+    assert code == 0, stderr
+    summary = json.loads(stdout)
+    assert summary["on_land_m"] == 0.0 and summary["passes_left"] >= 1
+    # the rest ends at the landing point the plan carried (nearer than the launch from part 1's far end)
+    ends = [list(map(float, landing.split(","))), list(c["start"])]
+    assert min(np.hypot(*np.subtract(summary["end"], e)) for e in ends) < 1e-3
+    assert summary["fences"][0]["vertices"] <= 84
+    rest = load_plan(str(out / "rest.waypoints"))  # the rest's own design, beside it
+    assert rest.settings["fence_margin"] == 3.0 and rest.settings["water"] == os.path.abspath(shared_file(c["file"]))
+    assert rest.settings["landing"] == [[-80.659634, 33.77282]]
+
+
+def test_resume_from_a_mission_of_another_planner_says_what_to_give(tmp_path, congaree_stopped):
+    _, log_path = congaree_stopped
+    mission = tmp_path / "other.waypoints"
+    mission.write_text("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t33.75\t-80.64\t0\t1\n")
+    code, stdout, stderr = run_cli("resume", str(mission), "--log", log_path, "-o", str(tmp_path / "rest.waypoints"))
+    assert code == 2 and stdout == ""
+    assert len(stderr.strip().splitlines()) == 1 and "carries no RiverCover plan" in stderr
+    assert sorted(os.listdir(tmp_path)) == ["other.waypoints"]

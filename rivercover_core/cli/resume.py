@@ -12,7 +12,8 @@ def cmd_resume(args) -> int:
     from .. import pipeline
     from . import stderr_printer
     from .survey import read_log_of
-    from ..coverage.plan import plan_in_crs, read_plan
+    from ..coverage.plan import plan_in_crs
+    from ..errors import RiverCoverError
     from ..objectives.simulate import summary as simulate_summary
     from ..options import RESUME, by_name
     from ..survey.resume import resume_start
@@ -21,8 +22,15 @@ def cmd_resume(args) -> int:
     pipeline.check_extension(args.output, options["output"])
     if args.png:
         pipeline.check_extension(args.png, options["png"])
+    plan = resume_plan(args.plan)
+    for option in RESUME:  # what the user did not give, as the plan was written
+        if option.name in pipeline.CARRIED_SETTINGS and option.name != "start":
+            setattr(args, option.name, pipeline.carried_value(args, option.name, plan, option.default))
+    missing = [o.cli_flag for o in RESUME if o.name in ("water", "upstream", "downstream") and getattr(args, o.name) is None]
+    if missing:
+        raise RiverCoverError(f"{args.plan} does not say which river it is for; give {', '.join(missing)}")
     channel = pipeline.reach_channel(pipeline.load_water(args), args)
-    plan = plan_in_crs(read_plan(args.plan), channel.river.epsg)
+    plan = plan_in_crs(plan, channel.river.epsg)
     landings = pipeline.landings_of(channel, args, launch=plan.start)
     start = None if args.start is None else resume_start(
         channel.river.water, channel.river.from_lonlat(np.asarray(args.start, float)), given=True)
@@ -45,6 +53,21 @@ def cmd_resume(args) -> int:
     return 0
 
 
+def resume_plan(path: str):
+    """The plan of the interrupted run: a saved plan, or the one a RiverCover mission file carries."""
+    from ..errors import RiverCoverError
+    from ..mission.flown_plan import carried_plan, is_mission_file
+    from ..coverage.plan import read_plan
+
+    if not is_mission_file(path):
+        return read_plan(path)
+    plan = carried_plan(path)
+    if plan is None:
+        raise RiverCoverError(f"{path} carries no RiverCover plan (a mission from another planner, or a .waypoints "
+                              "without its .rivercover.geojson beside it); give the saved plan (.geojson) instead")
+    return plan
+
+
 def register(sub) -> None:
     from . import add_options, add_quiet
     from .survey import add_log_args
@@ -58,4 +81,9 @@ def register(sub) -> None:
     add_quiet(p)
     add_log_args(p)
     add_options(p, RESUME)
-    p.set_defaults(func=cmd_resume)
+    from .. import pipeline
+    from ..options import POINTS
+
+    # options the plan carries: None when not given, so that the plan's own values fill them
+    p.set_defaults(func=cmd_resume, **{o.name: None for o in RESUME
+                                       if o.name in pipeline.CARRIED_SETTINGS and o.kind != POINTS})

@@ -116,6 +116,7 @@ class Origin:
     sortie: int | None = None  # a sortie of a split plan, from landing to landing
     start_landing: int | None = None
     end_landing: int | None = None
+    part: int | None = None  # a mission part (OUT_02, ...) of a plan split to fit the vehicle
 
 
 Details = Spans | Sweep | Search | None
@@ -137,6 +138,9 @@ class Plan:
     details: Details = None  # the method's own record
     origin: Origin | None = None
     shallow: object = None  # water too shallow to plan (shapely polygons, metres), or None
+    # the options it was planned and written with (water, ends, landings, fence, mission, current, vehicle):
+    # what resume, report and simulate reuse when given the saved plan or the mission that flew
+    settings: dict = field(default_factory=dict, compare=False)
 
     @property
     def length(self) -> float:
@@ -215,6 +219,7 @@ def plan_to_geojson(plan: Plan) -> dict:
             "spacing_m": plan.spacing, "spacing_rule": plan.design.spacing_rule, "closed": plan.closed,
             "start": [round(float(v), 9) for v in start_ll],
             "length_m": round(plan.length, 3), **records_to_json(plan),
+            **({"settings": _jsonable(plan.settings)} if plan.settings else {}),
         },
         "features": features,
     }
@@ -242,7 +247,8 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
                if f.get("properties", {}).get("kind") == SHALLOW]
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
                 start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")),
-                shallow=shapely.union_all(shallow) if shallow else None, **records_from_json(meta))
+                shallow=shapely.union_all(shallow) if shallow else None, settings=dict(meta.get("settings") or {}),
+                **records_from_json(meta))
 
 
 def shallow_feature(plan: Plan) -> dict:

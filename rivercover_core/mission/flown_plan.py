@@ -31,15 +31,34 @@ def is_mission_file(path: str) -> bool:
 
 
 def load_plan(path: str, spacing: float | None = None) -> Plan:
-    """A saved plan (.geojson) as written, or a mission file (.waypoints, .plan) as a plan of `spacing`."""
+    """A saved plan (.geojson) as written; a mission file (.waypoints, .plan) RiverCover wrote as the plan of
+    that mission it carries (its lines and the options it was planned with); any other as a plan of `spacing`."""
     if not is_mission_file(path):
         return read_plan(path)
+    carried = carried_plan(path)
+    if carried is not None:
+        return carried
     if spacing is None:
         raise RiverCoverError(f"{path!r} is a mission file, which carries no line spacing; give the spacing it "
                               f"was planned with (--spacing, or SPACING in QGIS)")
     from .upload import load_mission
 
     return plan_from_mission(load_mission(path), spacing, source=path)
+
+
+def carried_plan(path: str) -> Plan | None:
+    """The plan a RiverCover mission file carries: a .plan's "rivercover" member, or the
+    OUT.rivercover.geojson beside a .waypoints; None for missions from elsewhere."""
+    from ..coverage.plan import plan_from_geojson
+    from ..fileio import read_json
+    from .output import DESIGN_SUFFIX
+
+    if path.lower().endswith(".plan"):
+        doc = read_json(path, "mission", "give a QGroundControl .plan file")
+        design = doc.get("rivercover") if isinstance(doc, dict) else None
+        return plan_from_geojson(design, source=repr(path)) if isinstance(design, dict) else None
+    beside = os.path.splitext(path)[0] + DESIGN_SUFFIX
+    return read_plan(beside) if os.path.exists(beside) else None
 
 
 def _route_of(items: list[MissionItem]) -> tuple[np.ndarray, np.ndarray]:

@@ -4,6 +4,7 @@ none of them is."""
 from __future__ import annotations
 
 import contextlib
+import json
 import math
 import os
 from dataclasses import dataclass
@@ -14,15 +15,18 @@ import numpy as np
 from ..errors import RiverCoverError
 from ..options import DEFAULT_MAX_ITEMS, FENCE_STORE_BYTES, FORMATS, MIN_MAX_ITEMS  # noqa: F401 (re-exported)
 from ..fileio import atomic_write
-from ..coverage.plan import Plan
+from ..coverage.plan import Plan, plan_to_geojson
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
 from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, FenceBudget, rally_points  # noqa: F401
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item
-from .parts import FenceRequest, Part, split_route
+from .parts import FenceRequest, Part, part_plan, split_route
 from .thin import Route, route_from_plan
 
 MISSION_EXTENSIONS = (".waypoints", ".plan")
 FENCE_SUFFIX, RALLY_SUFFIX = ".fence", ".rally"
+# beside a .waypoints mission: the part's plan and the options it was planned with (a .plan carries them
+# itself, under "rivercover"), so that resume, report and simulate given the mission need nothing more
+DESIGN_SUFFIX = ".rivercover.geojson"
 
 Log = Optional[Callable[[str], None]]
 
@@ -228,9 +232,10 @@ def _mission_documents(plan, route, path, extension, settings, parts: list[Part]
     missions = plan_missions(plan, route, settings, parts)
     paths = [path] if len(parts) == 1 else numbered_paths(path, len(parts))
     documents = []
-    for p, items, part in zip(paths, missions, parts):
+    for k, (p, items, part) in enumerate(zip(paths, missions, parts), start=1):
         rally = [rally_item(lat, lon) for lon, lat in plan.to_lonlat(rally_points(part.rally_xy))] if fenced else []
-        documents.extend(_part_documents(plan, p, extension, items, part.fence, rally, settings.speed))
+        design = plan_to_geojson(part_plan(plan, route, part, k, len(parts)))
+        documents.extend(_part_documents(plan, p, extension, items, part.fence, rally, settings.speed, design))
     if len(parts) == 1:
         summary = f"wrote {path} ({len(missions[0])} items)"
     else:
@@ -244,19 +249,19 @@ def _mission_documents(plan, route, path, extension, settings, parts: list[Part]
     return documents, summary + _fence_note(fence_rows), fence_rows
 
 
-def _part_documents(plan, path, extension, items, fence, rally, speed) -> list[tuple[str, str]]:
+def _part_documents(plan, path, extension, items, fence, rally, speed, design: dict) -> list[tuple[str, str]]:
     """The mission file of one part and, when it has a fence, its .fence and .rally files (QGC WPL 110
-    with mission_type FENCE / RALLY items, as MAVProxy's `fence load` and `rally load` read them)."""
+    with mission_type FENCE / RALLY items, as MAVProxy's `fence load` and `rally load` read them); the
+    part's plan `design` in the .plan, or beside the .waypoints."""
     fence_list = [] if fence is None else fence_items(
         [(inclusion, plan.to_lonlat(xy)[:, ::-1]) for inclusion, xy in fence.polygons],
         [(*plan.to_lonlat(np.array([c.x, c.y]))[::-1], c.radius) for c in fence.circles])
+    stem = os.path.splitext(path)[0]
     if extension == ".waypoints":
-        text = waypoints.format_waypoints(items)
+        documents = [(path, waypoints.format_waypoints(items)), (stem + DESIGN_SUFFIX, json.dumps(design))]
     else:
-        text = qgcplan.format_plan(items, speed, fence_list, rally)
-    documents = [(path, text)]
+        documents = [(path, qgcplan.format_plan(items, speed, fence_list, rally, design))]
     if fence is not None:
-        stem = os.path.splitext(path)[0]
         documents += [(stem + FENCE_SUFFIX, waypoints.format_waypoints(fence_list)),
                       (stem + RALLY_SUFFIX, waypoints.format_waypoints(rally))]
     return documents

@@ -160,6 +160,27 @@ def _with_home_and_rally(part: Part, route: Route, launch, rally_xy, fencing: Fe
     return Part(part.first, part.last, fence, home, tuple(rally), tuple(notes))
 
 
+def part_plan(plan, route: Route, part: Part, number: int, of: int):
+    """The plan of one mission part, as its mission flies it: the thinned legs between its first and last
+    waypoints (a leg split between parts cut at the waypoint), from its home. What the part's files carry,
+    so that resume and report given the mission that flew know its lines and the options it was planned with."""
+    from dataclasses import replace
+
+    from ..coverage.plan import Origin
+
+    index = np.arange(part.first, part.last + 1)
+    legs = []
+    for k in dict.fromkeys(route.leg[index].tolist()):
+        at = index[route.leg[index] == k]
+        if at[0] > part.first:
+            at = np.r_[at[0] - 1, at]  # the leg begins where the one before ended
+        if len(at) >= 2:
+            legs.append(replace(plan.legs[k], coords=route.xy[at]))
+    origin = replace(plan.origin or Origin(), part=number) if of > 1 else plan.origin
+    return replace(plan, legs=tuple(legs), start=tuple(map(float, part.home_xy)), closed=False if of > 1 else plan.closed,
+                   origin=origin)
+
+
 def _outside_by(fence: Fence, xy) -> float:
     from shapely.geometry import Point
 

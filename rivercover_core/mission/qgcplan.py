@@ -81,7 +81,7 @@ def fence_circle_item(inclusion: bool, lat: float, lon: float, radius: float) ->
 
 
 def plan_document(items: list[MissionItem], speed: float, fence: list[MissionItem] = (),
-                  rally: list[MissionItem] = ()) -> dict:
+                  rally: list[MissionItem] = (), design: dict | None = None) -> dict:
     """The .plan of a mission with its fence items, polygons and circles mixed in upload order
     (geoFence.polygons and geoFence.circles), and its rally items (rallyPoints)."""
     home, rest = items[0], items[1:]
@@ -107,12 +107,18 @@ def plan_document(items: list[MissionItem], speed: float, fence: list[MissionIte
                                    "version": POLYGON_VERSION}
                                   for inclusion, vertices in shapes.polygons]},
         "rallyPoints": {"points": [[r.lat, r.lon, r.alt] for r in rally], "version": RALLY_VERSION},
+        # the mission's own plan and the options it was planned with (a saved RiverCover plan; ground
+        # stations ignore keys they do not know), for resume, report and simulate
+        **({"rivercover": design} if design else {}),
     }
 
 
 def format_plan(items: list[MissionItem], speed: float, fence: list[MissionItem] = (),
-                rally: list[MissionItem] = ()) -> str:
-    return json.dumps(plan_document(items, speed, fence, rally), indent=4) + "\n"
+                rally: list[MissionItem] = (), design: dict | None = None) -> str:
+    text = json.dumps(plan_document(items, speed, fence, rally), indent=4)
+    if design:  # compact: one line, not a line a coordinate
+        text = text[:text.rindex("}")].rstrip() + ',\n    "rivercover": ' + json.dumps(design) + "\n}"
+    return text + "\n"
 
 
 def _simple_item(item: MissionItem, jump_id: int) -> dict:
