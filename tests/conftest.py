@@ -113,3 +113,10 @@ def plugin(qgis_app):
     instance.initProcessing()
     yield instance
     instance.unload()
+
+
+def pytest_terminal_summary(terminalreporter):
+    """The combination matrix's counts (tests/test_combinations.py), when it ran."""
+    module = sys.modules.get("test_combinations")
+    for line in (module.write_outcomes() if module is not None else []):
+        terminalreporter.write_line(line)

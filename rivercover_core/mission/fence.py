@@ -41,9 +41,11 @@ MIN_ISLAND_AREA_M2 = 100.0  # smaller islands are not worth three fence items
 SPARE_BYTES = FENCE_VERTEX_BYTES
 _BISECTION_STEPS = 10
 OUTLINE_DETAIL = 0.25  # of the margin: the outline's vertices are thinned to it before fitting
+_DISTANCE_SAMPLES = 400  # route vertices whose distance to the bank sets the stretch's reach
 _CIRCLE_GRID = 24  # inscribed circles: candidate centres per side of a grid, refined twice
-_OFFSET_STEPS = 9  # offsets 0 and 2^k metres up to the stretch distance
-_INWARD_STEPS = 3  # and pulled in by 2^k metres, up to 4 (further in never left less land on the real reaches)
+# offsets: pulled in by 2 m, 0, and pushed out by 4^k metres up to four stretch distances (every second
+# power of two of before: the Tarauaca M-cover with ties in 10 parts as before, 6 s of fencing instead of 18)
+_OFFSET_STEPS = 5
 _FURTHEST_OFFSET_REACHES = 4.0  # the outline is pushed out onto the land by at most 4 stretch distances
 
 
@@ -226,9 +228,31 @@ def _check_budget(budget: FenceBudget, margin) -> None:
 def stretch_distance(route, water, margin: float) -> float:
     """How far from the route its stretch of water reaches: twice the distance from the route's
     vertices to the nearest bank (95th percentile), so that both banks of the river are in it."""
-    points = shapely.points(shapely.get_coordinates(route))
-    to_bank = shapely.distance(points, water.boundary)
+    xy = shapely.get_coordinates(route)
+    if len(xy) > _DISTANCE_SAMPLES:  # the percentile of a few hundred vertices is the same
+        xy = xy[np.linspace(0, len(xy) - 1, _DISTANCE_SAMPLES).astype(int)]
+    to_bank = _shores_of(water).query_nearest(shapely.points(xy), return_distance=True, all_matches=False)[1]
     return float(max(2.0 * np.quantile(to_bank, 0.95), 10.0 * max(margin, 1.0)))
+
+
+_SHORES: dict = {}  # id(water) -> (water, STRtree of its shore segments): every part of a plan asks the same water
+
+
+def _shores_of(water) -> shapely.STRtree:
+    """The shores of the water as a tree of their segments (a river's whole ring is one geometry, which a
+    tree of rings cannot narrow down; distances to it were most of a long plan's fencing)."""
+    known = _SHORES.get(id(water))
+    if known is not None and known[0] is water:
+        return known[1]
+    rings = shapely.get_rings(shapely.get_parts(water))
+    segments = []
+    for ring in rings:
+        xy = shapely.get_coordinates(ring)
+        segments.append(np.stack([xy[:-1], xy[1:]], axis=1))
+    tree = shapely.STRtree(shapely.linestrings(np.concatenate(segments)))
+    _SHORES.clear()
+    _SHORES[id(water)] = (water, tree)
+    return tree
 
 
 def _stretch(route, water, reach: float, margin: float) -> tuple[Polygon, list[Polygon]]:
@@ -277,10 +301,10 @@ def _inclusion(outline: Polygon, route, water, margin: float, budget: int, reach
 def _offsets(reach: float) -> list[float]:
     """Offsets of the outline to try: pulled in towards the route (negative: the chords may then cut
     off water the route does not need), kept, and pushed out onto the land up to `reach`."""
-    series = [2.0 ** k for k in range(_OFFSET_STEPS)]
+    series = [4.0 ** k for k in range(_OFFSET_STEPS)]
     furthest = _FURTHEST_OFFSET_REACHES * reach
     outward = [d for d in series if d <= furthest] + ([furthest] if furthest > series[-1] else [])
-    return [-d for d in series[:_INWARD_STEPS][::-1] if d <= reach] + [0.0] + outward
+    return [-2.0] + [0.0] + outward
 
 
 def _pushed_out(outline: Polygon, offset: float) -> Polygon:

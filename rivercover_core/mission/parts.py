@@ -26,10 +26,9 @@ from .fence import Fence, FenceBudget, fence_or_none, why_no_fence
 from .thin import Route
 
 MAX_LAND_SHARE = 0.25  # of what a part's fence encloses
-# a part's end is searched to within 1/16 of what the items allow: parts a few waypoints short of the
-# longest that fits cost little, and every attempt fits a fence
-BISECTION_RESOLUTION = 16
-MIN_PART_SHARE = 0.1  # parts are not cut shorter than this share of what the items allow for land alone
+# a part's end is searched to within 1/12 of its length: parts a few waypoints short of the longest that
+# fits cost little, and every attempt fits a fence
+PART_RESOLUTION = 12
 
 
 @dataclass(frozen=True)
@@ -68,14 +67,16 @@ def split_route(route: Route, step_items: np.ndarray, capacity: int, head_items:
     cost = np.concatenate([[0], np.cumsum(step_items[1:])])  # cost[j] = items of waypoints 1..j
     joints = np.flatnonzero(route.leg[1:] != route.leg[:-1])  # j: the last waypoint of a leg
     launch = np.asarray(launch_xy, float)
-    parts, a = [], 0
+    parts, a, hint = [], 0, None
     while True:
         b = min(int(np.searchsorted(cost, cost[a] + capacity - head_items, side="right")) - 1, n - 1)
         if b < n - 1:
             b = _prefer_leg_joint(joints, a, b)
         fence = None
         if fencing is not None:
-            b, fence = _fenced_end(route, a, b, joints, len(parts), launch, fencing, b == n - 1)
+            by_items = b
+            b, fence = _fenced_end(route, a, b, joints, len(parts), launch, fencing, hint)
+            hint = b - a if b < by_items else None
         parts.append(_with_home_and_rally(Part(a, b, fence), route, launch, rally_xy, fencing, len(parts) + 1))
         if b >= n - 1:
             return parts
@@ -96,46 +97,49 @@ def part_route(route: Route, a: int, b: int, index: int, launch: np.ndarray) -> 
     return np.vstack([launch, xy]) if index == 0 else xy
 
 
-def _fenced_end(route: Route, a: int, b: int, joints, index: int, launch, fencing: FenceRequest, last: bool):
+def _fenced_end(route: Route, a: int, b: int, joints, index: int, launch, fencing: FenceRequest, hint: int | None):
     """(last waypoint, fence) of the part from waypoint a: b when its fence fits with little land, else the
-    longest part from a whose fence does (fits at all, where no part fits with little land)."""
-    def attempt(end: int):
-        return fence_or_none(part_route(route, a, end, index, launch), fencing.water, fencing.budget, fencing.margin)
+    longest part from a whose fence does, to within 1/PART_RESOLUTION of its length (the longest that fits
+    at all, where no part fits with little land). `hint`: the length of the part before, where a fence cut
+    it (the next one is likely about as long: tried first, then a little longer)."""
+    tried: dict = {}
 
-    def good(fence) -> bool:
+    def probe(end: int):
+        if end not in tried:
+            tried[end] = fence_or_none(part_route(route, a, end, index, launch), fencing.water, fencing.budget,
+                                       fencing.margin)
+        return tried[end]
+
+    def good(end: int) -> bool:
+        fence = probe(end)
         return isinstance(fence, Fence) and fence.land_share <= fencing.max_land_share
 
-    first = attempt(b)
-    if good(first):
-        return b, first
-    tried = {b: first}
-    fitting = {end: f for end, f in tried.items() if isinstance(f, Fence)}
-    lo, hi = a + 1, b  # good(hi) is false; find the largest good end in [lo, hi)
-    floor = a + max(1, int(MIN_PART_SHARE * (b - a)))
-    best_good = None
-    resolution = max(1, (b - a) // BISECTION_RESOLUTION)
-    while hi - lo > resolution or (best_good is None and lo < hi):
-        mid = (lo + hi) // 2
-        fence = tried.setdefault(mid, attempt(mid))
-        if isinstance(fence, Fence):
-            fitting[mid] = fence
-        if good(fence):
-            best_good, lo = mid, mid + 1
+    if good(b):
+        return b, tried[b]
+    good_end, bad_end = None, b
+    for guess in ([a + hint, a + int(np.ceil(hint * (1 + 1.5 / PART_RESOLUTION)))] if hint else []):
+        if a < guess < bad_end and (good_end is None or guess > good_end):
+            if good(guess):
+                good_end = guess
+            else:
+                bad_end = guess
+                break
+    low = good_end if good_end is not None else a
+    while bad_end - low > max(1, (low - a) // PART_RESOLUTION):
+        middle = (low + bad_end) // 2
+        if good(middle):
+            good_end = low = middle
         else:
-            hi = mid
-    if best_good is not None and (best_good >= floor or not fitting or max(fitting) < floor):
-        end = _prefer_leg_joint(joints, a, best_good) if best_good < b else best_good
-        if end != best_good:
-            fence = attempt(end)
-            if good(fence):
-                return end, fence
-        return best_good, tried[best_good]
+            bad_end = middle
+    fitting = [end for end, f in tried.items() if isinstance(f, Fence)]
+    if good_end is not None:
+        end = _prefer_leg_joint(joints, a, good_end)
+        return (end, tried[end]) if end != good_end and good(end) else (good_end, tried[good_end])
     if fitting:  # no part from a has little land: the longest that fits at all, its land reported
         end = max(fitting)
-        return end, fitting[end]
-    one = attempt(a + 1)
-    if isinstance(one, Fence):
-        return a + 1, one
+        return end, tried[end]
+    if isinstance(probe(a + 1), Fence):
+        return a + 1, tried[a + 1]
     why = why_no_fence(part_route(route, a, a + 1, index, launch), fencing.water, fencing.budget, fencing.margin)
     raise RiverCoverError(why.replace("this part", f"part {index + 1:02d}", 1))
 
