@@ -310,3 +310,30 @@ def survey_line_lengths(checked: dict, extension: str) -> dict | None:
                     lonlat = shapely.get_coordinates(read.layer.geometries[i])
                     out[f"{os.path.basename(path)}:{rows[i]['name']}"] = geod.line_length(*lonlat.T)
     return out if extension in (".gpx", ".lnw", ".geojson") else None
+
+
+def qgis_params_of(combo: dict, reach: Reach, output: str) -> dict:
+    """The same run as rivercover:plan parameters: every flag of argv_of under its option's QGIS name."""
+    from rivercover_core.options import BOOL, POINT, POINTS
+
+    argv = argv_of(combo, reach, output)
+    table = {o.cli_flag: o for o in opt.PLAN}
+    params, k = {"WATER": reach.water}, 2
+    while k < len(argv):
+        flag, _, inline = argv[k].partition("=")
+        if flag in ("-o", "--quiet"):
+            k += 2 if flag == "-o" else 1
+            continue
+        option = table[flag]
+        if option.kind == BOOL:
+            params[option.qgis], k = True, k + 1
+            continue
+        value = inline if inline else argv[k + 1]
+        k += 1 if inline else 2
+        if option.kind == POINT:
+            value = f"{value} [EPSG:4326]"
+        elif option.kind == POINTS:
+            value = value if option.qgis not in params else f"{params[option.qgis]}; {value}"
+        params[option.qgis] = value
+    params.update(MISSION=output, PASSES="TEMPORARY_OUTPUT", WAYPOINTS="TEMPORARY_OUTPUT")
+    return params
