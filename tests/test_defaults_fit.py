@@ -63,3 +63,32 @@ def test_a_prairie_river_25_m_wide_and_20_km_long_with_mcover_at_defaults(tmp_pa
                                    "--spacing", "8", "--method", "mcover")
     print("prairie parts", len(rows), "land shares", [round(r["land_share"], 3) for r in rows])
     assert len(rows) >= 2 and max(r["land_share"] for r in rows) <= MAX_LAND_SHARE + 1e-9
+
+
+def test_every_default_fence_of_the_readme_commands_is_stored_by_a_16_kb_board(tmp_path, capsys):
+    """The emulator keeps ArduPilot's 672-byte fence store (tests/mavlink_emulator.py): each part of the
+    Tarauaca M-cover with ties and each sortie of the README's Jurua example uploads, fence and rally points
+    included, and reads back; before, every 84-vertex default fence was refused after its last item."""
+    from mavlink_emulator import VehicleEmulator
+    from rivercover_core.cli import main
+
+    jurua = os.path.join(SAMPLES, "jurua_2017_30km.geojson")
+    runs = {"tarauaca": ["plan", TARAUACA, f"--upstream={UP[0]},{UP[1]}", f"--downstream={DOWN[0]},{DOWN[1]}",
+                         "--spacing", "25", "--method", "mcover", "--tie-spacing", "300"],
+            "jurua": ["plan", jurua, "--upstream=-67.917165,-6.123662", "--downstream=-67.834858,-6.007979",
+                      "--spacing", "60", "--method", "optimal", "--endurance", "300",
+                      "--landing=-67.887598,-6.147061", "--landing=-67.852218,-6.084877"]}
+    uploaded = 0
+    for name, argv in runs.items():
+        folder = tmp_path / name
+        folder.mkdir()
+        assert main([*argv, "-o", str(folder / "m.plan"), "--quiet"]) == 0
+        files = json.loads(capsys.readouterr().out)["files"]
+        for mission in [f for f in files if f.endswith(".plan")]:
+            with VehicleEmulator() as vehicle:
+                assert main(["upload", mission, "--connection", vehicle.connection_string, "--timeout", "5",
+                             "--item-timeout", "0.3", "--retries", "5", "--quiet"]) == 0, capsys.readouterr().err
+                assert vehicle.fence and vehicle.rally and vehicle.stored
+            uploaded += 1
+            capsys.readouterr()
+    assert uploaded >= 10 + 9

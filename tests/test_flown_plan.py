@@ -23,9 +23,26 @@ def flown(tmp_path_factory):
     _reach, plan, _run, tlog = noisy_survey(folder)
     write_output(plan, str(folder / "one_speed.waypoints"), speed=SPEED)
     write_output(plan, str(folder / "two_speeds.plan"), speed=SPEED, transit_speed=2.5)
+    write_output(plan, str(folder / "ours.plan"), speed=SPEED)
     (folder / "plan.geojson").write_text(json.dumps(plan_to_geojson(plan)))
+    # the first two as another planner writes them: without the plan a RiverCover mission carries
+    (folder / "one_speed.rivercover.geojson").unlink()
+    doc = json.loads((folder / "two_speeds.plan").read_text())
+    del doc["rivercover"]
+    (folder / "two_speeds.plan").write_text(json.dumps(doc))
     assert tlog == str(folder / "run.tlog")
     return plan, folder
+
+
+def test_a_rivercover_mission_gives_back_the_plan_it_carries(flown):
+    """What `plan` wrote carries its lines as flown (thinned) and the options it was planned with: no spacing
+    needs to be given, and every pass keeps its number and direction."""
+    plan, folder = flown
+    mission = load_plan(str(folder / "ours.plan"))
+    assert [(leg.kind, leg.pass_id, leg.direction) for leg in mission.legs] == \
+        [(leg.kind, leg.pass_id, leg.direction) for leg in plan.legs]
+    assert mission.spacing == plan.spacing and mission.method == plan.method
+    assert mission.length == pytest.approx(plan.length, rel=1e-3)
 
 
 def test_a_mission_with_a_transit_speed_gives_back_the_survey_passes(flown):
@@ -84,7 +101,13 @@ def test_simulate_a_mission_file_as_the_saved_plan(capsys):
         saved = json.loads(capsys.readouterr().out)
         assert main(["simulate", f"{folder}/mission.plan", "--spacing", str(c["spacing_m"]), *ends]) == 0
         mission = json.loads(capsys.readouterr().out)
-        assert main(["simulate", f"{folder}/mission.plan", *ends]) == 2
+        assert main(["simulate", f"{folder}/mission.plan", *ends]) == 0  # it carries its plan and spacing
+        carried = json.loads(capsys.readouterr().out)
+        assert carried["time_s"] == pytest.approx(mission["time_s"], rel=0.01)
+        doc = json.load(open(f"{folder}/mission.plan"))
+        del doc["rivercover"]  # as another planner writes it
+        json.dump(doc, open(f"{folder}/other.plan", "w"))
+        assert main(["simulate", f"{folder}/other.plan", *ends]) == 2
         assert "carries no line spacing; give the spacing" in capsys.readouterr().err
     assert mission["length_m"] == pytest.approx(saved["length_m"], rel=1e-3)  # the route thinned to 1 m
     assert mission["survey_length_m"] == pytest.approx(saved["survey_length_m"], rel=1e-3)

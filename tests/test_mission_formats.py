@@ -96,7 +96,8 @@ def nav_latlon(wps) -> np.ndarray:
 
 def test_waypoints_load_in_mavwploader_with_the_route_coordinates(small_plan, tmp_path):
     path = str(tmp_path / "mission.waypoints")
-    assert write_output(small_plan, path, speed=1.8) == [path]
+    # the part's plan and the options it was planned with beside it, for resume, report and simulate
+    assert write_output(small_plan, path, speed=1.8) == [path, str(tmp_path / "mission.rivercover.geojson")]
     wps = load_with_pymavlink(path)
     route = route_from_plan(small_plan, 1.0)
 
@@ -367,7 +368,7 @@ def test_a_40_km_plan_is_split_into_numbered_missions(long_plan, tmp_path, exten
     assert needed > 700
     requested = str(tmp_path / f"mission{extension}")
     notes = []
-    paths = write_output(long_plan, requested, rtl=True, log=notes.append)
+    paths = [p for p in write_output(long_plan, requested, rtl=True, log=notes.append) if p.endswith(extension)]
     expected_count = int(np.ceil((needed - 3) / (700 - 3)))
     assert len(paths) >= expected_count >= 2
     assert paths == [str(tmp_path / f"mission_{k:02d}{extension}") for k in range(1, len(paths) + 1)]
@@ -392,7 +393,7 @@ def test_a_40_km_plan_is_split_into_numbered_missions(long_plan, tmp_path, exten
 
 
 def test_split_missions_load_in_mavwploader(long_plan, tmp_path):
-    paths = write_output(long_plan, str(tmp_path / "m.waypoints"), max_items=300)
+    paths = [p for p in write_output(long_plan, str(tmp_path / "m.waypoints"), max_items=300) if p.endswith(".waypoints")]
     total_nav = 0
     for path in paths:
         wps = load_with_pymavlink(path)
@@ -404,7 +405,7 @@ def test_split_missions_load_in_mavwploader(long_plan, tmp_path):
 def test_split_prefers_the_end_of_a_leg(small_plan, tmp_path):
     route = route_from_plan(small_plan, 1.0)
     joints = {tuple(np.round(small_plan.to_lonlat(xy[-1])[::-1] * 1e7).astype(int)) for xy in route.legs_xy}
-    paths = write_output(small_plan, str(tmp_path / "m.waypoints"), max_items=60)
+    paths = [p for p in write_output(small_plan, str(tmp_path / "m.waypoints"), max_items=60) if p.endswith(".waypoints")]
     assert len(paths) > 1
     for path in paths[:-1]:
         last = read_waypoints(path)[-1]
@@ -426,7 +427,7 @@ def test_unknown_extension_names_the_supported_ones(small_plan, tmp_path, name):
 
 def test_extension_is_case_insensitive(small_plan, tmp_path):
     path = str(tmp_path / "MISSION.WAYPOINTS")
-    assert write_output(small_plan, path) == [path]
+    assert write_output(small_plan, path) == [path, str(tmp_path / "MISSION.rivercover.geojson")]
 
 
 def test_empty_plan_is_refused(tmp_path):
@@ -491,7 +492,8 @@ def test_cli_export_writes_by_extension(small_plan, tmp_path, capsys):
     out = str(tmp_path / "out" / "mission.waypoints")
     assert cli.main(["export", plan_path, "-o", out, "--speed", "2.5", "--rtl", "--transit-speed", "3"]) == 0
     captured = capsys.readouterr()
-    assert captured.out.strip() == out and "waypoints from" in captured.err
+    assert captured.out.split() == [out, out.replace(".waypoints", ".rivercover.geojson")]
+    assert "waypoints from" in captured.err
     items = read_waypoints(out)
     assert items[1].params[1] in (2.5, 3.0) and items[-1].command == 20
     assert {i.params[1] for i in items if i.command == 178} == {2.5, 3.0}
@@ -753,7 +755,7 @@ def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
     assert cli.main(["plan", *reach, "-o", planned, "--no-fence"]) == 0
     capsys.readouterr()
     assert cli.main(["--quiet", "export", saved, "-o", exported]) == 0
-    exported_parts = capsys.readouterr().out.split()
+    exported_parts = [p for p in capsys.readouterr().out.split() if p.endswith(".waypoints")]
     plan = read_plan(saved)
     assert 0.6 < plan.design.max_deviation < 0.8
     planned_parts = sorted(str(p) for p in tmp_path.glob("plan_*.waypoints"))
@@ -768,7 +770,7 @@ def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
     assert shapely.distance(shapely.points(vertices), line).max() <= plan.design.max_deviation
     # an explicit --max-deviation still wins
     assert cli.main(["--quiet", "export", saved, "-o", str(tmp_path / "coarse.waypoints"), "--max-deviation", "1"]) == 0
-    assert len(capsys.readouterr().out.split()) == 2
+    assert len([p for p in capsys.readouterr().out.split() if p.endswith(".waypoints")]) == 2
 
 
 def test_qgis_export_thins_a_saved_plan_with_its_own_deviation(plugin, tmp_path):
@@ -802,7 +804,7 @@ def test_every_written_file_reads_back_in_its_real_reader(small_plan, tmp_path):
     paths = fenced_files(small_plan, tmp_path)
     # the .waypoints and the .plan each write the mission's out.fence and out.rally beside them
     assert sorted({os.path.basename(p) for p in paths}) == sorted(
-        ["out.waypoints", "out.fence", "out.rally", "out.plan", "out.gpx", "out.kml", "out.geojson", "out.csv",
+        ["out.waypoints", "out.fence", "out.rally", "out.rivercover.geojson", "out.plan", "out.gpx", "out.kml", "out.geojson", "out.csv",
          "out.csvt", "out.prj", "out.lnw", "out.lnw.prj"])
     read = {os.path.splitext(p)[1]: readers.read_output(p) for p in paths}
     route = route_from_plan(small_plan, 1.0)

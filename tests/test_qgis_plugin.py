@@ -257,7 +257,8 @@ def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
     assert result["SORTIE_COUNT"] == totals["count"] == len(sorties) >= 3
     assert all(s["time_s"] <= 120 * 60 for s in sorties)
     expected = [str(tmp_path / f"mission_s{k:02d}.waypoints") for k in range(1, result["SORTIE_COUNT"] + 1)]
-    files = [[p, p.replace(".waypoints", ".fence"), p.replace(".waypoints", ".rally")] for p in expected]
+    files = [[p, p.replace(".waypoints", ".fence"), p.replace(".waypoints", ".rally"),
+              p.replace(".waypoints", ".rivercover.geojson")] for p in expected]
     assert result["MISSION_FILES"].split(";") == [p for f in files for p in f]
     assert [s["files"] for s in sorties] == files and all(os.path.exists(p) for p in expected)
     assert all(s["fences"][0]["vertices"] <= 84 for s in sorties)
@@ -314,7 +315,9 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
         result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "SPEED": 2.0, "MAX_ITEMS": 5000})
         files = result["FILES"].split(";")
         assert files[0] == out and os.path.getsize(out) > 100, ext
-        companions = {".lnw": [out + ".prj"], ".csv": [out + "t", out[:-4] + ".prj"]}  # CRS (and CSV types) beside
+        # CRS (and CSV types) beside; the mission's own plan beside a .waypoints
+        companions = {".lnw": [out + ".prj"], ".csv": [out + "t", out[:-4] + ".prj"],
+                      ".waypoints": [out.replace(".waypoints", ".rivercover.geojson")]}
         assert files[1:] == companions.get(ext, [])
     loader = mavwp.MAVWPLoader()
     assert loader.load(str(tmp_path / "export.waypoints")) > 10
@@ -331,7 +334,8 @@ def test_exportmission_with_the_water_writes_the_geofence_as_the_cli_does(plugin
     out = str(tmp_path / "qgis.waypoints")
     result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "WATER": congaree["path"],
                                    "FENCE_VERTICES": 40})
-    assert result["FILES"].split(";") == [out, str(tmp_path / "qgis.fence"), str(tmp_path / "qgis.rally")]
+    assert result["FILES"].split(";") == [out, str(tmp_path / "qgis.fence"), str(tmp_path / "qgis.rally"),
+                                          str(tmp_path / "qgis.rivercover.geojson")]
     assert main(["export", saved["MISSION"], "-o", str(tmp_path / "cli.waypoints"), "--water", congaree["path"],
                  "--fence-vertices", "40", "-q"]) == 0
     for suffix in (".waypoints", ".fence", ".rally"):
@@ -341,7 +345,7 @@ def test_exportmission_with_the_water_writes_the_geofence_as_the_cli_does(plugin
         assert 3 < len(fh.read().strip().splitlines()) - 1 <= 40  # QGC WPL header, then the fence's vertices
     bare = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": str(tmp_path / "bare.waypoints"),
                                  "WATER": congaree["path"], "NO_FENCE": True})
-    assert bare["FILES"] == str(tmp_path / "bare.waypoints")
+    assert bare["FILES"] == f'{tmp_path / "bare.waypoints"};{tmp_path / "bare.rivercover.geojson"}'
 
 
 def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
@@ -349,9 +353,8 @@ def test_uploadmission_to_an_emulated_vehicle(plugin, congaree, tmp_path):
 
     from rivercover_core.mission.upload import load_mission
 
-    # 83 vertices: 671 bytes, within the 672-byte fence store the emulator enforces (84 take 679 and are refused)
-    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints"),
-                                      FENCE_VERTICES=83))
+    # the default fence fits the 672-byte fence store the emulator enforces (84 vertices took 679 and were refused)
+    mission = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "m.waypoints")))
     items = load_mission(mission["MISSION"])
     with VehicleEmulator() as vehicle:
         result = run("uploadmission", {"MISSION": mission["MISSION"], "CONNECTION": vehicle.connection_string,
@@ -776,5 +779,11 @@ def test_simulate_and_report_take_the_mission_file_that_flew(plugin, congaree, t
     flown = run("simulate", {"PLAN": mission["MISSION"], "SPACING": congaree["spacing_m"], **reach})
     assert flown["LENGTH_M"] == pytest.approx(saved["LENGTH_M"], rel=1e-3)  # the mission: the route thinned to 1 m
     assert flown["TIME_S"] == pytest.approx(saved["TIME_S"], rel=0.01)
+    carried = run("simulate", {"PLAN": mission["MISSION"], **reach})  # the plan it carries: no spacing needed
+    assert carried["TIME_S"] == pytest.approx(flown["TIME_S"], rel=0.01)
+    doc = json.load(open(mission["MISSION"]))
+    del doc["rivercover"]  # as another planner writes it
+    other = str(tmp_path / "other.plan")
+    json.dump(doc, open(other, "w"))
     with pytest.raises(QgsProcessingException, match="carries no line spacing"):
-        run("simulate", {"PLAN": mission["MISSION"], **reach})
+        run("simulate", {"PLAN": other, **reach})

@@ -394,7 +394,8 @@ def fenced_waypoints_file(tmp_path):
     plan = small_plan()
     water = shapely.box(499_950.0, 3_739_900.0, 500_450.0, 3_740_120.0)
     written = write_output(plan, str(tmp_path / "fenced.waypoints"), max_deviation=0.0, water=water)
-    assert sorted(os.path.basename(p) for p in written) == ["fenced.fence", "fenced.rally", "fenced.waypoints"]
+    assert sorted(os.path.basename(p) for p in written) == ["fenced.fence", "fenced.rally", "fenced.rivercover.geojson",
+                                                           "fenced.waypoints"]
     return written[0]
 
 
@@ -473,7 +474,8 @@ def test_a_key_file_that_is_not_32_bytes_or_64_hex_digits_is_refused(mission_fil
         assert cli.main(_cli_args(mission_file, vehicle, "--signing-key", str(bad))) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"holds {len(content)} bytes" in err[0] and "64 hex digits" in err[0]
-    assert "MISSION_COUNT" not in vehicle.received and sorted(os.listdir(tmp_path)) == ["bad.key", "mission.waypoints"]
+    assert "MISSION_COUNT" not in vehicle.received
+    assert sorted(os.listdir(tmp_path)) == ["bad.key", "mission.rivercover.geojson", "mission.waypoints"]
 
 
 def test_a_raw_key_file_works_and_timestamps_only_move_forward(tmp_path):

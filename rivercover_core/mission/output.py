@@ -258,12 +258,14 @@ def _part_documents(plan, path, extension, items, fence, rally, speed, design: d
         [(*plan.to_lonlat(np.array([c.x, c.y]))[::-1], c.radius) for c in fence.circles])
     stem = os.path.splitext(path)[0]
     if extension == ".waypoints":
-        documents = [(path, waypoints.format_waypoints(items)), (stem + DESIGN_SUFFIX, json.dumps(design))]
+        documents = [(path, waypoints.format_waypoints(items))]
     else:
         documents = [(path, qgcplan.format_plan(items, speed, fence_list, rally, design))]
     if fence is not None:
         documents += [(stem + FENCE_SUFFIX, waypoints.format_waypoints(fence_list)),
                       (stem + RALLY_SUFFIX, waypoints.format_waypoints(rally))]
+    if extension == ".waypoints":  # last: the mission's own files come first, as ground stations need them
+        documents.append((stem + DESIGN_SUFFIX, json.dumps(design)))
     return documents
 
 
