@@ -360,14 +360,14 @@ def fenced_plan_file(tmp_path):
 
 def test_plan_upload_sends_fence_and_rally_and_reads_them_back(fenced_plan_file, capsys):
     contents = read_plan_file(fenced_plan_file)
-    assert contents.fence and len(contents.rally) == 1
+    assert contents.fence and len(contents.rally) == 2  # the launch and where the mission ends
     with VehicleEmulator() as vehicle:
         assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 0
     out = capsys.readouterr().out
-    assert f"{len(contents.fence)} fence items, 1 rally items" in out
+    assert f"{len(contents.fence)} fence items, 2 rally items" in out
     assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
         [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in contents.fence]
-    assert [(r.command, r.x, r.y) for r in vehicle.rally] == [(5100, contents.rally[0].lat_e7, contents.rally[0].lon_e7)]
+    assert [(r.command, r.x, r.y) for r in vehicle.rally] == [(5100, r.lat_e7, r.lon_e7) for r in contents.rally]
     assert_stored_exactly(vehicle, contents.mission)
     first = vehicle.received.index("MISSION_COUNT")
     assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
@@ -394,7 +394,8 @@ def fenced_waypoints_file(tmp_path):
     plan = small_plan()
     water = shapely.box(499_950.0, 3_739_900.0, 500_450.0, 3_740_120.0)
     written = write_output(plan, str(tmp_path / "fenced.waypoints"), max_deviation=0.0, water=water)
-    assert sorted(os.path.basename(p) for p in written) == ["fenced.fence", "fenced.rally", "fenced.waypoints"]
+    assert sorted(os.path.basename(p) for p in written) == ["fenced.fence", "fenced.rally", "fenced.rivercover.geojson",
+                                                           "fenced.waypoints"]
     return written[0]
 
 
@@ -407,11 +408,11 @@ def test_waypoints_upload_sends_the_fence_and_rally_files_beside_it(fenced_waypo
         assert len(fh.read().strip().splitlines()) == 1 + len(fence) >= 5
     with VehicleEmulator() as vehicle:
         assert cli.main(_cli_args(fenced_waypoints_file, vehicle, "--quiet")) == 0
-    assert f"{len(fence)} fence items, 1 rally items" in capsys.readouterr().out
+    assert f"{len(fence)} fence items, 2 rally items" in capsys.readouterr().out
     assert [(f.command, f.params[0], f.x, f.y) for f in vehicle.fence] == \
         [(i.command, i.params[0], i.lat_e7, i.lon_e7) for i in fence]
     assert {f.command for f in vehicle.fence} == {5001}  # MAV_CMD_NAV_FENCE_POLYGON_VERTEX_INCLUSION
-    assert [r.command for r in vehicle.rally] == [5100]
+    assert [r.command for r in vehicle.rally] == [5100, 5100]
     assert vehicle.received.count("MISSION_REQUEST_LIST") == 3  # mission, fence and rally each read back
     assert_stored_exactly(vehicle, load_mission(fenced_waypoints_file))
 
@@ -473,7 +474,8 @@ def test_a_key_file_that_is_not_32_bytes_or_64_hex_digits_is_refused(mission_fil
         assert cli.main(_cli_args(mission_file, vehicle, "--signing-key", str(bad))) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"holds {len(content)} bytes" in err[0] and "64 hex digits" in err[0]
-    assert "MISSION_COUNT" not in vehicle.received and sorted(os.listdir(tmp_path)) == ["bad.key", "mission.waypoints"]
+    assert "MISSION_COUNT" not in vehicle.received
+    assert sorted(os.listdir(tmp_path)) == ["bad.key", "mission.rivercover.geojson", "mission.waypoints"]
 
 
 def test_a_raw_key_file_works_and_timestamps_only_move_forward(tmp_path):
@@ -620,7 +622,7 @@ def test_rally_points_refused_after_the_fence_say_the_fence_is_stored(fenced_pla
         assert cli.main(_cli_args(fenced_plan_file, vehicle, "--quiet")) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
-    assert "rally store has no room for 1 rally points" in err[0]
+    assert f"rally store has no room for {len(contents.rally)} rally points" in err[0]
     assert 'it said "Only 0 items are supported"' in err[0]
     assert "--no-fence" in err[0] and "fence store" not in err[0]
     assert err[0].endswith("the fence is on the vehicle, the rally points are not, and the mission was not sent")
