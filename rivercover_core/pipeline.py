@@ -229,7 +229,7 @@ def span_summary(span) -> dict:
     return {"s0": round(span.s0, 1), "s1": round(span.s1, 1), "k": span.k, "width": round(span.width, 1)}
 
 
-DESIGN_KEYS = ("spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
+DESIGN_KEYS = ("max_deviation_m", "spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
 
 
 def check_extension(path: str, option) -> None:

@@ -9,6 +9,7 @@ import rasterio
 import shapely
 
 from conftest import cases, channel_of, shared_file
+from helpers import assert_valid_plan
 from rivercover_core.cli import main
 from rivercover_core.coverage.lanes import survey_spacing
 from rivercover_core.coverage.passes import reach_coverage
@@ -18,6 +19,7 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write_synth
 from rivercover_core.model.channel import build_channel
+from rivercover_core.mission.thin import route_from_plan
 from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
 from rivercover_core.objectives.swath import swath_coverage
 
@@ -249,3 +251,64 @@ def test_singlebeam_reads_the_mean_depth_of_a_raster():
                                                     depth_raster=shared_file(CONGAREE_DEPTH)))
     assert choice.spacing == 200.0 and choice.layout is None  # 4 x about 2.5 m is under 200 m
     assert "Order 2" in choice.rule and CONGAREE_DEPTH in choice.rule
+
+
+# ---------------------------------------------------------------- every --min-depth (issue 24)
+
+MIN_DEPTHS = (0.5, 1.0, 1.5, 3.0)
+EVERY_METHOD = ("lcover", "mcover", "lmcover", "optimal", "zcover", "tcover")
+
+
+@lru_cache(maxsize=None)
+def congaree_multibeam_plan(min_depth: float, method: str):
+    ch = channel_of("congaree_long")
+    choice = survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
+                                                    **{**MULTIBEAM, "min_depth": min_depth}))
+    return ch, choice, make_plan(ch, method, choice, start_lonlat=cases()["congaree_long"]["start"])
+
+
+def test_the_readme_multibeam_line_plans_at_the_default_min_depth(tmp_path, capsys):
+    """The README's multibeam line with the default --min-depth 1 ended in a GEOS traceback (exit 1): the
+    clearance (0.14 m: half the 3.1 m lane spacing at 1 m less two deviations) was smaller than the
+    deviation (0.71 m, a tenth of the 7.1 m reference spacing), and the clearance check got -0.57 m."""
+    for method in ("optimal", "lcover"):
+        out = tmp_path / f"{method}.waypoints"
+        assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
+                                  shared_file(CONGAREE_DEPTH), "--method", method, "-o", str(out))) == 0
+        summary = json.loads(capsys.readouterr().out)
+        assert summary["min_depth_m"] == 1.0 and summary["on_land_m"] == 0.0
+        # a tenth of the 3.12 m lanes at 1 m, and the clearance 0.3 of them: more than the deviation
+        assert summary["max_deviation_m"] == pytest.approx(0.312, abs=0.001)
+        assert summary["clearance_m"] == pytest.approx(0.935, abs=0.006)  # rounded to cm
+        assert any(path.endswith(".waypoints") for path in summary["files"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", EVERY_METHOD)
+@pytest.mark.parametrize("min_depth", MIN_DEPTHS)
+def test_every_min_depth_plans_every_method_off_the_land_and_the_banks(min_depth, method):
+    """Deviation and clearance from the narrowest swath (the lanes at --min-depth): never a negative
+    tolerance, and the lines as the vehicle gets them keep the clearance less the deviation. Measured
+    (waypoints, path km): at 0.5 m L-cover 4,630 / 52.5, optimal 4,376 / 53.7; at 1 m 2,540 / 44.0 and
+    2,582 / 44.7; at 1.5 m 1,752 / 37.6 and 1,836 / 37.9; at 3 m 658 / 27.9 and 733 / 27.8."""
+    ch, choice, plan = congaree_multibeam_plan(min_depth, method)
+    narrowest = float(lane_spacing(min_depth, 120.0, 0.1))
+    assert plan.design.max_deviation == pytest.approx(min(1.0, narrowest / 10))
+    assert plan.design.clearance == pytest.approx(min(5.0, narrowest / 2 - 2 * plan.design.max_deviation))
+    assert plan.design.clearance > plan.design.max_deviation
+    assert_valid_plan(plan, ch, label=f"min depth {min_depth}")
+    route = route_from_plan(plan, plan.design.max_deviation)
+    flown = [xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"]
+    lines = shapely.linestrings(np.concatenate(flown), indices=np.repeat(np.arange(len(flown)), [len(xy) for xy in flown]))
+    nearest = float(shapely.distance(ch.river.water.boundary, lines).min())
+    assert nearest >= plan.design.clearance - plan.design.max_deviation - 1e-6, (nearest, plan.design)
+
+
+@pytest.mark.parametrize("clearance", [0.0, 0.5, 1.0])
+def test_a_clearance_at_or_under_the_deviation_plans(clearance):
+    """--spacing 28 --clearance 1 (or 0.5) raised "Clipping rectangle must be non-empty": the clearance
+    check of joined lines got the clearance less the 1 m deviation, 0 m or less."""
+    ch = channel_of("congaree_long")
+    plan = make_plan(ch, "lcover", 28.0, clearance=clearance, start_lonlat=cases()["congaree_long"]["start"])
+    assert plan.design.clearance == clearance and plan.design.max_deviation == 1.0
+    assert_valid_plan(plan, ch)

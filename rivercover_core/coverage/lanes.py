@@ -110,9 +110,16 @@ class SpacingChoice:
     notes: tuple[str, ...] = ()  # warnings about the depth data
 
     @property
+    def narrowest_swath(self) -> float:
+        """The narrowest swath the plan lays lines for: the spacing, or with a layout the lane spacing at
+        the minimum depth (lanes there are that close). The waypoint deviation and the default clearance
+        are set from it, so that both hold where the lanes are closest."""
+        return self.swath_at_min_depth if self.swath_at_min_depth is not None else self.spacing
+
+    @property
     def half_swath(self) -> float:
         """How far a lane's swath reaches across, at its narrowest: what the default clearance may not exceed."""
-        return 0.5 * (self.swath_at_min_depth if self.swath_at_min_depth is not None else self.spacing)
+        return 0.5 * self.narrowest_swath
 
 
 def survey_spacing(channel, spacing: float | None, sensor: SensorOptions | None) -> SpacingChoice:
@@ -170,6 +177,17 @@ def missing_depth_notes(t: np.ndarray, depth: np.ndarray, source: str) -> tuple[
             f"that water is treated as too shallow and not planned",)
 
 
+DEVIATION_SHARE = 0.1  # the waypoint deviation is at most this share of the narrowest swath
+
+
+def plan_deviation(choice: SpacingChoice, max_deviation: float) -> float:
+    """The waypoint thinning's deviation: --max-deviation, but at most a tenth of the narrowest swath (a
+    deviation large beside the lanes' spacing would open gaps between their swaths). Of the narrowest, not
+    of the reference spacing: at --min-depth 1 the depth-adaptive Congaree lanes are 3.1 m apart while the
+    reference is 7.1 m, and a 0.71 m deviation came out larger than the default clearance (0.14 m)."""
+    return float(min(float(max_deviation), DEVIATION_SHARE * choice.narrowest_swath))
+
+
 def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: float = DEFAULT_CLEARANCE) -> float:
     """The clearance when none is given: 5 m, but never more than half the narrowest swath less twice
     the waypoint thinning's deviation, so that the swath of the lane nearest a bank still reaches it.
@@ -177,7 +195,9 @@ def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: floa
     deviation (lines.off_banks, so that the thinned line keeps the clearance), and thinning may then
     move it one deviation further off; with one deviation only, the swath's edge just touched the
     nearest point of the bank and every pixel step and notch of a raster mask beyond it went unsurveyed
-    (a 23 m river at 9.2 m spacing: 95.1% covered, 99.8% now)."""
+    (a 23 m river at 9.2 m spacing: 95.1% covered, 99.8% now). With the deviation of plan_deviation (at
+    most a tenth of that swath) the clearance is at least 0.3 swath (or 5 m), more than the deviation, so
+    the clearance less the deviation that joined lines keep is never negative."""
     return float(max(0.0, min(ceiling, choice.half_swath - 2.0 * max_deviation)))
 
 

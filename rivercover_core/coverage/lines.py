@@ -286,16 +286,17 @@ def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -
 
 
 def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
-    """Whether the line keeps `clearance` from the `shores`, looked up only about where it leaves `safe`
-    (sampled every `step` m; a whole river's shores are large)."""
-    if shapely.contains_properly(safe, line):  # every sample inside: no look-up (most lanes)
+    """Whether the line keeps `clearance` (>= 0) from the `shores`, looked up only about where it leaves
+    `safe` (sampled every `step` m; a whole river's shores are large)."""
+    if clearance <= 0 or shapely.contains_properly(safe, line):  # every sample inside: no look-up (most lanes)
         return True
     points = shapely.segmentize(line, step).coords
     xy = np.asarray(points, float)
     outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
     if not len(outside):
         return True
-    (x0, y0), (x1, y1) = outside.min(axis=0) - 2 * clearance, outside.max(axis=0) + 2 * clearance
+    pad = 2 * clearance + step  # a single point outside is a rectangle still
+    (x0, y0), (x1, y1) = outside.min(axis=0) - pad, outside.max(axis=0) + pad
     near = shapely.clip_by_rect(shores, x0, y0, x1, y1)
     return bool(np.nan_to_num(shapely.distance(near, line), nan=np.inf) >= clearance - 1e-6)
 

@@ -54,8 +54,8 @@ class PassGeometry:
         return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
 
     def keeps_clearance(self, line: shapely.LineString) -> bool:
-        """Whether a survey line keeps the clearance, less the waypoint deviation, from every shore."""
-        return keeps_clearance(line, self.safe, self.shores, self.clearance - self.max_deviation)
+        """Whether a survey line keeps the clearance, less the waypoint deviation (never below 0), from every shore."""
+        return keeps_clearance(line, self.safe, self.shores, max(0.0, self.clearance - self.max_deviation))
 
     @cached_property
     def joinable(self):

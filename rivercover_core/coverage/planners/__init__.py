@@ -19,7 +19,7 @@ from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Design, Details, Plan
 from ...progress import ProgressFn, report
-from ..lanes import SpacingChoice, bank_strips, default_clearance
+from ..lanes import SpacingChoice, bank_strips, default_clearance, plan_deviation
 from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
@@ -122,20 +122,22 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
               max_deviation: float = 1.0, progress: ProgressFn = None, **options) -> Plan:
     """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
 
-    spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). clearance: default
-    lanes.default_clearance (5 m, at most half the narrowest swath less twice the waypoint deviation)."""
+    spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). max_deviation: at most a
+    tenth of the narrowest swath (lanes.plan_deviation). clearance: default lanes.default_clearance (5 m, at
+    most half the narrowest swath less twice the waypoint deviation)."""
     if method not in METHODS:
         raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     choice = spacing if isinstance(spacing, SpacingChoice) else None
     spacing = choice.spacing if choice else spacing
     check_spacing(spacing)
     choice = choice or SpacingChoice(float(spacing), f"given: --spacing {float(spacing):g} m")
-    if clearance is None:
-        clearance = default_clearance(choice, min(float(max_deviation), spacing / 10.0))
-    if clearance < 0:
-        raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if max_deviation <= 0:
         raise RiverCoverError(f"--max-deviation must be > 0 m, not {max_deviation}")
+    max_deviation = plan_deviation(choice, max_deviation)
+    if clearance is None:
+        clearance = default_clearance(choice, max_deviation)
+    if clearance < 0:
+        raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if 2 * clearance >= float(np.median(channel.width)):
         raise RiverCoverError(
             f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
@@ -143,8 +145,6 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
         )
     check_passes(method, options.get("passes"))
     tie_interval(spacing, options.get("tie_spacing"), options.get("tie_ratio"))  # bad tie options fail first
-    # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
-    max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
     start = snap_launch(channel, start)
     request = PlanRequest(channel=channel, spacing=float(spacing), start=start, clearance=float(clearance),

@@ -629,7 +629,7 @@ class Geometry:
         deviation (the lane middles are cut to the safe water; the zones and crossings are not), and
         no water shallower than --min-depth under a depth layout."""
         ch = self.request.channel
-        g = ch.water.buffer(-(self.g.clearance - 0.5 * self.g.max_deviation), quad_segs=4)
+        g = ch.water.buffer(-max(0.0, self.g.clearance - 0.5 * self.g.max_deviation), quad_segs=4)
         layout = self.g.layout
         if layout is not None and layout.deep_water is not None:
             g = shapely.intersection(g, layout.deep_water)
