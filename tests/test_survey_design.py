@@ -12,6 +12,7 @@ from conftest import cases, channel_of, shared_file
 from helpers import assert_valid_plan
 from rivercover_core.cli import main
 from rivercover_core.coverage.lanes import survey_spacing
+from rivercover_core.coverage.lines import MIN_LINE, plan_line_quality
 from rivercover_core.coverage.passes import reach_coverage
 from rivercover_core.coverage.plan import read_plan
 from rivercover_core.coverage.planners import make_plan
@@ -312,3 +313,27 @@ def test_a_clearance_at_or_under_the_deviation_plans(clearance):
     plan = make_plan(ch, "lcover", 28.0, clearance=clearance, start_lonlat=cases()["congaree_long"]["start"])
     assert plan.design.clearance == clearance and plan.design.max_deviation == 1.0
     assert_valid_plan(plan, ch)
+
+
+SPACING_SOURCES = {
+    "--spacing 28": lambda ch: 28.0,
+    "singlebeam iho-1b, depth 3": lambda ch: survey_spacing(ch, None, SensorOptions(sensor="singlebeam",
+                                                                                  standard="iho-1b", depth=3.0)),
+    "multibeam, depth 4": lambda ch: survey_spacing(ch, None, SensorOptions(depth=4.0, **MULTIBEAM)),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", EVERY_METHOD)
+@pytest.mark.parametrize("source", list(SPACING_SOURCES) + [f"multibeam, depth raster, min depth {d:g}" for d in MIN_DEPTHS])
+def test_no_survey_line_under_10_m_in_any_sensor_mode(source, method):
+    """A lane cut by water too shallow to plan left its pieces over deep pockets as survey lines: a
+    multibeam plan at --min-depth 1.5 had 1-5 lines of 4.7-9.3 m per method (a 6.3 m P014 in GPX, KML, LNW
+    and GeoJSON), at --min-depth 1 7-12; none now, as with the constant spacings."""
+    if source in SPACING_SOURCES:
+        ch = channel_of("congaree_long")
+        plan = make_plan(ch, method, SPACING_SOURCES[source](ch), start_lonlat=cases()["congaree_long"]["start"])
+    else:
+        ch, _, plan = congaree_multibeam_plan(float(source.rsplit(" ", 1)[1]), method)
+    quality = plan_line_quality(plan)
+    assert quality.short_lines == 0 and quality.shortest_m >= MIN_LINE, (source, method, quality)

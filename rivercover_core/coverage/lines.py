@@ -20,6 +20,8 @@ from scipy import ndimage
 from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
 
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
+MIN_LINE = 10.0  # m: the shortest survey line a plan lays where a lane is cut (by the clearance, an island,
+# shallow water); a shorter piece is no line a helm can hold or a sonar operator can log (WP_RADIUS is 3 m)
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
 
 
@@ -56,7 +58,7 @@ class LineQuality:
 
     lines: int
     shortest_m: float
-    short_lines: int  # shorter than 10 m
+    short_lines: int  # shorter than MIN_LINE (10 m)
     sharp_turns: int  # heading changes above MAX_TURN_DEG inside lines
     radius_p5_m: float  # 5th percentile of the radius through three consecutive waypoints
     shortest_hop_m: float  # closest consecutive waypoints inside a line
@@ -76,7 +78,7 @@ def line_quality(lines: list[np.ndarray]) -> LineQuality:
     radii = np.concatenate([turn_radii(c) for c in lines])
     hops = np.concatenate([segment_lengths(c) for c in lines])
     return LineQuality(
-        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < 10.0).sum()),
+        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < MIN_LINE).sum()),
         sharp_turns=int((turns > MAX_TURN_DEG).sum()),
         radius_p5_m=float(np.percentile(radii, 5)) if len(radii) else float("inf"),
         shortest_hop_m=float(hops.min()))
@@ -364,9 +366,10 @@ def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -
     return tidy_many([pieces], tolerance, min_length)[0]
 
 
-def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: float) -> list[list[np.ndarray]]:
-    """tidy_pieces of many lists of pieces, all of them end to end."""
+def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length) -> list[list[np.ndarray]]:
+    """tidy_pieces of many lists of pieces, all of them end to end; min_length: one for all, or one per group."""
     tidied = drop_hops_many(thin_lines([p for pieces in groups for p in pieces], tolerance))
+    min_length = np.repeat(np.broadcast_to(np.asarray(min_length, float), (len(groups),)), [len(g) for g in groups])
     sizes = np.array([len(p) for p in tidied], np.int64)
     long = np.zeros(len(tidied), bool)
     if (sizes >= 2).any():
@@ -375,7 +378,7 @@ def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: floa
         xy = np.concatenate(lines)
         within = owner[1:] == owner[:-1]
         length = np.bincount(owner[:-1][within], weights=np.hypot(*np.diff(xy, axis=0)[within].T), minlength=len(lines))
-        long[sizes >= 2] = length >= min_length
+        long[sizes >= 2] = length >= min_length[sizes >= 2]
     return _regrouped(groups, tidied, long)
 
 
@@ -434,6 +437,37 @@ def drop_hops_many(xys: list, min_hop: float = MIN_HOP) -> list[np.ndarray]:
 def dedupe(xy: np.ndarray) -> np.ndarray:
     """The line without consecutive points closer than a nanometre."""
     return dedupe_many([xy])[0]
+
+
+def short_lines_as_transits(legs: list, max_deviation: float) -> list:
+    """The legs with every survey line shorter than MIN_LINE as the vehicle gets it (thinned as
+    mission.thin.route_from_plan thins it) driven as a transit instead, joined to the transits beside it.
+    The boat still drives it (the coverage stays); it is no line in the LNW, GPX or KML: what is left of
+    a lane where the route moved its start onto the boat, an M-cover crossing of a narrow river (3.9-7.3 m
+    on 10-23 m synthetic rivers), an optimal ramp or zone between transits (8.7 m on the Congaree at
+    --min-depth 1)."""
+    from ..mission.thin import POSITION_GRID_M
+    from .plan import SURVEY, TRANSIT, Leg
+
+    survey = [n for n, leg in enumerate(legs) if leg.kind == SURVEY]
+    if not survey:
+        return list(legs)
+    thinned = thin_lines([legs[n].coords for n in survey], max(max_deviation - POSITION_GRID_M, 0.0))
+    short = {n for n, xy in zip(survey, thinned) if segment_lengths(xy).sum() < MIN_LINE}
+    if not short:
+        return list(legs)
+    out, joining = [], False
+    for n, leg in enumerate(legs):
+        if n in short or (joining and leg.kind == TRANSIT):
+            if out and out[-1].kind == TRANSIT:
+                out[-1] = Leg(kind=TRANSIT, coords=dedupe(np.vstack([out[-1].coords, leg.coords])))
+            else:
+                out.append(Leg(kind=TRANSIT, coords=np.asarray(leg.coords, float)))
+            joining = n in short
+        else:
+            out.append(leg)
+            joining = False
+    return out
 
 
 def plan_line_quality(plan) -> LineQuality:

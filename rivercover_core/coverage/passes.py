@@ -13,7 +13,7 @@ import numpy as np
 import shapely
 
 from ..model.channel import Channel
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, linestrings_of, smooth_many_in_frame, tidy_many, whole_pieces
+from .lines import MIN_HOP, MIN_LINE, MIN_TURN_RADIUS, keeps_clearance, off_banks, linestrings_of, smooth_many_in_frame, tidy_many, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -170,12 +170,20 @@ class PassGeometry:
         lines = linestrings_of(smooth)
         inside = shapely.contains_properly(safe, lines)  # most lanes: the cut is the line, nothing to join or move
         raw = [[xy] if ok else self._cut(line, where) for xy, line, ok, where in zip(smooth, lines, inside, safe)]
-        tidied = tidy_many(raw, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        whole = MIN_HOP if min_length is None else min_length
+        tidied = tidy_many(raw, self.max_deviation, [self._shortest_piece(whole, len(r)) for r in raw])
         flat = [p for pieces in tidied for p in pieces]
         clear = iter(shapely.contains_properly(self.safe, linestrings_of(flat)) if flat else [])
         for i, pieces in zip(long, tidied):  # a piece inside the safe water keeps the clearance: no look-up
             out[i] = [q for p in pieces for q in ([p] if next(clear) else self._within_tolerance(p))]
         return out
+
+    def _shortest_piece(self, min_length: float, pieces: int) -> float:
+        """The shortest piece of a clipped line kept: min_length, but MIN_LINE where water too shallow for a
+        depth layout cuts a line in pieces (a lane over a deep pocket between shallows is no line: the
+        Congaree's 4.7-9.3 m pieces at --min-depth 1.5 were LNW lines; the boat drives on to the next piece)."""
+        shallow_cut = pieces > 1 and self.layout is not None and self.layout.deep_water is not None
+        return max(min_length, MIN_LINE) if shallow_cut else min_length
 
     def _cut(self, line, safe) -> list[np.ndarray]:
         """The pieces of a line that leaves the safe water: joined where the water allows, off the banks."""
@@ -188,7 +196,8 @@ class PassGeometry:
         line = shapely.LineString(xy)
         if self.keeps_clearance(line):
             return [xy]
-        return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
+        parts = _ordered_parts(shapely.intersection(line, self.safe), line)
+        return [p for p in parts if _length(p) >= self._shortest_piece(MIN_HOP, len(parts))]
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))

@@ -13,7 +13,7 @@ import numpy as np
 from ...model.channel import Channel, snap_to_water
 from ... import options
 from ...errors import RiverCoverError
-from ..lines import MIN_TURN_RADIUS, tight_turns
+from ..lines import MIN_TURN_RADIUS, short_lines_as_transits, tight_turns
 from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
@@ -26,6 +26,7 @@ from ...model.segments import check_spacing
 # name -> module; the order is the public one (QGIS enum, CLI choices)
 METHODS = {name: name for name in options.METHODS}
 PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
+ACROSS_METHODS = ("tcover",)  # survey lines across the river: as long as it is wide
 
 
 @dataclass
@@ -72,7 +73,11 @@ class PlanRequest:
         return max(2, k) if even else k
 
     def plan(self, method: str, legs, closed: bool, details: Details = None) -> Plan:
-        """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""
+        """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has:
+        no survey line under lines.MIN_LINE (driven as transits), but T-cover's lines, which run across the
+        river (on one narrower than 10 m and two clearances they are shorter: they are the method)."""
+        if method not in ACROSS_METHODS:
+            legs = short_lines_as_transits(list(legs), self.max_deviation)
         return Plan(method=method, legs=tuple(legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, design=self.design,
                     warnings=tuple(self.warnings), details=details, shallow=self.choice.shallow)
