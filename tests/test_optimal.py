@@ -657,7 +657,7 @@ def test_the_uncrossed_search_is_the_least_of_every_tour_without_an_x(ks):
     found = op.solve(problem.states, problem.tables, uncrossed=True)
     assert any(x for _, x in tours) and not crossed(problem, found.states, found.through)
     assert found.cost == pytest.approx(min(c for c, x in tours if not x), rel=1e-12)
-    assert found.cost >= min(c for c, _ in tours)
+    assert found.cost >= min(c for c, _ in tours) * (1 - 1e-12)  # equal tours summed in another order
 
 
 def test_the_l_cover_like_guard_is_the_best_tour_on_cluster_counts_with_every_round_through():

@@ -265,3 +265,55 @@ def test_ragged_masks_give_smooth_whole_lines(tmp_path, seed, method, artifacts)
     assert q.radius_p5_m >= 15.0
     assert length_outside(plan.path, ch.river.water) == 0.0
     assert coverage >= 0.96
+
+
+EVERY_METHOD = ("lcover", "mcover", "lmcover", "optimal", "zcover", "tcover")
+
+
+@pytest.fixture(scope="module")
+def ragged_rivers(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("ragged")
+    return {seed: ragged_river(folder, seed, speckle=0.002)[1] for seed in (1, 2, 3)}
+
+
+@pytest.mark.parametrize("method", EVERY_METHOD)
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_no_turn_over_30_degrees_inside_a_survey_line_on_ragged_masks(ragged_rivers, seed, method):
+    """Measured on the route as the mission flies it (route_from_plan, in plan_line_quality). Optimal turned
+    39-55 degrees 5, 5 and 2 times on these rivers (L-cover 0): its parts (a lane's middle, its end zones)
+    met at the raw lane points, which jump with the ragged width from station to station, and its zones
+    were smoothed a station apart (sigma under one station); now they meet on the smoothed lanes."""
+    ch = ragged_rivers[seed]
+    plan = make_plan(ch, method, 16.0)
+    q = plan_line_quality(plan)
+    print(seed, method, q.as_dict(), f"coverage {reach_coverage(plan.path, ch.water, plan.spacing):.4f}")
+    assert q.sharp_turns == 0, q
+    assert q.short_lines == 0 and q.shortest_hop_m >= 1.0, q
+    assert length_outside(plan.path, ch.river.water) == 0.0
+
+
+@pytest.fixture(scope="module")
+def traced_congaree(tmp_path_factory):
+    """The Congaree traced from a synthetic satellite scene (NDWI, Otsu) with 3% reflectance noise: ragged banks."""
+    import rasterio
+
+    from scenes import scene_from_mask, write_scene
+    from rivercover_core.cli import main
+
+    folder = tmp_path_factory.mktemp("traced")
+    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+        bands = scene_from_mask(ds.read(1) == 1, seed=5, noise=0.03)
+        scene = write_scene(str(folder / "scene.tif"), bands, ds.transform, ds.crs)
+    traced = str(folder / "traced.tif")
+    assert main(["watermask", scene, "--index", "ndwi", "--bands", "2,4", "-o", traced, "-q"]) == 0
+    c = cases()["congaree_long"]
+    return build_channel(load_river(traced), c["upstream"], c["downstream"])
+
+
+@pytest.mark.parametrize("method", ["lcover", "optimal"])
+def test_no_turn_over_30_degrees_on_a_satellite_traced_mask(traced_congaree, method):
+    """Optimal's lines turned more than 30 degrees 14 times on it (L-cover 0)."""
+    plan = make_plan(traced_congaree, method, 28.0, start_lonlat=cases()["congaree_long"]["start"])
+    q = plan_line_quality(plan)
+    assert q.sharp_turns == 0 and q.short_lines == 0, q
+    assert reach_coverage(plan.path, traced_congaree.water, 28.0) >= 0.98  # measured 0.988 (L-cover 0.988)

@@ -223,20 +223,6 @@ def odd_padded(values: np.ndarray, sizes: np.ndarray, pads: np.ndarray) -> np.nd
     return np.where(left | right, 2 * edge - values[source], values[source])
 
 
-def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
-    """(P, n, 2) polylines sampled once per station, smoothed over half the turn radius along each; the
-    ends stay (the optimal planner's end zones, which meet other parts there)."""
-    polylines = np.asarray(polylines, float)
-    if polylines.shape[1] < 3 or radius_in_stations <= 0:
-        return polylines
-    sigma = 0.5 * radius_in_stations
-    pad = min(polylines.shape[1] - 1, int(np.ceil(4 * sigma)))
-    padded = np.pad(polylines, ((0, 0), (pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
-    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=1, mode="nearest")[:, pad:pad + polylines.shape[1]]
-    smooth[:, [0, -1]] = polylines[:, [0, -1]]
-    return smooth
-
-
 def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -> list[np.ndarray]:
     """Join consecutive pieces of one lane where the lane between them stays in `joinable` water.
 

@@ -114,14 +114,26 @@ class PassGeometry:
         """Points at chainage s, `fraction` of the way from the right bank to the left (clearance kept)."""
         ch = self.channel
         s = np.asarray(s, float)
-        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
-        w = ch.at(s, "width")
+        w, d = self._across(s, fraction)
         (rx, ry), (lx, ly) = self._bank_columns
         right = np.column_stack([np.interp(s, ch.s, rx), np.interp(s, ch.s, ry)])
         left = np.column_stack([np.interp(s, ch.s, lx), np.interp(s, ch.s, ly)])
-        margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` below takes the rest
-        d = np.clip(fraction * w, margin, w - margin)
         return right + (left - right) * (d / np.maximum(w, 1e-9))[:, None]
+
+    def _across(self, s: np.ndarray, fraction) -> tuple[np.ndarray, np.ndarray]:
+        """(width, distance from the right bank) of the points at_fraction places at chainage s."""
+        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
+        w = self.channel.at(s, "width")
+        margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` takes the rest
+        return w, np.clip(fraction * w, margin, w - margin)
+
+    def lane_offsets(self, s: np.ndarray, fraction) -> np.ndarray:
+        """Signed offsets (left positive) of at_lane's points from the centreline: channel.to_xy(s, offset)
+        places them (at the stations exactly, between them to second order)."""
+        s = np.asarray(s, float)
+        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
+        t = fraction if self.layout is None else self.layout.bank_fraction(s, fraction)
+        return self._across(s, t)[1] - self.channel.at(s, "right")
 
     def line(self, s0: float, s1: float, fraction) -> np.ndarray:
         """A dense line from s0 to s1 at a constant (or per-station) fraction, never stepping backwards."""

@@ -67,7 +67,7 @@ import shapely
 from ...model.currents import current_from_options
 from ...threads import Task, quick_handoffs
 from ...errors import RiverCoverError
-from ..lines import linestrings_of, smooth_stations
+from ..lines import MIN_HOP, linestrings_of
 from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
@@ -315,6 +315,17 @@ def piece_states(piece: Piece, max_states: int = MAX_STATES) -> States:
 # ---------------------------------------------------------------- geometry of the parts
 
 
+def at_most_apart(s: np.ndarray, gap: float) -> np.ndarray:
+    """Chainages s (monotonic) with points put in evenly wherever two are more than `gap` apart (gap <= 0: s)."""
+    if gap <= 0 or len(s) < 2:
+        return s
+    k = np.maximum(1, np.ceil(np.abs(np.diff(s)) / gap)).astype(np.int64)
+    if (k == 1).all():
+        return s
+    at = np.r_[0, np.cumsum(k)]
+    return np.interp(np.arange(at[-1] + 1), at, s)
+
+
 def spec_key(spec) -> tuple:
     """A hashable key of an sf_lines spec (s_from, f_from, s_to, f_to, moving)."""
     s_from, f_from, s_to, f_to, moving = spec
@@ -367,6 +378,58 @@ class Geometry:
         out[off] = self.router.onto_open_water(xy[off])
         return out
 
+    @cached_property
+    def _smoothing(self) -> tuple[np.ndarray, np.ndarray]:
+        """(offsets m, weights): the Gaussian the lanes are smoothed with along the channel (sigma half the
+        smoothing radius, as lines.smooth_many_in_frame smooths every planner's lanes), sampled a station
+        apart at most and finer than half its sigma; ((0,), (1,)) without smoothing."""
+        sigma = 0.5 * self.g.smoothing_radius
+        if sigma <= 0:
+            return np.zeros(1), np.ones(1)
+        step = max(min(self.ds, sigma / 2.0), 1e-3)
+        half = np.ceil(4 * sigma / step)
+        offsets = np.arange(-half, half + 1) * step
+        weights = np.exp(-0.5 * (offsets / sigma) ** 2)
+        return offsets, weights / weights.sum()
+
+    def lane_points(self, s, fraction) -> np.ndarray:
+        """Where the smoothed lanes pass chainages s at lane fractions `fraction`. The points the parts of a
+        tour share (a middle's ends, its zones' ends) lie there: pinned to the raw lane point,
+        which on a ragged mask jumps with the width from station to station, each part smoothed itself
+        towards it and the survey line kinked where a middle met its zone (39-55 degrees, 2-5 times a plan
+        on 80 m rivers from 4 m pixels with ragged banks; L-cover, whose lanes run whole, none)."""
+        s, fraction = np.asarray(s, float), np.asarray(fraction, float)
+        around = self.around(s)
+        return self.smoothed(s, fraction, around, np.broadcast_to(fraction[:, None], around.shape))
+
+    def around(self, s: np.ndarray) -> np.ndarray:
+        """(N, K): the chainages the smoothing averages about each of s (N,) (beyond the reach's ends too)."""
+        return np.asarray(s, float)[:, None] + self._smoothing[0][None, :]
+
+    def smoothed(self, s: np.ndarray, fraction: np.ndarray, around: np.ndarray, fractions: np.ndarray) -> np.ndarray:
+        """(N, 2): the lane points at chainages s (N,) and lane fractions `fraction`, moved across the channel
+        to the lanes' offsets at the (N, K) chainages `around` and `fractions` averaged by the smoothing's
+        weights: smoothed in the channel's frame, as lines.smooth_many_in_frame smooths every planner's lanes,
+        so the river's own bends are kept (averaged in the plane, the lanes cut a tight Congaree bend at
+        2.15 km by up to 8 m and left 0.1% of the reach unswept)."""
+        ch, weights = self.request.channel, self._smoothing[1]
+        mean = self.reflected_offsets(around, fractions) @ weights
+        return self.g.at_lane(s, fraction) + ch.to_xy(s, mean) - ch.to_xy(s, self.g.lane_offsets(s, fraction))
+
+    def reflected_offsets(self, around: np.ndarray, fractions: np.ndarray) -> np.ndarray:
+        """The lanes' offsets at chainages `around`, beyond the reach's ends by odd reflection about them (as
+        lines.smooth_line and smooth_many_in_frame smooth): a lane ends where it is, its direction kept (held at
+        the end value instead, the lanes were pulled off the flared end sections' corners)."""
+        fractions = np.broadcast_to(np.asarray(fractions, float), around.shape)
+        below, beyond = around < 0.0, around > self.length
+        mirrored = np.clip(np.where(below, -around, np.where(beyond, 2.0 * self.length - around, around)), 0.0, self.length)
+        n = self.g.lane_offsets(mirrored.ravel(), fractions.ravel()).reshape(around.shape)
+        outside = below | beyond
+        if outside.any():
+            ends = np.where(below[outside], 0.0, self.length)
+            n[outside] = 2.0 * self.g.lane_offsets(ends, fractions[outside]) - n[outside]
+        return n
+
     def sf_lines(self, s_from: float, f_from, s_to: float, f_to, moving=None) -> np.ndarray:
         """(P, n, 2): lines in the (s, fraction) frame from (s_from, f_from[i]) to (s_to, f_to[i]), moving
         across between the chainages `moving` (a, b) only, scalars or one per line (default: all the way)."""
@@ -394,13 +457,15 @@ class Geometry:
 
     def spec_stations(self, specs: list) -> list[np.ndarray]:
         """The chainages of each sf_lines spec's vertices: every station between its ends, and where its lines
-        start and stop moving across."""
+        start and stop moving across; at most a smoothing radius apart (a station of a wide river is 30 m: a
+        crossing's corner or a lane's jog at a bank's pixel step fell on one vertex, a turn of 33-36 degrees)."""
         ss, sizes = self.g.stations_between_many([spec[0] for spec in specs], [spec[2] for spec in specs])
         out = np.split(ss, np.cumsum(sizes)[:-1])
         for n, (s_from, _, s_to, _, moving) in enumerate(specs):
             if moving is not None:
                 merged = np.unique(np.r_[out[n], np.ravel(moving[0]), np.ravel(moving[1])])
                 out[n] = merged if s_from < s_to else merged[::-1]
+            out[n] = at_most_apart(out[n], self.g.smoothing_radius)
         return out
 
     def lay_sf_lines(self, specs: list) -> list[np.ndarray]:
@@ -414,10 +479,22 @@ class Geometry:
         for members in by_count.values():
             ff = [spec_fractions(specs[n], stations[n]) for n in members]
             ss = [np.broadcast_to(stations[n], f.shape) for n, f in zip(members, ff)]
-            xy = self.g.at_lane(np.concatenate(ss).ravel(), np.concatenate(ff).ravel()).reshape(-1, len(stations[members[0]]), 2)
-            xy = smooth_stations(xy, self.g.smoothing_radius / max(self.ds, 1e-9))
-            xy[:, 0] = self.node(xy[:, 0])  # the ends are shared with the neighbouring parts
-            xy[:, -1] = self.node(xy[:, -1])
+            s_all, f_all = np.concatenate(ss), np.concatenate(ff)
+            # the lines smoothed along the channel as the middles are, their corners where they start and stop
+            # moving across too (smoothing the stations themselves hardly did: sigma under one station); beyond
+            # its ends a line runs on along its end lanes, and its ends, shared with the neighbouring parts,
+            # are on the smoothed lanes (lane_points). Each spec's fractions on its own: the same numbers alone.
+            around, fractions = [], []
+            for n, f in zip(members, ff):
+                near = self.around(stations[n])  # (m, K)
+                ends = (specs[n][0], specs[n][2])
+                at = spec_fractions(specs[n], np.clip(near, min(ends), max(ends)).ravel())  # (lines, m K)
+                around.append(np.broadcast_to(near, (len(f),) + near.shape).reshape(-1, near.shape[1]))
+                fractions.append(at.reshape(-1, near.shape[1]))
+            xy = self.smoothed(s_all.ravel(), f_all.ravel(), np.concatenate(around),
+                               np.concatenate(fractions)).reshape(-1, len(stations[members[0]]), 2)
+            xy[:, 0] = self.node(self.lane_points(s_all[:, 0], f_all[:, 0]))
+            xy[:, -1] = self.node(self.lane_points(s_all[:, -1], f_all[:, -1]))
             for n, part in zip(members, np.split(xy, np.cumsum([len(f) for f in ff])[:-1])):
                 out[n] = part
         return out
@@ -450,11 +527,13 @@ class Geometry:
         s1 = [p.s1 - p.h for p, _ in keys]
         f = [p.lines[x] for p, x in keys]
         dense = self.g.lines(s0, s1, f)
+        starts, ends = self.point_pairs(s0, s1, f)
+        for line, start, end in zip(dense, starts, ends):  # each smoothed to the ends it shares with its zones
+            line[0], line[-1] = start, end
         sizes = np.cumsum([len(xy) for xy in dense])[:-1]
         s, n = (np.split(v, sizes) for v in self.request.channel.to_sn(np.concatenate(dense)))  # one projection
         # each cut to the survey water about its piece, smoothed and made whole as every planner's lanes are
         parts = self.g.clip_many(dense, 2 * self.g.max_deviation, [self.safe_near(p) for p, _ in keys], list(zip(s, n)))
-        starts, ends = self.point_pairs(s0, s1, f)
         whole = [n for n, cut in enumerate(parts) if len(cut) == 1]  # most lanes: one survey line, end to end
         if whole:
             first = np.array([parts[n][0][0] for n in whole])
@@ -476,7 +555,7 @@ class Geometry:
 
     def point_pairs(self, s0, s1, f) -> tuple[np.ndarray, np.ndarray]:
         """point(s0[i], f[i]) and point(s1[i], f[i]) of many lanes at once."""
-        both = self.node(self.g.at_lane(np.r_[s0, s1], np.r_[f, f]))
+        both = self.node(self.lane_points(np.r_[s0, s1], np.r_[f, f]))
         return both[:len(f)], both[len(f):]
 
     def safe_near(self, piece: Piece):
@@ -740,6 +819,10 @@ def ramped(point: np.ndarray, part: np.ndarray) -> tuple[np.ndarray | None, np.n
     if reach > 0.5 * along[-1]:
         return None, part
     j = int(np.searchsorted(along, reach, side="right"))
+    if j < len(part) and along[j] - reach < MIN_HOP:  # no hop of a few cm from the ramp's end to the part's next vertex:
+        reach = along[j] - MIN_HOP  # the ramp meets the part a hop before it (meeting at the vertex, the two turns
+        if reach <= along[j - 1]:  # there were one, 39 degrees on a ragged bank)
+            return np.vstack([point, part[j]]), part[j:]
     meet = np.array([np.interp(reach, along, part[:, 0]), np.interp(reach, along, part[:, 1])])
     return np.vstack([point, meet]), np.vstack([meet, part[j:]])
 
