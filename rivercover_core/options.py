@@ -240,7 +240,7 @@ MISSION = (
            "BRD_SD_MISSION holds more)", DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True,
            group="mission"),
     Option("max_deviation", FLOAT, "Waypoints are thinned to this cross-track deviation (at most a tenth of the "
-           "spacing)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
+           "narrowest swath: the spacing, or the lane spacing at --min-depth)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
     Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
 )
 

@@ -22,7 +22,7 @@ from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write
 from rivercover_core.model.channel import build_channel
 from rivercover_core.mission.thin import route_from_plan
 from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
-from rivercover_core.objectives.swath import swath_coverage
+from rivercover_core.objectives.swath import swath_coverage, swath_of_track
 
 CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"
 MULTIBEAM = dict(sensor="multibeam", swath_angle=120.0, overlap=10.0, min_depth=1.5)
@@ -337,3 +337,77 @@ def test_no_survey_line_under_10_m_in_any_sensor_mode(source, method):
         ch, _, plan = congaree_multibeam_plan(float(source.rsplit(" ", 1)[1]), method)
     quality = plan_line_quality(plan)
     assert quality.short_lines == 0 and quality.shortest_m >= MIN_LINE, (source, method, quality)
+
+
+# ---------------------------------------------------------------- coverage means one thing (issue 24)
+
+def multibeam_summary(tmp_path, capsys, method="lcover", min_depth="1.5"):
+    out = tmp_path / f"{method}.geojson"
+    assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
+                              shared_file(CONGAREE_DEPTH), "--min-depth", min_depth, "--method", method,
+                              "-o", str(out))) == 0
+    return json.loads(capsys.readouterr().out), out
+
+
+def test_multibeam_coverage_is_the_swath_at_the_local_depth_and_deep_water_coverage_its_share_of_the_deep_water(
+        tmp_path, capsys):
+    """The multibeam summary's `coverage` said 0.574 (the route buffered by half the 7.1 m reference spacing)
+    while the deep water was 99.5% covered: two measures under one name. Now `coverage` is the reach's
+    water under the plan's own swath model (the swath at the local depth: 0.913, the 9.2% of the water under
+    1.5 m being mostly unplanned) and `deep_water_coverage` the water at least 1.5 m deep under it (0.991)."""
+    summary, out = multibeam_summary(tmp_path, capsys)
+    ch, choice, raster = congaree_adaptive()
+    plan = read_plan(str(out))
+    swath = swath_of_track(plan.path, raster, 120.0)
+    deep = shapely.difference(ch.water, plan.shallow)
+    assert summary["coverage"] == pytest.approx(shapely.intersection(ch.water, swath).area / ch.water.area, abs=1e-4)
+    assert summary["deep_water_coverage"] == pytest.approx(shapely.intersection(deep, swath).area / deep.area, abs=1e-4)
+    assert summary["deep_water_coverage"] >= 0.985  # measured 0.9907 (the cells under the swath: 0.995)
+    assert 0.88 < summary["coverage"] < 1 - 0.5 * summary["shallow_share"]  # measured 0.913
+    # the reference spacing's buffer, which `coverage` was, is no measure of this plan
+    assert reach_coverage(plan.path, ch.water, plan.spacing) < summary["coverage"] - 0.2
+    # simulate reads the swath model from the saved plan: the same numbers
+    c = cases()["congaree_long"]
+    assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
+                 "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
+    simulated = json.loads(capsys.readouterr().out)
+    assert simulated["coverage"] == summary["coverage"]
+    assert simulated["deep_water_coverage"] == summary["deep_water_coverage"]
+
+
+def test_a_constant_spacing_coverage_is_its_spacing_buffer_and_has_no_deep_water_field(tmp_path, capsys):
+    out = tmp_path / "plan.geojson"
+    assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth", "4", "--method", "lcover",
+                              "-o", str(out))) == 0
+    summary = json.loads(capsys.readouterr().out)
+    plan = read_plan(str(out))
+    ch = channel_of("congaree_long")
+    assert summary["coverage"] == round(reach_coverage(plan.path, ch.water, plan.spacing), 4)
+    assert "deep_water_coverage" not in summary
+
+
+def test_a_moved_depth_raster_leaves_the_coverage_unmeasured_with_a_warning(tmp_path, capsys):
+    summary, out = multibeam_summary(tmp_path, capsys)
+    doc = json.load(open(out))
+    doc["rivercover"]["design"]["depth_raster"] = str(tmp_path / "gone.tif")
+    json.dump(doc, open(out, "w"))
+    c = cases()["congaree_long"]
+    assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
+                 "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
+    simulated = json.loads(capsys.readouterr().out)
+    assert simulated["coverage"] is None and simulated["deep_water_coverage"] is None
+    assert any("coverage not measured" in w and "gone.tif" in w for w in simulated["warnings"])
+    assert simulated["time_s"] == summary["time_s"]
+
+
+@pytest.mark.qgis
+def test_the_qgis_plan_coverage_is_the_cli_coverage(plugin, tmp_path, capsys):
+    """The plan algorithm's COVERAGE is the summary's `coverage`, the swath at the local depth too."""
+    from qgis_inprocess import plan_params, run
+
+    summary, _ = multibeam_summary(tmp_path, capsys)
+    c = {**cases()["congaree_long"], "path": shared_file(cases()["congaree_long"]["file"])}
+    params = plan_params(c, tmp_path, METHOD="lcover", SPACING=None, SENSOR="multibeam", SWATH_ANGLE=120.0,
+                         DEPTH_RASTER=shared_file(CONGAREE_DEPTH), MIN_DEPTH=1.5, MISSION=str(tmp_path / "q.waypoints"))
+    result = run("plan", params)
+    assert result["COVERAGE"] == pytest.approx(summary["coverage"], abs=1e-4)

@@ -107,6 +107,8 @@ class SpacingChoice:
     shallow: object = None  # reach water too shallow to plan (polygons), with a layout
     swath_at_min_depth: float | None = None  # lane spacing at the minimum depth, with a layout
     min_depth: float | None = None  # metres, with a layout
+    swath_angle: float | None = None  # degrees, with a layout: the swath at the local depth is the plan's swath model
+    depth_raster: str | None = None  # the depth raster the layout was made from (absolute path), with a layout
     notes: tuple[str, ...] = ()  # warnings about the depth data
 
     @property
@@ -163,7 +165,8 @@ def adaptive_spacing(channel, raster, t, depth, sensor: SensorOptions) -> Spacin
             f"(flat bed), {at_min:.1f} m at {sensor.min_depth:g} m to {float(lane_spacing(d95, sensor.swath_angle, sensor.overlap_share)):.1f} m "
             f"at {d95:.1f} m; {reference:.1f} m at the 10th-percentile depth; water under {sensor.min_depth:g} m not planned")
     return SpacingChoice(reference, rule, layout=layout, shallow=shapely.difference(channel.water, deep),
-                         swath_at_min_depth=at_min, min_depth=sensor.min_depth,
+                         swath_at_min_depth=at_min, min_depth=sensor.min_depth, swath_angle=sensor.swath_angle,
+                         depth_raster=os.path.abspath(sensor.depth_raster),
                          notes=missing_depth_notes(t, depth, sensor.depth_raster))
 
 

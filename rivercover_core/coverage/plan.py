@@ -60,6 +60,8 @@ class Design:
     shallow_m2: float = 0.0  # water shallower than min_depth_m, not planned
     shallow_share: float = 0.0
     min_depth_m: float | None = None
+    swath_angle_deg: float | None = None  # with a depth layout: its swath model (objectives.swath.plan_coverage)
+    depth_raster: str | None = None  # and the depth raster it reads the local depth from
     tie_interval_m: float | None = None  # tie (cross) lines every this many metres along the centreline
     tie_stations_m: tuple[float, ...] = ()
 
@@ -70,6 +72,8 @@ class Design:
             out.update(bank_strips_m2=self.bank_strips_m2, bank_strips_share=self.bank_strips_share)
         if self.min_depth_m is not None:
             out.update(shallow_m2=self.shallow_m2, shallow_share=self.shallow_share, min_depth_m=self.min_depth_m)
+        if self.depth_raster is not None:
+            out.update(swath_angle_deg=self.swath_angle_deg, depth_raster=self.depth_raster)
         if self.tie_interval_m is not None:
             out.update(tie_interval_m=self.tie_interval_m, tie_stations_m=list(self.tie_stations_m))
         return out

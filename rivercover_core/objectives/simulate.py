@@ -12,8 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..coverage.passes import length_outside, reach_coverage
+from ..coverage.passes import length_outside
 from ..coverage.plan import DOWN, SURVEY, UP
+from .swath import plan_coverage
 
 STEP = 10.0  # m, longest sub-segment
 DUPLICATE = 1e-6  # m, consecutive points closer than this are one point
@@ -347,11 +348,14 @@ def mean_along(results, legs, direction: str) -> float | None:
 
 def summary(plan, channel, current, vehicle, legs: bool = False, step: float = STEP) -> dict:
     """Plain facts about driving the plan: time (total, travel, turning), distance, passes, coverage of
-    the reach, metres on land, legs the current makes impossible; per-leg times if `legs`."""
+    the reach (and of its deep water: swath.plan_coverage), metres on land, legs the current makes
+    impossible; per-leg times if `legs`."""
     sim = simulate(plan, current, vehicle, step)
     path = plan.path
     warnings = list(getattr(current, "warnings", ()))
     warnings += [blocked_warning(plan.legs[r.seq], r, channel, vehicle) for r in sim.infeasible]
+    coverage, notes = plan_coverage(plan, channel)  # documented there
+    warnings += notes
     total = sim.total_time
     out = {
         "method": plan.method,
@@ -370,7 +374,7 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
                             for r in sim.infeasible],
         "current_against_upstream_m_s": _rounded(mean_along(sim.legs, plan.legs, UP), -1.0),
         "current_with_downstream_m_s": _rounded(mean_along(sim.legs, plan.legs, DOWN), 1.0),
-        "coverage": round(reach_coverage(path, channel.water, plan.spacing), 4) if len(path) > 1 else 0.0,
+        **coverage,
         "on_land_m": round(length_outside(path, channel.river.water), 1) if len(path) > 1 else 0.0,
         "gaps_m": round(sim.gaps_m, 1),
         "current": current.describe(),

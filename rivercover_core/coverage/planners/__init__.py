@@ -91,7 +91,8 @@ class PlanRequest:
         if self.choice.shallow is not None:
             area = float(self.choice.shallow.area)
             shallow = dict(shallow_m2=round(area, 1), shallow_share=round(area / water, 4),
-                           min_depth_m=self.choice.min_depth)
+                           min_depth_m=self.choice.min_depth, swath_angle_deg=self.choice.swath_angle,
+                           depth_raster=self.choice.depth_raster)
         return Design(clearance=self.clearance, max_deviation=self.max_deviation, spacing_rule=self.choice.rule,
                       bank_strips_m2=strips, bank_strips_share=round(strips / water, 4), **shallow)
 
