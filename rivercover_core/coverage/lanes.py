@@ -107,12 +107,21 @@ class SpacingChoice:
     shallow: object = None  # reach water too shallow to plan (polygons), with a layout
     swath_at_min_depth: float | None = None  # lane spacing at the minimum depth, with a layout
     min_depth: float | None = None  # metres, with a layout
+    swath_angle: float | None = None  # degrees, with a layout: the swath at the local depth is the plan's swath model
+    depth_raster: str | None = None  # the depth raster the layout was made from (absolute path), with a layout
     notes: tuple[str, ...] = ()  # warnings about the depth data
+
+    @property
+    def narrowest_swath(self) -> float:
+        """The narrowest swath the plan lays lines for: the spacing, or with a layout the lane spacing at
+        the minimum depth (lanes there are that close). The waypoint deviation and the default clearance
+        are set from it, so that both hold where the lanes are closest."""
+        return self.swath_at_min_depth if self.swath_at_min_depth is not None else self.spacing
 
     @property
     def half_swath(self) -> float:
         """How far a lane's swath reaches across, at its narrowest: what the default clearance may not exceed."""
-        return 0.5 * (self.swath_at_min_depth if self.swath_at_min_depth is not None else self.spacing)
+        return 0.5 * self.narrowest_swath
 
 
 def survey_spacing(channel, spacing: float | None, sensor: SensorOptions | None) -> SpacingChoice:
@@ -156,7 +165,8 @@ def adaptive_spacing(channel, raster, t, depth, sensor: SensorOptions) -> Spacin
             f"(flat bed), {at_min:.1f} m at {sensor.min_depth:g} m to {float(lane_spacing(d95, sensor.swath_angle, sensor.overlap_share)):.1f} m "
             f"at {d95:.1f} m; {reference:.1f} m at the 10th-percentile depth; water under {sensor.min_depth:g} m not planned")
     return SpacingChoice(reference, rule, layout=layout, shallow=shapely.difference(channel.water, deep),
-                         swath_at_min_depth=at_min, min_depth=sensor.min_depth,
+                         swath_at_min_depth=at_min, min_depth=sensor.min_depth, swath_angle=sensor.swath_angle,
+                         depth_raster=os.path.abspath(sensor.depth_raster),
                          notes=missing_depth_notes(t, depth, sensor.depth_raster))
 
 
@@ -170,6 +180,17 @@ def missing_depth_notes(t: np.ndarray, depth: np.ndarray, source: str) -> tuple[
             f"that water is treated as too shallow and not planned",)
 
 
+DEVIATION_SHARE = 0.1  # the waypoint deviation is at most this share of the narrowest swath
+
+
+def plan_deviation(choice: SpacingChoice, max_deviation: float) -> float:
+    """The waypoint thinning's deviation: --max-deviation, but at most a tenth of the narrowest swath (a
+    deviation large beside the lanes' spacing would open gaps between their swaths). Of the narrowest, not
+    of the reference spacing: at --min-depth 1 the depth-adaptive Congaree lanes are 3.1 m apart while the
+    reference is 7.1 m, and a 0.71 m deviation came out larger than the default clearance (0.14 m)."""
+    return float(min(float(max_deviation), DEVIATION_SHARE * choice.narrowest_swath))
+
+
 def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: float = DEFAULT_CLEARANCE) -> float:
     """The clearance when none is given: 5 m, but never more than half the narrowest swath less twice
     the waypoint thinning's deviation, so that the swath of the lane nearest a bank still reaches it.
@@ -177,7 +198,9 @@ def default_clearance(choice: SpacingChoice, max_deviation: float, ceiling: floa
     deviation (lines.off_banks, so that the thinned line keeps the clearance), and thinning may then
     move it one deviation further off; with one deviation only, the swath's edge just touched the
     nearest point of the bank and every pixel step and notch of a raster mask beyond it went unsurveyed
-    (a 23 m river at 9.2 m spacing: 95.1% covered, 99.8% now)."""
+    (a 23 m river at 9.2 m spacing: 95.1% covered, 99.8% now). With the deviation of plan_deviation (at
+    most a tenth of that swath) the clearance is at least 0.3 swath (or 5 m), more than the deviation, so
+    the clearance less the deviation that joined lines keep is never negative."""
     return float(max(0.0, min(ceiling, choice.half_swath - 2.0 * max_deviation)))
 
 
