@@ -138,7 +138,8 @@ def label(combo: dict) -> str:
 
 
 def real_reaches(shared_rivers: str) -> dict[str, Reach]:
-    cases = json.load(open(os.path.join(shared_rivers, "cases.json")))
+    with open(os.path.join(shared_rivers, "cases.json")) as fh:
+        cases = json.load(fh)
 
     def of(name, key, water, **kw):
         c = cases[key]
@@ -163,8 +164,11 @@ def synth_reach(folder: str) -> Reach:
 
     with contextlib.redirect_stderr(io.StringIO()):
         assert main(["synth", "-o", folder, "--seed", "11", "--islands", "2", "--length", "2500", "--width", "90"]) == 0
-    up, down = (tuple(map(float, open(os.path.join(folder, f"{k}.txt")).read().split(","))) for k in
-                ("upstream", "downstream"))
+    def point(name: str) -> tuple:
+        with open(os.path.join(folder, f"{name}.txt")) as fh:
+            return tuple(map(float, fh.read().split(",")))
+
+    up, down = point("upstream"), point("downstream")
     return Reach("synth_islands", os.path.join(folder, "river_mask.tif"), up, down, down, 20.0,
                  depth_raster=os.path.join(folder, "depth.tif"), endurance_min=120.0)
 
