@@ -65,7 +65,7 @@ def test_superobservations_keep_the_mean_and_shrink_the_noise():
     rng = np.random.default_rng(1)
     p = rng.uniform(0, 10, (5000, 2))
     y = rng.normal(2.0, 0.3, 5000)
-    c, ybar, noise = bm.superobservations(p, y, 0.09, max_points=400)
+    c, ybar, noise, _ = bm.superobservations(p, y, 0.09, max_points=400)
     assert len(ybar) <= 400
     counts = 0.09 / noise
     assert counts.sum() == pytest.approx(5000)

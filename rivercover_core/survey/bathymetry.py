@@ -1,13 +1,29 @@
 """Depth map from soundings: Gaussian-process regression in the channel's (s, n) frame.
 
-Model. depth(s, n) = m + f(s, n) + noise, f a zero-mean GP with an anisotropic Matern 5/2 kernel
-whose length scales run along the channel (chainage s) and across it (offset n), so a bed that
-changes slowly downstream and quickly bank to bank is modelled as such on a meandering reach. The
-constant m is estimated with the data (ordinary kriging: generalised least squares), and its
-uncertainty is part of the predicted variance. The two length scales, the signal variance and the
-noise variance are fitted by maximising the marginal likelihood (analytic gradient, L-BFGS-B) on a
-subsample drawn at several scales along the reach (fitting_subsample), so short length scales are
-seen as well as long ones.
+Model. depth(s, n) = h(u)' beta + f(s, n) + noise. f is a zero-mean GP with an anisotropic Matern
+5/2 kernel whose length scales run along the channel (chainage s) and across it (offset n), so a
+bed that changes slowly downstream and quickly bank to bank is modelled as such on a meandering
+reach. h(u) = (1, u, u^2) is a trend across the section, u the offset scaled between the banks
+(-1 right, +1 left, from the water's outline: Banks): a channel is deep in its middle and shallow
+at its banks, which a constant mean cannot say, so without the trend the map reverted to the
+mean depth beyond the outer survey lines and called that certain. beta is estimated with the data
+(universal kriging: generalised least squares, blockwise), and its uncertainty is part of the
+predicted variance; a survey whose lines cannot determine a slope or a curvature across the
+section gets a lower degree (trend_design). The two length scales, the signal variance and the
+noise variance are fitted by maximising the restricted likelihood (REML: of the residuals no
+trend can explain, analytic gradient, L-BFGS-B) on a subsample drawn at several scales along the
+reach (fitting_subsample), so short length scales are seen as well as long ones.
+
+The water's edge. Beyond the outermost survey line nothing was sounded, and a stationary GP
+extrapolates there with the confidence it has between lines. The outline of the water is a
+contour of the bed (0 m at the stage it was drawn at): its points (waterline_points) enter as
+observations of 0 m with a trend column of their own, the contour's unknown depth, so they say
+the bank is level along the edge without saying how deep. The bed beyond the soundings' span
+(SurveyedSpan) carries a second GP of the same correlation whose variance rises from 0 at the
+outer line to kernel.bank_variance at the edge (weight w, linear in u), fitted so that the edge
+is as likely as possible as the soundings predict it (fit_bank_variance): how far the soundings
+extrapolate from what the bank is. Between the outer line and the bank the map then neither
+reverts to the mean depth nor pretends to know the bank.
 
 Frame. `to_sn(xy (N, 2)) -> (s, n)` maps plane points to chainage and signed offset, e.g.
 `Channel.to_sn`; without one the principal axis of the soundings stands in for the channel (fine
@@ -26,22 +42,27 @@ predicting a random 10% of soundings held out of the fit (RMSE) goes with it.
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Callable
 
 import numpy as np
 import shapely
 from scipy.linalg import lapack, solve_triangular
-from scipy.optimize import minimize
+from scipy.optimize import minimize, minimize_scalar
 from scipy.spatial.distance import cdist
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_path
+from ..geo.river import polygons_of
 from ..progress import ProgressFn, report, scaled
 
 SQRT5 = np.sqrt(5.0)
 NODATA = -9999.0
 MIN_SOUNDINGS = 20
+TREND_DEGREE = 2  # the trend across the section: a parabola
+TREND_LEVERAGE = 100.0  # trend_design: the most a trend may be uncertain across the section
+WATERLINE_STEP = 0.1  # waterline points this many along-channel length scales apart (at least a cell)
+SPAN_BIN = 0.05  # SurveyedSpan bins, in along-channel length scales (at least two cells)
 ToSN = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 
@@ -51,8 +72,9 @@ class Kernel:
 
     length_along: float
     length_across: float
-    variance: float  # of the bed about its mean, m^2
+    variance: float  # of the bed about its trend, m^2
     noise: float  # variance of one sounding about the bed, m^2
+    bank_variance: float | None = None  # of the bed's departure in the unsurveyed bank zone, at the edge, m^2
 
     @property
     def scales(self) -> np.ndarray:
@@ -92,11 +114,120 @@ def sn_array(to_sn: ToSN, xy: np.ndarray) -> np.ndarray:
     return np.column_stack([np.asarray(s, float), np.asarray(n, float)])
 
 
+@dataclass(frozen=True)
+class Banks:
+    """Offsets of the left (n > 0) and right (n < 0) banks along s, from the water's outline."""
+
+    s: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+
+    def across(self, sn: np.ndarray) -> np.ndarray:
+        """The section coordinate u of (s, n) points: -1 at the right bank, 0 midway, +1 at the left."""
+        sn = np.asarray(sn, float)
+        left, right = np.interp(sn[:, 0], self.s, self.left), np.interp(sn[:, 0], self.s, self.right)
+        return (2.0 * sn[:, 1] - left - right) / np.maximum(left - right, 1e-6)
+
+
+def channel_banks(water, to_sn: ToSN, zone, step: float) -> Banks | None:
+    """The banks nearest the frame's line on either side, in bins of 2 x step along s, from the outline
+    of the water within `zone` sampled every step metres (islands left out: they are no bank of
+    the section). None when fewer than two bins see both banks."""
+    rings = shapely.multilinestrings([shapely.get_exterior_ring(p) for p in polygons_of(water)])
+    xy = shapely.get_coordinates(shapely.segmentize(shapely.intersection(rings, zone), step))
+    if len(xy) < 4:
+        return None
+    sn = sn_array(to_sn, xy)
+    sn = sn[np.isfinite(sn).all(axis=1)]
+    width = 2.0 * step
+    key = np.floor((sn[:, 0] - sn[:, 0].min()) / width).astype(np.int64)
+    bins = int(key.max()) + 1
+    left, right = np.full(bins, np.inf), np.full(bins, -np.inf)
+    on_left = sn[:, 1] > 0
+    np.minimum.at(left, key[on_left], sn[on_left, 1])
+    np.maximum.at(right, key[~on_left], sn[~on_left, 1])
+    seen = np.isfinite(left) & np.isfinite(right)
+    if seen.sum() < 2:
+        return None
+    centres = sn[:, 0].min() + width * (np.flatnonzero(seen) + 0.5)
+    return Banks(s=centres, left=left[seen], right=right[seen])
+
+
+@dataclass(frozen=True)
+class Waterline:
+    """Points of the water's edge (observed depth 0 m at the outline's stage) in the (s, n) frame,
+    with their section coordinate."""
+
+    sn: np.ndarray  # (E, 2)
+    across: np.ndarray  # (E,)
+
+    def __len__(self) -> int:
+        return len(self.across)
+
+    def subset(self, index) -> "Waterline":
+        return Waterline(sn=self.sn[index], across=self.across[index])
+
+
+@dataclass(frozen=True)
+class SurveyedSpan:
+    """How far across the section the soundings reach, along s: the lowest and highest section
+    coordinate u of the soundings in bins of s (interpolated over bins without any)."""
+
+    s: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+
+    def bank_weight(self, sn: np.ndarray, across: np.ndarray) -> np.ndarray:
+        """0 within the soundings' span, rising linearly to 1 at the water's edge (u = +-1) beyond it."""
+        s = np.asarray(sn, float)[:, 0]
+        u = np.asarray(across, float)
+        low, high = np.interp(s, self.s, self.low), np.interp(s, self.s, self.high)
+        left = (u - high) / np.maximum(1.0 - high, 1e-6)
+        right = (low - u) / np.maximum(1.0 + low, 1e-6)
+        return np.clip(np.maximum(left, right), 0.0, 1.0)
+
+
+def surveyed_span(sn: np.ndarray, across: np.ndarray, bin_length: float) -> SurveyedSpan:
+    key = np.floor((sn[:, 0] - sn[:, 0].min()) / bin_length).astype(np.int64)
+    bins = int(key.max()) + 1
+    low, high = np.full(bins, np.inf), np.full(bins, -np.inf)
+    np.minimum.at(low, key, across)
+    np.maximum.at(high, key, across)
+    seen = np.isfinite(low)
+    centres = sn[:, 0].min() + bin_length * (np.flatnonzero(seen) + 0.5)
+    return SurveyedSpan(s=centres, low=low[seen], high=high[seen])
+
+
+def waterline_points(water, to_sn: ToSN, zone, step: float) -> np.ndarray:
+    """Points every `step` metres on the water's outline (banks and islands) within `zone` where it
+    runs along the channel (|ds| >= |dn| to a neighbour; where it runs across, it is a cut through
+    the water, a polygon clipped at the reach's end, not an edge): their xy (E, 2)."""
+    keep = []
+    outline = shapely.intersection(shapely.boundary(water), zone)
+    for line in getattr(outline, "geoms", [outline]):
+        if line.is_empty or line.length <= 0:
+            continue
+        d = np.arange(0.0, line.length, step) + (line.length % step) / 2
+        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, d))
+        if len(xy) < 2:
+            continue
+        sn = sn_array(to_sn, xy)
+        change = np.abs(np.diff(sn, axis=0))
+        along = change[:, 0] >= change[:, 1]
+        keep.append(xy[np.isfinite(sn).all(axis=1) & (np.r_[along, False] | np.r_[False, along])])
+    return np.vstack(keep) if keep else np.empty((0, 2))
+
+
 # ---------------------------------------------------------------- fitting
 
 
-def negative_log_likelihood(log_params: np.ndarray, ds2: np.ndarray, dn2: np.ndarray, y: np.ndarray):
-    """-log p(y | params) of a zero-mean GP and its gradient in log(l_s, l_n, variance, noise)."""
+def negative_log_likelihood(log_params: np.ndarray, ds2: np.ndarray, dn2: np.ndarray, y: np.ndarray,
+                            basis: np.ndarray | None = None):
+    """-log p(y | params) and its gradient in log(l_s, l_n, variance, noise).
+
+    Without a basis, of a zero-mean GP; with one (H, m x p), the restricted likelihood (REML) of
+    y = H beta + f + noise with beta unknown: the likelihood of the residuals no trend can explain,
+    so the variances are not biased low by the trend having been fitted to the same data."""
     ls, ln, var, noise = np.exp(log_params)
     a, b = ds2 / ls**2, dn2 / ln**2
     r = np.sqrt(a + b)
@@ -107,10 +238,21 @@ def negative_log_likelihood(log_params: np.ndarray, ds2: np.ndarray, dn2: np.nda
     chol, info = lapack.dpotrf(k, lower=1, clean=1, overwrite_a=1)
     if info != 0:
         return 1e25, np.zeros(4)
-    alpha = lapack.dpotrs(chol, y, lower=1)[0]
     kinv = lapack.dpotri(chol, lower=1)[0]
     kinv = np.tril(kinv) + np.tril(kinv, -1).T
-    nll = 0.5 * y @ alpha + np.log(np.diag(chol)).sum() + 0.5 * len(y) * np.log(2 * np.pi)
+    nll = np.log(np.diag(chol)).sum()
+    dof = len(y)
+    if basis is not None:
+        kinv_h = kinv @ basis
+        a_chol, info = lapack.dpotrf(basis.T @ kinv_h, lower=1, clean=1)
+        if info != 0:
+            return 1e25, np.zeros(4)
+        g = solve_triangular(a_chol, kinv_h.T, lower=True, check_finite=False)
+        kinv = kinv - g.T @ g  # P = K^-1 - K^-1 H (H' K^-1 H)^-1 H' K^-1
+        nll += np.log(np.diag(a_chol)).sum()
+        dof -= basis.shape[1]
+    alpha = kinv @ y
+    nll += 0.5 * y @ alpha + 0.5 * dof * np.log(2 * np.pi)
     w = kinv - np.outer(alpha, alpha)  # d nll / dK = w / 2
     radial = var * (5.0 / 3.0) * (1.0 + SQRT5 * r) * e  # d k / d log l = radial * (scaled d^2)
     grad = 0.5 * np.array([
@@ -149,15 +291,19 @@ def fitting_subsample(s: np.ndarray, size: int, rng: np.random.Generator, levels
 
 
 def fit_kernel(sn: np.ndarray, depth: np.ndarray, *, n_fit: int = 800, seed: int = 0,
-               progress: ProgressFn = None) -> Kernel:
-    """Kernel parameters maximising the marginal likelihood of n_fit soundings (fitting_subsample).
+               across: np.ndarray | None = None, progress: ProgressFn = None) -> Kernel:
+    """Kernel parameters maximising the restricted likelihood (REML) of n_fit soundings
+    (fitting_subsample) about the trend across the section (trend_design of `across`, the section
+    coordinate; without it n scaled over the soundings' span).
 
     progress is called after every optimiser iteration (where a cancel is noticed)."""
     sn = np.asarray(sn, float)
     depth = np.asarray(depth, float)
+    across = offsets_across(sn[:, 1], sn[:, 1]) if across is None else np.asarray(across, float)
     rng = np.random.default_rng(seed)
     pick = fitting_subsample(sn[:, 0], n_fit, rng)
     p, y = sn[pick], depth[pick] - depth[pick].mean()
+    basis = trend_design(across[pick], across[:0])[0]
     ds2 = (p[:, None, 0] - p[None, :, 0]) ** 2
     dn2 = (p[:, None, 1] - p[None, :, 1]) ** 2
     var = max(float(y.var()), 1e-6)
@@ -178,15 +324,65 @@ def fit_kernel(sn: np.ndarray, depth: np.ndarray, *, n_fit: int = 800, seed: int
 
         start = np.log([max(along_share * extent[0], 1.0), max(0.2 * extent[1], 0.5), var, 0.1 * var])
         start = np.clip(start, bounds[:, 0], bounds[:, 1])
-        res = minimize(negative_log_likelihood, start, args=(ds2, dn2, y), jac=True, method="L-BFGS-B",
-                       bounds=bounds, options={"maxiter": 200}, callback=step)
+        res = minimize(negative_log_likelihood, start, args=(ds2, dn2, y, basis),
+                       jac=True, method="L-BFGS-B", bounds=bounds, options={"maxiter": 200}, callback=step)
         if best is None or res.fun < best.fun:
             best = res
     ls, ln, v, noise = np.exp(best.x)
     return Kernel(length_along=float(ls), length_across=float(ln), variance=float(v), noise=float(noise))
 
 
+def fit_bank_variance(sn, depth, across, edges: Waterline, kernel: Kernel, *, max_points: int = 300,
+                      seed: int = 0, **local_options) -> float:
+    """The variance of the bed's departure at the water's edge from what the soundings predict there
+    (kernel.bank_variance): the one under which the edge points are most likely as the soundings
+    predict them, each N(mean + c, sd^2 + variance + noise) with c, the depth of the edge's contour
+    (the outline's stage), profiled out; up to max_points of them (a composite likelihood,
+    consistent for the variance though the points are correlated)."""
+    rng = np.random.default_rng(seed)
+    pick = np.sort(rng.choice(len(edges), size=min(max_points, len(edges)), replace=False))
+    mean, sd = local_gp(sn, depth, edges.sn[pick], kernel, across=across, query_across=edges.across[pick],
+                        **local_options)
+
+    def nll(log_variance):
+        total = sd**2 + kernel.noise + np.exp(log_variance)
+        level = np.sum(mean / total) / np.sum(1.0 / total)
+        return float(np.sum(np.log(total) + (mean - level) ** 2 / total))
+
+    found = minimize_scalar(nll, bounds=(np.log(1e-6 * kernel.variance), np.log(100.0 * kernel.variance)),
+                            method="bounded")
+    return float(np.exp(found.x))
+
+
 # ---------------------------------------------------------------- prediction
+
+
+def trend_design(across: np.ndarray, query_across: np.ndarray, max_degree: int = TREND_DEGREE):
+    """The trend's basis 1, u, u^2 at the training and query points (u: the section coordinate), to
+    the highest degree the training points determine over the whole section: one whose least-squares
+    trend, anywhere in -1 <= u <= 1, has a variance at most TREND_LEVERAGE / m times that of one
+    point (m points; d + 1 for the best spread design). One survey line cannot tell a slope across
+    the channel, two cannot tell its curvature."""
+    u, uq = np.asarray(across, float), np.asarray(query_across, float)
+    grid = np.vander(np.linspace(-1.0, 1.0, 21), max_degree + 1, increasing=True)
+    degree = 0
+    for d in range(max_degree, 0, -1):
+        h = np.vander(u, d + 1, increasing=True)
+        g = grid[:, : d + 1]
+        try:
+            leverage = len(u) * np.max(np.einsum("ij,ji->i", g, np.linalg.solve(h.T @ h, g.T)))
+        except np.linalg.LinAlgError:
+            continue
+        if np.isfinite(leverage) and leverage <= TREND_LEVERAGE:
+            degree = d
+            break
+    return np.vander(u, degree + 1, increasing=True), np.vander(uq, degree + 1, increasing=True)
+
+
+def offsets_across(n: np.ndarray, reference_n: np.ndarray) -> np.ndarray:
+    """n scaled to -1..1 over the span of reference_n: the section coordinate when the banks are unknown."""
+    lo, hi = float(np.min(reference_n)), float(np.max(reference_n))
+    return (np.asarray(n, float) - (lo + hi) / 2) / max((hi - lo) / 2, 1e-9)
 
 
 @dataclass(frozen=True)
@@ -195,53 +391,100 @@ class _Solved:
 
     points: np.ndarray  # (m, 2) scaled (s / l_s, n / l_n)
     chol: np.ndarray  # (m, m) lower Cholesky factor L of the covariance K
-    weights: np.ndarray  # K^-1 (y - mean)
-    whitened_ones: np.ndarray  # L^-1 1
-    mean: float  # GLS estimate of the constant mean
-    mean_precision: float  # 1' K^-1 1
+    weights: np.ndarray  # K^-1 (y - H beta)
+    whitened_basis: np.ndarray  # L^-1 H (m, p)
+    beta: np.ndarray  # GLS estimate of the trend coefficients (p,)
+    beta_chol: np.ndarray  # (p, p) lower Cholesky factor of H' K^-1 H
+    bank_weight: np.ndarray  # (m,) of each point's bank-zone departure (0: none)
 
 
-def _condition(points: np.ndarray, y: np.ndarray, noise: np.ndarray, variance: float) -> _Solved:
-    k = variance * matern52(cdist(points, points))
+def _condition(points: np.ndarray, y: np.ndarray, noise: np.ndarray, variance: float, basis: np.ndarray,
+               bank_weight: np.ndarray | None = None, bank_variance: float = 0.0) -> _Solved:
+    """Condition on the points: covariance M (variance + bank_variance w w') + noise, M the Matern."""
+    w = np.zeros(len(y)) if bank_weight is None else np.asarray(bank_weight, float)
+    k = matern52(cdist(points, points))
+    k *= variance + bank_variance * np.outer(w, w)
     k[np.diag_indices_from(k)] += noise + 1e-10 * variance
     chol, info = lapack.dpotrf(k, lower=1, clean=1, overwrite_a=1)
     if info != 0:
         raise RiverCoverError("the depth model's covariance is not positive definite; the soundings may be degenerate")
-    u = solve_triangular(chol, np.ones(len(y)), lower=True, check_finite=False)
-    precision = float(u @ u)
+    u = solve_triangular(chol, basis, lower=True, check_finite=False)
     z = solve_triangular(chol, y, lower=True, check_finite=False)
-    mean = float(u @ z / precision)
-    weights = solve_triangular(chol, z - mean * u, lower=True, trans="T", check_finite=False)
-    return _Solved(points=points, chol=chol, weights=weights, whitened_ones=u, mean=mean, mean_precision=precision)
+    beta_chol = np.linalg.cholesky(u.T @ u)
+    beta = np.linalg.solve(beta_chol.T, np.linalg.solve(beta_chol, u.T @ z))
+    weights = solve_triangular(chol, z - u @ beta, lower=True, trans="T", check_finite=False)
+    return _Solved(points=points, chol=chol, weights=weights, whitened_basis=u, beta=beta, beta_chol=beta_chol,
+                   bank_weight=w)
 
 
-def _predict(solved: _Solved, query: np.ndarray, variance: float, chunk: int = 4096):
-    """Ordinary-kriging mean and variance at scaled query points (vectorised, in chunks of queries)."""
+def _predict(solved: _Solved, query: np.ndarray, basis: np.ndarray, variance: float,
+             bank_weight: np.ndarray | None = None, bank_variance: float = 0.0, chunk: int = 4096):
+    """Universal-kriging mean and variance at scaled query points with their trend basis (p columns)
+    and bank weights: the GP's variance plus that of the estimated trend,
+    (h - H' K^-1 k)' (H' K^-1 H)^-1 (h - H' K^-1 k)."""
     mean = np.empty(len(query))
     var = np.empty(len(query))
+    wq = np.zeros(len(query)) if bank_weight is None else np.asarray(bank_weight, float)
     for lo in range(0, len(query), chunk):
-        ks = variance * matern52(cdist(solved.points, query[lo: lo + chunk]))  # (m, q)
-        mean[lo: lo + chunk] = solved.mean + solved.weights @ ks
+        sl = slice(lo, lo + chunk)
+        ks = matern52(cdist(solved.points, query[sl]))  # (m, q)
+        ks *= variance + bank_variance * np.outer(solved.bank_weight, wq[sl])
+        mean[sl] = basis[sl] @ solved.beta + solved.weights @ ks
         v = solve_triangular(solved.chol, ks, lower=True, check_finite=False, overwrite_b=True)
-        residual = 1.0 - solved.whitened_ones @ v  # 1 - 1' K^-1 k*
-        var[lo: lo + chunk] = variance - np.einsum("ij,ij->j", v, v) + residual**2 / solved.mean_precision
+        residual = basis[sl].T - solved.whitened_basis.T @ v  # (p, q)
+        r = solve_triangular(solved.beta_chol, residual, lower=True, check_finite=False)
+        prior = variance + bank_variance * wq[sl] ** 2
+        var[sl] = prior - np.einsum("ij,ij->j", v, v) + np.einsum("ij,ij->j", r, r)
     return mean, np.maximum(var, 0.0)
 
 
-def exact_gp(sn: np.ndarray, depth: np.ndarray, query_sn: np.ndarray, kernel: Kernel):
-    """Mean and standard deviation of the bed at query points, conditioned on every sounding."""
-    scales = kernel.scales
+def _section_coordinates(sn, query_sn, across, query_across):
+    if across is None:
+        return offsets_across(sn[:, 1], sn[:, 1]), offsets_across(query_sn[:, 1], sn[:, 1])
+    return np.asarray(across, float), np.asarray(query_across, float)
+
+
+def _with_waterline(points, y, noise, u, edges: Waterline | None, kernel: Kernel, query_u):
+    """The training points with the edge points (scaled) appended, their bank weights (1 at the
+    edge, 0 at the soundings), and the trend bases: the edge points' own column is their contour's
+    unknown depth (the outline's stage, estimated with the trend)."""
+    if edges is None or not len(edges) or kernel.bank_variance is None:
+        basis, query_basis = trend_design(u, query_u)
+        return points, y, noise, np.zeros(len(y)), basis, query_basis
+    e = edges.sn / kernel.scales
+    all_u = np.r_[u, edges.across]
+    basis, query_basis = trend_design(all_u, query_u)
+    on_edge = np.r_[np.zeros(len(y)), np.ones(len(e))]
+    return (np.vstack([points, e]), np.r_[y, np.zeros(len(e))], np.r_[noise, np.full(len(e), kernel.noise)],
+            on_edge, np.column_stack([basis, on_edge]), np.column_stack([query_basis, np.zeros(len(query_u))]))
+
+
+def exact_gp(sn: np.ndarray, depth: np.ndarray, query_sn: np.ndarray, kernel: Kernel, *,
+             across: np.ndarray | None = None, query_across: np.ndarray | None = None,
+             waterline: Waterline | None = None, query_bank_weight: np.ndarray | None = None):
+    """Mean and standard deviation of the bed at query points, conditioned on every sounding (and
+    the water's edge, with kernel.bank_variance).
+
+    across, query_across: the section coordinate u of the trend (Banks.across); without them n scaled
+    over the soundings' span. query_bank_weight: SurveyedSpan.bank_weight of the queries."""
+    sn, query_sn = np.asarray(sn, float), np.asarray(query_sn, float)
+    u, uq = _section_coordinates(sn, query_sn, across, query_across)
     y = np.asarray(depth, float)
-    solved = _condition(np.asarray(sn, float) / scales, y, np.full(len(y), kernel.noise), kernel.variance)
-    mean, var = _predict(solved, np.asarray(query_sn, float) / scales, kernel.variance)
+    points, y, noise, w, basis, query_basis = _with_waterline(sn / kernel.scales, y, np.full(len(y), kernel.noise),
+                                                              u, waterline, kernel, uq)
+    tau2 = kernel.bank_variance or 0.0
+    solved = _condition(points, y, noise, kernel.variance, basis, w, tau2)
+    mean, var = _predict(solved, query_sn / kernel.scales, query_basis, kernel.variance, query_bank_weight, tau2)
     return mean, np.sqrt(var)
 
 
-def superobservations(points: np.ndarray, y: np.ndarray, noise: float, max_points: int, cell: float = 0.1):
+def superobservations(points: np.ndarray, y: np.ndarray, noise: float, max_points: int, across=None,
+                      cell: float = 0.1):
     """Soundings averaged over square cells of `cell` (scaled units, grown until at most max_points
-    remain): the members' mean position and depth, noise variance / count."""
+    remain): the members' mean position, depth and `across`, and noise variance / count."""
+    across = np.zeros(len(y)) if across is None else np.asarray(across, float)
     if len(y) <= max_points:
-        return points, y, np.full(len(y), noise)
+        return points, y, np.full(len(y), noise), across
     origin = points.min(axis=0)
     while True:
         key = np.floor((points - origin) / cell).astype(np.int64)
@@ -251,8 +494,12 @@ def superobservations(points: np.ndarray, y: np.ndarray, noise: float, max_point
             break
         cell *= 1.25
     inverse = inverse.ravel()
-    centre = np.column_stack([np.bincount(inverse, points[:, 0]), np.bincount(inverse, points[:, 1])]) / counts[:, None]
-    return centre, np.bincount(inverse, y) / counts, noise / counts
+
+    def mean_of(values):
+        return np.bincount(inverse, values) / counts
+
+    centre = np.column_stack([mean_of(points[:, 0]), mean_of(points[:, 1])])
+    return centre, mean_of(y), noise / counts, mean_of(across)
 
 
 def local_gp(
@@ -266,6 +513,10 @@ def local_gp(
     halo: float = 3.0,
     max_points: int = 1000,
     min_points: int = 50,
+    across: np.ndarray | None = None,
+    query_across: np.ndarray | None = None,
+    waterline: Waterline | None = None,
+    query_bank_weight: np.ndarray | None = None,
     progress: ProgressFn = None,
 ):
     """Mean and standard deviation at query points from overlapping blocks along s.
@@ -276,13 +527,25 @@ def local_gp(
     halo: how far (length scales) beyond its queries a block's soundings reach.
     max_points: soundings per block above which they are merged into super-observations.
     min_points: a block with fewer soundings in reach takes the nearest this many along s.
+    across, query_across: the section coordinate u of the trend (Banks.across); without them n scaled
+      over the soundings' span. Each block fits its own trend (universal kriging).
+    waterline: the water's edge (with kernel.bank_variance); each block takes its points in reach.
+    query_bank_weight: SurveyedSpan.bank_weight of the queries (default 0: within the survey).
     """
     scales = kernel.scales
-    pts = np.asarray(sn, float) / scales
+    sn, query_sn = np.asarray(sn, float), np.asarray(query_sn, float)
+    u, uq = _section_coordinates(sn, query_sn, across, query_across)
+    pts = sn / scales
     y = np.asarray(depth, float)
-    q = np.asarray(query_sn, float) / scales
+    q = query_sn / scales
     order = np.argsort(pts[:, 0], kind="stable")
-    pts, y = pts[order], y[order]
+    pts, y, u = pts[order], y[order], u[order]
+    edges, edge_s = None, np.empty(0)
+    wq = np.zeros(len(q)) if query_bank_weight is None else np.asarray(query_bank_weight, float)
+    tau2 = kernel.bank_variance or 0.0
+    if waterline is not None and len(waterline) and kernel.bank_variance is not None:
+        edges = waterline.subset(np.argsort(waterline.sn[:, 0], kind="stable"))
+        edge_s = edges.sn[:, 0] / scales[0]
     mean = np.zeros(len(q))
     var = np.zeros(len(q))
     if len(q) == 0:
@@ -308,9 +571,16 @@ def local_gp(
         if b - a < min_points:
             nearest = np.argsort(np.abs(pts[:, 0] - c), kind="stable")[:min_points]
             a, b = int(nearest.min()), int(nearest.max()) + 1
-        p_local, y_local, noise_local = superobservations(pts[a:b], y[a:b], kernel.noise, max_points)
-        solved = _condition(p_local, y_local, noise_local, kernel.variance)
-        m_j, v_j = _predict(solved, q[idx], kernel.variance)
+        local = superobservations(pts[a:b], y[a:b], kernel.noise, max_points, u[a:b])
+        if edges is not None:
+            ea, eb = np.searchsorted(edge_s, (pts[a, 0], pts[b - 1, 0]))
+            local_edges = edges.subset(slice(ea, eb))
+        else:
+            local_edges = None
+        p_local, y_local, noise_local, w_local, basis, query_basis = _with_waterline(*local, local_edges, kernel,
+                                                                                      uq[idx])
+        solved = _condition(p_local, y_local, noise_local, kernel.variance, basis, w_local, tau2)
+        m_j, v_j = _predict(solved, q[idx], query_basis, kernel.variance, wq[idx], tau2)
         mean[idx] += w * m_j
         var[idx] += w * v_j
     report(progress, 1.0, "depth blocks done")
@@ -336,6 +606,7 @@ class DepthMap:
     holdout_count: int
     holdout_rmse: float  # of the held-out soundings against the map fitted without them
     holdout_z_rms: float  # RMS of their errors over the predicted sounding std (about 1 when calibrated)
+    waterline_points: int = 0  # points of the water's edge in the fit (observed 0 m)
 
     def summary(self) -> dict:
         cells = int(np.isfinite(self.mean).sum())
@@ -343,7 +614,8 @@ class DepthMap:
             "epsg": self.epsg, "resolution_m": self.resolution, "rows": int(self.mean.shape[0]),
             "cols": int(self.mean.shape[1]), "water_cells": cells, "frame": self.frame,
             "soundings_used": self.soundings_used, "soundings_outside_water": self.soundings_outside,
-            "kernel": {k: round(v, 6) for k, v in asdict(self.kernel).items()},
+            "waterline_points": self.waterline_points,
+            "kernel": {k: round(v, 6) for k, v in asdict(self.kernel).items() if v is not None},
             "holdout_count": self.holdout_count,
             "holdout_rmse_m": None if not np.isfinite(self.holdout_rmse) else round(self.holdout_rmse, 4),
             "holdout_z_rms": None if not np.isfinite(self.holdout_z_rms) else round(self.holdout_z_rms, 3),
@@ -355,6 +627,30 @@ class DepthMap:
 
 def _finite_round(v, digits=3):
     return round(float(v), digits) if np.isfinite(v) else None
+
+
+def soundings_in_water(xy: np.ndarray, water, tolerance_m: float) -> np.ndarray:
+    """True for soundings inside the water or within tolerance_m of it (GPS error at the banks)."""
+    zone = water.buffer(tolerance_m) if tolerance_m > 0 else shapely.from_wkb(shapely.to_wkb(water))
+    shapely.prepare(zone)
+    return shapely.contains_xy(zone, xy[:, 0], xy[:, 1])
+
+
+def water_grid(domain, resolution: float):
+    """A north-up grid over the domain's bounds aligned on multiples of the resolution: its affine
+    transform, shape, and the centres (K, 2) and flat indices of the cells inside the domain."""
+    from rasterio.features import geometry_mask
+    from rasterio.transform import from_origin
+
+    x0, y0, x1, y1 = domain.bounds
+    x0, y1 = np.floor(x0 / resolution) * resolution, np.ceil(y1 / resolution) * resolution
+    cols = max(1, int(np.ceil((x1 - x0) / resolution)))
+    rows = max(1, int(np.ceil((y1 - y0) / resolution)))
+    transform = from_origin(x0, y1, resolution, resolution)
+    inside = geometry_mask([domain], out_shape=(rows, cols), transform=transform, invert=True)
+    r, c = np.nonzero(inside)
+    centres = np.column_stack([x0 + (c + 0.5) * resolution, y1 - (r + 0.5) * resolution])
+    return transform, (rows, cols), centres, np.ravel_multi_index((r, c), (rows, cols))
 
 
 def soundings_in_water(xy: np.ndarray, water, tolerance_m: float) -> np.ndarray:
@@ -394,6 +690,7 @@ def depth_map(
     n_fit: int = 800,
     margin_m: float = 20.0,
     outside_tolerance_m: float = 5.0,
+    waterline: bool = True,
     max_cells: int = 50_000_000,
     local_options: dict | None = None,
     progress: ProgressFn = None,
@@ -401,7 +698,8 @@ def depth_map(
     """Depth map of soundings at xy (N, 2, metres in `epsg`) over the water polygon.
 
     The grid covers the water within margin_m of the soundings' convex hull. Soundings more than
-    outside_tolerance_m outside the water are dropped. A random `holdout` share of the soundings is
+    outside_tolerance_m outside the water are dropped. waterline: the water's outline there enters
+    as observations of 0 m (see the module's doc). A random `holdout` share of the soundings is
     kept out of the fit and predicted to measure the error; the map then uses all of them.
     local_options go to local_gp (block, halo, max_points, min_points).
     """
@@ -414,29 +712,49 @@ def depth_map(
     sn = sn_array(to_sn, xy)
     ok = np.isfinite(sn).all(axis=1)
     xy, depth, sn = xy[ok], depth[ok], sn[ok]
+    domain = shapely.intersection(water, shapely.convex_hull(shapely.multipoints(xy)).buffer(margin_m))
+    zone = domain.buffer(resolution)
+    banks = channel_banks(water, to_sn, zone, resolution)
+
+    def section(points_sn):
+        return banks.across(points_sn) if banks is not None else offsets_across(points_sn[:, 1], sn[:, 1])
+
+    across = section(sn)
 
     report(progress, 0.0, "fitting the depth model")
     rng = np.random.default_rng(seed)
     n_hold = int(round(holdout * len(depth))) if holdout > 0 else 0
     held = np.zeros(len(depth), dtype=bool)
     held[rng.permutation(len(depth))[:n_hold]] = True
-    kernel = fit_kernel(sn[~held], depth[~held], n_fit=n_fit, seed=seed, progress=scaled(progress, 0.0, 0.15))
+    kernel = fit_kernel(sn[~held], depth[~held], n_fit=n_fit, seed=seed, across=across[~held],
+                        progress=scaled(progress, 0.0, 0.15))
     opts = dict(local_options or {})
+    edges, span = None, surveyed_span(sn, across, max(2.0 * resolution, SPAN_BIN * kernel.length_along))
+    if waterline:
+        report(progress, 0.15, "weighing the water's edge")
+        edge_xy = waterline_points(water, to_sn, zone, max(resolution, WATERLINE_STEP * kernel.length_along))
+        if len(edge_xy) >= MIN_SOUNDINGS:
+            edge_sn = sn_array(to_sn, edge_xy)
+            edges = Waterline(sn=edge_sn, across=section(edge_sn))
+            kernel = replace(kernel, bank_variance=fit_bank_variance(
+                sn[~held], depth[~held], across[~held], edges, kernel, seed=seed, **opts))
     rmse = z_rms = float("nan")
     if n_hold:
-        report(progress, 0.15, "predicting the held-out soundings")
-        m_hold, s_hold = local_gp(sn[~held], depth[~held], sn[held], kernel, **opts)
+        report(progress, 0.17, "predicting the held-out soundings")
+        m_hold, s_hold = local_gp(sn[~held], depth[~held], sn[held], kernel, across=across[~held],
+                                  query_across=across[held], waterline=edges,
+                                  query_bank_weight=span.bank_weight(sn[held], across[held]), **opts)
         err = depth[held] - m_hold
         rmse = float(np.sqrt(np.mean(err**2)))
         z_rms = float(np.sqrt(np.mean(err**2 / (s_hold**2 + kernel.noise))))
 
-    domain = shapely.intersection(water, shapely.convex_hull(shapely.multipoints(xy)).buffer(margin_m))
     report(progress, 0.2, "laying the grid")
-    transform, mean, std = _predict_grid(domain, resolution, max_cells, to_sn, sn, depth, kernel, opts,
-                                         scaled(progress, 0.25, 1.0))
+    transform, mean, std = _predict_grid(domain, resolution, max_cells, to_sn, section, span, sn, depth, across,
+                                         edges, kernel, opts, scaled(progress, 0.25, 1.0))
     return DepthMap(mean=mean, std=std, transform=transform, epsg=int(epsg),
                     resolution=float(resolution), kernel=kernel, frame=frame, soundings_used=len(depth),
-                    soundings_outside=outside, holdout_count=n_hold, holdout_rmse=rmse, holdout_z_rms=z_rms)
+                    soundings_outside=outside, holdout_count=n_hold, holdout_rmse=rmse, holdout_z_rms=z_rms,
+                    waterline_points=0 if edges is None else len(edges))
 
 
 def _soundings_in(xy, depth, water, tolerance_m: float):
@@ -454,7 +772,8 @@ def _soundings_in(xy, depth, water, tolerance_m: float):
     return xy[inside], depth[inside], int((~inside).sum())
 
 
-def _predict_grid(domain, resolution, max_cells, to_sn, sn, depth, kernel, opts, progress):
+def _predict_grid(domain, resolution, max_cells, to_sn, section, span, sn, depth, across, edges, kernel, opts,
+                  progress):
     """(transform, mean, std) of the GP over the cells of the domain (float32, NaN off the water)."""
     x0, y0, x1, y1 = domain.bounds
     if (x1 - x0) * (y1 - y0) / resolution**2 > max_cells:
@@ -465,7 +784,11 @@ def _predict_grid(domain, resolution, max_cells, to_sn, sn, depth, kernel, opts,
     transform, shape, centres, flat = water_grid(domain, resolution)
     cells_sn = sn_array(to_sn, centres)
     good = np.isfinite(cells_sn).all(axis=1)
-    mean_cells, std_cells = local_gp(sn, depth, cells_sn[good], kernel, progress=progress, **opts)
+    query = cells_sn[good]
+    query_across = section(query)
+    mean_cells, std_cells = local_gp(sn, depth, query, kernel, across=across, query_across=query_across,
+                                     waterline=edges, query_bank_weight=span.bank_weight(query, query_across),
+                                     progress=progress, **opts)
     mean = np.full(shape[0] * shape[1], np.nan, dtype=np.float32)
     std = np.full(shape[0] * shape[1], np.nan, dtype=np.float32)
     mean[flat[good]] = mean_cells
@@ -505,5 +828,5 @@ def write_depth_geotiff(dmap: DepthMap, path: str) -> None:
             ds.update_tags(
                 SOFTWARE="rivercover", FRAME=dmap.frame,
                 HOLDOUT_RMSE_M=str(summary["holdout_rmse_m"]), HOLDOUT_COUNT=str(dmap.holdout_count),
-                **{f"KERNEL_{k.upper()}": f"{v:.6g}" for k, v in asdict(dmap.kernel).items()},
+                **{f"KERNEL_{k.upper()}": f"{v:.6g}" for k, v in asdict(dmap.kernel).items() if v is not None},
             )
