@@ -1,9 +1,13 @@
 """Depth map from soundings: Gaussian-process regression in the channel's (s, n) frame.
 
 Model. depth(s, n) = h(u)' beta + f(s, n) + noise. f is a zero-mean GP with an anisotropic Matern
-5/2 kernel whose length scales run along the channel (chainage s) and across it (offset n), so a
+3/2 kernel whose length scales run along the channel (chainage s) and across it (offset n), so a
 bed that changes slowly downstream and quickly bank to bank is modelled as such on a meandering
-reach. h(u) = (1, u, u^2) is a trend across the section, u the offset scaled between the banks
+reach. Matern 3/2, not 5/2: survey lines sample the bed densely along and only every spacing
+across, so the likelihood cannot tell how smooth the bed is between lines (5/2 and 3/2 differ by
+1.5 in -log likelihood on 800 soundings); 5/2 claims a bed whose slope across is known from lines a
+spacing apart, and its sd between lines was a third of its error there (breaks of slope at the
+thalweg, the bars and the bank toes are what river beds have); 3/2 assumes one derivative. h(u) = (1, u, u^2) is a trend across the section, u the offset scaled between the banks
 (-1 right, +1 left, from the water's outline: Banks): a channel is deep in its middle and shallow
 at its banks, which a constant mean cannot say, so without the trend the map reverted to the
 mean depth beyond the outer survey lines and called that certain. beta is estimated with the data
@@ -16,7 +20,7 @@ reach (fitting_subsample), so short length scales are seen as well as long ones.
 
 The water's edge. Beyond the outermost survey line nothing was sounded, and a stationary GP
 extrapolates there with the confidence it has between lines. The outline of the water is a
-contour of the bed (0 m at the stage it was drawn at): its points (waterline_points) enter as
+contour of the bed (0 m at the stage it was drawn at): its points (outline_along) enter as
 observations of 0 m with a trend column of their own, the contour's unknown depth, so they say
 the bank is level along the edge without saying how deep. The bed beyond the soundings' span
 (SurveyedSpan) carries a second GP of the same correlation whose variance rises from 0 at the
@@ -56,7 +60,7 @@ from ..fileio import atomic_path
 from ..geo.river import polygons_of
 from ..progress import ProgressFn, report, scaled
 
-SQRT5 = np.sqrt(5.0)
+SQRT3 = np.sqrt(3.0)
 NODATA = -9999.0
 MIN_SOUNDINGS = 20
 TREND_DEGREE = 2  # the trend across the section: a parabola
@@ -68,7 +72,7 @@ ToSN = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 @dataclass(frozen=True)
 class Kernel:
-    """Matern 5/2 covariance with length scales along (s) and across (n) the channel, in metres."""
+    """Matern 3/2 covariance with length scales along (s) and across (n) the channel, in metres."""
 
     length_along: float
     length_across: float
@@ -81,14 +85,14 @@ class Kernel:
         return np.array([self.length_along, self.length_across])
 
 
-def matern52(r: np.ndarray) -> np.ndarray:
-    """Matern 5/2 correlation at scaled distance r."""
-    return (1.0 + SQRT5 * r + (5.0 / 3.0) * r * r) * np.exp(-SQRT5 * r)
+def matern32(r: np.ndarray) -> np.ndarray:
+    """Matern 3/2 correlation at scaled distance r."""
+    return (1.0 + SQRT3 * r) * np.exp(-SQRT3 * r)
 
 
 def covariance(a_sn: np.ndarray, b_sn: np.ndarray, kernel: Kernel) -> np.ndarray:
     """Signal covariance between (s, n) points a (P, 2) and b (Q, 2)."""
-    return kernel.variance * matern52(cdist(a_sn / kernel.scales, b_sn / kernel.scales))
+    return kernel.variance * matern32(cdist(a_sn / kernel.scales, b_sn / kernel.scales))
 
 
 # ---------------------------------------------------------------- frames
@@ -123,22 +127,46 @@ class Banks:
     right: np.ndarray
 
     def across(self, sn: np.ndarray) -> np.ndarray:
-        """The section coordinate u of (s, n) points: -1 at the right bank, 0 midway, +1 at the left."""
+        """The section coordinate u of (s, n) points: -1 at the right bank, 0 midway, +1 at the left
+        (held within -1.25..1.25: beyond the ends a frame's offsets are no section's)."""
         sn = np.asarray(sn, float)
         left, right = np.interp(sn[:, 0], self.s, self.left), np.interp(sn[:, 0], self.s, self.right)
-        return (2.0 * sn[:, 1] - left - right) / np.maximum(left - right, 1e-6)
+        return np.clip((2.0 * sn[:, 1] - left - right) / np.maximum(left - right, 1e-6), -1.25, 1.25)
+
+
+def outline_along(water, to_sn: ToSN, zone, step: float, islands: bool = True):
+    """Points every `step` metres on the water's outline within `zone` where it runs along the channel
+    (|ds| >= |dn| to each neighbour on it; where it runs across, it is a cut through the water, a
+    polygon clipped at the reach's end, not a bank): their xy (E, 2) and (s, n) (E, 2)."""
+    polygons = polygons_of(water)
+    rings = [ring for p in polygons for ring in ([p.exterior, *p.interiors] if islands else [p.exterior])]
+    outline = shapely.intersection(shapely.multilinestrings([shapely.LineString(r.coords) for r in rings]), zone)
+    xy_kept, sn_kept = [], []
+    for line in getattr(outline, "geoms", [outline]):
+        if line.is_empty or line.length <= 0:
+            continue
+        d = np.arange(0.0, line.length, step) + (line.length % step) / 2
+        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, d))
+        if len(xy) < 2:
+            continue
+        sn = sn_array(to_sn, xy)
+        change = np.abs(np.diff(sn, axis=0))
+        along = change[:, 0] >= change[:, 1]
+        keep = np.isfinite(sn).all(axis=1) & np.r_[along, True] & np.r_[True, along]
+        xy_kept.append(xy[keep])
+        sn_kept.append(sn[keep])
+    if not xy_kept:
+        return np.empty((0, 2)), np.empty((0, 2))
+    return np.vstack(xy_kept), np.vstack(sn_kept)
 
 
 def channel_banks(water, to_sn: ToSN, zone, step: float) -> Banks | None:
     """The banks nearest the frame's line on either side, in bins of 2 x step along s, from the outline
-    of the water within `zone` sampled every step metres (islands left out: they are no bank of
-    the section). None when fewer than two bins see both banks."""
-    rings = shapely.multilinestrings([shapely.get_exterior_ring(p) for p in polygons_of(water)])
-    xy = shapely.get_coordinates(shapely.segmentize(shapely.intersection(rings, zone), step))
-    if len(xy) < 4:
+    of the water within `zone` where it runs along the channel (outline_along, islands left out:
+    they are no bank of the section). None when fewer than two bins see both banks."""
+    _, sn = outline_along(water, to_sn, zone, step, islands=False)
+    if len(sn) < 4:
         return None
-    sn = sn_array(to_sn, xy)
-    sn = sn[np.isfinite(sn).all(axis=1)]
     width = 2.0 * step
     key = np.floor((sn[:, 0] - sn[:, 0].min()) / width).astype(np.int64)
     bins = int(key.max()) + 1
@@ -198,26 +226,6 @@ def surveyed_span(sn: np.ndarray, across: np.ndarray, bin_length: float) -> Surv
     return SurveyedSpan(s=centres, low=low[seen], high=high[seen])
 
 
-def waterline_points(water, to_sn: ToSN, zone, step: float) -> np.ndarray:
-    """Points every `step` metres on the water's outline (banks and islands) within `zone` where it
-    runs along the channel (|ds| >= |dn| to a neighbour; where it runs across, it is a cut through
-    the water, a polygon clipped at the reach's end, not an edge): their xy (E, 2)."""
-    keep = []
-    outline = shapely.intersection(shapely.boundary(water), zone)
-    for line in getattr(outline, "geoms", [outline]):
-        if line.is_empty or line.length <= 0:
-            continue
-        d = np.arange(0.0, line.length, step) + (line.length % step) / 2
-        xy = shapely.get_coordinates(shapely.line_interpolate_point(line, d))
-        if len(xy) < 2:
-            continue
-        sn = sn_array(to_sn, xy)
-        change = np.abs(np.diff(sn, axis=0))
-        along = change[:, 0] >= change[:, 1]
-        keep.append(xy[np.isfinite(sn).all(axis=1) & (np.r_[along, False] | np.r_[False, along])])
-    return np.vstack(keep) if keep else np.empty((0, 2))
-
-
 # ---------------------------------------------------------------- fitting
 
 
@@ -231,8 +239,8 @@ def negative_log_likelihood(log_params: np.ndarray, ds2: np.ndarray, dn2: np.nda
     ls, ln, var, noise = np.exp(log_params)
     a, b = ds2 / ls**2, dn2 / ln**2
     r = np.sqrt(a + b)
-    e = np.exp(-SQRT5 * r)
-    corr = (1.0 + SQRT5 * r + (5.0 / 3.0) * r * r) * e
+    e = np.exp(-SQRT3 * r)
+    corr = (1.0 + SQRT3 * r) * e
     k = var * corr
     k[np.diag_indices_from(k)] += noise + 1e-10 * var
     chol, info = lapack.dpotrf(k, lower=1, clean=1, overwrite_a=1)
@@ -254,7 +262,7 @@ def negative_log_likelihood(log_params: np.ndarray, ds2: np.ndarray, dn2: np.nda
     alpha = kinv @ y
     nll += 0.5 * y @ alpha + 0.5 * dof * np.log(2 * np.pi)
     w = kinv - np.outer(alpha, alpha)  # d nll / dK = w / 2
-    radial = var * (5.0 / 3.0) * (1.0 + SQRT5 * r) * e  # d k / d log l = radial * (scaled d^2)
+    radial = var * 3.0 * e  # d k / d log l = radial * (scaled d^2)
     grad = 0.5 * np.array([
         np.sum(w * radial * a),
         np.sum(w * radial * b),
@@ -402,7 +410,7 @@ def _condition(points: np.ndarray, y: np.ndarray, noise: np.ndarray, variance: f
                bank_weight: np.ndarray | None = None, bank_variance: float = 0.0) -> _Solved:
     """Condition on the points: covariance M (variance + bank_variance w w') + noise, M the Matern."""
     w = np.zeros(len(y)) if bank_weight is None else np.asarray(bank_weight, float)
-    k = matern52(cdist(points, points))
+    k = matern32(cdist(points, points))
     k *= variance + bank_variance * np.outer(w, w)
     k[np.diag_indices_from(k)] += noise + 1e-10 * variance
     chol, info = lapack.dpotrf(k, lower=1, clean=1, overwrite_a=1)
@@ -427,7 +435,7 @@ def _predict(solved: _Solved, query: np.ndarray, basis: np.ndarray, variance: fl
     wq = np.zeros(len(query)) if bank_weight is None else np.asarray(bank_weight, float)
     for lo in range(0, len(query), chunk):
         sl = slice(lo, lo + chunk)
-        ks = matern52(cdist(solved.points, query[sl]))  # (m, q)
+        ks = matern32(cdist(solved.points, query[sl]))  # (m, q)
         ks *= variance + bank_variance * np.outer(solved.bank_weight, wq[sl])
         mean[sl] = basis[sl] @ solved.beta + solved.weights @ ks
         v = solve_triangular(solved.chol, ks, lower=True, check_finite=False, overwrite_b=True)
@@ -732,9 +740,8 @@ def depth_map(
     edges, span = None, surveyed_span(sn, across, max(2.0 * resolution, SPAN_BIN * kernel.length_along))
     if waterline:
         report(progress, 0.15, "weighing the water's edge")
-        edge_xy = waterline_points(water, to_sn, zone, max(resolution, WATERLINE_STEP * kernel.length_along))
-        if len(edge_xy) >= MIN_SOUNDINGS:
-            edge_sn = sn_array(to_sn, edge_xy)
+        _, edge_sn = outline_along(water, to_sn, zone, max(resolution, WATERLINE_STEP * kernel.length_along))
+        if len(edge_sn) >= MIN_SOUNDINGS:
             edges = Waterline(sn=edge_sn, across=section(edge_sn))
             kernel = replace(kernel, bank_variance=fit_bank_variance(
                 sn[~held], depth[~held], across[~held], edges, kernel, seed=seed, **opts))
