@@ -220,3 +220,60 @@ def test_depth_cli_from_a_sounding_csv(survey, tmp_path, capsys):
     assert summary["frame"] == "principal axis" and summary["soundings_used"] == len(soundings)
     assert summary["holdout_rmse_m"] < 1.5 * DEPTH_SIGMA
     assert out.exists()
+
+
+# ---------------------------------------------------------------- calibration against a known bed
+
+# Synthetic Kinoshita rivers (geo/synth.py, the bed synth writes as depth.tif: deepest at a thalweg
+# that moves toward the outer bank of bends, 0.3 m at the banks), surveyed along their L-cover lines
+# at a spacing suited to the width: one sounding a metre, 0.15 m of noise. (seed, width m, length m,
+# spacing m, grid m). Before the trend, the waterline and Matern 3/2: within 2 sd 67%, 74%, 64%,
+# map RMSE 0.36, 0.46, 0.39 m (measured on rivers 40 widths long).
+CALIBRATION_RIVERS = [(3, 100.0, 2500.0, 20.0, 2.0), (7, 30.0, 1200.0, 8.0, 1.0), (11, 200.0, 5000.0, 40.0, 4.0)]
+
+
+def planned_soundings(synth, channel, spacing: float, seed: int = 0):
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.synth import true_depth
+
+    plan = make_plan(channel, "lcover", spacing, start_lonlat=synth.downstream)
+    xy = np.vstack([shapely.get_coordinates(shapely.line_interpolate_point(leg.line, np.arange(0.0, leg.length, 1.0)))
+                    for leg in plan.passes])
+    depth = true_depth(synth, xy)
+    xy, depth = xy[np.isfinite(depth)], depth[np.isfinite(depth)]
+    return xy, depth + np.random.default_rng(seed).normal(0.0, DEPTH_SIGMA, len(depth))
+
+
+@pytest.mark.parametrize("river", CALIBRATION_RIVERS, ids=lambda r: f"seed{r[0]}-{r[1]:g}m")
+def test_the_sd_is_calibrated_on_the_cells_between_planned_lines(river):
+    from rivercover_core.geo.synth import SynthParams, make_synth, true_depth
+    from rivercover_core.model.channel import build_channel
+
+    seed, width, length, spacing, resolution = river
+    synth = make_synth(SynthParams(seed=seed, width=width, length=length))
+    channel = build_channel(synth.river, synth.upstream, synth.downstream)
+    xy, depth = planned_soundings(synth, channel, spacing)
+    dmap = bm.depth_map(xy, depth, synth.river.water, synth.river.epsg, to_sn=channel.to_sn, resolution=resolution)
+    rr, cc = np.nonzero(np.isfinite(dmap.mean))
+    t = dmap.transform
+    cells = np.column_stack([t.c + (cc + 0.5) * t.a, t.f + (rr + 0.5) * t.e])
+    truth = true_depth(synth, cells)
+    water = np.isfinite(truth)
+    error = (dmap.mean[rr, cc] - truth)[water]
+    within = np.mean(np.abs(error) <= 2.0 * dmap.std[rr, cc][water])
+    assert 0.93 <= within <= 0.97  # of every water cell, between the lines and out to the banks
+    assert rmse(error, 0.0) < {3: 0.11, 7: 0.42, 11: 0.10}[seed]
+    assert dmap.waterline_points > 0 and dmap.kernel.bank_variance > 0
+    assert dmap.holdout_rmse < 1.1 * DEPTH_SIGMA and 0.85 < dmap.holdout_z_rms < 1.15
+
+
+def test_the_trend_across_takes_the_degree_the_lines_determine():
+    rng = np.random.default_rng(0)
+
+    def lines(*offsets):
+        return np.concatenate([u + rng.normal(0.0, 0.02, 200) for u in offsets])
+
+    for offsets, degree in [((0.3,), 0), ((-0.5, 0.5), 1), ((0.2, 0.5, 0.8), 1), ((-0.6, 0.0, 0.6), 2),
+                            ((-0.8, -0.4, 0.0, 0.4, 0.8), 2)]:
+        basis, query = bm.trend_design(lines(*offsets), np.linspace(-1, 1, 5))
+        assert basis.shape[1] == query.shape[1] == degree + 1, offsets
