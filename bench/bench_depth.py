@@ -78,7 +78,8 @@ def main() -> None:
     xy, depth = synthetic_soundings(reach, args.soundings, spacing=10.0, gps_sigma=0.8, depth_sigma=0.15, seed=3)
     rows.append(("make reach and soundings", time.perf_counter() - t0))
 
-    stages = {"checking": "check soundings, (s, n) frame", "fitting": "fit kernel (marginal likelihood)",
+    stages = {"checking": "check soundings, (s, n) frame", "fitting": "fit kernel (REML)",
+              "weighing": "water's edge (bank variance)",
               "predicting": "predict 10% hold-out", "laying": "grid cells and their (s, n)",
               "depth block": "predict grid (local GP)"}
     marks = []  # (time, stage) at the first message of each stage
@@ -121,11 +122,14 @@ def main() -> None:
     print(f"{'peak memory (max RSS, MB)':<40}{peak_rss_mb():>10.0f}")
     k = dmap.kernel
     print(f"kernel: along {k.length_along:.1f} m, across {k.length_across:.1f} m, "
-          f"signal sd {np.sqrt(k.variance):.3f} m, noise sd {np.sqrt(k.noise):.3f} m")
+          f"signal sd {np.sqrt(k.variance):.3f} m, noise sd {np.sqrt(k.noise):.3f} m, "
+          f"bank sd {np.sqrt(k.bank_variance or 0.0):.3f} m ({s['waterline_points']} waterline points)")
     print(f"hold-out RMSE {dmap.holdout_rmse:.3f} m over {dmap.holdout_count:,} soundings "
           f"(injected sonar noise 0.150 m, GPS 0.8 m); z RMS {dmap.holdout_z_rms:.2f}")
+    sd = dmap.std[rr, cc]
     print(f"map vs true bed: RMSE {np.sqrt(np.mean(err[inside] ** 2)):.3f} m between the outer passes, "
-          f"{np.sqrt(np.mean(err ** 2)):.3f} m over all water; median std {s['std_median_m']} m")
+          f"{np.sqrt(np.mean(err ** 2)):.3f} m over all water; median std {s['std_median_m']} m; "
+          f"within 2 std {np.mean(np.abs(err) <= 2 * sd):.1%} of the cells")
     verdict = "PASS" if total <= 60 and peak_rss_mb() <= 4096 else "OVER TARGET"
     print(f"target 60 s and 4096 MB: {verdict}")
 

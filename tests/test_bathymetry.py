@@ -112,8 +112,9 @@ def test_depth_map_of_the_synthetic_bed(survey):
     assert rmse(error[surveyed], 0.0) < 0.2
     assert np.median(dmap.std[rr, cc][surveyed]) < DEPTH_SIGMA
     assert np.median(dmap.std[rr, cc][~surveyed]) > np.median(dmap.std[rr, cc][surveyed])
-    # the kernel is anisotropic along the channel
-    assert dmap.kernel.length_along > 3 * dmap.kernel.length_across
+    # the kernel is anisotropic along the channel (the parabola across is the trend's: the residual
+    # varies across only where the thalweg swings, 2.8 x slower along than across here)
+    assert dmap.kernel.length_along > 2 * dmap.kernel.length_across
 
     path = folder / "depth.tif"
     bm.write_depth_geotiff(dmap, str(path))
@@ -227,8 +228,9 @@ def test_depth_cli_from_a_sounding_csv(survey, tmp_path, capsys):
 # Synthetic Kinoshita rivers (geo/synth.py, the bed synth writes as depth.tif: deepest at a thalweg
 # that moves toward the outer bank of bends, 0.3 m at the banks), surveyed along their L-cover lines
 # at a spacing suited to the width: one sounding a metre, 0.15 m of noise. (seed, width m, length m,
-# spacing m, grid m). Before the trend, the waterline and Matern 3/2: within 2 sd 67%, 74%, 64%,
-# map RMSE 0.36, 0.46, 0.39 m (measured on rivers 40 widths long).
+# spacing m, grid m). Before the trend, the waterline and Matern 3/2 (a constant mean, Matern 5/2):
+# within 2 sd 68.4%, 73.4%, 67.6%, map RMSE 0.374, 0.456, 0.422 m; after 94.9%, 94.5%, 94.0%, 0.091,
+# 0.392, 0.079 m (the narrow river's RMSE is that of the cells beyond the survey's ends).
 CALIBRATION_RIVERS = [(3, 100.0, 2500.0, 20.0, 2.0), (7, 30.0, 1200.0, 8.0, 1.0), (11, 200.0, 5000.0, 40.0, 4.0)]
 
 

@@ -533,7 +533,8 @@ def local_gp(
       within block / 2 of its centre; over a zone `blend` x block wide about each boundary the two
       neighbours' predictions are blended with linear weights summing to 1 (blend = 1: everywhere).
     halo: how far (length scales) beyond its queries a block's soundings reach.
-    max_points: soundings per block above which they are merged into super-observations.
+    max_points: points per block (soundings and waterline) above which the soundings are merged into
+      super-observations.
     min_points: a block with fewer soundings in reach takes the nearest this many along s.
     across, query_across: the section coordinate u of the trend (Banks.across); without them n scaled
       over the soundings' span. Each block fits its own trend (universal kriging).
@@ -579,12 +580,12 @@ def local_gp(
         if b - a < min_points:
             nearest = np.argsort(np.abs(pts[:, 0] - c), kind="stable")[:min_points]
             a, b = int(nearest.min()), int(nearest.max()) + 1
-        local = superobservations(pts[a:b], y[a:b], kernel.noise, max_points, u[a:b])
+        local_edges = None
         if edges is not None:
             ea, eb = np.searchsorted(edge_s, (pts[a, 0], pts[b - 1, 0]))
             local_edges = edges.subset(slice(ea, eb))
-        else:
-            local_edges = None
+        room = max_points - (0 if local_edges is None else min(len(local_edges), max_points // 2))
+        local = superobservations(pts[a:b], y[a:b], kernel.noise, room, u[a:b])
         p_local, y_local, noise_local, w_local, basis, query_basis = _with_waterline(*local, local_edges, kernel,
                                                                                       uq[idx])
         solved = _condition(p_local, y_local, noise_local, kernel.variance, basis, w_local, tau2)
