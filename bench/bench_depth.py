@@ -6,6 +6,24 @@ map's errors. Target: 60 s and 4 GB on a 2-core machine. Not a test: run it by h
 
 --blas-threads sets OPENBLAS_NUM_THREADS before numpy loads: on a 2-core machine shared with other
 busy processes, OpenBLAS's two threads contend for the cores and run several times slower than one.
+
+Measured with --blas-threads 1 on 2 cores at a load average of 5.8 (other jobs running), main and
+this version run alternately, twice each (seconds):
+
+| stage                              | constant mean, Matern 5/2 | trend, waterline, Matern 3/2 |
+| ---------------------------------- | ------------------------- | ---------------------------- |
+| check soundings, frame (and banks) | 0.61 / 0.24               | 2.95 / 1.60                  |
+| fit kernel                         | 6.93 / 3.60 (ML)          | 3.66 / 2.20 (REML)           |
+| water's edge (bank variance)       | -                         | 2.18 / 1.53                  |
+| predict 10% hold-out               | 2.20 / 1.73               | 2.44 / 2.30                  |
+| predict grid (local GP)            | 19.23 / 11.93             | 13.29 / 16.29                |
+| depth_map total                    | 29.8 / 17.9               | 25.2 / 24.4                  |
+| map RMSE between the outer passes  | 0.017 m                   | 0.019 m                      |
+| map RMSE over all water            | 0.019 m                   | 0.059 m                      |
+
+The last line: this reach's bed is 1 +- 0.5 m deep at its banks, varying along them (a wall, not
+a shore), while the waterline is taken as a contour of the bed; the synthetic rivers of the tests
+(a shore of 0.3 m) are where the map's error and its sd are checked against the truth.
 """
 from __future__ import annotations
 
