@@ -4,30 +4,33 @@ Model. depth(s, n) = h(u)' beta + f(s, n) + noise. f is a zero-mean GP with an a
 3/2 kernel whose length scales run along the channel (chainage s) and across it (offset n), so a
 bed that changes slowly downstream and quickly bank to bank is modelled as such on a meandering
 reach. Matern 3/2, not 5/2: survey lines sample the bed densely along and only every spacing
-across, so the likelihood cannot tell how smooth the bed is between lines (5/2 and 3/2 differ by
-1.5 in -log likelihood on 800 soundings); 5/2 claims a bed whose slope across is known from lines a
-spacing apart, and its sd between lines was a third of its error there (breaks of slope at the
-thalweg, the bars and the bank toes are what river beds have); 3/2 assumes one derivative. h(u) = (1, u, u^2) is a trend across the section, u the offset scaled between the banks
-(-1 right, +1 left, from the water's outline: Banks): a channel is deep in its middle and shallow
-at its banks, which a constant mean cannot say, so without the trend the map reverted to the
-mean depth beyond the outer survey lines and called that certain. beta is estimated with the data
-(universal kriging: generalised least squares, blockwise), and its uncertainty is part of the
-predicted variance; a survey whose lines cannot determine a slope or a curvature across the
-section gets a lower degree (trend_design). The two length scales, the signal variance and the
-noise variance are fitted by maximising the restricted likelihood (REML: of the residuals no
-trend can explain, analytic gradient, L-BFGS-B) on a subsample drawn at several scales along the
-reach (fitting_subsample), so short length scales are seen as well as long ones.
+across, so the likelihood cannot tell how smooth the bed is between lines (5/2 and 3/2 within 1.5
+of -log likelihood on 800 soundings); 5/2 claims a bed whose slope across is known from lines a
+spacing apart, and its sd between lines was about 0.7 of its error there (river beds break slope at
+the thalweg, the bars and the bank toes); 3/2 assumes one derivative.
+h(u) = (1, u, u^2) is a trend across the section, u the offset scaled between the banks (-1 right,
++1 left, from the water's outline: Banks): a channel is deep in its middle and shallow at its
+banks, which a constant mean cannot say, so without the trend the map reverted to the mean depth
+beyond the outer survey lines and called that certain. beta is estimated with the data (universal
+kriging: generalised least squares, blockwise), and its uncertainty is part of the predicted
+variance; a survey whose lines cannot determine a slope or a curvature across the section gets a
+lower degree (trend_design). The two length scales, the signal variance and the noise variance are
+fitted by maximising the restricted likelihood (REML: of the residuals no trend can explain,
+analytic gradient, L-BFGS-B) on a subsample drawn at several scales along the reach
+(fitting_subsample), so short length scales are seen as well as long ones.
 
 The water's edge. Beyond the outermost survey line nothing was sounded, and a stationary GP
-extrapolates there with the confidence it has between lines. The outline of the water is a
-contour of the bed (0 m at the stage it was drawn at): its points (outline_along) enter as
-observations of 0 m with a trend column of their own, the contour's unknown depth, so they say
-the bank is level along the edge without saying how deep. The bed beyond the soundings' span
-(SurveyedSpan) carries a second GP of the same correlation whose variance rises from 0 at the
-outer line to kernel.bank_variance at the edge (weight w, linear in u), fitted so that the edge
-is as likely as possible as the soundings predict it (fit_bank_variance): how far the soundings
-extrapolate from what the bank is. Between the outer line and the bank the map then neither
-reverts to the mean depth nor pretends to know the bank.
+extrapolates there with the confidence it has between lines. The outline of the water is a contour
+of the bed (0 m at the stage it was drawn at): its points (outline_along) enter as observations of
+0 m with a trend column of their own, the contour's unknown depth, so they say the bank is level
+along the edge without saying how deep. The bed beyond the soundings' span (SurveyedSpan) carries a
+second GP of the same correlation whose variance rises from 0 at the outer line to
+kernel.bank_variance at the edge (weight w, linear in u), fitted so that the edge is as likely as
+possible as the soundings predict it (fit_bank_variance): how far the soundings extrapolate from
+what the bank is. Between the outer line and the bank the map then neither reverts to the mean
+depth nor pretends to know the bank. Where the bank is a wall whose depth at the edge changes along
+it, the contour is wrong there and the cells next to it are off (depth_map(waterline=False) leaves
+the outline out).
 
 Frame. `to_sn(xy (N, 2)) -> (s, n)` maps plane points to chainage and signed offset, e.g.
 `Channel.to_sn`; without one the principal axis of the soundings stands in for the channel (fine
@@ -216,6 +219,7 @@ class SurveyedSpan:
 
 
 def surveyed_span(sn: np.ndarray, across: np.ndarray, bin_length: float) -> SurveyedSpan:
+    """The soundings' lowest and highest u in bins of bin_length metres along s."""
     key = np.floor((sn[:, 0] - sn[:, 0].min()) / bin_length).astype(np.int64)
     bins = int(key.max()) + 1
     low, high = np.full(bins, np.inf), np.full(bins, -np.inf)
@@ -636,30 +640,6 @@ class DepthMap:
 
 def _finite_round(v, digits=3):
     return round(float(v), digits) if np.isfinite(v) else None
-
-
-def soundings_in_water(xy: np.ndarray, water, tolerance_m: float) -> np.ndarray:
-    """True for soundings inside the water or within tolerance_m of it (GPS error at the banks)."""
-    zone = water.buffer(tolerance_m) if tolerance_m > 0 else shapely.from_wkb(shapely.to_wkb(water))
-    shapely.prepare(zone)
-    return shapely.contains_xy(zone, xy[:, 0], xy[:, 1])
-
-
-def water_grid(domain, resolution: float):
-    """A north-up grid over the domain's bounds aligned on multiples of the resolution: its affine
-    transform, shape, and the centres (K, 2) and flat indices of the cells inside the domain."""
-    from rasterio.features import geometry_mask
-    from rasterio.transform import from_origin
-
-    x0, y0, x1, y1 = domain.bounds
-    x0, y1 = np.floor(x0 / resolution) * resolution, np.ceil(y1 / resolution) * resolution
-    cols = max(1, int(np.ceil((x1 - x0) / resolution)))
-    rows = max(1, int(np.ceil((y1 - y0) / resolution)))
-    transform = from_origin(x0, y1, resolution, resolution)
-    inside = geometry_mask([domain], out_shape=(rows, cols), transform=transform, invert=True)
-    r, c = np.nonzero(inside)
-    centres = np.column_stack([x0 + (c + 0.5) * resolution, y1 - (r + 0.5) * resolution])
-    return transform, (rows, cols), centres, np.ravel_multi_index((r, c), (rows, cols))
 
 
 def soundings_in_water(xy: np.ndarray, water, tolerance_m: float) -> np.ndarray:
