@@ -92,3 +92,21 @@ def test_every_default_fence_of_the_readme_commands_is_stored_by_a_16_kb_board(t
             uploaded += 1
             capsys.readouterr()
     assert uploaded >= 10 + 9
+
+
+@pytest.mark.qgis
+def test_tarauaca_mcover_with_ends_moved_50_m_at_defaults_in_qgis(plugin, tmp_path):
+    """The QGIS face of the same: ends clicked on the map 40-60 m from the sample's, METHOD mcover and every
+    other parameter at its default (MAX_ITEMS 500, as the old message advised, failed on part 04)."""
+    from qgis_inprocess import point, run
+
+    out = tmp_path / "qgis"
+    out.mkdir()
+    result = run("plan", {"WATER": TARAUACA, "UPSTREAM": point(UP_MOVED), "DOWNSTREAM": point(DOWN_MOVED),
+                          "SPACING": 25, "METHOD": "mcover", "MISSION": str(out / "m.plan"),
+                          "PASSES": "TEMPORARY_OUTPUT", "WAYPOINTS": "TEMPORARY_OUTPUT"})
+    files = result["MISSION_FILES"].split(";")
+    river = load_river(TARAUACA)
+    rows = check_missions(files, river.water, river.epsg)
+    assert len(rows) >= 5 and max(r["land_share"] for r in rows) <= MAX_LAND_SHARE + 1e-9
+    assert all(r["fence_bytes"] <= 664 for r in rows)
