@@ -81,7 +81,8 @@ def swaths(lines: list[np.ndarray], spacing: float, model: SwathModel | None = N
     points = shapely.line_interpolate_point(geoms[owner], at)
     half = np.asarray(model.half_width(shapely.get_coordinates(points)), float)
     seen = half > 0.05
-    discs = shapely.buffer(points[seen], half[seen], quad_segs=QUAD_SEGS)
+    # each disc a polygon about its circle (its sides' middles on it), as a buffered line's sides are
+    discs = shapely.buffer(points[seen], half[seen] / np.cos(np.pi / (4 * QUAD_SEGS)), quad_segs=QUAD_SEGS)
     out = np.empty(len(geoms), dtype=object)
     out[:] = [shapely.union_all(discs[owner[seen] == i]) for i in range(len(geoms))]
     return out
