@@ -261,13 +261,14 @@ def test_optimal_keeps_the_coverage_and_stays_on_the_water(reach):
     assert best["on_land_m"] == 0.0
 
 
-def test_optimal_covers_at_least_what_l_cover_does(reach):
+def test_optimal_covers_about_what_l_cover_does(reach):
     """No two pass-throughs of a boundary cross but a deadhead's (their X left unswept triangles in the end
-    zones): Congaree 98.79% against L-cover's 98.75% (98.72% with X's), Jurua 30 km 99.28% / 99.28%
-    (99.22%; 99.27% with the pass-throughs at a change of pass count laid across both zones), Tarauaca
-    99.11% / 99.00% (99.21%)."""
+    zones), nor leave two survey lines more than a spacing apart there. With the spacing a maximum both cover
+    all but slivers: Congaree 99.98% against L-cover's 100%, Jurua 30 km 99.99% / 100%, Tarauaca 99.97% /
+    99.99% (at the 96% rule 98.79% / 98.75%, 99.28% / 99.28%, 99.11% / 99.00%): the rest is the end zones'
+    turns, which L-cover's lanes, run to their cluster's ends, do not have."""
     _, _, results = reach
-    assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"]
+    assert results["optimal"][1]["coverage"] >= results["lcover"][1]["coverage"] - 0.0005
 
 
 def route_with_kinds(plan) -> tuple[np.ndarray, np.ndarray]:
@@ -326,7 +327,9 @@ def test_optimal_plan_time_is_the_optimum_the_search_found(reach):
     assert exact == pytest.approx(plan.details.optimum_s, abs=2e-3)  # optimum_s is rounded to the ms
     assert out["time_s"] == pytest.approx(exact, abs=0.05)
     search = plan.details.search
-    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.025  # 1.9-2.4%
+    # 3.0-5.3%: the bound does not know that no boundary's survey lines may lie more than a spacing apart
+    # (1.9-2.4% before the spacing was a maximum)
+    assert search["lower_bound_s"] < plan.details.optimum_s and 0.005 < search["bound_gap"] < 0.06
 
 
 def bank_share(ch, coords) -> np.ndarray:
@@ -343,8 +346,9 @@ def test_upstream_deadheads_run_in_the_slack_water_near_the_banks():
     runs = {slack: make_plan(ch, "optimal", case["spacing_m"], start_lonlat=case["start"], current=current,
                              vehicle=VEHICLE, lane_deadheads=not slack) for slack in (True, False)}
     facts = {slack: summary(plan, ch, current, VEHICLE) for slack, plan in runs.items()}
-    # 22.8 minutes of 32.8 h: the deadheads' 22.6 km upstream meet a weaker current near the banks
-    assert facts[True]["time_s"] < facts[False]["time_s"] - 1200
+    # 14.8 minutes of 34.6 h (22.8 of 32.8 h at the 96% rule): the deadheads' upstream meet a weaker current
+    # near the banks
+    assert facts[True]["time_s"] < facts[False]["time_s"] - 600
     assert simulate(runs[True], current, VEHICLE).total_time == pytest.approx(runs[True].details.optimum_s, abs=2e-3)
     assert facts[True]["coverage"] >= facts[False]["coverage"] and facts[True]["on_land_m"] == 0.0
     deadheads = [leg.coords for leg in runs[True].legs if leg.kind == TRANSIT and len(leg.coords) > 5]
@@ -363,11 +367,12 @@ def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
                           max_deviation=plan.design.max_deviation,
                           options={"current": GeometricCurrent(ch), "vehicle": VEHICLE})
     problem = op.prepare(request)
-    whole = op.solve(problem.states, problem.tables, uncrossed=True)  # the family the plan searches: no X's
+    every = frozenset(range(len(problem.pieces) - 1))  # the family the plan searches: no X's, no lines apart
+    whole = op.solve(problem.states, problem.tables, uncrossed=True, spread=every)
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
-    # the same optimum on all three (13 s of 71,349 s on the Tarauaca before a deadhead's joins were let
-    # cross: the beam's look-ahead, joins_below, does not know which joins would cross)
-    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.0005
+    # the same optimum on the Congaree and the Jurua 30 km, 174 s of 21.1 h more on the Tarauaca (0.23%): the
+    # beam's look-ahead, joins_below, does not know which joins would cross or leave lines a spacing apart
+    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.003
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
@@ -456,10 +461,13 @@ def test_optimal_routes_around_islands_on_the_water(params, spacing):
 # ---------------------------------------------------------------- wide water
 
 
-def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_reports_its_gap():
-    """A 300 m river with two islands at 25 m spacing: 12-13 lanes, so the lane splits are narrowed (to
+def test_on_wide_water_with_islands_optimal_keeps_the_coverage_and_reports_its_gap():
+    """A 300 m river with two islands at 25 m spacing: 14 lanes, so the lane splits are narrowed (to
     blocks, bank blocks and alternations) and pass-throughs move at most a spacing across; without that
-    limit the diagonals bunch in the end zones and leave their corners unsurveyed."""
+    limit the diagonals bunch in the end zones and leave their corners unsurveyed. With the spacing a
+    maximum its last 193 m, where the end sections flare to 718 m, take 29 lanes, short ones that optimal's
+    end zones and rounds serve worse than L-cover's passes: 2.7% slower than L-cover (4.9% faster on 13 lanes
+    at the 96% rule, the flare's lanes 55 m apart)."""
     from rivercover_core.model.channel import build_channel
     from rivercover_core.geo.synth import SynthParams, make_synth
 
@@ -474,30 +482,33 @@ def test_on_wide_water_with_islands_optimal_is_faster_keeps_the_coverage_and_rep
     print(f"\nwide: optimal / L-cover time {best['time_s'] / lcover['time_s']:.3f}, coverage {best['coverage']} / "
           f"{lcover['coverage']}, gap {search['bound_gap']}")
     assert search["narrowed"] and any("split their lanes" in w for w in plan.warnings)
-    assert best["time_s"] < 0.97 * lcover["time_s"]  # 0.951
-    assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.005  # 0.9889 / 0.9935
+    assert best["time_s"] < 1.03 * lcover["time_s"]  # 1.027
+    assert best["coverage"] >= 0.985 and best["coverage"] >= lcover["coverage"] - 0.01  # 0.9945 / 0.9997
     assert best["on_land_m"] == 0.0
-    # 0.261: the turns of narrowed pieces count at least their fastest end zones (0.636 when they counted 0)
-    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.4
+    # 0.41: the turns of narrowed pieces count at least their fastest end zones (0.636 when they counted 0)
+    assert search["lower_bound_s"] < best["time_s"] and 0 < search["bound_gap"] < 0.45
     assert simulate(plan, current, VEHICLE).total_time == pytest.approx(plan.details.optimum_s, abs=2e-3)
 
 
-def test_a_wide_piece_too_short_for_whole_end_zones_keeps_its_clusters_lanes():
-    """The last 108 m of the 300 m river above: its end sections flare to 700 m, which would need 27 lanes;
-    with them (where the cluster runs 13) optimal was 5.7% slower than L-cover, not 4.9% faster."""
+def test_a_flared_end_of_a_wide_river_is_a_cluster_of_its_own():
+    """The last 193 m of the 300 m river above: its end sections flare to 718 m (oblique to the flow), which at
+    25 m spacing needs 29 lanes. A span at the reach's end may be shorter than the clusters' least length, so
+    the flare is a cluster of its own rather than 1.9 km raised from 13 lanes to 29 (at the 96% rule the whole
+    reach took 13 and the flare's lanes fanned out 55 m apart); every piece's count holds the spacing."""
     from rivercover_core.model.channel import build_channel
     from rivercover_core.geo.synth import SynthParams, make_synth
-    from rivercover_core.model.segments import passes_needed
+    from rivercover_core.model.segments import lanes_needed
 
     sr = make_synth(SynthParams(seed=5, length=4000.0, width=300.0, width_variation=0.1, islands=2,
                                 wavelength_widths=10.0, theta0=0.9))
     ch = build_channel(sr.river, sr.upstream, sr.downstream)
     widths = PlanRequest(channel=ch, spacing=25.0, start=np.asarray(ch.downstream)).geometry.lane_width
     pieces = op.make_pieces(ch, 25.0, {}, widths=widths)
-    last = pieces[-1]
-    assert last.s1 - last.s0 < 120.0 and last.h < op.ZONE_WIDTHS * ch.median_width
-    assert passes_needed(widths[ch.s >= last.s0], 25.0) == 27
-    assert {p.ks for p in pieces} == {(13,)}
+    flare = [p for p in pieces if p.ks == (29,)]
+    assert flare and flare[-1] is pieces[-1] and ch.length - flare[0].s0 < 200.0
+    assert {p.ks for p in pieces} == {(14,), (29,)}
+    for p in pieces:
+        assert lanes_needed(widths[(ch.s >= p.s0) & (ch.s <= p.s1)], 25.0) <= p.ks[0]
 
 
 def test_the_turn_floor_of_narrowed_pieces_is_below_every_turn_they_time():
@@ -559,7 +570,8 @@ def test_joins_timed_round_islands_give_a_plan_timed_exactly_and_on_the_water():
     problem = op.joins_routed(op.prepare(request), request, op.ISLANDS_ONLY)
     solution = op.solve(problem.states, problem.tables, beam=op.BEAM,
                         ahead=op.joins_below(problem.states, problem.tables))
-    assert np.isfinite(solution.cost) and solution.cost <= plan.details.optimum_s + 1e-6  # more joins, no slower
+    # more joins, no slower (optimum_s is rounded to the ms)
+    assert np.isfinite(solution.cost) and solution.cost <= plan.details.optimum_s + 1e-3
     routed = Plan(method="optimal", legs=tuple(problem.legs(solution)), epsg=plan.epsg, spacing=20.0,
                   start=plan.start, closed=True)
     assert length_outside(routed.path, sr.river.water, 0.5) == 0.0
@@ -761,23 +773,19 @@ def test_a_lane_leaving_a_delta_arm_surveys_the_channel_it_comes_back_to(colvill
     assert shapely.intersection(shapely.buffer(lines, 30.0), ch.water).area > 215_000.0
 
 
-def test_a_wide_piece_reaching_into_a_side_arm_takes_the_lanes_its_own_water_needs(colville):
+def test_a_wide_piece_reaching_into_a_side_arm_takes_the_lanes_that_hold_the_spacing(colville):
     """At 34.4-36.8 km on the Colville delta the sections reach up to 4.3 km out into a side arm: the cluster's
-    47 lanes (26.8-40 km) were up to 91 m apart there at 60 m spacing, their strips covered 86% of the piece's
-    water and stripes between the swaths went unswept (184,000 m2 that L-cover swept). The piece takes the 61
-    its water needs; its neighbours, whose water the cluster's lanes cover, keep the 47."""
+    47 lanes (26.8-40 km) were up to 91 m apart there at 60 m spacing, and the 61 the piece then took for its
+    own water (the 96% rule) up to 70 m. With the spacing a maximum the piece's count holds it at every one
+    of its stations, and so does every other piece's."""
     ch = colville
     widths = PlanRequest(channel=ch, spacing=60.0, start=np.asarray(ch.downstream)).geometry.lane_width
     pieces = op.make_pieces(ch, 60.0, {}, widths=widths)
     piece = next(p for p in pieces if p.s0 <= 35000.0 <= p.s1)
-    assert piece.s0 < 34500.0 and piece.s1 > 36700.0
-    assert piece.ks == (61,)
     w = widths[(ch.s >= piece.s0) & (ch.s <= piece.s1)]
-    assert w.max() > 4200.0
-    assert np.minimum(w, 47 * 60.0).sum() < 0.87 * w.sum()
-    assert np.minimum(w, 61 * 60.0).sum() >= 0.96 * w.sum()
-    assert np.median(w) / 61 < 50.0 < 60.0 < np.median(w) / 47
-    assert pieces[piece.index - 1].ks == pieces[piece.index + 1].ks == (47,)
+    assert w.max() > 4200.0 and w.max() / 60.0 <= min(piece.ks)
+    for p in pieces:
+        assert widths[(ch.s >= p.s0) & (ch.s <= p.s1)].max() / min(p.ks) <= 60.0 + 1e-6
 
 
 def test_a_turn_across_land_keeps_the_end_zone_that_stays_on_the_water():

@@ -30,13 +30,17 @@ def test_congaree_lcover_and_mcover_against_the_paper(artifacts):
     ch = channel_of("congaree_long")
     lc, mc = plan_of("congaree_long", "lcover"), plan_of("congaree_long", "mcover")
     clusters = lc.details.clusters
-    four = sum(c.s1 - c.s0 for c in clusters if c.k == 4)
-    print(f"L-cover clusters {[c.k for c in clusters]}, 4 passes over {four / ch.length:.0%}; "
-          f"L {lc.length / 1000:.2f} km, M {mc.length / 1000:.2f} km (paper 16.3 / 16.6 km)")
-    assert four / ch.length > 0.5  # four passes over most of the reach
+    print(f"L-cover clusters {[c.k for c in clusters]}; L {lc.length / 1000:.2f} km, M {mc.length / 1000:.2f} km "
+          f"(paper 16.3 / 16.6 km)")
+    # the spacing is a maximum: every cluster's lanes at most 28 m apart at every station of it, so the
+    # sections of 113-153 m take 5 and 6 lanes (the paper's 3 and 5 were over a mask about 90 m wide;
+    # with the 96% rule the lanes spread to 30 m over most of the reach in 4 lanes: 17.9 lane-km, now 20.9)
+    for c in clusters:
+        assert ch.width[(ch.s >= c.s0) & (ch.s <= c.s1)].max() / c.k <= 28.0
+    assert [c.k for c in clusters] == [5, 6, 4, 5]
     # 97% coverage of 0.447 km^2 at 28 m needs >= 15.5 km of swath; width changes cost more
-    assert 15.5e3 <= lc.length <= 21e3
-    assert 15.5e3 <= mc.length <= 25e3
+    assert 15.5e3 <= lc.length <= 24e3
+    assert 15.5e3 <= mc.length <= 27e3
     assert mc.closed and np.hypot(*(np.asarray(mc.end) - mc.start)) < 0.01
     assert all(seg.k % 2 == 0 for seg in mc.details.segments)
 

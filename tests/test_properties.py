@@ -26,7 +26,7 @@ FUZZ = bool(os.environ.get("RIVERCOVER_FUZZ"))
 PROFILE = settings(max_examples=400 if FUZZ else 12, deadline=None, derandomize=not FUZZ,
                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 # the documented thresholds (README, Methods): T-cover's lines are a spacing apart everywhere; the
-# longitudinal planners give each cluster or segment the passes that span 96% of its water
+# longitudinal planners give each cluster or segment the passes that keep its lanes at most a spacing apart
 COVERAGE = {"zcover": 0.0, "tcover": 0.97, "lcover": 0.96, "mcover": 0.96, "lmcover": 0.96, "optimal": 0.96}
 ZONE_EDGES = [-84.0, -78.0, -72.0, 6.0, 12.0, 144.0]
 
@@ -125,5 +125,9 @@ def check_every_planner(case, folder):
 @example(case=(SynthParams(seed=503, length=120.0, width=10.0, width_variation=0.19190523208513316, theta0=1.35,
                            skewness=0.0, flatness=0.0, heading=-0.11661945075842615, lon=-78.00072072072072, lat=0.001953125),
                "geographic", 0.0, 2.0))
+# make fuzz (seed 777): L-cover 95.9% of a 10 m river at 4.5 m spacing: 2 lanes over sections up to 10.9 m wide,
+# 5.4 m apart (the 96% rule); with the spacing a maximum 3 lanes, 100%
+@example(case=(SynthParams(seed=1, length=120.0, width=10.0, width_variation=0.09375, wavelength_widths=12.0, theta0=1.0,
+                           skewness=0.0, flatness=0.0, islands=0), "polygon", 0.0, 4.507))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))

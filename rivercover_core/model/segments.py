@@ -1,6 +1,8 @@
 """Segments of the reach: width clusters (L-cover) and meander segments (M-cover).
 
-Stage 3. Each segment is a span [s0, s1] of chainage with its pass count and labels.
+Stage 3. Each segment is a span [s0, s1] of chainage with its pass count and labels. A span's lanes lie at
+the centres of k equal strips of the local width, so its pass count k holds the spacing at every station
+of it (lanes_needed): a hydrographer's line spacing is the most the lines may be apart.
 """
 from __future__ import annotations
 
@@ -13,9 +15,11 @@ from ..errors import RiverCoverError
 from ..geo.river import polygons_of
 
 LEFT_INNER, RIGHT_INNER, STRAIGHT = 1, -1, 0
-# A cluster or segment gets the fewest passes whose strips span this share of its water; the plan's
-# swath (with its turns and crossings) then covers 97% or more of the reach.
-COVERAGE_TARGET = 0.96
+# The line spacing is a maximum (IHO S-44's "recommended maximum line spacing"): a span's lanes, at the centres
+# of k equal strips of the width, are at most a spacing apart at every station of it, so k holds the widest
+# section's width; a span of clusters costs its lanes' length and, at each of its ends, a turn a lane
+# (CLUSTER_TURN_WIDTHS mean widths a lane, in metres of lane), which decides where the width's steps cut it.
+CLUSTER_TURN_WIDTHS = 1.0
 # turns and crossings stay this far (in median widths) off mid-channel islands (optimal's end zone)
 ISLAND_MARGIN_WIDTHS = 0.25
 
@@ -38,15 +42,11 @@ class Span:
         return {LEFT_INNER: "left", RIGHT_INNER: "right"}.get(self.side)
 
 
-def passes_needed(widths: np.ndarray, spacing: float, target: float = COVERAGE_TARGET) -> int:
-    """Fewest passes k whose strips (k x spacing wide) cover `target` of the water across these stations."""
-    widths = np.asarray(widths, float)
-    total = widths.sum()
-    k_max = int(np.ceil(widths.max() / spacing))
-    for k in range(1, k_max + 1):
-        if np.minimum(widths, k * spacing).sum() >= target * total:
-            return k
-    return max(k_max, 1)
+def lanes_needed(widths: np.ndarray, spacing: float) -> int:
+    """Fewest lanes k whose strips (the width / k each) are no wider than the spacing at every one of these
+    stations: neighbouring lanes at most a spacing apart, the outer ones at most half a spacing off the banks."""
+    widest = float(np.max(widths)) if np.size(widths) else 0.0
+    return max(1, int(np.ceil(widest / spacing - 1e-9)))
 
 
 def check_spacing(spacing: float) -> None:
@@ -84,41 +84,66 @@ def merge_short_runs(s: np.ndarray, runs: list[list[int]], min_length: float, ne
     return runs
 
 
-def width_clusters(channel, spacing: float, min_length: float | None = None, target: float | None = None,
+def width_clusters(channel, spacing: float, min_length: float | None = None,
                    widths: np.ndarray | None = None) -> list[Span]:
-    """Spans of about the same width, each with one pass count k.
+    """Spans of the reach, each with one pass count k that holds the spacing at every station of it.
 
-    Stations get k = ceil(width / spacing); runs of equal k shorter than min_length (default 5 mean
-    widths) are merged into the neighbour whose width is closer, so k does not flicker; each
-    cluster's k is then the fewest passes covering `target` of its water. `widths` (default the
-    water's) are what the pass counts read: a depth layout's lanes needed x spacing.
-    """
+    Each station needs ceil(width / spacing) lanes; the reach is cut where that need steps, into spans
+    at least min_length long (default 5 mean widths, so k does not flicker), each with the lanes its widest
+    station needs (lanes_needed). Of all such cuttings the one whose spans cost least is taken: a span
+    costs k x (its length + CLUSTER_TURN_WIDTHS mean widths), its lanes and their turns (cutting_cost), so
+    a short widening gets a span of its own where raising its neighbour's count for the widening's sake
+    would cost more lanes than the turns of one more span. `widths` (default the water's) are what the
+    counts read: a depth layout's lanes needed x spacing."""
     check_spacing(spacing)
     s, w = channel.s, channel.width
     lw = w if widths is None else np.asarray(widths, float)
-    ds = channel.ds
     min_length = float(min_length if min_length is not None else 5.0 * float(np.mean(w)))
-    smooth = ndimage.gaussian_filter1d(lw, max(1.0, np.mean(w) / ds), mode="nearest")
-    k_station = np.maximum(1, np.ceil(smooth / spacing)).astype(int)
-
-    def closer_in_width(runs, lengths, i):
-        mean = [float(np.mean(lw[r[0]:r[1]])) for r in runs[i - 1:i + 2]]
-        return i - 1 if abs(mean[0] - mean[1]) <= abs(mean[2] - mean[1]) else i + 1
-
-    runs = merge_short_runs(s, station_runs(k_station), min_length, closer_in_width, join_equal=False)
-    spans = []
-    for r in runs:
-        k = passes_needed(lw[r[0]:r[1]], spacing, target or COVERAGE_TARGET)
-        if spans and spans[-1][2] == k:
-            spans[-1][1] = r[1]
-        else:
-            spans.append([r[0], r[1], k])
+    need = np.maximum(1, np.ceil(lw / spacing - 1e-9)).astype(int)
+    ends = cheapest_cutting(s, need, min_length, CLUSTER_TURN_WIDTHS * float(np.mean(w)))
     out = []
-    for n, (a, b, k) in enumerate(spans):
-        s0 = float(s[a])
-        s1 = float(s[b]) if b < len(s) else float(s[-1])
-        out.append(Span(s0=s0, s1=s1, k=k, index=n, width=float(np.mean(w[a:b]))))
+    for n, (a, b) in enumerate(zip(ends[:-1], ends[1:])):
+        out.append(Span(s0=float(s[a]), s1=float(s[b]), k=int(need[a:b + 1].max()), index=n,
+                        width=float(np.mean(w[a:b + 1]))))
     return out
+
+
+def cheapest_cutting(s: np.ndarray, need: np.ndarray, min_length: float, turn_length: float) -> np.ndarray:
+    """Station indices 0 = e_0 < ... < e_m = N - 1 cutting the stations into spans [e_i, e_i+1], each at least
+    min_length long but for the first and the last (a reach's end sections flare where they are oblique to the
+    flow: on a 300 m river at 25 m spacing the last 220 m flared to 700 m, 29 lanes, which would otherwise have
+    raised 1.9 km from 13), of least total cost: per span, the most lanes any of its stations needs x (its
+    length + turn_length). Cuts are tried where the need steps (a cut inside a run of one need moves to its
+    end at no cost) and one or two least lengths off each step (where a span that must be at least that long
+    round a short widening ends). A dynamic program over those candidates, each span's lanes a running
+    maximum (numpy over the candidates below each)."""
+    last = len(s) - 1
+    steps = np.unique(np.r_[np.flatnonzero(np.diff(need)) + 1, np.flatnonzero(np.diff(need))])
+    # and a least length or two off each step, where a span that must be that long round a step ends
+    off = s[steps][:, None] + min_length * np.array([-2.0, -1.0, 1.0, 2.0])[None, :]
+    near = np.searchsorted(s, off.ravel())
+    cand = np.unique(np.r_[0, steps, np.clip(near, 0, last), np.clip(near - 1, 0, last), last])
+    at = s[cand]
+    # the most lanes of the stations from candidate r to r + 1, both included
+    block = np.maximum.reduceat(need, cand[:-1]) if len(cand) > 1 else need[:1]
+    block = np.maximum(block, need[cand[1:]]) if len(cand) > 1 else block
+    best = np.full(len(cand), np.inf)
+    came = np.zeros(len(cand), np.int64)
+    best[0] = 0.0
+    for j in range(1, len(cand)):
+        lanes = np.maximum.accumulate(block[:j][::-1])[::-1]  # lanes[i]: the most from candidate i to j
+        length = at[j] - at[:j]
+        cost = best[:j] + lanes * (length + turn_length)
+        allowed = (length >= min_length - 1e-9) | (np.arange(j) == 0) | (j == len(cand) - 1)
+        cost = np.where(allowed, cost, np.inf)
+        i = int(np.argmin(cost))
+        best[j], came[j] = cost[i], i
+    if not np.isfinite(best[-1]):
+        return np.array([0, last])
+    cuts = [len(cand) - 1]
+    while cuts[-1] > 0:
+        cuts.append(int(came[cuts[-1]]))
+    return cand[cuts[::-1]]
 
 
 # ---------------------------------------------------------------- meanders

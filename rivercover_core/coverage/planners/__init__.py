@@ -63,6 +63,7 @@ class PlanRequest:
         """A cluster's or segment's pass count: `needed`, or the --passes option where given; M-cover
         (even=True) drives half its lanes up and half down, so an odd --passes K runs K + 1 (warned)."""
         k = int(self.options.get("passes") or needed)
+        self.note_short_passes(needed)
         if even and k % 2:
             note = (f"--passes {k}: M-cover drives half of a segment's passes up and half down, so it "
                     f"runs {k + 1} passes per segment")
@@ -70,6 +71,15 @@ class PlanRequest:
                 self.warnings.append(note)
             k += 1
         return max(2, k) if even else k
+
+    def note_short_passes(self, needed: int) -> None:
+        """A warning (once) where --passes K is fewer than the `needed` passes that keep a cluster's or segment's
+        lines at most the spacing apart: the spacing is a maximum, and K lanes leave stripes between them."""
+        forced = self.options.get("passes")
+        if forced and int(forced) < needed and not any(w.startswith(f"--passes {forced} ") for w in self.warnings):
+            self.warnings.append(f"--passes {forced} is fewer than the {needed} passes that keep the lines of some "
+                                 f"clusters at most {self.spacing:g} m apart: there they are farther apart and leave "
+                                 f"stripes unswept between them; leave --passes out to hold the spacing")
 
     def plan(self, method: str, legs, closed: bool, details: Details = None) -> Plan:
         """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""

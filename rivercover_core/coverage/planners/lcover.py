@@ -1,7 +1,8 @@
 """L-cover: longitudinal passes over width clusters (IROS 2019).
 
 The reach is split into clusters of about the same width (segments.width_clusters), each with k
-passes at the centres of k equal strips. From the launch point at the downstream end the boat works
+passes at the centres of k equal strips, k the fewest that keep them at most a spacing apart at every
+station of the cluster (the spacing is a maximum). From the launch point at the downstream end the boat works
 upstream: a cluster with an odd k is surveyed whole (up, down, ..., up) and left at its upstream
 end; one with an even k gets k - 1 passes on the way up and its last pass on the way back down, so
 the return to the launch point is survey wherever a pass is left and transit elsewhere.

@@ -2,7 +2,8 @@
 
 Meanders come from the banks' tangent intersections (segments.bank_vertices): inside the water an
 inner bend, on land an outer bend. The reach is split into meander segments where the inner bank
-changes side; each gets an even number of passes, the half nearest the inner bank driven upstream
+changes side; each gets an even number of passes, the fewest that keep them at most a spacing apart at
+every station of the segment (the spacing is a maximum), the half nearest the inner bank driven upstream
 (slow water) and the half nearest the outer bank downstream (fast water). Consecutive segments are
 joined by crossing passes, diagonals from the inner side of one bend to the inner side of the next
 (the outer side of this one), spanning a fifth of a width along the channel (short, so the bank
@@ -16,7 +17,7 @@ from functools import cached_property
 
 from ..plan import DOWN, UP, Spans
 from ..passes import strip_fraction
-from ...model.segments import LEFT_INNER, STRAIGHT, Span, meander_segments, passes_needed
+from ...model.segments import LEFT_INNER, STRAIGHT, Span, lanes_needed, meander_segments
 
 
 def even(k: int) -> int:
@@ -37,7 +38,7 @@ def segment_spans(request) -> list[Span]:
     out = []
     for sp in spans:
         sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
-        k = 1 if request.centre_only else passes_needed(request.geometry.lane_width[sel], request.spacing)
+        k = 1 if request.centre_only else lanes_needed(request.geometry.lane_width[sel], request.spacing)
         out.append(Span(sp.s0, sp.s1, request.passes(k, even=True), sp.index, sp.side, sp.width))
     return out
 

@@ -5,8 +5,8 @@ The search space (a family of tours that holds the structure of L-cover, M-cover
 * Pieces. The reach is cut at the width-cluster ends (L-cover), at the meander-segment ends (M-cover)
   and every `piece_length` (default 1.5 median widths, at least 8 turn radii) between them. A piece takes k lanes at the
   centres of k equal strips, with k from its width cluster (as L-cover), that k rounded up to even
-  (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs (a wide piece
-  whose own water needs far more lanes than its cluster's takes those: wide_pass_count).
+  (as LM-cover) or its bend's even count (as M-cover); so the passes and coverage are theirs, and each count
+  keeps the lanes at most a spacing apart at every station of the piece (the spacing is a maximum).
 * Traversals. A closed tour drives every piece as often up as down, so a piece with k lanes is driven
   2R times, R = ceil(k / 2): R times up and R times down, in slots r = 0..R-1. With k odd one slot-0
   traversal is a deadhead, as L-cover's return along the centre: downstream on one of the lane lines,
@@ -38,8 +38,10 @@ states of least time so far plus a bound of their joins below; the same optimum 
 the real reaches), the lane splits of wide pieces (more than MAX_STATES states: blocks, bank blocks,
 alternations; pass-throughs there move at most MAX_JUMP_SPACINGS across, so the zones stay surveyed),
 and joins that would cross land (left out unless a line would have no join at all). The plan's search also
-rules out pass-throughs that cross at a boundary (they leave water unswept; not on wide water) and is
-never slower than the family's best L-cover-like tour (lcover_solution). lower_bound()
+rules out pass-throughs that cross at a boundary (they leave water unswept; not on wide water) and joins
+that leave two neighbouring survey lines more than a spacing apart there (spread_apart: the spacing is a
+maximum; worked out once for every pair of states of two kinds of piece), and is never slower than the
+family's best L-cover-like tour (lcover_solution) where one keeps to those rules. lower_bound()
 is a time no tour of the family beats (a relaxation: each piece's best lanes and its own turns, the
 joins between pieces at their cheapest lines), so bound_gap says how far the plan can be from the best.
 
@@ -72,7 +74,7 @@ from ..passes import strip_fraction
 from ..plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ...progress import report
 from ...model.segments import (ISLAND_MARGIN_WIDTHS, LEFT_INNER, RIGHT_INNER, Span, island_spans, meander_segments,
-                               off_islands, passes_needed, width_clusters)
+                               lanes_needed, off_islands, width_clusters)
 from ...objectives.simulate import DUPLICATE, STEP, Ragged, dedupe, steps, travel, travel_both_ways, turn_times
 from ...model.vehicle import vehicle_from_options
 from ...options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS, OPTIMAL_MAX_STATES as MAX_STATES
@@ -88,7 +90,6 @@ ZONE_SHARE = 0.3  # and at most this share of its piece's length
 # BEAM states a piece (the cheapest so far, joins below bounded); on wide water a pass-through moves at
 # most MAX_JUMP_SPACINGS across (None: any). Declared with the plan options (options.py).
 WIDE_LANES = 8  # pieces with more lanes than this are wide water
-WIDE_RAISE = 1.25  # a wide piece takes more lanes than its cluster where it needs this many times as many
 SLACK_SHARE = 0.5  # a slack line lies this share of the outermost lane's offset from its bank
 SLACK_CLEARANCES = 1.5  # and at least this many clearances off it (the survey lanes keep one)
 NOT_LANE = -1
@@ -141,43 +142,24 @@ def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -
 
 def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None,
                 span: tuple[float, float] | None = None) -> tuple[int, ...]:
-    """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and
-    its bend's even count (M-cover) where that is no fewer than its cluster's (a bend that spans a
-    widening counts passes over water the piece may not have: fewer lanes would leave gaps); or the
-    `passes` option's. On wide water (more than WIDE_LANES) one count only (wide_pass_count): one lane
-    more or less changes little there, and every option's lanes are laid, clipped and routed round islands.
-    `widths`: what the counts read (default the water's; a depth layout's lane widths); `span`: the
-    piece's chainages (s0, s1)."""
+    """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and its bend's
+    even count (M-cover) where that is no fewer than its cluster's; or the `passes` option's. Each holds the
+    spacing at every station of the piece: the cluster's count holds it over the whole cluster (segments.
+    width_clusters), and the bend's, over the bend (lanes_needed). On wide water (more than WIDE_LANES) the
+    cluster's count only: one lane more changes little there, and every option's lanes are laid, clipped and
+    routed round islands (with the spacing a maximum, the Colville delta piece at 34.4-36.8 km that took 61
+    lanes for its own water where its cluster had 47 is in a cluster of its own). `widths`: what the counts
+    read (default the water's; a depth layout's lane widths); `span`: the piece's chainages (s0, s1)."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     widths = channel.width if widths is None else widths
     if spacing >= float(widths.max()):
         return (1,)
     if cluster.k > WIDE_LANES:
-        return (wide_pass_count(channel, spacing, cluster.k, widths, span),)
+        return (cluster.k,)
     sel = (channel.s >= bend.s0) & (channel.s <= bend.s1)
-    k_bend = even(passes_needed(widths[sel], spacing)) if sel.any() else even(cluster.k)
+    k_bend = even(lanes_needed(widths[sel], spacing)) if sel.any() else even(cluster.k)
     return tuple(sorted(k for k in {cluster.k, even(cluster.k), k_bend} if k >= cluster.k))
-
-
-def wide_pass_count(channel, spacing: float, k_cluster: int, widths: np.ndarray, span=None) -> int:
-    """A wide piece's pass count: its cluster's, or what its own stations need where that is at least
-    WIDE_RAISE times as many. The cluster's count covers the cluster's water; a piece whose sections reach
-    into a side arm fans those lanes out over its width (on the Colville delta at 34.4-36.8 km 47 lanes
-    over sections up to 4.3 km wide, up to 91 m apart at 60 m spacing: stripes between the swaths, 184,000 m2
-    that L-cover's lanes, laid whole across the cluster, swept; with 61, 98.04% of the reach against 97.16%).
-    A few lanes more are not worth it: the neighbours' lanes no longer run straight on into the piece's, and
-    among a delta's islands the pass-throughs that move across cross land. Every Colville piece on what it
-    needs (five of them 1-5 lanes over their clusters' besides that one) left the search no tour without grid
-    paths round the islands, or (48 lanes, even: its lane splits turn between fewer than ROUTED_TURNS pairs)
-    routed 1,600 turns across land on the grid: more than 15 minutes. A piece too short for whole end zones
-    keeps its cluster's count: its lanes are mostly zones, and each round more turns across its sections (the
-    last 108 m of a 300 m wide river, its end sections flared to 700 m: 27 lanes where 13 ran, 11% slower)."""
-    if span is None or ZONE_SHARE * (span[1] - span[0]) < ZONE_WIDTHS * channel.median_width:
-        return k_cluster
-    own = (channel.s >= span[0]) & (channel.s <= span[1])
-    needed = passes_needed(widths[own], spacing) if own.any() else k_cluster
-    return needed if needed >= WIDE_RAISE * k_cluster else k_cluster
 
 
 def slack_fractions(channel, s0: float, s1: float, k: int, clearance: float) -> tuple[float, ...]:
@@ -797,6 +779,7 @@ class Tables:
     turn_floor: list | None = None  # [i] = (bottom, top): no turn at piece i's lower / upper end is faster
     fractions: list | None = None  # [i]: piece i's line fractions (from the right bank); None on wide water, where
     # pass-throughs move at most max_jump across and the search does not look for crossings (its states are many)
+    spreads: list | None = None  # [b]: the SpreadRule of boundary b (below piece b), for spread_apart
 
 
 
@@ -1304,7 +1287,15 @@ def _build_tables(geo: Geometry, timer: Timer, progress=None, states: list[State
     launch_out, launch_in = launch_tables(geo, timer, ends)
     return Tables(middle=middle, launch_out=launch_out, launch_in=launch_in, turn_floor=turn_floors(geo, timer, states),
                   fractions=[None if max(p.ks) > WIDE_LANES else np.asarray(p.lines) for p in geo.pieces],
+                  spreads=spread_rules(geo),
                   **tables)
+
+
+def spread_rules(geo: Geometry) -> list:
+    """The SpreadRule of every boundary of the pieces."""
+    ch, pieces = geo.request.channel, geo.pieces
+    lane_width = np.interp([p.s1 for p in pieces[:-1]], ch.s, geo.g.lane_width)
+    return [spread_rule(ch, geo.request.spacing, float(w), a, b) for w, a, b in zip(lane_width, pieces[:-1], pieces[1:])]
 
 
 ZONE_FLOOR_SHARE = 0.999  # a turn's zones timed apart: a hair below their share of the whole turn's time
@@ -1376,6 +1367,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
     """
     if fractions is not None and crossings is None:
         crossings, rows = CrossingMasks(A, B, fractions), np.arange(A.count)
+    apart = None if crossings is None or crossings.spread is None else crossings.apart
     best = np.full((A.count, B.count), np.inf)
     best_p = np.zeros((A.count, B.count), np.int64)
     up_t = np.ascontiguousarray(up.T)  # up_t[A's line, B's line]: the gathers below take rows, then columns
@@ -1388,7 +1380,7 @@ def edge_costs(A: States, B: States, up: np.ndarray, down: np.ndarray, bottom_a:
             turn_a[r] = turn_a[r + 1] + bottom_a[da[:, r], ua[:, r - 1]]
         for rb in np.unique(B.rounds):
             ib = np.flatnonzero(B.rounds == rb)
-            crossing = None if crossings is None else (lambda p: crossings.mask(ra, rb, p, rows[ia], ib))
+            crossing = None if crossings is None else (lambda p: crossings.mask(ra, rb, p, rows[ia], ib, apart))
             block, block_p = round_block(ua, da, B.up[ib], B.down[ib], up_t, down, turn_a, top_b, ra, rb,
                                          all_through, crossing)
             at = tuple(slice(i[0], i[-1] + 1) if i[-1] - i[0] + 1 == len(i) else i for i in (ia, ib))  # runs of states
@@ -1432,40 +1424,135 @@ def round_block(ua, da, ub, db, up_t, down, turn_a, top_b, ra: int, rb: int, all
 class CrossingMasks:
     """crossed() of the pass-throughs of every pair of states of two kinds of piece (their States and line
     fractions), for each p: the same at every boundary between pieces of these kinds (most of a long reach's),
-    so each of A's states is worked out once, against all of B's, when the search first keeps it."""
+    so each of A's states is worked out once, against all of B's, when the search first keeps it. With
+    `spread` (a SpreadRule: the boundaries' steep moves), also how far apart each pair's survey lines lie at
+    the boundary (spread_apart), which a boundary's mask compares with its own SpreadRule.apart."""
 
-    def __init__(self, A: States, B: States, fractions):
-        self.A, self.B, self.fractions = A, B, fractions
+    def __init__(self, A: States, B: States, fractions, spread: "SpreadRule | None" = None, canon: dict | None = None):
+        self.A, self.B, self.fractions, self.spread = A, B, fractions, spread
+        self.apart = None if spread is None else spread.apart  # the boundary the search is at (solve sets it)
         self._entries: dict = {}
+        self._canon = {} if canon is None else canon  # canonical()'s sides, shared by the masks of these States
+        self._shares: dict = {}
 
-    def mask(self, ra: int, rb: int, p: int, a_rows: np.ndarray, b_rows: np.ndarray) -> np.ndarray:
+    def mask(self, ra: int, rb: int, p: int, a_rows: np.ndarray, b_rows: np.ndarray,
+             apart: float | None = None) -> np.ndarray:
         """(len(a_rows), len(b_rows)) where two pass-throughs cross, p rounds through: A's states a_rows (of ra
-        rounds), B's b_rows (of rb)."""
+        rounds), B's b_rows (of rb); with `apart` (a share of the width, with `spread`), or where two survey
+        lines lie more than that apart."""
         key = (ra, rb, p)
         if key not in self._entries:
             a_all, b_all = np.flatnonzero(self.A.rounds == ra), np.flatnonzero(self.B.rounds == rb)
             a_at, b_at = np.full(self.A.count, -1), np.full(self.B.count, -1)
             a_at[a_all], b_at[b_all] = np.arange(len(a_all)), np.arange(len(b_all))
             self._entries[key] = (a_all, a_at, b_all, b_at, np.zeros((len(a_all), len(b_all)), bool),
-                                  np.zeros(len(a_all), bool))
-        a_all, a_at, b_all, b_at, crossing, done = self._entries[key]
+                                  np.zeros((len(a_all), len(b_all))), np.zeros(len(a_all), bool))
+        a_all, a_at, b_all, b_at, crossing, spread, done = self._entries[key]
         at = a_at[a_rows]
         todo = ~done[at]
         if todo.any():
             new = np.unique(at[todo])
-            crossing[new] = self.worked_out(a_all[new], b_all, ra, p)
+            crossing[new], spread[new] = self.worked_out(a_all[new], b_all, ra, p)
             done[new] = True
-        if len(b_rows) == len(b_all):  # all of B's states of rb rounds, in order (edge_costs)
-            return crossing[at]
-        return crossing[np.ix_(at, b_at[b_rows])]
+        whole = len(b_rows) == len(b_all)  # all of B's states of rb rounds, in order (edge_costs)
+        rows = at if whole else np.ix_(at, b_at[b_rows])
+        if apart is None or self.spread is None:
+            return crossing[rows]
+        return crossing[rows] | (spread[rows] > apart + 1e-9)
 
-    def worked_out(self, a_rows: np.ndarray, b_rows: np.ndarray, ra: int, p: int) -> np.ndarray:
-        """crossed() of the joins: rounds r < p - 1 up, round p - 1 up into A's deepest loop, r < p down."""
+    def worked_out(self, a_rows: np.ndarray, b_rows: np.ndarray, ra: int, p: int) -> tuple[np.ndarray, np.ndarray]:
+        """crossed() of the joins (rounds r < p - 1 up, round p - 1 up into A's deepest loop, r < p down) and, with
+        `spread`, the share of the width that the pair's survey lines leave at most between two neighbours at
+        the boundary beyond a lane of the fewer-lane state (spread_apart; 0 where they do not, and where the
+        joins cross)."""
         A, B = self.A, self.B
         ua, da, ub, db = A.up[a_rows], A.down[a_rows], B.up[b_rows], B.down[b_rows]
         above = np.column_stack([ua[:, :p - 1], ua[:, ra - 1], da[:, :p]])
         below = np.column_stack([ub[:, :p - 1], ub[:, p - 1], db[:, :p]])
-        return crossed(*self.fractions, *survey_joins(above, below, A.dead[a_rows], B.dead[b_rows], p, ra))
+        out = crossed(*self.fractions, *survey_joins(above, below, A.dead[a_rows], B.dead[b_rows], p, ra))
+        spread = np.zeros(out.shape)
+        if self.spread is None:
+            return out, spread
+        rb = int(B.rounds[b_rows[0]]) if len(b_rows) else p
+        r, c = np.nonzero(~out)  # only the pairs whose joins do not cross (most of those that move across do)
+        kinds = A.dead[a_rows][r] * 3 + B.dead[b_rows][c]
+        for kind in np.unique(kinds):  # by the kinds of deadhead either side, which fix the joins they may end
+            here = kinds == kind
+            rr, cc = r[here], c[here]
+            sides, table = self.canonical(ra, rb, p, *divmod(int(kind) + 4, 3))
+            x, y = sides[0][-1][a_rows[rr]], sides[1][-1][b_rows[cc]]
+            todo = np.isnan(table[x, y])
+            if todo.any():
+                pair = np.unique(x[todo] * table.shape[1] + y[todo])
+                pa, pb = pair // table.shape[1], pair % table.shape[1]
+                (ea, dha, ta, ka, _), (eb, dhb, tb, kb, _) = sides
+                for lo in range(0, len(pair), SPREAD_PAIRS):
+                    s, t = pa[lo:lo + SPREAD_PAIRS], pb[lo:lo + SPREAD_PAIRS]
+                    table[s, t] = spread_apart(self.fractions, self.spread.steep, ea[s], eb[t],
+                                               dha[s], dhb[t], ta[s], tb[t], ka[s], kb[t], int(A.k.min()), int(B.k.min()))
+            spread[rr, cc] = table[x, y]
+        return out, spread
+
+    def canonical(self, ra: int, rb: int, p: int, kind_a: int, kind_b: int):
+        """For the pairs of states whose deadheads are of kinds kind_a, kind_b (States.dead + 1: 0 down, 1 none,
+        2 up), p rounds through: each side's states with their join ends in order but for the joins a deadhead may
+        end (the others do not cross, so their ends meet in order), their deadhead ends, turning lanes (in order)
+        and pass count, each distinct one once, and which one each state is (-1: none); and the shares of every
+        two of them worked out so far (NaN: not yet). The many states that differ only in the order of their
+        slots are worked out once, for every boundary between pieces of these kinds."""
+        key = (ra, rb, p, kind_a, kind_b)
+        if key in self._shares:
+            return self._shares[key]
+        sides = self._canon.get((id(self.A), id(self.B)) + key)
+        if sides is None:
+            sides = self._canon[(id(self.A), id(self.B)) + key] = self.sides(ra, rb, p, kind_a, kind_b)
+        self._shares[key] = (sides, np.full((len(sides[0][0]), len(sides[1][0])), np.nan))
+        return self._shares[key]
+
+    def sides(self, ra: int, rb: int, p: int, kind_a: int, kind_b: int) -> list[tuple]:
+        """canonical()'s sides: (join ends, their deadhead flags, turning lanes, pass count, each state's one)."""
+        dead_a, dead_b = kind_a - 1, kind_b - 1
+        kept = np.ones(2 * p, bool)  # the joins a deadhead may end: A's or B's up slot 0, their down slot 0
+        if (dead_a > 0 and (p >= 2 or ra == 1)) or dead_b > 0:
+            kept[0] = False
+        if dead_a < 0 or dead_b < 0:
+            kept[p] = False
+        sides = []
+        for S, rounds, own in ((self.A, ra, True), (self.B, rb, False)):
+            rows = np.flatnonzero(S.rounds == rounds)
+            up, down = S.up[rows], S.down[rows]
+            if own:  # A: up slots 0 .. p-2 and the deepest, down slots 0 .. p-1; its others turn
+                ends = np.column_stack([up[:, :p - 1], up[:, ra - 1], down[:, :p]])
+                turning = np.column_stack([up[:, p - 1:ra - 1], down[:, p:ra]])
+                if p == 1 and ra >= 2:
+                    turning[S.dead[rows] > 0, 0] = NOT_LANE
+                surveyed = survey_joins(ends, np.zeros((0, 2 * p), np.int64), S.dead[rows], np.zeros(0), p, ra)[0]
+            else:
+                ends = np.column_stack([up[:, :p - 1], up[:, p - 1], down[:, :p]])
+                turning = np.column_stack([up[:, p:rounds], down[:, p:rounds]])
+                surveyed = survey_joins(np.zeros((0, 2 * p), np.int64), ends, np.zeros(0), S.dead[rows], p, ra)[1]
+            dead = (surveyed == NOT_LANE) & (ends != NOT_LANE)
+            dead = dead.astype(np.int64) + (dead & np.isin(ends, self.spread.slack[0 if own else 1]))  # 2: on a slack line
+            turning = np.sort(turning, axis=1)
+            placed = np.column_stack([np.sort(ends[:, kept], axis=1), ends[:, ~kept]])
+            flags = np.column_stack([dead[:, kept], dead[:, ~kept]])
+            _, first, which = np.unique(row_keys(np.column_stack([placed, flags, turning, S.k[rows]])),
+                                        return_index=True, return_inverse=True)
+            at = np.full(S.count, -1)
+            at[rows] = which
+            sides.append((placed[first], flags[first], turning[first], S.k[rows][first], at))
+        return sides
+
+
+def row_keys(rows: np.ndarray) -> np.ndarray:
+    """(N,) one integer per row of small integers (N, m), the same for equal rows only: each row's values read
+    as the digits of a number in the base of their range (np.unique of rows, axis=0, sorts records: slow)."""
+    rows = np.asarray(rows, np.int64)
+    lo = rows.min() if rows.size else 0
+    base = int(rows.max() - lo + 1) if rows.size else 1
+    if rows.shape[1] * np.log2(max(base, 2)) > 62:  # too many digits for one word: the records after all
+        return np.unique(rows, axis=0, return_inverse=True)[1].ravel()
+    return (rows - lo) @ (base ** np.arange(rows.shape[1], dtype=np.int64))
 
 
 def survey_joins(above: np.ndarray, below: np.ndarray, dead_a: np.ndarray, dead_b: np.ndarray, p: int, ra: int):
@@ -1506,6 +1593,85 @@ def crossed(fa: np.ndarray, fb: np.ndarray, above: np.ndarray, below: np.ndarray
     return out
 
 
+SPREAD_PAIRS = 65_536  # spread_apart works out this many pairs of states at a time
+
+
+@dataclass(frozen=True)
+class SpreadRule:
+    """What spread_apart needs of a boundary besides the states: the move across (a share of the width) above
+    which Geometry.across lays a pass-through over both end zones where the pass counts change (None where
+    they do not), and the most two neighbouring lines may be apart."""
+
+    steep: float | None
+    slack: tuple[tuple[int, ...], tuple[int, ...]]  # the slack lines of the piece above and of the one below
+    apart: float  # the most two neighbouring lines may be apart there, as a share of the width: spacing / width
+
+
+def spread_rule(channel, spacing: float, lane_width: float, above: Piece, below: Piece) -> SpreadRule:
+    """The SpreadRule of the boundary between two pieces: Geometry.across's FEW_ZONE_SLOPE of the fewer's zone
+    (a share of the channel's width there; None where the least counts are equal), and spacing / lane_width
+    (the width the pass counts read there)."""
+    few_above, few_below = min(above.ks), min(below.ks)
+    zone = above.h if few_above < few_below else below.h
+    steep = None
+    if few_above != few_below:  # moves between lanes lie on the grid of quarters of the pieces' strips: the
+        # middle of its step is the same rule, which the boundaries of the same kinds of piece then share
+        grid = 4 * int(np.lcm.reduce(np.array(above.ks + below.ks, np.int64)))
+        steep = float((np.floor(FEW_ZONE_SLOPE * zone / float(channel.at(above.s1, "width")) * grid) + 0.5) / grid)
+    return SpreadRule(steep=steep, slack=(above.slack, below.slack), apart=float(spacing / lane_width))
+
+
+def spread_apart(fractions, steep: float | None, above: np.ndarray, below: np.ndarray, dead_above: np.ndarray,
+                 dead_below: np.ndarray, turn_a: np.ndarray, turn_b: np.ndarray, k_a: np.ndarray, k_b: np.ndarray,
+                 few_a: int, few_b: int) -> np.ndarray:
+    """(pairs,) how far apart the survey lines at a boundary lie, as a share of the width: the widest gap between
+    two neighbours, or between a bank and the nearest over 1.5; 0 where that is no more than a lane of the
+    fewer-lane state (each piece's pass count holds the spacing there). The spacing is a maximum: a boundary
+    whose share (SpreadRule.apart, spacing / width) is less rules the pair out. Per pair of states (row i of
+    each argument): in the end zone either side of the boundary run that piece's turning lanes (turn_a, turn_b:
+    to the section on their own lines) and the pass-throughs (join j from A's line above[i, j] to B's below[i, j],
+    fractions `fractions`). Geometry.across moves a pass-through across in the zone of the piece with fewer lanes
+    (few_a, few_b: the least counts of each), so at the section it lies at the other piece's fraction, or halfway
+    where it moves more than `steep` (over both zones) or the counts are equal. A join with a deadhead end
+    (dead_above, dead_below: 1, or 2 on one of its piece's slack lines) on a slack line surveys only the other
+    piece's zone, along its lane; one from a lane line counts only where it runs straight on (the crossing rule
+    lets it cross the others: survey_joins). The other lines of each zone do not cross (crossed) and move
+    linearly from its piece's own lanes (at most a spacing apart) to their places at the section, so a gap is
+    widest there. Where two pieces' lanes met fanned out of their order (on the Jurua 30 km two middle lanes of
+    6 turning above 4 that passed through), 0.03% of the water went unswept in triangles up to 9 m wide."""
+    fa, fb = fractions
+    nan_a, nan_b = np.r_[fa, np.nan], np.r_[fb, np.nan]  # NOT_LANE (-1) reads the NaN: no line
+    xa, xb = nan_a[above], nan_b[below]
+    mid = 0.5 * (xa + xb)
+    if few_a == few_b:
+        at_section = mid
+    else:
+        at_section = np.where(np.abs(xa - xb) > steep, mid, xb if few_a < few_b else xa)
+    # a join with a deadhead end: from a slack line, across in the slack line's zone, and surveyed along the
+    # lane in the other's; from a lane line, it may cross the others (survey_joins), so only a straight one counts
+    slack_a, slack_b = dead_above == 2, dead_below == 2
+    dead_above, dead_below = dead_above > 0, dead_below > 0
+    dead = dead_above | dead_below
+    straight = dead & ~slack_a & ~slack_b & ~(dead_above & dead_below) & (np.abs(xa - xb) < 1e-12)
+    zone_a = np.where(dead, np.where(straight | (slack_b & ~dead_above), xa, np.nan), at_section)
+    zone_b = np.where(dead, np.where(straight | (slack_a & ~dead_below), xb, np.nan), at_section)
+    share = np.maximum(lanes_apart(np.concatenate([zone_a, nan_a[turn_a]], axis=1)),
+                       lanes_apart(np.concatenate([zone_b, nan_b[turn_b]], axis=1)))
+    return np.where(share <= 1.0 / np.minimum(k_a, k_b) + 1e-9, 0.0, share)
+
+
+def lanes_apart(lines: np.ndarray) -> np.ndarray:
+    """(P,) of (P, n) line fractions across a section (NaN: none): the widest gap between two neighbours, or
+    between a bank and the nearest over 1.5 (0 without lines)."""
+    placed = np.sort(lines, axis=1)  # NaN last
+    count = np.isfinite(placed).sum(axis=1)
+    gaps = np.diff(placed, axis=1)
+    widest = np.max(np.where(np.isfinite(gaps), gaps, 0.0), axis=1) if gaps.shape[1] else np.zeros(len(lines))
+    last = placed[np.arange(len(lines)), np.maximum(count - 1, 0)]
+    banks = np.maximum(placed[:, 0], 1.0 - last) / 1.5
+    return np.where(count > 0, np.maximum(widest, banks), 0.0)
+
+
 def sign_words(signs: np.ndarray) -> np.ndarray:
     """(N,) words with the bit of each column where `signs` (N, <= 64) holds (an integer product: no BLAS)."""
     return signs.astype(np.uint64) @ np.left_shift(np.uint64(1), np.arange(signs.shape[1], dtype=np.uint64))
@@ -1528,28 +1694,41 @@ def best_rows(acc: np.ndarray, beam: int | None) -> np.ndarray:
 
 
 def solve(states: list[States], tables: Tables, progress=None, beam: int | None = None, ahead=None,
-          all_through=None, uncrossed: bool = False) -> Solution:
+          all_through=None, uncrossed: bool = False, spread=frozenset()) -> Solution:
     """Viterbi over the chain of pieces: the least-time states and pass-through counts. With `beam`, each
     piece passes on only its `beam` states of least time so far, plus `ahead[i]` (a lower bound of each
-    state's share of the joins below it), when it has more. `all_through[i]`: every round that can
-    passes boundary i (edge_costs). `uncrossed`: no two pass-throughs of a boundary cross (crossed)."""
+    state's share of the joins below it), when it has more, and all it has where none of those has a join
+    to the next piece. `all_through[i]`: every round that can passes boundary i (edge_costs). `uncrossed`:
+    no two pass-throughs of a boundary cross (crossed); nor, at the boundaries in `spread`, do its survey lines
+    lie more than a lane apart there (spread_apart)."""
     m = len(states)
     acc = top_costs(states[0], tables.top[0]) + node_costs(states[0], tables.middle[0])
     back, back_p, pairs, narrowed = [], [], 0, False
     masks: dict = {}  # CrossingMasks by the kinds of piece about a boundary (their States live as long as this)
+    canon: dict = {}  # their canonical states, by the kinds of piece (CrossingMasks.canonical)
     for i in range(m - 1):
         rows = best_rows(acc if ahead is None else acc + ahead[i], beam)
         narrowed |= len(rows) < len(acc)
         fractions = uncrossing(tables, i) if uncrossed else None
         crossings = None
         if fractions is not None:
-            key = (id(states[i]), id(states[i + 1]), fractions[0].tobytes(), fractions[1].tobytes())
-            crossings = masks.setdefault(key, CrossingMasks(states[i], states[i + 1], fractions))
-        cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
-                                  tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
-                                  fractions, crossings, rows)
-        pairs += cost.size
-        total = acc[rows, None] + cost
+            rule = tables.spreads[i] if i in spread and tables.spreads else None
+            steep = None if rule is None else (rule.steep, rule.slack)
+            key = (id(states[i]), id(states[i + 1]), fractions[0].tobytes(), fractions[1].tobytes(), steep)
+            if key not in masks:
+                masks[key] = CrossingMasks(states[i], states[i + 1], fractions, rule, canon)
+            crossings = masks[key]
+            crossings.apart = None if rule is None else rule.apart  # this boundary's
+        for _ in range(2):
+            cost, best_p = edge_costs(states[i].take(rows), states[i + 1], tables.up[i], tables.down[i],
+                                      tables.bottom[i], tables.top[i + 1], bool(all_through and all_through[i]),
+                                      fractions, crossings, rows)
+            pairs += cost.size
+            total = acc[rows, None] + cost
+            wider = np.flatnonzero(np.isfinite(acc))
+            if np.isfinite(total).any() or len(wider) <= len(rows):
+                break
+            rows, narrowed = wider, narrowed or len(wider) < len(acc)  # none of the beam's states joins on
         j = np.argmin(total, axis=0)
         cols = np.arange(states[i + 1].count)
         acc = total[j, cols] + node_costs(states[i + 1], tables.middle[i + 1])
@@ -1574,15 +1753,33 @@ def uncrossing(tables: Tables, i: int):
     return None if any(f is None for f in pair) else pair
 
 
-def uncrossed_solution(states: list[States], tables: Tables, progress, beam: int | None, ahead) -> Solution:
-    """The best tour whose pass-throughs never cross at a boundary (they leave water unswept between them),
-    or, if there is none, the best of all."""
-    found = solve(states, tables, progress, beam=beam, ahead=ahead, uncrossed=True)
+def uncrossed_solution(states: list[States], tables: Tables, progress, beam: int | None, ahead,
+                       spread=frozenset()) -> Solution:
+    """The best tour whose pass-throughs never cross at a boundary (they leave water unswept between them), nor
+    spread its survey lines more than a lane apart at the boundaries in `spread`; or, if there is none, the best
+    of all."""
+    found = solve(states, tables, progress, beam=beam, ahead=ahead, uncrossed=True, spread=spread)
     return found if np.isfinite(found.cost) else solve(states, tables, progress, beam=beam, ahead=ahead)
 
 
+def spread_boundaries(states: list[States], tables: Tables, solution: Solution) -> set[int]:
+    """The boundaries at which the solution's survey lines lie more than a lane apart (spread_apart; not on wide
+    water, where the search does not look at the lines' order)."""
+    out = set()
+    for i, p in enumerate(solution.through):
+        fractions = uncrossing(tables, i)
+        if fractions is None:
+            continue
+        A, B = states[i], states[i + 1]
+        a, b = np.array([solution.states[i]]), np.array([solution.states[i + 1]])
+        crossing, share = CrossingMasks(A, B, fractions, tables.spreads[i]).worked_out(a, b, int(A.rounds[a[0]]), int(p))
+        if crossing[0, 0] or share[0, 0] > tables.spreads[i].apart + 1e-9:
+            out.add(i)
+    return out
+
+
 def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, beam: int | None, ahead,
-                    uncrossed: bool = True) -> Solution:
+                    uncrossed: bool = True, spread=frozenset()) -> Solution:
     """The best L-cover-like tour of the family: every piece on its cluster's pass count (its least option)
     and, inside a cluster, every round passing every boundary (each lane runs the cluster's length, no
     turning at its piece ends); free at the cluster ends. The plan is never slower than it (plan())."""
@@ -1594,7 +1791,7 @@ def lcover_solution(pieces: list[Piece], states: list[States], tables: Tables, b
     rows, kept = zip(*(of_kind[(id(st), min(p.ks))] for p, st in zip(pieces, states)))
     inside = [a.cluster == b.cluster for a, b in zip(pieces[:-1], pieces[1:])]
     found = solve(kept, tables, beam=beam, ahead=None if ahead is None else [a[r] for a, r in zip(ahead, rows)],
-                  all_through=inside, uncrossed=uncrossed)
+                  all_through=inside, uncrossed=uncrossed, spread=spread)
     if not np.isfinite(found.cost):
         return found
     return replace(found, states=tuple(int(r[c]) for r, c in zip(rows, found.states)))
@@ -1895,13 +2092,35 @@ def build_legs(geo: Geometry, states: list[States], solution: Solution) -> list[
 
 
 def checked_parts(geo: Geometry, parts: list[Part]) -> list[Part]:
-    """The parts, those to check (Part.check) transits where the survey water does not cover them."""
+    """The parts, those to check (Part.check) cut into survey stretches where the survey water covers them and
+    transits where it does not (survey_runs)."""
     ask = [n for n, part in enumerate(parts) if part.check]
-    out = list(parts)
+    out: list = [[part] for part in parts]
     for n, ok in zip(ask, geo.surveyable_many([parts[n].coords for n in ask])):
         part = parts[n]
-        out[n] = replace(part, check=False) if ok else Part(TRANSIT, part.coords, None, None, part.bend)
-    return out
+        out[n] = [replace(part, check=False)] if ok else survey_runs(geo, part)
+    return [p for pieces in out for p in pieces]
+
+
+MIN_SURVEY_RUN = 10.0  # m: a shorter stretch inside the survey water stays a transit (no survey line under 10 m)
+
+
+def survey_runs(geo: Geometry, part: Part) -> list[Part]:
+    """A part the survey water does not cover, cut at its own vertices where it leaves and enters it: the runs of
+    segments with both ends inside stay survey on their lane, the others (and runs shorter than MIN_SURVEY_RUN)
+    are transits; the same vertices, so the plan is timed as the part was. Whole, a turn's end zone that ran into
+    the clearance at the reach's end section was a transit, and a stripe a zone long went unswept between the
+    lanes' ends and the end (38 m of a 190 m river at 28 m spacing)."""
+    xy = np.asarray(part.coords, float)
+    inside = shapely.contains_xy(geo.survey_water, xy[:, 0], xy[:, 1])
+    segment = inside[:-1] & inside[1:]
+    cuts = np.flatnonzero(np.diff(segment.astype(np.int8))) + 1
+    out = []
+    for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(segment)]):  # segments a .. b-1: vertices a .. b
+        run = xy[a:b + 1]
+        surveyed = bool(segment[a]) and float(np.hypot(*np.diff(run, axis=0).T).sum()) >= MIN_SURVEY_RUN
+        out.append(replace(part, coords=run, check=False) if surveyed else Part(TRANSIT, run, None, None, part.bend))
+    return out or [Part(TRANSIT, part.coords, None, None, part.bend)]
 
 
 def legs_of(parts: list[Part], pieces: list[Piece], frac) -> list[Leg]:
@@ -2017,6 +2236,9 @@ def prepare(request, route_joins: bool = False) -> Problem:
     slack = not options.get("lane_deadheads")
     pieces = make_pieces(ch, request.spacing, options, widths=request.geometry.lane_width, turn_radius=radius,
                          clearance=request.geometry.clearance if slack else None)
+    if options.get("passes"):
+        request.note_short_passes(max(c.k for c in width_clusters(ch, request.spacing, options.get("min_cluster_length"),
+                                                                  widths=request.geometry.lane_width)))
     by_counts: dict = {}  # a piece's states depend only on its pass-count options and slack lines: shared
     for p in pieces:
         if (p.ks, p.slack) not in by_counts:
@@ -2063,14 +2285,16 @@ def plan(request):
     # the searches, the guard and the bound one after another: their numpy work is small arrays between lines
     # of Python, so side by side on two threads each waited for the GIL (the 517 km Jurua: 3.2 s of search
     # and 1.0 s of legs side by side against 2.3 + 0.9 s and 0.6 + 0.4 s one after another)
-    solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
+    # the spacing is a maximum: at no boundary may the tour's survey lines lie more than a spacing apart
+    every = frozenset(range(len(pieces) - 1))
+    solution = uncrossed_solution(states, problem.tables, request.progress, beam, below, every)
     for route_joins in (ISLANDS_ONLY, True):  # no tour without joins across land: time those round islands, then all
         if np.isfinite(solution.cost):
             break
         problem = joins_routed(problem, request, route_joins)
         below = joins_below(states, problem.tables)
-        solution = uncrossed_solution(states, problem.tables, request.progress, beam, below)
-    guard = lcover_solution(pieces, states, problem.tables, beam, below)
+        solution = uncrossed_solution(states, problem.tables, request.progress, beam, below, every)
+    guard = lcover_solution(pieces, states, problem.tables, beam, below, spread=every)
     if guard.cost < solution.cost:  # the beam (or a narrowed split) lost it: never slower than L-cover's order
         solution = replace(guard, pairs=solution.pairs + guard.pairs, narrowed=solution.narrowed)
     if not np.isfinite(solution.cost):
