@@ -207,6 +207,19 @@ def short_runs(flags: np.ndarray, s: np.ndarray, line: np.ndarray, limit: float)
     return out
 
 
+def interior_arc(channel, spacing: float) -> np.ndarray:
+    """(N,) chainage along the river measured on the farther of the two curves one spacing in from the banks
+    (across the sections, the interior's edges): each station step's length along the river there, its
+    component along the flow (a ragged bank's points jump across the river, not along it)."""
+    right, left = channel.right_points, channel.left_points
+    inset = np.minimum(spacing / np.maximum(channel.width, 1e-9), 0.5)[:, None]
+    tangent = channel.tangent[1:] + channel.tangent[:-1]
+    tangent /= np.maximum(np.hypot(*tangent.T), 1e-12)[:, None]
+    steps = [np.abs(np.einsum("ij,ij->i", np.diff(curve, axis=0), tangent))
+             for curve in (right + (left - right) * inset, left + (right - left) * inset)]
+    return np.r_[0.0, np.cumsum(np.maximum(*steps))]
+
+
 def strip_fraction(j: int, k: int) -> float:
     """Centre of strip j of k, as a fraction of the width from the right bank."""
     return (j + 0.5) / k

@@ -1,24 +1,25 @@
-"""T-cover: transversal boustrophedon (IROS 2019): lines across the channel every `spacing`.
+"""T-cover: transversal boustrophedon (IROS 2019): lines across the channel at most a spacing apart.
 
-The spacing holds along the outer bank of every bend (where cross-sections fan out), not just on
-the centreline. From the launch point the lines run upstream bank to bank, alternating direction,
-joined along the bank; then back down the channel to the launch point.
+The spacing is a maximum between neighbouring lines anywhere off the bank strips: lines across the
+river fan out towards the outer bank of every bend, so they are laid a spacing apart along the farther of
+the two curves one spacing in from the banks (interior_arc), where they are farthest apart; nearer the
+inner bank they are closer. From the launch point the lines run upstream bank to bank, alternating
+direction, joined along the bank; then back down the channel to the launch point.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from ..passes import interior_arc
 from ..plan import Sweep
 
 
 def plan(request):
     ch, g, sp = request.channel, request.geometry, request.spacing
-    # arc length along the farther bank grows by (1 + |C| b) per metre of centreline
-    fan = 1.0 + np.abs(ch.curvature) * np.maximum(ch.left, ch.right)
-    bank_arc = np.r_[0.0, np.cumsum(0.5 * (fan[1:] + fan[:-1]) * np.diff(ch.s))]
-    n = max(1, int(np.ceil(bank_arc[-1] / sp)))
-    at = (np.arange(n) + 0.5) * (bank_arc[-1] / n)
-    stations = np.interp(at, bank_arc, ch.s)[::-1]  # from the downstream end up
+    arc = interior_arc(ch, sp)
+    n = max(1, int(np.ceil(arc[-1] / sp - 1e-9)))
+    at = (np.arange(n) + 0.5) * (arc[-1] / n)
+    stations = np.interp(at, arc, ch.s)[::-1]  # from the downstream end up
     b = request.builder()
     pid = 0
     for i, s in enumerate(stations):
