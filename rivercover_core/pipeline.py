@@ -193,9 +193,24 @@ def rest_of(plan, channel, values, track, landings, start=None):
     return rest, current, vehicle
 
 
-def plan_summary(plan, channel, current, vehicle) -> dict:
-    """What a user reads after planning: lengths, the simulator's time and coverage, clusters and segments."""
+def swath_model(channel, values):
+    """The swath the plan's interior holidays are measured with: with depth-adaptive multibeam lanes (a depth
+    raster), the swath at the local depth (objectives.swath.depth_swath); else None, the lines buffered by half
+    the spacing."""
+    sensor = sensor_of(values)
+    if sensor is None or not sensor.adaptive:
+        return None
+    from .model.sensors import read_depth_raster
+    from .objectives.swath import depth_swath
+
+    return depth_swath(read_depth_raster(sensor.depth_raster, channel), sensor.swath_angle)
+
+
+def plan_summary(plan, channel, current, vehicle, swath=None) -> dict:
+    """What a user reads after planning: lengths, the simulator's time and coverage, the interior holidays (at
+    the `swath` model, default the lines buffered by half the spacing), clusters and segments."""
     from .coverage.plan import Search, Spans
+    from .objectives.holidays import plan_holidays
     from .objectives.simulate import summary as simulate_summary
 
     out = {
@@ -213,6 +228,7 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
     from .coverage.lines import plan_line_quality
 
     out.update(plan_line_quality(plan).as_dict())
+    out.update(plan_holidays(plan, channel.water, swath).as_dict())
     if isinstance(plan.details, Spans):
         if plan.details.clusters:
             out["clusters"] = [span_summary(c) for c in plan.details.clusters]

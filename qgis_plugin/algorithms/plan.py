@@ -115,7 +115,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             feedback.pushInfo(f"channel: {channel.length:,.0f} m long, median width {channel.median_width:.1f} m")
             plan, current, vehicle = pipeline.plan_survey(channel, values, progress=progress.part(0.4, 0.8))
             progress(0.8, "simulated time, coverage and waypoints")
-            summary = pipeline.plan_summary(plan, channel, current, vehicle)
+            summary = pipeline.plan_summary(plan, channel, current, vehicle, pipeline.swath_model(channel, values))
             route = route_from_plan(plan, plan.design.max_deviation)
             split = None
             if values.endurance is not None:

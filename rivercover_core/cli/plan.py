@@ -24,7 +24,7 @@ def cmd_plan(args) -> int:
     for note in plan.warnings:
         print(f"rivercover: warning: {note}", file=sys.stderr)
     log = None if args.quiet else (lambda line: print(f"rivercover: {line}", file=sys.stderr))
-    summary = pipeline.plan_summary(plan, channel, current, vehicle)
+    summary = pipeline.plan_summary(plan, channel, current, vehicle, pipeline.swath_model(channel, args))
     if args.endurance is None:
         output = pipeline.write_plan_files(plan, args, log=log, water=channel.river.water)
         written = output.paths

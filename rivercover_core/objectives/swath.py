@@ -64,3 +64,14 @@ def swath_coverage(path_xy: np.ndarray, raster, water, angle_deg: float, overlap
     covered = shapely.contains_xy(swath, xy[:, 0], xy[:, 1])
     ideal = float(np.sum(area / lane_spacing(depth, angle_deg, overlap_share)))
     return SwathCoverage(float(covered.mean()), ideal, float(len(xy) * area))
+
+
+def depth_swath(raster, angle_deg: float, step: float = TRACK_STEP):
+    """The multibeam swath at the local depth as a holidays.SwathModel: half of 2 d tan(angle / 2) about every
+    point of a line (none where the raster has no depth)."""
+    from .holidays import SwathModel
+
+    def half_width(xy: np.ndarray) -> np.ndarray:
+        return 0.5 * swath_width(np.nan_to_num(raster.at(xy), nan=0.0), angle_deg)
+
+    return SwathModel(half_width=half_width, step=step, name=f"the {angle_deg:g} deg swath at the local depth")
