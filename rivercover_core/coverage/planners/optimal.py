@@ -2112,6 +2112,8 @@ def survey_runs(geo: Geometry, part: Part) -> list[Part]:
     the clearance at the reach's end section was a transit, and a stripe a zone long went unswept between the
     lanes' ends and the end (38 m of a 190 m river at 28 m spacing)."""
     xy = np.asarray(part.coords, float)
+    if len(xy) < 2:
+        return [Part(TRANSIT, part.coords, None, None, part.bend)]
     inside = shapely.contains_xy(geo.survey_water, xy[:, 0], xy[:, 1])
     segment = inside[:-1] & inside[1:]
     cuts = np.flatnonzero(np.diff(segment.astype(np.int8))) + 1
