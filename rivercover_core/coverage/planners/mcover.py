@@ -2,8 +2,9 @@
 
 Meanders come from the banks' tangent intersections (segments.bank_vertices): inside the water an
 inner bend, on land an outer bend. The reach is split into meander segments where the inner bank
-changes side; each gets an even number of passes, the fewest that keep them at most a spacing apart at
-every station of the segment (the spacing is a maximum), the half nearest the inner bank driven upstream
+changes side, and each segment where its width steps (as the width clusters are cut: segment_spans); each
+span gets an even number of passes, the fewest that keep them at most a spacing apart at every station of
+it (the spacing is a maximum), the half nearest the inner bank driven upstream
 (slow water) and the half nearest the outer bank downstream (fast water). Consecutive segments are
 joined by crossing passes, diagonals from the inner side of one bend to the inner side of the next
 (the outer side of this one), spanning a fifth of a width along the channel (short, so the bank
@@ -15,9 +16,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
+
 from ..plan import DOWN, UP, Spans
 from ..passes import strip_fraction
-from ...model.segments import LEFT_INNER, STRAIGHT, Span, lanes_needed, meander_segments
+from ...model.segments import (CLUSTER_TURN_WIDTHS, LEFT_INNER, STRAIGHT, Span, cheapest_cutting, lanes_needed,
+                               meander_segments)
 
 
 def even(k: int) -> int:
@@ -33,13 +37,26 @@ def lanes(span: Span) -> tuple[list[int], list[int]]:
 
 
 def segment_spans(request) -> list[Span]:
+    """The meander segments, each cut where its width steps (segments.cheapest_cutting, as width_clusters: an
+    even count that holds the spacing at every station of each piece of a bend) into spans of one bend side."""
     ch = request.channel
     spans = meander_segments(ch, min_length=request.options.get("min_segment_length"))
+    lane_width = request.geometry.lane_width
+    need = np.maximum(2, np.ceil(lane_width / request.spacing - 1e-9)).astype(int)
+    need += need % 2
+    min_length = float(request.options.get("min_cluster_length") or 5.0 * float(np.mean(ch.width)))
     out = []
     for sp in spans:
-        sel = (ch.s >= sp.s0) & (ch.s <= sp.s1)
-        k = 1 if request.centre_only else lanes_needed(request.geometry.lane_width[sel], request.spacing)
-        out.append(Span(sp.s0, sp.s1, request.passes(k, even=True), sp.index, sp.side, sp.width))
+        sel = np.flatnonzero((ch.s >= sp.s0) & (ch.s <= sp.s1))
+        if request.centre_only or len(sel) < 2:
+            out.append(Span(sp.s0, sp.s1, request.passes(1 if request.centre_only else even(
+                lanes_needed(lane_width[sel], request.spacing)), even=True), len(out), sp.side, sp.width))
+            continue
+        ends = sel[cheapest_cutting(ch.s[sel], need[sel], min_length, CLUSTER_TURN_WIDTHS * float(np.mean(ch.width)))]
+        for a, b in zip(ends[:-1], ends[1:]):
+            s0, s1 = (sp.s0 if a == sel[0] else float(ch.s[a])), (sp.s1 if b == sel[-1] else float(ch.s[b]))
+            k = lanes_needed(lane_width[a:b + 1], request.spacing)
+            out.append(Span(s0, s1, request.passes(k, even=True), len(out), sp.side, float(np.mean(ch.width[a:b + 1]))))
     return out
 
 
