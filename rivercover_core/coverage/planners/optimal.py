@@ -140,16 +140,15 @@ def piece_cuts(channel, clusters, bends, options: dict, min_step: float = 0.0) -
     return cuts[np.r_[True, np.diff(cuts) > 1e-6]]
 
 
-def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None,
-                span: tuple[float, float] | None = None) -> tuple[int, ...]:
+def pass_counts(channel, spacing: float, cluster, bend, forced=None, widths=None) -> tuple[int, ...]:
     """A piece's pass-count options: its cluster's (L-cover), that rounded up to even (LM-cover) and its bend's
     even count (M-cover) where that is no fewer than its cluster's; or the `passes` option's. Each holds the
     spacing at every station of the piece: the cluster's count holds it over the whole cluster (segments.
     width_clusters), and the bend's, over the bend (lanes_needed). On wide water (more than WIDE_LANES) the
     cluster's count only: one lane more changes little there, and every option's lanes are laid, clipped and
-    routed round islands (with the spacing a maximum, the Colville delta piece at 34.4-36.8 km that took 61
-    lanes for its own water where its cluster had 47 is in a cluster of its own). `widths`: what the counts
-    read (default the water's; a depth layout's lane widths); `span`: the piece's chainages (s0, s1)."""
+    routed round islands (a piece's own count above its cluster's, wide_pass_count, is no longer needed: the
+    cluster's holds the spacing over the piece). `widths`: what the counts read (default the water's; a depth
+    layout's lane widths)."""
     if forced:
         return tuple(sorted({int(k) for k in np.atleast_1d(forced)}))
     widths = channel.width if widths is None else widths
@@ -184,7 +183,7 @@ def make_pieces(channel, spacing: float, options: dict, widths=None, turn_radius
         mid = 0.5 * (a + b)
         cluster = next((c for c in clusters if c.s0 <= mid <= c.s1), clusters[-1])
         bend = next((c for c in bends if c.s0 <= mid <= c.s1), bends[-1])
-        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths, (float(a), float(b)))
+        ks = pass_counts(channel, spacing, cluster, bend, options.get("passes"), widths)
         # only odd pass counts have a deadhead; on wide water pass-throughs move at most max_jump across, which
         # would tie a deadhead on the bank to the lanes beside it (the wide analogue: 14 min slower)
         odd = [k for k in ks if k % 2] if max(ks) <= WIDE_LANES else []
