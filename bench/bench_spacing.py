@@ -8,7 +8,8 @@ lines off the bank strips (across the sections for the longitudinal methods, alo
 T-cover's and Z-cover's lines). Beside each, the same of main at 84bdb46, before the spacing was a
 maximum (BEFORE, measured with this script's own code on that commit), and the change in time.
 
-Not a test: `.venv/bin/python bench/bench_spacing.py [--reaches a,b] [--json]`.
+Not a test: `.venv/bin/python bench/bench_spacing.py [--reaches a,b] [--methods m,n] [--json]`; `make bench` runs it
+(bench/run_all.py takes every bench_*.py).
 """
 from __future__ import annotations
 

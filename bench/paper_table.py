@@ -117,7 +117,8 @@ def main(argv=None) -> int:
           f"Gamma {REFERENCE['gamma']})\n")
     print(markdown(["reach", "method", "passes", "path km", "time", "coverage", "on land m", "time / L-cover",
                     "plan+sim s", "paper path km", "paper duration", "paper passes"], rows))
-    print(f"\nZ-cover does not cover the reach by design. {PAPER_NOTE}.\n")
+    print(f"\nThe spacing is a maximum: Z-cover's legs steepen until they are at most a spacing apart (about 82 "
+          f"degrees on the Congaree at 28 m). {PAPER_NOTE}.\n")
     if congaree:
         case, channel = congaree
         print("### Congaree (spacing 28 m): time relative to L-cover by scenario\n")
