@@ -70,7 +70,8 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     plan = make_plan(ch, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
     seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95  # measured 0.995
-    assert plan.length <= 1.25 * seen.ideal_length_m  # measured 1.11
+    # measured 1.27: every cluster holds a lane at every station of it (1.11 at the 96% rule)
+    assert plan.length <= 1.30 * seen.ideal_length_m
     # the constant spacing at the 10th-percentile depth drives much further for the same water
     constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
     assert constant.length > 1.5 * plan.length
@@ -136,9 +137,10 @@ def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_
     choice = survey_spacing(ch, None, SensorOptions(depth_raster=paths["depth"], **MULTIBEAM))
     plan = make_plan(ch, method, choice)
     seen = swath_coverage(plan.path, read_depth_raster(paths["depth"], ch), ch.water, 120.0, 0.1, 1.5)
-    assert seen.coverage >= 0.95, method  # measured 0.995-0.998
-    # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
-    assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
+    assert seen.coverage >= 0.95, method  # measured 0.995-1.0
+    # measured 1.25 (lcover), 1.28 (mcover), 1.27 (optimal): every span's count holds a lane's spacing at every
+    # station (1.21-1.23 at the 96% rule); LM-cover has crossings in every cluster
+    assert plan.length <= (1.35 if method == "lmcover" else 1.30) * seen.ideal_length_m, method
     assert plan.shallow is not None and plan.design.shallow_m2 == pytest.approx(plan.shallow.area, abs=0.1)
 
 

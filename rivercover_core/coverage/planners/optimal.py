@@ -2116,11 +2116,12 @@ def survey_runs(geo: Geometry, part: Part) -> list[Part]:
     inside = shapely.contains_xy(geo.survey_water, xy[:, 0], xy[:, 1])
     segment = inside[:-1] & inside[1:]
     cuts = np.flatnonzero(np.diff(segment.astype(np.int8))) + 1
-    out = []
-    for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(segment)]):  # segments a .. b-1: vertices a .. b
-        run = xy[a:b + 1]
-        surveyed = bool(segment[a]) and float(np.hypot(*np.diff(run, axis=0).T).sum()) >= MIN_SURVEY_RUN
-        out.append(replace(part, coords=run, check=False) if surveyed else Part(TRANSIT, run, None, None, part.bend))
+    runs = [xy[a:b + 1] for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(segment)])]  # segments a .. b-1
+    inner = [bool(segment[a]) and float(np.hypot(*np.diff(run, axis=0).T).sum()) >= MIN_SURVEY_RUN
+             for a, run in zip(np.r_[0, cuts], runs)]
+    covered = iter(geo.surveyable_many([run for run, ok in zip(runs, inner) if ok]))  # between its vertices too
+    out = [replace(part, coords=run, check=False) if ok and next(covered) else Part(TRANSIT, run, None, None, part.bend)
+           for run, ok in zip(runs, inner)]
     return out or [Part(TRANSIT, part.coords, None, None, part.bend)]
 
 
