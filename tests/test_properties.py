@@ -129,5 +129,10 @@ def check_every_planner(case, folder):
 # 5.4 m apart (the 96% rule); with the spacing a maximum 3 lanes, 100%
 @example(case=(SynthParams(seed=1, length=120.0, width=10.0, width_variation=0.09375, wavelength_widths=12.0, theta0=1.0,
                            skewness=0.0, flatness=0.0, islands=0), "polygon", 0.0, 4.507))
+# make fuzz (seed 777) on the way: optimal's end zones, cut where they leave the survey water (survey_runs), kept
+# segments whose ends were inside it but which cut 9.35 m of the clearance between them (a speckled 499 m river)
+@example(case=(SynthParams(seed=9831, length=10447.8125, width=499.0, width_variation=0.0, wavelength_widths=12.0,
+                           theta0=1.015625, skewness=0.0, flatness=0.0, islands=1, heading=-0.13761827166435525,
+                           lon=-84.03596396396397, lat=0.0), "utm", 0.005, 199.6))
 def test_every_planner_on_generated_rivers(case, tmp_path_factory):
     check_every_planner(case, str(tmp_path_factory.mktemp("river")))
