@@ -8,6 +8,7 @@ of the reach's water at least `min_depth` deep under it (a true depth field: the
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import shapely
@@ -32,15 +33,35 @@ class SwathCoverage:
                 "deep_area_m2": round(self.deep_area_m2, 1)}
 
 
-def swath_of_track(path_xy: np.ndarray, raster, angle_deg: float, step: float = TRACK_STEP):
-    """The area seen along the track: each `step` m piece of it buffered by half the swath at its middle's
-    depth, rounded down to WIDTH_CLASS classes so that each class is one buffer of the runs of its pieces (a
+@dataclass(frozen=True)
+class SwathModel:
+    """The swath of a line at its own place: half_width(points (N, 2)) -> (N,) metres (0 where none),
+    sampled every `step` metres along each line."""
+
+    half_width: Callable[[np.ndarray], np.ndarray]
+    step: float = TRACK_STEP
+    name: str = "swath at the local depth"
+
+
+def depth_swath(raster, angle_deg: float, step: float = TRACK_STEP) -> SwathModel:
+    """The multibeam swath at the local depth: half of 2 d tan(angle / 2) about every point of a line (none
+    where the raster has no depth)."""
+    def half_width(xy: np.ndarray) -> np.ndarray:
+        return 0.5 * swath_width(np.nan_to_num(raster.at(xy), nan=0.0), angle_deg)
+
+    return SwathModel(half_width=half_width, step=step, name=f"the {angle_deg:g} deg swath at the local depth")
+
+
+def swath_of_track(path_xy: np.ndarray, model: SwathModel):
+    """The area seen along the track: each `step` m piece of it buffered by the model's half swath at its
+    middle, rounded down to WIDTH_CLASS classes so that each class is one buffer of the runs of its pieces (a
     disc a metre for 38 km of the Congaree took 9 s; this, a few tenths, at most 2% of the swath narrower)."""
+    step = model.step
     path = np.asarray(path_xy, float)
     along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(path, axis=0).T))]
     at = np.linspace(0.0, along[-1], max(1, int(np.ceil(along[-1] / step))) + 1)
     xy = np.column_stack([np.interp(at, along, path[:, 0]), np.interp(at, along, path[:, 1])])
-    half = 0.5 * swath_width(np.nan_to_num(raster.at(0.5 * (xy[1:] + xy[:-1])), nan=0.0), angle_deg)
+    half = np.asarray(model.half_width(0.5 * (xy[1:] + xy[:-1])), float)
     seen = half > SEES
     if not seen.any():
         return shapely.Polygon()
@@ -79,7 +100,7 @@ def swath_coverage(path_xy: np.ndarray, raster, water, angle_deg: float, overlap
     xy, depth, area = deep_cells(raster, water, min_depth)
     if not len(xy):
         return SwathCoverage(0.0, 0.0, 0.0)
-    swath = swath_of_track(path_xy, raster, angle_deg)
+    swath = swath_of_track(path_xy, depth_swath(raster, angle_deg))
     shapely.prepare(swath)
     covered = shapely.contains_xy(swath, xy[:, 0], xy[:, 1])
     ideal = float(np.sum(area / lane_spacing(depth, angle_deg, overlap_share)))
@@ -108,6 +129,6 @@ def plan_coverage(plan, channel) -> tuple[dict, list[str]]:
     deep = water if plan.shallow is None else shapely.difference(water, plan.shallow)
     if len(path) < 2:
         return {"coverage": 0.0, "deep_water_coverage": 0.0}, []
-    swath = swath_of_track(path, raster, design.swath_angle_deg)
+    swath = swath_of_track(path, depth_swath(raster, design.swath_angle_deg))
     shares = [float(shapely.intersection(area, swath).area / area.area) if area.area > 0 else 0.0 for area in (water, deep)]
     return {"coverage": round(shares[0], 4), "deep_water_coverage": round(shares[1], 4)}, []
