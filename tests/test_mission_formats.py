@@ -742,9 +742,9 @@ MULTIBEAM = ("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
 
 
 def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
-    """A multibeam plan is thinned to at most a tenth of its spacing (0.71 m on the Congaree); `export`
-    of the saved plan thinned at the option's 1 m before (1,149 waypoints in 2 parts against plan -o's
-    1,503 in 3). Now it takes the plan's own: the same waypoints, every plan vertex within 0.71 m."""
+    """A multibeam plan is thinned to at most a tenth of its narrowest swath (0.47 m on the Congaree); `export`
+    of the saved plan thinned at the option's 1 m before (fewer waypoints in fewer parts than plan -o's).
+    Now it takes the plan's own: the same waypoints, every plan vertex within 0.47 m."""
     from conftest import cases, shared_file
 
     c = cases()["congaree_long"]
@@ -757,14 +757,14 @@ def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
     assert cli.main(["--quiet", "export", saved, "-o", exported]) == 0
     exported_parts = [p for p in capsys.readouterr().out.split() if p.endswith(".waypoints")]
     plan = read_plan(saved)
-    assert 0.6 < plan.design.max_deviation < 0.8
+    assert 0.4 < plan.design.max_deviation < 0.55
     planned_parts = sorted(str(p) for p in tmp_path.glob("plan_*.waypoints"))
-    assert len(planned_parts) == len(exported_parts) == 3
+    assert len(planned_parts) == len(exported_parts) == 4
     missions = [[readers.read_waypoints(p) for p in parts] for parts in (planned_parts, sorted(exported_parts))]
     for a, b in zip(*missions):  # the saved plan keeps 1e-9 degrees: a waypoint may round to the next 1e-7
         np.testing.assert_allclose(a.waypoints_lonlat, b.waypoints_lonlat, rtol=0, atol=1.01e-7)
     route = np.vstack([m.waypoints_lonlat for m in missions[1]])
-    assert len(route) - 2 == len(route_from_plan(plan, plan.design.max_deviation)) > 1400  # parts share their ends
+    assert len(route) - (len(planned_parts) - 1) == len(route_from_plan(plan, plan.design.max_deviation)) > 1400  # parts share their ends
     line = shapely.LineString(to_metres(route))
     vertices = np.vstack([leg.coords for leg in plan.legs])
     assert shapely.distance(shapely.points(vertices), line).max() <= plan.design.max_deviation
