@@ -8,6 +8,7 @@ import pytest
 from rivercover_core import threads
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.coverage.planners import optimal as op
+from rivercover_core.coverage.planners.optimal import build as optimal_build
 from rivercover_core.model.currents import VELOCITY_CHUNK, GeometricCurrent
 from channels import sine_channel
 from conftest import NEEDS_RIVERS, cases, channel_of
@@ -54,7 +55,7 @@ def test_optimal_tables_and_plan_on_the_congaree_are_the_same_on_two_threads(mon
         made.setdefault(count, []).append(build_tables(*args, **kwargs))
         return made[count][-1]
 
-    monkeypatch.setattr(op, "build_tables", kept)
+    monkeypatch.setattr(optimal_build, "build_tables", kept)  # prepare() looks it up there
     on_workers = []
     busy = threads.busy
 
