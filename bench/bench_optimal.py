@@ -67,7 +67,7 @@ def case_of(name: str, folder: str) -> dict:
 
 
 def run_case(name: str, method: str) -> dict:
-    from rivercover_core.coverage.plan import Search
+    from rivercover_core.model.plan import Search
     from rivercover_core.coverage.planners import make_plan
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel

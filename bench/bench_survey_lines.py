@@ -15,8 +15,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
-from rivercover_core.coverage.lines import plan_line_quality  # noqa: E402
-from rivercover_core.coverage.passes import length_outside, reach_coverage  # noqa: E402
+from rivercover_core.mission.thin import plan_line_quality  # noqa: E402
+from rivercover_core.objectives.swath import length_outside, reach_coverage  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
 from rivercover_core.geo.synth import SynthParams, make_synth, write_mask  # noqa: E402

@@ -33,7 +33,7 @@ def plan_case(water: str, case_name: str) -> dict:
     from rivercover_core.geo.river import load_river
     from rivercover_core.geo.window import ReachPoints
     from rivercover_core.model.channel import build_channel
-    from rivercover_core.coverage.passes import reach_coverage
+    from rivercover_core.objectives.swath import reach_coverage
 
     case = json.load(open(os.path.join(RIVERS, "cases.json")))[case_name]
     t = time.perf_counter()

@@ -64,7 +64,7 @@ PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length", "passes", "
 
 def plan_survey(channel, values, progress=None):
     """(plan, current, vehicle): the survey `values.method` plans, and the models it was planned and is timed with."""
-    from .coverage.lanes import survey_spacing
+    from .model.spacing import survey_spacing
     from .coverage.planners import make_plan
 
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
@@ -104,7 +104,7 @@ def shallow_path(output: str) -> str:
 def write_shallow(plan, path: str) -> str:
     import json
 
-    from .coverage.plan import shallow_feature
+    from .model.plan import shallow_feature
     from .fileio import atomic_write
 
     doc = {"type": "FeatureCollection", "name": "rivercover shallow water", "features": [shallow_feature(plan)]}
@@ -266,7 +266,7 @@ def swath_model(channel, values):
 def plan_summary(plan, channel, current, vehicle, swath=None) -> dict:
     """What a user reads after planning: lengths, the simulator's time and coverage, the interior holidays (at
     the `swath` model, default the lines buffered by half the spacing), clusters and segments."""
-    from .coverage.plan import Search, Spans
+    from .model.plan import Search, Spans
     from .objectives.holidays import plan_holidays
     from .objectives.simulate import summary as simulate_summary
 
@@ -282,7 +282,7 @@ def plan_summary(plan, channel, current, vehicle, swath=None) -> dict:
     if plan.ties:
         out.update(tie_lines=len(plan.ties), tie_length_m=round(sum(t.length for t in plan.ties), 1),
                    tie_interval_m=round(plan.design.tie_interval_m, 1))
-    from .coverage.lines import plan_line_quality
+    from .mission.thin import plan_line_quality
 
     out.update(plan_line_quality(plan).as_dict())
     out.update(plan_holidays(plan, channel.water, swath).as_dict())

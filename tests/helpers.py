@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from rivercover_core.coverage.passes import length_outside, reach_coverage
-from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg, Plan
+from rivercover_core.objectives.swath import length_outside, reach_coverage
+from rivercover_core.model.plan import SURVEY, TRANSIT, Leg, Plan
 
 LAND_TOLERANCE = 0.5  # metres: the summary's tolerance for a path on the land's edge
 

@@ -16,7 +16,7 @@ import shapely
 from scipy.spatial import cKDTree
 
 from rivercover_core.model.channel import project_on_centreline
-from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
+from rivercover_core.model.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
 from rivercover_core.geo.river import River
 
 EPSG = 32617  # UTM 17N (the Congaree's zone)

@@ -7,7 +7,8 @@ import shapely
 from conftest import cases, channel_of, river_of, run_cli, shared_file
 from rivercover_core.model.channel import build_channel
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.geo.river import load_river, polygons_of
+from rivercover_core.geo.river import load_river
+from rivercover_core.geo.vectors import polygons_of
 from rivercover_core.geo.synth import SynthParams, make_synth
 
 COLVILLE_UP = (-151.081570834995, 70.09346632569603)  # main stem at the south edge of the mask

@@ -181,7 +181,7 @@ def test_uniform_raster_recovers_the_closed_form_time(tmp_path):
 
 
 def up_and_down_plan_at(origin, length, offset):
-    from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
+    from rivercover_core.model.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan
 
     x0, y0 = origin
     legs = (Leg(kind=SURVEY, coords=np.array([[x0 + length, y0], [x0, y0]]), pass_id=0, direction=UP),

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from rivercover_core.cli import main
-from rivercover_core.coverage.plan import SURVEY, plan_to_geojson
+from rivercover_core.model.plan import SURVEY, plan_to_geojson
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.mission import write_output
 from rivercover_core.mission.flown_plan import load_plan

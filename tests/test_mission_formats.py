@@ -28,7 +28,7 @@ from rivercover_core.mission.output import ExportSettings, unsplit_item_count
 from rivercover_core.mission.qgcplan import (REQUIRED_ITEM_KEYS, REQUIRED_MISSION_KEYS, REQUIRED_TOP_KEYS,
                                              read_qgc_plan)
 from rivercover_core.mission.waypoints import read_waypoints
-from rivercover_core.coverage.plan import SURVEY, TIE, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
+from rivercover_core.model.plan import SURVEY, TIE, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
 
 import readers
 

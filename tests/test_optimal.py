@@ -15,7 +15,7 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.coverage.planners import PlanRequest, make_plan
 from rivercover_core.coverage.planners import optimal as op
 from rivercover_core.coverage.planners.mcover import round_tour
-from rivercover_core.coverage.plan import DOWN, TRANSIT, UP, Plan, plan_from_geojson, plan_to_geojson
+from rivercover_core.model.plan import DOWN, TRANSIT, UP, Plan, plan_from_geojson, plan_to_geojson
 from rivercover_core.objectives.simulate import simulate, summary
 from rivercover_core.model.vehicle import Vehicle
 from channels import X0, Y0, sine_channel, straight_channel
@@ -560,7 +560,7 @@ def test_transits_go_round_islands_on_their_shores_and_stay_on_the_water():
 def test_joins_timed_round_islands_give_a_plan_timed_exactly_and_on_the_water():
     """The delta fallback (no tour without joins across land): every join across land timed round the
     islands; the plan built from the solution drives the same transits, so its time is the optimum."""
-    from rivercover_core.coverage.passes import length_outside
+    from rivercover_core.objectives.swath import length_outside
 
     sr, ch = island_river()
     current = GeometricCurrent(ch)

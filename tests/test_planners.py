@@ -9,7 +9,7 @@ from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_fi
 from helpers import assert_valid_plan
 from rivercover_core.model.channel import build_channel
 from rivercover_core.coverage.planners import make_plan
-from rivercover_core.coverage.plan import plan_from_geojson, plan_to_geojson, read_plan
+from rivercover_core.model.plan import plan_from_geojson, plan_to_geojson, read_plan
 from rivercover_core.views.render import plot_plan
 from rivercover_core.model.segments import bank_vertices, meander_segments, width_clusters
 from rivercover_core.geo.synth import SynthParams, make_synth

@@ -192,7 +192,7 @@ def test_channel_layers(plugin, congaree, core_congaree):
 def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree, tmp_path):
     from pymavlink import mavwp
 
-    from rivercover_core.coverage.passes import reach_coverage
+    from rivercover_core.objectives.swath import reach_coverage
     from rivercover_core.coverage.planners import make_plan
 
     _, channel = core_congaree
@@ -305,7 +305,7 @@ def test_a_long_mission_is_split_and_every_part_loads(plugin, congaree, tmp_path
 def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
     from pymavlink import mavwp
 
-    from rivercover_core.coverage.plan import read_plan
+    from rivercover_core.model.plan import read_plan
 
     saved = run("plan", plan_params(congaree, tmp_path, MISSION=str(tmp_path / "plan.geojson")))
     plan = read_plan(saved["MISSION"])
@@ -625,7 +625,7 @@ def survey(tmp_path_factory):
     from simulated_survey import boustrophedon_plan, make_reach, simulate_run, write_tlog
 
     from rivercover_core.views.layers import feature_collection, water_feature
-    from rivercover_core.coverage.plan import plan_to_geojson
+    from rivercover_core.model.plan import plan_to_geojson
 
     folder = tmp_path_factory.mktemp("survey")
     reach = make_reach()
@@ -675,7 +675,7 @@ def test_resume_a_run_stopped_at_40_percent(plugin, congaree, tmp_path):
     together cover the reach, the same as the core's rest."""
     from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
 
-    from rivercover_core.coverage.plan import plan_to_geojson
+    from rivercover_core.model.plan import plan_to_geojson
     from rivercover_core.coverage.planners import make_plan
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel

@@ -12,7 +12,7 @@ from rivercover_core.survey import logs, report
 from rivercover_core.cli import main
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.fileio import atomic_write
-from rivercover_core.coverage.plan import plan_to_geojson
+from rivercover_core.model.plan import plan_to_geojson
 
 from simulated_survey import (EPSG, SIGMA, SPEED, boustrophedon_plan, make_reach, noisy_survey, simulate_run,
                               write_short_tlog)
@@ -72,7 +72,7 @@ def test_a_transit_zigzagging_across_the_passes_is_not_flown_on_them():
     and the passes have different vertex counts; the crossings must not count as flying the passes."""
     from dataclasses import replace
 
-    from rivercover_core.coverage.plan import TRANSIT, Leg
+    from rivercover_core.model.plan import TRANSIT, Leg
 
     reach = make_reach(amplitude=0.0)  # straight, so that the zigzag cuts the passes at 32 degrees throughout
     plan = boustrophedon_plan(reach)

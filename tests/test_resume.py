@@ -9,8 +9,9 @@ import shapely
 
 from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
 from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
-from rivercover_core.coverage.passes import PassGeometry, length_outside
-from rivercover_core.coverage.plan import plan_to_geojson
+from rivercover_core.coverage.passes import PassGeometry
+from rivercover_core.objectives.swath import length_outside
+from rivercover_core.model.plan import plan_to_geojson
 from rivercover_core.coverage.route import Router
 from rivercover_core.coverage.sorties import landing_points
 from rivercover_core.errors import RiverCoverError

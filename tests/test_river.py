@@ -10,7 +10,8 @@ from rasterio.transform import from_origin
 
 from conftest import river_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
-from rivercover_core.geo.river import load_river, polygons_of, utm_epsg
+from rivercover_core.geo.river import load_river, utm_epsg
+from rivercover_core.geo.vectors import polygons_of
 
 
 def write_mask(path, data, crs="EPSG:32617", transform=None, nodata=None):

@@ -10,7 +10,7 @@ import pytest
 
 from rivercover_core import cli
 from rivercover_core.model.currents import CurrentModel, GeometricCurrent, UniformCurrent
-from rivercover_core.coverage.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
+from rivercover_core.model.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
 from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
                                       summary, travel, travel_both_ways)
 from rivercover_core.model.vehicle import Vehicle

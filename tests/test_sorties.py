@@ -11,8 +11,9 @@ import shapely
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
 from rivercover_core.coverage import sorties as so
-from rivercover_core.coverage.passes import PassGeometry, length_outside
-from rivercover_core.coverage.plan import SURVEY, TRANSIT, Leg
+from rivercover_core.coverage.passes import PassGeometry
+from rivercover_core.objectives.swath import length_outside
+from rivercover_core.model.plan import SURVEY, TRANSIT, Leg
 from rivercover_core.coverage.route import Router
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.model.currents import CurrentOptions, current_model

@@ -11,17 +11,17 @@ import shapely
 from conftest import cases, channel_of, shared_file
 from helpers import assert_valid_plan
 from rivercover_core.cli import main
-from rivercover_core.coverage.lanes import survey_spacing
-from rivercover_core.coverage.lines import MIN_LINE, plan_line_quality
-from rivercover_core.coverage.passes import reach_coverage
-from rivercover_core.coverage.plan import read_plan
+from rivercover_core.coverage.lines import MIN_LINE
+from rivercover_core.objectives.swath import reach_coverage
+from rivercover_core.model.plan import read_plan
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write_synth
 from rivercover_core.model.channel import build_channel
-from rivercover_core.mission.thin import route_from_plan
-from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
+from rivercover_core.mission.thin import plan_line_quality, route_from_plan
+from rivercover_core.model.sensors import SensorOptions, read_depth_raster
+from rivercover_core.model.spacing import iho_spacing, lane_spacing, survey_spacing
 from rivercover_core.objectives.swath import depth_swath, swath_coverage, swath_of_track
 
 CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"

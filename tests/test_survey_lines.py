@@ -6,16 +6,17 @@ import numpy as np
 import pytest
 
 from conftest import cases, channel_of, plan_of, run_cli, shared_file
-from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, plan_line_quality,
-                                            smooth_line, smooth_many_in_frame, thin_line, tidy_many, turn_radii)
-from rivercover_core.coverage.passes import length_outside, reach_coverage
+from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, smooth_line,
+                                            smooth_many_in_frame, thin_line, tidy_many, turn_radii)
+from rivercover_core.objectives.swath import length_outside, reach_coverage
 from rivercover_core.coverage.planners import make_plan
-from rivercover_core.coverage.plan import TIE, read_plan
+from rivercover_core.model.plan import TIE, read_plan
 from rivercover_core.coverage.ties import tie_stations
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, write_mask
 from rivercover_core.mission.hypack import parse_lnw
+from rivercover_core.mission.thin import plan_line_quality
 from rivercover_core.model.channel import build_channel
 from rivercover_core.views.render import plot_plan
 

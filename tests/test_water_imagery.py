@@ -8,8 +8,8 @@ import rasterio
 import shapely
 
 from conftest import cases, run_cli, shared_file
-from rivercover_core.coverage.passes import length_outside
-from rivercover_core.coverage.plan import read_plan
+from rivercover_core.objectives.swath import length_outside
+from rivercover_core.model.plan import read_plan
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.imagery import image_water, otsu_threshold
 from rivercover_core.geo.river import load_river

@@ -12,7 +12,8 @@ from rasterio.transform import from_origin
 from conftest import cases, plan_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo import window as window_mod
-from rivercover_core.geo.river import load_river, polygons_of
+from rivercover_core.geo.river import load_river
+from rivercover_core.geo.vectors import polygons_of
 from rivercover_core.geo.window import ReachPoints
 from tiles import embed_mask
 

@@ -8,7 +8,7 @@ from . import add_command, stderr_printer
 from ..mission import FORMATS
 from ..mission.output import ExportSettings, export_plan
 from ..pipeline import fence_settings
-from ..coverage.plan import read_plan
+from ..model.plan import read_plan
 
 
 def register(subparsers) -> None:

@@ -12,7 +12,7 @@ def cmd_resume(args) -> int:
     from .. import pipeline
     from . import stderr_printer
     from .survey import read_log_of
-    from ..coverage.plan import plan_in_crs
+    from ..model.plan import plan_in_crs
     from ..errors import RiverCoverError
     from ..objectives.simulate import summary as simulate_summary
     from ..options import RESUME, by_name
@@ -57,7 +57,7 @@ def resume_plan(path: str):
     """The plan of the interrupted run: a saved plan, or the one a RiverCover mission file carries."""
     from ..errors import RiverCoverError
     from ..mission.flown_plan import carried_plan, is_mission_file
-    from ..coverage.plan import read_plan
+    from ..model.plan import read_plan
 
     if not is_mission_file(path):
         return read_plan(path)

@@ -25,7 +25,7 @@ def channel_from_args(args, progress=None):
 
 
 def cmd_channel(args) -> int:
-    from ..geo.river import polygons_of
+    from ..geo.vectors import polygons_of
     from ..options import CHANNEL, by_name
     from ..pipeline import check_extension
     from ..views.layers import channel_features, feature_collection, water_feature

@@ -6,7 +6,7 @@ from __future__ import annotations
 def cmd_simulate(args) -> int:
     from . import print_json
     from .. import pipeline
-    from ..coverage.plan import plan_in_crs
+    from ..model.plan import plan_in_crs
     from ..mission.flown_plan import load_plan
     from ..objectives.simulate import summary
 

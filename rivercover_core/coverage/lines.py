@@ -22,6 +22,7 @@ from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are s
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
 MIN_LINE = 10.0  # m: the shortest survey line a plan lays where a lane is cut (by the clearance, an island,
 # shallow water); a shorter piece is no line a helm can hold or a sonar operator can log (WP_RADIUS is 3 m)
+POSITION_GRID_M = 0.008  # largest distance from a point to the nearest 1e-7 x 1e-7 degree grid point (as stored)
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
 
 
@@ -432,8 +433,7 @@ def short_lines_as_transits(legs: list, max_deviation: float) -> list:
     a lane where the route moved its start onto the boat, an M-cover crossing of a narrow river (3.9-7.3 m
     on 10-23 m synthetic rivers), an optimal ramp or zone between transits (8.7 m on the Congaree at
     --min-depth 1)."""
-    from ..mission.thin import POSITION_GRID_M
-    from .plan import SURVEY, TRANSIT, Leg
+    from ..model.plan import SURVEY, TRANSIT, Leg
 
     survey = [n for n, leg in enumerate(legs) if leg.kind == SURVEY]
     if not survey:
@@ -456,12 +456,6 @@ def short_lines_as_transits(legs: list, max_deviation: float) -> list:
     return out
 
 
-def plan_line_quality(plan) -> LineQuality:
-    """line_quality of a plan's survey lines (and ties) as the vehicle gets them (thinned waypoints)."""
-    from ..mission.thin import route_from_plan
-
-    route = route_from_plan(plan, plan.design.max_deviation)
-    return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])
 
 
 def tight_turns(plan, channel, radius: float) -> list[str]:

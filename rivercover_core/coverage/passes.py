@@ -24,7 +24,7 @@ class PassGeometry:
     clearance: float = 5.0
     max_deviation: float = 1.0
     turn_radius: float = MIN_TURN_RADIUS  # survey lines are smoothed to it (lines.smooth_line)
-    layout: object = None  # a lanes.DepthLayout: lanes placed by the local depth; None: equal strips
+    layout: object = None  # a model.spacing.DepthLayout: lanes placed by the local depth; None: equal strips
 
     @cached_property
     def safe(self):
@@ -273,18 +273,3 @@ def _ordered_parts(geom, line) -> list[np.ndarray]:
         starts = shapely.points([np.asarray(g.coords)[0] for g in parts])
         parts = [parts[i] for i in np.argsort(shapely.line_locate_point(line, starts))]
     return [np.asarray(g.coords) for g in parts]
-
-
-def reach_coverage(path_xy: np.ndarray, water, spacing: float) -> float:
-    """Share of the water inside the swath (the route buffered by spacing / 2)."""
-    swath = shapely.buffer(shapely.LineString(path_xy), spacing / 2.0, quad_segs=4)
-    if not shapely.is_valid(swath):  # GEOS can buffer a route with millimetre zigzags into a self-touching polygon
-        swath = shapely.make_valid(swath)
-    return float(shapely.intersection(water, swath).area / water.area)
-
-
-def length_outside(path_xy: np.ndarray, water, tolerance: float = 0.5) -> float:
-    """Metres of the route outside the water grown by `tolerance`."""
-    grown = water.buffer(tolerance, quad_segs=4)
-    return float(shapely.difference(shapely.LineString(path_xy), grown).length)
-

@@ -11,7 +11,7 @@ from functools import cached_property
 import numpy as np
 import shapely
 
-from .plan import SURVEY, TRANSIT, Leg
+from ..model.plan import SURVEY, TRANSIT, Leg
 from ..progress import ProgressFn, report
 from .lines import MIN_HOP
 from .passes import PassGeometry

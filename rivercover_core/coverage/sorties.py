@@ -27,7 +27,7 @@ from ..errors import RiverCoverError
 from ..model.channel import snap_to_water
 from ..options import LANDING_TOLERANCE
 from ..objectives.simulate import Ragged, simulate, travel, turn_times
-from .plan import SURVEY, TRANSIT, Leg, Origin, Plan
+from ..model.plan import SURVEY, TRANSIT, Leg, Origin, Plan
 
 PIECE_LENGTH = 1000.0  # m, longest survey piece between two possible cuts
 PIECES_PER_ENDURANCE = 10  # a piece takes at most about a tenth of the endurance to survey

@@ -23,7 +23,7 @@ import shapely
 from ..errors import RiverCoverError
 from ..options import IHO_MAX_RATIO, USACE_RATIO
 from .lines import dedupe
-from .plan import TIE, TRANSIT, Leg
+from ..model.plan import TIE, TRANSIT, Leg
 
 MIN_PIECE = 10.0  # m: the shortest piece of a survey line a tie may leave on either side of it
 

@@ -19,6 +19,7 @@ from shapely.validation import make_valid
 from ..errors import RiverCoverError
 from .checks import check_crs_range, not_this_format
 from .crs import WGS84, points, to_lonlat, to_metric, transform_points, transformer, utm_epsg  # noqa: F401
+from .vectors import polygons_of, read_polygons
 from .window import ReachPoints, Window, reach_window, whole_raster
 
 RASTER_EXTENSIONS = {".tif", ".tiff", ".gtiff", ".vrt", ".img"}
@@ -69,13 +70,6 @@ class RasterFrame:
         return np.asarray(col, float) - 0.5, np.asarray(row, float) - 0.5
 
 
-def polygons_of(geom) -> list[Polygon]:
-    """The polygons of a Polygon, MultiPolygon or GeometryCollection, in order."""
-    if geom is None or geom.is_empty:
-        return []
-    if isinstance(geom, Polygon):
-        return [geom]
-    return [g for part in getattr(geom, "geoms", []) for g in polygons_of(part)]
 
 
 @dataclass(frozen=True)
@@ -138,8 +132,6 @@ def load_river(
         river = project_to_utm(geom, src_crs, source=path, epsg=epsg, notes=read.notes)
         return replace(river, water_rule=rule.describe(), window=read.window)
     if ext in VECTOR_EXTENSIONS:
-        from .vectors import read_polygons
-
         geom, src_crs, notes = read_polygons(path)
         river = project_to_utm(geom, src_crs, source=path, epsg=epsg, notes=notes)
         return bodies_at(river, around) if around else river

@@ -17,7 +17,8 @@ import shapely
 
 from ..fileio import atomic_path, atomic_write
 from .crs import to_metric, utm_epsg
-from .river import River, polygons_of
+from .river import River
+from .vectors import polygons_of
 
 
 @dataclass(frozen=True)

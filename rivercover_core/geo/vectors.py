@@ -14,15 +14,23 @@ from collections import Counter
 import numpy as np
 import shapely
 from pyproj import CRS
-from shapely.geometry import shape
+from shapely.geometry import Polygon, shape
 from shapely.validation import make_valid
 
 from ..errors import RiverCoverError
 from .checks import check_crs_range, check_finite, not_this_format
-from .river import polygons_of
 
 DECLARE_GEOJSON_CRS = ('declare it (a "crs" member, e.g. {"type": "name", "properties": {"name": "EPSG:32617"}}) '
                        'or convert the file to lon/lat (ogr2ogr -t_srs EPSG:4326 out.geojson in.geojson)')
+
+
+def polygons_of(geom) -> list[Polygon]:
+    """The polygons of a Polygon, MultiPolygon or GeometryCollection, in order."""
+    if geom is None or geom.is_empty:
+        return []
+    if isinstance(geom, Polygon):
+        return [geom]
+    return [g for part in getattr(geom, "geoms", []) for g in polygons_of(part)]
 
 
 def read_polygons(path: str):

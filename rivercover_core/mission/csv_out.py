@@ -17,7 +17,7 @@ import os
 
 from pyproj import CRS
 
-from ..coverage.plan import Plan
+from ..model.plan import Plan
 from .names import leg_labels
 from .thin import Route
 

@@ -16,7 +16,7 @@ import os
 
 import numpy as np
 
-from ..coverage.plan import SURVEY, TRANSIT, Leg, Origin, Plan, read_plan
+from ..model.plan import SURVEY, TRANSIT, Leg, Origin, Plan, read_plan
 from ..errors import RiverCoverError
 from ..geo.crs import to_metric, utm_epsg
 from .items import CMD_DO_CHANGE_SPEED, CMD_NAV_RETURN_TO_LAUNCH, CMD_NAV_WAYPOINT, MissionItem
@@ -49,7 +49,7 @@ def load_plan(path: str, spacing: float | None = None) -> Plan:
 def carried_plan(path: str) -> Plan | None:
     """The plan a RiverCover mission file carries: a .plan's "rivercover" member, or the
     OUT.rivercover.geojson beside a .waypoints; None for missions from elsewhere."""
-    from ..coverage.plan import plan_from_geojson
+    from ..model.plan import plan_from_geojson
     from ..fileio import read_json
     from .output import DESIGN_SUFFIX
 

@@ -10,7 +10,7 @@ import json
 
 import numpy as np
 
-from ..coverage.plan import Plan, plan_to_geojson
+from ..model.plan import Plan, plan_to_geojson
 from .names import leg_labels
 from .thin import Route
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..coverage.plan import TIE, Plan
+from ..model.plan import TIE, Plan
 from .names import leg_labels
 from .thin import Route, line_legs
 

@@ -23,7 +23,7 @@ import numpy as np
 from pyproj import CRS
 
 from ..errors import RiverCoverError
-from ..coverage.plan import Plan
+from ..model.plan import Plan
 from .names import leg_names
 from .thin import Route, line_legs
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..coverage.plan import SURVEY, TIE, TRANSIT, Plan
+from ..model.plan import SURVEY, TIE, TRANSIT, Plan
 from .names import leg_labels
 from .thin import Route
 

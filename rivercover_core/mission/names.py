@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections import Counter, defaultdict
 from typing import Sequence
 
-from ..coverage.plan import SURVEY, TIE, Leg
+from ..model.plan import SURVEY, TIE, Leg
 
 NUMBER_DIGITS = 3
 

@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import RiverCoverError
 from ..options import DEFAULT_MAX_ITEMS, FENCE_STORE_BYTES, FORMATS, MIN_MAX_ITEMS  # noqa: F401 (re-exported)
 from ..fileio import atomic_write
-from ..coverage.plan import Plan, plan_to_geojson
+from ..model.plan import Plan, plan_to_geojson
 from . import csv_out, geojson_out, gpx, hypack, kml, qgcplan, waypoints
 from .fence import DEFAULT_FENCE_MARGIN_M, FENCE_STORE_ITEMS, FenceBudget, rally_points  # noqa: F401
 from .items import MISSION_HEAD_ITEMS, MissionItem, SpeedPlan, assemble_mission, fence_items, rally_item

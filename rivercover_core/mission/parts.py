@@ -170,7 +170,7 @@ def part_plan(plan, route: Route, part: Part, number: int, of: int):
     so that resume and report given the mission that flew know its lines and the options it was planned with."""
     from dataclasses import replace
 
-    from ..coverage.plan import Origin
+    from ..model.plan import Origin
 
     index = np.arange(part.first, part.last + 1)
     legs = []

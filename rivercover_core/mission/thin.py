@@ -13,11 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from ..coverage.lines import thin_line
-from ..coverage.plan import SURVEY, TRANSIT, Plan
+from ..coverage.lines import POSITION_GRID_M, LineQuality, line_quality, thin_line
+from ..model.plan import SURVEY, TRANSIT, Plan
 
 _SAME_POINT_M = 1e-6
-POSITION_GRID_M = 0.008  # largest distance from a point to the nearest 1e-7 x 1e-7 degree grid point
 
 
 @dataclass(frozen=True)
@@ -73,3 +72,9 @@ def survey_legs(plan: Plan, route: Route) -> list[tuple[int, np.ndarray]]:
 def line_legs(plan: Plan, route: Route) -> list[tuple[int, np.ndarray]]:
     """(leg index, thinned coordinates) of each planned line a sonar logs: survey passes and ties."""
     return [(i, route.legs_xy[i]) for i, leg in enumerate(plan.legs) if leg.kind != TRANSIT]
+
+
+def plan_line_quality(plan) -> LineQuality:
+    """line_quality of a plan's survey lines (and ties) as the vehicle gets them (thinned waypoints)."""
+    route = route_from_plan(plan, plan.design.max_deviation)
+    return line_quality([xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"])

@@ -26,7 +26,8 @@ from shapely.ops import nearest_points
 from ..errors import RiverCoverError
 from ..progress import ProgressFn, report
 from ..options import SNAP_TOLERANCE
-from ..geo.river import River, polygons_of
+from ..geo.river import River
+from ..geo.vectors import polygons_of
 from ..threads import chunk_size, parallel_map
 
 

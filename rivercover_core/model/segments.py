@@ -12,7 +12,7 @@ import numpy as np
 from scipy import ndimage
 
 from ..errors import RiverCoverError
-from ..geo.river import polygons_of
+from ..geo.vectors import polygons_of
 
 LEFT_INNER, RIGHT_INNER, STRAIGHT = 1, -1, 0
 # The line spacing is a maximum (IHO S-44's "recommended maximum line spacing"): a span's lanes, at the centres

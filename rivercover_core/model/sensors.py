@@ -1,4 +1,5 @@
-"""Sensors and survey standards: the line spacing a survey needs, and the depth under the boat.
+"""Sensors and survey standards: the options that set the line spacing (model/spacing.py applies them), and
+the depth under the boat.
 
 * Single-beam echo sounder against IHO S-44 (5th edition, 2008), Table 1, recommended maximum line
   spacing: Order 1b 3 x average depth or 25 m, Order 2 4 x average depth or 200 m, whichever is greater.
@@ -72,33 +73,6 @@ class SensorOptions:
     def adaptive(self) -> bool:
         """Multibeam lanes placed by the local depth of a raster."""
         return self.sensor == "multibeam" and self.depth_raster is not None
-
-
-def iho_spacing(standard: str, mean_depth: float) -> float:
-    times, at_least = IHO_STANDARDS[standard]
-    return max(times * float(mean_depth), at_least)
-
-
-def swath_width(depth, angle_deg: float) -> np.ndarray:
-    """Multibeam swath on a flat bed: 2 d tan(angle / 2)."""
-    return 2.0 * np.asarray(depth, float) * np.tan(np.radians(angle_deg) / 2.0)
-
-
-def lane_spacing(depth, angle_deg: float, overlap_share: float) -> np.ndarray:
-    """Distance between neighbouring multibeam lanes whose swaths overlap by `overlap_share`."""
-    return swath_width(depth, angle_deg) * (1.0 - overlap_share)
-
-
-def constant_spacing(options: SensorOptions, mean_depth: float) -> tuple[float, str]:
-    """(spacing_m, spacing_rule) for one depth."""
-    if options.sensor == "singlebeam":
-        times, at_least = IHO_STANDARDS[options.standard]
-        spacing = iho_spacing(options.standard, mean_depth)
-        return spacing, (f"IHO S-44 5th ed. Order {options.standard[4:]}: max({times:g} x mean depth "
-                         f"{mean_depth:.2f} m, {at_least:g} m) = {spacing:.1f} m")
-    spacing = float(lane_spacing(mean_depth, options.swath_angle, options.overlap_share))
-    return spacing, (f"multibeam {options.swath_angle:g} deg, {options.overlap:g}% overlap, flat bed at "
-                     f"{mean_depth:.2f} m: 2 d tan(angle/2) x (1 - overlap) = {spacing:.1f} m")
 
 
 # ---------------------------------------------------------------- depth rasters

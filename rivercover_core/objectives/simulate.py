@@ -12,9 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..coverage.passes import length_outside
-from ..coverage.plan import DOWN, SURVEY, UP
-from .swath import plan_coverage
+from ..model.plan import DOWN, SURVEY, UP
+from .swath import length_outside, plan_coverage
 
 STEP = 10.0  # m, longest sub-segment
 DUPLICATE = 1e-6  # m, consecutive points closer than this are one point

@@ -13,13 +13,27 @@ from typing import Callable
 import numpy as np
 import shapely
 
-from ..coverage.passes import reach_coverage
 from ..errors import RiverCoverError
-from ..model.sensors import lane_spacing, read_depth_raster, swath_width
+from ..model.sensors import read_depth_raster
+from ..model.spacing import lane_spacing, swath_width
 
 TRACK_STEP = 1.0  # m: the track is cut into pieces this long, each swept by the swath at its middle's depth
 WIDTH_CLASS = 0.02  # the pieces' half swaths are rounded down to classes this share apart (one buffer a class)
 SEES = 0.05  # m: a half swath narrower than this (no depth, a few cm) sees nothing; the smallest class
+
+
+def reach_coverage(path_xy: np.ndarray, water, spacing: float) -> float:
+    """Share of the water inside the swath (the route buffered by spacing / 2)."""
+    swath = shapely.buffer(shapely.LineString(path_xy), spacing / 2.0, quad_segs=4)
+    if not shapely.is_valid(swath):  # GEOS can buffer a route with millimetre zigzags into a self-touching polygon
+        swath = shapely.make_valid(swath)
+    return float(shapely.intersection(water, swath).area / water.area)
+
+
+def length_outside(path_xy: np.ndarray, water, tolerance: float = 0.5) -> float:
+    """Metres of the route outside the water grown by `tolerance`."""
+    grown = water.buffer(tolerance, quad_segs=4)
+    return float(shapely.difference(shapely.LineString(path_xy), grown).length)
 
 
 @dataclass(frozen=True)

@@ -60,7 +60,7 @@ from scipy.spatial.distance import cdist
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_path
-from ..geo.river import polygons_of
+from ..geo.vectors import polygons_of
 from ..progress import ProgressFn, report, scaled
 
 SQRT3 = np.sqrt(3.0)

@@ -27,8 +27,8 @@ import shapely
 
 from ..errors import RiverCoverError
 from ..fileio import atomic_path, atomic_write
-from ..coverage.plan import SURVEY, Plan
-from ..geo.river import polygons_of
+from ..model.plan import SURVEY, Plan
+from ..geo.vectors import polygons_of
 
 NO_PASS = -1
 

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from ..coverage.passes import reach_coverage
-from ..coverage.plan import SURVEY, Leg, Origin, Plan
+from ..objectives.swath import reach_coverage
+from ..model.plan import SURVEY, Leg, Origin, Plan
 from ..coverage.route import RouteBuilder
 from ..coverage.sorties import LANDING_TOLERANCE, quickest_transits
 from ..errors import RiverCoverError

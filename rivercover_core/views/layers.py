@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geo.river import polygons_of
+from ..geo.vectors import polygons_of
 
 
 def _line(to_ll, xy) -> dict:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fileio import atomic_path
-from ..geo.river import polygons_of
+from ..geo.vectors import polygons_of
 
 WATER, REACH, LAND = "#d7e9f7", "#a9cbe8", "#f4f1ea"
 SHALLOW = "#e8d9a8"  # water too shallow to plan

@@ -9,7 +9,7 @@ the return to the launch point is survey wherever a pass is left and transit els
 """
 from __future__ import annotations
 
-from ..plan import DOWN, UP, Spans
+from ...model.plan import DOWN, UP, Spans
 from ..passes import strip_fraction
 from ...model.segments import width_clusters
 

@@ -18,7 +18,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..plan import DOWN, UP, Spans
+from ...model.plan import DOWN, UP, Spans
 from ..passes import strip_fraction
 from ...model.segments import (CLUSTER_TURN_WIDTHS, LEFT_INNER, STRAIGHT, Span, cheapest_cutting, lanes_needed,
                                meander_segments)

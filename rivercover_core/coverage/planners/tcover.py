@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..passes import interior_arc
-from ..plan import Sweep
+from ...model.plan import Sweep
 
 
 def plan(request):

@@ -19,7 +19,7 @@ import shapely
 from ...errors import RiverCoverError
 from ...objectives import holidays
 from ..passes import interior_arc
-from ..plan import DOWN, UP, Sweep
+from ...model.plan import DOWN, UP, Sweep
 
 
 def leg_advance(width, spacing: float, angle_deg: float, clearance: float = 0.0) -> np.ndarray:

@@ -71,7 +71,7 @@ from .tables import build_tables, middle_tables, turn_floors
 from .search import Solution, lcover_solution, solve
 from .bound import joins_below, lower_bound
 from .build import Problem, TourParts, joins_of, joins_routed, line_of, plan, prepare
-from ...plan import TRANSIT
+from ....model.plan import TRANSIT
 from ....options import OPTIMAL_BEAM as BEAM, OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS, OPTIMAL_MAX_STATES as MAX_STATES
 
 # plan is what planners.make_plan calls; the other names are the ones tests/ and bench/ reach through the

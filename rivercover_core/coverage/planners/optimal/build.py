@@ -13,7 +13,7 @@ import shapely
 
 from ....model.currents import current_from_options
 from ....errors import RiverCoverError
-from ...plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
+from ....model.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Search
 from ....progress import report
 from ....model.segments import LEFT_INNER, RIGHT_INNER, Span, width_clusters
 from ....objectives.simulate import STEP, dedupe

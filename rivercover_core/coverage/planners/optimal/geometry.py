@@ -13,7 +13,7 @@ import numpy as np
 import shapely
 
 from ...lines import linestrings_of
-from ...plan import SURVEY, TRANSIT
+from ....model.plan import SURVEY, TRANSIT
 from ....objectives.simulate import Ragged, dedupe
 from ....options import OPTIMAL_MAX_JUMP as MAX_JUMP_SPACINGS
 from .pieces import SAFE_BLOCK, Piece
