@@ -22,6 +22,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
+from bench_sorties import real_cases  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
 from rivercover_core.model.channel import build_channel  # noqa: E402
@@ -100,11 +101,9 @@ def main(argv=None) -> int:
     parser.add_argument("--methods", default=",".join(METHODS))
     parser.add_argument("--json", action="store_true", help="print the measures as JSON (what BEFORE holds)")
     args = parser.parse_args(argv)
-    path = os.path.join(RIVERS, "cases.json")
-    if not os.path.exists(path):
-        print(f"skipped: {path} is missing (the real rivers live in ../shared/rivers beside the checkout)")
+    cases = real_cases()
+    if cases is None:
         return 0
-    cases = json.load(open(path))
     vehicle = Vehicle(speed=VEHICLE_SPEED)
     results, rows = {}, []
     for name in args.reaches.split(","):

@@ -13,7 +13,6 @@ Not a test: `.venv/bin/python bench/paper_table.py [--quick]` (--quick leaves ou
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -21,6 +20,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
+from bench_sorties import real_cases  # noqa: E402
 from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
@@ -97,11 +97,10 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="leave out jurua_2017_full (515 km, minutes)")
     args = parser.parse_args(argv)
-    path = os.path.join(RIVERS, "cases.json")
-    if not os.path.exists(path):
-        print(f"skipped: {path} is missing (the real rivers live in ../shared/rivers beside the checkout)")
+    cases = real_cases()
+    if cases is None:
         return 0
-    cases = {k: v for k, v in json.load(open(path)).items() if v.get("start")}
+    cases = {k: v for k, v in cases.items() if v.get("start")}
     if args.quick:
         cases.pop("jurua_2017_full", None)
     vehicle = Vehicle(speed=VEHICLE_SPEED)
