@@ -325,3 +325,30 @@ def test_no_turn_over_30_degrees_on_a_satellite_traced_mask(traced_congaree, met
     q = plan_line_quality(plan)
     assert q.sharp_turns == 0 and q.short_lines == 0, q
     assert reach_coverage(plan.path, traced_congaree.water, 28.0) >= 0.98  # measured 0.988 (L-cover 0.988)
+
+
+def test_a_kink_within_wp_radius_of_a_line_end_is_no_tight_turn_but_a_sharp_bend_is():
+    """The Tarauaca optimal plan warned of 5 waypoints turning tighter than 15 m "where they follow the
+    river" at river bend radii of 1.3-5.1 km: each was a line's first or last 1.3-2.1 m, where a line
+    starts off the transit's end. The boat passes such a vertex within WP_RADIUS (3 m) without steering
+    round it; a turn between two steered vertices is still reported."""
+    from types import SimpleNamespace
+
+    from rivercover_core.coverage.lines import tight_turns
+    from rivercover_core.coverage.plan import Leg
+
+    class Straight:  # a straight river along x: chainage x, no curvature
+        def to_sn(self, xy):
+            return np.asarray(xy, float)[:, 0], np.asarray(xy, float)[:, 1]
+
+        def at(self, s, name):
+            return np.zeros_like(np.asarray(s, float))
+
+    start_kink = np.array([[0.0, 0.0], [2.075, 0.0], [2.075 + 9.552 * np.cos(0.78), 9.552 * np.sin(0.78)],
+                           [30.0, 8.0], [60.0, 8.0]])
+    sharp = np.array([[0.0, 0.0], [10.0, 0.0], [17.0, 7.0], [30.0, 7.0]])
+    plan = SimpleNamespace(legs=[Leg(kind="survey", coords=start_kink)])
+    assert tight_turns(plan, Straight(), 15.0) == []
+    plan = SimpleNamespace(legs=[Leg(kind="survey", coords=sharp)])
+    (warning,) = tight_turns(plan, Straight(), 15.0)
+    assert "at 2 waypoints, chainage 10 m" in warning

@@ -20,6 +20,7 @@ from scipy import ndimage
 from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
 
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
+WP_RADIUS = 3.0  # m: ArduPilot Rover's default WP_RADIUS, within which a waypoint counts as reached
 MIN_LINE = 10.0  # m: the shortest survey line a plan lays where a lane is cut (by the clearance, an island,
 # shallow water); a shorter piece is no line a helm can hold or a sonar operator can log (WP_RADIUS is 3 m)
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
@@ -473,7 +474,10 @@ def tight_turns(plan, channel, radius: float) -> list[str]:
         xy = np.asarray(leg.coords, float)
         if leg.kind == "transit" or len(xy) < 3:
             continue
-        tight = np.flatnonzero(turn_radii(xy) < radius) + 1
+        steps = segment_lengths(xy)
+        # a vertex within ArduPilot's WP_RADIUS of its neighbour is passed, not steered round
+        steered = np.minimum(steps[:-1], steps[1:]) >= WP_RADIUS
+        tight = np.flatnonzero((turn_radii(xy) < radius) & steered) + 1
         if len(tight):
             s = channel.to_sn(xy[tight])[0]
             bend = 1.0 / np.maximum(np.abs(channel.at(s, "curvature")), 1e-9)
