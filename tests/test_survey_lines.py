@@ -336,7 +336,7 @@ def test_a_kink_within_wp_radius_of_a_line_end_is_no_tight_turn_but_a_sharp_bend
     from types import SimpleNamespace
 
     from rivercover_core.coverage.lines import tight_turns
-    from rivercover_core.coverage.plan import Leg
+    from rivercover_core.model.plan import Leg
 
     class Straight:  # a straight river along x: chainage x, no curvature
         def to_sn(self, xy):
