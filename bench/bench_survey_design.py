@@ -22,8 +22,7 @@ from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
 from rivercover_core.geo.synth import SynthParams, make_synth, write_synth  # noqa: E402
 from rivercover_core.model.channel import build_channel  # noqa: E402
-from rivercover_core.model.sensors import SensorOptions, read_depth_raster  # noqa: E402
-from rivercover_core.model.spacing import survey_spacing  # noqa: E402
+from rivercover_core.model.sensors import SensorOptions, read_depth_raster, survey_spacing  # noqa: E402
 from rivercover_core.objectives.swath import swath_coverage  # noqa: E402
 
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))

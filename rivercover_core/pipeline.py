@@ -64,7 +64,7 @@ PLANNER_OPTIONS = ("angle", "crossing_length", "min_cluster_length", "passes", "
 
 def plan_survey(channel, values, progress=None):
     """(plan, current, vehicle): the survey `values.method` plans, and the models it was planned and is timed with."""
-    from .model.spacing import survey_spacing
+    from .model.sensors import survey_spacing
     from .coverage.planners import make_plan
 
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)

@@ -20,8 +20,7 @@ from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write_synth
 from rivercover_core.model.channel import build_channel
 from rivercover_core.mission.thin import plan_line_quality, route_from_plan
-from rivercover_core.model.sensors import SensorOptions, read_depth_raster
-from rivercover_core.model.spacing import iho_spacing, lane_spacing, survey_spacing
+from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster, survey_spacing
 from rivercover_core.objectives.swath import depth_swath, swath_coverage, swath_of_track
 
 CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"

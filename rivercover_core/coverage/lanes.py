@@ -1,11 +1,11 @@
 """What a plan takes from its line spacing: the waypoint deviation and the default clearance, both set from
 the narrowest swath, and the bank strips the clearance leaves unswept. The spacing itself, and the
-depth-adaptive lane layout, come from model/spacing.py (SpacingChoice)."""
+depth-adaptive lane layout, come from model/sensors.py (SpacingChoice)."""
 from __future__ import annotations
 
 import shapely
 
-from ..model.spacing import SpacingChoice
+from ..model.sensors import SpacingChoice
 from ..options import DEFAULT_CLEARANCE
 
 

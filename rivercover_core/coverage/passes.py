@@ -24,7 +24,7 @@ class PassGeometry:
     clearance: float = 5.0
     max_deviation: float = 1.0
     turn_radius: float = MIN_TURN_RADIUS  # survey lines are smoothed to it (lines.smooth_line)
-    layout: object = None  # a model.spacing.DepthLayout: lanes placed by the local depth; None: equal strips
+    layout: object = None  # a sensors.DepthLayout: lanes placed by the local depth; None: equal strips
 
     @cached_property
     def safe(self):

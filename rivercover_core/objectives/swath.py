@@ -14,8 +14,7 @@ import numpy as np
 import shapely
 
 from ..errors import RiverCoverError
-from ..model.sensors import read_depth_raster
-from ..model.spacing import lane_spacing, swath_width
+from ..model.sensors import lane_spacing, read_depth_raster, swath_width
 
 TRACK_STEP = 1.0  # m: the track is cut into pieces this long, each swept by the swath at its middle's depth
 WIDTH_CLASS = 0.02  # the pieces' half swaths are rounded down to classes this share apart (one buffer a class)

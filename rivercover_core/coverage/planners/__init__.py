@@ -20,7 +20,7 @@ from ..ties import tie_interval, tie_lines, with_ties
 from ...model.plan import Design, Details, Plan
 from ...progress import ProgressFn, report
 from ..lanes import bank_strips, default_clearance, plan_deviation
-from ...model.spacing import SpacingChoice
+from ...model.sensors import SpacingChoice
 from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
@@ -139,7 +139,7 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
               max_deviation: float = 1.0, progress: ProgressFn = None, **options) -> Plan:
     """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
 
-    spacing: metres, or a model.spacing.SpacingChoice (a sensor's spacing, a depth layout). max_deviation: at most a
+    spacing: metres, or a sensors.SpacingChoice (a sensor's spacing, a depth layout). max_deviation: at most a
     tenth of the narrowest swath (lanes.plan_deviation). clearance: default lanes.default_clearance (5 m, at
     most half the narrowest swath less twice the waypoint deviation)."""
     if method not in METHODS:
