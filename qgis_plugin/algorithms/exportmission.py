@@ -41,7 +41,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         return None
 
     def perform(self, parameters, context, feedback):
-        from rivercover_core.model.plan import read_plan
+        from rivercover_core.coverage.plan import read_plan
         from rivercover_core.mission.output import ExportSettings, export_plan
         from rivercover_core.options import EXPORT
         from rivercover_core.pipeline import fence_settings

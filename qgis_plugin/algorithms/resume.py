@@ -53,7 +53,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
 
     def perform(self, parameters, context, feedback):
         from rivercover_core import pipeline
-        from rivercover_core.model.plan import read_plan
+        from rivercover_core.coverage.plan import read_plan
         from rivercover_core.objectives.simulate import simulate
         from rivercover_core.survey.logs import read_log
         from rivercover_core.survey.resume import resume_start
