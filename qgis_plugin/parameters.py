@@ -1,5 +1,7 @@
 """QGIS Processing parameters built from the core's option tables (rivercover_core.options), and the
-option values read back from them: the same names (upper case), defaults, ranges and help as the CLI."""
+option values read back from them: the same names (upper case), defaults and ranges as the CLI, the
+table's short labels with units, its decimal places (no value rounded), its sections (the dialog's
+headings, qgis_plugin/dialog.py) and its help in the dialog's terms (no command-line flag)."""
 from __future__ import annotations
 
 import math
@@ -32,12 +34,12 @@ def is_raster_output(option) -> bool:
     return option.kind == o.OUTPUT and bool(option.extensions) and set(option.extensions) <= set(RASTER_EXTENSIONS)
 
 
-def parameter_of(option):
+def parameter_of(option, options=()):
     """The QGIS parameter of one option (not yet added to an algorithm)."""
     from rivercover_core import options as o
 
     optional = not option.required
-    name, label = option.qgis, option.label
+    name, label = option.qgis, option.caption
     if option.name == WATER_LAYER:
         param = QgsProcessingParameterMapLayer(name, label, optional=optional,
                                                types=[QgsProcessing.TypeRaster, QgsProcessing.TypeVectorPolygon])
@@ -69,16 +71,42 @@ def parameter_of(option):
         param = QgsProcessingParameterFileDestination(name, label, filters, None, optional, createByDefault=False)
     else:
         param = QgsProcessingParameterString(name, label, option.default, False, optional)
-    param.setHelp(f"{option.help}{option.describe_default()}; on the command line {option.cli_flag}")
+    param.setHelp(help_of(option, options))
     if option.advanced:
         param.setFlags(param.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+    meta = dict(param.metadata() or {})
+    section = o.section_of(option)
+    meta["rivercover"] = {"option": option.name, "section": section[2], "group": option.group,
+                          "choice_labels": list(option.choice_labels)}
+    if option.kind == o.FLOAT:  # the table's places: FRICTION 0.006 stays 0.006 (QGIS would show 0.01 at 2)
+        meta["widget_wrapper"] = {**meta.get("widget_wrapper", {}), "decimals": option.decimals}
+    param.setMetadata(meta)
     return param
 
 
+def help_of(option, options=()) -> str:
+    """The option's long help in the dialog's terms, with its default and, for a choice, the name each
+    choice is shown by."""
+    from .wording import in_dialog_terms
+
+    text = f"{option.help}{option.describe_default()}"
+    if option.choice_labels:
+        text += "; " + ", ".join(f"{code}: {shown}" for code, shown in zip(option.choices, option.choice_labels))
+    return in_dialog_terms(text, options)
+
+
+def in_dialog_order(options) -> list:
+    """The options as the dialog shows them: by section (the reach, the survey, ...), then group, then table."""
+    from rivercover_core.options import section_of
+
+    indexed = list(enumerate(options))
+    return [o for _, o in sorted(indexed, key=lambda io: (*section_of(io[1])[:2], io[0]))]
+
+
 def add_parameters(algorithm, options) -> None:
-    for option in options:
+    for option in in_dialog_order(options):
         if not option.cli_only:
-            algorithm.addParameter(parameter_of(option))
+            algorithm.addParameter(parameter_of(option, options))
 
 
 def _given(parameters, name) -> bool:
@@ -123,10 +151,12 @@ def value_of(algorithm, option, parameters, context):
 def _parsed(option, text, example: str):
     from rivercover_core.errors import RiverCoverError
 
+    from .wording import term
+
     try:
         return option.parse(text) or None
     except ValueError as exc:
-        raise RiverCoverError(f"{option.qgis}: {exc}; give {example}") from None
+        raise RiverCoverError(f"{term(option)}: {exc}; give {example}") from None
 
 
 def values_of(algorithm, options, parameters, context) -> SimpleNamespace:

@@ -5,6 +5,8 @@ polygon layer's features as shapely geometries via WKB. The core then works in t
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 from qgis.core import (
     Qgis,
@@ -54,6 +56,91 @@ def is_raster(layer) -> bool:
 def is_polygon_layer(layer) -> bool:
     return (layer is not None and layer.type() == QgsMapLayerType.VectorLayer
             and QgsWkbTypes.geometryType(layer.wkbType()) == QgsWkbTypes.PolygonGeometry)
+
+
+def layer_path(layer) -> str:
+    """The file a layer is read from ('' for a memory layer, a database or a web service)."""
+    if layer is None:
+        return ""
+    from qgis.core import QgsProviderRegistry
+
+    path = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source()).get("path") or ""
+    return path if path and os.path.isfile(path) else ""
+
+
+GEOMETRY_WORDS = {QgsWkbTypes.PointGeometry: "points", QgsWkbTypes.LineGeometry: "lines",
+                  QgsWkbTypes.PolygonGeometry: "polygons", QgsWkbTypes.NullGeometry: "no geometry",
+                  QgsWkbTypes.UnknownGeometry: "mixed geometries"}
+
+
+def _sublayers(path: str) -> list:
+    from qgis.core import QgsProviderRegistry
+
+    try:
+        return [d for d in QgsProviderRegistry.instance().querySublayers(path) if d.type() == QgsMapLayerType.VectorLayer]
+    except Exception:  # a provider that cannot list the file: no sublayers to choose from
+        return []
+
+
+def _geometry_counts(layer) -> dict:
+    """Features of each geometry type in a vector layer (a mixed layer holds several)."""
+    counts: dict = {}
+    for f in layer.getFeatures(QgsFeatureRequest().setNoAttributes()):
+        g = f.geometry()
+        if g is not None and not g.isEmpty():
+            kind = QgsWkbTypes.geometryType(g.wkbType())
+            counts[kind] = counts.get(kind, 0) + 1
+    return counts
+
+
+def water_layer_of(layer, given, name: str = "WATER"):
+    """(the raster or polygon layer to read the water from, a note on what was chosen or None) for the
+    WATER parameter's `layer` (`given`: what the user gave; `name`: how messages name the parameter).
+
+    A file of several layers opened without a layer name (QGIS takes its first: `survey.gpkg` holding
+    lines before the river's polygons) gives its one polygon layer, with a note; with several polygon
+    layers, or none, a RiverCoverError lists the layers with the `|layername=` to give. A layer mixing
+    geometry types, or one of lines or points, is refused with what it holds and the fix."""
+    from rivercover_core.errors import RiverCoverError
+
+    if layer is None or not layer.isValid():
+        raise RiverCoverError(f"{name}: cannot open {given!r} as a raster or polygon layer; give a water-mask "
+                              f"GeoTIFF or the river's polygons (.geojson, .gpkg, .shp)")
+    if is_raster(layer):
+        return layer, None
+    path = layer_path(layer)
+    named = "layername=" in layer.source() or "layerid=" in layer.source()
+    sublayers = _sublayers(path) if path and not named else []
+    if len(sublayers) > 1:
+        listed = ", ".join(f"{d.name()} ({GEOMETRY_WORDS.get(QgsWkbTypes.geometryType(d.wkbType()), 'mixed')})"
+                           for d in sublayers)
+        polygons = [d for d in sublayers if QgsWkbTypes.geometryType(d.wkbType()) == QgsWkbTypes.PolygonGeometry]
+        if len(polygons) == 1:
+            from qgis.core import QgsVectorLayer
+
+            chosen = QgsVectorLayer(polygons[0].uri(), polygons[0].name(), polygons[0].providerKey())
+            if chosen.isValid():
+                return chosen, (f"{os.path.basename(path)} holds the layers {listed}: the water is read from its "
+                                f"polygon layer {polygons[0].name()!r} (give {os.path.basename(path)}|layername="
+                                f"{polygons[0].name()} to name it)")
+        example = f"{os.path.basename(path)}|layername={(polygons or sublayers)[0].name()}"
+        raise RiverCoverError(f"{name}: {os.path.basename(path)} holds the layers {listed} and no layer was named; "
+                              f"give the river's polygon layer by its name, e.g. {example!r}")
+    if is_polygon_layer(layer):
+        return layer, None
+    if layer.type() != QgsMapLayerType.VectorLayer:
+        raise RiverCoverError(f"{name}: layer {layer.name()!r} is neither a raster nor a polygon layer; give a "
+                              f"water-mask GeoTIFF or the river's polygons")
+    counts = _geometry_counts(layer)
+    held = ", ".join(f"{n} {GEOMETRY_WORDS.get(k, 'other')}" for k, n in sorted(counts.items()))
+    if counts.get(QgsWkbTypes.PolygonGeometry) and len(counts) > 1:
+        source = layer.source().split("|geometrytype=")[0]
+        raise RiverCoverError(f"{name}: layer {layer.name()!r} mixes geometry types ({held}) and QGIS reads it as "
+                              f"{GEOMETRY_WORDS.get(QgsWkbTypes.geometryType(layer.wkbType()), 'mixed geometries')};"
+                              f" give its polygons alone, as '{source}|geometrytype=Polygon', or save them as a "
+                              f"polygon layer")
+    raise RiverCoverError(f"{name}: layer {layer.name()!r} holds {held or 'no geometry'}, not the river's polygons; "
+                          f"give a water-mask GeoTIFF or a polygon layer of the river")
 
 
 class QgisRasterBand:
@@ -145,7 +232,7 @@ def river_from_polygons(layer, feedback=None, epsg=None, around=None):
     from shapely.validation import make_valid
 
     from rivercover_core.errors import RiverCoverError
-    from rivercover_core.geo.river import bodies_at, polygons_of, project_to_utm
+    from rivercover_core.geo.river import polygons_of, project_to_utm
 
     if not layer.crs().isValid():
         raise RiverCoverError(f"layer {layer.name()!r} has no CRS; assign one first")
@@ -158,7 +245,36 @@ def river_from_polygons(layer, feedback=None, epsg=None, around=None):
              if invalid else [])
     river = project_to_utm(shapely.union_all(polys), crs_wkt(layer.crs()), source=layer.source(), epsg=epsg,
                            notes=notes)
-    return bodies_at(river, around) if around else river
+    return bodies_of_the_reach(river, around) if around else river
+
+
+def bodies_of_the_reach(river, around):
+    """The river with only the water bodies a reach point (an end, the launch) lies on or, within the snap
+    tolerance, is nearest to; the others left out with a note. The core keeps every body within the snap
+    tolerance of a point (geo.river.bodies_at), so a pond 144 m off the Tarauaca beside its downstream end
+    counted in its water and shaped its first fence; for a raster it keeps the water nearest each end
+    (geo.window.end_components), as here."""
+    from dataclasses import replace
+
+    import shapely
+
+    from rivercover_core.geo.river import polygons_of
+
+    bodies = polygons_of(river.water)
+    if len(bodies) < 2:
+        return river
+    points = shapely.points(river.from_lonlat(around.all))
+    distance = shapely.distance(np.asarray(bodies, dtype=object)[:, None], points[None, :])
+    near = distance.min(axis=0) <= around.snap_tolerance_m
+    keep = sorted(set(distance.argmin(axis=0)[near].tolist()))
+    if not keep or len(keep) == len(bodies):  # nothing to leave out, or let the channel say which end is on land
+        return river
+    kept = shapely.union_all([bodies[k] for k in keep])
+    dropped = [b for k, b in enumerate(bodies) if k not in keep]
+    note = (f"kept the water the reach's ends and launch point are on ({kept.area / 1e6:.3f} km²); left out "
+            f"{len(dropped)} water bod{'y' if len(dropped) == 1 else 'ies'} not connected to it "
+            f"({sum(b.area for b in dropped) / 1e6:.3f} km²)")
+    return replace(river, water=kept, warnings=river.warnings + (note,))
 
 
 def river_from_layer(layer, water_values=None, min_area_m2=None, feedback=None, epsg=None, around=None,

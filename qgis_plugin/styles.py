@@ -9,7 +9,9 @@ from .bootstrap import resource
 
 STYLE_DIR = resource("styles")
 STYLES = ("passes", "waypoints", "ends", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
-          "report_passes", "swath", "gaps")
+          "report_passes", "swath", "gaps", "fences", "ties", "shallow")
+PART_STYLES = ("waypoints", "fences")  # categorized by the mission part: one category a part the layer holds
+OUTPUT_PROPERTY = "rivercover/output"  # on every layer an algorithm loads: the dialog never offers it as WATER
 
 
 def style_path(name: str) -> str:
@@ -17,14 +19,42 @@ def style_path(name: str) -> str:
 
 
 def apply_style(layer, name: str) -> bool:
-    """Load resources/styles/NAME.qml onto the layer; True if it was applied."""
+    """Load resources/styles/NAME.qml onto the layer (a parts style then categorized by the parts the layer
+    holds); True if it was applied."""
     path = style_path(name)
     if layer is None or not os.path.exists(path):
         return False
     _message, ok = layer.loadNamedStyle(path)
+    if ok and name in PART_STYLES:
+        categorize_parts(layer)
     if ok:
         layer.triggerRepaint()
     return bool(ok)
+
+
+def categorize_parts(layer, field: str = "mission") -> int:
+    """One category for each mission part the layer holds, in the style's colours (cycled past twelve),
+    named by the part's file: `part 2: survey_02.waypoints`. The number of categories."""
+    from qgis.core import QgsCategorizedSymbolRenderer, QgsFeatureRequest, QgsRendererCategory
+
+    renderer = layer.renderer()
+    index = layer.fields().indexOf(field)
+    if not isinstance(renderer, QgsCategorizedSymbolRenderer) or index < 0 or not renderer.categories():
+        return 0
+    template = renderer.categories()  # kept: each category owns its symbol
+    symbols = [c.symbol().clone() for c in template]
+    has_file = layer.fields().indexOf("file") >= 0
+    files: dict = {}
+    request = QgsFeatureRequest().setFlags(QgsFeatureRequest.NoGeometry)
+    request.setSubsetOfAttributes([field, "file"] if has_file else [field], layer.fields())
+    for f in layer.getFeatures(request):
+        files.setdefault(f[field], f["file"] if has_file else "")
+    parts = sorted(k for k in files if k is not None)
+    categories = [QgsRendererCategory(k, symbols[(int(k) - 1) % len(symbols)].clone(),  # the style's, cycled
+                                      f"part {k}: {files[k]}" if files[k] else f"part {k}") for k in parts]
+    layer.setRenderer(QgsCategorizedSymbolRenderer(field, categories))
+    layer.emitStyleChanged()
+    return len(categories)
 
 
 class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
@@ -43,6 +73,7 @@ class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
             layer.setName(self.name)
         if not apply_style(layer, self.style) and feedback is not None:
             feedback.pushInfo(f"style {self.style} not found in {STYLE_DIR}")
+        layer.setCustomProperty(OUTPUT_PROPERTY, self.style)  # after the style, whose custom properties replace all
 
     @classmethod
     def create(cls, style: str, name: str | None = None) -> "StylePostProcessor":

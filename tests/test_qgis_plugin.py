@@ -382,18 +382,26 @@ def check(alg_id: str, params: dict) -> tuple[bool, str]:
 
 
 @pytest.mark.parametrize("change, words", [
-    ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
-    ({"SPACING": 0}, ["Incorrect parameter value for SPACING"]),
-    ({"SPEED": -1}, ["Incorrect parameter value for SPEED"]),
-    ({"METHOD": 17}, ["Incorrect parameter value for METHOD"]),
-    ({"UPSTREAM": point((-81.2, 33.76968))}, ["UPSTREAM (-81.200000, 33.769680 in EPSG:4326) is outside the water "
-                                              "layer 'congaree_long_mask'", "pick a point on the river"]),
-    ({"START": point((-80.0, 34.5))}, ["START (-80.000000, 34.500000 in EPSG:4326) is outside the water layer"]),
-    ({"DOWNSTREAM": point((-80.6456, 95.0))}, ["DOWNSTREAM (-80.6456, 95) is not a position on Earth"]),
-    ({"MISSION": "/tmp/mission.docx"}, ["MISSION '/tmp/mission.docx': unknown format '.docx'; use one of "
-                                        ".waypoints, .plan"]),
-    ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
-    ({"WATER_VALUES": "one"}, ["WATER_VALUES: 'one' is not a number"]),
+    ({"SPACING": -5}, ["Incorrect value for “Line spacing” (SPACING): -5; give a positive line spacing in metres"]),
+    ({"SPACING": 0}, ["Incorrect value for “Line spacing” (SPACING): 0"]),
+    ({"SPEED": -1}, ["Incorrect value for “Survey speed” (SPEED): -1; give a number above 0 and at most 50 m/s"]),
+    ({"METHOD": 17}, ["Incorrect value for “Coverage method” (METHOD): 17; give one of Z-cover (one zig-zag, not "
+                      "complete), T-cover"]),
+    ({"UPSTREAM": point((-81.2, 33.76968))}, ["“Upstream end” (UPSTREAM) (-81.200000, 33.769680 in EPSG:4326) is "
+                                              "outside the water layer 'congaree_long_mask'", "pick a point on the river"]),
+    ({"START": point((-80.0, 34.5))}, ["“Launch point” (START) (-80.000000, 34.500000 in EPSG:4326) is outside the "
+                                       "water layer"]),
+    ({"DOWNSTREAM": point((-80.6456, 95.0))}, ["“Downstream end” (DOWNSTREAM) (-80.6456, 95) is not a position on "
+                                               "Earth"]),
+    ({"MISSION": "/tmp/mission.docx"}, ["“Mission file” (MISSION) '/tmp/mission.docx': unknown format '.docx'; use "
+                                        "one of .waypoints, .plan"]),
+    ({"WATER": "/no/such/mask.tif"}, ["“Water (mask raster or river polygons)” (WATER): cannot open "
+                                      "'/no/such/mask.tif' as a raster or polygon layer"]),
+    ({"WATER_VALUES": "one"}, ["“Raster values that are water” (WATER_VALUES): 'one' is not a number"]),
+    ({"SPACING": None}, ["give the survey's line spacing: “Line spacing” (SPACING) in metres (the sensor's footprint), "
+                         "or choose the “Sensor” (SENSOR) that sets it from the depth"]),
+    ({"STANDARD": "iho-1b"}, ["“Single beam: IHO S-44 order” (STANDARD) belongs to a sensor; give “Sensor” (SENSOR) "
+                              "singlebeam or multibeam with it"]),
 ])
 def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_path, change, words):
     params = plan_params(congaree, tmp_path)
@@ -403,12 +411,13 @@ def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_pat
         pytest.fail(f"{change} passed checkParameterValues")
     for word in words:
         assert word in message, message
+    assert "--" not in message and "-o " not in message, message
     with pytest.raises(QgsProcessingException) as err:
         run("plan", params)
     text = str(err.value)
     assert "Traceback" not in text
     assert all(word in text for word in words), text
-    assert not os.path.exists(tmp_path / "mission.waypoints")
+    assert os.listdir(tmp_path) == []
 
 
 def test_an_end_far_from_the_water_but_inside_the_raster(plugin, congaree, tmp_path):
@@ -507,26 +516,55 @@ def test_progress_is_reported(plugin, congaree, tmp_path):
 
 
 def test_loaded_outputs_get_the_plugin_styles(plugin, congaree, tmp_path):
+    """A plan split into parts loads its layers styled to be read at a glance: passes by direction, waypoints
+    and fences in their part's colour (one category a part, named by its file), waypoints hidden below
+    1:25,000 and labelled part:item from 1:10,000 in, the launch and the ends each their marker, no empty
+    shallow-water layer without a depth raster; every layer marked as RiverCover's own (never offered as WATER)."""
     import processing
+
+    from qgis_plugin.styles import OUTPUT_PROPERTY
 
     project = QgsProject.instance()
     before = set(project.mapLayers())
-    processing.runAndLoadResults("rivercover:plan", plan_params(congaree, tmp_path, PASSES="TEMPORARY_OUTPUT",
-                                                                 WAYPOINTS="TEMPORARY_OUTPUT"))
+    result = processing.runAndLoadResults("rivercover:plan", plan_params(
+        congaree, tmp_path, MAX_ITEMS=300, PASSES="TEMPORARY_OUTPUT", WAYPOINTS="TEMPORARY_OUTPUT",
+        FENCES="TEMPORARY_OUTPUT", REACH_ENDS="TEMPORARY_OUTPUT", SHALLOW="TEMPORARY_OUTPUT"))
     processing.runAndLoadResults("rivercover:channel", {
         "WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
         "SPACING": congaree["spacing_m"], "CENTRELINE": "TEMPORARY_OUTPUT", "BANKS": "TEMPORARY_OUTPUT",
         "CLUSTERS": "TEMPORARY_OUTPUT", "VERTICES": "TEMPORARY_OUTPUT"})
     new = {layer.name(): layer for lid, layer in project.mapLayers().items() if lid not in before}
     try:
-        assert {"Passes (mcover)", "Waypoints (mcover)", "Centreline", "Banks", "Width clusters",
-                "Meander vertices"} <= set(new)
+        assert {"Passes (mcover)", "Waypoints (mcover)", "Fences", "Launch and reach ends", "Centreline", "Banks",
+                "Width clusters", "Meander vertices"} <= set(new)
+        assert "Too shallow to plan" not in new and result["SHALLOW"] is None  # no depth raster: no empty layer
+        assert all(layer.customProperty(OUTPUT_PROPERTY) for layer in new.values())
         passes = new["Passes (mcover)"].renderer()
         assert passes.type() == "RuleRenderer"
         expressions = " ".join(rule.filterExpression() for rule in passes.rootRule().children())
         assert "'up'" in expressions and "'down'" in expressions and "'transit'" in expressions
+        parts = result["MISSION_COUNT"]
+        files = [os.path.basename(f) for f in result["MISSION_FILES"].split(";") if f.endswith(".waypoints")]
+        assert parts == len(files) >= 2
         waypoints = new["Waypoints (mcover)"]
-        assert waypoints.labelsEnabled() and waypoints.labeling().settings().fieldName == "item"
+        assert waypoints.hasScaleBasedVisibility() and waypoints.minimumScale() == 25000  # hidden when zoomed out
+        label = waypoints.labeling().settings()
+        assert waypoints.labelsEnabled() and label.fieldName == "label" and label.minimumScale == 10000
+        rows_ = rows(waypoints)
+        assert all(r["label"] == f"{r['mission']}:{r['item']}" for r in rows_)
+        assert {r["file"] for r in rows_} == set(files)
+        for layer in (waypoints, new["Fences"]):
+            renderer = layer.renderer()
+            assert renderer.type() == "categorizedSymbol" and renderer.classAttribute() == "mission"
+            assert [c.label() for c in renderer.categories()] == [
+                f"part {k}: {name.replace('.waypoints', '.fence') if layer is not waypoints else name}"
+                for k, name in enumerate(files, 1)]
+            colours = [c.symbol().color().name() for c in renderer.categories()]
+            assert len(set(colours)) == parts  # told apart
+        ends = new["Launch and reach ends"].renderer()
+        assert {c.value() for c in ends.categories()} == {"launch", "upstream end", "downstream end"}
+        assert sorted(r["role"] for r in rows(new["Launch and reach ends"])) == ["downstream end", "launch",
+                                                                                 "upstream end"]
         centre = new["Centreline"].renderer().symbol().symbolLayer(0)
         assert '"width"' in centre.dataDefinedProperties().property(centre.PropertyStrokeColor).expressionString()
         assert new["Meander vertices"].renderer().type() == "categorizedSymbol"
@@ -539,15 +577,18 @@ def test_every_style_file_loads(plugin):
 
     geometry = {"passes": "LineString", "waypoints": "Point", "ends": "Point", "centreline": "LineString", "banks": "LineString",
                 "clusters": "MultiPolygon", "vertices": "Point", "water": "MultiPolygon", "track": "LineString",
-                "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon"}
+                "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon",
+                "fences": "Polygon", "ties": "LineString", "shallow": "MultiPolygon"}
     for name in STYLES:
         layer = QgsVectorLayer(f"{geometry[name]}?crs=EPSG:32617&field=kind:string", name, "memory")
         message, ok = layer.loadNamedStyle(style_path(name))
         assert ok, (name, message)
-    waypoints = QgsVectorLayer("Point?crs=EPSG:32617&field=item:integer", "w", "memory")
+    waypoints = QgsVectorLayer("Point?crs=EPSG:32617&field=mission:integer&field=item:integer&field=label:string",
+                               "w", "memory")
     waypoints.loadNamedStyle(style_path("waypoints"))
     label = waypoints.labeling().settings()
-    assert label.fieldName == "item" and label.scaleVisibility and label.minimumScale == 10000  # zoomed in only
+    assert label.fieldName == "label" and label.scaleVisibility and label.minimumScale == 10000  # zoomed in only
+    assert waypoints.hasScaleBasedVisibility() and waypoints.minimumScale() == 25000
 
 
 # ---------------------------------------------------------------- dependencies and layout
@@ -742,7 +783,8 @@ def test_cancelling_a_depth_map_during_the_kernel_fit(plugin, survey, tmp_path):
 def test_depthmap_needs_both_ends_or_neither(plugin, survey, tmp_path):
     params = {"LOG": survey["tlog"], "WATER": survey["water"], "UPSTREAM": point(survey["upstream"]),
               "OUTPUT": str(tmp_path / "depth.tif")}
-    with pytest.raises(QgsProcessingException, match="give both UPSTREAM and DOWNSTREAM"):
+    with pytest.raises(QgsProcessingException, match=r"give both “Upstream end” \(UPSTREAM\) and “Downstream end” "
+                                                     r"\(DOWNSTREAM\)"):
         run("depthmap", params)
     assert not os.listdir(tmp_path)
 

@@ -31,6 +31,12 @@ OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 
 
 UP_COLOUR, DOWN_COLOUR, ACROSS_COLOUR, TRANSIT_COLOUR = "#1d4ed8", "#dc2626", "#7c3aed", "#6b7280"
 TIE_COLOUR = "#d4a017"  # tie (cross) lines: gold, as in the plan pictures (views/render.py)
+# the mission parts (waypoints, fences): twelve colours told apart, cycled for more parts; the plugin
+# rebuilds the categories for the parts a layer holds when it loads it (qgis_plugin/styles.py)
+PART_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                "#bcbd22", "#7f7f7f", "#393b79", "#ad494a")
+WAYPOINTS_FROM_SCALE = 25000.0  # waypoints drawn only from 1:25,000 in: at a reach's full extent they hide the passes
+LABELS_FROM_SCALE = 10000.0  # their part:item labels from 1:10,000 in
 
 
 def arrow_line(colour: str, width: float, dashed: bool = False) -> QgsLineSymbol:
@@ -128,18 +134,47 @@ def main() -> int:
     lyr.setLabelsEnabled(True)
     save(lyr, "ties")
 
-    # waypoints numbered as their mission items, labelled only from 1:10,000 in (thousands of them otherwise)
-    lyr = layer("Point", "field=mission:integer&field=item:integer&field=kind:string")
-    marker = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#fde047", "outline_color": "#1f2937",
-                                           "size": "1.8", "outline_width": "0.3"})
-    lyr.setRenderer(QgsSingleSymbolRenderer(marker))
-    lyr.setLabeling(labels("item", 7.0, zoomed_in_from=10000.0))
+    # waypoints coloured by their mission part, labelled part:item (the item number in that part's mission),
+    # drawn from 1:25,000 in and labelled from 1:10,000 in (thousands of them otherwise)
+    lyr = layer("Point", "field=mission:integer&field=item:integer&field=label:string&field=file:string"
+                         "&field=kind:string")
+    lyr.setRenderer(categorized("mission", [
+        (k + 1, QgsMarkerSymbol.createSimple({"name": "circle", "color": colour, "outline_color": "#1f2937",
+                                              "size": "1.8", "outline_width": "0.25"}), f"part {k + 1}")
+        for k, colour in enumerate(PART_COLOURS)]))
+    lyr.setScaleBasedVisibility(True)
+    lyr.setMinimumScale(WAYPOINTS_FROM_SCALE)
+    lyr.setMaximumScale(0.0)
+    lyr.setLabeling(labels("label", 7.0, zoomed_in_from=LABELS_FROM_SCALE))
     lyr.setLabelsEnabled(True)
     save(lyr, "waypoints")
 
+    # each mission part's fence in its part's colour: the inclusion polygon tinted, island exclusions hatched
+    lyr = layer("Polygon", "field=mission:integer&field=file:string&field=kind:string")
+    cats = []
+    for k, colour in enumerate(PART_COLOURS):
+        fill = QgsFillSymbol.createSimple({"color": colour, "outline_color": colour, "outline_width": "0.6",
+                                           "style": "solid"})
+        fill.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyFillStyle, QgsProperty.fromExpression(
+            "CASE WHEN \"kind\" = 'exclusion' THEN 'b_diagonal' ELSE 'solid' END"))
+        fill.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyFillColor, QgsProperty.fromExpression(
+            f"CASE WHEN \"kind\" = 'exclusion' THEN '{colour}' ELSE '{colour}26' END"))  # 15% for the inclusion
+        cats.append((k + 1, fill, f"part {k + 1} fence"))
+    lyr.setRenderer(categorized("mission", cats))
+    save(lyr, "fences")
+
+    # the launch point and the reach's ends, each its own marker, labelled
     lyr = layer("Point", "field=role:string")
-    lyr.setRenderer(QgsSingleSymbolRenderer(QgsMarkerSymbol.createSimple(
-        {"name": "star", "color": "#16a34a", "outline_color": "#14532d", "size": "4.0"})))
+    lyr.setRenderer(categorized("role", [
+        ("launch", QgsMarkerSymbol.createSimple({"name": "triangle", "color": "#111827", "outline_color": "#ffffff",
+                                                 "size": "4.5", "outline_width": "0.4"}), "launch point"),
+        ("upstream end", QgsMarkerSymbol.createSimple({"name": "circle", "color": "#15803d",
+                                                       "outline_color": "#ffffff", "size": "4.0",
+                                                       "outline_width": "0.4"}), "upstream end"),
+        ("downstream end", QgsMarkerSymbol.createSimple({"name": "circle", "color": "#b91c1c",
+                                                         "outline_color": "#ffffff", "size": "4.0",
+                                                         "outline_width": "0.4"}), "downstream end"),
+    ]))
     lyr.setLabeling(labels("role", 8.0))
     lyr.setLabelsEnabled(True)
     save(lyr, "ends")

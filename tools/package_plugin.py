@@ -8,11 +8,15 @@ Layout (one top folder, named as QGIS will name the plugin):
         __init__.py  plugin.py  provider.py  bootstrap.py  ...   the plugin (qgis_plugin/ of the repo)
         algorithms/                                               one Processing algorithm per module
         resources/icon.svg  resources/styles/*.qml                from resources/ of the repo
+        resources/samples/                                        the samples samples.json names, its NOTICE
         metadata.txt  LICENSE                                     metadata.txt of the repo
         rivercover_core/                                          the core, vendored
 
-The plugin imports the vendored core (bootstrap.import_core); from the repository it imports the
-core beside qgis_plugin/ instead. The zip is reproducible: sorted entries, fixed timestamps.
+Only what the plugin needs goes in, by name: the plugin's and the core's Python files, the icon, the QML
+styles and the bundled samples that samples.json lists; never what a run left in the clone (a mission
+planned beside a sample, a vendor/ folder of packages). The plugin imports the vendored core
+(bootstrap.import_core); from the repository it imports the core beside qgis_plugin/ instead. The zip
+is reproducible: sorted entries, fixed timestamps.
 """
 from __future__ import annotations
 
@@ -30,7 +34,8 @@ RESOURCES_SRC = os.path.join(ROOT, "resources")
 METADATA_SRC = os.path.join(ROOT, "metadata.txt")
 PLUGIN_NAME = "rivercover"
 FIXED_TIME = (2024, 1, 1, 0, 0, 0)
-SKIP_DIRS = {"__pycache__", ".pytest_cache", ".mypy_cache", "tests", ".git"}
+SKIP_DIRS = {"__pycache__", ".pytest_cache", ".mypy_cache", "tests", ".git", "vendor"}
+PLUGIN_FILES = (".py", "README.md")  # what of qgis_plugin/ and rivercover_core/ is the plugin's code
 SKIP_SUFFIXES = (".pyc", ".pyo", ".orig", ".rej", "~", ".swp")
 REQUIRED_METADATA = ("name", "qgisMinimumVersion", "description", "about", "version", "author", "email",
                      "repository", "hasProcessingProvider", "icon")
@@ -72,15 +77,35 @@ def check_metadata() -> dict:
     return meta
 
 
+def resource_files() -> list[str]:
+    """The files of resources/ the plugin uses (relative): the icon, the QML styles, the samples."""
+    import json
+
+    styles = sorted(f"styles/{n}" for n in os.listdir(os.path.join(RESOURCES_SRC, "styles")) if n.endswith(".qml"))
+    samples_json = os.path.join(RESOURCES_SRC, "samples", "samples.json")
+    samples = []
+    if os.path.exists(samples_json):
+        with open(samples_json, encoding="utf-8") as fh:
+            listed = sorted({case["file"] for case in json.load(fh).values()})
+        samples = ["samples/samples.json", "samples/NOTICE"] + [f"samples/{name}" for name in listed]
+    wanted = ["icon.svg", *styles, *samples]
+    missing = [w for w in wanted if not os.path.isfile(os.path.join(RESOURCES_SRC, w))]
+    if missing:
+        raise SystemExit(f"resources/ lacks {', '.join(missing)}")
+    return wanted
+
+
 def entries() -> list[tuple[str, str | bytes]]:
     """(archive name, source path or bytes), sorted."""
     out: list[tuple[str, str | bytes]] = []
     for path, rel in files_under(PLUGIN_SRC):
-        out.append((f"{PLUGIN_NAME}/{rel}", path))
+        if rel.endswith(PLUGIN_FILES):
+            out.append((f"{PLUGIN_NAME}/{rel}", path))
     for path, rel in files_under(CORE_SRC):
-        out.append((f"{PLUGIN_NAME}/rivercover_core/{rel}", path))
-    for path, rel in files_under(RESOURCES_SRC):
-        out.append((f"{PLUGIN_NAME}/resources/{rel}", path))
+        if rel.endswith(".py"):
+            out.append((f"{PLUGIN_NAME}/rivercover_core/{rel}", path))
+    for rel in resource_files():
+        out.append((f"{PLUGIN_NAME}/resources/{rel}", os.path.join(RESOURCES_SRC, rel)))
     out.append((f"{PLUGIN_NAME}/metadata.txt", METADATA_SRC))
     out.append((f"{PLUGIN_NAME}/docs/README.md", os.path.join(ROOT, "README.md")))  # the algorithms' help URL
     if not os.path.exists(os.path.join(PLUGIN_SRC, "LICENSE")):

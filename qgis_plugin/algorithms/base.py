@@ -1,7 +1,9 @@
 """What every RiverCover algorithm shares: names and help, the dependency check, the water /
-ends parameters, the core's progress and errors mapped onto QGIS's feedback and exceptions."""
+ends parameters, the core's progress and errors mapped onto QGIS's feedback and exceptions (in the
+dialog's terms: qgis_plugin/wording.py), and outputs that land only when a run succeeds (outputs.py)."""
 from __future__ import annotations
 
+import html
 import re
 
 from qgis.core import (
@@ -15,10 +17,13 @@ from qgis.PyQt.QtGui import QIcon
 
 from .. import bootstrap
 from ..feedback import CoreProgress, cancel_watch
-from ..qgis_io import WGS84, is_polygon_layer, is_raster, point_outside_layer, river_from_layer
+from ..outputs import Outputs
+from ..qgis_io import WGS84, point_outside_layer, river_from_layer, water_layer_of
 from ..styles import style_on_load
+from ..wording import in_dialog_terms, term
 
 ICON = bootstrap.resource("icon.svg")
+CANCELLED = "Cancelled by the user; nothing was written"
 
 
 class RiverCoverAlgorithm(QgsProcessingAlgorithm):
@@ -62,8 +67,42 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         return getattr(options, self.OPTIONS)
 
     def options_help(self) -> str:
-        rows = "".join(f"<li><b>{o.qgis}</b>: {o.label}{o.describe_default()}</li>" for o in self.help_options())
-        return f"<ul>{rows}</ul>" if rows else ""
+        """The parameters by section, each with its label, name and long help (in the dialog's terms)."""
+        from rivercover_core.options import section_of
+
+        from ..parameters import help_of, in_dialog_order
+
+        options = self.help_options()
+        parts, section = [], None
+        for o in in_dialog_order(options):
+            if o.cli_only:
+                continue
+            title = section_of(o)[2]
+            if title != section:
+                parts.append(("</ul>" if section is not None else "") + (f"<h3>{title}</h3>" if title else "") + "<ul>")
+                section = title
+            parts.append(f"<li><b>{html.escape(o.caption)}</b> ({o.qgis}): {html.escape(help_of(o, options))}</li>")
+        return "".join(parts) + "</ul>" if parts else ""
+
+    def option_named(self, name: str):
+        """The option behind the parameter `name` (None for a parameter no option table declares)."""
+        from ..wording import flag_table
+
+        for option in self.help_options():
+            if option.qgis == name:
+                return option
+        return next((o for o in flag_table().values() if o.qgis == name), None)
+
+    def term(self, name: str) -> str:
+        """How messages name the parameter `name`: “its label” (NAME)."""
+        option = self.option_named(name)
+        if option is not None:
+            return term(option)
+        definition = self.parameterDefinition(name)
+        return f"“{definition.description()}” ({name})" if definition is not None else name
+
+    def in_dialog_terms(self, text: str) -> str:
+        return in_dialog_terms(text, self.help_options())
 
     def helpUrl(self):  # noqa: N802
         return bootstrap.help_url()
@@ -73,6 +112,14 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
 
     def createInstance(self):  # noqa: N802
         return type(self)()
+
+    def createCustomParametersWidget(self, parent=None):  # noqa: N802
+        """The desktop dialog: the parameters under section headings, choices by their names (dialog.py)."""
+        try:
+            from ..dialog import RiverCoverDialog
+        except ImportError:  # no QGIS GUI (qgis_process): QGIS's own dialog, were one asked for
+            return None
+        return RiverCoverDialog(self, parent=parent)
 
     def initAlgorithm(self, config=None):  # noqa: N802
         try:
@@ -90,17 +137,48 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
     # ------------------------------------------------------------ checks and running
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
+        """QGIS's checks (a value's type and range) in the dialog's terms, the water layer first (so that a
+        line layer or a multi-layer GeoPackage gets our message, not QGIS's "Incorrect parameter value"),
+        then the algorithm's own checks; every message names the parameters as the dialog shows them."""
+        problem = bootstrap.dependency_problem()
+        water = self.water_problem(parameters, context) if not problem else None
+        if water:
+            return False, water
         ok, message = super().checkParameterValues(parameters, context)
         if not ok:
-            return ok, message
-        problem = bootstrap.dependency_problem()
+            return ok, self.qgis_check_message(message, parameters)
         if problem:
             return False, problem
+        from rivercover_core.errors import RiverCoverError
+
         try:
             message = self.check(parameters, context)
-        except QgsProcessingException as exc:
+        except (QgsProcessingException, RiverCoverError) as exc:
             message = str(exc)
-        return (False, message) if message else (True, "")
+        return (False, self.in_dialog_terms(message)) if message else (True, "")
+
+    def qgis_check_message(self, message: str, parameters) -> str:
+        """QGIS's "Incorrect parameter value for NAME" with the parameter's label and what it must be."""
+        m = re.match(r"Incorrect parameter value for (\w+)", message or "")
+        option = self.option_named(m.group(1)) if m else None
+        if option is None:
+            return message
+        from ..wording import must_be
+
+        value = parameters.get(option.qgis)
+        return f"Incorrect value for {term(option)}: {value!r}; give {must_be(option)}"
+
+    def water_problem(self, parameters, context) -> str | None:
+        """Why the WATER parameter cannot be the river's water (None when it can, or there is none)."""
+        if self.parameterDefinition("WATER") is None or parameters.get("WATER") in (None, ""):
+            return None
+        from rivercover_core.errors import RiverCoverError
+
+        try:
+            self.water_layer(parameters, context)
+        except (RiverCoverError, QgsProcessingException) as exc:
+            return self.in_dialog_terms(str(exc))
+        return None
 
     def check(self, parameters, context) -> str | None:
         """Further checks of the parameter values: None if fine, else the message for the user."""
@@ -113,14 +191,29 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         from rivercover_core.errors import RiverCoverError
         from rivercover_core.progress import Cancelled
 
+        self.outputs, self._sinks = Outputs(), []
         try:
-            return self.perform(parameters, context, feedback)
-        except Cancelled:
-            raise QgsProcessingException("Cancelled by the user; nothing was written") from None
-        except RiverCoverError as exc:
-            if feedback is not None and feedback.isCanceled():
-                raise QgsProcessingException("Cancelled by the user; nothing was written") from None
-            raise QgsProcessingException(str(exc)) from None
+            results = self.perform(parameters, context, feedback)
+            if feedback is not None and feedback.isCanceled():  # cancelled while the layers were written, or after
+                raise Cancelled(CANCELLED)
+            self.commit_outputs(results)
+            return results
+        except BaseException as exc:
+            self._sinks.clear()  # QGIS closes an output layer's file when its sink goes
+            self.outputs.discard()
+            cancelled = feedback is not None and feedback.isCanceled()
+            if isinstance(exc, Cancelled) or (cancelled and isinstance(exc, (RiverCoverError, QgsProcessingException))):
+                raise QgsProcessingException(CANCELLED) from None
+            if isinstance(exc, (RiverCoverError, QgsProcessingException)):
+                raise QgsProcessingException(self.in_dialog_terms(str(exc))) from None
+            raise
+
+    def commit_outputs(self, results: dict) -> None:
+        """Move the staged files into place (outputs.Outputs) and name their destinations in the results."""
+        self.outputs.commit()
+        for key, value in results.items():
+            if isinstance(value, str):
+                results[key] = self.outputs.finals(value)
 
     def perform(self, parameters, context, feedback) -> dict:
         raise NotImplementedError
@@ -135,20 +228,19 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
     def cancellable(feedback):
         return cancel_watch(feedback)
 
+    def warn(self, feedback, note: str) -> None:
+        """A warning about the plan (orange in the log, not an error)."""
+        if feedback is not None:
+            feedback.pushWarning(self.in_dialog_terms(note))
+
     @staticmethod
-    def decimals(param, places: int = 2):
-        """A number parameter shown with `places` decimals (QGIS shows 6 by default)."""
+    def decimals(param, places: int):
+        """A number parameter no option table declares, shown with `places` decimals (those of the option
+        tables have theirs from the table: parameters.parameter_of)."""
         meta = dict(param.metadata() or {})
         meta["widget_wrapper"] = {**meta.get("widget_wrapper", {}), "decimals": places}
         param.setMetadata(meta)
         return param
-
-    def addParameter(self, param, createOutput=True):  # noqa: N802
-        from qgis.core import QgsProcessingParameterNumber as Number
-
-        if isinstance(param, Number) and param.dataType() == Number.Double:
-            self.decimals(param)
-        return super().addParameter(param, createOutput)
 
     def add_layer_output(self, name: str, label: str, layer_type, by_default: bool = True) -> None:
         """An output layer the user may switch off (or on)."""
@@ -169,7 +261,11 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         value = parameters.get(name)
         if value is None or (isinstance(value, str) and not value.strip()):
             return None, None
+        destination = self.parameterAsOutputLayer(parameters, name, context) or ""
+        if destination and not destination.startswith(("memory:", "TEMPORARY_OUTPUT")):
+            self.outputs.layer_file(destination.split("|")[0])  # removed again should the run fail
         sink, dest_id = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
+        self._sinks.append(sink)
         if sink is None:
             if not self.parameterDefinition(name).flags() & QgsProcessingParameterDefinition.FlagOptional:
                 raise QgsProcessingException(self.invalidSinkError(parameters, name))
@@ -203,15 +299,15 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
                                     downstream={"required": not ends_optional})
         add_parameters(self, options)
 
-    def water_layer(self, parameters, context):
+    def water_layer(self, parameters, context, notes: list | None = None):
+        """The WATER parameter's raster or polygon layer: of a file of several layers its one polygon layer,
+        else a RiverCoverError naming the layers there are (qgis_io.water_layer_of); `notes` gets what was
+        chosen."""
         layer = self.parameterAsLayer(parameters, "WATER", context)
-        if layer is None or not layer.isValid():
-            raise QgsProcessingException(
-                f"WATER: cannot open {parameters.get('WATER')!r} as a raster or polygon layer; give a water-mask "
-                f"GeoTIFF or a polygon file")
-        if not (is_raster(layer) or is_polygon_layer(layer)):
-            raise QgsProcessingException(f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer")
-        return layer
+        chosen, note = water_layer_of(layer, parameters.get("WATER"), self.term("WATER"))
+        if note and notes is not None:
+            notes.append(note)
+        return chosen
 
     def water_values(self, parameters, context):
         text = (self.parameterAsString(parameters, "WATER_VALUES", context) or "").strip()
@@ -225,7 +321,8 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
                 values.append(float(part))
             except ValueError:
                 raise QgsProcessingException(
-                    f"WATER_VALUES: {part!r} is not a number; give raster values like '1' or '1,2'") from None
+                    f"{self.term('WATER_VALUES')}: {part!r} is not a number; give raster values like '1' or '1,2'"
+                ) from None
         return values or None
 
     def min_area(self, parameters, context):
@@ -267,12 +364,12 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
     def check_ends(self, parameters, context, names=("UPSTREAM", "DOWNSTREAM", "START")) -> str | None:
         from qgis.core import QgsPointXY
 
-        layer = self.parameterAsLayer(parameters, "WATER", context)
-        if layer is None or not layer.isValid():
-            return (f"WATER: cannot open {parameters.get('WATER')!r} as a raster or polygon layer; give a "
-                    f"water-mask GeoTIFF or a polygon file")
-        if not (is_raster(layer) or is_polygon_layer(layer)):
-            return f"WATER: layer {layer.name()!r} is neither a raster nor a polygon layer"
+        from rivercover_core.errors import RiverCoverError
+
+        try:
+            layer = self.water_layer(parameters, context)
+        except RiverCoverError as exc:
+            return str(exc)
         tolerance = self.snap_tolerance(parameters, context)
         for name in names:
             if name not in {p.name() for p in self.parameterDefinitions()}:
@@ -281,23 +378,24 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
             if ll is None:
                 continue
             if not (-180 <= ll[0] <= 180 and -90 <= ll[1] <= 90):
-                return (f"{name} ({ll[0]:g}, {ll[1]:g}) is not a position on Earth; give it as 'x,y [CRS]', "
-                        f"e.g. '-80.66,33.77 [EPSG:4326]'")
+                return (f"{self.term(name)} ({ll[0]:g}, {ll[1]:g}) is not a position on Earth; give it as 'x,y [CRS]', "
+                        f"e.g. '-80.66,33.77 [EPSG:4326]', or pick it on the map")
             why = point_outside_layer(QgsPointXY(*ll), layer, context, tolerance)
             if why:
-                return f"{name} {why}"
+                return f"{self.term(name)} {why}"
         return None
 
     def river(self, parameters, context, feedback, progress: CoreProgress, epsg=None, around=None):
         """The water of the WATER layer; read only round `around` (the core's ReachPoints) or else round the
         UPSTREAM and DOWNSTREAM ends when the algorithm has them."""
-        layer = self.water_layer(parameters, context)
+        notes: list = []
+        layer = self.water_layer(parameters, context, notes)
         progress(0.0, f"reading the water of {layer.name()}")
         river = river_from_layer(layer, self.water_values(parameters, context), self.min_area(parameters, context),
                                  feedback, epsg=epsg, around=around or self.reach_points(parameters, context),
                                  water_min=self.water_min(parameters, context))
-        for note in river.warnings:
-            feedback.reportError(note, False)
+        for note in notes + list(river.warnings):  # notes: what was read and what was left out, not errors
+            feedback.pushInfo(self.in_dialog_terms(note))
         taken = f", water = {river.water_rule}" if river.water_rule else ""
         feedback.pushInfo(f"water: {river.water.area / 1e6:.3f} km², {river.islands} islands, EPSG:{river.epsg}{taken}")
         progress(1.0, "water read")

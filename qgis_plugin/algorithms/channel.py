@@ -32,9 +32,9 @@ class ChannelAlgorithm(RiverCoverAlgorithm):
 
     def define(self):
         self.add_water_parameters(with_ends=True)
-        self.addParameter(QgsProcessingParameterNumber(
+        self.addParameter(self.decimals(QgsProcessingParameterNumber(
             "SPACING", "Line spacing for the width clusters (m)", QgsProcessingParameterNumber.Double, 20.0,
-            minValue=0.01))
+            minValue=0.01), 2))
         self.add_layer_output("CENTRELINE", "Centreline", QgsProcessing.TypeVectorLine)
         self.add_layer_output("BANKS", "Banks", QgsProcessing.TypeVectorLine)
         self.add_layer_output("CLUSTERS", "Width clusters", QgsProcessing.TypeVectorPolygon)

@@ -31,10 +31,10 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
     def check(self, parameters, context):
         given = [parameters.get(k) not in (None, "") for k in ("UPSTREAM", "DOWNSTREAM")]
         if any(given) and not all(given):
-            return "give both UPSTREAM and DOWNSTREAM (the channel's ends), or neither"
+            return f"give both {self.term('UPSTREAM')} and {self.term('DOWNSTREAM')} (the channel's ends), or neither"
         out = self.parameterAsOutputLayer(parameters, "OUTPUT", context)
         if out and os.path.splitext(out)[1].lower() not in (".tif", ".tiff"):
-            return f"OUTPUT {out!r}: the depth map is written as GeoTIFF; give a .tif file"
+            return f"{self.term('OUTPUT')} {out!r}: the depth map is written as GeoTIFF; give a .tif file"
         return self.check_ends(parameters, context, names=("UPSTREAM", "DOWNSTREAM"))
 
     def perform(self, parameters, context, feedback):
@@ -58,7 +58,7 @@ class DepthMapAlgorithm(RiverCoverAlgorithm):
                 n_fit=values.fit_soundings, progress=progress.part(0.2, 0.95))
         for note in notes:
             feedback.pushInfo(note)
-        write_depth_geotiff(dmap, out)
+        write_depth_geotiff(dmap, self.outputs.stage(out))  # lands only when the run succeeds
         s = dmap.summary()
         feedback.pushInfo(f"{s['rows']} x {s['cols']} cells of {s['resolution_m']:g} m, {s['soundings_used']} "
                           f"soundings, hold-out RMSE {s['holdout_rmse_m']} m ({s['frame']} frame)")

@@ -37,7 +37,7 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         try:
             check_extension(self.parameterAsFileOutput(parameters, "OUTPUT", context), by_name(EXPORT)["output"])
         except RiverCoverError as exc:
-            return str(exc).replace("-o ", "OUTPUT ", 1)
+            return str(exc)
         return None
 
     def perform(self, parameters, context, feedback):
@@ -58,8 +58,10 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
         progress(0.3, "writing")
         deviation = plan.design.max_deviation if values.max_deviation is None else values.max_deviation
         settings = ExportSettings(values.speed, values.max_items, deviation, values.rtl, values.transit_speed)
-        written = export_plan(plan, values.output, settings, log=feedback.pushInfo, water=water,
-                              fence=fence_settings(values)).paths
+        staged = self.outputs.stage(values.output)  # the files land only when the run succeeds
+        written = [self.outputs.final(p) for p in export_plan(
+            plan, staged, settings, log=lambda line: feedback.pushInfo(self.in_dialog_terms(self.outputs.finals(line))),
+            water=water, fence=fence_settings(values)).paths]
         for p in written:
             feedback.pushInfo(f"wrote {p}")
         feedback.setProgress(100)

@@ -48,7 +48,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
             check_extension(values_of(self, self.help_options(), parameters, context).output,
                             by_name(self.help_options())["output"])
         except RiverCoverError as exc:
-            return str(exc).replace("-o ", "MISSION ", 1)
+            return str(exc)
         return None
 
     def perform(self, parameters, context, feedback):
@@ -72,8 +72,10 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
             progress(0.6, "planning the rest")
             rest, current, vehicle = pipeline.rest_of(plan, channel, values, log.track, landings, start=start)
             seconds = simulate(rest.plan, current, vehicle).total_time
-        written = pipeline.write_plan_files(rest.plan, values, log=feedback.pushInfo, water=river.water,
-                                            rally_xy=list(landings)).paths
+        values.output = self.outputs.stage(values.output)  # the files land only when the run succeeds
+        written = [self.outputs.final(p) for p in pipeline.write_plan_files(
+            rest.plan, values, log=lambda line: feedback.pushInfo(self.in_dialog_terms(self.outputs.finals(line))),
+            water=river.water, rally_xy=list(landings)).paths]
         summary = rest.summary(channel.water)
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE))
         sink, rest_id = self.sink(parameters, "REST", context, spec, QgsWkbTypes.LineString, utm_crs(plan.epsg),

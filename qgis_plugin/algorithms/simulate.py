@@ -50,7 +50,7 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
             sim = summary(plan, channel, pipeline.current_of(channel, values), pipeline.vehicle_of(values),
                           legs=True, step=values.step)
         for note in sim.get("warnings", []):
-            feedback.reportError(f"warning: {note}", False)
+            self.warn(feedback, note)
         spec = fields(("seq", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("length_m", DOUBLE),
                       ("time_s", DOUBLE), ("turn_s", DOUBLE), ("current_along_m_s", DOUBLE), ("feasible", BOOL))
         sink, legs_id = self.sink(parameters, "LEGS", context, spec, QgsWkbTypes.LineString, utm_crs(plan.epsg),

@@ -38,14 +38,14 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
         if not text:
             from rivercover_core.options import CONNECTIONS
 
-            return f"CONNECTION is empty; give {CONNECTIONS}"
+            return f"{self.term('CONNECTION')} is empty; give {CONNECTIONS}"
         from rivercover_core.errors import RiverCoverError
         from rivercover_core.mission.upload import parse_connection
 
         try:
             parse_connection(text)
         except RiverCoverError as exc:
-            return f"CONNECTION: {exc}"
+            return f"{self.term('CONNECTION')}: {exc}"
         return None
 
     def perform(self, parameters, context, feedback):
@@ -66,7 +66,7 @@ class UploadMissionAlgorithm(RiverCoverAlgorithm):
             report = upload_file(mission, connection, timeouts=timeouts, options=options,
                                  progress=self.progress(feedback))
         for note in report.notes:
-            feedback.reportError(note, False)
+            self.warn(feedback, note)
         feedback.pushInfo(report.summary())
         return {"ITEMS": report.items, "VERIFIED": bool(report.verified), "SUMMARY": report.summary(),
                 "TARGET_SYSTEM": report.target_system}

@@ -41,12 +41,12 @@ class WaterImageAlgorithm(RiverCoverAlgorithm):
         self.addParameter(QgsProcessingParameterBand("GREEN_BAND", "Green band", 2, "IMAGE"))
         self.addParameter(QgsProcessingParameterBand("OTHER_BAND", "NIR band (NDWI) or SWIR band (MNDWI)", 4,
                                                      "IMAGE"))
-        self.addParameter(QgsProcessingParameterNumber(
+        self.addParameter(self.decimals(QgsProcessingParameterNumber(
             "THRESHOLD", "Index value above which a pixel is water (empty: Otsu)", QgsProcessingParameterNumber.Double,
-            optional=True, minValue=-1.0, maxValue=1.0))
-        self.addParameter(self.advanced(QgsProcessingParameterNumber(
+            optional=True, minValue=-1.0, maxValue=1.0), 3))
+        self.addParameter(self.advanced(self.decimals(QgsProcessingParameterNumber(
             "MIN_AREA", "Smallest water body or land hole kept (m²; default 9 pixels)",
-            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0)))
+            QgsProcessingParameterNumber.Double, optional=True, minValue=0.0), 1)))
         self.addParameter(QgsProcessingParameterFeatureSink("OUTPUT", "River water", QgsProcessing.TypeVectorPolygon))
         self.addParameter(QgsProcessingParameterRasterDestination("MASK", "Water mask", optional=True,
                                                                   createByDefault=False))

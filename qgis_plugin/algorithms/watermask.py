@@ -28,9 +28,6 @@ class WaterMaskAlgorithm(RiverCoverAlgorithm):
                                 ("EPSG", "EPSG code of the UTM zone"))
 
     def check(self, parameters, context):
-        layer = self.parameterAsLayer(parameters, "WATER", context)
-        if layer is None or not layer.isValid():
-            return f"WATER: cannot open {parameters.get('WATER')!r} as a raster or polygon layer"
         self.water_values(parameters, context)
         return None
 

@@ -67,9 +67,9 @@ def add_options(parser, options) -> None:
         target = parser if not o.group else groups.setdefault(o.group, parser.add_argument_group(o.group))
         text = (o.help + o.describe_default()).replace("%", "%%")  # argparse formats help with %
         if o.kind == BOOL:
-            target.add_argument(o.cli_flag, dest=o.name, action="store_true", help=text)
+            target.add_argument(*o.flags, dest=o.name, action="store_true", help=text)
             continue
-        names = [o.name] if o.positional else [n for n in (o.short, o.cli_flag) if n]
+        names = [o.name] if o.positional else list(o.flags)
         metavar = o.metavar or ("{" + ",".join(o.choices) + "}" if o.choices else None)
         kwargs = {"type": _argtype(o), "metavar": metavar, "help": text}
         if not o.positional:
