@@ -53,7 +53,8 @@ def parameter_of(option, options=()):
     elif option.kind == o.BOOL:
         param = QgsProcessingParameterBoolean(name, label, bool(option.default))
     elif option.kind == o.CHOICE:
-        param = QgsProcessingParameterEnum(name, label, list(option.choices), False, option.default, optional,
+        param = QgsProcessingParameterEnum(name, label, list(option.choices), False, option.default,
+                                           optional and option.default is None,
                                            usesStaticStrings=True)
     elif option.kind == o.POINT:
         param = QgsProcessingParameterPoint(name, label, optional=optional)

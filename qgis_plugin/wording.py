@@ -13,6 +13,7 @@ from functools import lru_cache
 
 # a flag as the core writes it: --name-with-dashes, or -o; not a dash inside a word or a negative number
 FLAG = re.compile(r"(?<![\w-])(--[a-z][a-z0-9]*(?:-[a-z0-9]+)*|-o)(?![\w-])")
+METAVAR = re.compile(r" (?:[A-Z][A-Z0-9]*(?:[/,][A-Z0-9]+)*)(?![\w'])")  # M, N, LON,LAT, M/S after a flag
 # CLI words with no parameter behind them: what they are in QGIS
 CLI_ONLY_WORDS = {"--quiet": "the quiet mode", "--json": "the JSON summary", "--version": "the version"}
 
@@ -63,10 +64,9 @@ def in_dialog_terms(text: str, options=()) -> str:
         out.append(text[at:match.start()])
         out.append(name(match))
         at = match.end()
-        option = table.get(match.group(1))
-        metavar = getattr(option, "metavar", None)
-        if metavar and text.startswith(f" {metavar}", at) and not text[at + len(metavar) + 1:at + len(metavar) + 2].isalnum():
-            at += len(metavar) + 1
+        placeholder = METAVAR.match(text, at)  # `--depth D`: the command line's placeholder for the value
+        if placeholder and match.group(1) in table:
+            at = placeholder.end()
     out.append(text[at:])
     return "".join(out)
 

@@ -249,9 +249,9 @@ def test_every_method(plugin, congaree, tmp_path, method):
 
 
 def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
-    """ENDURANCE and LANDINGS as the CLI's --endurance and --landing: one mission per sortie, with its fence."""
+    """ENDURANCE and LANDING as the CLI's --endurance and --landing: one mission per sortie, with its fence."""
     landing = "-80.65585,33.76045"  # on the river half way up the reach
-    result = run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDINGS=landing))
+    result = run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDING=landing))
     summary = json.loads(result["SORTIES"])
     sorties, totals = summary["sorties"], summary["sortie_totals"]
     assert result["SORTIE_COUNT"] == totals["count"] == len(sorties) >= 3

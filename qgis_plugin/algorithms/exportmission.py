@@ -14,8 +14,8 @@ class ExportMissionAlgorithm(RiverCoverAlgorithm):
     GROUP_ID = "mission"
     OPTIONS = "EXPORT"
     HELP = (
-        "<p>Writes a saved RiverCover plan (the .geojson that <i>Plan a coverage survey</i> or "
-        "<code>rivercover plan -o plan.geojson</code> writes) as a mission or survey-line file; the "
+        "<p>Writes a saved RiverCover plan (the .geojson that <i>Plan a coverage survey</i> writes with a "
+        "mission file ending in .geojson) as a mission or survey-line file; the "
         "format follows the extension of <b>OUTPUT</b>: .waypoints (ArduPilot, QGC WPL 110), .plan "
         "(QGroundControl), .gpx, .kml, .geojson, .csv, .lnw (HYPACK).</p>"
         "<p>Waypoints are thinned to <b>MAX_DEVIATION</b> metres of cross-track error (default: the plan's own, "

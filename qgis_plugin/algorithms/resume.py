@@ -22,7 +22,7 @@ class ResumeAlgorithm(RiverCoverAlgorithm):
         "<p>As <code>rivercover resume</code>: compares the run's <b>LOG</b> with the saved <b>PLAN</b> (as "
         "<i>Report</i> does) and re-plans every survey pass seen less than <b>MIN_SEEN</b> (share of its planned "
         "swath) where the run did not fly it, as a mission that starts where the log ends (or at <b>START</b>) "
-        "and ends at the plan's launch point or the <b>LANDINGS</b> point ('lon,lat; lon,lat', WGS84) quickest "
+        "and ends at the plan's launch point or the <b>LANDING</b> points ('lon,lat; lon,lat', WGS84) quickest "
         "to reach, with transits on the water, its own geofence and rally points.</p>"
         "<p><b>MISSION</b>: the rest mission (its extension picks the format). <b>REST</b>: its legs. "
         "UNION_COVERAGE: the share of the reach's water inside the flown swath or the rest's.</p>"
