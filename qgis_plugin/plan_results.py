@@ -178,11 +178,13 @@ def report_html(plan, channel, summary: dict, rows: list[dict], split, values, d
     from rivercover_core import __version__
     from rivercover_core.options import METHODS, PLAN, by_name
 
+    from .wording import in_dialog_terms
+
     method_names = dict(zip(METHODS, by_name(PLAN)["method"].choice_labels))
     fence_shapes = part_fences(written)
     design = [("Method", method_names.get(plan.method, plan.method)),
               ("Line spacing", f"{plan.spacing:.2f} m"),
-              ("Spacing rule", summary.get("spacing_rule", "")),
+              ("Spacing rule", in_dialog_terms(summary.get("spacing_rule", ""))),
               ("Clearance off the banks", f"{plan.design.clearance:.2f} m"),
               ("Waypoints within", f"{plan.design.max_deviation:.2f} m of the lines"),
               ("Reach", f"{channel.length / 1000:.2f} km long, median width {channel.median_width:.1f} m"),
@@ -207,8 +209,6 @@ def report_html(plan, channel, summary: dict, rows: list[dict], split, values, d
     header = ["Part", *(["Sortie"] if split is not None else []), "Mission file", "Time", "Length", "Coverage",
               "Waypoints", "Fence (vertices / bytes / land)", "With it"]
     warnings = list(plan.warnings) + list(summary.get("warnings", []))
-    from .wording import in_dialog_terms
-
     title = f"Survey plan: {os.path.basename(destination)}"
     parts = [
         "<!DOCTYPE html><html><head><meta charset='utf-8'>", f"<title>{html.escape(title)}</title>",
@@ -235,8 +235,22 @@ def report_html(plan, channel, summary: dict, rows: list[dict], split, values, d
     return "\n".join(parts)
 
 
+UNITS = {"speed": "m/s", "turn_rate": "deg/s", "min_turn_radius": "m", "free_turn": "deg"}  # the vehicle's
+SUFFIXES = (("_m_s", "m/s"), ("_deg", "deg"), ("_m", "m"), ("_s", "s"))
+
+
 def _describe(value) -> str:
-    if isinstance(value, dict):
-        return ", ".join(f"{k.replace('_', ' ')} {v:g}" if isinstance(v, float) else f"{k.replace('_', ' ')} {v}"
-                         for k, v in value.items() if not isinstance(v, (list, dict)))
-    return str(value or "")
+    """A model's description (the core's describe(): {'mean_speed_m_s': 0.5, ...}) in words with units."""
+    if not isinstance(value, dict):
+        return str(value or "")
+    words = []
+    for key, v in value.items():
+        if isinstance(v, (list, dict)):
+            continue
+        unit = UNITS.get(key, "")
+        for suffix, name in SUFFIXES:
+            if not unit and key.endswith(suffix):
+                key, unit = key[:-len(suffix)], name
+        shown = f"{v:g}" if isinstance(v, float) else str(v)
+        words.append(f"{key.replace('_', ' ')} {shown}{' ' + unit if unit else ''}")
+    return ", ".join(words)

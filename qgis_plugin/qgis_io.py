@@ -109,6 +109,10 @@ def water_layer_of(layer, given, name: str = "WATER"):
     if is_raster(layer):
         return layer, None
     path = layer_path(layer)
+    from qgis.core import QgsProviderRegistry
+
+    sublayer = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source()).get("layerName")
+    shown = f"{sublayer!r} of {os.path.basename(path)}" if sublayer and path else repr(layer.name())
     named = "layername=" in layer.source() or "layerid=" in layer.source()
     sublayers = _sublayers(path) if path and not named else []
     if len(sublayers) > 1:
@@ -135,11 +139,11 @@ def water_layer_of(layer, given, name: str = "WATER"):
     held = ", ".join(f"{n} {GEOMETRY_WORDS.get(k, 'other')}" for k, n in sorted(counts.items()))
     if counts.get(QgsWkbTypes.PolygonGeometry) and len(counts) > 1:
         source = layer.source().split("|geometrytype=")[0]
-        raise RiverCoverError(f"{name}: layer {layer.name()!r} mixes geometry types ({held}) and QGIS reads it as "
+        raise RiverCoverError(f"{name}: layer {shown} mixes geometry types ({held}) and QGIS reads it as "
                               f"{GEOMETRY_WORDS.get(QgsWkbTypes.geometryType(layer.wkbType()), 'mixed geometries')};"
                               f" give its polygons alone, as '{source}|geometrytype=Polygon', or save them as a "
                               f"polygon layer")
-    raise RiverCoverError(f"{name}: layer {layer.name()!r} holds {held or 'no geometry'}, not the river's polygons; "
+    raise RiverCoverError(f"{name}: layer {shown} holds {held or 'no geometry'}, not the river's polygons; "
                           f"give a water-mask GeoTIFF or a polygon layer of the river")
 
 
