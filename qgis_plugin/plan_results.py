@@ -91,6 +91,13 @@ def headline(summary: dict) -> str:
             f"{summary['folder']}")
 
 
+def short_headline(summary: dict) -> str:
+    """The message bar's one line: the method, time, length, coverage and how many mission files."""
+    count = len(summary["rows"])
+    return (f"{summary['method']} plan: {duration(summary['time_s'])}, {summary['length_m'] / 1000:.1f} km, "
+            f"coverage {_percent(summary['coverage'])}, {count} mission file{'s' if count != 1 else ''}")
+
+
 def summary_lines(summary: dict) -> list[str]:
     """The log's account of the run: the headline, then every mission file, then the report."""
     lines = [f"RiverCover {headline(summary)}:"] + [mission_line(r) for r in summary["rows"]]

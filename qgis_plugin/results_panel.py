@@ -11,7 +11,7 @@ from qgis.PyQt.QtCore import Qt, QUrl
 from qgis.PyQt.QtGui import QDesktopServices
 from qgis.PyQt.QtWidgets import QHBoxLayout, QPushButton, QTextBrowser, QVBoxLayout, QWidget
 
-from .plan_results import duration, headline
+from .plan_results import duration, headline, short_headline
 
 PANEL_NAME = "RiverCoverResults"
 _state: dict = {}  # the panel and the bar's message, kept between runs
@@ -45,7 +45,7 @@ def results_html(summary: dict) -> str:
 
 
 def results_panel(iface):
-    """The RiverCover results dock (made once, on the right)."""
+    """The RiverCover results dock (made once, at the bottom)."""
     from qgis.gui import QgsDockWidget
 
     dock = _state.get("dock")
@@ -72,7 +72,7 @@ def results_panel(iface):
     dock.setWidget(body)
     folder.clicked.connect(lambda: open_path(_state["summary"]["folder"]))
     report.clicked.connect(lambda: _state["summary"].get("report") and open_path(_state["summary"]["report"]))
-    iface.addDockWidget(Qt.RightDockWidgetArea, dock)
+    iface.addDockWidget(Qt.BottomDockWidgetArea, dock)  # wide enough for the table of mission files
     _state.update(dock=dock, text=text, report_button=report)
     return dock
 
@@ -90,7 +90,8 @@ def show_results(iface, summary: dict) -> None:
             bar.popWidget(_state["message"])
         except RuntimeError:  # closed by the user: already gone
             pass
-    widget = bar.createMessage("RiverCover", headline(summary))
+    widget = bar.createMessage("RiverCover", short_headline(summary))
+    widget.setToolTip(headline(summary))
     widget.setObjectName("rivercoverResultMessage")
     for text, name, action in (("Open folder", "rivercoverBarFolder", lambda: open_path(summary["folder"])),
                                ("Open report", "rivercoverBarReport",

@@ -524,11 +524,20 @@ def test_loaded_outputs_get_the_plugin_styles(plugin, congaree, tmp_path):
 
     from qgis_plugin.styles import OUTPUT_PROPERTY
 
+    class Errors(QgsProcessingFeedback):
+        seen: list = []
+
+        def reportError(self, error, fatalError=False):  # noqa: N802
+            self.seen.append(error)
+            super().reportError(error, fatalError)
+
     project = QgsProject.instance()
     before = set(project.mapLayers())
+    feedback = Errors()
     result = processing.runAndLoadResults("rivercover:plan", plan_params(
         congaree, tmp_path, MAX_ITEMS=300, PASSES="TEMPORARY_OUTPUT", WAYPOINTS="TEMPORARY_OUTPUT",
-        FENCES="TEMPORARY_OUTPUT", REACH_ENDS="TEMPORARY_OUTPUT", SHALLOW="TEMPORARY_OUTPUT"))
+        FENCES="TEMPORARY_OUTPUT", REACH_ENDS="TEMPORARY_OUTPUT", SHALLOW="TEMPORARY_OUTPUT"), feedback=feedback)
+    assert feedback.seen == []  # every layer loaded (not "The following layers were not correctly generated")
     processing.runAndLoadResults("rivercover:channel", {
         "WATER": congaree["path"], "UPSTREAM": point(congaree["upstream"]), "DOWNSTREAM": point(congaree["downstream"]),
         "SPACING": congaree["spacing_m"], "CENTRELINE": "TEMPORARY_OUTPUT", "BANKS": "TEMPORARY_OUTPUT",

@@ -100,7 +100,8 @@ def test_help_of_the_other_commands_lists_their_options_with_the_defaults(instal
     for option in shared:  # the help QGIS 3.22 prints has no default value: the one the table gives is in the text
         assert option.describe_default() in blocks[option.qgis], (option.qgis, blocks[option.qgis])
         if option.kind != "output":  # an output's block in the help is its layer, without the parameter's help
-            assert f"on the command line {option.cli_flag}" in blocks[option.qgis]
+            assert option.caption in blocks[option.qgis]  # the dialog's label, not a command-line flag
+            assert not re.search(r"(?<![\w-])--[a-z]", blocks[option.qgis]), blocks[option.qgis]
 
 
 def test_run_plan_on_the_command_line(installed, congaree, tmp_path):
@@ -155,11 +156,13 @@ def test_plan_with_tie_lines_writes_them_as_a_layer(installed, congaree, tmp_pat
 
 
 @pytest.mark.parametrize("change, words", [
-    ({"SPACING": -5}, ["Incorrect parameter value for SPACING"]),
-    ({"UPSTREAM": point((-81.3, 33.7))}, ["UPSTREAM (-81.300000, 33.700000 in EPSG:4326) is outside the water layer"]),
-    ({"METHOD": 9}, ["Incorrect parameter value for METHOD"]),
-    ({"MISSION": "/tmp/mission.exe"}, ["unknown format '.exe'; use one of .waypoints"]),
-    ({"WATER": "/no/such/mask.tif"}, ["Incorrect parameter value for WATER"]),
+    ({"SPACING": -5}, ["Incorrect value for “Line spacing” (SPACING): '-5'"]),
+    ({"UPSTREAM": point((-81.3, 33.7))}, ["“Upstream end” (UPSTREAM) (-81.300000, 33.700000 in EPSG:4326) is outside "
+                                          "the water layer"]),
+    ({"METHOD": 9}, ["Incorrect value for “Coverage method” (METHOD): '9'; give one of"]),
+    ({"MISSION": "/tmp/mission.exe"}, ["“Mission file” (MISSION) '/tmp/mission.exe': unknown format '.exe'; use one "
+                                       "of .waypoints"]),
+    ({"WATER": "/no/such/mask.tif"}, ["“Water (mask raster or river polygons)” (WATER): cannot open"]),
 ])
 def test_invalid_parameters_are_qgis_parameter_errors(installed, congaree, tmp_path, change, words):
     out = installed.run("run", "rivercover:plan", "--", *plan_args(congaree, str(tmp_path), **change))
@@ -169,6 +172,8 @@ def test_invalid_parameters_are_qgis_parameter_errors(installed, congaree, tmp_p
     assert "Traceback" not in text, text
     for word in words:
         assert word in text, text
+    assert text.count(words[0]) == 1, text  # once: not three times (the log, the error, the exception)
+    assert not re.search(r"(?<![\w-])--[a-z]", text.replace("--json", "")), text
     assert not (tmp_path / "mission.waypoints").exists()
 
 

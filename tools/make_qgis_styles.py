@@ -1,14 +1,16 @@
 """Write the QML styles of the QGIS plugin's output layers (resources/styles/*.qml).
 
 Run with a Python that imports QGIS: QT_QPA_PLATFORM=offscreen .venv/bin/python tools/make_qgis_styles.py
-The QML files are committed; this script is how they were made (and how to change them).
+The QML files are committed; this script is how they were made (and how to change them); a rerun without a
+change writes the same bytes.
 """
 from __future__ import annotations
 
 import os
 import sys
 
-from qgis.core import (
+os.environ.setdefault("QT_HASH_SEED", "0")  # Qt writes XML attributes in hash order: fixed, so a rerun changes nothing
+from qgis.core import (  # noqa: E402
     QgsCategorizedSymbolRenderer,
     QgsFillSymbol,
     QgsLineSymbol,
@@ -153,7 +155,7 @@ def main() -> int:
     lyr = layer("Polygon", "field=mission:integer&field=file:string&field=kind:string")
     cats = []
     for k, colour in enumerate(PART_COLOURS):
-        fill = QgsFillSymbol.createSimple({"color": colour, "outline_color": colour, "outline_width": "0.6",
+        fill = QgsFillSymbol.createSimple({"color": colour, "outline_color": colour, "outline_width": "0.8",
                                            "style": "solid"})
         fill.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyFillStyle, QgsProperty.fromExpression(
             "CASE WHEN \"kind\" = 'exclusion' THEN 'b_diagonal' ELSE 'solid' END"))

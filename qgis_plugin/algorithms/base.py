@@ -261,9 +261,9 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         value = parameters.get(name)
         if value is None or (isinstance(value, str) and not value.strip()):
             return None, None
-        destination = self.parameterAsOutputLayer(parameters, name, context) or ""
-        if destination and not destination.startswith(("memory:", "TEMPORARY_OUTPUT")):
-            self.outputs.layer_file(destination.split("|")[0])  # removed again should the run fail
+        destination = _destination_file(value, context)
+        if destination:
+            self.outputs.layer_file(destination)  # removed again should the run fail
         sink, dest_id = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
         self._sinks.append(sink)
         if sink is None:
@@ -411,3 +411,18 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         feedback.pushInfo(f"channel: {channel.length:,.0f} m long, median width {channel.median_width:.1f} m, "
                           f"{len(channel.s)} stations")
         return channel
+
+
+def _destination_file(value, context) -> str:
+    """The file an output layer parameter's value names ('' for a memory or temporary layer). Read from the
+    value itself: parameterAsOutputLayer would add the destination to the layers QGIS loads a second time."""
+    from qgis.core import QgsProcessingOutputLayerDefinition
+
+    if isinstance(value, QgsProcessingOutputLayerDefinition):
+        value = value.sink.valueAsString(context.expressionContext())[0]
+    text = str(value or "")
+    if text.startswith("ogr:"):
+        match = re.search(r"dbname='([^']+)'", text)
+        text = match.group(1) if match else ""
+    text = text.split("|")[0]
+    return "" if not text or text.startswith(("memory:", "TEMPORARY_OUTPUT")) else text

@@ -218,7 +218,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             with atomic_write(self.outputs.stage(report)) as fh:
                 fh.write(report_html(plan, channel, summary, rows, split, values, destination, written))
             results["REPORT"] = results["REPORT_HTML"] = report
-        self.summary = {"method": plan.method, "time_s": seconds, "length_m": float(plan.length),
+        self.summary = {"water": self.water_layer(parameters, context).source(),
+                        "method": plan.method, "time_s": seconds, "length_m": float(plan.length),
                         "coverage": results["COVERAGE"], "rows": rows, "report": report,
                         "folder": os.path.dirname(os.path.abspath(destination)), "sorties": results["SORTIE_COUNT"]}
         for line in summary_lines(self.summary):
@@ -385,9 +386,11 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         except ImportError:
             iface = None
         if summary and iface is not None:
+            from ..dialog import remember_water
             from ..results_panel import show_results
 
             show_results(iface, summary)
+            remember_water(summary["water"])
         return {}
 
 
