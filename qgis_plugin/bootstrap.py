@@ -335,6 +335,17 @@ def dependency_problem(refresh: bool = False) -> str | None:
     return _problem_cache[0]
 
 
+def ready_line() -> str:
+    """What the message log's RiverCover tab says when every package imports and passes the self-test."""
+    versions = []
+    for module, _pip, _minimum, _purpose in REQUIREMENTS:
+        found = sys.modules.get(module)
+        versions.append(f"{module} {getattr(found, '__version__', '?')}" if found is not None else module)
+    where = os.path.dirname(getattr(sys.modules.get(CORE), "__file__", "") or "") or "?"
+    return (f"RiverCover ready: its packages import and pass the self-test ({', '.join(versions)}); core at "
+            f"{where}")
+
+
 # ---------------------------------------------------------------- the core
 
 

@@ -53,6 +53,8 @@ class RiverCoverPlugin:
         problem = bootstrap.dependency_problem()
         if problem:
             self.offer_install(problem)
+        else:  # the log's RiverCover tab says what was checked (it only appeared on a problem before)
+            QgsMessageLog.logMessage(bootstrap.ready_line(), "RiverCover", Qgis.Info)
 
     def offer_install(self, problem: str) -> None:
         """The message bar names what is missing or clashes; on Linux an Install button fixes it."""

@@ -82,6 +82,11 @@ STARTUP = textwrap.dedent('''
             result["toolbar"] = [a.text() for a in plugin.toolbar.actions()] if plugin.toolbar else []
             result["provider"] = QgsApplication.processingRegistry().providerById("rivercover") is not None
             result["provider_warning"] = QgsApplication.processingRegistry().providerById("rivercover").warningMessage()
+            from qgis.PyQt.QtWidgets import QDockWidget, QTabWidget
+            viewer = iface.mainWindow().findChild(QDockWidget, "MessageLog")
+            tabs = viewer.findChildren(QTabWidget) if viewer is not None else []
+            result["log_tabs"] = {t.tabText(i): t.widget(i).toPlainText() if hasattr(t.widget(i), "toPlainText") else ""
+                                  for t in tabs for i in range(t.count())}
             layer = QgsRasterLayer(WATER, "congaree_long_mask")
             QgsProject.instance().addMapLayer(layer)
             result["layer_valid"] = layer.isValid()
@@ -119,6 +124,7 @@ def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artif
     assert result["actions"] == ["Plan a coverage survey…"]
     assert result["menu"] == result["actions"] and result["toolbar"] == result["actions"]
     assert result["provider"] and result["provider_warning"] == ""
+    assert "RiverCover ready: its packages import and pass the self-test" in result["log_tabs"].get("RiverCover", "")
     assert result["layer_valid"]
     assert result["dialog"] == "RiverCoverDialog" and result["dialog_title"] == "Plan a coverage survey"
     assert result["screenshot"] and os.path.getsize(png) > 10_000
