@@ -264,6 +264,14 @@ def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
     assert all(s["fences"][0]["vertices"] <= 84 for s in sorties)
     assert result["SORTIES_TIME_S"] == pytest.approx(totals["total_time_s"], abs=0.1)
     assert totals["lower_bound_s"] <= totals["total_time_s"]
+    # every sortie's mission file with its time and its waypoints numbered as its part over the whole tour
+    missions = json.loads(result["MISSIONS"])
+    assert [m["file"] for m in missions] == expected and [m["sortie"] for m in missions] == list(
+        range(1, len(expected) + 1))
+    assert [m["time_s"] for m in missions] == pytest.approx([s["time_s"] for s in sorties], rel=0.05)
+    waypoints = rows(layer_of(result["WAYPOINTS"]))
+    assert {(r["mission"], r["sortie"], r["file"]) for r in waypoints} == {
+        (k, k, os.path.basename(f)) for k, f in enumerate(expected, 1)}
 
 
 def test_plan_without_start_or_mission_writes_a_real_mission_beside_the_water(plugin, congaree, tmp_path):
