@@ -8,7 +8,8 @@ Some core stages run for many seconds between two progress calls (a planner repo
 starts and when it is done). `cancel_watch()` covers those: while the core runs, a watcher thread
 polls `feedback.isCanceled()` every 0.1 s and, on cancel, raises `Cancelled` asynchronously in the
 thread that runs the algorithm (PyThreadState_SetAsyncExc), so pure-Python loops stop at once.
-It is armed only around core computation, never while files or layers are written.
+It is armed around core computation and the writing of a mission's files, which go to a staging
+folder that is discarded on a cancel (outputs.Outputs), never while QGIS writes output layers.
 """
 from __future__ import annotations
 
