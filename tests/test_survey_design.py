@@ -22,7 +22,7 @@ from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write
 from rivercover_core.model.channel import build_channel
 from rivercover_core.mission.thin import route_from_plan
 from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
-from rivercover_core.objectives.swath import swath_coverage, swath_of_track
+from rivercover_core.objectives.swath import depth_swath, swath_coverage, swath_of_track
 
 CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"
 MULTIBEAM = dict(sensor="multibeam", swath_angle=120.0, overlap=10.0, min_depth=1.5)
@@ -73,7 +73,8 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     plan = make_plan(ch, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
     seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95  # measured 0.995
-    assert plan.length <= 1.25 * seen.ideal_length_m  # measured 1.11
+    # measured 1.27: every cluster holds a lane at every station of it (1.11 at the 96% rule)
+    assert plan.length <= 1.30 * seen.ideal_length_m
     # the constant spacing at the 10th-percentile depth drives much further for the same water
     constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
     assert constant.length > 1.5 * plan.length
@@ -139,9 +140,10 @@ def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_
     choice = survey_spacing(ch, None, SensorOptions(depth_raster=paths["depth"], **MULTIBEAM))
     plan = make_plan(ch, method, choice)
     seen = swath_coverage(plan.path, read_depth_raster(paths["depth"], ch), ch.water, 120.0, 0.1, 1.5)
-    assert seen.coverage >= 0.95, method  # measured 0.995-0.998
-    # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
-    assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
+    assert seen.coverage >= 0.95, method  # measured 0.995-1.0
+    # measured 1.25 (lcover), 1.28 (mcover), 1.27 (optimal): every span's count holds a lane's spacing at every
+    # station (1.21-1.23 at the 96% rule); LM-cover has crossings in every cluster
+    assert plan.length <= (1.35 if method == "lmcover" else 1.30) * seen.ideal_length_m, method
     assert plan.shallow is not None and plan.design.shallow_m2 == pytest.approx(plan.shallow.area, abs=0.1)
 
 
@@ -358,7 +360,7 @@ def test_multibeam_coverage_is_the_swath_at_the_local_depth_and_deep_water_cover
     summary, out = multibeam_summary(tmp_path, capsys)
     ch, choice, raster = congaree_adaptive()
     plan = read_plan(str(out))
-    swath = swath_of_track(plan.path, raster, 120.0)
+    swath = swath_of_track(plan.path, depth_swath(raster, 120.0))
     deep = shapely.difference(ch.water, plan.shallow)
     assert summary["coverage"] == pytest.approx(shapely.intersection(ch.water, swath).area / ch.water.area, abs=1e-4)
     assert summary["deep_water_coverage"] == pytest.approx(shapely.intersection(deep, swath).area / deep.area, abs=1e-4)
@@ -397,7 +399,8 @@ def test_a_moved_depth_raster_leaves_the_coverage_unmeasured_with_a_warning(tmp_
     simulated = json.loads(capsys.readouterr().out)
     assert simulated["coverage"] is None and simulated["deep_water_coverage"] is None
     assert any("coverage not measured" in w and "gone.tif" in w for w in simulated["warnings"])
-    assert simulated["time_s"] == summary["time_s"]
+    # the plan file keeps coordinates to 1e-8 degrees, so the time read back may differ in its last digit
+    assert simulated["time_s"] == pytest.approx(summary["time_s"], abs=0.5)
 
 
 @pytest.mark.qgis
