@@ -78,7 +78,7 @@ def test_every_default_fence_of_the_readme_commands_is_stored_by_a_16_kb_board(t
             "jurua": ["plan", jurua, "--upstream=-67.917165,-6.123662", "--downstream=-67.834858,-6.007979",
                       "--spacing", "60", "--method", "optimal", "--endurance", "300",
                       "--landing=-67.887598,-6.147061", "--landing=-67.852218,-6.084877"]}
-    uploaded = 0
+    uploaded = {}
     for name, argv in runs.items():
         folder = tmp_path / name
         folder.mkdir()
@@ -89,9 +89,9 @@ def test_every_default_fence_of_the_readme_commands_is_stored_by_a_16_kb_board(t
                 assert main(["upload", mission, "--connection", vehicle.connection_string, "--timeout", "5",
                              "--item-timeout", "0.3", "--retries", "5", "--quiet"]) == 0, capsys.readouterr().err
                 assert vehicle.fence and vehicle.rally and vehicle.stored
-            uploaded += 1
+            uploaded[name] = uploaded.get(name, 0) + 1
             capsys.readouterr()
-    assert uploaded >= 10 + 9
+    assert uploaded == {"tarauaca": 9, "jurua": 9}  # 9 parts (10 before the spacing became a maximum), 9 sorties
 
 
 @pytest.mark.qgis
