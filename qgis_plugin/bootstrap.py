@@ -35,10 +35,10 @@ def resource(*parts: str) -> str:
 
 
 def help_url() -> str:
-    """The plugin's documentation: the README shipped in the plugin folder (the repository's beside it)."""
+    """The plugin's documentation: docs/qgis.md shipped in the plugin folder (the repository's beside it)."""
     from qgis.PyQt.QtCore import QUrl
 
-    for path in (os.path.join(PLUGIN_DIR, "docs", "README.md"), os.path.join(os.path.dirname(PLUGIN_DIR), "README.md")):
+    for path in (os.path.join(PLUGIN_DIR, "docs", "qgis.md"), os.path.join(os.path.dirname(PLUGIN_DIR), "docs", "qgis.md")):
         if os.path.exists(path):
             return QUrl.fromLocalFile(path).toString()
     return ""

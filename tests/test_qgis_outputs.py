@@ -289,7 +289,11 @@ def test_the_bundled_samples_plan_into_home_never_into_resources_and_the_zip_hol
          "rivercover/resources/samples/samples.json"] + [f"rivercover/resources/samples/{s['file']}"
                                                          for s in samples.values()])
     others = [n for n in names if not n.startswith("rivercover/resources/")]
-    assert all(n.endswith((".py", "README.md", "metadata.txt", "LICENSE")) for n in others), others
+    assert all(n.endswith((".py", "README.md", "metadata.txt", "LICENSE")) or n.startswith("rivercover/docs/")
+               for n in others), others
+    docs = sorted(n for n in os.listdir(os.path.join(ROOT, "docs")) if n.endswith(".md"))
+    assert sorted(n for n in names if n.startswith("rivercover/docs/")) == sorted(
+        ["rivercover/docs/README.md", *(f"rivercover/docs/{n}" for n in docs)])
     assert not [n for n in names if n.endswith((".waypoints", ".fence", ".rally", ".plan", ".html", ".gpkg"))]
 
 

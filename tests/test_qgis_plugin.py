@@ -96,7 +96,7 @@ def test_plan_has_a_parameter_for_every_cli_option_with_its_default(plugin):
     assert alg.parameterDefinition("METHOD").options() == ["zcover", "tcover", "lcover", "mcover", "lmcover",
                                                            "optimal"]
     assert alg.parameterDefinition("START").flags() & alg.parameterDefinition("START").FlagOptional
-    assert "(default 500 m)" in alg.shortHelpString() and alg.helpUrl().endswith("README.md")
+    assert "(default 500 m)" in alg.shortHelpString() and alg.helpUrl().endswith("docs/qgis.md")
     outputs = {o.name() for o in alg.outputDefinitions()}
     assert {"PATH_LENGTH_M", "SURVEY_TIME_S", "COVERAGE", "MISSION", "PASSES", "WAYPOINTS", "REACH_WATER",
             "CENTRELINE", "REACH_ENDS"} <= outputs

@@ -107,7 +107,10 @@ def entries() -> list[tuple[str, str | bytes]]:
     for rel in resource_files():
         out.append((f"{PLUGIN_NAME}/resources/{rel}", os.path.join(RESOURCES_SRC, rel)))
     out.append((f"{PLUGIN_NAME}/metadata.txt", METADATA_SRC))
-    out.append((f"{PLUGIN_NAME}/docs/README.md", os.path.join(ROOT, "README.md")))  # the algorithms' help URL
+    out.append((f"{PLUGIN_NAME}/docs/README.md", os.path.join(ROOT, "README.md")))
+    for name in sorted(os.listdir(os.path.join(ROOT, "docs"))):  # the reference pages: qgis.md is the help URL
+        if name.endswith(".md"):
+            out.append((f"{PLUGIN_NAME}/docs/{name}", os.path.join(ROOT, "docs", name)))
     if not os.path.exists(os.path.join(PLUGIN_SRC, "LICENSE")):
         out.append((f"{PLUGIN_NAME}/LICENSE", LICENSE_TEXT.encode()))
     return sorted(out, key=lambda e: e[0])
