@@ -220,6 +220,24 @@ CURRENT = (
            "from north)", metavar="CSV", extensions=(".csv",), advanced=True, group="current"),
 )
 
+TIDE = (
+    Option("tide", FILE, "Tidal stream at the reach's downstream end: CSV time (ISO 8601 UTC), speed_m_s (+ flood, "
+           "flowing upstream)[, level_m]; the plan is timed from --start-time or the best start in --start-window",
+           metavar="CSV", extensions=(".csv",), group="tide"),
+    Option("tide_constituents", TEXT, "Tidal stream as harmonic constituents instead of --tide: EPOCH;NAME:AMP:PHASE;... "
+           "(NAME M2, S2, N2, K2, K1, O1, P1, Q1, M4, MS4 or a period in hours; AMP m/s, + flood; PHASE degrees at "
+           "EPOCH)", metavar="SPEC", advanced=True, group="tide"),
+    Option("tide_celerity", FLOAT, "Speed at which the tide travels up the reach (default sqrt(g x --depth), "
+           f"{math.sqrt(9.81 * FLOW_DEPTH):.1f} m/s at {FLOW_DEPTH:g} m)", unit="m/s", minimum=0.0, above=True,
+           metavar="M/S", group="tide"),
+    Option("tide_decay", FLOAT, "Share of the tidal amplitude lost by the upstream end (linear up the reach)", 0.0,
+           unit="1", minimum=0.0, maximum=0.99, metavar="F", group="tide"),
+    Option("start_time", TEXT, "When the survey starts, ISO 8601 UTC (default: when the tide series has reached "
+           "the upstream end)", metavar="ISO", group="tide"),
+    Option("start_window", TEXT, "Choose the best start within FIRST/LAST (ISO 8601 UTC): every 10 min, refined to "
+           "30 s; the summary gives the saving over the worst start", metavar="ISO/ISO", group="tide"),
+)
+
 VEHICLE_SPEED_OPTION = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", VEHICLE_SPEED, unit="m/s",
                        minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="vehicle")
 TURNS = (
@@ -332,6 +350,7 @@ LANDINGS = Option("landing", POINTS, "Landing point where sorties may start and 
                   f"lon,lat'; the launch point always is one); moved onto the water when within "
                   f"{LANDING_TOLERANCE:g} m of it", metavar="LON,LAT", qgis_name="LANDINGS", group="sorties")
 PLAN = PLAN[:-1] + SORTIES + (LANDINGS,) + PLAN[-1:]
+PLAN = PLAN[:-1] + TIDE + PLAN[-1:]
 # command-line only: how the terminal run looks, not what is planned
 PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 
@@ -346,6 +365,7 @@ SIMULATE = (
            metavar="M", advanced=True),
     Option("legs", BOOL, "Also give every leg's time (QGIS: the LEGS layer)", False, cli_only=True),
 )
+SIMULATE = SIMULATE + TIDE
 
 RESUME = (
     replace(SIMULATE[0], help="The interrupted run's plan: the saved plan (.geojson), or the mission that flew (.plan, "

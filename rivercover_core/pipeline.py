@@ -43,11 +43,12 @@ def reach_channel(river, values, progress=None):
 def current_of(channel, values):
     from .model import currents
     from .model.currents import CurrentOptions, current_model
+    from .model.tide import tidal_current
 
-    return current_model(channel, CurrentOptions(
+    return tidal_current(channel, current_model(channel, CurrentOptions(
         mean_speed=values.current_speed, depth=currents.DEPTH if getattr(values, "depth", None) is None else values.depth,
         friction=values.friction, gamma=values.gamma,
-        raster=values.current_raster, points=values.current_points))
+        raster=values.current_raster, points=values.current_points)), values)
 
 
 def vehicle_of(values, speed: float | None = None):

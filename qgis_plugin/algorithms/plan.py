@@ -155,6 +155,9 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.finished_message = (f"RiverCover {plan.method}: survey time {pipeline.duration_text(seconds)}, "
                                  f"path {plan.length / 1000:.2f} km, coverage {summary['coverage']:.1%}; "
                                  f"mission {written[0]}")
+        if summary.get("start_time"):  # a tide: when to start, and what the start choice saves
+            self.finished_message += f"; start {summary['start_time']}" + (
+                f" (saves {summary['start_saving']})" if summary.get("start_saving") else "")
         feedback.pushInfo(self.finished_message)
         results.update({
             "PATH_LENGTH_M": float(plan.length), "SURVEY_LENGTH_M": float(plan.survey_length),

@@ -62,7 +62,8 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
             for r in sim["legs"] if len(plan.legs[r["seq"]].coords) >= 2])
         feedback.pushInfo(f"{plan.method}: {sim['time']} for {sim['length_m']:,.0f} m "
                           f"({'feasible' if sim['feasible'] else 'NOT feasible'}), coverage "
-                          f"{'not measured' if sim['coverage'] is None else format(sim['coverage'], '.1%')}")
+                          f"{'not measured' if sim['coverage'] is None else format(sim['coverage'], '.1%')}"
+                          + (f"; start {sim['start_time']}, end {sim['end_time']}" if sim.get("start_time") else ""))
         feedback.setProgress(100)
         total = sim.get("time_s")
         return {"LEGS": legs_id, "TIME_S": total, "TRAVEL_S": sim.get("travel_s"), "TURN_S": sim.get("turn_s"),

@@ -230,6 +230,8 @@ class TidalCurrent:
     celerity: float = 8.0  # m/s up the reach
     decay: float = 0.0  # share of the amplitude lost by the upstream end
     shape: object = None  # a GeometricCurrent at 1 m/s (default tide_shape(channel))
+    start: float | None = None  # when the survey starts (--start-time)
+    window: tuple[float, float] | None = None  # or the window the best start is chosen in (--start-window)
     warnings: tuple[str, ...] = field(default=())
 
     def __post_init__(self):
@@ -263,19 +265,15 @@ class TidalCurrent:
     def velocity_at(self, xy, t) -> np.ndarray:
         return self.prepared(xy).velocity(np.broadcast_to(np.asarray(t, float), (len(np.asarray(xy).reshape(-1, 2)),)))
 
-    def stream_needed(self, start: float, end: float) -> tuple[float, float]:
-        """The span of the downstream series that a survey from start to end reads."""
-        return start - self.channel.length / self.celerity, end
-
     def check_covers(self, start: float, end: float) -> None:
-        first, last = self.stream_needed(start, end)
+        """The series must run from the survey's start to its end. (Up the reach the stream is read up to
+        L / celerity earlier; before the series' first sample it holds its first value.)"""
         s = self.stream
-        if first < s.first - 1e-6 or last > s.last + 1e-6:
+        if start < s.first - 1e-6 or end > s.last + 1e-6:
             raise RiverCoverError(
-                f"the tide series {os.path.basename(s.source) or ''} runs {iso(s.first)} to {iso(s.last)} but the "
-                f"survey from {iso(start)} needs it from {iso(first)} to {iso(last)} ({hours(end - start)} of survey "
-                f"and {hours(self.channel.length / self.celerity)} for the tide to reach the upstream end); give a "
-                f"longer series or another start")
+                f"the tide series {os.path.basename(s.source)} runs {iso(s.first)} to {iso(s.last)} but the survey "
+                f"from {iso(start)} takes about {hours(end - start)}, until {iso(end)}; give a series that runs until then "
+                f"or an earlier start")
 
     def check_start(self, start: float, what: str = "--start-time") -> None:
         s = self.stream
@@ -305,16 +303,46 @@ class PreparedTide:
         return self.river + self.shape * self.tide_speed(t)[:, None]
 
 
-def tidal_current(channel, river, tide: str | None = None, constituents: str | None = None,
-                  celerity: float = 8.0, decay: float = 0.0) -> TidalCurrent | None:
-    """The TidalCurrent the options ask for (a CSV series or harmonic constituents), None without either."""
+GRAVITY = 9.81
+
+
+def default_celerity(depth: float) -> float:
+    """A shallow-water wave's speed sqrt(g H), m/s."""
+    return math.sqrt(GRAVITY * depth)
+
+
+def tidal_current(channel, river, values):
+    """The TidalCurrent the options ask for (--tide or --tide-constituents, --tide-celerity, --tide-decay,
+    --start-time or --start-window); the steady `river` itself without a tide."""
+    from .currents import DEPTH
+
+    tide, constituents = getattr(values, "tide", None), getattr(values, "tide_constituents", None)
+    start_text, window_text = getattr(values, "start_time", None), getattr(values, "start_window", None)
+    if not (tide or constituents):
+        if start_text or window_text:
+            raise RiverCoverError("--start-time and --start-window time the survey in a tide; give --tide too")
+        return river
     if tide and constituents:
         raise RiverCoverError("give either --tide (a series) or --tide-constituents, not both")
-    if tide:
-        stream = read_tide(tide)
-    elif constituents:
-        stream = TideHarmonics(*parse_constituents(constituents))
-    else:
-        return None
-    return TidalCurrent(channel=channel, river=river, stream=stream, celerity=float(celerity), decay=float(decay))
+    if start_text and window_text:
+        raise RiverCoverError("give either --start-time or --start-window, not both")
+    stream = read_tide(tide) if tide else TideHarmonics(*parse_constituents(constituents))
+    depth = getattr(values, "depth", None) or DEPTH
+    celerity = getattr(values, "tide_celerity", None) or default_celerity(depth)
+    model = TidalCurrent(channel=channel, river=river, stream=stream, celerity=float(celerity),
+                         decay=float(getattr(values, "tide_decay", None) or 0.0), shape=tide_shape(channel, depth))
+    window = parse_window(window_text) if window_text else None
+    if window:
+        model.check_start(window[0], "--start-window start")
+        model.check_start(window[1], "--start-window end")
+    start = parse_time(start_text, "--start-time") if start_text else None
+    if start is not None:
+        model.check_start(start)
+    if start is None and window is None:
+        if not math.isfinite(stream.first):
+            raise RiverCoverError("--tide-constituents needs --start-time or --start-window (when the survey starts)")
+        start = math.ceil((stream.first + channel.length / celerity) / 60.0) * 60.0
+    object.__setattr__(model, "start", start)
+    object.__setattr__(model, "window", window)
+    return model
 

@@ -350,7 +350,12 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
     """Plain facts about driving the plan: time (total, travel, turning), distance, passes, coverage of
     the reach (and of its deep water: swath.plan_coverage), metres on land, legs the current makes
     impossible; per-leg times if `legs`."""
-    sim = simulate(plan, current, vehicle, step)
+    if getattr(current, "stream", None) is not None:  # a tide: timed from the survey's start (objectives/timed.py)
+        from .timed import timed_run
+
+        sim, timing = timed_run(plan, current, vehicle, step)
+    else:
+        sim, timing = simulate(plan, current, vehicle, step), {}
     path = plan.path
     warnings = list(getattr(current, "warnings", ()))
     warnings += [blocked_warning(plan.legs[r.seq], r, channel, vehicle) for r in sim.infeasible]
@@ -380,6 +385,7 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
         "current": current.describe(),
         "vehicle": vehicle.describe(),
         "warnings": warnings,
+        **timing,
     }
     if legs:
         out["legs"] = [{"seq": r.seq, "kind": r.kind, "pass_id": r.pass_id, "direction": r.direction,

@@ -252,3 +252,34 @@ def batched_totals(route: Route, starts: np.ndarray, batch: int = 16) -> np.ndar
     """route.totals in batches of starts (the arrays are starts x sub-segments)."""
     return np.concatenate([route.totals(starts[i:i + batch]) for i in range(0, len(starts), batch)]) \
         if len(starts) else np.zeros(0)
+
+
+def timed_run(plan, current, vehicle, step: float = STEP) -> tuple[Simulation, dict]:
+    """The plan under a tidal current from its start (current.start), or from the best start in current.window;
+    and the summary's facts: start_time, end_time, time_s and the start choice. RiverCoverError where the
+    series does not cover the survey (with how long it needs)."""
+    from ..model.tide import hours, iso
+
+    route = Route.of(plan, current, vehicle, step)
+    facts = {}
+    if current.window is not None:
+        choice = choose_start(route, *current.window)
+        ends = choice.starts + np.where(np.isfinite(choice.times), choice.times, 0.0)
+        late = int(np.argmax(ends))
+        current.check_covers(float(choice.starts[late]), float(ends[late]))
+        start = choice.best
+        facts["start_choice"] = choice.facts()
+    else:
+        start = current.start
+    sim = route.simulation(start)
+    total = sim.total_time
+    if np.isfinite(total):
+        current.check_covers(start, start + total)
+    facts = {"start_time": iso(start), "end_time": iso(start + total) if np.isfinite(total) else None,
+             "time_s": round(total, 1) if np.isfinite(total) else None, **facts}
+    if "start_choice" in facts:
+        c = facts["start_choice"]
+        facts["start_saving_s"] = c["saving_s"]
+        if c["saving_s"] is not None:
+            facts["start_saving"] = f"{hours(c['saving_s'])}: starting {iso(start)} rather than {c['worst_start']}"
+    return sim, facts
