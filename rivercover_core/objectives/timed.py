@@ -1,15 +1,14 @@
 """The simulator in time: every sub-segment of a plan timed under the current at the moment the boat is on it.
 
-The route is cut into the steady simulator's sub-segments (at most `step` long, objectives/simulate.py); the
-boat reaches sub-segment i at t_i = start + (turning of the legs up to its own) + sum of dt_j for j < i, and
-dt_i is its length over the ground speed under the tidal current at its midpoint at t_i. That is a Volterra
-system (t_i depends on the times before it), solved by fixed-point iteration on all sub-segments at once and
-for many starts at once (numpy arrays of starts x sub-segments) until no time moves by more than TOLERANCE;
-each pass is one vectorised look-up of the stream. Turning is placed at the start of each leg for the look-up
-(a leg's turns are seconds against a tide of hours). Where the current beats the vehicle the leg is infeasible
-where no stream would let it through; where the stream turns, the boat holds on (at the bank, at anchor)
-until it can go on, to the next WAIT_STEP, and the wait is part of the leg's time. Unknown in a steady
-current, waiting makes the tidal simulator report times where the steady one reports infinity.
+The route is cut into the steady simulator's sub-segments (at most `step` long, objectives/simulate.py) and
+the boat marches along them in order: on sub-segment i, reached at t_i, it takes dt_i = length / ground speed
+under the tidal current at the sub-segment's midpoint at t_i + dt_i / 2 (a predictor-corrector step: a
+midpoint rule in time as in space). The march is sequential over the sub-segments and vectorised over many
+starts at once (the start choice). A leg's turning is placed at its start (seconds against a tide of hours).
+Where the current beats the vehicle, or leaves it less than SLOW x its speed over the ground, the boat holds
+on (at the bank, at anchor) until the stream lets it make that, in WAIT_STEP steps, and the wait is part of
+the leg's time; where no stream within a tidal day would, it crawls on if it can, and where it cannot move
+at all the leg is infeasible (its time infinite, as in the steady simulator).
 
 With a zero stream the current at every sub-segment is the steady one exactly, and the legs' times are the
 steady simulator's bit for bit.
@@ -26,8 +25,7 @@ from .simulate import (STEP, LegResult, Ragged, Simulation, _ground_speed_and_al
 
 WAIT_STEP = 60.0  # s: a boat the current beats looks again this much later
 MAX_WAIT_STEPS = int(25 * 3600 / WAIT_STEP)  # it waits at most a tidal day
-TOLERANCE = 1e-3  # s: the fixed point is reached when no sub-segment's time moves more than this
-MAX_PASSES = 200
+SLOW = 0.25  # a boat making less than this share of its speed over the ground waits for the stream to turn
 
 
 class _Recorder:
@@ -79,62 +77,69 @@ class Route:
 
     # ------------------------------------------------------------ marching
 
-    def _dt(self, t: np.ndarray):
-        """Seconds on each sub-segment reached at times t (K, S); where possible; the current there."""
-        sub = self.sub
-        c = self.tide.river[None] + self.tide.shape[None] * self.tide.tide_speed(t)[..., None]
-        k, s = t.shape
-        g, ok, along = _ground_speed_and_along(c.reshape(-1, 2), np.tile(sub.tangent, (k, 1)), self.speed)
-        g, ok, along = g.reshape(k, s), ok.reshape(k, s), along.reshape(k, s)
-        dt = np.where(ok, sub.length / np.where(ok, g, 1.0), np.inf)
-        if self.waits and not ok.all():
-            dt = np.where(ok, dt, self._waits(t, ok))
-            ok = np.isfinite(dt)
-        return dt, ok, c, along
+    def _ground(self, i: int, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Ground speed on sub-segment i at times t (K,), and where the current lets the boat on."""
+        u = self.tide.gain[i] * self.tide.stream.speed_at(t - self.tide.lag[i])
+        ra, rc, sa, sc = self._components[:, i]
+        cross = rc + sc * u
+        room = self.speed * self.speed - cross * cross
+        g = ra + sa * u + np.sqrt(np.maximum(room, 0.0))
+        return g, (room >= 0.0) & (g > 0.0)
 
-    def _waits(self, t: np.ndarray, ok: np.ndarray) -> np.ndarray:
-        """Where the current beats the vehicle, it holds on until the stream lets it through (WAIT_STEP steps,
-        for at most one tidal day); the wait then replaces the inf of dt by wait + the crossing's own time."""
-        kk, ii = np.nonzero(~ok)
-        tide, sub = self.tide, self.sub
-        later = t[kk, ii][:, None] + WAIT_STEP * np.arange(1, MAX_WAIT_STEPS + 1)[None]
-        speed = tide.gain[ii][:, None] * tide.stream.speed_at(later - tide.lag[ii][:, None])
-        c = tide.river[ii][:, None] + tide.shape[ii][:, None] * speed[..., None]
-        n = len(ii)
-        g, fine, _ = _ground_speed_and_along(c.reshape(-1, 2), np.repeat(sub.tangent[ii], MAX_WAIT_STEPS, axis=0),
-                                             self.speed)
-        g, fine = g.reshape(n, MAX_WAIT_STEPS), fine.reshape(n, MAX_WAIT_STEPS)
+    @property
+    def _components(self) -> np.ndarray:
+        """(4, S): the river's and the tide's (per m/s of stream) components along and across each sub-segment."""
+        cached = self.__dict__.get("_parts")
+        if cached is None:
+            t = self.sub.tangent
+
+            def parts(v):
+                return np.einsum("ij,ij->i", v, t), v[:, 0] * t[:, 1] - v[:, 1] * t[:, 0]
+
+            cached = np.vstack([*parts(self.tide.river), *parts(self.tide.shape)])
+            object.__setattr__(self, "_parts", cached)
+        return cached
+
+    def _wait(self, i: int, t: np.ndarray) -> np.ndarray:
+        """Seconds until the boat makes SLOW x its speed over the ground on sub-segment i (WAIT_STEP steps, within
+        a tidal day; else 0 if it can crawl on, inf if it cannot move at all)."""
+        later = t[:, None] + WAIT_STEP * np.arange(1, MAX_WAIT_STEPS + 1)[None]
+        g, fine = self._ground(i, later.ravel())
+        fine = (fine & (g >= SLOW * self.speed)).reshape(later.shape)
         first = np.argmax(fine, axis=1)
-        cleared = fine[np.arange(n), first]
-        out = np.zeros(t.shape)
-        out[kk, ii] = np.where(cleared, WAIT_STEP * (first + 1) + sub.length[ii] / g[np.arange(n), first], np.inf)
-        return out
+        never = np.where(self._ground(i, t)[1], 0.0, np.inf)
+        return np.where(fine[np.arange(len(t)), first], WAIT_STEP * (first + 1.0), never)
 
-    def arrival(self, starts) -> np.ndarray:
-        """(K, S) the time the boat reaches each sub-segment, for each start (seconds since the epoch)."""
-        starts = np.atleast_1d(np.asarray(starts, float))
-        base = starts[:, None] + self.ahead[None]
-        if self.tide is None or len(self.sub.length) == 0:
-            dt = np.where(self.sub.ok, self.sub.dt, self.sub.length / self.speed)
-            return base + exclusive_cumsum(dt)[None]
-        t = base + exclusive_cumsum(self.sub.length / self.speed)[None]
-        for _ in range(MAX_PASSES):
-            dt, ok, _, _ = self._dt(t)
-            dt = np.where(ok, dt, self.sub.length / self.speed)
-            new = base + exclusive_cumsum(dt, axis=1)
-            moved = float(np.max(np.abs(new - t)))
-            t = new
-            if moved <= TOLERANCE:
-                break
-        return t
+    def march(self, starts) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For each start (K,): the time the boat is half way along each sub-segment, the seconds on it (the
+        wait included) and the wait, (K, S) each. Sequential over the sub-segments, vectorised over the starts;
+        the stream is taken at the middle of each sub-segment in time (a predictor-corrector step)."""
+        t = np.atleast_1d(np.asarray(starts, float)).copy()
+        n = len(self.sub.length)
+        mid, dts, waits = np.empty((len(t), n)), np.empty((len(t), n)), np.zeros((len(t), n))
+        turn_in = np.diff(np.r_[0.0, self.ahead])
+        for i, piece in enumerate(self.sub.length):
+            t = t + turn_in[i]
+            g0, ok = self._ground(i, t)
+            ok &= g0 >= SLOW * self.speed
+            if not ok.all():
+                wait = self._wait(i, t[~ok])
+                waits[~ok, i] = wait
+                t[~ok] = t[~ok] + wait
+                g0[~ok] = self._ground(i, t[~ok])[0]
+            g0 = np.where(g0 > 0, g0, self.speed)
+            g, ok = self._ground(i, t + 0.5 * piece / g0)
+            dt = piece / np.where(ok, g, g0)
+            mid[:, i], dts[:, i] = t + 0.5 * dt, dt + waits[:, i]
+            t = t + dt
+        return mid, dts, waits
 
     def totals(self, starts) -> np.ndarray:
-        """Survey time (s, inf where a leg cannot be driven) for each start: the quick face of simulate()."""
+        """Survey time (s, inf where a leg cannot be driven) for each start: the quick face of simulation()."""
         starts = np.atleast_1d(np.asarray(starts, float))
         if self.tide is None:
             return np.full(len(starts), self.simulation(float(starts[0])).total_time)
-        dt, _, _, _ = self._dt(self.arrival(starts))
-        return dt.sum(axis=1) + float(self.turn_s.sum())
+        return self.march(starts)[1].sum(axis=1) + float(self.turn_s.sum())
 
     def simulation(self, start: float) -> Simulation:
         """simulate() of the plan leaving at `start`."""
@@ -142,7 +147,12 @@ class Route:
         if self.tide is None:
             dt, ok, c, along_track = sub.dt, sub.ok, sub.current, sub.along
         else:
-            dt, ok, c, along_track = (a[0] for a in self._dt(self.arrival([start])))
+            mid, marched, waits = (a[0] for a in self.march([start]))
+            c = self.tide.river + self.tide.shape * self.tide.tide_speed(mid)[:, None]
+            g, fine, along_track = _ground_speed_and_along(c, sub.tangent, self.speed)
+            dt = np.where(fine, sub.length / np.where(fine, g, 1.0), np.inf)
+            dt = np.where((waits == 0) & fine, dt, marched)  # the steady numbers exactly where nothing waited
+            ok = np.isfinite(dt)
         time, blocked = leg_times(sub.leg, sub.length, dt, ok, k)
         worst = np.zeros(k)
         if (~ok).any():
@@ -156,12 +166,6 @@ class Route:
                       blocked_m=float(blocked[i]), worst_current=float(worst[i]), along_current=float(along[i]))
             for i, leg in enumerate(self.plan.legs))
         return Simulation(legs=legs, gaps_m=self.gaps)
-
-
-def exclusive_cumsum(x: np.ndarray, axis: int = -1) -> np.ndarray:
-    """out[i] = sum of x[:i] along the axis."""
-    c = np.cumsum(x, axis=axis)
-    return c - x
 
 
 @dataclass(frozen=True)
@@ -225,10 +229,16 @@ class StartChoice:
 
 COARSE_S = 600.0  # 10 min between starts on the first grid
 REFINE_S = 30.0
+LATE_S = 300.0  # a chosen start stays good when the boat leaves up to 5 min late:
+FRAGILE_S = 600.0  # the survey then takes at most 10 min more
 
 
-def choose_start(route: Route, first: float, last: float, coarse: float = COARSE_S, fine: float = REFINE_S) -> StartChoice:
-    """The best start in [first, last]: every `coarse` seconds, then every `fine` round the best."""
+def choose_start(route: Route, first: float, last: float, coarse: float = COARSE_S, fine: float = REFINE_S,
+                 late: float = LATE_S) -> StartChoice:
+    """The best start in [first, last]: every `coarse` seconds, then every `fine` round the best. A start is
+    scored by the longest survey of the starts up to `late` after it: a wait for the stream is a threshold,
+    and a start just early enough to slip through before the ebb blocks a lane is one a few minutes' delay
+    (or another model of the stream) turns into a wait of hours."""
     n = max(1, int(np.floor((last - first) / coarse + 1e-9)) + 1)
     starts = first + coarse * np.arange(n)
     if starts[-1] < last - 1e-6:
@@ -237,15 +247,24 @@ def choose_start(route: Route, first: float, last: float, coarse: float = COARSE
     if not np.isfinite(times).any():
         raise RiverCoverError("the current beats the vehicle somewhere on the plan at every start in --start-window; "
                               "give a faster --vehicle-speed or another window")
-    i = int(np.argmin(times))
+    robust = fragile(times, np.maximum(times, np.r_[times[1:], times[-1]]))  # and when starting a coarse step late
+    i = int(np.argmin(robust))
     lo, hi = max(first, starts[i] - coarse), min(last, starts[i] + coarse)
-    fine_starts = np.arange(lo, hi + 1e-6, fine)
+    fine_starts = np.arange(lo, hi + late + 1e-6, fine)
     fine_times = batched_totals(route, fine_starts)
-    j = int(np.argmin(fine_times))
-    best, best_time = (fine_starts[j], fine_times[j]) if fine_times[j] < times[i] else (starts[i], times[i])
+    ahead = int(round(late / fine))
+    fine_robust = fragile(fine_times, np.array([fine_times[j:j + ahead + 1].max() for j in range(len(fine_starts))]))
+    fine_robust[fine_starts > hi + 1e-6] = np.inf
+    j = int(np.argmin(fine_robust))
+    best, best_time = (fine_starts[j], fine_times[j]) if fine_robust[j] <= robust[i] else (starts[i], times[i])
     w = int(np.argmax(times))
     return StartChoice(best=float(best), best_time=float(best_time), worst=float(starts[w]),
                        worst_time=float(times[w]), starts=starts, times=times)
+
+
+def fragile(times: np.ndarray, later: np.ndarray) -> np.ndarray:
+    """The survey time of a start, or the longest of those up to LATE_S after it where that is FRAGILE_S more."""
+    return np.where(later - times > FRAGILE_S, later, times)
 
 
 def batched_totals(route: Route, starts: np.ndarray, batch: int = 16) -> np.ndarray:
