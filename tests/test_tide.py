@@ -265,3 +265,25 @@ def test_bad_tide_input_is_one_line_and_exit_2(tmp_path, capsys):
         assert words in err and len(err.splitlines()) == 1, err
     cli.main(base + ["--tide", str(short), "--start-time", "2027-03-01T00:30Z"])
     assert "until 2027-03-01T05:" in capsys.readouterr().err  # how long the survey needs: about 4.6 h
+
+
+# ---------------------------------------------------------------- a first tide-aware planner
+
+
+@NEEDS_RIVERS
+def test_the_tide_aware_plan_beats_the_tide_blind_optimal_at_its_best_start_by_the_judge():
+    """Issue #28's must-show: the tide-aware plan, from the start it chooses in the window, takes at most 0.90 x
+    the tide-blind optimal plan at that plan's own best start, both timed by the judge (measured: 4.37 h from
+    11:49Z against 4.95 h from 10:07Z, 0.88; the winner was planned under the tide averaged over 11:00Z-16:00Z)."""
+    from rivercover_core.coverage.planners.tidal import plan_tidal
+    from rivercover_core.model.tide import parse_window
+
+    ch, case = channel_of("congaree_long"), cases()["congaree_long"]
+    vehicle = Vehicle(speed=1.5)
+    series = judge_series(shared_file("tide_synthetic.csv"))
+    result = plan_tidal(ch, case["spacing_m"], tidal(ch), vehicle, parse_window(WINDOW), start_lonlat=case["start"])
+    aware = judge_time(mission_waypoints(result.plan), result.choice.best, ch, series, vehicle)
+    blind = judge_time(mission_waypoints(result.blind.plan), result.blind.choice.best, ch, series, vehicle)
+    assert aware <= 0.90 * blind, (aware / 3600, blind / 3600)
+    assert result.ratio <= 0.90 and aware == pytest.approx(result.choice.best_time, rel=0.02)
+    assert result.blind.plan.method == result.plan.method == "optimal"
