@@ -237,6 +237,10 @@ TIDE = (
     Option("start_window", TEXT, "Choose the best start within FIRST/LAST (ISO 8601 UTC): every 10 min, refined to "
            "30 s; the summary gives the saving over the worst start", metavar="ISO/ISO", group="tide"),
 )
+TIDE_PLAN = Option("tide_plan", BOOL, "optimal with --tide and --start-window: plan for the tide (the optimal planner "
+                   "under the tide averaged over the survey from each hour of the window; the best of those and the "
+                   "tide-blind plan at its best start; about 12 x the planning time)", False, advanced=True,
+                   group="tide")
 
 VEHICLE_SPEED_OPTION = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", VEHICLE_SPEED, unit="m/s",
                        minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="vehicle")
@@ -350,7 +354,7 @@ LANDINGS = Option("landing", POINTS, "Landing point where sorties may start and 
                   f"lon,lat'; the launch point always is one); moved onto the water when within "
                   f"{LANDING_TOLERANCE:g} m of it", metavar="LON,LAT", qgis_name="LANDINGS", group="sorties")
 PLAN = PLAN[:-1] + SORTIES + (LANDINGS,) + PLAN[-1:]
-PLAN = PLAN[:-1] + TIDE + PLAN[-1:]
+PLAN = PLAN[:-1] + TIDE + (TIDE_PLAN,) + PLAN[-1:]
 # command-line only: how the terminal run looks, not what is planned
 PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 

@@ -71,6 +71,10 @@ def plan_survey(channel, values, progress=None):
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
     options = {k: getattr(values, k) for k in PLANNER_OPTIONS if getattr(values, k, None) is not None}
     spacing = survey_spacing(channel, values.spacing, sensor_of(values))
+    if getattr(values, "tide_plan", False):  # the tide-aware planner (coverage/planners/tidal.py)
+        from .coverage.planners.tidal import tidal_plan_of
+
+        return tidal_plan_of(channel, values, spacing, current, vehicle, options, progress), current, vehicle
     plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
                      max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
                      **options)

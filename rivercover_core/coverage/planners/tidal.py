@@ -94,3 +94,15 @@ def plan_tidal(channel, spacing, tide, vehicle, window: tuple[float, float], met
         candidates.append(Candidate(float(t0), plan, choice))
     best = min(candidates, key=lambda c: c.choice.best_time)
     return TidalPlan(plan=best.plan, choice=best.choice, blind=blind, candidates=tuple(candidates))
+
+
+def tidal_plan_of(channel, values, spacing, current, vehicle, options: dict, progress=None):
+    """pipeline.plan_survey's --tide-plan: the tide-aware plan of the command line's values."""
+    if values.method != "optimal":
+        raise RiverCoverError(f"--tide-plan plans with --method optimal, not {values.method}; give --method optimal")
+    if getattr(current, "window", None) is None:
+        raise RiverCoverError("--tide-plan needs --tide (or --tide-constituents) and --start-window to choose the "
+                              "start in")
+    result = plan_tidal(channel, spacing, current, vehicle, current.window, start_lonlat=values.start,
+                        clearance=values.clearance, max_deviation=values.max_deviation, **options)
+    return result.plan
