@@ -86,15 +86,24 @@ def mission_line(row: dict) -> str:
 
 def headline(summary: dict) -> str:
     count = len(summary["rows"])
-    return (f"{summary['method']}: survey time {duration(summary['time_s'])}, path {summary['length_m'] / 1000:.2f} km, "
-            f"coverage {_percent(summary['coverage'])}; {count} mission file{'s' if count != 1 else ''} in "
-            f"{summary['folder']}")
+    return (f"{summary['method']}: survey time {duration(summary['time_s'])}{_start(summary)}, path "
+            f"{summary['length_m'] / 1000:.2f} km, coverage {_percent(summary['coverage'])}; {count} mission "
+            f"file{'s' if count != 1 else ''} in {summary['folder']}")
+
+
+def _start(summary: dict) -> str:
+    """Under a tide: when the survey starts, and what that start saves against the worst in the window."""
+    if not summary.get("start_time"):
+        return ""
+    saving = f", saving {summary['start_saving']}" if summary.get("start_saving") else ""
+    return f" from {summary['start_time']}{saving}"
 
 
 def short_headline(summary: dict) -> str:
     """The message bar's one line: the method, time, length, coverage and how many mission files."""
     count = len(summary["rows"])
-    return (f"{summary['method']} plan: {duration(summary['time_s'])}, {summary['length_m'] / 1000:.1f} km, "
+    return (f"{summary['method']} plan: {duration(summary['time_s'])}"
+            f"{' from ' + summary['start_time'] if summary.get('start_time') else ''}, {summary['length_m'] / 1000:.1f} km, "
             f"coverage {_percent(summary['coverage'])}, {count} mission file{'s' if count != 1 else ''}")
 
 

@@ -180,7 +180,7 @@ SECTIONS = (
     ("The reach", ("water", "reach")),
     ("The survey: a sensor, or a line spacing", ("sensor", "survey")),
     ("The method", ("method",)),
-    ("The vehicle and the current", ("vehicle", "current")),
+    ("The vehicle and the current", ("vehicle", "current", "tide")),
     ("The mission and its safety", ("mission", "fence", "sorties")),
     ("The log", ("log",)),
     ("A multispectral scene", ("imagery",)),
@@ -263,6 +263,30 @@ CURRENT = (
            "from north)", metavar="CSV", extensions=(".csv",), advanced=True, group="current",
            label='Current measurements (ADCP or drifter CSV)'),
 )
+
+TIDE = (
+    Option("tide", FILE, "Tidal stream at the reach's downstream end: CSV time (ISO 8601 UTC), speed_m_s (+ flood, "
+           "flowing upstream)[, level_m]; the plan is timed from --start-time or the best start in --start-window",
+           metavar="CSV", extensions=(".csv",), group="tide", label="Tidal stream at the downstream end (CSV)"),
+    Option("tide_constituents", TEXT, "Tidal stream as harmonic constituents instead of --tide: EPOCH;NAME:AMP:PHASE;... "
+           "(NAME M2, S2, N2, K2, K1, O1, P1, Q1, M4, MS4 or a period in hours; AMP m/s, + flood; PHASE degrees at "
+           "EPOCH)", metavar="SPEC", advanced=True, group="tide", label="Tidal stream as harmonic constituents"),
+    Option("tide_celerity", FLOAT, "Speed at which the tide travels up the reach (default sqrt(g x --depth), "
+           f"{math.sqrt(9.81 * FLOW_DEPTH):.1f} m/s at {FLOW_DEPTH:g} m)", unit="m/s", minimum=0.0, above=True,
+           metavar="M/S", group="tide", label="Tide's speed up the reach", decimals=2),
+    Option("tide_decay", FLOAT, "Share of the tidal amplitude lost by the upstream end (linear up the reach)", 0.0,
+           unit="1", minimum=0.0, maximum=0.99, metavar="F", group="tide", label="Tide lost by the upstream end",
+           decimals=3),
+    Option("start_time", TEXT, "When the survey starts, ISO 8601 UTC (default: when the tide series has reached "
+           "the upstream end)", metavar="ISO", group="tide", label="Survey start (UTC)"),
+    Option("start_window", TEXT, "Choose the best start within FIRST/LAST (ISO 8601 UTC): every 10 min, refined to "
+           "30 s; the summary gives the saving over the worst start", metavar="ISO/ISO", group="tide",
+           label="Choose the start within (UTC, first/last)"),
+)
+TIDE_PLAN = Option("tide_plan", BOOL, "optimal with --tide and --start-window: plan for the tide (the optimal planner "
+                   "under the tide averaged over the survey from each hour of the window; the best of those and the "
+                   "tide-blind plan at its best start; about 12 x the planning time)", False, advanced=True,
+                   group="tide", label="Plan for the tide")
 
 VEHICLE_SPEED_OPTION = Option("vehicle_speed", FLOAT, "Vehicle speed through the water", VEHICLE_SPEED, unit="m/s",
                        minimum=0.0, above=True, maximum=50.0, metavar="M/S", group="vehicle",
@@ -403,6 +427,7 @@ LANDINGS = Option("landing", POINTS, "Landing point where sorties may start and 
                   f"{LANDING_TOLERANCE:g} m of it", metavar="LON,LAT", group="sorties",
                   label='Landing points for sorties')
 PLAN = PLAN[:-1] + SORTIES + (LANDINGS,) + PLAN[-1:]
+PLAN = PLAN[:-1] + TIDE + (TIDE_PLAN,) + PLAN[-1:]
 # command-line only: how the terminal run looks, not what is planned
 PLAN_CLI_ONLY = (replace(PNG_OUT, help="Also draw the plan to this PNG"),)
 
@@ -419,6 +444,7 @@ SIMULATE = (
     Option("legs", BOOL, "Also give every leg's time (QGIS: the LEGS layer)", False, cli_only=True,
            label="Every leg's time"),
 )
+SIMULATE = SIMULATE + TIDE
 
 RESUME = (
     replace(SIMULATE[0], help="The interrupted run's plan: the saved plan (.geojson), or the mission that flew (.plan, "

@@ -43,11 +43,12 @@ def reach_channel(river, values, progress=None):
 def current_of(channel, values):
     from .model import currents
     from .model.currents import CurrentOptions, current_model
+    from .model.tide import tidal_current
 
-    return current_model(channel, CurrentOptions(
+    return tidal_current(channel, current_model(channel, CurrentOptions(
         mean_speed=values.current_speed, depth=currents.DEPTH if getattr(values, "depth", None) is None else values.depth,
         friction=values.friction, gamma=values.gamma,
-        raster=values.current_raster, points=values.current_points))
+        raster=values.current_raster, points=values.current_points)), values)
 
 
 def vehicle_of(values, speed: float | None = None):
@@ -70,6 +71,10 @@ def plan_survey(channel, values, progress=None):
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
     options = {k: getattr(values, k) for k in PLANNER_OPTIONS if getattr(values, k, None) is not None}
     spacing = survey_spacing(channel, values.spacing, sensor_of(values))
+    if getattr(values, "tide_plan", False):  # the tide-aware planner (coverage/planners/tidal.py)
+        from .coverage.planners.tidal import tidal_plan_of
+
+        return tidal_plan_of(channel, values, spacing, current, vehicle, options, progress), current, vehicle
     plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
                      max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
                      **options)

@@ -221,7 +221,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.summary = {"water": self.water_layer(parameters, context).source(),
                         "method": plan.method, "time_s": seconds, "length_m": float(plan.length),
                         "coverage": results["COVERAGE"], "rows": rows, "report": report,
-                        "folder": os.path.dirname(os.path.abspath(destination)), "sorties": results["SORTIE_COUNT"]}
+                        "folder": os.path.dirname(os.path.abspath(destination)), "sorties": results["SORTIE_COUNT"],
+                        "start_time": summary.get("start_time"), "start_saving": summary.get("start_saving")}
         for line in summary_lines(self.summary):
             feedback.pushInfo(line)
         feedback.setProgress(100)
