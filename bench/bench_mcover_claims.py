@@ -29,7 +29,7 @@ from rivercover_core.geo.synth import SynthParams, make_synth  # noqa: E402
 from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
-from rivercover_core.objectives.simulate import summary  # noqa: E402
+from rivercover_core.objectives.summary import summary  # noqa: E402
 
 # reach -> does the model make M-cover faster than L-cover there (README "M-cover against L-cover")
 MODEL_SAYS_M_FASTER = {"congaree_long": False, "jurua_2017_30km": False, "tarauaca_2017_20km": True}

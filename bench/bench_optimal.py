@@ -73,7 +73,7 @@ def run_case(name: str, method: str) -> dict:
     from rivercover_core.model.channel import build_channel
     from rivercover_core.model.currents import GeometricCurrent
     from rivercover_core.model.vehicle import Vehicle
-    from rivercover_core.objectives.simulate import summary
+    from rivercover_core.objectives.summary import summary
 
     with tempfile.TemporaryDirectory() as tmp:
         case = case_of(name, tmp)

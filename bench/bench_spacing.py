@@ -29,7 +29,7 @@ from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 from rivercover_core.objectives.holidays import neighbour_gaps, plan_holidays  # noqa: E402
-from rivercover_core.objectives.simulate import hms, summary  # noqa: E402
+from rivercover_core.objectives.summary import hms, summary  # noqa: E402
 
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))
 REACHES = ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"]

@@ -32,7 +32,7 @@ from paper_table import REFERENCE, RIVERS, VEHICLE_SPEED, channel_of, markdown  
 from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
-from rivercover_core.objectives.simulate import summary  # noqa: E402
+from rivercover_core.objectives.summary import summary  # noqa: E402
 from rivercover_core.geo.synth import SynthParams, make_synth  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 

@@ -25,7 +25,7 @@ from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
-from rivercover_core.objectives.simulate import hms, summary  # noqa: E402
+from rivercover_core.objectives.summary import hms, summary  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))

@@ -273,7 +273,7 @@ def plan_summary(plan, channel, current, vehicle, swath=None) -> dict:
     the `swath` model, default the lines buffered by half the spacing), clusters and segments."""
     from .model.plan import Search, Spans
     from .objectives.holidays import plan_holidays
-    from .objectives.simulate import summary as simulate_summary
+    from .objectives.summary import summary as simulate_summary
 
     out = {
         "method": plan.method, "path_length_m": round(plan.length, 1), "survey_length_m": round(plan.survey_length, 1),

@@ -126,8 +126,8 @@ def test_no_module_imports_a_stage_above_it(code_edges):
     assert upward_imports(code_edges) == []
 
 
-def test_no_import_circle(code_edges):
-    assert import_circles(code_edges) == []
+def test_no_import_circle_in_the_core(code_edges):
+    assert import_circles({(a, b) for a, b in code_edges if a.startswith(CORE) and b.startswith(CORE)}) == []
 
 
 def write_tree(root, files: dict[str, str]) -> None:

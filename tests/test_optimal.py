@@ -16,7 +16,8 @@ from rivercover_core.coverage.planners import PlanRequest, make_plan
 from rivercover_core.coverage.planners import optimal as op
 from rivercover_core.coverage.planners.mcover import round_tour
 from rivercover_core.model.plan import DOWN, TRANSIT, UP, Plan, plan_from_geojson, plan_to_geojson
-from rivercover_core.objectives.simulate import simulate, summary
+from rivercover_core.objectives.simulate import simulate
+from rivercover_core.objectives.summary import summary
 from rivercover_core.model.vehicle import Vehicle
 from channels import X0, Y0, sine_channel, straight_channel
 from conftest import SHARED_RIVERS as RIVERS

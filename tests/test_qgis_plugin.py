@@ -205,7 +205,7 @@ def test_plan_writes_layers_mission_and_summary(plugin, congaree, core_congaree,
     assert result["COVERAGE"] > 0.95
     from rivercover_core.model.currents import GeometricCurrent
     from rivercover_core.model.vehicle import Vehicle
-    from rivercover_core.objectives.simulate import summary
+    from rivercover_core.objectives.summary import summary
     from rivercover_core.options import MIN_TURN_RADIUS
 
     # the defaults, at SPEED; the boat turns no tighter than MIN_TURN_RADIUS (15 m), as the lines are smoothed

@@ -19,11 +19,12 @@ import pytest
 from scipy.optimize import brentq
 
 from rivercover_core import cli
-from rivercover_core.coverage.plan import SURVEY, UP, Leg, Plan, plan_to_geojson
+from rivercover_core.model.plan import SURVEY, UP, Leg, Plan, plan_to_geojson
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.model.currents import GeometricCurrent, UniformCurrent, lateral_profile
 from rivercover_core.model.vehicle import Vehicle
-from rivercover_core.objectives.simulate import simulate, summary
+from rivercover_core.objectives.simulate import simulate
+from rivercover_core.objectives.summary import summary
 from channels import EPSG, straight_channel
 from conftest import NEEDS_RIVERS, cases, channel_of, plan_of, shared_file
 

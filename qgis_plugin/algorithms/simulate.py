@@ -38,7 +38,7 @@ class SimulateAlgorithm(RiverCoverAlgorithm):
     def perform(self, parameters, context, feedback):
         from rivercover_core import pipeline
         from rivercover_core.mission.flown_plan import load_plan
-        from rivercover_core.objectives.simulate import summary
+        from rivercover_core.objectives.summary import summary
 
         values = values_of(self, self.help_options(), parameters, context)
         plan = load_plan(values.plan, values.spacing)

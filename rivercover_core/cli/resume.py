@@ -14,7 +14,7 @@ def cmd_resume(args) -> int:
     from .survey import read_log_of
     from ..model.plan import plan_in_crs
     from ..errors import RiverCoverError
-    from ..objectives.simulate import summary as simulate_summary
+    from ..objectives.summary import summary as simulate_summary
     from ..options import RESUME, by_name
     from ..survey.resume import resume_start
 

@@ -8,7 +8,7 @@ def cmd_simulate(args) -> int:
     from .. import pipeline
     from ..model.plan import plan_in_crs
     from ..mission.flown_plan import load_plan
-    from ..objectives.simulate import summary
+    from ..objectives.summary import summary
 
     plan = load_plan(args.plan, args.spacing)
     channel = pipeline.reach_channel(pipeline.load_water(args), args)
