@@ -100,12 +100,18 @@ STARTUP = textwrap.dedent('''
 ''')
 
 
-def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artifacts):
-    installed = install(str(tmp_path))
+def plugin_profile(tmp_path):
+    """A QGIS profiles folder whose default profile enables the plugin and skips the version check and tips."""
     profiles = tmp_path / "profiles"
     ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
     ini.parent.mkdir(parents=True)
     ini.write_text("[PythonPlugins]\nrivercover=true\n\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
+    return profiles
+
+
+def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artifacts):
+    installed = install(str(tmp_path))
+    profiles = plugin_profile(tmp_path)
     script = tmp_path / "startup.py"
     script.write_text(STARTUP)
     out_json, png = tmp_path / "desktop.json", os.path.join(artifacts, "plan_dialog_opened.png")
@@ -373,10 +379,7 @@ def test_a_plan_in_the_desktop_reads_in_survey_terms_runs_as_the_cli_and_cancels
                 "spacing": case["spacing_m"], "mission": str(work / "tarauaca.waypoints"),
                 "cancel_mission": str(work / "cancelled" / "tarauaca.waypoints")}
     installed = install(str(tmp_path))
-    profiles = tmp_path / "profiles"
-    ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
-    ini.parent.mkdir(parents=True)
-    ini.write_text("[PythonPlugins]\nrivercover=true\n\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
+    profiles = plugin_profile(tmp_path)
     script = tmp_path / "plan_in_desktop.py"
     script.write_text(PLAN_SCRIPT)
     out_json = tmp_path / "desktop.json"

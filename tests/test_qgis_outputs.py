@@ -17,17 +17,15 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-try:
-    from qgis.core import (
-        QgsApplication,
-        QgsProcessingContext,
-        QgsProcessingException,
-        QgsProcessingFeedback,
-        QgsVectorFileWriter,
-        QgsVectorLayer,
-    )
-except ImportError as exc:  # pragma: no cover - depends on the machine
-    pytest.skip(f"QGIS Python bindings are not importable ({exc})", allow_module_level=True)
+pytest.importorskip("qgis.core", reason="QGIS Python bindings are not importable")
+from qgis.core import (  # noqa: E402
+    QgsApplication,
+    QgsProcessingContext,
+    QgsProcessingException,
+    QgsProcessingFeedback,
+    QgsVectorFileWriter,
+    QgsVectorLayer,
+)
 
 from conftest import ROOT, cases, shared_file  # noqa: E402
 from qgis_inprocess import plan_params, point, run  # noqa: E402
