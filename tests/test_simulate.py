@@ -12,7 +12,8 @@ from rivercover_core import cli
 from rivercover_core.model.currents import CurrentModel, GeometricCurrent, UniformCurrent
 from rivercover_core.model.plan import DOWN, SURVEY, TRANSIT, UP, Leg, Plan, plan_to_geojson
 from rivercover_core.objectives.simulate import (Ragged, dedupe, driven_legs, ground_speed, heading_changes, simulate,
-                                      summary, travel, travel_both_ways)
+                                                 travel, travel_both_ways)
+from rivercover_core.objectives.summary import summary
 from rivercover_core.model.vehicle import Vehicle
 from rivercover_core.options import MIN_TURN_RADIUS
 from channels import EPSG, X0, Y0, straight_channel, write_uv_raster
