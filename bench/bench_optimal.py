@@ -67,13 +67,13 @@ def case_of(name: str, folder: str) -> dict:
 
 
 def run_case(name: str, method: str) -> dict:
-    from rivercover_core.coverage.plan import Search
+    from rivercover_core.model.plan import Search
     from rivercover_core.coverage.planners import make_plan
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel
     from rivercover_core.model.currents import GeometricCurrent
     from rivercover_core.model.vehicle import Vehicle
-    from rivercover_core.objectives.simulate import summary
+    from rivercover_core.objectives.summary import summary
 
     with tempfile.TemporaryDirectory() as tmp:
         case = case_of(name, tmp)

@@ -22,13 +22,14 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
+from bench_sorties import real_cases  # noqa: E402
 from rivercover_core.coverage.planners import make_plan  # noqa: E402
 from rivercover_core.geo.river import load_river  # noqa: E402
 from rivercover_core.model.channel import build_channel  # noqa: E402
 from rivercover_core.model.currents import GeometricCurrent  # noqa: E402
 from rivercover_core.model.vehicle import Vehicle  # noqa: E402
 from rivercover_core.objectives.holidays import neighbour_gaps, plan_holidays  # noqa: E402
-from rivercover_core.objectives.simulate import hms, summary  # noqa: E402
+from rivercover_core.objectives.summary import hms, summary  # noqa: E402
 
 RIVERS = os.environ.get("RIVERCOVER_RIVERS", os.path.join(HERE, "..", "..", "shared", "rivers"))
 REACHES = ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"]
@@ -100,11 +101,9 @@ def main(argv=None) -> int:
     parser.add_argument("--methods", default=",".join(METHODS))
     parser.add_argument("--json", action="store_true", help="print the measures as JSON (what BEFORE holds)")
     args = parser.parse_args(argv)
-    path = os.path.join(RIVERS, "cases.json")
-    if not os.path.exists(path):
-        print(f"skipped: {path} is missing (the real rivers live in ../shared/rivers beside the checkout)")
+    cases = real_cases()
+    if cases is None:
         return 0
-    cases = json.load(open(path))
     vehicle = Vehicle(speed=VEHICLE_SPEED)
     results, rows = {}, []
     for name in args.reaches.split(","):
