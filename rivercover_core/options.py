@@ -57,7 +57,9 @@ FORMATS = {
 }
 DEFAULT_CLEARANCE = 5.0  # m, the most a default clearance keeps survey lanes off the banks
 SENSORS = ("singlebeam", "multibeam")
-STANDARDS = ("iho-1b", "iho-2")  # IHO S-44 5th ed. orders (model/sensors.py holds their Table 1 rules)
+ORDERS = ("exclusive", "special", "1a", "1b", "2")  # IHO S-44 6th ed. (2020) orders (model/orders.py, Table 1)
+# --standard: the 2020 orders, and the 5th edition's single-beam spacing rules under their old names
+STANDARDS = ORDERS + ("iho-1b", "iho-2")
 SWATH_OVERLAP = 10.0  # %, of neighbouring multibeam swaths
 MIN_DEPTH = 1.0  # m: with a depth raster, shallower water is not planned
 OPTIMAL_BEAM = 64  # optimal: states each piece passes on to the next in the search
@@ -247,8 +249,10 @@ MISSION = (
 SENSOR = (
     Option("sensor", CHOICE, "Set the spacing from the sensor instead of --spacing: singlebeam (with --standard) or "
            "multibeam (with --swath-angle), and --depth or --depth-raster", choices=SENSORS, group="sensor"),
-    Option("standard", CHOICE, "Single beam: IHO S-44 order; 1b max(3 x mean depth, 25 m), 2 max(4 x mean depth, "
-           "200 m)", choices=STANDARDS, group="sensor"),
+    Option("standard", CHOICE, "IHO S-44 (2020) order: exclusive (multibeam, 200% coverage: lanes half a swath "
+           "spacing apart), special and 1a (multibeam, 100%), 1b and 2 (single beam at max(3 x mean depth, 25 m) and "
+           "max(4 x mean depth, 200 m), or multibeam); iho-1b, iho-2: the 5th edition's single-beam spacings",
+           choices=STANDARDS, group="sensor"),
     Option("swath_angle", FLOAT, "Multibeam: total swath angle, e.g. 120", unit="deg", minimum=0.0, above=True,
            maximum=180.0, metavar="DEG", group="sensor",
            must="the total swath angle in degrees, between 0 and 180 (exclusive), e.g. 120"),

@@ -151,7 +151,7 @@ def adaptive_spacing(channel, raster, t, depth, sensor: SensorOptions) -> Spacin
     at_min = float(lane_spacing(sensor.min_depth, sensor.swath_angle, sensor.overlap_share))
     d95 = float(np.percentile(deep_depths, 95))
     layout = depth_layout(channel, t, depth, sensor, reference, deep_water=deep)
-    rule = (f"multibeam {sensor.swath_angle:g} deg, {sensor.overlap:g}% overlap, depth-adaptive lanes from "
+    rule = (f"multibeam {sensor.swath_angle:g} deg, {sensor.overlap_words}, depth-adaptive lanes from "
             f"{os.path.basename(sensor.depth_raster)}: 2 d tan(angle/2) x (1 - overlap) at the local depth "
             f"(flat bed), {at_min:.1f} m at {sensor.min_depth:g} m to {float(lane_spacing(d95, sensor.swath_angle, sensor.overlap_share)):.1f} m "
             f"at {d95:.1f} m; {reference:.1f} m at the 10th-percentile depth; water under {sensor.min_depth:g} m not planned")

@@ -2,6 +2,8 @@
 
 * Single-beam echo sounder against IHO S-44 (5th edition, 2008), Table 1, recommended maximum line
   spacing: Order 1b 3 x average depth or 25 m, Order 2 4 x average depth or 200 m, whichever is greater.
+  The 2020 orders 1b and 2 (5% bathymetric coverage) keep that spacing for a single beam; Exclusive,
+  Special and 1a need a swath (model/orders.py), Exclusive's 200% with lanes half the 100% spacing apart.
 * Multibeam: a total swath angle; on a flat bed at depth d the swath is 2 d tan(angle / 2) wide, and
   neighbouring lanes are that less the overlap apart. A sloping bed widens the swath on its deep side
   and narrows it on the shallow one; this model does not.
@@ -21,10 +23,12 @@ from scipy import ndimage
 
 from ..errors import RiverCoverError
 from ..geo.river import RasterFrame
-from ..options import MIN_DEPTH, SENSORS, STANDARDS, SWATH_OVERLAP
+from ..options import MIN_DEPTH, ORDERS, SENSORS, SWATH_OVERLAP
+from .orders import check_sensor_for, order_of
 
-# IHO S-44 5th ed. Table 1: (times the average depth, at least metres), by the orders options.STANDARDS names
-IHO_STANDARDS = dict(zip(STANDARDS, ((3.0, 25.0), (4.0, 200.0))))
+# IHO S-44 5th ed. Table 1: (times the average depth, at least metres) of a single-beam survey, under the
+# 5th edition's names and the 2020 orders that allow a single beam (5% coverage)
+IHO_STANDARDS = {"iho-1b": (3.0, 25.0), "iho-2": (4.0, 200.0), "1b": (3.0, 25.0), "2": (4.0, 200.0)}
 
 
 @dataclass(frozen=True)
@@ -40,8 +44,27 @@ class SensorOptions:
     min_depth: float = MIN_DEPTH  # water shallower than this is not planned (depth-adaptive lanes)
 
     @property
+    def order(self):
+        """The S-44 (2020) order of --standard (model/orders.Order), or None (none, or a 5th-edition name)."""
+        return order_of(self.standard) if self.standard in ORDERS else None
+
+    @property
     def overlap_share(self) -> float:
-        return self.overlap / 100.0
+        """The share of a swath neighbouring lanes share: the --overlap, and for an order asking every point
+        to be seen k times (Exclusive's 200%: k = 2) lanes 1/k of the 100% spacing apart."""
+        k = self.order.multiplicity if self.order is not None else 1
+        return 1.0 - (1.0 - self.overlap / 100.0) / k
+
+    @property
+    def overlap_words(self) -> str:
+        """The overlap in a spacing rule's words."""
+        order = self.order
+        if order is None:
+            return f"{self.overlap:g}% overlap"
+        if order.multiplicity > 1:
+            return (f"{self.overlap:g}% overlap, lanes 1/{order.multiplicity} of that apart for IHO S-44 (2020) "
+                    f"{order.title}'s {order.coverage:g}% coverage")
+        return f"{self.overlap:g}% overlap (IHO S-44 (2020) {order.title}, {order.coverage:g}% coverage)"
 
     def check(self) -> None:
         """One-line errors for options that cannot make a spacing."""
@@ -54,14 +77,17 @@ class SensorOptions:
             raise RiverCoverError(f"--depth must be a positive depth in metres, not {self.depth}")
         if not (np.isfinite(self.min_depth) and self.min_depth > 0):
             raise RiverCoverError(f"--min-depth must be a positive depth in metres, not {self.min_depth}")
+        if self.order is not None:
+            check_sensor_for(self.order, self.sensor)
         if self.sensor == "singlebeam":
             if self.standard not in IHO_STANDARDS:
-                raise RiverCoverError(f"--sensor singlebeam needs --standard {' or '.join(IHO_STANDARDS)} "
+                raise RiverCoverError(f"--sensor singlebeam needs --standard {', '.join(IHO_STANDARDS)} "
                                       f"(IHO S-44 order), not {self.standard!r}")
             return
-        if self.standard is not None:
-            raise RiverCoverError("--standard sets a single-beam spacing; a multibeam spacing comes from "
-                                  "--swath-angle and --overlap, so leave --standard out")
+        if self.standard is not None and self.order is None:
+            raise RiverCoverError(f"--standard {self.standard} sets a single-beam spacing (S-44 5th ed.); a multibeam "
+                                  f"spacing comes from --swath-angle and --overlap, so leave it out or give a 2020 "
+                                  f"order ({', '.join(ORDERS)})")
         if self.swath_angle is None or not (0.0 < self.swath_angle < 180.0):
             raise RiverCoverError(f"--swath-angle must be the total swath angle in degrees, between 0 and 180 "
                                   f"(exclusive), e.g. 120; not {self.swath_angle}")
@@ -94,10 +120,13 @@ def constant_spacing(options: SensorOptions, mean_depth: float) -> tuple[float, 
     if options.sensor == "singlebeam":
         times, at_least = IHO_STANDARDS[options.standard]
         spacing = iho_spacing(options.standard, mean_depth)
-        return spacing, (f"IHO S-44 5th ed. Order {options.standard[4:]}: max({times:g} x mean depth "
-                         f"{mean_depth:.2f} m, {at_least:g} m) = {spacing:.1f} m")
+        rule = f"max({times:g} x mean depth {mean_depth:.2f} m, {at_least:g} m) = {spacing:.1f} m"
+        if options.order is not None:
+            return spacing, (f"IHO S-44 (2020) {options.order.title} ({options.order.coverage:g}% coverage), single "
+                             f"beam at the 5th edition's line spacing: {rule}")
+        return spacing, f"IHO S-44 5th ed. Order {options.standard[4:]}: {rule}"
     spacing = float(lane_spacing(mean_depth, options.swath_angle, options.overlap_share))
-    return spacing, (f"multibeam {options.swath_angle:g} deg, {options.overlap:g}% overlap, flat bed at "
+    return spacing, (f"multibeam {options.swath_angle:g} deg, {options.overlap_words}, flat bed at "
                      f"{mean_depth:.2f} m: 2 d tan(angle/2) x (1 - overlap) = {spacing:.1f} m")
 
 
