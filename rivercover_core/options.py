@@ -66,8 +66,8 @@ OPTIMAL_BEAM = 64  # optimal: states each piece passes on to the next in the sea
 OPTIMAL_MAX_JUMP = 1.0  # optimal: spacings a pass-through may move across on wide water
 OPTIMAL_MAX_STATES = 3000  # optimal: lane splits a piece may take before they are narrowed
 
-FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
-    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points")
+FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS, FILES = (
+    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points", "files")
 
 _LONLAT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
 
@@ -502,4 +502,73 @@ UPLOAD = (
            ".fence and .rally files beside a .waypoints)", False, advanced=True),
     Option("signing_key", FILE, "Sign every message (MAVLink 2 signing) with the vehicle's key: a file of the "
            "32-byte secret or its 64 hex digits", metavar="FILE", advanced=True),
+)
+
+
+# ---------------------------------------------------------------- S-44 QA of what was logged, and infill
+
+SOUNDING_EXTENSIONS = LOG_EXTENSIONS + SOUNDING_TABLE_EXTENSIONS + (".las", ".laz")
+QA_STANDARD = "special"
+HOLIDAY_SOUNDINGS = 1  # qa: a node with fewer soundings is a gap (1: empty)
+SWATH_BEAMS = 64  # qa --swath-from-track: beams a ping
+PING_RATE = 5.0  # Hz, pings a second
+INFILL_CLEARANCE = 3.0  # m: infill lines keep this far off the banks (more than the fence margin)
+MIN_HOLIDAY_AREA = 1.0  # m^2: smaller holidays are listed, not planned
+
+QA = (
+    Option("soundings", FILES, "Soundings: sounding tables (.csv/.tsv/.txt/.xyz: lon, lat, depth or x, y, depth), "
+           "LAS/LAZ point clouds, or ArduPilot logs (.tlog, .bin); one or more", positional=True, required=True,
+           metavar="SOUNDINGS", extensions=SOUNDING_EXTENSIONS),
+    replace(by_name(DEPTH)["csv_epsg"], help="CRS of a table's x/y columns (or of a LAS file whose header has none) "
+            "when they are not lon/lat degrees"),
+) + LOG_READING[1:] + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    Option("standard", CHOICE, "IHO S-44 (2020) order the survey is checked against (every order is also judged on "
+           "its own node size where the grid allows)", QA_STANDARD, choices=ORDERS, group="qa"),
+    Option("resolution", FLOAT, "Grid node size (default: half the order's feature size; 1b, 2: NOAA's bands, 1 m "
+           "to 20 m depth)", unit="m", minimum=0.0, above=True, metavar="M", group="qa"),
+    Option("depth_raster", FILE, "Depth GeoTIFF: the survey area is its cells at least --min-depth deep (as plan "
+           "has it); the depths of --swath-from-track", metavar="TIF", extensions=(".tif", ".tiff"), group="qa"),
+    Option("min_depth", FLOAT, "Water shallower than this is not part of the survey area", MIN_DEPTH, unit="m",
+           minimum=0.0, metavar="M", group="qa"),
+    Option("holiday_soundings", INT, "A node with fewer soundings than this is a gap (1: only empty nodes)",
+           HOLIDAY_SOUNDINGS, minimum=1, metavar="N", advanced=True, group="qa"),
+    Option("swath_from_track", BOOL, "The sonar's data stays in its own software: compute each ping's footprint "
+           "from the logs' track, --depth-raster and --swath-angle", False, group="swath"),
+    replace(by_name(SENSOR)["swath_angle"], group="swath", help="Swath mode: total swath angle, e.g. 120"),
+    Option("beams", INT, "Swath mode: beams a ping", SWATH_BEAMS, minimum=2, metavar="N", advanced=True, group="swath"),
+    Option("ping_rate", FLOAT, "Swath mode: pings a second", PING_RATE, unit="Hz", minimum=0.0, above=True,
+           metavar="HZ", advanced=True, group="swath"),
+    Option("output", OUTPUT, "QA GeoTIFF to write (4 bands, float32: count, depth, sd, TVU ratio)", required=True,
+           short="-o", extensions=(".tif", ".tiff"), metavar="QA.tif", group="output"),
+    Option("holidays", OUTPUT, "Holiday polygons (GeoJSON, WGS84) to write", extensions=(".geojson", ".json"),
+           metavar="HOLIDAYS.geojson", group="output"),
+    Option("report", OUTPUT, "QA report to write (HTML: map, table per order, verdict)", extensions=(".html", ".htm"),
+           metavar="REPORT.html", group="output"),
+    replace(PNG_OUT, help="Also draw the QA map to this PNG", metavar="QA.png", cli_only=True),
+)
+
+INFILL = (
+    Option("holidays", FILE, "Holiday polygons (.geojson written by rivercover qa)", positional=True, required=True,
+           metavar="HOLIDAYS", extensions=(".geojson", ".json"), qgis_name="HOLIDAYS"),
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    Option("start", POINT, "Where the infill begins (default: the --log's last position, else the launch: the "
+           "downstream end)", metavar="LON,LAT", group="survey"),
+    Option("log", FILE, "The survey's log (.tlog, .bin): the infill begins where it ends", flag="--log",
+           metavar="LOG", extensions=(".tlog", ".bin"), group="survey"),
+    replace(LANDINGS, help="Landing point where the infill may end (repeatable; the launch always is one)"),
+    Option("sensor", CHOICE, "The sensor that fills the holidays", "multibeam", choices=("multibeam",), group="sensor"),
+    replace(by_name(SENSOR)["swath_angle"], required=True),
+    by_name(SENSOR)["overlap"],
+    Option("depth_raster", FILE, "Depth GeoTIFF: the swath over each holiday from its depth (else the holidays' "
+           "depth_m, else --depth, the reach's mean depth)", metavar="TIF", extensions=(".tif", ".tiff"), group="sensor"),
+    Option("min_depth", FLOAT, "Holidays shallower than this are listed, not planned (a swath too narrow to be "
+           "worth it)", MIN_DEPTH, unit="m", minimum=0.0, above=True, metavar="M", group="sensor"),
+    Option("min_holiday_area", FLOAT, "Holidays smaller than this are listed, not planned", MIN_HOLIDAY_AREA,
+           unit="m²", minimum=0.0, metavar="M2", group="survey"),
+    Option("clearance", FLOAT, "Infill lines keep this far off the banks (more than the fence margin)",
+           INFILL_CLEARANCE, unit="m", minimum=0.0, metavar="M", group="survey"),
+) + tuple(o for o in MISSION if o.name != "max_deviation") + FENCE + CURRENT + TURNS + (
+    Option("output", OUTPUT, "The infill mission; its extension picks the format", required=True, short="-o",
+           qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
+    replace(PNG_OUT, help="Also draw the infill over the holidays to this PNG", cli_only=True),
 )

@@ -247,3 +247,51 @@ def duration_text(seconds) -> str:
         return "infeasible (the current beats the vehicle on some legs)"
     minutes = int(round(seconds / 60))
     return f"{minutes // 60} h {minutes % 60:02d} m"
+
+
+def qa_of(values, river, channel, progress=None):
+    """(the survey.qa.QAResult of values.soundings over the reach, the depth raster or None, the stream):
+    what `rivercover qa` and QGIS's rivercover:qa both run."""
+    from .model.orders import order_of
+    from .model.sensors import read_depth_raster
+    from .survey.logs import log_options_of
+    from .survey.qa import run_qa
+    from .survey.soundings import SoundingStream, SwathMode
+
+    raster = read_depth_raster(values.depth_raster, channel) if values.depth_raster else None
+    swath = None
+    if values.swath_from_track:
+        if raster is None or values.swath_angle is None:
+            raise RiverCoverError("--swath-from-track computes footprints from the depth raster and the swath angle; "
+                                  "give --depth-raster TIF and --swath-angle DEG")
+        swath = SwathMode(values.swath_angle, raster, values.beams, values.ping_rate)
+    elif values.swath_angle is not None:
+        raise RiverCoverError("--swath-angle belongs to --swath-from-track (footprints from the track); give both, "
+                              "or leave it out to read the soundings")
+    stream = SoundingStream(tuple(values.soundings), river.epsg, csv_epsg=values.csv_epsg,
+                            log_options=log_options_of(values), swath=swath)
+    qa = run_qa(stream, channel.water, order_of(values.standard), resolution=values.resolution, raster=raster,
+                min_depth=values.min_depth, holiday_soundings=values.holiday_soundings, tvu_measured=swath is None,
+                progress=progress)
+    return qa, raster, stream
+
+
+def write_qa_outputs(qa, raster, values) -> tuple[list[str], list[dict]]:
+    """The QA GeoTIFF, and when asked the holidays GeoJSON, the HTML report and the PNG: (paths, holidays)."""
+    from .survey.qa import holiday_features, holiday_polygons, write_holidays, write_qa_geotiff
+    from .survey.qa_report import write_qa_png, write_report
+
+    polys, _ = holiday_polygons(qa.asked)
+    features = holiday_features(qa, polys, raster)
+    write_qa_geotiff(qa, values.output)
+    written = [values.output]
+    if values.holidays:
+        write_holidays(qa, features, values.holidays)
+        written.append(values.holidays)
+    if values.report:
+        write_report(qa, polys, features, list(values.soundings), values.report)
+        written.append(values.report)
+    if getattr(values, "png", None):
+        write_qa_png(qa, polys, values.png)
+        written.append(values.png)
+    return written, features

@@ -23,6 +23,7 @@ COMMAND_MODULES = [
     "rivercover_core.cli.survey",
     "rivercover_core.cli.simulate",
     "rivercover_core.cli.resume",
+    "rivercover_core.cli.qa",
 ]
 
 
@@ -60,7 +61,7 @@ def add_command(sub, name: str, options, func, help: str, description: str | Non
 
 def add_options(parser, options) -> None:
     """argparse arguments for options of rivercover_core.options, one argument group per option group."""
-    from ..options import BOOL, FLOATS, POINTS
+    from ..options import BOOL, FILES, FLOATS, POINTS
 
     groups = {}
     for o in options:
@@ -74,7 +75,7 @@ def add_options(parser, options) -> None:
         kwargs = {"type": _argtype(o), "metavar": metavar, "help": text}
         if not o.positional:
             kwargs.update(dest=o.name, default=o.default, required=o.required)
-        if o.kind == FLOATS:
+        if o.kind in (FLOATS, FILES):
             kwargs["nargs"] = "+"
         if o.kind == POINTS:
             kwargs["action"] = "extend"
@@ -83,9 +84,10 @@ def add_options(parser, options) -> None:
 
 def _argtype(option):
     """One command-line word to a value (FLOATS: one number a word, `--water-values 1 2`)."""
-    from ..options import FLOAT, FLOATS
+    from ..options import FILE, FILES, FLOAT, FLOATS
 
-    one = replace(option, kind=FLOAT) if option.kind == FLOATS else option
+    one = replace(option, kind=FLOAT) if option.kind == FLOATS else replace(option, kind=FILE) \
+        if option.kind == FILES else option
 
     def parse(text: str):
         try:

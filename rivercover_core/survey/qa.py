@@ -403,12 +403,13 @@ def _area_polygon(result: OrderResult):
                               features.shapes(area, mask=area > 0, transform=result.frame.transform)])
 
 
-def holiday_features(qa: QAResult, raster=None) -> list[dict]:
-    """GeoJSON features (WGS84) of the asked order's holidays: id, area, nodes, depth, centroid."""
+def holiday_features(qa: QAResult, polys, raster=None) -> list[dict]:
+    """GeoJSON features (WGS84) of the asked order's holidays (`polys`, holiday_polygons): id, name, area, nodes,
+    depth (the raster's at a point inside, else the nearest sounded node's), a point inside."""
     from ..geo.crs import to_lonlat
 
     result = qa.asked
-    polys, nodes = holiday_polygons(result)
+    nodes = result.holiday_nodes
     out = []
     for k, (poly, n) in enumerate(zip(polys, nodes), start=1):
         centre = np.asarray(poly.representative_point().coords[0])
@@ -436,18 +437,16 @@ def _nearest_depth(stats: NodeStats, xy) -> float | None:
     return round(float(stats.mean[sounded][k]), 2)
 
 
-def write_holidays(qa: QAResult, path: str, raster=None) -> list[dict]:
+def write_holidays(qa: QAResult, features: list[dict], path: str) -> None:
     import json
 
     from ..fileio import atomic_write
 
-    features = holiday_features(qa, raster)
     doc = {"type": "FeatureCollection", "name": "rivercover holidays", "features": features,
            "rivercover": {"kind": "holidays", "order": qa.order.name, "epsg": qa.stats.frame.epsg,
                           "resolution_m": qa.stats.frame.res}}
     with atomic_write(path) as fh:
         json.dump(doc, fh)
-    return features
 
 
 BANDS = ("count", "depth", "sd", "tvu_ratio")
