@@ -295,3 +295,38 @@ def write_qa_outputs(qa, raster, values) -> tuple[list[str], list[dict]]:
         write_qa_png(qa, polys, values.png)
         written.append(values.png)
     return written, features
+
+
+def infill_of(values, channel, progress=None):
+    """(the coverage.infill.Infill over values.holidays, current, vehicle, landing points): what `rivercover
+    infill` and QGIS's rivercover:infill both run. The tour starts at values.start, else where values.log
+    ends, else the launch (the downstream end), and ends at the launch or a values.landing point."""
+    from .coverage.infill import plan_infill, read_holidays
+    from .coverage.passes import PassGeometry
+    from .coverage.planners import snap_launch
+    from .coverage.route import Router
+    from .coverage.sorties import landing_points
+    from .model.sensors import read_depth_raster
+    from .survey.resume import resume_start
+
+    raster = read_depth_raster(values.depth_raster, channel) if values.depth_raster else None
+    holidays = read_holidays(values.holidays, channel.river.epsg, raster, values.depth)
+    launch = snap_launch(channel, channel.downstream)
+    landings = landing_points(channel, launch, values.landing)
+    if values.start is not None:
+        start = resume_start(channel.river.water, channel.river.from_lonlat(np.asarray(values.start, float)), True)
+    elif values.log:
+        from .survey.logs import read_log, track_xy
+
+        track = read_log(values.log).track
+        if not len(track):
+            raise RiverCoverError(f"log {values.log!r} has no positions; give --start LON,LAT")
+        start = resume_start(channel.river.water, track_xy(track, channel.river.epsg)[-1], False)
+    else:
+        start = launch
+    current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
+    router = Router(PassGeometry(channel, values.clearance, 1.0))
+    infill = plan_infill(holidays, channel, router, current, vehicle, landings, start, angle=values.swath_angle,
+                         overlap=values.overlap, min_depth=values.min_depth, min_area=values.min_holiday_area,
+                         clearance=values.clearance)
+    return infill, current, vehicle, landings
