@@ -149,9 +149,9 @@ def congaree_run() -> MultibeamRun:
     return fly(special_plan(), channel_of("congaree_long"), depth_raster())
 
 
-def write_xyz(run: MultibeamRun, path: str, epsg: int) -> str:
+def write_xyz(soundings: np.ndarray, path: str) -> str:
     """The soundings as an x y z table (projected metres, space separated, no header)."""
-    np.savetxt(path, run.soundings, fmt="%.3f")
+    np.savetxt(path, soundings, fmt="%.3f")
     return path
 
 
@@ -164,18 +164,49 @@ def write_lonlat_csv(soundings: np.ndarray, path: str, epsg: int) -> str:
     return path
 
 
-def write_laz(soundings: np.ndarray, path: str, epsg: int, elevation: bool = True) -> str:
+def write_laz(soundings: np.ndarray, path: str, epsg: int, elevation: bool = True, crs: bool = True) -> str:
+    """The soundings as a LAS 1.4 point cloud (LAZ when the path ends .laz), z an elevation (-depth)."""
     import laspy
     from pyproj import CRS
 
     header = laspy.LasHeader(point_format=3, version="1.4")
     header.scales = [0.001, 0.001, 0.001]
     header.offsets = [float(np.floor(soundings[:, 0].min())), float(np.floor(soundings[:, 1].min())), 0.0]
-    header.add_crs(CRS.from_epsg(epsg))
+    if crs:
+        header.add_crs(CRS.from_epsg(epsg))
     las = laspy.LasData(header)
     las.x, las.y = soundings[:, 0], soundings[:, 1]
     las.z = -soundings[:, 2] if elevation else soundings[:, 2]
     las.write(path)
+    return path
+
+
+def write_track_tlog(run: MultibeamRun, path: str, hz: float = 2.0) -> str:
+    """The boat's track (the pings' positions, drift included, dropouts not: the GPS kept logging) as a
+    telemetry log of GLOBAL_POSITION_INT at `hz`, with the vehicle's HEARTBEAT."""
+    from pyproj import Transformer
+
+    from simulated_survey import UNIX_START, TlogWriter, boot_ms
+
+    time, xy, _ = fly_path(run.plan.path)
+    xy = xy.copy()
+    k, start, seconds = DRIFT
+    t0 = _pass_times(run.plan, SPEED)[k][0] + start / SPEED
+    drifted = (time >= t0) & (time < t0 + seconds)
+    drifted_xy = run.xy[(run.time >= t0) & (run.time < t0 + seconds)]
+    xy[drifted] = drifted_xy[:drifted.sum()]
+    every = max(1, int(round(PING_HZ / hz)))
+    time, xy = time[::every], xy[::every]
+    lon, lat = Transformer.from_crs(run.plan.epsg, 4326, always_xy=True).transform(xy[:, 0], xy[:, 1])
+    with TlogWriter(path) as log:
+        mav = log.dialect
+        vehicle = log.sender(1, 1)
+        for t, ms, la, lo in zip(time, boot_ms(time), np.round(np.asarray(lat) * 1e7), np.round(np.asarray(lon) * 1e7)):
+            if int(t * hz) % int(hz) == 0:
+                log.write(UNIX_START + t, vehicle, vehicle.heartbeat_encode(
+                    mav.MAV_TYPE_SURFACE_BOAT, mav.MAV_AUTOPILOT_ARDUPILOTMEGA, 0, 10, 4))
+            log.write(UNIX_START + t + 0.01, vehicle, vehicle.global_position_int_encode(
+                int(ms), int(la), int(lo), 0, 0, 0, 0, 0, 0))
     return path
 
 
