@@ -14,6 +14,7 @@ from qgis.core import (
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterMapLayer,
+    QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
     QgsProcessingParameterRasterDestination,
@@ -62,6 +63,8 @@ def parameter_of(option):
         param = QgsProcessingParameterFile(name, label, QgsProcessingParameterFile.File, extension, None, optional,
                                            f"{option.metavar or name} ({patterns})" if len(option.extensions) > 1
                                            else "")
+    elif option.kind == o.FILES:  # one or more files (sounding tables, point clouds, logs)
+        param = QgsProcessingParameterMultipleLayers(name, label, QgsProcessing.TypeFile, None, optional)
     elif is_raster_output(option):
         param = QgsProcessingParameterRasterDestination(name, label, None, optional, createByDefault=True)
     elif option.kind == o.OUTPUT:
@@ -114,6 +117,8 @@ def value_of(algorithm, option, parameters, context):
     if option.kind == o.POINTS:
         return _parsed(option, algorithm.parameterAsString(parameters, name, context),
                        "points as 'lon,lat; lon,lat' (WGS84)")
+    if option.kind == o.FILES:
+        return [os.path.expanduser(p) for p in algorithm.parameterAsFileList(parameters, name, context)]
     if option.kind == o.FILE:
         path = algorithm.parameterAsFile(parameters, name, context)
         return os.path.expanduser(path) if path else None

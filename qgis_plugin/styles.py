@@ -9,7 +9,7 @@ from .bootstrap import resource
 
 STYLE_DIR = resource("styles")
 STYLES = ("passes", "waypoints", "ends", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
-          "report_passes", "swath", "gaps")
+          "report_passes", "swath", "gaps", "holidays", "qa_grid")
 
 
 def style_path(name: str) -> str:

@@ -276,13 +276,21 @@ def qa_of(values, river, channel, progress=None):
     return qa, raster, stream
 
 
-def write_qa_outputs(qa, raster, values) -> tuple[list[str], list[dict]]:
-    """The QA GeoTIFF, and when asked the holidays GeoJSON, the HTML report and the PNG: (paths, holidays)."""
-    from .survey.qa import holiday_features, holiday_polygons, write_holidays, write_qa_geotiff
-    from .survey.qa_report import write_qa_png, write_report
+def qa_holidays(qa, raster) -> tuple[list, list[dict]]:
+    """(holiday polygons in metres, their GeoJSON features in WGS84) of the asked order."""
+    from .survey.qa import holiday_features, holiday_polygons
 
     polys, _ = holiday_polygons(qa.asked)
-    features = holiday_features(qa, polys, raster)
+    return polys, holiday_features(qa, polys, raster)
+
+
+def write_qa_outputs(qa, raster, values, holidays=None) -> tuple[list[str], list[dict]]:
+    """The QA GeoTIFF, and when asked the holidays GeoJSON, the HTML report and the PNG: (paths, holidays);
+    `holidays`: qa_holidays(qa, raster) when already made."""
+    from .survey.qa import write_holidays, write_qa_geotiff
+    from .survey.qa_report import write_qa_png, write_report
+
+    polys, features = holidays or qa_holidays(qa, raster)
     write_qa_geotiff(qa, values.output)
     written = [values.output]
     if values.holidays:

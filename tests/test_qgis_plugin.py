@@ -38,7 +38,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 from qgis_inprocess import layer_of, plan_params, point, rows, run  # noqa: E402
 
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap", "qa", "infill")
 
 
 # ---------------------------------------------------------------- fixtures
@@ -105,7 +105,7 @@ def test_plan_has_a_parameter_for_every_cli_option_with_its_default(plugin):
 # the command line's name of each algorithm built from an option table, and the table
 TABLE_COMMANDS = {"importlog": ("importlog", "IMPORTLOG"), "report": ("report", "REPORT"),
                   "depth": ("depthmap", "DEPTH"), "export": ("exportmission", "EXPORT"),
-                  "upload": ("uploadmission", "UPLOAD")}
+                  "upload": ("uploadmission", "UPLOAD"), "qa": ("qa", "QA"), "infill": ("infill", "INFILL")}
 
 
 @pytest.mark.parametrize("command", sorted(TABLE_COMMANDS))

@@ -25,7 +25,7 @@ from conftest import cases, shared_file  # noqa: E402
 from qgis_install import QGIS_PROCESS, Installed, install, venv_site_packages  # noqa: E402
 
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap", "qa", "infill")
 
 if not os.path.exists(QGIS_PROCESS):  # pragma: no cover - depends on the machine
     pytest.skip(f"{QGIS_PROCESS} not found; install QGIS 3.22 (make qgis: apt-get install qgis python3-qgis "
@@ -86,7 +86,8 @@ def test_help_lists_a_parameter_for_every_plan_option(installed):
 
 @pytest.mark.parametrize("command, algorithm, table", [
     ("importlog", "importlog", "IMPORTLOG"), ("report", "report", "REPORT"), ("depth", "depthmap", "DEPTH"),
-    ("export", "exportmission", "EXPORT"), ("upload", "uploadmission", "UPLOAD")])
+    ("export", "exportmission", "EXPORT"), ("upload", "uploadmission", "UPLOAD"), ("qa", "qa", "QA"),
+    ("infill", "infill", "INFILL")])
 def test_help_of_the_other_commands_lists_their_options_with_the_defaults(installed, command, algorithm, table):
     """`qgis_process help rivercover:NAME` lists every option of the command's table that is not cli_only,
     with the table's default in its help text."""

@@ -223,7 +223,47 @@ def main() -> int:
     lyr.setRenderer(QgsSingleSymbolRenderer(QgsFillSymbol.createSimple(
         {"color": "#ef4444", "outline_color": "#7f1d1d", "outline_width": "0.3"})))
     save(lyr, "gaps")
+
+    # QA: holidays red, labelled with their name and area; the grid by sounding count (band 1)
+    lyr = layer("MultiPolygon", "field=name:string&field=area_m2:double&field=nodes:integer&field=depth_m:double")
+    fill = QgsFillSymbol.createSimple({"color": "#dc2626", "outline_color": "#7f1d1d", "outline_width": "0.4"})
+    fill.setOpacity(0.7)
+    lyr.setRenderer(QgsSingleSymbolRenderer(fill))
+    lyr.setLabeling(labels("\"name\" || ' ' || format_number(\"area_m2\", 0) || ' m²'", 7.0, True,
+                           QgsPalLayerSettings.OverPoint, 0.0))
+    lyr.setLabelsEnabled(True)
+    save(lyr, "holidays")
+    save_qa_grid_style()
     return 0
+
+
+def save_qa_grid_style() -> None:
+    """The QA GeoTIFF: band 1 (soundings per node) in classes, grey empty, orange under 5, greens from 5 up."""
+    import tempfile
+
+    import numpy as np
+    import rasterio
+    from qgis.core import QgsColorRampShader, QgsRasterLayer, QgsRasterShader, QgsSingleBandPseudoColorRenderer
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "qa.tif")
+        with rasterio.open(path, "w", driver="GTiff", width=4, height=4, count=4, dtype="float32", crs="EPSG:32617",
+                           transform=rasterio.transform.from_origin(500000, 3700000, 1, 1), nodata=-9999) as ds:
+            ds.write(np.arange(64, dtype="float32").reshape(4, 4, 4))
+        lyr = QgsRasterLayer(path, "qa")
+        assert lyr.isValid()
+        ramp = QgsColorRampShader(0.0, 50.0, None, QgsColorRampShader.Discrete)
+        classes = [(0.5, "#9ca3af", "no sounding"), (4.5, "#f59e0b", "1-4 soundings"), (9.5, "#86efac", "5-9"),
+                   (19.5, "#22c55e", "10-19"), (float("inf"), "#15803d", "20 or more")]
+        ramp.setColorRampItemList([QgsColorRampShader.ColorRampItem(v, QColor(c), label) for v, c, label in classes])
+        shader = QgsRasterShader()
+        shader.setRasterShaderFunction(ramp)
+        lyr.setRenderer(QgsSingleBandPseudoColorRenderer(lyr.dataProvider(), 1, shader))
+        target = os.path.join(OUT, "qa_grid.qml")
+        message, ok = lyr.saveNamedStyle(target)
+        if not ok:
+            raise SystemExit(f"cannot write {target}: {message}")
+        print(target)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,9 @@ from .channel import ChannelAlgorithm
 from .depthmap import DepthMapAlgorithm
 from .exportmission import ExportMissionAlgorithm
 from .importlog import ImportLogAlgorithm
+from .infill import InfillAlgorithm
 from .plan import PlanAlgorithm
+from .qa import QAAlgorithm
 from .report import ReportAlgorithm
 from .resume import ResumeAlgorithm
 from .simulate import SimulateAlgorithm
@@ -15,7 +17,7 @@ from .watermask import WaterMaskAlgorithm
 
 ALGORITHMS = [WaterMaskAlgorithm, WaterImageAlgorithm, ChannelAlgorithm, PlanAlgorithm, ExportMissionAlgorithm,
               UploadMissionAlgorithm, SimulateAlgorithm, ImportLogAlgorithm, ReportAlgorithm, ResumeAlgorithm,
-              DepthMapAlgorithm]
+              DepthMapAlgorithm, QAAlgorithm, InfillAlgorithm]
 
 
 def algorithm_classes() -> list:

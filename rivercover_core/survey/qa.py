@@ -20,9 +20,10 @@ coverage, a single beam allowed): water farther than half the order's line spaci
 1b max(3 d, 25 m), 2 max(4 d, 200 m)) from any sounding, i.e. gaps wider than the lines may be apart.
 
 Verdict per order (each on its own node size, coarser nodes summed from the grid's; an order finer
-than the grid is not assessed): at least 95% of the nodes with 5 soundings or more (orders 1b and 2:
-of the sounded nodes), at least 95% of the nodes with 5 or more within TVU, coverage (share of the
-area's nodes sounded) of at least 5% for 1b and 2, and no holiday.
+than the grid is not assessed): at least 95% of the nodes with 5 soundings or more (Exclusive, Special,
+1a; for 1b and 2, single-beam orders judged by their line spacing, the share of the sounded nodes is
+reported only), at least 95% of the nodes with 5 or more within TVU, coverage (share of the area's
+nodes sounded) of at least 5% for 1b and 2, and no holiday.
 """
 from __future__ import annotations
 
@@ -144,9 +145,9 @@ class OrderResult:
     @property
     def failures(self) -> list[str]:
         out = []
-        if self.dense_share < DENSITY_SHARE:
-            out.append(f"{self.dense_share:.1%} of {'the sounded ' if not self.order.full_coverage else ''}nodes hold "
-                       f"{MIN_SOUNDINGS} soundings or more (needs {DENSITY_SHARE:.0%})")
+        if self.order.full_coverage and self.dense_share < DENSITY_SHARE:  # 1b, 2: judged by line spacing
+            out.append(f"{self.dense_share:.1%} of nodes hold {MIN_SOUNDINGS} soundings or more (needs "
+                       f"{DENSITY_SHARE:.0%})")
         if self.tvu_share is not None and self.tvu_share < TVU_SHARE:
             out.append(f"{self.tvu_share:.1%} of the nodes within TVU (needs {TVU_SHARE:.0%})")
         if not self.order.full_coverage and self.coverage < self.order.coverage / 100.0:
@@ -389,9 +390,19 @@ def holiday_polygons(result: OrderResult):
         parts.setdefault(int(value), []).append(shapely.geometry.shape(geom))
     half = result.resolution / 2.0  # the gap's edge lies, on average, half a node into its sounded neighbours
     area = _area_polygon(result)
-    polys = [shapely.intersection(shapely.buffer(shapely.union_all(parts.get(k, [])), half, join_style="mitre"), area)
+    polys = [_polygonal(shapely.intersection(shapely.buffer(shapely.union_all(parts.get(k, [])), half,
+                                                           join_style="mitre"), area))
              for k in range(1, len(result.holiday_nodes) + 1)]
     return polys, result.holiday_nodes
+
+
+def _polygonal(geom):
+    """The polygons of a geometry (an intersection may add lines and points where edges touch), as a
+    Polygon or a MultiPolygon."""
+    parts = [g for g in shapely.get_parts(geom) if g.geom_type == "Polygon" and not g.is_empty]
+    if len(parts) == 1:
+        return parts[0]
+    return shapely.MultiPolygon(parts) if parts else shapely.Polygon()
 
 
 def _area_polygon(result: OrderResult):

@@ -15,10 +15,13 @@ MAX_PIXELS = 1600  # the map's longer side, in grid nodes shown (the grid is str
 
 
 def plot_qa(qa, holidays, path_or_buffer, title: str | None = None) -> None:
-    """Sounding count per node (log scale; grey where empty) and the holidays outlined in red."""
-    from ..views.render import LAND, pyplot
+    """Sounding count per node (log scale; grey where empty) and the holidays outlined in red. Drawn on a
+    bare matplotlib Figure (no pyplot: inside QGIS pyplot's backend would be Qt's, and a GeoPackage layer
+    written in the same qgis_process run then lost its table)."""
+    import matplotlib
+    from matplotlib.figure import Figure
 
-    plt = pyplot()
+    from ..views.render import LAND
     s = qa.stats
     f = s.frame
     count = np.full(f.rows * f.cols, np.nan, np.float32)
@@ -28,9 +31,10 @@ def plot_qa(qa, holidays, path_or_buffer, title: str | None = None) -> None:
     shown = count[::step, ::step]
     extent = (f.x0, f.x0 + f.res * f.cols, f.y1 - f.res * f.rows, f.y1)
     wide = f.cols >= f.rows
-    fig, ax = plt.subplots(figsize=(11, 8.5) if wide else (8.5, 11))
+    fig = Figure(figsize=(11, 8.5) if wide else (8.5, 11))
+    ax = fig.subplots()
     ax.set_facecolor(LAND)
-    cmap = plt.get_cmap("viridis").copy()
+    cmap = matplotlib.colormaps["viridis"].copy()
     cmap.set_under("#bdbdbd")
     from matplotlib.colors import LogNorm
 
@@ -55,7 +59,6 @@ def plot_qa(qa, holidays, path_or_buffer, title: str | None = None) -> None:
                           f"holidays (red), {qa.soundings:,} soundings")
     fig.tight_layout()
     fig.savefig(path_or_buffer, dpi=110, format="png")
-    plt.close(fig)
 
 
 def write_qa_png(qa, holidays, path: str) -> None:
@@ -121,8 +124,8 @@ tr.fail td{{background:#fef2f2}} .verdict{{font-size:2em;font-weight:bold;color:
 <h2>Every order</h2>
 <table><tr><th>order</th><th>node</th><th>nodes with {MIN_SOUNDINGS}+</th><th>within TVU</th><th>coverage</th>
 <th>holidays</th><th>verdict</th><th>why</th></tr>{''.join(orders)}</table>
-<p>Density: at least {DENSITY_SHARE:.0%} of the nodes with {MIN_SOUNDINGS} soundings or more (1b and 2: of the sounded
-nodes). Uncertainty: at least {TVU_SHARE:.0%} of those nodes within the order's TVU. Coverage: 1b and 2 at least 5%.
+<p>Density: at least {DENSITY_SHARE:.0%} of the nodes with {MIN_SOUNDINGS} soundings or more (Exclusive, Special, 1a;
+for 1b and 2, judged by line spacing, the share of the sounded nodes is reported only). Uncertainty: at least {TVU_SHARE:.0%} of those nodes within the order's TVU. Coverage: 1b and 2 at least 5%.
 Holidays: none (Exclusive, Special, 1a: gaps that hold a square of the feature size; 1b, 2: gaps wider than the
 5th edition's line spacing).</p>
 <h2>Holidays{more}</h2>
