@@ -9,7 +9,7 @@ from .bootstrap import resource
 
 STYLE_DIR = resource("styles")
 STYLES = ("passes", "waypoints", "ends", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
-          "report_passes", "swath", "gaps", "holidays", "qa_grid")
+          "report_passes", "swath", "gaps", "holidays")  # vector layers; qa_grid.qml is the QA GeoTIFF's
 
 
 def style_path(name: str) -> str:

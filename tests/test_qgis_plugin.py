@@ -536,7 +536,8 @@ def test_every_style_file_loads(plugin):
 
     geometry = {"passes": "LineString", "waypoints": "Point", "ends": "Point", "centreline": "LineString", "banks": "LineString",
                 "clusters": "MultiPolygon", "vertices": "Point", "water": "MultiPolygon", "track": "LineString",
-                "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon"}
+                "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon",
+                "holidays": "MultiPolygon"}
     for name in STYLES:
         layer = QgsVectorLayer(f"{geometry[name]}?crs=EPSG:32617&field=kind:string", name, "memory")
         message, ok = layer.loadNamedStyle(style_path(name))
