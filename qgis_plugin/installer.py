@@ -57,6 +57,9 @@ VENDOR_PINS = (
     Pin("click", "click==8.5.1", lambda v: v >= (8,)),
     Pin("opencv-python-headless", "opencv-python-headless==4.10.0.84", lambda v: v >= (4, 5)),
     Pin("pymavlink", "pymavlink==2.4.41", lambda v: v >= (2, 4, 30)),
+    # rivercover:qa's LAS/LAZ soundings (laspy, and lazrs's LAZ codec): read inside qgis_process 3.22
+    Pin("laspy", "laspy==2.7.0", lambda v: v >= (2, 0)),
+    Pin("lazrs", "lazrs==0.8.2", lambda v: v >= (0, 5)),
 )
 # OpenCV under any of its wheel names does
 OPENCV_DISTRIBUTIONS = ("opencv-python-headless", "opencv-python", "opencv-contrib-python",

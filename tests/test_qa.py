@@ -253,3 +253,23 @@ class _nothing:
 
     def __exit__(self, *exc):
         return False
+
+
+def test_infill_starts_where_the_log_ends_and_lists_small_holidays(qa_files, run, tmp_path, capsys):
+    _, out, _ = qa_files
+    tlog = sm.write_track_tlog(run, str(tmp_path / "track.tlog"))
+    mission = tmp_path / "infill.geojson"
+    code = main(["infill", out["holidays"], *reach_args(), "--log", tlog, "--swath-angle", "120", "--depth-raster",
+                 shared_file(sm.DEPTH_FILE), "--min-depth", str(sm.MIN_DEPTH), "--min-holiday-area", "50",
+                 "-o", str(mission), "-q"])
+    assert code == 0
+    summary = json.loads(capsys.readouterr().out)
+    small = [s for s in summary["skipped"] if "too small" in s["why"]]
+    assert small and all(s["area_m2"] < 50 for s in small)
+    assert all(p["area_m2"] >= 50 for p in summary["planned"])
+    from rivercover_core.coverage.plan import read_plan
+    from rivercover_core.survey.logs import read_log, track_xy
+
+    plan = read_plan(str(mission))
+    last = track_xy(read_log(tlog).track, EPSG)[-1]
+    assert np.hypot(*(np.asarray(plan.start) - last)) < 2.0  # the boat's last logged position, on the water
