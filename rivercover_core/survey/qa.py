@@ -380,20 +380,48 @@ def run_qa(stream, water, order: Order, *, resolution: float | None = None, rast
 
 def holiday_polygons(result: OrderResult):
     """(polygons in the grid's CRS, nodes of each), one per holiday."""
+    from affine import Affine
     from rasterio import features
 
     labels = result.holiday_labels
     if not len(result.holiday_nodes):
         return [], result.holiday_nodes
-    parts: dict[int, list] = {}
-    for geom, value in features.shapes(labels, mask=labels > 0, transform=result.frame.transform, connectivity=8):
-        parts.setdefault(int(value), []).append(shapely.geometry.shape(geom))
+    polys = []
+    for k, window in enumerate(ndimage.find_objects(labels), start=1):  # each holiday traced in its own box
+        own = (labels[window] == k).astype(np.uint8)
+        transform = result.frame.transform * Affine.translation(window[1].start, window[0].start)
+        polys.append(shapely.union_all([shapely.geometry.shape(g) for g, _ in
+                                        features.shapes(own, mask=own > 0, transform=transform, connectivity=8)]))
     half = result.resolution / 2.0  # the gap's edge lies, on average, half a node into its sounded neighbours
-    area = _area_polygon(result)
-    polys = [_polygonal(shapely.intersection(shapely.buffer(shapely.union_all(parts.get(k, [])), half,
-                                                           join_style="mitre"), area))
-             for k in range(1, len(result.holiday_nodes) + 1)]
-    return polys, result.holiday_nodes
+    grown = shapely.buffer(polys, half, join_style="mitre")
+    return [_polygonal(g) for g in _clipped_to_area(grown, result)], result.holiday_nodes
+
+
+AREA_TILE = 64  # nodes: the survey area is cut into tiles this wide, so that each holiday is clipped by a few
+
+
+def _clipped_to_area(geoms, result: "OrderResult"):
+    """Each geometry clipped to the survey area (its nodes as polygons), by the area's tiles it meets: a
+    reach's area is one polygon of tens of thousands of vertices, too many to intersect each holiday with."""
+    from affine import Affine
+    from rasterio import features
+
+    f = result.frame
+    tiles = []
+    for r0 in range(0, f.rows, AREA_TILE):
+        for c0 in range(0, f.cols, AREA_TILE):
+            block = result.area_mask[r0:r0 + AREA_TILE, c0:c0 + AREA_TILE]
+            if not block.any():
+                continue
+            transform = f.transform * Affine.translation(c0, r0)
+            mask = block.astype(np.uint8)
+            tiles += [shapely.geometry.shape(g) for g, _ in features.shapes(mask, mask=mask > 0, transform=transform)]
+    tree = shapely.STRtree(tiles)
+    out = []
+    for g in geoms:
+        near = tree.query(g, predicate="intersects")
+        out.append(shapely.intersection(g, shapely.union_all([tiles[i] for i in near])) if len(near) else shapely.Polygon())
+    return out
 
 
 def _polygonal(geom):
@@ -403,15 +431,6 @@ def _polygonal(geom):
     if len(parts) == 1:
         return parts[0]
     return shapely.MultiPolygon(parts) if parts else shapely.Polygon()
-
-
-def _area_polygon(result: OrderResult):
-    """The survey area's nodes as polygons (the order's frame)."""
-    from rasterio import features
-
-    area = (result.area_mask).astype(np.uint8)
-    return shapely.union_all([shapely.geometry.shape(g) for g, v in
-                              features.shapes(area, mask=area > 0, transform=result.frame.transform)])
 
 
 def holiday_features(qa: QAResult, polys, raster=None) -> list[dict]:
@@ -463,28 +482,37 @@ def write_holidays(qa: QAResult, features: list[dict], path: str) -> None:
 BANDS = ("count", "depth", "sd", "tvu_ratio")
 
 
-def grid_bands(qa: QAResult) -> np.ndarray:
-    """(4, rows, cols) float32: sounding count, mean depth, standard deviation, TVU ratio; NaN off the area."""
+def grid_bands(qa: QAResult, rows: slice | None = None) -> np.ndarray:
+    """(4, rows, cols) float32 of the grid (or of a range of its rows); NaN off the area."""
+    s, f = qa.stats, qa.stats.frame
+    r0, r1 = (0, f.rows) if rows is None else (rows.start, min(rows.stop, f.rows))
+    lo, hi = np.searchsorted(s.nodes, [r0 * f.cols, r1 * f.cols])  # nodes are sorted row by row
+    out = np.full((4, (r1 - r0) * f.cols), np.nan, np.float32)
+    out[:, s.nodes[lo:hi] - r0 * f.cols] = node_bands_of(qa, lo, hi)
+    return out.reshape(4, r1 - r0, f.cols)
+
+
+def node_bands_of(qa: QAResult, lo: int, hi: int) -> np.ndarray:
     s = qa.stats
-    f = s.frame
-    ratio = Z95 * s.sd / qa.order.tvu(s.mean)
-    out = np.full((4, f.rows * f.cols), np.nan, np.float32)
-    for band, values in enumerate((s.count, s.mean, s.sd, ratio)):
-        out[band, s.nodes] = values
-    return out.reshape(4, f.rows, f.cols)
+    count, total, squares = s.count[lo:hi], s.total[lo:hi], s.squares[lo:hi]
+    part = NodeStats(s.frame, s.nodes[lo:hi], count, total, squares, s.reference)
+    ratio = Z95 * part.sd / qa.order.tvu(part.mean)
+    return np.vstack([count, part.mean, part.sd, ratio]).astype(np.float32)
 
 
 NODATA = -9999.0
+WINDOW_ROWS = 512  # the GeoTIFF is written this many rows at a time (a 0.25 m grid of a reach is 70 M nodes)
 
 
 def write_qa_geotiff(qa: QAResult, path: str) -> None:
     """The grid's four bands (BANDS), float32, nodata off the survey area, written atomically."""
     import rasterio
 
+    from rasterio.windows import Window
+
     from ..fileio import atomic_path
 
     f = qa.stats.frame
-    bands = grid_bands(qa)
     profile = {"driver": "GTiff", "width": f.cols, "height": f.rows, "count": len(BANDS), "dtype": "float32",
                "crs": f"EPSG:{f.epsg}", "transform": f.transform, "nodata": NODATA, "compress": "deflate",
                "predictor": 3}
@@ -492,8 +520,11 @@ def write_qa_geotiff(qa: QAResult, path: str) -> None:
         profile.update(tiled=True, blockxsize=256, blockysize=256)
     with atomic_path(path) as tmp:
         with rasterio.open(tmp, "w", **profile) as ds:
+            for r0 in range(0, f.rows, WINDOW_ROWS):
+                bands = grid_bands(qa, slice(r0, r0 + WINDOW_ROWS))
+                bands[~np.isfinite(bands)] = NODATA
+                ds.write(bands, window=Window(0, r0, f.cols, bands.shape[1]))
             for k, name in enumerate(BANDS, start=1):
-                ds.write(np.where(np.isfinite(bands[k - 1]), bands[k - 1], NODATA).astype(np.float32), k)
                 ds.set_band_description(k, name)
             ds.update_tags(SOFTWARE="rivercover", ORDER=qa.order.name, RESOLUTION_RULE=qa.resolution_rule,
                            PASS=str(not qa.asked.failures))

@@ -24,11 +24,11 @@ def plot_qa(qa, holidays, path_or_buffer, title: str | None = None) -> None:
     from ..views.render import LAND
     s = qa.stats
     f = s.frame
-    count = np.full(f.rows * f.cols, np.nan, np.float32)
-    count[s.nodes] = s.count
-    count = count.reshape(f.rows, f.cols)
     step = max(1, int(np.ceil(max(f.rows, f.cols) / MAX_PIXELS)))
-    shown = count[::step, ::step]
+    row, col = np.divmod(s.nodes, f.cols)  # every step-th node of every step-th row: the picture's pixels
+    on = (row % step == 0) & (col % step == 0)
+    shown = np.full((-(-f.rows // step), -(-f.cols // step)), np.nan, np.float32)
+    shown[row[on] // step, col[on] // step] = s.count[on]
     extent = (f.x0, f.x0 + f.res * f.cols, f.y1 - f.res * f.rows, f.y1)
     wide = f.cols >= f.rows
     fig = Figure(figsize=(11, 8.5) if wide else (8.5, 11))
