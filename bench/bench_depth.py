@@ -6,6 +6,24 @@ map's errors. Target: 60 s and 4 GB on a 2-core machine. Not a test: run it by h
 
 --blas-threads sets OPENBLAS_NUM_THREADS before numpy loads: on a 2-core machine shared with other
 busy processes, OpenBLAS's two threads contend for the cores and run several times slower than one.
+
+Measured with --blas-threads 1 on 2 cores at a load average of 5.8 (other jobs running), main and
+this version run alternately, twice each (seconds):
+
+| stage                              | constant mean, Matern 5/2 | trend, waterline, Matern 3/2 |
+| ---------------------------------- | ------------------------- | ---------------------------- |
+| check soundings, frame (and banks) | 0.61 / 0.24               | 2.95 / 1.60                  |
+| fit kernel                         | 6.93 / 3.60 (ML)          | 3.66 / 2.20 (REML)           |
+| water's edge (bank variance)       | -                         | 2.18 / 1.53                  |
+| predict 10% hold-out               | 2.20 / 1.73               | 2.44 / 2.30                  |
+| predict grid (local GP)            | 19.23 / 11.93             | 13.29 / 16.29                |
+| depth_map total                    | 29.8 / 17.9               | 25.2 / 24.4                  |
+| map RMSE between the outer passes  | 0.017 m                   | 0.019 m                      |
+| map RMSE over all water            | 0.019 m                   | 0.059 m                      |
+
+The last line: this reach's bed is 1 +- 0.5 m deep at its banks, varying along them (a wall, not
+a shore), while the waterline is taken as a contour of the bed; the synthetic rivers of the tests
+(a shore of 0.3 m) are where the map's error and its sd are checked against the truth.
 """
 from __future__ import annotations
 
@@ -78,7 +96,8 @@ def main() -> None:
     xy, depth = synthetic_soundings(reach, args.soundings, spacing=10.0, gps_sigma=0.8, depth_sigma=0.15, seed=3)
     rows.append(("make reach and soundings", time.perf_counter() - t0))
 
-    stages = {"checking": "check soundings, (s, n) frame", "fitting": "fit kernel (marginal likelihood)",
+    stages = {"checking": "check soundings, (s, n) frame", "fitting": "fit kernel (REML)",
+              "weighing": "water's edge (bank variance)",
               "predicting": "predict 10% hold-out", "laying": "grid cells and their (s, n)",
               "depth block": "predict grid (local GP)"}
     marks = []  # (time, stage) at the first message of each stage
@@ -121,11 +140,14 @@ def main() -> None:
     print(f"{'peak memory (max RSS, MB)':<40}{peak_rss_mb():>10.0f}")
     k = dmap.kernel
     print(f"kernel: along {k.length_along:.1f} m, across {k.length_across:.1f} m, "
-          f"signal sd {np.sqrt(k.variance):.3f} m, noise sd {np.sqrt(k.noise):.3f} m")
+          f"signal sd {np.sqrt(k.variance):.3f} m, noise sd {np.sqrt(k.noise):.3f} m, "
+          f"bank sd {np.sqrt(k.bank_variance or 0.0):.3f} m ({s['waterline_points']} waterline points)")
     print(f"hold-out RMSE {dmap.holdout_rmse:.3f} m over {dmap.holdout_count:,} soundings "
           f"(injected sonar noise 0.150 m, GPS 0.8 m); z RMS {dmap.holdout_z_rms:.2f}")
+    sd = dmap.std[rr, cc]
     print(f"map vs true bed: RMSE {np.sqrt(np.mean(err[inside] ** 2)):.3f} m between the outer passes, "
-          f"{np.sqrt(np.mean(err ** 2)):.3f} m over all water; median std {s['std_median_m']} m")
+          f"{np.sqrt(np.mean(err ** 2)):.3f} m over all water; median std {s['std_median_m']} m; "
+          f"within 2 std {np.mean(np.abs(err) <= 2 * sd):.1%} of the cells")
     verdict = "PASS" if total <= 60 and peak_rss_mb() <= 4096 else "OVER TARGET"
     print(f"target 60 s and 4096 MB: {verdict}")
 

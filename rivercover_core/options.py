@@ -242,7 +242,7 @@ MISSION = (
            "BRD_SD_MISSION holds more)", DEFAULT_MAX_ITEMS, minimum=MIN_MAX_ITEMS, metavar="N", advanced=True,
            group="mission"),
     Option("max_deviation", FLOAT, "Waypoints are thinned to this cross-track deviation (at most a tenth of the "
-           "spacing)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
+           "narrowest swath: the spacing, or the lane spacing at --min-depth)", 1.0, unit="m", minimum=0.0, above=True, metavar="M", advanced=True, group="mission"),
     Option("rtl", BOOL, "End the mission with RETURN_TO_LAUNCH", False, advanced=True, group="mission"),
 )
 
@@ -268,9 +268,12 @@ SENSOR = (
 )
 
 FENCE = (
-    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon round its stretch of water and "
-           f"the island exclusions together ({FENCE_STORE_ITEMS}: the fence store of a 16 KB board)",
+    Option("fence_vertices", INT, "Fence items per mission: the inclusion polygon's vertices and the island "
+           f"exclusions' together ({FENCE_STORE_ITEMS}: what a 16 KB board takes)",
            FENCE_STORE_ITEMS, minimum=MIN_POLYGON_VERTICES, metavar="N", advanced=True, group="fence"),
+    Option("fence_bytes", INT, f"Bytes of the vehicle's fence store ({FENCE_STORE_BYTES} on a 16 KB board: 4, then 2 "
+           "a polygon and 8 a vertex, 13 a circle, 1 at the end); each mission's fence is planned a vertex below it",
+           FENCE_STORE_BYTES, minimum=39, metavar="N", advanced=True, group="fence"),
     Option("fence_margin", FLOAT, "Every leg of the mission stays this far inside its fence (ArduPilot's "
            "FENCE_MARGIN)", DEFAULT_FENCE_MARGIN_M, unit="m", minimum=0.0, metavar="M", advanced=True, group="fence"),
     Option("no_fence", BOOL, "Write no geofence and no rally points with the mission", False, advanced=True,
@@ -349,8 +352,11 @@ SIMULATE = (
 )
 
 RESUME = (
-    replace(SIMULATE[0], help="Saved plan of the interrupted run (.geojson written by rivercover plan)"),
-) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    replace(SIMULATE[0], help="The interrupted run's plan: the saved plan (.geojson), or the mission that flew (.plan, "
+                              ".waypoints) as rivercover plan wrote it; it carries the water, the ends, the landing "
+                              "points and the mission's options, so those need not be given again"),
+) + with_changes(WATER, water={"positional": False, "flag": "--water", "required": False}) + with_changes(
+    REACH, upstream={"required": False}, downstream={"required": False}) + (
     Option("min_seen", FLOAT, "A pass with less of its planned swath seen is surveyed again", MIN_SEEN, unit="1",
            minimum=0.0, above=True, maximum=1.0, metavar="F", must="a share of a pass's swath in (0, 1]"),
     Option("start", POINT, "Where the rest begins (default: where the log ends)", metavar="LON,LAT"),

@@ -111,6 +111,48 @@ def write_shallow(plan, path: str) -> str:
     with atomic_write(path) as fh:
         json.dump(doc, fh)
     return path
+# What a plan carries of the options it was written with, so that resume (and report, simulate) given the
+# saved plan or the mission that flew need none of them again: the reach, the landing points, the
+# mission's and the fence's settings, the current and the vehicle.
+CARRIED_SETTINGS = ("water", "water_values", "water_min", "min_area", "upstream", "downstream", "snap_tolerance", "ds",
+                    "start", "landing", "speed", "transit_speed", "max_items", "rtl", "fence_vertices", "fence_bytes",
+                    "fence_margin", "no_fence", "current_speed", "depth", "friction", "gamma", "current_raster",
+                    "current_points", "turn_rate", "min_turn_radius")
+PATH_SETTINGS = ("water", "current_raster", "current_points")
+
+
+def with_settings(plan, values):
+    """The plan carrying the CARRIED_SETTINGS of `values` (files as absolute paths)."""
+    import os
+    from dataclasses import replace
+
+    settings = {}
+    for name in CARRIED_SETTINGS:
+        value = getattr(values, name, None)
+        if value is None:
+            continue
+        if name in PATH_SETTINGS and isinstance(value, str) and os.path.exists(value):
+            value = os.path.abspath(value)
+        settings[name] = [list(v) for v in value] if name == "landing" else (
+            list(value) if isinstance(value, tuple) else value)
+    return replace(plan, settings=settings)
+
+
+def carried_value(values, name: str, plan, default=None):
+    """values.name where the user gave it (not None), else what the plan carries, else `default`."""
+    value = getattr(values, name, None)
+    if value is not None:
+        return value
+    carried = plan.settings.get(name)
+    if carried is None:
+        return default
+    if name in ("upstream", "downstream", "start"):
+        return tuple(carried)
+    if name == "landing":
+        return [tuple(p) for p in carried]
+    return carried
+
+
 def write_plan(plan, values, log=None, water=None) -> list[str]:
     """The mission or lines file(s) of values.output; a long mission is split at values.max_items."""
     return write_plan_files(plan, values, log, water).paths
@@ -121,6 +163,7 @@ def write_plan_files(plan, values, log=None, water=None, rally_xy=None):
     values.no_fence is not set; rally points at `rally_xy` (default: the launch point)."""
     from .mission.output import export_plan
 
+    plan = with_settings(plan, values)
     written = export_plan(plan, values.output, export_settings(plan, values), log=log, water=water,
                           fence=fence_settings(values), rally_xy=rally_xy)
     if plan.shallow is not None and not plan.shallow.is_empty:  # the water too shallow to plan, beside it
@@ -141,7 +184,8 @@ def fence_settings(values):
 
     return FenceSettings(enabled=not getattr(values, "no_fence", False),
                          vertices=getattr(values, "fence_vertices", FenceSettings.vertices),
-                         margin=getattr(values, "fence_margin", FenceSettings.margin))
+                         margin=getattr(values, "fence_margin", FenceSettings.margin),
+                         store_bytes=getattr(values, "fence_bytes", FenceSettings.store_bytes))
 
 
 def landings_of(channel, values, launch=None):
@@ -166,16 +210,29 @@ def split_sorties(plan, channel, current, vehicle, values, landings):
 def write_sorties_of(split, plan, values, water=None, log=None):
     """Each sortie as OUT_sNN.EXT (split further at values.max_items), with its fences (when `water` is
     given) and rally points at the landing points: the mission.output.Written of each sortie."""
+    from dataclasses import replace
+
     from .mission import write_sorties
 
+    carried = with_settings(plan, values).settings
+    split = replace(split, sorties=tuple(replace(s, plan=replace(s.plan, settings=carried)) for s in split.sorties))
     return write_sorties(split, values.output, export_settings(plan, values), log=log, water=water,
                          fence=fence_settings(values))
 
 
-def sortie_summary(split, outputs) -> dict:
-    """The `sorties` and `sortie_totals` of a plan's summary."""
+def sortie_summary(split, outputs, channel=None) -> dict:
+    """The `sorties` (in the order they are flown), `carries` (by land, between landing points) and
+    `sortie_totals` of a plan's summary."""
     return {"sorties": split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
-            "sortie_totals": split.summary()}
+            "carries": split.carry_entries(channel), "sortie_totals": split.summary()}
+
+
+def carry_lines(split, channel=None) -> list[str]:
+    """One line a carry by land the sorties need, for the terminal and the QGIS log."""
+    return [f"carry the boat by land from {c['from'][0]:.6f},{c['from'][1]:.6f} to {c['to'][0]:.6f},{c['to'][1]:.6f} "
+            f"before sortie {c['before_sortie']:02d} ({c.get('along_river_m', c['straight_m']) / 1000:.1f} km "
+            f"{'along the river' if 'along_river_m' in c else 'apart'}): no order of the sorties chains them all there"
+            for c in split.carry_entries(channel)]
 
 
 def rest_of(plan, channel, values, track, landings, start=None):
@@ -193,9 +250,24 @@ def rest_of(plan, channel, values, track, landings, start=None):
     return rest, current, vehicle
 
 
-def plan_summary(plan, channel, current, vehicle) -> dict:
-    """What a user reads after planning: lengths, the simulator's time and coverage, clusters and segments."""
+def swath_model(channel, values):
+    """The swath the plan's interior holidays are measured with: with depth-adaptive multibeam lanes (a depth
+    raster), the swath at the local depth (objectives.swath.depth_swath); else None, the lines buffered by half
+    the spacing."""
+    sensor = sensor_of(values)
+    if sensor is None or not sensor.adaptive:
+        return None
+    from .model.sensors import read_depth_raster
+    from .objectives.swath import depth_swath
+
+    return depth_swath(read_depth_raster(sensor.depth_raster, channel), sensor.swath_angle)
+
+
+def plan_summary(plan, channel, current, vehicle, swath=None) -> dict:
+    """What a user reads after planning: lengths, the simulator's time and coverage, the interior holidays (at
+    the `swath` model, default the lines buffered by half the spacing), clusters and segments."""
     from .coverage.plan import Search, Spans
+    from .objectives.holidays import plan_holidays
     from .objectives.simulate import summary as simulate_summary
 
     out = {
@@ -213,6 +285,7 @@ def plan_summary(plan, channel, current, vehicle) -> dict:
     from .coverage.lines import plan_line_quality
 
     out.update(plan_line_quality(plan).as_dict())
+    out.update(plan_holidays(plan, channel.water, swath).as_dict())
     if isinstance(plan.details, Spans):
         if plan.details.clusters:
             out["clusters"] = [span_summary(c) for c in plan.details.clusters]
@@ -229,7 +302,7 @@ def span_summary(span) -> dict:
     return {"s0": round(span.s0, 1), "s1": round(span.s1, 1), "k": span.k, "width": round(span.width, 1)}
 
 
-DESIGN_KEYS = ("spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
+DESIGN_KEYS = ("max_deviation_m", "spacing_rule", "bank_strips_m2", "bank_strips_share", "shallow_m2", "shallow_share", "min_depth_m")
 
 
 def check_extension(path: str, option) -> None:

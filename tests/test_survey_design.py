@@ -9,8 +9,10 @@ import rasterio
 import shapely
 
 from conftest import cases, channel_of, shared_file
+from helpers import assert_valid_plan
 from rivercover_core.cli import main
 from rivercover_core.coverage.lanes import survey_spacing
+from rivercover_core.coverage.lines import MIN_LINE, plan_line_quality
 from rivercover_core.coverage.passes import reach_coverage
 from rivercover_core.coverage.plan import read_plan
 from rivercover_core.coverage.planners import make_plan
@@ -18,8 +20,9 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river
 from rivercover_core.geo.synth import SynthParams, make_synth, true_depth, write_synth
 from rivercover_core.model.channel import build_channel
+from rivercover_core.mission.thin import route_from_plan
 from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster
-from rivercover_core.objectives.swath import swath_coverage
+from rivercover_core.objectives.swath import depth_swath, swath_coverage, swath_of_track
 
 CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"
 MULTIBEAM = dict(sensor="multibeam", swath_angle=120.0, overlap=10.0, min_depth=1.5)
@@ -70,7 +73,8 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     plan = make_plan(ch, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
     seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95  # measured 0.995
-    assert plan.length <= 1.25 * seen.ideal_length_m  # measured 1.11
+    # measured 1.27: every cluster holds a lane at every station of it (1.11 at the 96% rule)
+    assert plan.length <= 1.30 * seen.ideal_length_m
     # the constant spacing at the 10th-percentile depth drives much further for the same water
     constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
     assert constant.length > 1.5 * plan.length
@@ -136,9 +140,10 @@ def test_synthetic_river_multibeam_plan_against_its_true_depth(method, tmp_path_
     choice = survey_spacing(ch, None, SensorOptions(depth_raster=paths["depth"], **MULTIBEAM))
     plan = make_plan(ch, method, choice)
     seen = swath_coverage(plan.path, read_depth_raster(paths["depth"], ch), ch.water, 120.0, 0.1, 1.5)
-    assert seen.coverage >= 0.95, method  # measured 0.995-0.998
-    # measured 1.21 (lcover, mcover), 1.23 (optimal), 1.30 (LM-cover: crossings in every cluster)
-    assert plan.length <= (1.35 if method == "lmcover" else 1.25) * seen.ideal_length_m, method
+    assert seen.coverage >= 0.95, method  # measured 0.995-1.0
+    # measured 1.25 (lcover), 1.28 (mcover), 1.27 (optimal): every span's count holds a lane's spacing at every
+    # station (1.21-1.23 at the 96% rule); LM-cover has crossings in every cluster
+    assert plan.length <= (1.35 if method == "lmcover" else 1.30) * seen.ideal_length_m, method
     assert plan.shallow is not None and plan.design.shallow_m2 == pytest.approx(plan.shallow.area, abs=0.1)
 
 
@@ -249,3 +254,163 @@ def test_singlebeam_reads_the_mean_depth_of_a_raster():
                                                     depth_raster=shared_file(CONGAREE_DEPTH)))
     assert choice.spacing == 200.0 and choice.layout is None  # 4 x about 2.5 m is under 200 m
     assert "Order 2" in choice.rule and CONGAREE_DEPTH in choice.rule
+
+
+# ---------------------------------------------------------------- every --min-depth (issue 24)
+
+MIN_DEPTHS = (0.5, 1.0, 1.5, 3.0)
+EVERY_METHOD = ("lcover", "mcover", "lmcover", "optimal", "zcover", "tcover")
+
+
+@lru_cache(maxsize=None)
+def congaree_multibeam_plan(min_depth: float, method: str):
+    ch = channel_of("congaree_long")
+    choice = survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
+                                                    **{**MULTIBEAM, "min_depth": min_depth}))
+    return ch, choice, make_plan(ch, method, choice, start_lonlat=cases()["congaree_long"]["start"])
+
+
+def test_the_readme_multibeam_line_plans_at_the_default_min_depth(tmp_path, capsys):
+    """The README's multibeam line with the default --min-depth 1 ended in a GEOS traceback (exit 1): the
+    clearance (0.14 m: half the 3.1 m lane spacing at 1 m less two deviations) was smaller than the
+    deviation (0.71 m, a tenth of the 7.1 m reference spacing), and the clearance check got -0.57 m."""
+    for method in ("optimal", "lcover"):
+        out = tmp_path / f"{method}.waypoints"
+        assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
+                                  shared_file(CONGAREE_DEPTH), "--method", method, "-o", str(out))) == 0
+        summary = json.loads(capsys.readouterr().out)
+        assert summary["min_depth_m"] == 1.0 and summary["on_land_m"] == 0.0
+        # a tenth of the 3.12 m lanes at 1 m, and the clearance 0.3 of them: more than the deviation
+        assert summary["max_deviation_m"] == pytest.approx(0.312, abs=0.001)
+        assert summary["clearance_m"] == pytest.approx(0.935, abs=0.006)  # rounded to cm
+        assert any(path.endswith(".waypoints") for path in summary["files"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", EVERY_METHOD)
+@pytest.mark.parametrize("min_depth", MIN_DEPTHS)
+def test_every_min_depth_plans_every_method_off_the_land_and_the_banks(min_depth, method):
+    """Deviation and clearance from the narrowest swath (the lanes at --min-depth): never a negative
+    tolerance, and the lines as the vehicle gets them keep the clearance less the deviation. Measured
+    (waypoints, path km): at 0.5 m L-cover 4,630 / 52.5, optimal 4,376 / 53.7; at 1 m 2,540 / 44.0 and
+    2,582 / 44.7; at 1.5 m 1,752 / 37.6 and 1,836 / 37.9; at 3 m 658 / 27.9 and 733 / 27.8."""
+    ch, choice, plan = congaree_multibeam_plan(min_depth, method)
+    narrowest = float(lane_spacing(min_depth, 120.0, 0.1))
+    assert plan.design.max_deviation == pytest.approx(min(1.0, narrowest / 10))
+    assert plan.design.clearance == pytest.approx(min(5.0, narrowest / 2 - 2 * plan.design.max_deviation))
+    assert plan.design.clearance > plan.design.max_deviation
+    assert_valid_plan(plan, ch, label=f"min depth {min_depth}")
+    route = route_from_plan(plan, plan.design.max_deviation)
+    flown = [xy for xy, leg in zip(route.legs_xy, plan.legs) if leg.kind != "transit"]
+    lines = shapely.linestrings(np.concatenate(flown), indices=np.repeat(np.arange(len(flown)), [len(xy) for xy in flown]))
+    nearest = float(shapely.distance(ch.river.water.boundary, lines).min())
+    assert nearest >= plan.design.clearance - plan.design.max_deviation - 1e-6, (nearest, plan.design)
+
+
+@pytest.mark.parametrize("clearance", [0.0, 0.5, 1.0])
+def test_a_clearance_at_or_under_the_deviation_plans(clearance):
+    """--spacing 28 --clearance 1 (or 0.5) raised "Clipping rectangle must be non-empty": the clearance
+    check of joined lines got the clearance less the 1 m deviation, 0 m or less."""
+    ch = channel_of("congaree_long")
+    plan = make_plan(ch, "lcover", 28.0, clearance=clearance, start_lonlat=cases()["congaree_long"]["start"])
+    assert plan.design.clearance == clearance and plan.design.max_deviation == 1.0
+    assert_valid_plan(plan, ch)
+
+
+SPACING_SOURCES = {
+    "--spacing 28": lambda ch: 28.0,
+    "singlebeam iho-1b, depth 3": lambda ch: survey_spacing(ch, None, SensorOptions(sensor="singlebeam",
+                                                                                  standard="iho-1b", depth=3.0)),
+    "multibeam, depth 4": lambda ch: survey_spacing(ch, None, SensorOptions(depth=4.0, **MULTIBEAM)),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", EVERY_METHOD)
+@pytest.mark.parametrize("source", list(SPACING_SOURCES) + [f"multibeam, depth raster, min depth {d:g}" for d in MIN_DEPTHS])
+def test_no_survey_line_under_10_m_in_any_sensor_mode(source, method):
+    """A lane cut by water too shallow to plan left its pieces over deep pockets as survey lines: a
+    multibeam plan at --min-depth 1.5 had 1-5 lines of 4.7-9.3 m per method (a 6.3 m P014 in GPX, KML, LNW
+    and GeoJSON), at --min-depth 1 7-12; none now, as with the constant spacings."""
+    if source in SPACING_SOURCES:
+        ch = channel_of("congaree_long")
+        plan = make_plan(ch, method, SPACING_SOURCES[source](ch), start_lonlat=cases()["congaree_long"]["start"])
+    else:
+        ch, _, plan = congaree_multibeam_plan(float(source.rsplit(" ", 1)[1]), method)
+    quality = plan_line_quality(plan)
+    assert quality.short_lines == 0 and quality.shortest_m >= MIN_LINE, (source, method, quality)
+
+
+# ---------------------------------------------------------------- coverage means one thing (issue 24)
+
+def multibeam_summary(tmp_path, capsys, method="lcover", min_depth="1.5"):
+    out = tmp_path / f"{method}.geojson"
+    assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
+                              shared_file(CONGAREE_DEPTH), "--min-depth", min_depth, "--method", method,
+                              "-o", str(out))) == 0
+    return json.loads(capsys.readouterr().out), out
+
+
+def test_multibeam_coverage_is_the_swath_at_the_local_depth_and_deep_water_coverage_its_share_of_the_deep_water(
+        tmp_path, capsys):
+    """The multibeam summary's `coverage` said 0.574 (the route buffered by half the 7.1 m reference spacing)
+    while the deep water was 99.5% covered: two measures under one name. Now `coverage` is the reach's
+    water under the plan's own swath model (the swath at the local depth: 0.913, the 9.2% of the water under
+    1.5 m being mostly unplanned) and `deep_water_coverage` the water at least 1.5 m deep under it (0.991)."""
+    summary, out = multibeam_summary(tmp_path, capsys)
+    ch, choice, raster = congaree_adaptive()
+    plan = read_plan(str(out))
+    swath = swath_of_track(plan.path, depth_swath(raster, 120.0))
+    deep = shapely.difference(ch.water, plan.shallow)
+    assert summary["coverage"] == pytest.approx(shapely.intersection(ch.water, swath).area / ch.water.area, abs=1e-4)
+    assert summary["deep_water_coverage"] == pytest.approx(shapely.intersection(deep, swath).area / deep.area, abs=1e-4)
+    assert summary["deep_water_coverage"] >= 0.985  # measured 0.9907 (the cells under the swath: 0.995)
+    assert 0.88 < summary["coverage"] < 1 - 0.5 * summary["shallow_share"]  # measured 0.913
+    # the reference spacing's buffer, which `coverage` was, is no measure of this plan
+    assert reach_coverage(plan.path, ch.water, plan.spacing) < summary["coverage"] - 0.2
+    # simulate reads the swath model from the saved plan: the same numbers
+    c = cases()["congaree_long"]
+    assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
+                 "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
+    simulated = json.loads(capsys.readouterr().out)
+    assert simulated["coverage"] == summary["coverage"]
+    assert simulated["deep_water_coverage"] == summary["deep_water_coverage"]
+
+
+def test_a_constant_spacing_coverage_is_its_spacing_buffer_and_has_no_deep_water_field(tmp_path, capsys):
+    out = tmp_path / "plan.geojson"
+    assert main(congaree_args("--sensor", "multibeam", "--swath-angle", "120", "--depth", "4", "--method", "lcover",
+                              "-o", str(out))) == 0
+    summary = json.loads(capsys.readouterr().out)
+    plan = read_plan(str(out))
+    ch = channel_of("congaree_long")
+    assert summary["coverage"] == round(reach_coverage(plan.path, ch.water, plan.spacing), 4)
+    assert "deep_water_coverage" not in summary
+
+
+def test_a_moved_depth_raster_leaves_the_coverage_unmeasured_with_a_warning(tmp_path, capsys):
+    summary, out = multibeam_summary(tmp_path, capsys)
+    doc = json.load(open(out))
+    doc["rivercover"]["design"]["depth_raster"] = str(tmp_path / "gone.tif")
+    json.dump(doc, open(out, "w"))
+    c = cases()["congaree_long"]
+    assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
+                 "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
+    simulated = json.loads(capsys.readouterr().out)
+    assert simulated["coverage"] is None and simulated["deep_water_coverage"] is None
+    assert any("coverage not measured" in w and "gone.tif" in w for w in simulated["warnings"])
+    # the plan file keeps coordinates to 1e-8 degrees, so the time read back may differ in its last digit
+    assert simulated["time_s"] == pytest.approx(summary["time_s"], abs=0.5)
+
+
+@pytest.mark.qgis
+def test_the_qgis_plan_coverage_is_the_cli_coverage(plugin, tmp_path, capsys):
+    """The plan algorithm's COVERAGE is the summary's `coverage`, the swath at the local depth too."""
+    from qgis_inprocess import plan_params, run
+
+    summary, _ = multibeam_summary(tmp_path, capsys)
+    c = {**cases()["congaree_long"], "path": shared_file(cases()["congaree_long"]["file"])}
+    params = plan_params(c, tmp_path, METHOD="lcover", SPACING=None, SENSOR="multibeam", SWATH_ANGLE=120.0,
+                         DEPTH_RASTER=shared_file(CONGAREE_DEPTH), MIN_DEPTH=1.5, MISSION=str(tmp_path / "q.waypoints"))
+    result = run("plan", params)
+    assert result["COVERAGE"] == pytest.approx(summary["coverage"], abs=1e-4)

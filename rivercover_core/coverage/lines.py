@@ -20,6 +20,8 @@ from scipy import ndimage
 from ..options import MIN_TURN_RADIUS  # the boat's one turn radius: lines are smoothed to it
 
 MIN_HOP = 1.0  # m: closer waypoints are one waypoint to an autopilot
+MIN_LINE = 10.0  # m: the shortest survey line a plan lays where a lane is cut (by the clearance, an island,
+# shallow water); a shorter piece is no line a helm can hold or a sonar operator can log (WP_RADIUS is 3 m)
 MAX_TURN_DEG = 30.0  # largest heading change between consecutive segments inside a survey line
 
 
@@ -56,7 +58,7 @@ class LineQuality:
 
     lines: int
     shortest_m: float
-    short_lines: int  # shorter than 10 m
+    short_lines: int  # shorter than MIN_LINE (10 m)
     sharp_turns: int  # heading changes above MAX_TURN_DEG inside lines
     radius_p5_m: float  # 5th percentile of the radius through three consecutive waypoints
     shortest_hop_m: float  # closest consecutive waypoints inside a line
@@ -76,7 +78,7 @@ def line_quality(lines: list[np.ndarray]) -> LineQuality:
     radii = np.concatenate([turn_radii(c) for c in lines])
     hops = np.concatenate([segment_lengths(c) for c in lines])
     return LineQuality(
-        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < 10.0).sum()),
+        lines=len(lines), shortest_m=float(lengths.min()), short_lines=int((lengths < MIN_LINE).sum()),
         sharp_turns=int((turns > MAX_TURN_DEG).sum()),
         radius_p5_m=float(np.percentile(radii, 5)) if len(radii) else float("inf"),
         shortest_hop_m=float(hops.min()))
@@ -221,20 +223,6 @@ def odd_padded(values: np.ndarray, sizes: np.ndarray, pads: np.ndarray) -> np.nd
     return np.where(left | right, 2 * edge - values[source], values[source])
 
 
-def smooth_stations(polylines: np.ndarray, radius_in_stations: float) -> np.ndarray:
-    """(P, n, 2) polylines sampled once per station, smoothed over half the turn radius along each; the
-    ends stay (the optimal planner's end zones, which meet other parts there)."""
-    polylines = np.asarray(polylines, float)
-    if polylines.shape[1] < 3 or radius_in_stations <= 0:
-        return polylines
-    sigma = 0.5 * radius_in_stations
-    pad = min(polylines.shape[1] - 1, int(np.ceil(4 * sigma)))
-    padded = np.pad(polylines, ((0, 0), (pad, pad), (0, 0)), mode="reflect", reflect_type="odd")
-    smooth = ndimage.gaussian_filter1d(padded, sigma, axis=1, mode="nearest")[:, pad:pad + polylines.shape[1]]
-    smooth[:, [0, -1]] = polylines[:, [0, -1]]
-    return smooth
-
-
 def whole_pieces(line: shapely.LineString, pieces: list[np.ndarray], joinable) -> list[np.ndarray]:
     """Join consecutive pieces of one lane where the lane between them stays in `joinable` water.
 
@@ -286,16 +274,17 @@ def _shifted_off(xy, outside, channel, banks, clearance: float, radius: float) -
 
 
 def keeps_clearance(line: shapely.LineString, safe, shores, clearance: float, step: float = 0.5) -> bool:
-    """Whether the line keeps `clearance` from the `shores`, looked up only about where it leaves `safe`
-    (sampled every `step` m; a whole river's shores are large)."""
-    if shapely.contains_properly(safe, line):  # every sample inside: no look-up (most lanes)
+    """Whether the line keeps `clearance` (>= 0) from the `shores`, looked up only about where it leaves
+    `safe` (sampled every `step` m; a whole river's shores are large)."""
+    if clearance <= 0 or shapely.contains_properly(safe, line):  # every sample inside: no look-up (most lanes)
         return True
     points = shapely.segmentize(line, step).coords
     xy = np.asarray(points, float)
     outside = xy[~shapely.contains_xy(safe, xy[:, 0], xy[:, 1])]
     if not len(outside):
         return True
-    (x0, y0), (x1, y1) = outside.min(axis=0) - 2 * clearance, outside.max(axis=0) + 2 * clearance
+    pad = 2 * clearance + step  # a single point outside is a rectangle still
+    (x0, y0), (x1, y1) = outside.min(axis=0) - pad, outside.max(axis=0) + pad
     near = shapely.clip_by_rect(shores, x0, y0, x1, y1)
     return bool(np.nan_to_num(shapely.distance(near, line), nan=np.inf) >= clearance - 1e-6)
 
@@ -363,9 +352,10 @@ def tidy_pieces(pieces: list[np.ndarray], tolerance: float, min_length: float) -
     return tidy_many([pieces], tolerance, min_length)[0]
 
 
-def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: float) -> list[list[np.ndarray]]:
-    """tidy_pieces of many lists of pieces, all of them end to end."""
+def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length) -> list[list[np.ndarray]]:
+    """tidy_pieces of many lists of pieces, all of them end to end; min_length: one for all, or one per group."""
     tidied = drop_hops_many(thin_lines([p for pieces in groups for p in pieces], tolerance))
+    min_length = np.repeat(np.broadcast_to(np.asarray(min_length, float), (len(groups),)), [len(g) for g in groups])
     sizes = np.array([len(p) for p in tidied], np.int64)
     long = np.zeros(len(tidied), bool)
     if (sizes >= 2).any():
@@ -374,7 +364,7 @@ def tidy_many(groups: list[list[np.ndarray]], tolerance: float, min_length: floa
         xy = np.concatenate(lines)
         within = owner[1:] == owner[:-1]
         length = np.bincount(owner[:-1][within], weights=np.hypot(*np.diff(xy, axis=0)[within].T), minlength=len(lines))
-        long[sizes >= 2] = length >= min_length
+        long[sizes >= 2] = length >= min_length[sizes >= 2]
     return _regrouped(groups, tidied, long)
 
 
@@ -433,6 +423,37 @@ def drop_hops_many(xys: list, min_hop: float = MIN_HOP) -> list[np.ndarray]:
 def dedupe(xy: np.ndarray) -> np.ndarray:
     """The line without consecutive points closer than a nanometre."""
     return dedupe_many([xy])[0]
+
+
+def short_lines_as_transits(legs: list, max_deviation: float) -> list:
+    """The legs with every survey line shorter than MIN_LINE as the vehicle gets it (thinned as
+    mission.thin.route_from_plan thins it) driven as a transit instead, joined to the transits beside it.
+    The boat still drives it (the coverage stays); it is no line in the LNW, GPX or KML: what is left of
+    a lane where the route moved its start onto the boat, an M-cover crossing of a narrow river (3.9-7.3 m
+    on 10-23 m synthetic rivers), an optimal ramp or zone between transits (8.7 m on the Congaree at
+    --min-depth 1)."""
+    from ..mission.thin import POSITION_GRID_M
+    from .plan import SURVEY, TRANSIT, Leg
+
+    survey = [n for n, leg in enumerate(legs) if leg.kind == SURVEY]
+    if not survey:
+        return list(legs)
+    thinned = thin_lines([legs[n].coords for n in survey], max(max_deviation - POSITION_GRID_M, 0.0))
+    short = {n for n, xy in zip(survey, thinned) if segment_lengths(xy).sum() < MIN_LINE}
+    if not short:
+        return list(legs)
+    out, joining = [], False
+    for n, leg in enumerate(legs):
+        if n in short or (joining and leg.kind == TRANSIT):
+            if out and out[-1].kind == TRANSIT:
+                out[-1] = Leg(kind=TRANSIT, coords=dedupe(np.vstack([out[-1].coords, leg.coords])))
+            else:
+                out.append(Leg(kind=TRANSIT, coords=np.asarray(leg.coords, float)))
+            joining = n in short
+        else:
+            out.append(leg)
+            joining = False
+    return out
 
 
 def plan_line_quality(plan) -> LineQuality:

@@ -13,7 +13,7 @@ import numpy as np
 import shapely
 
 from ..model.channel import Channel
-from .lines import MIN_HOP, MIN_TURN_RADIUS, keeps_clearance, off_banks, linestrings_of, smooth_many_in_frame, tidy_many, whole_pieces
+from .lines import MIN_HOP, MIN_LINE, MIN_TURN_RADIUS, keeps_clearance, off_banks, linestrings_of, smooth_many_in_frame, tidy_many, whole_pieces
 
 
 @dataclass(frozen=True)
@@ -54,8 +54,8 @@ class PassGeometry:
         return shapely.multilinestrings(shapely.get_exterior_ring(shapely.get_parts(self.channel.river.water)))
 
     def keeps_clearance(self, line: shapely.LineString) -> bool:
-        """Whether a survey line keeps the clearance, less the waypoint deviation, from every shore."""
-        return keeps_clearance(line, self.safe, self.shores, self.clearance - self.max_deviation)
+        """Whether a survey line keeps the clearance, less the waypoint deviation (never below 0), from every shore."""
+        return keeps_clearance(line, self.safe, self.shores, max(0.0, self.clearance - self.max_deviation))
 
     @cached_property
     def joinable(self):
@@ -114,14 +114,26 @@ class PassGeometry:
         """Points at chainage s, `fraction` of the way from the right bank to the left (clearance kept)."""
         ch = self.channel
         s = np.asarray(s, float)
-        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
-        w = ch.at(s, "width")
+        w, d = self._across(s, fraction)
         (rx, ry), (lx, ly) = self._bank_columns
         right = np.column_stack([np.interp(s, ch.s, rx), np.interp(s, ch.s, ry)])
         left = np.column_stack([np.interp(s, ch.s, lx), np.interp(s, ch.s, ly)])
-        margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` below takes the rest
-        d = np.clip(fraction * w, margin, w - margin)
         return right + (left - right) * (d / np.maximum(w, 1e-9))[:, None]
+
+    def _across(self, s: np.ndarray, fraction) -> tuple[np.ndarray, np.ndarray]:
+        """(width, distance from the right bank) of the points at_fraction places at chainage s."""
+        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
+        w = self.channel.at(s, "width")
+        margin = np.minimum(self.clearance + 0.05, w / 2)  # the clip to `safe` takes the rest
+        return w, np.clip(fraction * w, margin, w - margin)
+
+    def lane_offsets(self, s: np.ndarray, fraction) -> np.ndarray:
+        """Signed offsets (left positive) of at_lane's points from the centreline: channel.to_xy(s, offset)
+        places them (at the stations exactly, between them to second order)."""
+        s = np.asarray(s, float)
+        fraction = np.broadcast_to(np.asarray(fraction, float), s.shape)
+        t = fraction if self.layout is None else self.layout.bank_fraction(s, fraction)
+        return self._across(s, t)[1] - self.channel.at(s, "right")
 
     def line(self, s0: float, s1: float, fraction) -> np.ndarray:
         """A dense line from s0 to s1 at a constant (or per-station) fraction, never stepping backwards."""
@@ -170,12 +182,20 @@ class PassGeometry:
         lines = linestrings_of(smooth)
         inside = shapely.contains_properly(safe, lines)  # most lanes: the cut is the line, nothing to join or move
         raw = [[xy] if ok else self._cut(line, where) for xy, line, ok, where in zip(smooth, lines, inside, safe)]
-        tidied = tidy_many(raw, self.max_deviation, MIN_HOP if min_length is None else min_length)
+        whole = MIN_HOP if min_length is None else min_length
+        tidied = tidy_many(raw, self.max_deviation, [self._shortest_piece(whole, len(r)) for r in raw])
         flat = [p for pieces in tidied for p in pieces]
         clear = iter(shapely.contains_properly(self.safe, linestrings_of(flat)) if flat else [])
         for i, pieces in zip(long, tidied):  # a piece inside the safe water keeps the clearance: no look-up
             out[i] = [q for p in pieces for q in ([p] if next(clear) else self._within_tolerance(p))]
         return out
+
+    def _shortest_piece(self, min_length: float, pieces: int) -> float:
+        """The shortest piece of a clipped line kept: min_length, but MIN_LINE where water too shallow for a
+        depth layout cuts a line in pieces (a lane over a deep pocket between shallows is no line: the
+        Congaree's 4.7-9.3 m pieces at --min-depth 1.5 were LNW lines; the boat drives on to the next piece)."""
+        shallow_cut = pieces > 1 and self.layout is not None and self.layout.deep_water is not None
+        return max(min_length, MIN_LINE) if shallow_cut else min_length
 
     def _cut(self, line, safe) -> list[np.ndarray]:
         """The pieces of a line that leaves the safe water: joined where the water allows, off the banks."""
@@ -188,7 +208,8 @@ class PassGeometry:
         line = shapely.LineString(xy)
         if self.keeps_clearance(line):
             return [xy]
-        return [p for p in _ordered_parts(shapely.intersection(line, self.safe), line) if _length(p) >= MIN_HOP]
+        parts = _ordered_parts(shapely.intersection(line, self.safe), line)
+        return [p for p in parts if _length(p) >= self._shortest_piece(MIN_HOP, len(parts))]
 
     def survey_line(self, s0: float, s1: float, fraction) -> list[np.ndarray]:
         return self.clip(self.line(s0, s1, fraction))
@@ -205,6 +226,19 @@ def short_runs(flags: np.ndarray, s: np.ndarray, line: np.ndarray, limit: float)
     for a, b in zip(starts, ends):
         out[a:b + 1] = abs(s[b] - s[a]) < limit
     return out
+
+
+def interior_arc(channel, spacing: float) -> np.ndarray:
+    """(N,) chainage along the river measured on the farther of the two curves one spacing in from the banks
+    (across the sections, the interior's edges): each station step's length along the river there, its
+    component along the flow (a ragged bank's points jump across the river, not along it)."""
+    right, left = channel.right_points, channel.left_points
+    inset = np.minimum(spacing / np.maximum(channel.width, 1e-9), 0.5)[:, None]
+    tangent = channel.tangent[1:] + channel.tangent[:-1]
+    tangent /= np.maximum(np.hypot(*tangent.T), 1e-12)[:, None]
+    steps = [np.abs(np.einsum("ij,ij->i", np.diff(curve, axis=0), tangent))
+             for curve in (right + (left - right) * inset, left + (right - left) * inset)]
+    return np.r_[0.0, np.cumsum(np.maximum(*steps))]
 
 
 def strip_fraction(j: int, k: int) -> float:

@@ -61,6 +61,8 @@ class Design:
     shallow_m2: float = 0.0  # water shallower than min_depth_m, not planned
     shallow_share: float = 0.0
     min_depth_m: float | None = None
+    swath_angle_deg: float | None = None  # with a depth layout: its swath model (objectives.swath.plan_coverage)
+    depth_raster: str | None = None  # and the depth raster it reads the local depth from
     tie_interval_m: float | None = None  # tie (cross) lines every this many metres along the centreline
     tie_stations_m: tuple[float, ...] = ()
 
@@ -71,6 +73,8 @@ class Design:
             out.update(bank_strips_m2=self.bank_strips_m2, bank_strips_share=self.bank_strips_share)
         if self.min_depth_m is not None:
             out.update(shallow_m2=self.shallow_m2, shallow_share=self.shallow_share, min_depth_m=self.min_depth_m)
+        if self.depth_raster is not None:
+            out.update(swath_angle_deg=self.swath_angle_deg, depth_raster=self.depth_raster)
         if self.tie_interval_m is not None:
             out.update(tie_interval_m=self.tie_interval_m, tie_stations_m=list(self.tie_stations_m))
         return out
@@ -116,6 +120,7 @@ class Origin:
     sortie: int | None = None  # a sortie of a split plan, from landing to landing
     start_landing: int | None = None
     end_landing: int | None = None
+    part: int | None = None  # a mission part (OUT_02, ...) of a plan split to fit the vehicle
 
 
 Details = Spans | Sweep | Search | None
@@ -137,6 +142,9 @@ class Plan:
     details: Details = None  # the method's own record
     origin: Origin | None = None
     shallow: object = None  # water too shallow to plan (shapely polygons, metres), or None
+    # the options it was planned and written with (water, ends, landings, fence, mission, current, vehicle):
+    # what resume, report and simulate reuse when given the saved plan or the mission that flew
+    settings: dict = field(default_factory=dict, compare=False)
 
     @property
     def length(self) -> float:
@@ -215,6 +223,7 @@ def plan_to_geojson(plan: Plan) -> dict:
             "spacing_m": plan.spacing, "spacing_rule": plan.design.spacing_rule, "closed": plan.closed,
             "start": [round(float(v), 9) for v in start_ll],
             "length_m": round(plan.length, 3), **records_to_json(plan),
+            **({"settings": _jsonable(plan.settings)} if plan.settings else {}),
         },
         "features": features,
     }
@@ -242,7 +251,8 @@ def plan_from_geojson(doc: dict, source: str = "plan") -> Plan:
                if f.get("properties", {}).get("kind") == SHALLOW]
     return Plan(method=meta["method"], legs=tuple(legs), epsg=epsg, spacing=float(meta["spacing_m"]),
                 start=tuple(xy(meta["start"])), closed=bool(meta.get("closed")),
-                shallow=shapely.union_all(shallow) if shallow else None, **records_from_json(meta))
+                shallow=shapely.union_all(shallow) if shallow else None, settings=dict(meta.get("settings") or {}),
+                **records_from_json(meta))
 
 
 def shallow_feature(plan: Plan) -> dict:

@@ -13,19 +13,20 @@ import numpy as np
 from ...model.channel import Channel, snap_to_water
 from ... import options
 from ...errors import RiverCoverError
-from ..lines import MIN_TURN_RADIUS, tight_turns
+from ..lines import MIN_TURN_RADIUS, short_lines_as_transits, tight_turns
 from ...options import LAUNCH_TOLERANCE
 from ..passes import PassGeometry
 from ..ties import tie_interval, tie_lines, with_ties
 from ..plan import Design, Details, Plan
 from ...progress import ProgressFn, report
-from ..lanes import SpacingChoice, bank_strips, default_clearance
+from ..lanes import SpacingChoice, bank_strips, default_clearance, plan_deviation
 from ..route import RouteBuilder, Router
 from ...model.segments import check_spacing
 
 # name -> module; the order is the public one (QGIS enum, CLI choices)
 METHODS = {name: name for name in options.METHODS}
 PASSES_METHODS = ("lcover", "mcover", "lmcover", "optimal")  # the methods --passes K applies to
+ACROSS_METHODS = ("tcover",)  # survey lines across the river: as long as it is wide
 
 
 @dataclass
@@ -63,6 +64,7 @@ class PlanRequest:
         """A cluster's or segment's pass count: `needed`, or the --passes option where given; M-cover
         (even=True) drives half its lanes up and half down, so an odd --passes K runs K + 1 (warned)."""
         k = int(self.options.get("passes") or needed)
+        self.note_short_passes(needed)
         if even and k % 2:
             note = (f"--passes {k}: M-cover drives half of a segment's passes up and half down, so it "
                     f"runs {k + 1} passes per segment")
@@ -71,8 +73,21 @@ class PlanRequest:
             k += 1
         return max(2, k) if even else k
 
+    def note_short_passes(self, needed: int) -> None:
+        """A warning (once) where --passes K is fewer than the `needed` passes that keep a cluster's or segment's
+        lines at most the spacing apart: the spacing is a maximum, and K lanes leave stripes between them."""
+        forced = self.options.get("passes")
+        if forced and int(forced) < needed and not any(w.startswith(f"--passes {forced} ") for w in self.warnings):
+            self.warnings.append(f"--passes {forced} is fewer than the {needed} passes that keep the lines of some "
+                                 f"clusters at most {self.spacing:g} m apart: there they are farther apart and leave "
+                                 f"stripes unswept between them; leave --passes out to hold the spacing")
+
     def plan(self, method: str, legs, closed: bool, details: Details = None) -> Plan:
-        """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has."""
+        """The Plan of the legs a planner laid (a RouteBuilder's, or its own), with the facts every plan has:
+        no survey line under lines.MIN_LINE (driven as transits), but T-cover's lines, which run across the
+        river (on one narrower than 10 m and two clearances they are shorter: they are the method)."""
+        if method not in ACROSS_METHODS:
+            legs = short_lines_as_transits(list(legs), self.max_deviation)
         return Plan(method=method, legs=tuple(legs), epsg=self.channel.river.epsg, spacing=self.spacing,
                     start=tuple(map(float, self.start)), closed=closed, design=self.design,
                     warnings=tuple(self.warnings), details=details, shallow=self.choice.shallow)
@@ -86,7 +101,8 @@ class PlanRequest:
         if self.choice.shallow is not None:
             area = float(self.choice.shallow.area)
             shallow = dict(shallow_m2=round(area, 1), shallow_share=round(area / water, 4),
-                           min_depth_m=self.choice.min_depth)
+                           min_depth_m=self.choice.min_depth, swath_angle_deg=self.choice.swath_angle,
+                           depth_raster=self.choice.depth_raster)
         return Design(clearance=self.clearance, max_deviation=self.max_deviation, spacing_rule=self.choice.rule,
                       bank_strips_m2=strips, bank_strips_share=round(strips / water, 4), **shallow)
 
@@ -122,20 +138,22 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
               max_deviation: float = 1.0, progress: ProgressFn = None, **options) -> Plan:
     """Plan a survey of the channel by `method` from the launch point (default: the downstream end).
 
-    spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). clearance: default
-    lanes.default_clearance (5 m, at most half the narrowest swath less twice the waypoint deviation)."""
+    spacing: metres, or a lanes.SpacingChoice (a sensor's spacing, a depth layout). max_deviation: at most a
+    tenth of the narrowest swath (lanes.plan_deviation). clearance: default lanes.default_clearance (5 m, at
+    most half the narrowest swath less twice the waypoint deviation)."""
     if method not in METHODS:
         raise RiverCoverError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     choice = spacing if isinstance(spacing, SpacingChoice) else None
     spacing = choice.spacing if choice else spacing
     check_spacing(spacing)
     choice = choice or SpacingChoice(float(spacing), f"given: --spacing {float(spacing):g} m")
-    if clearance is None:
-        clearance = default_clearance(choice, min(float(max_deviation), spacing / 10.0))
-    if clearance < 0:
-        raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if max_deviation <= 0:
         raise RiverCoverError(f"--max-deviation must be > 0 m, not {max_deviation}")
+    max_deviation = plan_deviation(choice, max_deviation)
+    if clearance is None:
+        clearance = default_clearance(choice, max_deviation)
+    if clearance < 0:
+        raise RiverCoverError(f"--clearance must be >= 0 m, not {clearance}")
     if 2 * clearance >= float(np.median(channel.width)):
         raise RiverCoverError(
             f"--clearance {clearance} m leaves no water to survey in a river {np.median(channel.width):.0f} m "
@@ -143,8 +161,6 @@ def make_plan(channel, method: str, spacing: float | SpacingChoice, start_lonlat
         )
     check_passes(method, options.get("passes"))
     tie_interval(spacing, options.get("tie_spacing"), options.get("tie_ratio"))  # bad tie options fail first
-    # a deviation large beside the spacing would open gaps between the swaths of narrow rivers
-    max_deviation = min(float(max_deviation), spacing / 10.0)
     start = channel.river.from_lonlat(np.asarray(start_lonlat, float)) if start_lonlat is not None else np.asarray(channel.downstream)
     start = snap_launch(channel, start)
     request = PlanRequest(channel=channel, spacing=float(spacing), start=start, clearance=float(clearance),
