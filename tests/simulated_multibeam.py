@@ -23,6 +23,7 @@ from conftest import cases, channel_of, shared_file
 from rivercover_core.coverage.lanes import survey_spacing
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.sensors import SensorOptions, read_depth_raster
+from rivercover_core.objectives.swath import depth_swath
 
 DEPTH_FILE = "congaree_long_depth_synthetic.tif"
 ANGLE, OVERLAP, MIN_DEPTH = 120.0, 10.0, 1.5
@@ -130,7 +131,7 @@ def fly(plan, channel, raster, dropouts=DROPOUTS, drift=DRIFT, seed: int = 3) ->
         k, start, seconds = drift
         t0 = passes[k][0] + start / SPEED
         drifted = (time >= t0) & (time < t0 + seconds)
-        half = 0.5 * np.tan(np.radians(ANGLE / 2)) * 2 * np.nan_to_num(raster.at(xy[drifted]), nan=0.0)
+        half = depth_swath(raster, ANGLE).half_width(xy[drifted])  # half a swath at the local depth
         left = np.column_stack([-np.sin(heading[drifted]), np.cos(heading[drifted])])
         xy = xy.copy()
         xy[drifted] += left * half[:, None]

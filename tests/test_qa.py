@@ -16,6 +16,7 @@ from rivercover_core.cli import main
 from rivercover_core.coverage.infill import read_holidays
 from rivercover_core.geo.crs import to_metric
 from rivercover_core.model.orders import order_of
+from rivercover_core.objectives.swath import depth_swath, swath_of_track
 from rivercover_core.survey.qa import holiday_polygons, run_qa
 import simulated_multibeam as sm
 
@@ -190,8 +191,12 @@ def test_infill_closes_the_holidays(qa_files, run, tmp_path):
     planned = shapely.union_all([holidays[p["name"]] for p in summary["planned"]])
     closed = shapely.intersection(planned, seen).area / planned.area
     everything = shapely.union_all(list(holidays.values()))
-    print(f"infill closes {closed:.4f} of the planned holiday area, {shapely.intersection(everything, seen).area / everything.area:.4f} of all")
-    assert closed >= 0.99
+    # and under the plan's own swath model (objectives/swath.py: the swath at the local depth along the path)
+    modelled = swath_of_track(path, depth_swath(run.raster, sm.ANGLE))
+    closed_modelled = shapely.intersection(planned, modelled).area / planned.area
+    print(f"infill closes {closed:.4f} of the planned holiday area, {shapely.intersection(everything, seen).area / everything.area:.4f} of all; "
+          f"{closed_modelled:.4f} under swath_of_track")
+    assert closed >= 0.99 and closed_modelled >= 0.99
 
 
 def test_swath_mode_from_the_track(run, tmp_path, capsys):

@@ -15,7 +15,10 @@ allowance TVU(d) = sqrt(a^2 + (b d)^2) at the node's depth: the TVU ratio.
 
 Holidays. Orders asking full coverage (Exclusive, Special, 1a): connected (8-neighbour) nodes with
 fewer than `holiday_soundings` soundings (1: empty) that hold a square of the order's feature size,
-i.e. could hide the smallest feature it must detect; smaller gaps are not. Orders 1b and 2 (5%
+i.e. could hide the smallest feature it must detect; smaller gaps are not. At the area's edge the
+square may lie partly in the nodes the edge runs through (centre outside the area): up to a quarter of
+its nodes (a gap between the swath's edge and the --min-depth contour is as wide as it is, not as the
+nodes whose centres happen to fall inside). Orders 1b and 2 (5%
 coverage, a single beam allowed): water farther than half the order's line spacing (5th edition:
 1b max(3 d, 25 m), 2 max(4 d, 200 m)) from any sounding, i.e. gaps wider than the lines may be apart.
 
@@ -40,6 +43,7 @@ from ..model.sensors import IHO_STANDARDS, iho_spacing
 
 Z95 = 1.96
 SHALLOW_QUANTILE = 5.0  # percent: the depth the node size is taken at
+EMPTY_SHARE = 0.75  # of a feature square's nodes at least this share empty; the rest may be the area's edge nodes
 
 
 @dataclass(frozen=True)
@@ -283,7 +287,15 @@ def full_coverage_holidays(stats: NodeStats, order: Order, shallow: float, holid
     labels, count = ndimage.label(hole, structure=np.ones((3, 3), bool))
     if not count:
         return labels, np.empty(0, np.int64), _rule_text(order, feature, k, holiday_soundings, f.res)
-    fits = ndimage.minimum_filter(hole.astype(np.uint8), size=k, mode="constant", cval=0).astype(bool) if k > 1 else hole
+    fits = hole
+    if k > 1:
+        # the area's edge runs through the nodes next to it (centre outside, part of the node inside): a square
+        # against the edge lies partly in them, so they may stand in the square for up to a quarter of its nodes
+        area = _full(f, stats.nodes, True)
+        edge = ndimage.binary_dilation(area, structure=np.ones((3, 3), bool)) & ~area
+        clear = ndimage.minimum_filter((hole | edge).astype(np.uint8), size=k, mode="constant", cval=0).astype(bool)
+        empty = ndimage.uniform_filter(hole.astype(np.float64), size=k, mode="constant") * (k * k)
+        fits = clear & (empty >= EMPTY_SHARE * k * k - 1e-6) & hole
     keep = np.unique(labels[fits])
     keep = keep[keep > 0]
     return _relabelled(labels, keep) + (_rule_text(order, feature, k, holiday_soundings, f.res),)
@@ -291,8 +303,9 @@ def full_coverage_holidays(stats: NodeStats, order: Order, shallow: float, holid
 
 def _rule_text(order, feature, k, holiday_soundings, res) -> str:
     fewer = "no sounding" if holiday_soundings <= 1 else f"fewer than {holiday_soundings} soundings"
-    return (f"connected nodes with {fewer} holding a {feature:g} m square ({k} x {k} nodes of {res:g} m): where "
-            f"the smallest feature {order.title} must detect could hide")
+    return (f"connected nodes with {fewer} holding a {feature:g} m square ({k} x {k} nodes of {res:g} m; at the "
+            f"area's edge up to a quarter of them the edge's nodes): where the smallest feature {order.title} must "
+            f"detect could hide")
 
 
 def _relabelled(labels: np.ndarray, keep: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
