@@ -4,7 +4,9 @@ CSV and as a LAZ point cloud, on the Congaree at IHO S-44 (2020) Special (0.5 m 
 The soundings are the simulated Special survey of tests/simulated_multibeam.py (120 degrees, 96 beams at
 5 Hz, two dropouts and a drifted stretch), its first 10,000,000. Prints per source the file's size, the
 wall time and the peak memory of the qa process (its maximum resident set), the verdict and the holidays.
-Targets (issue 26): at most 2 GB and a few minutes on 2 cores. Not a test: run it by hand,
+Targets (issue 26): at most 2 GB and a few minutes on 2 cores.
+Measured at the merge of main (2 cores, load about 4): lon/lat CSV (310 MB) 26.2 s, 723 MB peak; LAZ (23 MB)
+21.7 s, 734 MB peak (1,048 / 1,060 MB at 065a06a, before the GeoTIFF was written by windows). Not a test: run it by hand,
 `.venv/bin/python bench/bench_qa.py [--soundings N] [--keep DIR]`.
 """
 from __future__ import annotations
