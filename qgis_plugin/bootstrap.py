@@ -35,10 +35,10 @@ def resource(*parts: str) -> str:
 
 
 def help_url() -> str:
-    """The plugin's documentation: the README shipped in the plugin folder (the repository's beside it)."""
+    """The plugin's documentation: docs/qgis.md shipped in the plugin folder (the repository's beside it)."""
     from qgis.PyQt.QtCore import QUrl
 
-    for path in (os.path.join(PLUGIN_DIR, "docs", "README.md"), os.path.join(os.path.dirname(PLUGIN_DIR), "README.md")):
+    for path in (os.path.join(PLUGIN_DIR, "docs", "qgis.md"), os.path.join(os.path.dirname(PLUGIN_DIR), "docs", "qgis.md")):
         if os.path.exists(path):
             return QUrl.fromLocalFile(path).toString()
     return ""
@@ -333,6 +333,17 @@ def dependency_problem(refresh: bool = False) -> str | None:
                         f"({type(exc).__name__}: {exc}); reinstall the plugin from rivercover.zip")
         _problem_cache.append(text)
     return _problem_cache[0]
+
+
+def ready_line() -> str:
+    """What the message log's RiverCover tab says when every package imports and passes the self-test."""
+    versions = []
+    for module, _pip, _minimum, _purpose in REQUIREMENTS:
+        found = sys.modules.get(module)
+        versions.append(f"{module} {getattr(found, '__version__', '?')}" if found is not None else module)
+    where = os.path.dirname(getattr(sys.modules.get(CORE), "__file__", "") or "") or "?"
+    return (f"RiverCover ready: its packages import and pass the self-test ({', '.join(versions)}); core at "
+            f"{where}")
 
 
 # ---------------------------------------------------------------- the core
