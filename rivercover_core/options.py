@@ -644,57 +644,57 @@ MIN_HOLIDAY_AREA = 1.0  # m^2: smaller holidays are listed, not planned
 QA = (
     Option("soundings", FILES, "Soundings: sounding tables (.csv/.tsv/.txt/.xyz: lon, lat, depth or x, y, depth), "
            "LAS/LAZ point clouds, or ArduPilot logs (.tlog, .bin); one or more", positional=True, required=True,
-           metavar="SOUNDINGS", extensions=SOUNDING_EXTENSIONS),
+           metavar="SOUNDINGS", extensions=SOUNDING_EXTENSIONS, label='Sounding files (tables, LAS/LAZ, logs)'),
     replace(by_name(DEPTH)["csv_epsg"], help="CRS of a table's x/y columns (or of a LAS file whose header has none) "
             "when they are not lon/lat degrees"),
 ) + LOG_READING[1:] + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
     Option("standard", CHOICE, "IHO S-44 (2020) order the survey is checked against (every order is also judged on "
-           "its own node size where the grid allows)", QA_STANDARD, choices=ORDERS, group="qa"),
+           "its own node size where the grid allows)", QA_STANDARD, choices=ORDERS, group="qa", label='IHO S-44 (2020) order'),
     Option("resolution", FLOAT, "Grid node size (default: half the order's feature size; 1b, 2: NOAA's bands, 1 m "
-           "to 20 m depth)", unit="m", minimum=0.0, above=True, metavar="M", group="qa"),
+           "to 20 m depth)", unit="m", minimum=0.0, above=True, metavar="M", group="qa", label='Grid node size', decimals=2),
     Option("depth_raster", FILE, "Depth GeoTIFF: the survey area is its cells at least --min-depth deep (as plan "
-           "has it); the depths of --swath-from-track", metavar="TIF", extensions=(".tif", ".tiff"), group="qa"),
+           "has it); the depths of --swath-from-track", metavar="TIF", extensions=(".tif", ".tiff"), group="qa", label='Depth raster'),
     Option("min_depth", FLOAT, "Water shallower than this is not part of the survey area", MIN_DEPTH, unit="m",
-           minimum=0.0, metavar="M", group="qa"),
+           minimum=0.0, metavar="M", group="qa", label='Shallowest water surveyed', decimals=2),
     Option("holiday_soundings", INT, "A node with fewer soundings than this is a gap (1: only empty nodes)",
-           HOLIDAY_SOUNDINGS, minimum=1, metavar="N", advanced=True, group="qa"),
+           HOLIDAY_SOUNDINGS, minimum=1, metavar="N", advanced=True, group="qa", label='Soundings a node needs not to be a gap'),
     Option("swath_from_track", BOOL, "The sonar's data stays in its own software: compute each ping's footprint "
-           "from the logs' track, --depth-raster and --swath-angle", False, group="swath"),
+           "from the logs' track, --depth-raster and --swath-angle", False, group="swath", label='Footprints from the track (swath mode)'),
     replace(by_name(SENSOR)["swath_angle"], group="swath", help="Swath mode: total swath angle, e.g. 120"),
-    Option("beams", INT, "Swath mode: beams a ping", SWATH_BEAMS, minimum=2, metavar="N", advanced=True, group="swath"),
+    Option("beams", INT, "Swath mode: beams a ping", SWATH_BEAMS, minimum=2, metavar="N", advanced=True, group="swath", label='Swath mode: beams a ping'),
     Option("ping_rate", FLOAT, "Swath mode: pings a second", PING_RATE, unit="Hz", minimum=0.0, above=True,
-           metavar="HZ", advanced=True, group="swath"),
+           metavar="HZ", advanced=True, group="swath", label='Swath mode: pings a second', decimals=1),
     Option("output", OUTPUT, "QA GeoTIFF to write (4 bands, float32: count, depth, sd, TVU ratio)", required=True,
-           short="-o", extensions=(".tif", ".tiff"), metavar="QA.tif", group="output"),
+           short="-o", extensions=(".tif", ".tiff"), metavar="QA.tif", group="output", label='QA grid (GeoTIFF)'),
     Option("holidays", OUTPUT, "Holiday polygons (GeoJSON, WGS84) to write (QGIS: also the HOLIDAYS layer)",
-           extensions=(".geojson", ".json"), metavar="HOLIDAYS.geojson", group="output", qgis_name="HOLIDAYS_FILE"),
+           extensions=(".geojson", ".json"), metavar="HOLIDAYS.geojson", group="output", qgis_name="HOLIDAYS_FILE", label='Holiday polygons file'),
     Option("report", OUTPUT, "QA report to write (HTML: map, table per order, verdict)", extensions=(".html", ".htm"),
-           metavar="REPORT.html", group="output"),
+           metavar="REPORT.html", group="output", label='QA report (HTML)'),
     replace(PNG_OUT, help="Also draw the QA map to this PNG", metavar="QA.png", cli_only=True),
 )
 
 INFILL = (
     Option("holidays", FILE, "Holiday polygons (.geojson written by rivercover qa)", positional=True, required=True,
-           metavar="HOLIDAYS", extensions=(".geojson", ".json"), qgis_name="HOLIDAYS"),
+           metavar="HOLIDAYS", extensions=(".geojson", ".json"), qgis_name="HOLIDAYS", label='Holidays (from QA)'),
 ) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
     Option("start", POINT, "Where the infill begins (default: the --log's last position, else the launch: the "
-           "downstream end)", metavar="LON,LAT", group="survey"),
+           "downstream end)", metavar="LON,LAT", group="survey", label='Where the infill begins'),
     Option("log", FILE, "The survey's log (.tlog, .bin): the infill begins where it ends", flag="--log",
-           metavar="LOG", extensions=(".tlog", ".bin"), group="survey"),
+           metavar="LOG", extensions=(".tlog", ".bin"), group="survey", label="The survey's log"),
     replace(LANDINGS, help="Landing point where the infill may end (repeatable; the launch always is one)"),
-    Option("sensor", CHOICE, "The sensor that fills the holidays", "multibeam", choices=("multibeam",), group="sensor"),
+    Option("sensor", CHOICE, "The sensor that fills the holidays", "multibeam", choices=("multibeam",), group="sensor", label='Sensor'),
     replace(by_name(SENSOR)["swath_angle"], required=True),
     by_name(SENSOR)["overlap"],
     Option("depth_raster", FILE, "Depth GeoTIFF: the swath over each holiday from its depth (else the holidays' "
-           "depth_m, else --depth, the reach's mean depth)", metavar="TIF", extensions=(".tif", ".tiff"), group="sensor"),
+           "depth_m, else --depth, the reach's mean depth)", metavar="TIF", extensions=(".tif", ".tiff"), group="sensor", label='Depth raster'),
     Option("min_depth", FLOAT, "Holidays shallower than this are listed, not planned (a swath too narrow to be "
-           "worth it)", MIN_DEPTH, unit="m", minimum=0.0, above=True, metavar="M", group="sensor"),
+           "worth it)", MIN_DEPTH, unit="m", minimum=0.0, above=True, metavar="M", group="sensor", label='Shallowest holiday planned', decimals=2),
     Option("min_holiday_area", FLOAT, "Holidays smaller than this are listed, not planned", MIN_HOLIDAY_AREA,
-           unit="m²", minimum=0.0, metavar="M2", group="survey"),
+           unit="m²", minimum=0.0, metavar="M2", group="survey", label='Smallest holiday planned', decimals=1),
     Option("clearance", FLOAT, "Infill lines keep this far off the banks (more than the fence margin)",
-           INFILL_CLEARANCE, unit="m", minimum=0.0, metavar="M", group="survey"),
+           INFILL_CLEARANCE, unit="m", minimum=0.0, metavar="M", group="survey", label='Clearance off the banks', decimals=1),
 ) + tuple(o for o in MISSION if o.name != "max_deviation") + FENCE + CURRENT + TURNS + (
     Option("output", OUTPUT, "The infill mission; its extension picks the format", required=True, short="-o",
-           qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output"),
+           qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output", label='Infill mission'),
     replace(PNG_OUT, help="Also draw the infill over the holidays to this PNG", cli_only=True),
 )
