@@ -408,7 +408,7 @@ def check(alg_id: str, params: dict) -> tuple[bool, str]:
     ({"WATER_VALUES": "one"}, ["“Raster values that are water” (WATER_VALUES): 'one' is not a number"]),
     ({"SPACING": None}, ["give the survey's line spacing: “Line spacing” (SPACING) in metres (the sensor's footprint), "
                          "or choose the “Sensor” (SENSOR) that sets it from the depth"]),
-    ({"STANDARD": "iho-1b"}, ["“Single beam: IHO S-44 order” (STANDARD) belongs to a sensor; give “Sensor” (SENSOR) "
+    ({"STANDARD": "iho-1b"}, ["“IHO S-44 order” (STANDARD) belongs to a sensor; give “Sensor” (SENSOR) "
                               "singlebeam or multibeam with it"]),
 ])
 def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_path, change, words):

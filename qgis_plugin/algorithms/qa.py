@@ -62,6 +62,8 @@ class QAAlgorithm(RiverCoverAlgorithm):
             p = f["properties"]
             rows.append(feature(spec, geom, [p["name"], p["area_m2"], p["nodes"], p["depth_m"], p["order"]]))
         self.add_features(sink, rows)
+        if sink is not None:
+            self._sinks.remove(sink)  # the base keeps every sink till the end; this one must close now (above)
         del sink
         written, _ = pipeline.write_qa_outputs(qa, raster, values, holidays=(polys, features))
         for note in qa.notes:
