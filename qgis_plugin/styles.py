@@ -9,7 +9,8 @@ from .bootstrap import resource
 
 STYLE_DIR = resource("styles")
 STYLES = ("passes", "waypoints", "ends", "centreline", "banks", "clusters", "vertices", "water", "track", "soundings",
-          "report_passes", "swath", "gaps", "fences", "ties", "shallow")
+          "report_passes", "swath", "gaps", "fences", "ties", "shallow", "holidays")  # vector layers; qa_grid.qml
+# is the QA GeoTIFF's
 PART_STYLES = ("waypoints", "fences")  # categorized by the mission part: one category a part the layer holds
 OUTPUT_PROPERTY = "rivercover/output"  # on every layer an algorithm loads: the dialog never offers it as WATER
 

@@ -57,15 +57,17 @@ FORMATS = {
 }
 DEFAULT_CLEARANCE = 5.0  # m, the most a default clearance keeps survey lanes off the banks
 SENSORS = ("singlebeam", "multibeam")
-STANDARDS = ("iho-1b", "iho-2")  # IHO S-44 5th ed. orders (model/sensors.py holds their Table 1 rules)
+ORDERS = ("exclusive", "special", "1a", "1b", "2")  # IHO S-44 6th ed. (2020) orders (model/orders.py, Table 1)
+# --standard: the 2020 orders, and the 5th edition's single-beam spacing rules under their old names
+STANDARDS = ORDERS + ("iho-1b", "iho-2")
 SWATH_OVERLAP = 10.0  # %, of neighbouring multibeam swaths
 MIN_DEPTH = 1.0  # m: with a depth raster, shallower water is not planned
 OPTIMAL_BEAM = 64  # optimal: states each piece passes on to the next in the search
 OPTIMAL_MAX_JUMP = 1.0  # optimal: spacings a pass-through may move across on wide water
 OPTIMAL_MAX_STATES = 3000  # optimal: lane splits a piece may take before they are narrowed
 
-FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS = (
-    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points")
+FLOAT, INT, BOOL, CHOICE, POINT, FLOATS, FILE, OUTPUT, TEXT, POINTS, FILES = (
+    "float", "int", "bool", "choice", "point", "floats", "file", "output", "text", "points", "files")
 
 _LONLAT = re.compile(r"^\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*,\s*(-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)\s*$")
 
@@ -322,9 +324,13 @@ SENSOR = (
            "multibeam (with --swath-angle), and --depth or --depth-raster", choices=SENSORS, group="sensor",
            label='Sensor',
            choice_labels=('Single beam echo sounder', 'Multibeam echo sounder')),
-    Option("standard", CHOICE, "Single beam: IHO S-44 order; 1b max(3 x mean depth, 25 m), 2 max(4 x mean depth, "
-           "200 m)", choices=STANDARDS, group="sensor",
-           label='Single beam: IHO S-44 order', choice_labels=('IHO S-44 Order 1b', 'IHO S-44 Order 2')),
+    Option("standard", CHOICE, "IHO S-44 (2020) order: exclusive (multibeam, 200% coverage: lanes half a swath "
+           "spacing apart), special and 1a (multibeam, 100%), 1b and 2 (single beam at max(3 x mean depth, 25 m) and "
+           "max(4 x mean depth, 200 m), or multibeam); iho-1b, iho-2: the 5th edition's single-beam spacings",
+           choices=STANDARDS, group="sensor", label='IHO S-44 order',
+           choice_labels=('Exclusive Order (2020, multibeam, 200%)', 'Special Order (2020, multibeam, 100%)',
+                          'Order 1a (2020, multibeam, 100%)', 'Order 1b (2020, 5%)', 'Order 2 (2020, 5%)',
+                          'Order 1b (5th edition, single beam)', 'Order 2 (5th edition, single beam)')),
     Option("swath_angle", FLOAT, "Multibeam: total swath angle, e.g. 120", unit="deg", minimum=0.0, above=True,
            maximum=180.0, metavar="DEG", group="sensor",
            must="the total swath angle in degrees, between 0 and 180 (exclusive), e.g. 120",
@@ -622,4 +628,73 @@ UPLOAD = (
            label='Mission only (no geofence or rally points)'),
     Option("signing_key", FILE, "Sign every message (MAVLink 2 signing) with the vehicle's key: a file of the "
            "32-byte secret or its 64 hex digits", metavar="FILE", advanced=True, label='MAVLink signing key'),
+)
+
+
+# ---------------------------------------------------------------- S-44 QA of what was logged, and infill
+
+SOUNDING_EXTENSIONS = LOG_EXTENSIONS + SOUNDING_TABLE_EXTENSIONS + (".las", ".laz")
+QA_STANDARD = "special"
+HOLIDAY_SOUNDINGS = 1  # qa: a node with fewer soundings is a gap (1: empty)
+SWATH_BEAMS = 64  # qa --swath-from-track: beams a ping
+PING_RATE = 5.0  # Hz, pings a second
+INFILL_CLEARANCE = 3.0  # m: infill lines keep this far off the banks (more than the fence margin)
+MIN_HOLIDAY_AREA = 1.0  # m^2: smaller holidays are listed, not planned
+
+QA = (
+    Option("soundings", FILES, "Soundings: sounding tables (.csv/.tsv/.txt/.xyz: lon, lat, depth or x, y, depth), "
+           "LAS/LAZ point clouds, or ArduPilot logs (.tlog, .bin); one or more", positional=True, required=True,
+           metavar="SOUNDINGS", extensions=SOUNDING_EXTENSIONS, label='Sounding files (tables, LAS/LAZ, logs)'),
+    replace(by_name(DEPTH)["csv_epsg"], help="CRS of a table's x/y columns (or of a LAS file whose header has none) "
+            "when they are not lon/lat degrees"),
+) + LOG_READING[1:] + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    Option("standard", CHOICE, "IHO S-44 (2020) order the survey is checked against (every order is also judged on "
+           "its own node size where the grid allows)", QA_STANDARD, choices=ORDERS, group="qa", label='IHO S-44 (2020) order'),
+    Option("resolution", FLOAT, "Grid node size (default: half the order's feature size; 1b, 2: NOAA's bands, 1 m "
+           "to 20 m depth)", unit="m", minimum=0.0, above=True, metavar="M", group="qa", label='Grid node size', decimals=2),
+    Option("depth_raster", FILE, "Depth GeoTIFF: the survey area is its cells at least --min-depth deep (as plan "
+           "has it); the depths of --swath-from-track", metavar="TIF", extensions=(".tif", ".tiff"), group="qa", label='Depth raster'),
+    Option("min_depth", FLOAT, "Water shallower than this is not part of the survey area", MIN_DEPTH, unit="m",
+           minimum=0.0, metavar="M", group="qa", label='Shallowest water surveyed', decimals=2),
+    Option("holiday_soundings", INT, "A node with fewer soundings than this is a gap (1: only empty nodes)",
+           HOLIDAY_SOUNDINGS, minimum=1, metavar="N", advanced=True, group="qa", label='Soundings a node needs not to be a gap'),
+    Option("swath_from_track", BOOL, "The sonar's data stays in its own software: compute each ping's footprint "
+           "from the logs' track, --depth-raster and --swath-angle", False, group="swath", label='Footprints from the track (swath mode)'),
+    replace(by_name(SENSOR)["swath_angle"], group="swath", help="Swath mode: total swath angle, e.g. 120"),
+    Option("beams", INT, "Swath mode: beams a ping", SWATH_BEAMS, minimum=2, metavar="N", advanced=True, group="swath", label='Swath mode: beams a ping'),
+    Option("ping_rate", FLOAT, "Swath mode: pings a second", PING_RATE, unit="Hz", minimum=0.0, above=True,
+           metavar="HZ", advanced=True, group="swath", label='Swath mode: pings a second', decimals=1),
+    Option("output", OUTPUT, "QA GeoTIFF to write (4 bands, float32: count, depth, sd, TVU ratio)", required=True,
+           short="-o", extensions=(".tif", ".tiff"), metavar="QA.tif", group="output", label='QA grid (GeoTIFF)'),
+    Option("holidays", OUTPUT, "Holiday polygons (GeoJSON, WGS84) to write (QGIS: also the HOLIDAYS layer)",
+           extensions=(".geojson", ".json"), metavar="HOLIDAYS.geojson", group="output", qgis_name="HOLIDAYS_FILE", label='Holiday polygons file'),
+    Option("report", OUTPUT, "QA report to write (HTML: map, table per order, verdict)", extensions=(".html", ".htm"),
+           metavar="REPORT.html", group="output", label='QA report (HTML)'),
+    replace(PNG_OUT, help="Also draw the QA map to this PNG", metavar="QA.png", cli_only=True),
+)
+
+INFILL = (
+    Option("holidays", FILE, "Holiday polygons (.geojson written by rivercover qa)", positional=True, required=True,
+           metavar="HOLIDAYS", extensions=(".geojson", ".json"), qgis_name="HOLIDAYS", label='Holidays (from QA)'),
+) + with_changes(WATER, water={"positional": False, "flag": "--water"}) + REACH + (
+    Option("start", POINT, "Where the infill begins (default: the --log's last position, else the launch: the "
+           "downstream end)", metavar="LON,LAT", group="survey", label='Where the infill begins'),
+    Option("log", FILE, "The survey's log (.tlog, .bin): the infill begins where it ends", flag="--log",
+           metavar="LOG", extensions=(".tlog", ".bin"), group="survey", label="The survey's log"),
+    replace(LANDINGS, help="Landing point where the infill may end (repeatable; the launch always is one)"),
+    Option("sensor", CHOICE, "The sensor that fills the holidays", "multibeam", choices=("multibeam",), group="sensor", label='Sensor'),
+    replace(by_name(SENSOR)["swath_angle"], required=True),
+    by_name(SENSOR)["overlap"],
+    Option("depth_raster", FILE, "Depth GeoTIFF: the swath over each holiday from its depth (else the holidays' "
+           "depth_m, else --depth, the reach's mean depth)", metavar="TIF", extensions=(".tif", ".tiff"), group="sensor", label='Depth raster'),
+    Option("min_depth", FLOAT, "Holidays shallower than this are listed, not planned (a swath too narrow to be "
+           "worth it)", MIN_DEPTH, unit="m", minimum=0.0, above=True, metavar="M", group="sensor", label='Shallowest holiday planned', decimals=2),
+    Option("min_holiday_area", FLOAT, "Holidays smaller than this are listed, not planned", MIN_HOLIDAY_AREA,
+           unit="m²", minimum=0.0, metavar="M2", group="survey", label='Smallest holiday planned', decimals=1),
+    Option("clearance", FLOAT, "Infill lines keep this far off the banks (more than the fence margin)",
+           INFILL_CLEARANCE, unit="m", minimum=0.0, metavar="M", group="survey", label='Clearance off the banks', decimals=1),
+) + tuple(o for o in MISSION if o.name != "max_deviation") + FENCE + CURRENT + TURNS + (
+    Option("output", OUTPUT, "The infill mission; its extension picks the format", required=True, short="-o",
+           qgis_name="MISSION", extensions=tuple(FORMATS), metavar="OUT", group="output", label='Infill mission'),
+    replace(PNG_OUT, help="Also draw the infill over the holidays to this PNG", cli_only=True),
 )

@@ -38,7 +38,7 @@ from conftest import ROOT, cases, shared_file  # noqa: E402
 from qgis_inprocess import layer_of, plan_params, point, rows, run  # noqa: E402
 
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
-SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap")
+SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap", "qa", "infill")
 
 
 # ---------------------------------------------------------------- fixtures
@@ -105,7 +105,7 @@ def test_plan_has_a_parameter_for_every_cli_option_with_its_default(plugin):
 # the command line's name of each algorithm built from an option table, and the table
 TABLE_COMMANDS = {"importlog": ("importlog", "IMPORTLOG"), "report": ("report", "REPORT"),
                   "depth": ("depthmap", "DEPTH"), "export": ("exportmission", "EXPORT"),
-                  "upload": ("uploadmission", "UPLOAD")}
+                  "upload": ("uploadmission", "UPLOAD"), "qa": ("qa", "QA"), "infill": ("infill", "INFILL")}
 
 
 @pytest.mark.parametrize("command", sorted(TABLE_COMMANDS))
@@ -408,7 +408,7 @@ def check(alg_id: str, params: dict) -> tuple[bool, str]:
     ({"WATER_VALUES": "one"}, ["“Raster values that are water” (WATER_VALUES): 'one' is not a number"]),
     ({"SPACING": None}, ["give the survey's line spacing: “Line spacing” (SPACING) in metres (the sensor's footprint), "
                          "or choose the “Sensor” (SENSOR) that sets it from the depth"]),
-    ({"STANDARD": "iho-1b"}, ["“Single beam: IHO S-44 order” (STANDARD) belongs to a sensor; give “Sensor” (SENSOR) "
+    ({"STANDARD": "iho-1b"}, ["“IHO S-44 order” (STANDARD) belongs to a sensor; give “Sensor” (SENSOR) "
                               "singlebeam or multibeam with it"]),
 ])
 def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_path, change, words):
@@ -595,7 +595,7 @@ def test_every_style_file_loads(plugin):
     geometry = {"passes": "LineString", "waypoints": "Point", "ends": "Point", "centreline": "LineString", "banks": "LineString",
                 "clusters": "MultiPolygon", "vertices": "Point", "water": "MultiPolygon", "track": "LineString",
                 "soundings": "Point", "report_passes": "LineString", "swath": "MultiPolygon", "gaps": "MultiPolygon",
-                "fences": "Polygon", "ties": "LineString", "shallow": "MultiPolygon"}
+                "fences": "Polygon", "ties": "LineString", "shallow": "MultiPolygon", "holidays": "MultiPolygon"}
     for name in STYLES:
         layer = QgsVectorLayer(f"{geometry[name]}?crs=EPSG:32617&field=kind:string", name, "memory")
         message, ok = layer.loadNamedStyle(style_path(name))
