@@ -276,7 +276,7 @@ def test_csv_opens_as_points_in_gdal_and_qgis(congaree_tied, qgis_app, tmp_path)
     write_output(plan, path)
     route = route_from_plan(plan, 1.0)
     read = readers.read_csv(path)
-    assert len(read.layer.rows) == len(route) == 401
+    assert len(read.layer.rows) == len(route) == 482
     np.testing.assert_allclose(read.lonlat, plan.to_lonlat(route.xy), rtol=0, atol=1e-9)
     assert {k: read.layer.field_types[k] for k in ("seq", "lat", "lon", "pass", "tie")} == {
         "seq": "int32", "lat": "float64", "lon": "float64", "pass": "int32", "tie": "int32"}
@@ -575,8 +575,21 @@ def survey_names_by_format(plan, folder) -> dict:
     return {"gpx": gpx, "lnw": lnw, "kml": kml}
 
 
-def test_survey_lines_have_unique_names_in_every_format(congaree_mcover, tmp_path):
-    plan = congaree_mcover
+@pytest.fixture(scope="module")
+def islands_mcover():
+    """M-cover of a synthetic 80 m river with two islands: 10 of its 50 passes are driven in pieces round
+    them (the Congaree's M-cover drove 34 passes in 68 legs until the spacing became a maximum; now none)."""
+    from rivercover_core.coverage.planners import make_plan
+    from rivercover_core.geo.synth import SynthParams, make_synth
+    from rivercover_core.model.channel import build_channel
+
+    synth = make_synth(SynthParams(seed=7, width=80.0, length=2000.0, islands=2))
+    return make_plan(build_channel(synth.river, synth.upstream, synth.downstream), "mcover", 20.0,
+                     start_lonlat=synth.downstream)
+
+
+def test_survey_lines_have_unique_names_in_every_format(islands_mcover, tmp_path):
+    plan = islands_mcover
     names = survey_names_by_format(plan, tmp_path)
     survey = [i for i, leg in enumerate(plan.legs) if leg.kind == SURVEY]
     expected = [leg_names(plan.legs)[i] for i in survey]
@@ -634,17 +647,19 @@ def test_the_hypack_crs_file_is_not_claimed_by_a_csv_beside_it(congaree_mcover, 
     assert read_lnw(str(tmp_path / "out.lnw")).epsg == congaree_mcover.epsg
 
 
-def test_the_json_summary_and_the_messages_count_the_same_passes():
-    from conftest import cases, run_cli, shared_file
+def test_the_json_summary_and_the_messages_count_the_same_passes(tmp_path):
+    from conftest import run_cli
 
-    c = cases()["congaree_long"]
-    code, out, err = run_cli("plan", shared_file(c["file"]), "--upstream", "{},{}".format(*c["upstream"]),
-                             "--downstream", "{},{}".format(*c["downstream"]), "--start", "{},{}".format(*c["start"]),
-                             "--spacing", str(c["spacing_m"]), "--method", "mcover", "-o", os.devnull + ".gpx")
+    assert run_cli("synth", "-o", str(tmp_path), "--seed", "7", "--width", "80", "--length", "2000",
+                   "--islands", "2")[0] == 0
+    ends = {name: (tmp_path / f"{name}.txt").read_text().strip() for name in ("upstream", "downstream")}
+    code, out, err = run_cli("plan", str(tmp_path / "river_mask.tif"), f"--upstream={ends['upstream']}",
+                             f"--downstream={ends['downstream']}", "--spacing", "20", "--method", "mcover",
+                             "-o", str(tmp_path / "lines.gpx"))
     summary = json.loads(out) if code == 0 else None
     assert code == 0, err
     assert f"{summary['passes']} survey passes in {summary['survey_legs']} survey legs" in err
-    assert summary["passes"] < summary["survey_legs"]  # M-cover drives some passes in pieces
+    assert summary["passes"] < summary["survey_legs"]  # M-cover drives some passes in pieces round the islands
 
 
 # ---------------------------------------------------------------- KML 2.2 schema, ties, names in GeoJSON
