@@ -212,12 +212,13 @@ def test_a_pass_flown_again_after_the_survey_is_its_second_visit(m_cover_run):
 
 def test_the_plans_own_way_back_over_a_pass_is_not_a_second_visit():
     """L-cover leaves an odd cluster at its upstream end and comes back down its middle as a transit,
-    right over the middle pass: the track there belongs to the transit."""
+    right over the middle pass: the track there belongs to the transit. (90 m wide: five lanes; 100 m
+    takes six since the spacing is a maximum.)"""
     from rivercover_core.model.channel import build_channel
     from rivercover_core.coverage.planners import make_plan
     from rivercover_core.geo.synth import SynthParams, make_synth
 
-    synth = make_synth(SynthParams(seed=2, length=2000.0, width=100.0, width_variation=0.0))
+    synth = make_synth(SynthParams(seed=2, length=2000.0, width=90.0, width_variation=0.0))
     channel = build_channel(synth.river, synth.upstream, synth.downstream)
     plan = make_plan(channel, "lcover", 20.0, start_lonlat=synth.downstream)
     assert [c.k for c in plan.details.clusters] == [5]
