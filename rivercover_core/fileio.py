@@ -50,3 +50,17 @@ def read_json(path: str, name: str, hint: str):
         raise RiverCoverError(f"{name} file not found: {path!r}") from None
     except ValueError as exc:
         raise RiverCoverError(f"{name} {path!r} is not valid JSON ({exc}); {hint}") from None
+
+
+def first_bytes(path: str, name: str, give: str, empty_fix: str = "", count: int = 4) -> bytes:
+    """The first `count` bytes of a file the user names; a missing file, a folder or an empty file is one
+    RiverCoverError naming `name` (what the file is) and `give` (what to give instead)."""
+    if not os.path.exists(path):
+        raise RiverCoverError(f"{name} file not found: {path!r}")
+    if os.path.isdir(path):
+        raise RiverCoverError(f"{path!r} is a folder; give {give}")
+    with open(path, "rb") as fh:
+        head = fh.read(count)
+    if not head:
+        raise RiverCoverError(f"{name} {path!r} is empty" + (f"; {empty_fix}" if empty_fix else ""))
+    return head

@@ -77,3 +77,28 @@ def install(root: str) -> Installed:
     out = installed.run("plugins", "enable", "rivercover")
     assert out.returncode == 0 and "Enabled rivercover" in out.stdout, out.stdout + out.stderr
     return installed
+
+
+def plugin_profile(tmp_path, processing: bool = False):
+    """A QGIS profiles folder whose default profile enables the plugin (and QGIS's Processing plugin when
+    asked) and skips the version check and tips."""
+    profiles = tmp_path / "profiles"
+    ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
+    ini.parent.mkdir(parents=True)
+    ini.write_text("[PythonPlugins]\nrivercover=true\n" + ("processing=true\n" if processing else "")
+                   + "\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
+    return profiles
+
+
+def run_desktop(profiles, script, env: dict, out_json, cwd, timeout: float, screen: str = "1600x1000") -> dict:
+    """QGIS desktop under Xvfb running `script` at start-up; what the script wrote to `out_json`."""
+    import json
+
+    cmd = ["xvfb-run", "-a", "-s", f"-screen 0 {screen}x24", "qgis", "--nologo", "--noversioncheck",
+           "--profiles-path", str(profiles), "--code", str(script)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env, cwd=str(cwd))
+    assert out_json.exists(), f"QGIS exited ({proc.returncode}) without running the startup script:\n" \
+                              f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
+    result = json.loads(out_json.read_text())
+    assert "error" not in result, result["error"]
+    return result

@@ -20,7 +20,7 @@ import numpy as np
 import shapely
 
 from conftest import cases, channel_of, shared_file
-from rivercover_core.coverage.lanes import survey_spacing
+from rivercover_core.model.sensors import survey_spacing
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.sensors import SensorOptions, read_depth_raster
 from rivercover_core.objectives.swath import depth_swath

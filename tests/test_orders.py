@@ -6,7 +6,7 @@ import shapely
 
 from conftest import cases, channel_of, shared_file
 from rivercover_core.cli import main
-from rivercover_core.coverage.lanes import survey_spacing
+from rivercover_core.model.sensors import survey_spacing
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.orders import ORDER_TABLE, order_of
 from rivercover_core.model.sensors import SensorOptions, swath_width

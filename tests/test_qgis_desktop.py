@@ -20,7 +20,7 @@ import pytest
 pytestmark = pytest.mark.qgis
 
 from conftest import cases, shared_file  # noqa: E402
-from qgis_install import install  # noqa: E402
+from qgis_install import install, plugin_profile, run_desktop  # noqa: E402
 
 DESKTOP_TIMEOUT = 150
 
@@ -100,15 +100,6 @@ STARTUP = textwrap.dedent('''
 ''')
 
 
-def plugin_profile(tmp_path):
-    """A QGIS profiles folder whose default profile enables the plugin and skips the version check and tips."""
-    profiles = tmp_path / "profiles"
-    ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
-    ini.parent.mkdir(parents=True)
-    ini.write_text("[PythonPlugins]\nrivercover=true\n\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
-    return profiles
-
-
 def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artifacts):
     installed = install(str(tmp_path))
     profiles = plugin_profile(tmp_path)
@@ -119,13 +110,7 @@ def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artif
         os.remove(png)
     env = installed.env_with(QT_QPA_PLATFORM="xcb", RC_OUT=str(out_json), RC_PNG=png,
                              RC_WATER=shared_file(cases()["congaree_long"]["file"]))
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "qgis", "--nologo", "--noversioncheck",
-           "--profiles-path", str(profiles), "--code", str(script)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=DESKTOP_TIMEOUT, env=env, cwd=str(tmp_path))
-    assert out_json.exists(), f"QGIS exited ({proc.returncode}) without running the startup script:\n" \
-                              f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
-    result = json.loads(out_json.read_text())
-    assert "error" not in result, result["error"]
+    result = run_desktop(profiles, script, env, out_json, tmp_path, DESKTOP_TIMEOUT, screen="1600x1000")
     assert result["loaded"] and "rivercover" in result["active_plugins"]  # classFactory + initGui ran
     assert result["actions"] == ["Plan a coverage survey…"]
     assert result["menu"] == result["actions"] and result["toolbar"] == result["actions"]

@@ -6,7 +6,6 @@ from __future__ import annotations
 import json
 import os
 import shutil
-import subprocess
 import textwrap
 
 import pytest
@@ -14,7 +13,7 @@ import pytest
 pytestmark = pytest.mark.qgis
 
 from conftest import cases, shared_file  # noqa: E402
-from qgis_install import install  # noqa: E402
+from qgis_install import install, plugin_profile, run_desktop  # noqa: E402
 import simulated_multibeam as sm  # noqa: E402
 
 DESKTOP_TIMEOUT = 300
@@ -92,10 +91,7 @@ def test_qgis_desktop_runs_qa_and_infill_and_loads_their_layers(tmp_path, artifa
     infill = {**reach, "START": point(c["start"]), "SWATH_ANGLE": 120.0, "FENCE_VERTICES": 80,
               "MISSION": str(tmp_path / "infill.waypoints"), "INFILL": "TEMPORARY_OUTPUT"}
     installed = install(str(tmp_path / "qgis"))
-    profiles = tmp_path / "profiles"
-    ini = profiles / "profiles" / "default" / "QGIS" / "QGIS3.ini"
-    ini.parent.mkdir(parents=True)
-    ini.write_text("[PythonPlugins]\nrivercover=true\nprocessing=true\n\n[qgis]\ncheckVersion=false\nshowTips322=false\n")
+    profiles = plugin_profile(tmp_path, processing=True)
     script = tmp_path / "startup.py"
     script.write_text(STARTUP)
     out_json, png = tmp_path / "desktop.json", os.path.join(artifacts, "qa_desktop.png")
@@ -103,13 +99,7 @@ def test_qgis_desktop_runs_qa_and_infill_and_loads_their_layers(tmp_path, artifa
         os.remove(png)
     env = installed.env_with(QT_QPA_PLATFORM="xcb", RC_OUT=str(out_json), RC_PNG=png, RC_QA=json.dumps(qa),
                              RC_INFILL=json.dumps(infill))
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1600x1100x24", "qgis", "--nologo", "--noversioncheck",
-           "--profiles-path", str(profiles), "--code", str(script)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=DESKTOP_TIMEOUT, env=env, cwd=str(tmp_path))
-    assert out_json.exists(), f"QGIS exited ({proc.returncode}) without running the startup script:\n" \
-                              f"{proc.stdout[-2000:]}\n{proc.stderr[-2000:]}"
-    result = json.loads(out_json.read_text())
-    assert "error" not in result, result["error"]
+    result = run_desktop(profiles, script, env, out_json, tmp_path, DESKTOP_TIMEOUT, screen="1600x1100")
     assert result["qa"]["HOLIDAY_COUNT"] > 0 and result["qa"]["PASSED"] == 0
     assert result["infill"]["HOLIDAYS_PLANNED"] > 0 and result["infill"]["ON_LAND_M"] == 0.0
     layers = result["layers"]

@@ -361,6 +361,24 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         p = self.parameterAsPoint(parameters, name, context, WGS84)
         return (p.x(), p.y())
 
+    def check_ends_and_mission(self, parameters, context) -> str | None:
+        """check_ends, then the mission file's extension (a format the core writes)."""
+        from rivercover_core.errors import RiverCoverError
+        from rivercover_core.options import by_name
+        from rivercover_core.pipeline import check_extension
+
+        from ..parameters import values_of
+
+        message = self.check_ends(parameters, context)
+        if message:
+            return message
+        try:
+            check_extension(values_of(self, self.help_options(), parameters, context).output,
+                            by_name(self.help_options())["output"])
+        except RiverCoverError as exc:
+            return self.in_dialog_terms(str(exc))
+        return None
+
     def check_ends(self, parameters, context, names=("UPSTREAM", "DOWNSTREAM", "START")) -> str | None:
         from qgis.core import QgsPointXY
 

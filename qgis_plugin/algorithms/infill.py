@@ -35,19 +35,7 @@ class InfillAlgorithm(RiverCoverAlgorithm):
         self.addOutput(QgsProcessingOutputString("SKIPPED", "Holidays listed, not planned (name: why)"))
 
     def check(self, parameters, context):
-        from rivercover_core.errors import RiverCoverError
-        from rivercover_core.options import by_name
-        from rivercover_core.pipeline import check_extension
-
-        message = self.check_ends(parameters, context)
-        if message:
-            return message
-        try:
-            check_extension(values_of(self, self.help_options(), parameters, context).output,
-                            by_name(self.help_options())["output"])
-        except RiverCoverError as exc:
-            return str(exc).replace("-o ", "MISSION ", 1)
-        return None
+        return self.check_ends_and_mission(parameters, context)
 
     def perform(self, parameters, context, feedback):
         from rivercover_core import pipeline

@@ -75,7 +75,7 @@ class Infill:
         return np.asarray(pts).reshape(-1, 2)
 
     def summary(self, channel, current, vehicle) -> dict:
-        from ..objectives.simulate import summary as simulate_summary
+        from ..objectives.summary import summary as simulate_summary
 
         sim = simulate_summary(self.plan, channel, current, vehicle)
         return {"holidays_planned": len(self.planned), "holidays_skipped": len(self.skipped),

@@ -24,6 +24,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import RiverCoverError
+from ..fileio import first_bytes
 
 CHUNK = 1_000_000  # soundings per chunk: about 24 MB of float64 (x, y, depth)
 TABLE_EXTENSIONS = (".csv", ".tsv", ".txt", ".xyz")
@@ -99,15 +100,8 @@ class SoundingStream:
 
 def source_kind(path: str) -> str:
     """'log', 'table' or 'las'; one line for a file that is none of them."""
-    if not os.path.exists(path):
-        raise RiverCoverError(f"soundings file not found: {path!r}")
-    if os.path.isdir(path):
-        raise RiverCoverError(f"{path!r} is a folder; give sounding files (.csv, .xyz, .las, .laz, .tlog, .bin)")
-    with open(path, "rb") as fh:
-        head = fh.read(4)
+    head = first_bytes(path, "soundings file", "sounding files (.csv, .xyz, .las, .laz, .tlog, .bin)")
     ext = os.path.splitext(path)[1].lower()
-    if not head:
-        raise RiverCoverError(f"soundings file {path!r} is empty")
     if head == b"LASF":
         return "las"
     if head[:2] == b"\xa3\x95" or ext in (".tlog", ".bin"):

@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 
 from ...errors import RiverCoverError
+from ...fileio import first_bytes
 from .dataflash import read_dataflash
 from .records import (  # noqa: F401 (the package's public names)
     BIN_POSITIONS, BIN_RANGES, DOWNWARD, MAX_GAP_S, MIN_FIX, TLOG_POSITIONS, TLOG_RANGES, LogOptions,
@@ -43,14 +44,7 @@ def read_log(path: str, **options) -> SurveyLog:
 
 def log_kind(path: str) -> str:
     """'dataflash', 'tlog' or 'csv', from the file's first bytes (and extension for CSV)."""
-    if not os.path.exists(path):
-        raise RiverCoverError(f"log file not found: {path!r}")
-    if os.path.isdir(path):
-        raise RiverCoverError(f"{path!r} is a folder; give a .tlog, .bin or sounding .csv file")
-    with open(path, "rb") as fh:
-        head = fh.read(4)
-    if not head:
-        raise RiverCoverError(f"log {path!r} is empty; give the .tlog or .bin the vehicle recorded")
+    head = first_bytes(path, "log", "a .tlog, .bin or sounding .csv file", "give the .tlog or .bin the vehicle recorded")
     if head[:2] == b"\xa3\x95":
         return "dataflash"
     if os.path.splitext(path)[1].lower() in CSV_EXTENSIONS:
