@@ -18,8 +18,21 @@ NEEDS_RIVERS = pytest.mark.skipif(not os.path.exists(os.path.join(SHARED_RIVERS,
                                   reason="the real rivers (../shared/rivers beside the checkout) are missing")
 
 
+SAMPLES = os.path.join(ROOT, "resources", "samples")  # the Tarauaca and Jurua reaches, the same files as ../shared's
+
+
+class SampleCases(dict):
+    """The bundled samples' cases (samples.json) where ../shared is absent: a reach only ../shared holds skips."""
+
+    def __missing__(self, name):
+        pytest.skip(f"real river {name!r} not found: only the bundled samples are here (../shared/rivers beside "
+                    f"the checkout holds it)")
+
+
 def shared_file(name: str) -> str:
     path = os.path.join(SHARED_RIVERS, name)
+    if not os.path.exists(path) and os.path.exists(os.path.join(SAMPLES, name)) and name != "cases.json":
+        return os.path.join(SAMPLES, name)
     if not os.path.exists(path):
         pytest.skip(f"real river data not found at {path} (../shared/rivers beside the checkout)")
     return path
@@ -27,14 +40,17 @@ def shared_file(name: str) -> str:
 
 @lru_cache(maxsize=None)
 def cases() -> dict:
-    return json.load(open(shared_file("cases.json")))
+    path = os.path.join(SHARED_RIVERS, "cases.json")
+    if not os.path.exists(path):
+        return SampleCases(json.load(open(os.path.join(SAMPLES, "samples.json"))))
+    return json.load(open(path))
 
 
 def reach_cases() -> list[str]:
     """Names of the cases with ends (all but the Colville stress mask), long ones excluded."""
     path = os.path.join(SHARED_RIVERS, "cases.json")
     if not os.path.exists(path):
-        return ["congaree_long"]
+        return ["congaree_long", *json.load(open(os.path.join(SAMPLES, "samples.json")))]
     data = json.load(open(path))
     return [k for k, v in data.items() if "upstream" in v and k != "jurua_2017_full"]
 
