@@ -67,17 +67,26 @@ def plan_survey(channel, values, progress=None):
     """(plan, current, vehicle): the survey `values.method` plans, and the models it was planned and is timed with."""
     from .model.sensors import survey_spacing
     from .coverage.planners import make_plan
+    from .coverage.planners.tidal_shallows import add_shallows, levelled_design
 
     current, vehicle = current_of(channel, values), vehicle_of(values, speed=values.speed)
     options = {k: getattr(values, k) for k in PLANNER_OPTIONS if getattr(values, k, None) is not None}
-    spacing = survey_spacing(channel, values.spacing, sensor_of(values))
-    if getattr(values, "tide_plan", False):  # the tide-aware planner (coverage/planners/tidal.py)
+    sensor = sensor_of(values)
+    levelled = levelled_design(channel, sensor, current)  # a tide's level: lanes at low water, tidal shallows
+    if levelled is None or values.spacing is not None:  # (--spacing with a sensor: the one-source error)
+        spacing = survey_spacing(channel, values.spacing, sensor)
+    else:
+        spacing, current = levelled.choice, levelled.current
+    tide_plan = getattr(values, "tide_plan", False)
+    if tide_plan:  # the tide-aware planner (coverage/planners/tidal.py)
         from .coverage.planners.tidal import tidal_plan_of
 
-        return tidal_plan_of(channel, values, spacing, current, vehicle, options, progress), current, vehicle
-    plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
-                     max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
-                     **options)
+        plan = tidal_plan_of(channel, values, spacing, current, vehicle, options, progress)
+    else:
+        plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
+                         max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
+                         **options)
+    plan, current = add_shallows(plan, levelled, channel, vehicle, current, choose=tide_plan)
     return plan, current, vehicle
 
 

@@ -63,6 +63,7 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
     warnings += [blocked_warning(plan.legs[r.seq], r, channel, vehicle) for r in sim.infeasible]
     coverage, notes = plan_coverage(plan, channel)  # documented there
     warnings += notes
+    warnings += timing.pop("warnings", [])  # survey lines a tide's level leaves too shallow at this start
     total = sim.total_time
     out = {
         "method": plan.method,

@@ -55,6 +55,7 @@ class Route:
     tide: object  # tide.PreparedTide at the midpoints, or None
     speed: float
     waits: bool = True  # where the current beats the vehicle it holds on until the stream lets it through
+    floor: object = None  # tide_level.PreparedFloor: survey lines a level can leave too shallow, or None
 
     @classmethod
     def of(cls, plan, current, vehicle, step: float = STEP) -> "Route":
@@ -73,7 +74,8 @@ class Route:
             tide = PreparedTide(river=sub.current, shape=FLOOD_UP * current.shape.velocity(recorder.points), lag=lag,
                                 gain=gain, stream=current.stream)
         return cls(plan=plan, polylines=polylines, gaps=gaps, lines=lines, sub=sub, length=length, owner=owner,
-                   turn_s=turn_s, ahead=ahead, tide=tide, speed=vehicle.speed)
+                   turn_s=turn_s, ahead=ahead, tide=tide, speed=vehicle.speed,
+                   floor=floor_of(plan, current, recorder.points, sub.leg) if tide is not None else None)
 
     # ------------------------------------------------------------ marching
 
@@ -136,10 +138,26 @@ class Route:
 
     def totals(self, starts) -> np.ndarray:
         """Survey time (s, inf where a leg cannot be driven) for each start: the quick face of simulation()."""
+        return self.timed(starts)[0]
+
+    def timed(self, starts) -> tuple[np.ndarray, np.ndarray]:
+        """(survey time, inf where a leg cannot be driven or a survey line is too shallow then; and where a survey
+        line is driven over water shallower than --min-depth) for each start."""
         starts = np.atleast_1d(np.asarray(starts, float))
         if self.tide is None:
-            return np.full(len(starts), self.simulation(float(starts[0])).total_time)
-        return self.march(starts)[1].sum(axis=1) + float(self.turn_s.sum())
+            return np.full(len(starts), self.simulation(float(starts[0])).total_time), np.zeros(len(starts), bool)
+        mid, dts, _ = self.march(starts)
+        total = dts.sum(axis=1) + float(self.turn_s.sum())
+        if self.floor is None:
+            return total, np.zeros(len(starts), bool)
+        shallow = self.floor.too_shallow(mid)
+        return np.where(shallow, np.inf, total), shallow
+
+    def shallows_report(self, start: float) -> dict | None:
+        """When the survey lines a level can leave too shallow are driven from `start`, and the water then."""
+        if self.floor is None:
+            return None
+        return self.floor.report(self.march([start])[0], self.sub.leg, self.plan)
 
     def simulation(self, start: float) -> Simulation:
         """simulate() of the plan leaving at `start`."""
@@ -211,6 +229,7 @@ class StartChoice:
     worst_time: float
     starts: np.ndarray  # the coarse grid
     times: np.ndarray  # the survey time at each (inf where infeasible)
+    too_shallow: np.ndarray | None = None  # where a survey line is then over water shallower than --min-depth
 
     @property
     def saving_s(self) -> float:
@@ -224,7 +243,9 @@ class StartChoice:
                 "worst_start": iso(self.worst),
                 "worst_time_s": round(self.worst_time, 1) if np.isfinite(self.worst_time) else None,
                 "saving_s": round(self.saving_s, 1) if np.isfinite(self.saving_s) else None,
-                "starts_tried": int(len(self.starts)), "starts_infeasible": int((~feasible).sum())}
+                "starts_tried": int(len(self.starts)), "starts_infeasible": int((~feasible).sum()),
+                **({} if self.too_shallow is None or not self.too_shallow.any() else
+                   {"starts_too_shallow": int(self.too_shallow.sum())})}
 
 
 COARSE_S = 600.0  # 10 min between starts on the first grid
@@ -243,8 +264,12 @@ def choose_start(route: Route, first: float, last: float, coarse: float = COARSE
     starts = first + coarse * np.arange(n)
     if starts[-1] < last - 1e-6:
         starts = np.r_[starts, last]
-    times = batched_totals(route, starts)
+    times, shallow = batched_timed(route, starts)
     if not np.isfinite(times).any():
+        if shallow.all():
+            raise RiverCoverError("every start in --start-window drives a survey line over water shallower than "
+                                  "--min-depth (the tidal shallows at a low level); give a longer window or a lower "
+                                  "--min-depth")
         raise RiverCoverError("the current beats the vehicle somewhere on the plan at every start in --start-window; "
                               "give a faster --vehicle-speed or another window")
     robust = fragile(times, np.maximum(times, np.r_[times[1:], times[-1]]))  # and when starting a coarse step late
@@ -257,20 +282,40 @@ def choose_start(route: Route, first: float, last: float, coarse: float = COARSE
     fine_robust[fine_starts > hi + 1e-6] = np.inf
     j = int(np.argmin(fine_robust))
     best, best_time = (fine_starts[j], fine_times[j]) if fine_robust[j] <= robust[i] else (starts[i], times[i])
-    w = int(np.argmax(times))
+    w = int(np.argmax(np.where(shallow, -np.inf, times))) if not shallow.all() else 0  # of the starts not refused
     return StartChoice(best=float(best), best_time=float(best_time), worst=float(starts[w]),
-                       worst_time=float(times[w]), starts=starts, times=times)
+                       worst_time=float(times[w]), starts=starts, times=times, too_shallow=shallow)
 
 
 def fragile(times: np.ndarray, later: np.ndarray) -> np.ndarray:
     """The survey time of a start, or the longest of those up to LATE_S after it where that is FRAGILE_S more."""
-    return np.where(later - times > FRAGILE_S, later, times)
+    with np.errstate(invalid="ignore"):  # inf - inf: an infeasible start stays infeasible
+        return np.where(later - times > FRAGILE_S, later, times)
 
 
 def batched_totals(route: Route, starts: np.ndarray, batch: int = 16) -> np.ndarray:
     """route.totals in batches of starts (the arrays are starts x sub-segments)."""
     return np.concatenate([route.totals(starts[i:i + batch]) for i in range(0, len(starts), batch)]) \
         if len(starts) else np.zeros(0)
+
+
+def batched_timed(route: Route, starts: np.ndarray, batch: int = 16) -> tuple[np.ndarray, np.ndarray]:
+    """route.timed in batches of starts."""
+    parts = [route.timed(starts[i:i + batch]) for i in range(0, len(starts), batch)]
+    return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])) if parts else \
+        (np.zeros(0), np.zeros(0, bool))
+
+
+def floor_of(plan, current, points: np.ndarray, leg: np.ndarray):
+    """The tide_level.PreparedFloor of a current whose level moves the depths (tide_level.LevelledTide) at the
+    sub-segments of the plan's survey lines, or None."""
+    floor = getattr(current, "floor", None)
+    if floor is None or not len(points):
+        return None
+    from ..model.plan import SURVEY
+
+    survey = np.array([one.kind == SURVEY for one in plan.legs], bool)
+    return floor.prepared(current, points, survey[leg])
 
 
 def timed_run(plan, current, vehicle, step: float = STEP) -> tuple[Simulation, dict]:
@@ -296,6 +341,12 @@ def timed_run(plan, current, vehicle, step: float = STEP) -> tuple[Simulation, d
         current.check_covers(start, start + total)
     facts = {"start_time": iso(start), "end_time": iso(start + total) if np.isfinite(total) else None,
              "time_s": round(total, 1) if np.isfinite(total) else None, **facts}
+    shallows = route.shallows_report(start)
+    if shallows is not None:
+        facts["tidal_shallows_driven"] = shallows
+        facts["warnings"] = [f"survey leg {leg['seq']} (pass {leg['pass_id']}) is driven at {leg['at']} over "
+                             f"{leg['water_m']:.2f} m of water, under --min-depth: start when the level allows "
+                             f"(--start-window chooses such a start)" for leg in shallows["too_shallow_legs"]]
     if "start_choice" in facts:
         c = facts["start_choice"]
         facts["start_saving_s"] = c["saving_s"]

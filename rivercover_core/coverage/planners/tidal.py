@@ -105,4 +105,15 @@ def tidal_plan_of(channel, values, spacing, current, vehicle, options: dict, pro
                               "start in")
     result = plan_tidal(channel, spacing, current, vehicle, current.window, start_lonlat=values.start,
                         clearance=values.clearance, max_deviation=values.max_deviation, **options)
-    return result.plan
+    return with_facts(result)
+
+
+def with_facts(result: TidalPlan):
+    """The chosen plan with the tide-aware planner's facts in its search record (the summary's search.tide_plan:
+    its time, the tide-blind plan's at its own best start, the ratio, the candidates)."""
+    from dataclasses import replace
+
+    details = result.plan.details
+    if details is None or not hasattr(details, "search"):
+        return result.plan
+    return replace(result.plan, details=replace(details, search={**details.search, "tide_plan": result.facts()}))
