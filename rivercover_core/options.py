@@ -268,7 +268,9 @@ CURRENT = (
 
 TIDE = (
     Option("tide", FILE, "Tidal stream at the reach's downstream end: CSV time (ISO 8601 UTC), speed_m_s (+ flood, "
-           "flowing upstream)[, level_m]; the plan is timed from --start-time or the best start in --start-window",
+           "flowing upstream)[, level_m]; the plan is timed from --start-time or the best start in --start-window. "
+           "level_m is the water level on the --depth-raster's datum (depth then = raster depth + level): multibeam "
+           "lanes are planned at its lowest, water deep enough only at higher levels is toured while the level allows",
            metavar="CSV", extensions=(".csv",), group="tide", label="Tidal stream at the downstream end (CSV)"),
     Option("tide_constituents", TEXT, "Tidal stream as harmonic constituents instead of --tide: EPOCH;NAME:AMP:PHASE;... "
            "(NAME M2, S2, N2, K2, K1, O1, P1, Q1, M4, MS4 or a period in hours; AMP m/s, + flood; PHASE degrees at "

@@ -37,9 +37,14 @@ def cmd_plan(args) -> int:
     else:
         landings = pipeline.landings_of(channel, args)
         split = pipeline.split_sorties(plan, channel, current, vehicle, args, landings)
+        from ..objectives.sortie_times import sortie_times
+
+        timing = sortie_times(split, current, vehicle, summary.get("start_time"))  # in a tide; refused before writing
         outputs = pipeline.write_sorties_of(split, plan, args, water=channel.river.water, log=log)
         written = [p for out in outputs for p in out.paths]
         summary.update(pipeline.sortie_summary(split, outputs, channel))
+        for entry, times in zip(summary["sorties"], timing):
+            entry.update(times)
         for line in pipeline.carry_lines(split, channel) if log else ():
             log(line)
         if args.png:

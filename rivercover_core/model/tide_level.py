@@ -119,6 +119,16 @@ class Floor:
     min_depth: float
     span: LevelSpan
     shallows_m2: float = 0.0  # the tidal shallows' area, surveyed by a tour of their own
+    passes: frozenset | None = None  # the tour's passes: the lines planned for more water than the low level's
+
+    def checked_legs(self, plan) -> np.ndarray:
+        """(legs,) the survey legs the level is checked on: the tidal shallows' passes (every survey leg without
+        them). The lanes were laid for the low level, where a lane's smoothed path runs over shallower cells
+        it does so at any level, as it does without a tide."""
+        from .plan import SURVEY
+
+        return np.array([one.kind == SURVEY and (self.passes is None or one.pass_id in self.passes)
+                         for one in plan.legs], bool)
 
     def prepared(self, current, points: np.ndarray, checked: np.ndarray) -> "PreparedFloor | None":
         """At the sub-segments' midpoints `points` (S, 2), those of survey lines (`checked`) that are shallower

@@ -312,10 +312,7 @@ def floor_of(plan, current, points: np.ndarray, leg: np.ndarray):
     floor = getattr(current, "floor", None)
     if floor is None or not len(points):
         return None
-    from ..model.plan import SURVEY
-
-    survey = np.array([one.kind == SURVEY for one in plan.legs], bool)
-    return floor.prepared(current, points, survey[leg])
+    return floor.prepared(current, points, floor.checked_legs(plan)[leg])
 
 
 def timed_run(plan, current, vehicle, step: float = STEP) -> tuple[Simulation, dict]:

@@ -28,7 +28,7 @@ TOUR_MARGIN, TOUR_EXTRA_S = 1.5, 600.0  # the high water a tour needs: half as l
 LEVEL_GRID = 0.05  # m between the levels tried for the tidal shallows
 TURN_SHARE = 1.25  # a first guess of a tour's time: its lines at the vehicle's speed, a quarter more for turns
 SAMPLE = 1.0  # m between the points a shallow line is checked at
-MIN_RUN = 2.0  # m: a shorter run of too shallow (or deep enough) water along a line joins the run before it
+MIN_RUN = 2.0  # m: a shorter run of deep enough water along a shallow line is driven as a transit
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,17 +153,21 @@ def surveyable_runs(leg, raster, min_depth: float, level: float) -> list:
     pts = shapely.get_coordinates(shapely.segmentize(shapely.LineString(leg.coords), SAMPLE))
     deep = np.nan_to_num(cell_depth(raster, pts), nan=-np.inf) + level >= min_depth - DEPTH_TOLERANCE
     along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(pts, axis=0).T))]
-    bounds = np.r_[0, np.flatnonzero(deep[1:] != deep[:-1]) + 1, len(pts) - 1]
-    merged = []
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        ok = bool(deep[a])
-        if merged and (along[b] - along[a] < MIN_RUN or merged[-1][2] == ok):
-            merged[-1] = (merged[-1][0], b, merged[-1][2])
+    runs = []  # (first, last sample, deep enough), a short deep run driven as a transit
+    for a, b in zip(np.r_[0, np.flatnonzero(deep[1:] != deep[:-1]) + 1], np.r_[np.flatnonzero(deep[1:] != deep[:-1]),
+                                                                            len(pts) - 1]):
+        ok = bool(deep[a]) and along[b] - along[a] >= MIN_RUN
+        if runs and runs[-1][2] == ok:
+            runs[-1] = (runs[-1][0], b, ok)
         else:
-            merged.append((a, b, ok))
-    out = [replace(leg, kind=SURVEY if ok else TRANSIT, coords=pts[a:b + 1], pass_id=leg.pass_id if ok else None,
-                   direction=leg.direction if ok else None) for a, b, ok in merged if b > a]
-    return out or [leg]
+            runs.append((a, b, ok))
+    out = []
+    for a, b, ok in runs:  # a survey run over its deep samples only; a transit from the sample before to the one after
+        coords = pts[a:b + 1] if ok else pts[max(a - 1, 0):b + 2]
+        if len(coords) >= 2:
+            out.append(replace(leg, kind=SURVEY if ok else TRANSIT, coords=coords,
+                               pass_id=leg.pass_id if ok else None, direction=leg.direction if ok else None))
+    return out
 
 
 def with_tour(plan, tour: list, first: bool, design: LevelledDesign):
@@ -175,6 +179,12 @@ def with_tour(plan, tour: list, first: bool, design: LevelledDesign):
         surveyable_runs(leg, design.raster, floor.min_depth, design.span.high) if leg.kind == SURVEY else [leg])]
     legs = tuple(replace(leg, pass_id=None if leg.pass_id is None else leg.pass_id + offset) for leg in legs)
     return replace(plan, legs=legs + plan.legs if first else plan.legs + legs)
+
+
+def tour_passes(plan, tour: list) -> frozenset:
+    """The pass numbers with_tour gives the tour's lines."""
+    offset = 1 + max((leg.pass_id for leg in plan.legs if leg.pass_id is not None), default=-1)
+    return frozenset(leg.pass_id + offset for leg in tour if leg.pass_id is not None)
 
 
 def with_unplanned(plan, shallow, channel):
@@ -194,6 +204,8 @@ def add_shallows(plan, design: LevelledDesign | None, channel, vehicle, current,
     if fitted is None:  # none, or none the high water lasts long enough for: not planned
         return with_unplanned(plan, shapely.union(design.choice.shallow, design.shallows), channel), design.current
     plan = with_unplanned(plan, fitted.choice.shallow, channel)
+    floor = replace(fitted.current.floor, passes=tour_passes(plan, after))
+    fitted = replace(fitted, current=LevelledTide.of(fitted.current, floor))
     last = with_tour(plan, after, first=False, design=fitted)
     if not choose or fitted.current.window is None:
         return last, fitted.current
