@@ -77,8 +77,7 @@ def plan_survey(channel, values, progress=None):
         spacing = survey_spacing(channel, values.spacing, sensor)
     else:
         spacing, current = levelled.choice, levelled.current
-    tide_plan = getattr(values, "tide_plan", False)
-    if tide_plan:  # the tide-aware planner (coverage/planners/tidal.py)
+    if getattr(values, "tide_plan", False):  # the tide-aware planner (coverage/planners/tidal.py)
         from .coverage.planners.tidal import tidal_plan_of
 
         plan = tidal_plan_of(channel, values, spacing, current, vehicle, options, progress)
@@ -86,7 +85,7 @@ def plan_survey(channel, values, progress=None):
         plan = make_plan(channel, values.method, spacing, start_lonlat=values.start, clearance=values.clearance,
                          max_deviation=values.max_deviation, progress=progress, current=current, vehicle=vehicle,
                          **options)
-    plan, current = add_shallows(plan, levelled, channel, vehicle, current, choose=tide_plan)
+    plan, current = add_shallows(plan, levelled, channel, vehicle, current)
     return plan, current, vehicle
 
 

@@ -7,7 +7,7 @@ the highest level the whole reach holds for as long as surveying them takes (TOU
 under the river's current, + TOUR_EXTRA_S), not at the low level. Their tour: lines along the river at
 constant offsets, the lane spacing at --min-depth apart (the least water they are driven in), kept where they
 are over a shallow (and the clearance off the banks), from the end of the main plan back to the launch; with
---tide-plan before the main plan or after it, whichever is quicker at its best start in the window. The start
+--start-window before the main plan or after it, whichever is quicker at its best start in the window. The start
 choice (objectives/timed.py) refuses a start that drives a shallow line while the water there is under
 --min-depth, so the tour falls in the high water.
 """
@@ -194,10 +194,11 @@ def with_unplanned(plan, shallow, channel):
                                                          shallow_share=round(area / float(channel.water.area), 4)))
 
 
-def add_shallows(plan, design: LevelledDesign | None, channel, vehicle, current, choose: bool = False):
-    """(the plan and its tidal shallows' tour: after it; with `choose`, before or after it, whichever is quicker
-    at its best start in the window; the current it is timed in): the plan and `current` unchanged without a
-    levelled design."""
+def add_shallows(plan, design: LevelledDesign | None, channel, vehicle, current):
+    """(the plan and its tidal shallows' tour: after it, or with --start-window before or after it, whichever is
+    quicker at its best start in the window; the current it is timed in): the plan and `current` unchanged
+    without a levelled design. (The Congaree's L-cover plan under a 1 m level: first 19.2 h from 09:20Z, last
+    24.7 h from 01:47Z; the lanes alone 11.7 h.)"""
     if design is None:
         return plan, current
     fitted, after = fitted_design(design, channel, plan, vehicle, plan.end, plan.start)
@@ -207,7 +208,7 @@ def add_shallows(plan, design: LevelledDesign | None, channel, vehicle, current,
     floor = replace(fitted.current.floor, passes=tour_passes(plan, after))
     fitted = replace(fitted, current=LevelledTide.of(fitted.current, floor))
     last = with_tour(plan, after, first=False, design=fitted)
-    if not choose or fitted.current.window is None:
+    if fitted.current.window is None:
         return last, fitted.current
     from ...objectives.timed import Route, choose_start
     from ..passes import PassGeometry
