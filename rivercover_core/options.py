@@ -285,6 +285,13 @@ TIDE = (
            "30 s; the summary gives the saving over the worst start", metavar="ISO/ISO", group="tide",
            label="Choose the start within (UTC, first/last)"),
 )
+CURRENT_FIELD = Option(
+    "current_field", FILE, "Current over time from a hydrodynamic model, instead of --tide: a NetCDF file of u, v "
+    "(m/s east, north; CF time, x/y or lon/lat) or a folder or glob of GeoTIFFs of u, v per time step, the time in "
+    "each name (current_20270301T0600Z.tif); linear in time, bilinear in space; it must cover the reach and the "
+    "survey's times", metavar="NC|DIR|GLOB", extensions=(".nc", ".tif"), advanced=True, group="tide",
+    label="Current over time from a hydrodynamic model (NetCDF or GeoTIFFs per step)")
+TIDE = TIDE + (CURRENT_FIELD,)
 TIDE_PLAN = Option("tide_plan", BOOL, "optimal with --tide and --start-window: plan for the tide (the optimal planner "
                    "under the tide averaged over the survey from each hour of the window; the best of those and the "
                    "tide-blind plan at its best start; about 12 x the planning time)", False, advanced=True,

@@ -45,6 +45,10 @@ def current_of(channel, values):
     from .model.currents import CurrentOptions, current_model
     from .model.tide import tidal_current
 
+    if getattr(values, "current_field", None):  # a hydrodynamic model's current over time (model/tide_field.py)
+        from .model.tide_field import field_current
+
+        return field_current(channel, values)
     return tidal_current(channel, current_model(channel, CurrentOptions(
         mean_speed=values.current_speed, depth=currents.DEPTH if getattr(values, "depth", None) is None else values.depth,
         friction=values.friction, gamma=values.gamma,

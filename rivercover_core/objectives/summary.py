@@ -54,7 +54,7 @@ def summary(plan, channel, current, vehicle, legs: bool = False, step: float = S
     """Plain facts about driving the plan: time (total, travel, turning), distance, passes, coverage of
     the reach (and of its deep water: swath.plan_coverage), metres on land, legs the current makes
     impossible; per-leg times if `legs`."""
-    if getattr(current, "stream", None) is not None:  # a tide: timed from the survey's start (objectives/timed.py)
+    if hasattr(current, "check_covers"):  # a tide or a field over time: timed from the survey's start (timed.py)
         sim, timing = timed_run(plan, current, vehicle, step)
     else:
         sim, timing = simulate(plan, current, vehicle, step), {}

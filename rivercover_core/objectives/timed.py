@@ -66,7 +66,9 @@ class Route:
         turn_s = route_turn_times(polylines, vehicle)
         ahead = np.cumsum(turn_s)[sub.leg] if len(sub.leg) else np.zeros(0)
         tide = None
-        if hasattr(current, "lag_and_gain") and len(recorder.points):
+        if hasattr(current, "at_points") and len(recorder.points):  # a current field over time (model/tide_field.py)
+            tide = current.at_points(recorder.points, sub.tangent)
+        elif hasattr(current, "lag_and_gain") and len(recorder.points):
             from ..model.tide import FLOOD_UP, PreparedTide
 
             lag, gain = current.lag_and_gain(recorder.points)
@@ -79,12 +81,19 @@ class Route:
 
     def _ground(self, i: int, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Ground speed on sub-segment i at times t (K,), and where the current lets the boat on."""
+        along, cross = self._along_across(i, t)
+        room = self.speed * self.speed - cross * cross
+        g = along + np.sqrt(np.maximum(room, 0.0))
+        return g, (room >= 0.0) & (g > 0.0)
+
+    def _along_across(self, i: int, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The current along and across sub-segment i at times t: a field over time interpolates its own (S, K)
+        tables (tide_field.FieldAtPoints); a tide is the river's plus the tide's per m/s times the stream."""
+        if hasattr(self.tide, "along_across"):
+            return self.tide.along_across(i, t)
         u = self.tide.gain[i] * self.tide.stream.speed_at(t - self.tide.lag[i])
         ra, rc, sa, sc = self._components[:, i]
-        cross = rc + sc * u
-        room = self.speed * self.speed - cross * cross
-        g = ra + sa * u + np.sqrt(np.maximum(room, 0.0))
-        return g, (room >= 0.0) & (g > 0.0)
+        return ra + sa * u, rc + sc * u
 
     @property
     def _components(self) -> np.ndarray:
@@ -148,7 +157,7 @@ class Route:
             dt, ok, c, along_track = sub.dt, sub.ok, sub.current, sub.along
         else:
             mid, marched, waits = (a[0] for a in self.march([start]))
-            c = self.tide.river + self.tide.shape * self.tide.tide_speed(mid)[:, None]
+            c = self.tide.velocity(mid)
             g, fine, along_track = _ground_speed_and_along(c, sub.tangent, self.speed)
             dt = np.where(fine, sub.length / np.where(fine, g, 1.0), np.inf)
             dt = np.where((waits == 0) & fine, dt, marched)  # the steady numbers exactly where nothing waited

@@ -44,6 +44,11 @@ class TideAveraged(CurrentModel):
                 "river": self.tide.river.describe()}
 
 
+def averaged(tide, first: float, last: float) -> CurrentModel:
+    """The current averaged over [first, last]: a field over time averages its own grids (tide_field.py)."""
+    return tide.averaged(first, last) if hasattr(tide, "averaged") else TideAveraged(tide, first, last)
+
+
 @dataclass(frozen=True)
 class Candidate:
     planned_for: float | None  # the start whose survey span the current was averaged over; None: tide-blind
@@ -85,7 +90,7 @@ def plan_tidal(channel, spacing, tide, vehicle, window: tuple[float, float], met
     span = blind.choice.best_time
     candidates = [blind]
     for t0 in np.arange(first, last + 1e-6, every):
-        current = TideAveraged(tide, float(t0), float(t0 + span))
+        current = averaged(tide, float(t0), float(t0 + span))
         try:
             plan = make_plan(channel, method, spacing, current=current, vehicle=vehicle, **options)
         except RiverCoverError:  # the averaged ebb beats the vehicle somewhere across the whole river
