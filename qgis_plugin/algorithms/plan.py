@@ -27,6 +27,9 @@ from .base import RiverCoverAlgorithm
 REPORT_SUFFIX = ".report.html"
 
 
+TIMING_FACTS = ("start_time", "end_time", "time_s", "start_saving", "start_saving_s", "start_choice")
+
+
 def plan_options():
     from rivercover_core.options import PLAN, with_changes
 
@@ -110,6 +113,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         self.addOutput(QgsProcessingOutputString("SORTIES", "Sorties with an endurance (JSON, as the CLI's summary)"))
         self.add_number_outputs(("SORTIE_COUNT", "Sorties"), ("SORTIES_TIME_S", "Time of all sorties (s)"))
         self.addOutput(QgsProcessingOutputHtml("REPORT_HTML", "Plan report"))
+        self.addOutput(QgsProcessingOutputString("TIMING", "Under a tide or a current over time: when the survey "
+                                                           "starts and ends, its time and what the start saves (JSON)"))
 
     def help_options(self):
         return plan_options()
@@ -203,6 +208,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         results.update(self.write_reach(parameters, context, channel, plan, crs))
         results["SHALLOW"] = self.write_shallow(parameters, context, plan, crs)
         seconds = summary.get("time_s")
+        timed = summary.get("start_time") is not None  # a tide or a current field: timed from the survey's start
+        results["TIMING"] = json.dumps({k: summary[k] for k in TIMING_FACTS if k in summary}) if timed else ""
         results.update({
             "PATH_LENGTH_M": float(plan.length), "SURVEY_LENGTH_M": float(plan.survey_length),
             "SURVEY_TIME_S": None if seconds is None else float(seconds), "FEASIBLE": bool(summary["feasible"]),

@@ -7,7 +7,7 @@ Two sources (`--current-field PATH`):
   CF units "seconds (minutes, hours, days) since ..." and x/y (with a grid_mapping) or lon/lat coordinates;
 - a folder or a glob of 2-band GeoTIFFs (u, v; or speed, direction as --current-raster), one per time step,
   the time in the file's name in ISO 8601 (basic current_20270301T0600Z.tif or extended) or else in its
-  TIFFTAG_DATETIME (UTC).
+  TIFFTAG_DATETIME (UTC); or one of them (what QGIS's file picker gives): the files beside it named alike.
 
 In time the field is linear between steps; in space bilinear between cell centres. Its vectors are turned into
 the reach's CRS by the local angle between the two CRSs' norths (the grid convergence), as --current-raster's
@@ -495,9 +495,16 @@ def tiff_files(path: str) -> list[str]:
         files = [f for f in glob.glob(os.path.join(path, "*")) if f.lower().endswith(TIFF_EXTENSIONS)]
     elif glob.has_magic(path):
         files = glob.glob(path)
-    elif os.path.isfile(path):
-        raise RiverCoverError(f"the current field {path!r} is one file; give a NetCDF file (.nc) or a folder or glob "
-                              "of GeoTIFFs, one per time step")
+    elif os.path.isfile(path):  # one step's file (what a file picker gives): the steps beside it named alike
+        name = os.path.basename(path)
+        stamp = _NAME_TIME.search(name)
+        if not path.lower().endswith(TIFF_EXTENSIONS) or stamp is None:
+            raise RiverCoverError(f"the current field {path!r} is one file without a time in its name; give a NetCDF "
+                                  "file (.nc), or a folder, a glob or one of GeoTIFFs named by their times "
+                                  "(current_20270301T0600Z.tif)")
+        alike = glob.escape(name[:stamp.start()]) + "*" + glob.escape(name[stamp.end():])
+        files = [f for f in glob.glob(os.path.join(glob.escape(os.path.dirname(path)), alike))
+                 if time_in_name(f) is not None]
     else:
         raise RiverCoverError(f"current field not found: {path!r}")
     if len(files) < 2:
