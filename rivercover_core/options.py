@@ -280,7 +280,8 @@ TIDE = (
            unit="1", minimum=0.0, maximum=0.99, metavar="F", group="tide", label="Tide lost by the upstream end",
            decimals=3),
     Option("start_time", TEXT, "When the survey starts, ISO 8601 UTC (default: when the tide series has reached "
-           "the upstream end, or the current field's first time)", metavar="ISO", group="tide", label="Survey start (UTC)"),
+           "the upstream end, or the current field's first time)", metavar="ISO", group="tide",
+           label="Survey start (UTC)"),
     Option("start_window", TEXT, "Choose the best start within FIRST/LAST (ISO 8601 UTC): every 10 min, refined to "
            "30 s; the summary gives the saving over the worst start", metavar="ISO/ISO", group="tide",
            label="Choose the start within (UTC, first/last)"),
@@ -288,8 +289,8 @@ TIDE = (
 CURRENT_FIELD = Option(
     "current_field", FILE, "Current over time from a hydrodynamic model, instead of --tide: a NetCDF file of u, v "
     "(m/s east, north; CF time, x/y or lon/lat) or GeoTIFFs of u, v per time step, the time in each name "
-    "(current_20270301T0600Z.tif): their folder, a glob or one of them (those beside it named alike); linear in time, bilinear in space; it must cover the reach and the "
-    "survey's times", metavar="NC|DIR|GLOB", extensions=(".nc", ".tif"), advanced=True, group="tide",
+    "(current_20270301T0600Z.tif): their folder, a glob or one of them (those beside it named alike); linear in "
+    "time, bilinear in space; it must cover the reach and the survey's times", metavar="NC|DIR|GLOB", extensions=(".nc", ".tif"), advanced=True, group="tide",
     label="Current over time from a hydrodynamic model (NetCDF or GeoTIFFs per step)")
 TIDE = TIDE + (CURRENT_FIELD,)
 TIDE_PLAN = Option("tide_plan", BOOL, "optimal with --tide and --start-window: plan for the tide (the optimal planner "

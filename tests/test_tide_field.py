@@ -70,8 +70,8 @@ def tide_sampler(tide, points):
 
 
 def write_netcdf(path, channel, sampler_of, times, cell_deg: float = 0.0002, time_values=None, with_time=True):
-    """A field (sampler_of(UTM points) -> velocity at t) on a lon/lat grid (latitudes increasing, as models write them), u/v true east/north, time in
-    hours since 2027-03-01, written with scipy's NetCDF-3 writer."""
+    """A field (sampler_of(UTM points) -> velocity at t) on a lon/lat grid (latitudes increasing, as models write
+    them), u/v true east/north, time in hours since 2027-03-01, written with scipy's NetCDF-3 writer."""
     to_lonlat = Transformer.from_crs(f"EPSG:{UTM}", "EPSG:4326", always_xy=True)
     to_utm = Transformer.from_crs("EPSG:4326", f"EPSG:{UTM}", always_xy=True)
     s = channel.s

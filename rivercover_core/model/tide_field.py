@@ -442,10 +442,13 @@ def _time_units(units: str, name: str, dim: str) -> tuple[float, float]:
     return TIME_UNITS[m.group(1).lower()], _cf_epoch(m.group(2), name)
 
 
+_CF_DATE = re.compile(r"^(\d{1,4})-(\d{1,2})-(\d{1,2})(?:[ T](\d{1,2}):(\d{1,2})(?::(\d{1,2}(?:\.\d*)?))?)?"
+                      r"\s*(Z|[+-]\d{1,2}(?::?\d{2})?)?$")
+
+
 def _cf_epoch(text: str, name: str) -> float:
     raw = re.sub(r"\s*(utc|gmt)$", "", text.strip(), flags=re.IGNORECASE)
-    m = re.match(r"^(\d{1,4})-(\d{1,2})-(\d{1,2})(?:[ T](\d{1,2}):(\d{1,2})(?::(\d{1,2}(?:\.\d*)?))?)?\s*(Z|[+-]\d{1,2}(?::?\d{2})?)?$",
-                 raw)
+    m = _CF_DATE.match(raw)
     if not m:
         raise RiverCoverError(f"the current field {name}: the time units' reference {text!r} is not a date; write it "
                               "as 2027-03-01 00:00:00")
@@ -526,7 +529,8 @@ def read_tiffs(path: str) -> FieldGrids:
                     raise RiverCoverError(f"the current field's {name} has {ds.count} band(s); it needs two: u and v "
                                           "(m/s east, north), or speed and direction")
                 if ds.crs is None:
-                    raise RiverCoverError(f"the current field's {name} has no CRS; assign one (gdal_edit.py -a_srs ...)")
+                    raise RiverCoverError(f"the current field's {name} has no CRS; assign one "
+                                          "(gdal_edit.py -a_srs ...)")
                 when = time_in_name(f)
                 if when is None:
                     when = _time_in_tags(ds.tags())
