@@ -261,3 +261,43 @@ def test_the_cli_plans_through_a_field_and_refuses_bad_fields_in_one_line(tmp_pa
         err = capsys.readouterr().err.strip()
         assert words in err and len(err.splitlines()) == 1, (extra, err)
         assert not os.path.exists(out), extra
+
+
+@NEEDS_RIVERS
+def test_the_times_come_from_the_names_or_the_tiff_tag_and_a_glob_or_one_file_names_the_steps(tmp_path):
+    from rivercover_core.model.tide_field import read_current_field, time_in_name
+
+    assert time_in_name("current_20270301T0600Z.tif") == epoch("2027-03-01T06:00Z")
+    assert time_in_name("hydro-2027-03-01T06:30:15+01:00.tif") == epoch("2027-03-01T05:30:15Z")
+    assert time_in_name("current.tif") is None
+    ch = channel_of("congaree_long")
+    transform, rows, cols, points = utm_grid(ch, 100.0)
+    for k, stamp in enumerate(("2027:03:01 07:00:00", "2027:03:01 06:00:00", "2027:03:01 06:30:00")):
+        with rasterio.open(tmp_path / f"step_{k}.tif", "w", driver="GTiff", width=cols, height=rows, count=2,
+                           dtype="float32", crs=f"EPSG:{UTM}", transform=transform) as ds:
+            ds.write(np.full((2, rows, cols), float(k), "float32"))
+            ds.update_tags(TIFFTAG_DATETIME=stamp)
+    field = read_current_field(str(tmp_path / "step_*.tif"), ch)
+    assert (field.describe()["first"], field.describe()["last"]) == ("2027-03-01T06:00:00Z", "2027-03-01T07:00:00Z")
+    assert field.steps == ("step_1.tif", "step_2.tif", "step_0.tif")  # in time order
+    assert field.velocity_at(ch.xy[:1], epoch("2027-03-01T06:45Z"))[0] == pytest.approx([1.0, 1.0], abs=1e-9)
+    named = write_tiffs(tmp_path / "named", lambda t: np.ones((len(points), 2)), step_times(
+        "2027-03-01T06:00Z", "2027-03-01T07:00Z"), transform, rows, cols)
+    one = read_current_field(os.path.join(named, "current_20270301T0610Z.tif"), ch)  # one file: its series
+    assert len(one.time) == 7 and one.source.endswith("current_20270301T0610Z.tif")
+
+
+@NEEDS_RIVERS
+def test_the_tide_aware_planner_through_the_field_is_the_tide_models(congaree_tiffs):
+    """--tide-plan with --current-field: the tide-blind plan under the field's time mean, the candidates under its
+    mean over each survey span; measured 15,651 s from 11:48Z against the tide-blind 17,763 s (0.881; through the
+    tide model 0.882, test_tide.py)."""
+    from rivercover_core.coverage.planners.tidal import plan_tidal
+    from rivercover_core.model.tide import parse_window
+    from rivercover_core.model.tide_field import read_current_field
+
+    ch, case = channel_of("congaree_long"), cases()["congaree_long"]
+    result = plan_tidal(ch, case["spacing_m"], read_current_field(congaree_tiffs, ch), Vehicle(speed=1.5),
+                        parse_window("2027-03-01T00:00Z/2027-03-01T12:25Z"), start_lonlat=case["start"])
+    assert result.ratio <= 0.90
+    assert result.choice.best_time == pytest.approx(15650.7, rel=0.01)
