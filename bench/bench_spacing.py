@@ -36,33 +36,8 @@ REACHES = ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"]
 METHODS = ["zcover", "tcover", "lcover", "mcover", "lmcover", "optimal"]
 REFERENCE = dict(mean_speed=0.5, depth=3.0, friction=0.006, gamma=2.5)
 VEHICLE_SPEED = 1.5
-# main at 84bdb46, measured by this script's own code on that commit
-BEFORE = {
-    "congaree_long": {
-        "zcover": dict(path_m=9040.9, time_s=7197.5, holidays_m2=148987.9, stripes=24, widest_m=89.84, gap_m=353.82),
-        "tcover": dict(path_m=24188.6, time_s=19506.8, holidays_m2=66.1, stripes=12, widest_m=1.15, gap_m=29.58),
-        "lcover": dict(path_m=19850.2, time_s=15278.2, holidays_m2=3963.7, stripes=23, widest_m=4.31, gap_m=42.23),
-        "mcover": dict(path_m=23681.0, time_s=18143.6, holidays_m2=2044.3, stripes=10, widest_m=4.06, gap_m=41.14),
-        "lmcover": dict(path_m=20359.0, time_s=15614.1, holidays_m2=3377.2, stripes=16, widest_m=4.31, gap_m=51.38),
-        "optimal": dict(path_m=19648.9, time_s=13661.8, holidays_m2=3815.7, stripes=18, widest_m=5.02, gap_m=43.45),
-    },
-    "jurua_2017_30km": {
-        "zcover": dict(path_m=64680.6, time_s=51976.9, holidays_m2=3293984.6, stripes=67, widest_m=256.68, gap_m=1097.71),
-        "tcover": dict(path_m=199191.3, time_s=148295.5, holidays_m2=2070.1, stripes=72, widest_m=3.92, gap_m=66.19),
-        "lcover": dict(path_m=174437.1, time_s=129289.4, holidays_m2=45803.1, stripes=42, widest_m=15.74, gap_m=97.02),
-        "mcover": dict(path_m=183818.5, time_s=137735.3, holidays_m2=11751.8, stripes=5, widest_m=14.06, gap_m=74.19),
-        "lmcover": dict(path_m=177417.6, time_s=133077.4, holidays_m2=20099.1, stripes=12, widest_m=16.21, gap_m=94.79),
-        "optimal": dict(path_m=172963.1, time_s=116769.1, holidays_m2=45287.6, stripes=35, widest_m=22.75, gap_m=98.75),
-    },
-    "tarauaca_2017_20km": {
-        "zcover": dict(path_m=43301.2, time_s=34909.2, holidays_m2=626697.6, stripes=129, widest_m=112.95, gap_m=431.57),
-        "tcover": dict(path_m=113740.3, time_s=93647.0, holidays_m2=471.4, stripes=67, widest_m=2.35, gap_m=27.41),
-        "lcover": dict(path_m=104309.3, time_s=79301.0, holidays_m2=13994.7, stripes=55, widest_m=7.76, gap_m=53.36),
-        "mcover": dict(path_m=100581.1, time_s=76986.6, holidays_m2=22884.1, stripes=29, widest_m=7.89, gap_m=32.98),
-        "lmcover": dict(path_m=104745.1, time_s=80650.1, holidays_m2=5724.2, stripes=14, widest_m=4.26, gap_m=33.88),
-        "optimal": dict(path_m=102616.6, time_s=70758.9, holidays_m2=13691.1, stripes=51, widest_m=8.28, gap_m=38.5),
-    },
-}
+with open(os.path.join(HERE, "data", "spacing_before.json")) as fh:
+    BEFORE = json.load(fh)  # main at 84bdb46, measured by this script's own code on that commit
 
 
 def measure(case: dict, channel, method: str, current, vehicle) -> dict:

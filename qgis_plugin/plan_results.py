@@ -32,14 +32,14 @@ def mission_rows(plan, split, written, values, channel, current, vehicle, final=
     from rivercover_core.objectives.simulate import simulate
     from rivercover_core.objectives.swath import plan_coverage
 
-    from .algorithms.plan import mission_files
+    from rivercover_core.mission.output import mission_paths
 
     tours = [(plan, written[0], None)] if split is None else [
         (s.plan, w, k + 1) for k, (s, w) in enumerate(zip(split.sorties, written))]
     rows, number = [], 0
     for tour_plan, files, sortie in tours:
         route = route_from_plan(tour_plan, plan.design.max_deviation)
-        missions = mission_files(files.paths, values.output)
+        missions = mission_paths(files.paths, values.output)
         parts = list(files.parts)
         pieces = ([(part_plan(tour_plan, route, p, k, len(parts)), p, m)
                    for k, (p, m) in enumerate(zip(parts, missions), 1)] if parts

@@ -1,5 +1,5 @@
-"""The stages of rivercover_core import only the stages below them, and no module imports itself round a
-circle: read from the code's own import statements (ast, lazy imports inside functions included), so a
+"""The stages of rivercover_core import only the stages below them, and no module of the core or the plugin
+imports itself round a circle: read from the code's own import statements (ast, lazy imports inside functions included), so a
 new upward import or circle fails here, naming the file and what it imports."""
 from __future__ import annotations
 
@@ -126,8 +126,10 @@ def test_no_module_imports_a_stage_above_it(code_edges):
     assert upward_imports(code_edges) == []
 
 
-def test_no_import_circle_in_the_core(code_edges):
-    assert import_circles({(a, b) for a, b in code_edges if a.startswith(CORE) and b.startswith(CORE)}) == []
+def test_no_import_circle_in_the_core_or_the_plugin(code_edges):
+    """(The plugin's last circle was algorithms.plan <-> plan_results: which written files are missions is the
+    core's knowledge, mission.output.mission_paths.)"""
+    assert import_circles(code_edges) == []
 
 
 def write_tree(root, files: dict[str, str]) -> None:

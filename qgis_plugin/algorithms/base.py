@@ -24,16 +24,16 @@ from ..wording import in_dialog_terms, term
 
 ICON = bootstrap.resource("icon.svg")
 CANCELLED = "Cancelled by the user; nothing was written"
+GROUPS = {"river": "River model", "planning": "Coverage planning", "mission": "Mission", "survey": "Survey results"}
 
 
 class RiverCoverAlgorithm(QgsProcessingAlgorithm):
-    """Subclasses set NAME, DISPLAY, GROUP, HELP (and OPTIONS, the name of their option table in
+    """Subclasses set NAME, DISPLAY, GROUP_ID (a key of GROUPS), HELP (and OPTIONS, the name of their option table in
     rivercover_core.options, whose parameters are added before define()) and implement define() and perform()."""
 
     NAME = ""
     OPTIONS = ""
     DISPLAY = ""
-    GROUP = "Coverage planning"
     GROUP_ID = "planning"
     HELP = ""
 
@@ -46,7 +46,7 @@ class RiverCoverAlgorithm(QgsProcessingAlgorithm):
         return self.DISPLAY
 
     def group(self):
-        return self.GROUP
+        return GROUPS[self.GROUP_ID]
 
     def groupId(self):  # noqa: N802
         return self.GROUP_ID

@@ -15,7 +15,6 @@ from .base import RiverCoverAlgorithm
 class ChannelAlgorithm(RiverCoverAlgorithm):
     NAME = "channel"
     DISPLAY = "Channel model (centreline, banks, width clusters, meanders)"
-    GROUP = "River model"
     GROUP_ID = "river"
     HELP = (
         "<p>Builds the channel model of the reach between <b>UPSTREAM</b> and <b>DOWNSTREAM</b>: the main "

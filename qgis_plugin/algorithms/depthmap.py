@@ -11,7 +11,6 @@ from .logoptions import log_options
 class DepthMapAlgorithm(RiverCoverAlgorithm):
     NAME = "depthmap"
     DISPLAY = "Depth map from soundings"
-    GROUP = "Survey results"
     GROUP_ID = "survey"
     OPTIONS = "DEPTH"
     HELP = (

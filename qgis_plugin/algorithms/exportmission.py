@@ -10,7 +10,6 @@ from .base import RiverCoverAlgorithm
 class ExportMissionAlgorithm(RiverCoverAlgorithm):
     NAME = "exportmission"
     DISPLAY = "Export a saved plan as a mission"
-    GROUP = "Mission"
     GROUP_ID = "mission"
     OPTIONS = "EXPORT"
     HELP = (

@@ -13,7 +13,6 @@ TRACK_GAP_S = 10.0  # the track line is broken where fixes are further apart in 
 class ImportLogAlgorithm(RiverCoverAlgorithm):
     NAME = "importlog"
     DISPLAY = "Import a survey log (track and soundings)"
-    GROUP = "Survey results"
     GROUP_ID = "survey"
     OPTIONS = "IMPORTLOG"
     HELP = (

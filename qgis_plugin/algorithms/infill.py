@@ -13,7 +13,6 @@ from .base import RiverCoverAlgorithm
 class InfillAlgorithm(RiverCoverAlgorithm):
     NAME = "infill"
     DISPLAY = "Infill the holidays"
-    GROUP = "Survey results"
     GROUP_ID = "survey"
     OPTIONS = "INFILL"
     INTRO = (

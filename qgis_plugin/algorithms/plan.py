@@ -276,7 +276,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         """Every mission part's waypoints, numbered as the items of the part that drives them: `mission` is
         the part's number over the whole plan (and its sorties), `file` its mission file, `label` part:item."""
         from rivercover_core.mission import route_from_plan
-        from rivercover_core.mission.output import ExportSettings, waypoint_items
+        from rivercover_core.mission.output import ExportSettings, mission_paths, waypoint_items
 
         spec = fields(("mission", INT), ("item", INT), ("label", STRING), ("file", STRING), ("sortie", INT),
                       ("leg", INT), ("kind", STRING), ("pass_id", INT), ("direction", STRING), ("lon", DOUBLE),
@@ -294,7 +294,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         for tour_plan, tour_route, files, sortie in tours:
             parts = list(files.parts) or None
             part, item = waypoint_items(tour_plan, tour_route, settings, parts)  # numbered as the missions written
-            missions = mission_files(files.paths, values.output)
+            missions = mission_paths(files.paths, values.output)
             lonlat = tour_plan.to_lonlat(tour_route.xy) if len(tour_route.xy) else np.empty((0, 2))
             legs = tour_plan.legs
             for xy, k, ll, m, n in zip(tour_route.xy, tour_route.leg, lonlat, part, item):
@@ -312,7 +312,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         numbered as the parts (`mission`), with its .fence file, vertices, bytes and the land inside it."""
         import shapely
 
-        from rivercover_core.mission.output import FENCE_SUFFIX
+        from rivercover_core.mission.output import FENCE_SUFFIX, mission_paths
 
         if not any(p.fence is not None for w in written for p in w.parts):
             return None
@@ -321,7 +321,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
         sink, dest = self.sink(parameters, "FENCES", context, spec, QgsWkbTypes.Polygon, crs, "fences", "Fences")
         features, number = [], 0
         for w in written:
-            for part, mission in zip(w.parts, mission_files(w.paths, w.paths[0])):
+            for part, mission in zip(w.parts, mission_paths(w.paths, w.paths[0])):
                 number += 1
                 fence = part.fence
                 if fence is None:
@@ -393,14 +393,3 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             show_results(iface, summary)
             remember_water(summary["water"])
         return {}
-
-
-def mission_files(paths: list[str], output: str) -> list[str]:
-    """The mission file of each part among the files an export wrote (each part's .fence, .rally and plan
-    follow it); for a line or GIS format, the one file."""
-    from rivercover_core.mission.output import DESIGN_SUFFIX, MISSION_EXTENSIONS
-
-    extension = os.path.splitext(output)[1].lower()
-    if extension not in MISSION_EXTENSIONS:
-        return paths[:1]
-    return [p for p in paths if p.lower().endswith(extension) and not p.endswith(DESIGN_SUFFIX)]

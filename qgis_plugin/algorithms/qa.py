@@ -16,7 +16,6 @@ from .base import RiverCoverAlgorithm
 class QAAlgorithm(RiverCoverAlgorithm):
     NAME = "qa"
     DISPLAY = "QA against IHO S-44 (2020)"
-    GROUP = "Survey results"
     GROUP_ID = "survey"
     OPTIONS = "QA"
     INTRO = (

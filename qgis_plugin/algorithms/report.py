@@ -12,7 +12,6 @@ from .logoptions import log_options
 class ReportAlgorithm(RiverCoverAlgorithm):
     NAME = "report"
     DISPLAY = "Report: planned versus flown"
-    GROUP = "Survey results"
     GROUP_ID = "survey"
     OPTIONS = "REPORT"
     HELP = (

@@ -15,7 +15,6 @@ from .logoptions import add_log_parameters, log_options
 class ResumeAlgorithm(RiverCoverAlgorithm):
     NAME = "resume"
     DISPLAY = "Resume an interrupted survey"
-    GROUP = "Survey results"
     OPTIONS = "RESUME"
     GROUP_ID = "survey"
     INTRO = (

@@ -12,7 +12,6 @@ from .base import RiverCoverAlgorithm
 class SimulateAlgorithm(RiverCoverAlgorithm):
     NAME = "simulate"
     DISPLAY = "Simulate a saved plan"
-    GROUP = "Coverage planning"
     OPTIONS = "SIMULATE"
     GROUP_ID = "planning"
     INTRO = (

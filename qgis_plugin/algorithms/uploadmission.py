@@ -10,7 +10,6 @@ from .base import RiverCoverAlgorithm
 class UploadMissionAlgorithm(RiverCoverAlgorithm):
     NAME = "uploadmission"
     DISPLAY = "Upload a mission to the vehicle (MAVLink)"
-    GROUP = "Mission"
     GROUP_ID = "mission"
     OPTIONS = "UPLOAD"
     HELP = (

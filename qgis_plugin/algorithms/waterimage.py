@@ -21,7 +21,6 @@ INDEX_NAMES = ("ndwi", "mndwi")
 class WaterImageAlgorithm(RiverCoverAlgorithm):
     NAME = "waterimage"
     DISPLAY = "Water from a satellite scene"
-    GROUP = "River model"
     GROUP_ID = "river"
     HELP = (
         "<p>Traces the river's water in a multispectral scene (Sentinel-2, Landsat): McFeeters' NDWI "

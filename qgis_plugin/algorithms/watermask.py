@@ -10,7 +10,6 @@ from .base import RiverCoverAlgorithm
 class WaterMaskAlgorithm(RiverCoverAlgorithm):
     NAME = "watermask"
     DISPLAY = "Water mask to river polygons"
-    GROUP = "River model"
     GROUP_ID = "river"
     HELP = (
         "<p>Traces a water-mask raster (or reads a polygon layer) into the river's water: one multipolygon "

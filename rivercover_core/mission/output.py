@@ -56,6 +56,15 @@ class Written:
     notes: tuple[str, ...] = ()
 
 
+def mission_paths(paths: list[str], output: str) -> list[str]:
+    """The mission file of each part among the files an export to `output` wrote (each part's .fence, .rally
+    and plan follow it); for a line or GIS format, the one file."""
+    extension = os.path.splitext(output)[1].lower()
+    if extension not in MISSION_EXTENSIONS:
+        return paths[:1]
+    return [p for p in paths if p.lower().endswith(extension) and not p.endswith(DESIGN_SUFFIX)]
+
+
 @dataclass(frozen=True)
 class ExportSettings:
     speed: float = 1.5
