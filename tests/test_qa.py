@@ -194,7 +194,8 @@ def test_infill_closes_the_holidays(qa_files, run, tmp_path):
     # and under the plan's own swath model (objectives/swath.py: the swath at the local depth along the path)
     modelled = swath_of_track(path, depth_swath(run.raster, sm.ANGLE))
     closed_modelled = shapely.intersection(planned, modelled).area / planned.area
-    print(f"infill closes {closed:.4f} of the planned holiday area, {shapely.intersection(everything, seen).area / everything.area:.4f} of all; "
+    print(f"infill: {len(summary['planned'])} holidays, {summary['length_m'] / 1000:.2f} km, {summary['time_s'] / 60:.1f} min; "
+          f"closes {closed:.4f} of the planned holiday area, {shapely.intersection(everything, seen).area / everything.area:.4f} of all; "
           f"{closed_modelled:.4f} under swath_of_track")
     assert closed >= 0.99 and closed_modelled >= 0.99
 
