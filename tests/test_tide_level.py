@@ -200,9 +200,10 @@ def test_a_zero_level_plans_as_today_bit_for_bit(tmp_path):
 
 @NEEDS_RIVERS
 def test_congaree_tidal_shallows_are_driven_while_the_level_allows(tmp_path):
-    """The L-cover plan under the 1.0 m level: the tidal shallows the high water holds long enough for are
-    toured after the lanes; most starts in the window are refused (a shallow line met at low water), and the
-    chosen one drives every shallow line with at least --min-depth of water under it."""
+    """The L-cover plan under the 1.0 m level: the tidal shallows the high water holds long enough for (at
+    -0.70 m, 15,652 m2) are toured before the lanes (19.2 h from 09:20Z; after them 24.7 h); most starts in the
+    window are refused (a shallow line met at low water), and the chosen one drives every shallow line with at
+    least --min-depth of water under it."""
     from rivercover_core import pipeline
 
     ch = channel_of("congaree_long")
@@ -213,8 +214,10 @@ def test_congaree_tidal_shallows_are_driven_while_the_level_allows(tmp_path):
     driven = facts["tidal_shallows_driven"]
     print(json.dumps({k: facts[k] for k in ("start_time", "time_s", "start_choice", "tidal_shallows_driven")}),
           json.dumps(level))
-    assert level["lanes_level_m"] == -1.0 and -1.0 < level["shallows_level_m"] <= 0.8
-    assert level["tidal_shallows_m2"] > 5_000
+    assert level["lanes_level_m"] == -1.0 and level["shallows_level_m"] == pytest.approx(-0.70, abs=1e-6)
+    assert level["tidal_shallows_m2"] == pytest.approx(15_652, rel=0.001)
+    assert next(leg for leg in plan.legs if leg.kind == SURVEY).pass_id in current.floor.passes  # the tour first
+    assert facts["time_s"] == pytest.approx(69_126, rel=0.002)
     assert driven["too_shallow_legs"] == [] and driven["least_water_m"] >= 1.49
     assert facts["start_choice"]["starts_too_shallow"] > 0
     assert facts["time_s"] is not None and facts["warnings"] == [w for w in facts["warnings"] if "under --min-depth" not in w]
