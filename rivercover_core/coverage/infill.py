@@ -132,25 +132,13 @@ def holiday_depth(polygon, raster, given, depth) -> tuple[float | None, float | 
         grid = np.column_stack([xx.ravel(), yy.ravel()])
         grid = grid[shapely.contains_xy(polygon, grid[:, 0], grid[:, 1])]
         pts = np.vstack([ring, grid])
-        cells, smooth = cell_depth(raster, pts), raster.at(pts)
+        cells, smooth = raster.cell_depth(pts), raster.at(pts)
         cells, smooth = cells[np.isfinite(cells)], smooth[np.isfinite(smooth)]
         if len(cells) and len(smooth):
             return float(np.median(cells)), float(np.percentile(smooth, 10))
     value = float(given) if given is not None and np.isfinite(float(given)) else depth
     return value, value
 
-
-def cell_depth(raster, xy: np.ndarray) -> np.ndarray:
-    """The depth of the raster cell each point is in (nan off it): the cells `plan` and `qa` decide deep
-    enough water by (DepthRaster.deep_water), not a value interpolated toward a shallower neighbour."""
-    x, y = raster._to_raster.transform(xy[:, 0], xy[:, 1])
-    col, row = raster.fractional_cells(np.column_stack([x, y]))
-    r, c = np.rint(row).astype(np.int64), np.rint(col).astype(np.int64)
-    rows, cols = raster.depth.shape
-    inside = (r >= 0) & (r < rows) & (c >= 0) & (c < cols)
-    out = np.full(len(xy), np.nan)
-    out[inside] = raster.depth[r[inside], c[inside]]
-    return out
 
 
 # ---------------------------------------------------------------- lines over one holiday

@@ -165,6 +165,18 @@ class DepthRaster(RasterFrame):
                                         order=1, mode="nearest")
         return np.where(on_data, value, np.nan)
 
+    def cell_depth(self, xy: np.ndarray) -> np.ndarray:
+        """The depth of the raster cell each point is in (nan off it): the cells `plan` and `qa` decide deep
+        enough water by (deep_water), not a value interpolated toward a shallower neighbour."""
+        x, y = self._to_raster.transform(xy[:, 0], xy[:, 1])
+        col, row = self.fractional_cells(np.column_stack([x, y]))
+        r, c = np.rint(row).astype(np.int64), np.rint(col).astype(np.int64)
+        rows, cols = self.depth.shape
+        inside = (r >= 0) & (r < rows) & (c >= 0) & (c < cols)
+        out = np.full(len(xy), np.nan)
+        out[inside] = self.depth[r[inside], c[inside]]
+        return out
+
     def deep_water(self, min_depth: float):
         """Cells at least `min_depth` deep, as polygons in the reach's CRS."""
         from ..geo.river import mask_to_polygons

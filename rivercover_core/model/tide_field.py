@@ -344,7 +344,7 @@ def read_netcdf(path: str) -> FieldGrids:
         with pywarnings.catch_warnings():
             pywarnings.simplefilter("ignore", rasterio.errors.NotGeoreferencedWarning)
             with rasterio.open(path) as ds:
-                subdatasets, tags = list(ds.subdatasets), ds.tags()
+                subdatasets = list(ds.subdatasets)
             variables = {sub.rsplit(":", 1)[-1]: sub for sub in subdatasets}
             if not variables:  # a file of one variable opens as that variable
                 raise RiverCoverError(f"the current field {name} holds one variable; it needs two, u and v "

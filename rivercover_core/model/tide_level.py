@@ -133,11 +133,9 @@ class Floor:
     def prepared(self, current, points: np.ndarray, checked: np.ndarray) -> "PreparedFloor | None":
         """At the sub-segments' midpoints `points` (S, 2), those of survey lines (`checked`) that are shallower
         than --min-depth at the low level: the ones a level can fault. None when there are none."""
-        from ..coverage.infill import cell_depth
-
         depth = np.full(len(points), np.nan)
         if checked.any():
-            depth[checked] = cell_depth(self.raster, points[checked])
+            depth[checked] = self.raster.cell_depth(points[checked])
         at_risk = np.flatnonzero(checked & np.isfinite(depth) & (depth + self.span.low < self.min_depth))
         if not len(at_risk):
             return None

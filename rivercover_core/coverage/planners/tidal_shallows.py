@@ -148,10 +148,8 @@ def fitted_design(design: LevelledDesign, channel, plan, vehicle, start, end):
 def surveyable_runs(leg, raster, min_depth: float, level: float) -> list:
     """The survey leg cut where the water at `level` is under `min_depth` (cells, as deep_water decides): the
     deep enough runs stay survey lines, the others become transits."""
-    from ..infill import cell_depth
-
     pts = shapely.get_coordinates(shapely.segmentize(shapely.LineString(leg.coords), SAMPLE))
-    deep = np.nan_to_num(cell_depth(raster, pts), nan=-np.inf) + level >= min_depth - DEPTH_TOLERANCE
+    deep = np.nan_to_num(raster.cell_depth(pts), nan=-np.inf) + level >= min_depth - DEPTH_TOLERANCE
     along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(pts, axis=0).T))]
     runs = []  # (first, last sample, deep enough), a short deep run driven as a transit
     for a, b in zip(np.r_[0, np.flatnonzero(deep[1:] != deep[:-1]) + 1], np.r_[np.flatnonzero(deep[1:] != deep[:-1]),
