@@ -23,21 +23,26 @@ def duration(seconds) -> str:
     return duration_text(seconds)
 
 
-def mission_rows(plan, split, written, values, channel, current, vehicle, final=lambda p: p) -> list[dict]:
+def mission_rows(plan, split, written, values, channel, current, vehicle, final=lambda p: p,
+                 starts=None) -> list[dict]:
     """One row per mission file (each part of each sortie) in the order they are flown: its number, sortie,
     file and companion files (through `final`: where they land), waypoints, the simulator's time, its
-    length and survey length, the share of the reach's water its swath covers, and its fence."""
+    length and survey length, the share of the reach's water its swath covers, and its fence. With `starts`
+    (the ISO start of each sortie, or of the survey, under a tide or a current field), each part is timed in
+    time from where the one before it ends."""
     from rivercover_core.mission import route_from_plan
+    from rivercover_core.mission.output import mission_paths
     from rivercover_core.mission.parts import part_plan
+    from rivercover_core.model.tide import iso, parse_time
     from rivercover_core.objectives.simulate import simulate
     from rivercover_core.objectives.swath import plan_coverage
-
-    from rivercover_core.mission.output import mission_paths
+    from rivercover_core.objectives.timed import Route
 
     tours = [(plan, written[0], None)] if split is None else [
         (s.plan, w, k + 1) for k, (s, w) in enumerate(zip(split.sorties, written))]
     rows, number = [], 0
-    for tour_plan, files, sortie in tours:
+    for k, (tour_plan, files, sortie) in enumerate(tours):
+        clock = None if starts is None else parse_time(starts[k])
         route = route_from_plan(tour_plan, plan.design.max_deviation)
         missions = mission_paths(files.paths, values.output)
         parts = list(files.parts)
@@ -49,9 +54,16 @@ def mission_rows(plan, split, written, values, channel, current, vehicle, final=
             stem = os.path.splitext(mission)[0]
             own = [p for p in files.paths if p == mission or p.startswith(stem + ".")]
             coverage = plan_coverage(piece, channel)[0].get("coverage")
+            timing = {}
+            if clock is None:
+                seconds = simulate(piece, current, vehicle).total_time
+            else:
+                seconds = Route.of(piece, current, vehicle).simulation(clock).total_time
+                timing = {"start_time": iso(clock), "end_time": iso(clock + seconds) if np.isfinite(seconds) else None}
+                clock = clock + seconds if np.isfinite(seconds) else clock
             row = {"mission": number, "sortie": sortie, "file": final(mission), "files": [final(p) for p in own],
                    "waypoints": int(part.last - part.first + 1) if part is not None else int(len(route.xy)),
-                   "time_s": _seconds(simulate(piece, current, vehicle).total_time),
+                   "time_s": _seconds(seconds), **timing,
                    "length_m": round(float(piece.length), 1), "survey_length_m": round(float(piece.survey_length), 1),
                    "coverage": coverage}
             if part is not None and part.fence is not None:

@@ -237,11 +237,22 @@ def write_sorties_of(split, plan, values, water=None, log=None):
                          fence=fence_settings(values))
 
 
-def sortie_summary(split, outputs, channel=None) -> dict:
-    """The `sorties` (in the order they are flown), `carries` (by land, between landing points) and
-    `sortie_totals` of a plan's summary."""
-    return {"sorties": split.entries([out.paths for out in outputs], [out.fences for out in outputs]),
-            "carries": split.carry_entries(channel), "sortie_totals": split.summary()}
+def sortie_timing(split, current, vehicle, summary) -> list[dict]:
+    """Under a tide or a current field, each sortie's start_time, end_time and time flown back to back from the
+    summary's start_time ([] under a steady current); RiverCoverError, before anything is written, where a
+    sortie would end after the series."""
+    from .objectives.sortie_times import sortie_times
+
+    return sortie_times(split, current, vehicle, summary.get("start_time"))
+
+
+def sortie_summary(split, outputs, channel=None, timing=()) -> dict:
+    """The `sorties` (in the order they are flown, each with its sortie_timing), `carries` (by land, between
+    landing points) and `sortie_totals` of a plan's summary."""
+    sorties = split.entries([out.paths for out in outputs], [out.fences for out in outputs])
+    for entry, times in zip(sorties, timing):
+        entry.update(times)
+    return {"sorties": sorties, "carries": split.carry_entries(channel), "sortie_totals": split.summary()}
 
 
 def carry_lines(split, channel=None) -> list[str]:

@@ -180,3 +180,34 @@ def test_the_tide_options_read_in_survey_terms(plugin):
         assert param.flags() & param.FlagAdvanced if option.advanced else True
     assert "“Tidal stream at the downstream end (CSV)”" in alg.parameterDefinition("CURRENT_FIELD").help()
     assert "“Choose the start within (UTC, first/last)”" in alg.parameterDefinition("TIDE_PLAN").help()
+
+
+@NEEDS_RIVERS
+def test_sorties_and_mission_rows_under_the_tide_are_timed_from_their_own_start(plugin, congaree, tmp_path):
+    """With an endurance, each sortie in SORTIES and each mission row in MISSIONS carries the start and end the
+    tide gives it, flown back to back from the chosen start; the rows' times are the tide's, not the steady
+    simulator's (which said 4 h 40 m under a headline of 4 h 57 m before)."""
+    from rivercover_core.model.tide import parse_time
+
+    alg, results, ok, log = run_plan(tide_params(congaree, tmp_path, ENDURANCE=150.0))
+    assert ok, log.lines
+    timing = json.loads(results["TIMING"])
+    sorties = json.loads(results["SORTIES"])["sorties"]
+    rows = json.loads(results["MISSIONS"])
+    assert len(sorties) >= 3 and all({"start_time", "end_time", "tide_time_s"} <= set(s) for s in sorties)
+    assert sorties[0]["start_time"] == timing["start_time"]
+    for before, after in zip(sorties, sorties[1:]):
+        assert after["start_time"] == before["end_time"]
+    for k, s in enumerate(sorties, 1):  # a sortie's parts one after another from the sortie's start
+        own = [r for r in rows if r["sortie"] == k]
+        assert own[0]["start_time"] == s["start_time"]
+        assert all(after["start_time"] == before["end_time"] for before, after in zip(own, own[1:]))
+        assert parse_time(own[-1]["end_time"]) == pytest.approx(parse_time(s["end_time"]), abs=60.0)
+    for row in rows:
+        span = parse_time(row["end_time"]) - parse_time(row["start_time"])
+        assert span == pytest.approx(row["time_s"], abs=1.0)
+    by_sortie = {}
+    for row in rows:
+        by_sortie.setdefault(row["sortie"], []).append(row["time_s"])
+    for k, s in enumerate(sorties, 1):
+        assert sum(by_sortie[k]) == pytest.approx(s["tide_time_s"], rel=0.01)

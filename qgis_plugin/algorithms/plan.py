@@ -168,6 +168,7 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                 progress(0.85, "cutting the tour into sorties")
                 split = pipeline.split_sorties(plan, channel, current, vehicle, values,
                                                pipeline.landings_of(channel, values))
+                timing = pipeline.sortie_timing(split, current, vehicle, summary)
         for note in list(plan.warnings) + list(summary.get("warnings", [])):
             self.warn(feedback, note)
 
@@ -186,7 +187,9 @@ class PlanAlgorithm(RiverCoverAlgorithm):
             else:
                 written = pipeline.write_sorties_of(split, plan, values, water=channel.river.water, log=log)
             progress(0.93, "the time, length and coverage of each mission file")
-            rows = mission_rows(plan, split, written, values, channel, current, vehicle, self.outputs.final)
+            starts = [t["start_time"] for t in timing] if split is not None else [summary.get("start_time")]
+            rows = mission_rows(plan, split, written, values, channel, current, vehicle, self.outputs.final,
+                                starts=starts if starts and all(starts) else None)
         paths = [p for w in written for p in w.paths]
         for line in pipeline.carry_lines(split, channel) if split is not None else ():
             feedback.pushInfo(line)
@@ -199,7 +202,8 @@ class PlanAlgorithm(RiverCoverAlgorithm):
                    "METHOD_NAME": plan.method, "MISSIONS": json.dumps(rows), "MISSION_COUNT": len(rows),
                    "SORTIES": "", "SORTIE_COUNT": 0, "SORTIES_TIME_S": None}
         if split is not None:
-            results.update(SORTIES=self.outputs.finals(json.dumps(pipeline.sortie_summary(split, written, channel))),
+            results.update(SORTIES=self.outputs.finals(json.dumps(pipeline.sortie_summary(split, written, channel,
+                                                                                          timing))),
                            SORTIE_COUNT=len(split.sorties), SORTIES_TIME_S=split.total_time_s)
         results["PASSES"] = self.write_passes(parameters, context, plan, crs)
         results["WAYPOINTS"] = self.write_waypoints(parameters, context, plan, route, split, written, values, crs)

@@ -37,14 +37,10 @@ def cmd_plan(args) -> int:
     else:
         landings = pipeline.landings_of(channel, args)
         split = pipeline.split_sorties(plan, channel, current, vehicle, args, landings)
-        from ..objectives.sortie_times import sortie_times
-
-        timing = sortie_times(split, current, vehicle, summary.get("start_time"))  # in a tide; refused before writing
+        timing = pipeline.sortie_timing(split, current, vehicle, summary)  # before any file is written
         outputs = pipeline.write_sorties_of(split, plan, args, water=channel.river.water, log=log)
         written = [p for out in outputs for p in out.paths]
-        summary.update(pipeline.sortie_summary(split, outputs, channel))
-        for entry, times in zip(summary["sorties"], timing):
-            entry.update(times)
+        summary.update(pipeline.sortie_summary(split, outputs, channel, timing))
         for line in pipeline.carry_lines(split, channel) if log else ():
             log(line)
         if args.png:
