@@ -1,9 +1,12 @@
 """Shared fixtures: the real rivers in ../shared/rivers (skipped when absent) and their channels."""
 from __future__ import annotations
 
+import atexit
 import json
 import os
+import shutil
 import sys
+import tempfile
 from functools import lru_cache
 
 import pytest
@@ -14,8 +17,26 @@ ARTIFACTS = os.path.join(ROOT, "test-artifacts")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
-NEEDS_RIVERS = pytest.mark.skipif(not os.path.exists(os.path.join(SHARED_RIVERS, "cases.json")),
+HAVE_SHARED = os.path.exists(os.path.join(SHARED_RIVERS, "cases.json"))
+NEEDS_RIVERS = pytest.mark.skipif(not HAVE_SHARED,
                                   reason="the real rivers (../shared/rivers beside the checkout) are missing")
+
+# The raster-mask reach of the tests whose point is a mask's mechanics, not the Congaree's numbers: the
+# Congaree where ../shared holds it, else STANDIN, the bundled Tarauaca sample's first 4.5 km rasterised.
+STANDIN = "tarauaca_mask"
+MASK_REACH = "congaree_long" if HAVE_SHARED else STANDIN
+MASK_LABEL = "congaree" if HAVE_SHARED else STANDIN  # in the names of the files the tests write
+OFF_THE_MASK = {"congaree_long": (-80.62, 33.74), STANDIN: (-70.60, -7.90)}[MASK_REACH]  # beside its raster
+
+
+def lonlat_text(point) -> str:
+    return f"{point[0]},{point[1]}"
+
+
+def needs_congaree(why: str):
+    """Skip without ../shared, saying why the Congaree itself (not a stand-in) is the point."""
+    return pytest.mark.skipif(not HAVE_SHARED, reason=f"the Congaree is the point ({why}): ../shared/rivers "
+                                                      f"beside the checkout holds it")
 
 
 SAMPLES = os.path.join(ROOT, "resources", "samples")  # the Tarauaca and Jurua reaches, the same files as ../shared's
@@ -38,19 +59,86 @@ def shared_file(name: str) -> str:
     return path
 
 
+STANDIN_LENGTH_M = 4500.0  # about the Congaree's 4.1 km
+STANDIN_PIXEL_DEG = 3.6e-5  # about 4 m, the Congaree mask's cells
+STANDIN_MARGIN_M = 300.0  # water kept beyond the reach's ends and banks
+
+
+@lru_cache(maxsize=None)
+def standin_case() -> dict:
+    """The STANDIN case, its files written once per session into a temporary folder: a uint8 GeoTIFF mask
+    (1 water, 0 land, EPSG:4326, as the Congaree's) of the Tarauaca polygon rasterised over its first
+    STANDIN_LENGTH_M, and a synthetic depth raster of that reach (as congaree_long_depth_synthetic.tif)."""
+    import numpy as np
+    import rasterio
+    import shapely
+    from rasterio.features import rasterize
+    from rasterio.transform import from_origin
+
+    from rivercover_core.geo.crs import to_lonlat
+    from rivercover_core.geo.river import load_river
+    from rivercover_core.model.channel import build_channel
+
+    sample = json.load(open(os.path.join(SAMPLES, "samples.json")))["tarauaca_2017_20km"]
+    river = load_river(os.path.join(SAMPLES, sample["file"]))
+    full = build_channel(river, sample["upstream"], sample["downstream"])
+    end = int(np.searchsorted(full.s, STANDIN_LENGTH_M))
+    downstream = [float(v) for v in river.to_lonlat(full.xy[end])]
+    reach = full.xy[: end + 1]
+    margin = full.median_width + STANDIN_MARGIN_M
+    box = shapely.box(*(reach.min(axis=0) - margin), *(reach.max(axis=0) + margin))
+    water_lonlat = shapely.transform(shapely.intersection(river.water, box), lambda xy: to_lonlat(xy, river.epsg))
+    west, south, east, north = water_lonlat.bounds
+    cols = int(np.ceil((east - west) / STANDIN_PIXEL_DEG)) + 2
+    rows = int(np.ceil((north - south) / STANDIN_PIXEL_DEG)) + 2
+    transform = from_origin(west - STANDIN_PIXEL_DEG, north + STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG)
+    mask = rasterize([(water_lonlat, 1)], out_shape=(rows, cols), transform=transform, fill=0, dtype="uint8")
+    folder = tempfile.mkdtemp(prefix="rivercover-standin-")
+    atexit.register(shutil.rmtree, folder, True)
+    mask_path = os.path.join(folder, f"{STANDIN}.tif")
+    with rasterio.open(mask_path, "w", driver="GTiff", width=cols, height=rows, count=1, dtype="uint8",
+                       crs="EPSG:4326", transform=transform) as ds:
+        ds.write(mask, 1)
+    case = {"file": mask_path, "upstream": sample["upstream"], "downstream": downstream, "start": downstream,
+            "spacing_m": sample["spacing_m"], "depth_raster_synthetic": os.path.join(folder, f"{STANDIN}_depth.tif")}
+    channel = build_channel(load_river(mask_path), case["upstream"], case["downstream"])
+    write_synthetic_depth(channel, case["depth_raster_synthetic"])
+    return case
+
+
+def write_synthetic_depth(channel, path: str, bank_depth: float = 0.6, max_depth: float = 5.5,
+                          pixel: float = 4.0) -> str:
+    """A synthetic bathymetry of a channel's reach as the Congaree's (float32 m, nodata -9999, UTM, 4 m cells):
+    the synthetic river's depth rule (rivercover_core.geo.synth.true_depth) about the channel's centreline."""
+    from types import SimpleNamespace
+
+    import shapely
+
+    from rivercover_core.geo.synth import write_depth
+
+    water = shapely.from_wkb(shapely.to_wkb(channel.water))  # a copy, prepared for the points-in-water test
+    shapely.prepare(water)
+    like_synth = SimpleNamespace(
+        params=SimpleNamespace(bank_depth=bank_depth, max_depth=max_depth), xy=channel.xy,
+        width=channel.left + channel.right, curvature=channel.curvature,
+        river=SimpleNamespace(water=water, epsg=channel.river.epsg))
+    return write_depth(like_synth, path, pixel=pixel)
+
+
 @lru_cache(maxsize=None)
 def cases() -> dict:
     path = os.path.join(SHARED_RIVERS, "cases.json")
     if not os.path.exists(path):
-        return SampleCases(json.load(open(os.path.join(SAMPLES, "samples.json"))))
+        return SampleCases({**json.load(open(os.path.join(SAMPLES, "samples.json"))), STANDIN: standin_case()})
     return json.load(open(path))
 
 
 def reach_cases() -> list[str]:
-    """Names of the cases with ends (all but the Colville stress mask), long ones excluded."""
+    """Names of the cases with ends (all but the Colville stress mask), long ones excluded: without ../shared
+    the samples and the stand-in mask."""
     path = os.path.join(SHARED_RIVERS, "cases.json")
     if not os.path.exists(path):
-        return ["congaree_long", *json.load(open(os.path.join(SAMPLES, "samples.json")))]
+        return [STANDIN, *json.load(open(os.path.join(SAMPLES, "samples.json")))]
     data = json.load(open(path))
     return [k for k, v in data.items() if "upstream" in v and k != "jurua_2017_full"]
 
@@ -82,6 +170,12 @@ def plan_of(name: str, method: str):
 def congaree():
     """The Congaree's channel and its case."""
     return channel_of("congaree_long"), cases()["congaree_long"]
+
+
+@pytest.fixture(scope="module")
+def mask_reach():
+    """The mask reach (MASK_REACH: the Congaree, or the stand-in without ../shared): its channel and case."""
+    return channel_of(MASK_REACH), cases()[MASK_REACH]
 
 
 @pytest.fixture(scope="session")

@@ -5,7 +5,8 @@ import os
 import numpy as np
 import pytest
 
-from conftest import cases, channel_of, plan_of, reach_cases, run_cli, shared_file
+from conftest import (MASK_LABEL, MASK_REACH, OFF_THE_MASK, cases, channel_of, lonlat_text, needs_congaree, plan_of,
+                      reach_cases, run_cli, shared_file)
 from helpers import assert_valid_plan
 from rivercover_core.model.channel import build_channel
 from rivercover_core.coverage.planners import make_plan
@@ -26,6 +27,7 @@ def test_real_rivers(name, method):
         assert coverage >= 0.97
 
 
+@needs_congaree("the paper's L-cover and M-cover of its field reach")
 def test_congaree_lcover_and_mcover_against_the_paper(artifacts):
     ch = channel_of("congaree_long")
     lc, mc = plan_of("congaree_long", "lcover"), plan_of("congaree_long", "mcover")
@@ -45,18 +47,18 @@ def test_congaree_lcover_and_mcover_against_the_paper(artifacts):
     assert all(seg.k % 2 == 0 for seg in mc.details.segments)
 
 
-def test_congaree_pictures(artifacts):
-    ch = channel_of("congaree_long")
+def test_mask_reach_pictures(artifacts):
+    ch = channel_of(MASK_REACH)
     for method in ALL:
-        path = os.path.join(artifacts, f"plan_congaree_{method}.png")
-        plot_plan(plan_of("congaree_long", method), ch.river.water, path, reach=ch.water)
+        path = os.path.join(artifacts, f"plan_{MASK_LABEL}_{method}.png")
+        plot_plan(plan_of(MASK_REACH, method), ch.river.water, path, reach=ch.water)
         assert os.path.getsize(path) > 20_000
 
 
 def test_mcover_directions_follow_the_bends():
     """Up passes keep to the inner bank, down passes to the outer."""
-    ch = channel_of("congaree_long")
-    plan = plan_of("congaree_long", "mcover")
+    ch = channel_of(MASK_REACH)
+    plan = plan_of(MASK_REACH, "mcover")
     segs = plan.details.segments
     for leg in plan.passes:
         if leg.bend in ("inner", "outer"):
@@ -117,11 +119,11 @@ def test_width_clusters_do_not_flicker():
 
 
 def test_plan_command_and_saved_plan_round_trip(tmp_path):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     out = tmp_path / "plan.geojson"
-    code, stdout, stderr = run_cli("plan", shared_file(c["file"]), "--upstream", "-80.66495,33.76968",
-                                   "--downstream", "-80.6456,33.7529", "--start", "-80.6455708,33.7533536",
-                                   "--spacing", "28", "--method", "lcover", "-o", str(out), "--quiet")
+    code, stdout, stderr = run_cli("plan", shared_file(c["file"]), "--upstream", lonlat_text(c["upstream"]),
+                                   "--downstream", lonlat_text(c["downstream"]), "--start", lonlat_text(c["start"]),
+                                   "--spacing", str(c["spacing_m"]), "--method", "lcover", "-o", str(out), "--quiet")
     assert code == 0, stderr
     summary = json.loads(stdout)
     plan = read_plan(str(out))
@@ -133,10 +135,11 @@ def test_plan_command_and_saved_plan_round_trip(tmp_path):
 @pytest.mark.parametrize("method", ["lcover", "mcover", "zcover"])
 def test_saved_plans_keep_the_typed_records(method):
     """Design, warnings and the method's record come back from the saved GeoJSON as they went in."""
-    plan = plan_of("congaree_long", method)
+    plan = plan_of(MASK_REACH, method)
     again = plan_from_geojson(json.loads(json.dumps(plan_to_geojson(plan))))
     assert again.design == plan.design and again.warnings == plan.warnings and again.details == plan.details
-    assert again.design.clearance == 5.0 and again.design.spacing_rule == "given: --spacing 28 m"
+    assert again.design.clearance == 5.0
+    assert again.design.spacing_rule == f"given: --spacing {cases()[MASK_REACH]['spacing_m']} m"
     if method == "lcover":
         assert [c.k for c in again.details.clusters] == [c.k for c in plan.details.clusters] and not again.details.segments
     if method == "mcover":
@@ -147,7 +150,7 @@ def test_saved_plans_keep_the_typed_records(method):
 
 def test_plans_saved_with_an_info_member_still_load():
     """Saved plans written before the typed records kept clearance, deviation and warnings in "info"."""
-    doc = plan_to_geojson(plan_of("congaree_long", "lcover"))
+    doc = plan_to_geojson(plan_of(MASK_REACH, "lcover"))
     meta = doc["rivercover"]
     for key in ("design", "warnings", "details"):
         meta.pop(key)
@@ -155,11 +158,11 @@ def test_plans_saved_with_an_info_member_still_load():
                     "warnings": ["a note"], "clusters": [{"s0": 0.0, "s1": 10.0, "k": 4, "width": 20.0}]}
     plan = plan_from_geojson(doc)
     assert (plan.design.clearance, plan.design.max_deviation, plan.warnings) == (4.0, 0.5, ("a note",))
-    assert plan.details is None and len(plan.legs) == len(plan_of("congaree_long", "lcover").legs)
+    assert plan.details is None and len(plan.legs) == len(plan_of(MASK_REACH, "lcover").legs)
 
 
 def test_spacing_wider_than_the_river_plans_one_centre_pass():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     plan = make_plan(ch, "lcover", 400.0)
     assert any("wider than the river" in w for w in plan.warnings)
     s, n = ch.to_sn(np.concatenate([leg.coords for leg in plan.passes]))
@@ -169,7 +172,7 @@ def test_spacing_wider_than_the_river_plans_one_centre_pass():
 @pytest.mark.parametrize("argv, expect", [
     (["--spacing", "0"], "positive line spacing"),
     (["--spacing", "-5"], "positive line spacing"),
-    (["--spacing", "28", "--start", "-80.62,33.74"], "launch point is on land"),
+    (["--spacing", "28", "--start", lonlat_text(OFF_THE_MASK)], "launch point is on land"),
     (["--spacing", "28", "--clearance", "80"], "leaves no water"),
     (["--spacing", "28", "--method", "wiggle"], "'wiggle' is not one of zcover, tcover, lcover, mcover"),
     (["--spacing", "28", "--turn-rate", "-1"], "argument --turn-rate: '-1' must be a finite number > 0 and <= 360 deg/s"),
@@ -179,14 +182,16 @@ def test_spacing_wider_than_the_river_plans_one_centre_pass():
 ])
 def test_bad_plan_inputs_exit_2_nothing_written(tmp_path, argv, expect):
     out = tmp_path / "p.waypoints"
-    code, _, stderr = run_cli("plan", shared_file("congaree_long_mask.tif"), "--upstream=-80.66495,33.76968",
-                              "--downstream=-80.6456,33.7529", *argv, "-o", str(out))
+    c = cases()[MASK_REACH]
+    code, _, stderr = run_cli("plan", shared_file(c["file"]), f"--upstream={lonlat_text(c['upstream'])}",
+                              f"--downstream={lonlat_text(c['downstream'])}", *argv, "-o", str(out))
     assert code == 2 and expect in stderr and "Traceback" not in stderr
     assert not out.exists() and os.listdir(tmp_path) == []
 
 
 def test_spacing_wider_than_river_is_said_on_the_terminal(tmp_path):
     out = tmp_path / "p.geojson"
-    code, _, stderr = run_cli("plan", shared_file("congaree_long_mask.tif"), "--upstream=-80.66495,33.76968",
-                              "--downstream=-80.6456,33.7529", "--spacing", "500", "-o", str(out), "-q")
+    c = cases()[MASK_REACH]
+    code, _, stderr = run_cli("plan", shared_file(c["file"]), f"--upstream={lonlat_text(c['upstream'])}",
+                              f"--downstream={lonlat_text(c['downstream'])}", "--spacing", "500", "-o", str(out), "-q")
     assert code == 0 and "wider than the river" in stderr and out.exists()
