@@ -27,16 +27,21 @@ STANDIN = "tarauaca_mask"
 MASK_REACH = "congaree_long" if HAVE_SHARED else STANDIN
 MASK_LABEL = "congaree" if HAVE_SHARED else STANDIN  # in the names of the files the tests write
 OFF_THE_MASK = {"congaree_long": (-80.62, 33.74), STANDIN: (-70.60, -7.90)}[MASK_REACH]  # beside its raster
+LAND_IN_MASK = {"congaree_long": (-80.6455, 33.7700), STANDIN: (-70.6761, -7.9348)}[MASK_REACH]  # inside, on land
+LANDING_ON_MASK = {"congaree_long": (-80.65585, 33.76045), STANDIN: (-70.66221, -7.93492)}[MASK_REACH]  # half way
 
 
 def lonlat_text(point) -> str:
     return f"{point[0]},{point[1]}"
 
 
+def needs_shared(why: str):
+    """Skip without ../shared, saying why what only it holds is the point (no bundled sample stands in)."""
+    return pytest.mark.skipif(not HAVE_SHARED, reason=f"{why}: only ../shared/rivers beside the checkout holds it")
+
+
 def needs_congaree(why: str):
-    """Skip without ../shared, saying why the Congaree itself (not a stand-in) is the point."""
-    return pytest.mark.skipif(not HAVE_SHARED, reason=f"the Congaree is the point ({why}): ../shared/rivers "
-                                                      f"beside the checkout holds it")
+    return needs_shared(f"the Congaree is the point ({why})")
 
 
 SAMPLES = os.path.join(ROOT, "resources", "samples")  # the Tarauaca and Jurua reaches, the same files as ../shared's
@@ -60,7 +65,8 @@ def shared_file(name: str) -> str:
 
 
 STANDIN_LENGTH_M = 4500.0  # about the Congaree's 4.1 km
-STANDIN_PIXEL_DEG = 3.6e-5  # about 4 m, the Congaree mask's cells
+STANDIN_PIXEL_DEG = 2.0**-15  # 3.4 m, about the Congaree mask's 4 m; a binary fraction, so that QGIS's cell size
+# from the extent (extent / columns) is the file's to the bit and the plugin reads what the core reads
 STANDIN_MARGIN_M = 300.0  # water kept beyond the reach's ends and banks
 
 
@@ -87,11 +93,13 @@ def standin_case() -> dict:
     reach = full.xy[: end + 1]
     margin = full.median_width + STANDIN_MARGIN_M
     box = shapely.box(*(reach.min(axis=0) - margin), *(reach.max(axis=0) + margin))
-    water_lonlat = shapely.transform(shapely.intersection(river.water, box), lambda xy: to_lonlat(xy, river.epsg))
-    west, south, east, north = water_lonlat.bounds
-    cols = int(np.ceil((east - west) / STANDIN_PIXEL_DEG)) + 2
-    rows = int(np.ceil((north - south) / STANDIN_PIXEL_DEG)) + 2
-    transform = from_origin(west - STANDIN_PIXEL_DEG, north + STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG)
+    pieces = shapely.get_parts(shapely.intersection(river.water, box))  # other loops of the river cross the box
+    water = shapely.union_all(pieces[shapely.intersects(pieces, shapely.linestrings(reach))])
+    water_lonlat = shapely.transform(water, lambda xy: to_lonlat(xy, river.epsg))
+    west, south, east, north = np.asarray(water_lonlat.bounds) / STANDIN_PIXEL_DEG
+    west, north = np.floor(west) - 1, np.ceil(north) + 1
+    cols, rows = int(np.ceil(east - west)) + 1, int(np.ceil(north - south)) + 1
+    transform = from_origin(west * STANDIN_PIXEL_DEG, north * STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG, STANDIN_PIXEL_DEG)
     mask = rasterize([(water_lonlat, 1)], out_shape=(rows, cols), transform=transform, fill=0, dtype="uint8")
     folder = tempfile.mkdtemp(prefix="rivercover-standin-")
     atexit.register(shutil.rmtree, folder, True)

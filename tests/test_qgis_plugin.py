@@ -34,7 +34,8 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     pytest.skip(f"QGIS Python bindings are not importable ({exc}); install python3-qgis (make qgis) and run "
                 f"from a venv made with --system-site-packages", allow_module_level=True)
 
-from conftest import ROOT, cases, shared_file  # noqa: E402
+from conftest import (LAND_IN_MASK, LANDING_ON_MASK, MASK_REACH, ROOT, STANDIN, cases, lonlat_text,  # noqa: E402
+                      needs_shared, shared_file)
 from qgis_inprocess import layer_of, plan_params, point, rows, run  # noqa: E402
 
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
@@ -46,7 +47,8 @@ SURVEY_ALGORITHMS = ("simulate", "importlog", "report", "resume", "depthmap", "q
 
 @pytest.fixture(scope="session")
 def congaree(plugin):
-    c = dict(cases()["congaree_long"])
+    """The mask reach (the Congaree, or the stand-in without ../shared)."""
+    c = dict(cases()[MASK_REACH])
     c["path"] = shared_file(c["file"])
     return c
 
@@ -250,7 +252,7 @@ def test_every_method(plugin, congaree, tmp_path, method):
 
 def test_plan_in_sorties_the_endurance_allows(plugin, congaree, tmp_path):
     """ENDURANCE and LANDING as the CLI's --endurance and --landing: one mission per sortie, with its fence."""
-    landing = "-80.65585,33.76045"  # on the river half way up the reach
+    landing = lonlat_text(LANDING_ON_MASK)  # on the river half way up the reach
     result = run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDING=landing))
     summary = json.loads(result["SORTIES"])
     sorties, totals = summary["sorties"], summary["sortie_totals"]
@@ -333,6 +335,9 @@ def test_exportmission_writes_every_format(plugin, congaree, tmp_path):
     assert speeds and speeds[0] == pytest.approx(2.0)
 
 
+FENCE_VERTICES = {"congaree_long": 40, STANDIN: 70}[MASK_REACH]  # fewest that fence the reach in one part, and below 84
+
+
 def test_exportmission_with_the_water_writes_the_geofence_as_the_cli_does(plugin, congaree, tmp_path):
     """FENCE_VERTICES, FENCE_MARGIN and NO_FENCE act in QGIS too: with WATER a .waypoints gets its .fence
     and .rally beside it, the same files `rivercover export --water` writes."""
@@ -341,16 +346,16 @@ def test_exportmission_with_the_water_writes_the_geofence_as_the_cli_does(plugin
     saved = run("plan", plan_params(congaree, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "plan.geojson")))
     out = str(tmp_path / "qgis.waypoints")
     result = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": out, "WATER": congaree["path"],
-                                   "FENCE_VERTICES": 40})
+                                   "FENCE_VERTICES": FENCE_VERTICES})
     assert result["FILES"].split(";") == [out, str(tmp_path / "qgis.fence"), str(tmp_path / "qgis.rally"),
                                           str(tmp_path / "qgis.rivercover.geojson")]
     assert main(["export", saved["MISSION"], "-o", str(tmp_path / "cli.waypoints"), "--water", congaree["path"],
-                 "--fence-vertices", "40", "-q"]) == 0
+                 "--fence-vertices", str(FENCE_VERTICES), "-q"]) == 0
     for suffix in (".waypoints", ".fence", ".rally"):
         with open(tmp_path / f"qgis{suffix}") as a, open(tmp_path / f"cli{suffix}") as b:
             assert a.read() == b.read(), suffix
     with open(tmp_path / "qgis.fence") as fh:
-        assert 3 < len(fh.read().strip().splitlines()) - 1 <= 40  # QGC WPL header, then the fence's vertices
+        assert 3 < len(fh.read().strip().splitlines()) - 1 <= FENCE_VERTICES  # QGC WPL header, then the vertices
     bare = run("exportmission", {"INPUT": saved["MISSION"], "OUTPUT": str(tmp_path / "bare.waypoints"),
                                  "WATER": congaree["path"], "NO_FENCE": True})
     assert bare["FILES"] == f'{tmp_path / "bare.waypoints"};{tmp_path / "bare.rivercover.geojson"}'
@@ -389,18 +394,25 @@ def check(alg_id: str, params: dict) -> tuple[bool, str]:
     return alg.checkParameterValues(params, context)
 
 
+# beside the mask reach's raster: its upstream end moved 0.5 degrees west, and a launch farther still
+FAR_UPSTREAM, FAR_START = {"congaree_long": ((-81.2, 33.76968), (-80.0, 34.5)),
+                           STANDIN: ((-71.2, -7.94522), (-70.0, -7.2))}[MASK_REACH]
+MASK_LAYER = os.path.splitext(os.path.basename(cases()[MASK_REACH]["file"]))[0]
+
+
 @pytest.mark.parametrize("change, words", [
     ({"SPACING": -5}, ["Incorrect value for “Line spacing” (SPACING): -5; give a positive line spacing in metres"]),
     ({"SPACING": 0}, ["Incorrect value for “Line spacing” (SPACING): 0"]),
     ({"SPEED": -1}, ["Incorrect value for “Survey speed” (SPEED): -1; give a number above 0 and at most 50 m/s"]),
     ({"METHOD": 17}, ["Incorrect value for “Coverage method” (METHOD): 17; give one of Z-cover (one zig-zag, not "
                       "complete), T-cover"]),
-    ({"UPSTREAM": point((-81.2, 33.76968))}, ["“Upstream end” (UPSTREAM) (-81.200000, 33.769680 in EPSG:4326) is "
-                                              "outside the water layer 'congaree_long_mask'", "pick a point on the river"]),
-    ({"START": point((-80.0, 34.5))}, ["“Launch point” (START) (-80.000000, 34.500000 in EPSG:4326) is outside the "
-                                       "water layer"]),
-    ({"DOWNSTREAM": point((-80.6456, 95.0))}, ["“Downstream end” (DOWNSTREAM) (-80.6456, 95) is not a position on "
-                                               "Earth"]),
+    ({"UPSTREAM": point(FAR_UPSTREAM)}, [f"“Upstream end” (UPSTREAM) ({FAR_UPSTREAM[0]:.6f}, {FAR_UPSTREAM[1]:.6f} in "
+                                         f"EPSG:4326) is outside the water layer '{MASK_LAYER}'",
+                                         "pick a point on the river"]),
+    ({"START": point(FAR_START)}, [f"“Launch point” (START) ({FAR_START[0]:.6f}, {FAR_START[1]:.6f} in EPSG:4326) is "
+                                   f"outside the water layer"]),
+    ({"DOWNSTREAM": point((FAR_START[0], 95.0))}, [f"“Downstream end” (DOWNSTREAM) ({FAR_START[0]:g}, 95) is not a "
+                                                   f"position on Earth"]),
     ({"MISSION": "/tmp/mission.docx"}, ["“Mission file” (MISSION) '/tmp/mission.docx': unknown format '.docx'; use "
                                         "one of .waypoints, .plan"]),
     ({"WATER": "/no/such/mask.tif"}, ["“Water (mask raster or river polygons)” (WATER): cannot open "
@@ -430,7 +442,7 @@ def test_invalid_parameters_give_qgis_parameter_errors(plugin, congaree, tmp_pat
 
 def test_an_end_far_from_the_water_but_inside_the_raster(plugin, congaree, tmp_path):
     # inside the raster's extent, but on land: the core's snapping message comes through as is
-    params = plan_params(congaree, tmp_path, UPSTREAM=point((-80.6455, 33.7700)))
+    params = plan_params(congaree, tmp_path, UPSTREAM=point(LAND_IN_MASK))
     with pytest.raises(QgsProcessingException, match="upstream end is .* m from the water"):
         run("plan", params)
 
@@ -460,6 +472,10 @@ def jurua_full(plugin):
 HANG_GUARD_S = 600  # only so that a cancel that is never seen fails the test instead of hanging it
 
 
+LONG_PLAN = needs_shared("a plan long enough to cancel in its channel and planner stages: the Jurua's 517 km")
+
+
+@LONG_PLAN
 @pytest.mark.parametrize("after", [0.8, 5.0])
 def test_cancelling_a_long_plan_stops_it_and_writes_nothing(plugin, jurua_full, tmp_path, after):
     # 517 km of the Jurua: about 4 s for the channel and 13 s for the M-cover plan, which reports no
@@ -478,6 +494,7 @@ def test_cancelling_a_long_plan_stops_it_and_writes_nothing(plugin, jurua_full, 
     assert os.listdir(tmp_path) == []
 
 
+@LONG_PLAN
 def test_cancelling_in_a_worker_thread(plugin, jurua_full, tmp_path):
     # the algorithm dialog runs algorithms in a background thread: the cancel must reach that thread
     import processing
@@ -625,10 +642,10 @@ def test_dependency_check_names_what_is_missing_and_how_to_install(plugin, monke
         assert f"installer.py --packages {bootstrap.PLUGIN_DIR}" in message
         provider = QgsApplication.processingRegistry().providerById("rivercover")
         assert "no-such-wheel" in provider.warningMessage()
-        ok, why = check("rivercover:watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
+        ok, why = check("rivercover:watermask", {"WATER": shared_file(cases()[MASK_REACH]["file"]), "OUTPUT": "memory:"})
         assert not ok and "no-such-wheel" in why
         with pytest.raises(QgsProcessingException, match="no-such-wheel"):
-            run("watermask", {"WATER": shared_file("congaree_long_mask.tif"), "OUTPUT": "memory:"})
+            run("watermask", {"WATER": shared_file(cases()[MASK_REACH]["file"]), "OUTPUT": "memory:"})
     finally:
         monkeypatch.undo()
         assert bootstrap.dependency_problem(refresh=True) is None

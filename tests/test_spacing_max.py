@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import shapely
 
-from conftest import NEEDS_RIVERS, cases, channel_of, plan_of, reach_cases
+from conftest import cases, channel_of, plan_of, reach_cases
 from channels import X0, Y0, centreline_channel, straight_channel
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.segments import lanes_needed, width_clusters
@@ -37,7 +37,6 @@ def largest_gap(plan, channel, method: str) -> float:
     return float(gaps.max()) if len(gaps) else 0.0
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("name", reach_cases())
 @pytest.mark.parametrize("method", METHODS)
 def test_no_interior_holidays_on_the_real_reaches(name, method):
@@ -47,7 +46,6 @@ def test_no_interior_holidays_on_the_real_reaches(name, method):
     assert_no_holidays(plan_of(name, method), channel_of(name).water, f"{name} {method}")
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("name", reach_cases())
 @pytest.mark.parametrize("method", METHODS)
 def test_neighbouring_lines_are_at_most_a_spacing_apart(name, method):
@@ -78,7 +76,6 @@ def test_a_widening_reach_has_no_stripes_between_its_lines(method):
     assert largest_gap(plan, ch, method) <= 28.0 + plan.design.max_deviation
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("name", reach_cases())
 def test_every_cluster_holds_the_spacing_at_every_station(name):
     ch, spacing = channel_of(name), cases()[name]["spacing_m"]
