@@ -64,6 +64,11 @@ def shared_file(name: str) -> str:
     return path
 
 
+def samples() -> dict:
+    with open(os.path.join(SAMPLES, "samples.json")) as fh:
+        return json.load(fh)
+
+
 STANDIN_LENGTH_M = 4500.0  # about the Congaree's 4.1 km
 STANDIN_PIXEL_DEG = 2.0**-15  # 3.4 m, about the Congaree mask's 4 m; a binary fraction, so that QGIS's cell size
 # from the extent (extent / columns) is the file's to the bit and the plugin reads what the core reads
@@ -85,7 +90,7 @@ def standin_case() -> dict:
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel
 
-    sample = json.load(open(os.path.join(SAMPLES, "samples.json")))["tarauaca_2017_20km"]
+    sample = samples()["tarauaca_2017_20km"]
     river = load_river(os.path.join(SAMPLES, sample["file"]))
     full = build_channel(river, sample["upstream"], sample["downstream"])
     end = int(np.searchsorted(full.s, STANDIN_LENGTH_M))
@@ -137,7 +142,7 @@ def write_synthetic_depth(channel, path: str, bank_depth: float = 0.6, max_depth
 def cases() -> dict:
     path = os.path.join(SHARED_RIVERS, "cases.json")
     if not os.path.exists(path):
-        return SampleCases({**json.load(open(os.path.join(SAMPLES, "samples.json"))), STANDIN: standin_case()})
+        return SampleCases({**samples(), STANDIN: standin_case()})
     return json.load(open(path))
 
 
@@ -146,7 +151,7 @@ def reach_cases() -> list[str]:
     the samples and the stand-in mask."""
     path = os.path.join(SHARED_RIVERS, "cases.json")
     if not os.path.exists(path):
-        return [STANDIN, *json.load(open(os.path.join(SAMPLES, "samples.json")))]
+        return [STANDIN, *samples()]
     data = json.load(open(path))
     return [k for k, v in data.items() if "upstream" in v and k != "jurua_2017_full"]
 

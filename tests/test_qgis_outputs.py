@@ -27,7 +27,7 @@ from qgis.core import (  # noqa: E402
     QgsVectorLayer,
 )
 
-from conftest import ROOT, cases, shared_file  # noqa: E402
+from conftest import LANDING_ON_MASK, MASK_REACH, ROOT, cases, lonlat_text, shared_file  # noqa: E402
 from qgis_inprocess import plan_params, point, run  # noqa: E402
 
 CANCELLED = "Cancelled by the user; nothing was written"
@@ -36,7 +36,8 @@ SAMPLES = os.path.join(ROOT, "resources", "samples")
 
 @pytest.fixture(scope="module")
 def congaree(plugin):
-    c = dict(cases()["congaree_long"])
+    """The mask reach (the Congaree, or the stand-in without ../shared)."""
+    c = dict(cases()[MASK_REACH])
     c["path"] = shared_file(c["file"])
     return c
 
@@ -104,7 +105,7 @@ def test_a_cancel_at_any_stage_leaves_no_file_and_says_so(congaree, tmp_path, st
 def test_a_cancel_while_the_sorties_are_cut_leaves_no_file(congaree, tmp_path):
     feedback = CancelAt("cutting the tour into sorties")
     with pytest.raises(QgsProcessingException, match=CANCELLED):
-        run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDING="-80.65585,33.76045",
+        run("plan", plan_params(congaree, tmp_path, ENDURANCE=120, LANDING=lonlat_text(LANDING_ON_MASK),
                                 **outputs_in(tmp_path)), feedback=feedback)
     assert feedback.reached and os.listdir(tmp_path) == []
 
@@ -331,7 +332,7 @@ def test_every_mission_file_with_its_time_length_and_coverage_and_the_report(con
     assert report == str(tmp_path / "mission.report.html") and result["REPORT_HTML"] == report
     text = open(report, encoding="utf-8").read()
     assert text.count("<svg") == 1 and text.count("<polyline") > 30
-    assert "M-cover (meander-based)" in text and "Line spacing</td><td>28.00 m" in text
+    assert "M-cover (meander-based)" in text and f"Line spacing</td><td>{congaree['spacing_m']:.2f} m" in text
     for r in rows:
         assert os.path.basename(r["file"]) in text
     assert "Survey time (simulated)" in text and "5 h 05 m" in text or "h " in text

@@ -21,7 +21,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, STANDIN, cases, shared_file  # noqa: E402
 from qgis_install import QGIS_PROCESS, Installed, install, venv_site_packages  # noqa: E402
 
 ALGORITHMS = ("watermask", "waterimage", "channel", "plan", "exportmission", "uploadmission")
@@ -39,7 +39,8 @@ def installed(tmp_path_factory) -> Installed:
 
 @pytest.fixture(scope="module")
 def congaree():
-    c = dict(cases()["congaree_long"])
+    """The mask reach (the Congaree, or the stand-in without ../shared)."""
+    c = dict(cases()[MASK_REACH])
     c["path"] = shared_file(c["file"])
     return c
 
@@ -152,14 +153,18 @@ def test_plan_with_tie_lines_writes_them_as_a_layer(installed, congaree, tmp_pat
     assert 15.5e3 + 2.5e3 < results["PATH_LENGTH_M"] < 18e3 + 6e3  # --passes 4 (15.5-18 km) and the ties
     _, _, _, table = pyogrio.raw.read(results["TIES"], read_geometry=False)
     names, s_m, length_m = table[0].tolist(), np.asarray(table[1]), np.asarray(table[2])
-    assert names == [f"TIE_{k:03d}" for k in range(1, 29)]
+    ties_measured = {"congaree_long": 28, STANDIN: 31}[MASK_REACH]  # 4.1 km and 4.5 km at 150 m
+    assert names == [f"TIE_{k:03d}" for k in range(1, ties_measured + 1)]
     assert (length_m > 50).all() and np.diff(np.sort(s_m)).max() <= 165.0
+
+
+FAR = {"congaree_long": (-81.3, 33.7), STANDIN: (-71.3, -7.9)}[MASK_REACH]  # beside the mask reach's raster
 
 
 @pytest.mark.parametrize("change, words", [
     ({"SPACING": -5}, ["Incorrect value for “Line spacing” (SPACING): '-5'"]),
-    ({"UPSTREAM": point((-81.3, 33.7))}, ["“Upstream end” (UPSTREAM) (-81.300000, 33.700000 in EPSG:4326) is outside "
-                                          "the water layer"]),
+    ({"UPSTREAM": point(FAR)}, [f"“Upstream end” (UPSTREAM) ({FAR[0]:.6f}, {FAR[1]:.6f} in EPSG:4326) is outside "
+                                "the water layer"]),
     ({"METHOD": 9}, ["Incorrect value for “Coverage method” (METHOD): '9'; give one of"]),
     ({"MISSION": "/tmp/mission.exe"}, ["“Mission file” (MISSION) '/tmp/mission.exe': unknown format '.exe'; use one "
                                        "of .waypoints"]),
@@ -218,5 +223,6 @@ def test_run_plan_with_a_multibeam_and_a_depth_raster_gives_the_shallow_layer(in
     meta, _, geometry, values = pyogrio.raw.read(results["SHALLOW"])
     shallow = dict(zip(meta["fields"], values))
     assert len(geometry) == 1
-    assert shallow["area_m2"][0] == pytest.approx(41_311, rel=0.01)  # 9.2% of the reach, as the CLI says
+    # 9.2% of the Congaree's reach, as the CLI says; 7.5% of the stand-in's
+    assert shallow["area_m2"][0] == pytest.approx({"congaree_long": 41_311, STANDIN: 34_857}[MASK_REACH], rel=0.01)
     assert shallow["min_depth_m"][0] == 1.5
