@@ -137,9 +137,15 @@ def label(combo: dict) -> str:
 # ---------------------------------------------------------------- reaches
 
 
-def real_reaches(shared_rivers: str) -> dict[str, Reach]:
-    with open(os.path.join(shared_rivers, "cases.json")) as fh:
+def real_reaches(shared_rivers: str, mask_case: dict | None = None) -> dict[str, Reach]:
+    """The real reaches; without ../shared (its cases.json missing) the samples', and `mask_case` (a case of
+    conftest's, with the file and depth raster as paths) as "congaree", the matrix's raster-mask reach."""
+    path = os.path.join(shared_rivers, "cases.json")
+    with open(path if os.path.exists(path) else os.path.join(SAMPLES, "samples.json")) as fh:
         cases = json.load(fh)
+    if not os.path.exists(path):
+        cases["congaree_long"] = mask_case
+        shared_rivers = ""  # the mask case's paths are absolute
 
     def of(name, key, water, **kw):
         c = cases[key]
@@ -147,8 +153,8 @@ def real_reaches(shared_rivers: str) -> dict[str, Reach]:
                      **kw)
 
     return {
-        "congaree": of("congaree", "congaree_long", os.path.join(shared_rivers, "congaree_long_mask.tif"),
-                       depth_raster=os.path.join(shared_rivers, "congaree_long_depth_synthetic.tif"),
+        "congaree": of("congaree", "congaree_long", os.path.join(shared_rivers, cases["congaree_long"]["file"]),
+                       depth_raster=os.path.join(shared_rivers, cases["congaree_long"]["depth_raster_synthetic"]),
                        endurance_min=150.0),
         # long enough to reach the upstream end from the launch at the downstream one and back
         "tarauaca": of("tarauaca", "tarauaca_2017_20km", os.path.join(SAMPLES, "tarauaca_2017_20km.geojson"),

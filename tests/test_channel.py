@@ -4,7 +4,10 @@ import pytest
 import rasterio
 import shapely
 
-from conftest import cases, channel_of, river_of, run_cli, shared_file
+from conftest import (MASK_LABEL, MASK_REACH, OFF_THE_MASK, STANDIN, cases, channel_of, lonlat_text, needs_congaree,
+                      needs_shared, river_of, run_cli, shared_file)
+
+COLVILLE = needs_shared("the Colville delta's islands and channels are the point")
 from rivercover_core.model.channel import build_channel
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river
@@ -15,6 +18,7 @@ COLVILLE_UP = (-151.081570834995, 70.09346632569603)  # main stem at the south e
 COLVILLE_DOWN = (-150.68341794934338, 70.3761413143278)  # a distributary 37 km into the delta
 
 
+@needs_congaree("the paper's reach, 4.12 km")
 def test_congaree_reach_matches_the_paper():
     ch = channel_of("congaree_long")
     print(f"Congaree: centreline {ch.length:.0f} m, median width {ch.median_width:.1f} m")
@@ -61,7 +65,7 @@ def test_long_tight_reaches_stay_in_the_water_and_never_cross_a_neck(name):
 
 
 def test_sn_frame_round_trip():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     rng = np.random.default_rng(1)
     s = rng.uniform(50, ch.length - 50, 500)
     n = rng.uniform(-0.4, 0.4, 500) * ch.at(s, "width")
@@ -75,13 +79,14 @@ def test_sn_frame_round_trip():
 
 
 def test_banks_are_oriented_downstream():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     up = np.asarray(ch.upstream)
     for bank in (ch.left_bank, ch.right_bank):
         first, last = np.asarray(bank.coords[0]), np.asarray(bank.coords[-1])
         assert np.hypot(*(first - up)) < np.hypot(*(last - up))
 
 
+@COLVILLE
 def test_colville_delta_follows_one_channel_and_keeps_its_islands():
     river = load_river(shared_file("colville_islands_mask.tif"))
     ch = build_channel(river, COLVILLE_UP, COLVILLE_DOWN)
@@ -92,6 +97,7 @@ def test_colville_delta_follows_one_channel_and_keeps_its_islands():
     assert shapely.contains_xy(river.water, ch.xy[:, 0], ch.xy[:, 1]).mean() > 0.99
 
 
+@COLVILLE
 def test_unconnected_water_bodies_give_a_clear_error(tmp_path):
     src = shared_file("colville_islands_mask.tif")
     with rasterio.open(src) as ds:
@@ -107,10 +113,10 @@ def test_unconnected_water_bodies_give_a_clear_error(tmp_path):
 
 
 def test_end_far_on_land_and_identical_ends():
-    river = river_of("congaree_long")
-    c = cases()["congaree_long"]
+    river = river_of(MASK_REACH)
+    c = cases()[MASK_REACH]
     with pytest.raises(RiverCoverError, match="from the water"):
-        build_channel(river, c["upstream"], (-80.62, 33.74))  # about 2 km onto land
+        build_channel(river, c["upstream"], OFF_THE_MASK)  # about 2 km onto land
     with pytest.raises(RiverCoverError, match="same point"):
         build_channel(river, c["upstream"], c["upstream"])
 
@@ -118,26 +124,30 @@ def test_end_far_on_land_and_identical_ends():
 def test_channel_command_writes_layers_and_picture(tmp_path, artifacts):
     import json
 
-    c = cases()["congaree_long"]
-    out, png = tmp_path / "channel.geojson", f"{artifacts}/channel_congaree.png"
+    c = cases()[MASK_REACH]
+    out, png = tmp_path / "channel.geojson", f"{artifacts}/channel_{MASK_LABEL}.png"
     # the negative longitude as a separate word, as a user types it
-    code, stdout, stderr = run_cli("channel", shared_file(c["file"]), "--upstream", "-80.66495,33.76968",
-                                   "--downstream=-80.6456,33.7529", "-o", str(out), "--png", png)
+    code, stdout, stderr = run_cli("channel", shared_file(c["file"]), "--upstream", lonlat_text(c["upstream"]),
+                                   f"--downstream={lonlat_text(c['downstream'])}", "-o", str(out), "--png", png)
     assert code == 0, stderr
     layers = [f["properties"]["layer"] for f in json.loads(out.read_text())["features"]]
     assert layers.count("centreline") == 1 and layers.count("bank") == 2
     assert layers.count("station") > 300 and layers.count("section") > 30
     summary = json.loads(stdout)
-    assert 4000 <= summary["length_m"] <= 4200
+    assert {"congaree_long": 4000, STANDIN: 4450}[MASK_REACH] <= summary["length_m"] <= {
+        "congaree_long": 4200, STANDIN: 4550}[MASK_REACH]
+
+
+UP, DOWN = (lonlat_text(cases()[MASK_REACH][end]) for end in ("upstream", "downstream"))
 
 
 @pytest.mark.parametrize("argv, expect", [
-    (["--upstream", "-80.66495,33.76968", "--downstream", "-80.62,33.74"], "from the water"),
-    (["--upstream", "-80.66495,33.76968", "--downstream", "80.6456,33.7529"], "from the water"),
-    (["--upstream", "-80.66495;33.76968", "--downstream", "-80.6456,33.7529"], "is not LON,LAT"),
+    (["--upstream", UP, "--downstream", lonlat_text(OFF_THE_MASK)], "from the water"),
+    (["--upstream", UP, "--downstream", DOWN.lstrip("-")], "from the water"),
+    (["--upstream", UP.replace(",", ";"), "--downstream", DOWN], "is not LON,LAT"),
 ])
 def test_channel_bad_ends_exit_2_nothing_written(tmp_path, argv, expect):
     out = tmp_path / "c.geojson"
-    code, _, stderr = run_cli("channel", shared_file("congaree_long_mask.tif"), *argv, "-o", str(out))
+    code, _, stderr = run_cli("channel", shared_file(cases()[MASK_REACH]["file"]), *argv, "-o", str(out))
     assert code == 2 and expect in stderr and "Traceback" not in stderr
     assert not out.exists()

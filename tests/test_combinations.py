@@ -9,14 +9,14 @@ import os
 import pytest
 
 import combinations as space
-from conftest import ARTIFACTS, NEEDS_RIVERS, SHARED_RIVERS
+from conftest import ARTIFACTS, MASK_REACH, SHARED_RIVERS, cases
 
 OUTCOMES: list = []  # printed by conftest's terminal summary
 
 
 @pytest.fixture(scope="session")
 def reaches(tmp_path_factory):
-    found = space.real_reaches(SHARED_RIVERS)
+    found = space.real_reaches(SHARED_RIVERS, cases()[MASK_REACH])  # "congaree": the stand-in without ../shared
     found["synth_islands"] = space.synth_reach(str(tmp_path_factory.mktemp("synth_islands")))
     return {name: space.with_landing(reach) for name, reach in found.items()}
 
@@ -36,7 +36,6 @@ def run_and_check(combo, reaches, folder):
     return outcome
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("combo", PAIRWISE, ids=[space.label(c) for c in PAIRWISE])
 def test_pairwise_combination_works_or_says_why(combo, reaches, tmp_path):
     run_and_check(combo, reaches, str(tmp_path / "out"))
@@ -53,7 +52,6 @@ REFUSED = [  # (what a user combines, what the one line must say)
 ]
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("change, message", REFUSED, ids=[m[:40] for _, m in REFUSED])
 def test_a_combination_that_cannot_work_says_why_in_one_line(change, message, reaches, tmp_path):
     """What cannot be had, asked explicitly: exit 2, one line naming the option and the fix, nothing written."""
@@ -90,9 +88,8 @@ FUZZ_COUNT = int(os.environ.get("RIVERCOVER_FUZZ_COMBINATIONS", "60"))
 FUZZ_SEED = int(os.environ.get("RIVERCOVER_FUZZ_SEED", "0"))
 
 
-@NEEDS_RIVERS
 @pytest.mark.skipif(not FUZZ, reason="make fuzz: a sample of the whole product of the options")
-@pytest.mark.parametrize("k", range(FUZZ_COUNT))
+@pytest.mark.parametrize("k", range(FUZZ_COUNT) if FUZZ else [0])  # one skip, not FUZZ_COUNT, outside make fuzz
 def test_sampled_combination_works_or_says_why(k, reaches, tmp_path):
     combo = space.sample(space.factors(), FUZZ_COUNT, FUZZ_SEED)[k]
     run_and_check(combo, reaches, str(tmp_path / "out"))

@@ -8,7 +8,7 @@ import os
 import pytest
 
 import combinations as space
-from conftest import NEEDS_RIVERS, SHARED_RIVERS
+from conftest import MASK_REACH, SHARED_RIVERS, cases
 
 pytestmark = pytest.mark.qgis
 
@@ -38,12 +38,11 @@ RUNS = qgis_runs()
 
 @pytest.fixture(scope="module")
 def quick_reaches(tmp_path_factory):
-    found = {"congaree": space.real_reaches(SHARED_RIVERS)["congaree"],
+    found = {"congaree": space.real_reaches(SHARED_RIVERS, cases()[MASK_REACH])["congaree"],
              "synth_islands": space.synth_reach(str(tmp_path_factory.mktemp("synth_islands")))}
     return {name: space.with_landing(reach) for name, reach in found.items()}
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("combo", RUNS, ids=[space.label(c) for c in RUNS])
 def test_the_qgis_algorithm_gives_the_cli_outcome(combo, plugin, quick_reaches, tmp_path):
     reach = quick_reaches[combo["reach"]]
