@@ -13,7 +13,7 @@ from pymavlink import mavutil, mavwp
 from pyproj import Transformer
 from shapely.geometry import LineString, Polygon
 
-from conftest import cases, channel_of, plan_of, run_cli, shared_file
+from conftest import MASK_REACH, cases, channel_of, plan_of, run_cli, shared_file
 from mission_checks import check_missions
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.synth import SynthParams, make_synth
@@ -39,7 +39,7 @@ def check_parts(written, epsg: int, water, max_items: int = DEFAULT_MAX_ITEMS) -
 
 
 # the Congaree M-cover mission has 427 items since its survey lines are whole (issue 14): split at 400
-@pytest.mark.parametrize("name, method, items", [("congaree_long", "mcover", 400), ("jurua_2017_30km", "optimal", 655)])
+@pytest.mark.parametrize("name, method, items", [(MASK_REACH, "mcover", 400), ("jurua_2017_30km", "optimal", 655)])
 def test_real_reaches_split_to_fit_655_items_each_part_fenced(name, method, items, tmp_path):
     plan, channel = plan_of(name, method), channel_of(name)
     written = export_plan(plan, str(tmp_path / "m.plan"),
@@ -68,7 +68,7 @@ def test_a_synthetic_river_with_islands_gets_exclusions(tmp_path):
 
 
 def test_fence_files_load_in_mavproxy_fence_and_rally_loaders(tmp_path):
-    plan, channel = plan_of("congaree_long", "mcover"), channel_of("congaree_long")
+    plan, channel = plan_of(MASK_REACH, "mcover"), channel_of(MASK_REACH)
     written = export_plan(plan, str(tmp_path / "m.waypoints"), ExportSettings(max_items=400),  # 427 items: 2 parts
                           water=channel.river.water)
     fences = [p for p in written.paths if p.endswith(".fence")]
@@ -125,7 +125,7 @@ def test_fence_holds_every_leg_not_only_the_waypoints():
 
 
 def test_a_fence_budget_that_cannot_hold_the_part_is_refused(tmp_path):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     out = tmp_path / "m.plan"
     code, _, err = run_cli("plan", shared_file(c["file"]), f"--upstream={c['upstream'][0]},{c['upstream'][1]}",
                            f"--downstream={c['downstream'][0]},{c['downstream'][1]}",

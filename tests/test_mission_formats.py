@@ -31,6 +31,7 @@ from rivercover_core.mission.waypoints import read_waypoints
 from rivercover_core.model.plan import SURVEY, TIE, TRANSIT, Leg, Plan, plan_to_geojson, read_plan
 
 import readers
+from conftest import MASK_REACH, STANDIN, cases, shared_file
 
 EPSG = 32617  # UTM 17N (the Congaree)
 X0, Y0 = 500_000.0, 3_740_000.0
@@ -76,8 +77,8 @@ def long_plan() -> Plan:
     return build_plan(n_passes=8, pass_length=5_000.0, amplitude=25.0, wavelength=80.0)
 
 
-def to_metres(lonlat) -> np.ndarray:
-    fwd = Transformer.from_crs(4326, EPSG, always_xy=True)
+def to_metres(lonlat, epsg: int = EPSG) -> np.ndarray:
+    fwd = Transformer.from_crs(4326, epsg, always_xy=True)
     a = np.asarray(lonlat, dtype=float)
     return np.stack(fwd.transform(a[..., 0], a[..., 1]), axis=-1)
 
@@ -276,7 +277,7 @@ def test_csv_opens_as_points_in_gdal_and_qgis(congaree_tied, qgis_app, tmp_path)
     write_output(plan, path)
     route = route_from_plan(plan, 1.0)
     read = readers.read_csv(path)
-    assert len(read.layer.rows) == len(route) == 482
+    assert len(read.layer.rows) == len(route) == {"congaree_long": 482, STANDIN: 523}[MASK_REACH]
     np.testing.assert_allclose(read.lonlat, plan.to_lonlat(route.xy), rtol=0, atol=1e-9)
     assert {k: read.layer.field_types[k] for k in ("seq", "lat", "lon", "pass", "tie")} == {
         "seq": "int32", "lat": "float64", "lon": "float64", "pass": "int32", "tie": "int32"}
@@ -523,21 +524,24 @@ def test_cli_export_errors_exit_2_without_output(small_plan, tmp_path, capsys):
 # ---------------------------------------------------------------- line names, typed KML, the CRS companion
 
 
+TIES = {"congaree_long": 14, STANDIN: 16}[MASK_REACH]  # 4.1 km and 4.5 km at 300 m
+
+
 @pytest.fixture(scope="module")
 def congaree_mcover():
     from conftest import plan_of
 
-    return plan_of("congaree_long", "mcover")
+    return plan_of(MASK_REACH, "mcover")
 
 
 @pytest.fixture(scope="module")
 def congaree_tied():
-    """L-cover of the Congaree with a tie every 300 m: 14 ties, flown from the downstream end."""
+    """L-cover of the mask reach with a tie every 300 m (TIES of them), flown from the downstream end."""
     from conftest import cases, channel_of
     from rivercover_core.coverage.planners import make_plan
 
-    c = cases()["congaree_long"]
-    return make_plan(channel_of("congaree_long"), "lcover", c["spacing_m"], start_lonlat=c["start"], tie_spacing=300.0)
+    c = cases()[MASK_REACH]
+    return make_plan(channel_of(MASK_REACH), "lcover", c["spacing_m"], start_lonlat=c["start"], tie_spacing=300.0)
 
 
 READ_KML_WITH_GDAL = """
@@ -675,14 +679,14 @@ def test_kml_is_valid_kml_2_2_with_and_without_ties(small_plan, congaree_tied, t
         assert read.names("Survey") == [leg_names(plan.legs)[i] for i in survey]
         assert read.gdal_layers["Survey"] == len(survey)
         assert [p.name for p in read.placemarks] == ["launch"]
-        assert len(read.folders.get("Ties", [])) == len(plan.ties) == (14 if name == "tied" else 0)
+        assert len(read.folders.get("Ties", [])) == len(plan.ties) == (TIES if name == "tied" else 0)
         assert [p.data["seq"] for p in read.folders["Survey"]] == survey
 
 
 def _tie_chainages(plan) -> np.ndarray:
     from conftest import channel_of
 
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     return np.array([float(np.mean(channel.to_sn(np.asarray(leg.coords))[0])) for leg in plan.ties])
 
 
@@ -692,7 +696,7 @@ def test_ties_are_numbered_from_upstream_with_numbers_of_their_own_in_every_form
     3,676 m of 4,117 m) and ties carried pass_id 1-14 beside survey passes 0-12."""
     plan = congaree_tied
     order = np.argsort(_tie_chainages(plan))
-    assert [plan.ties[k].tie for k in order] == list(range(1, 15))
+    assert [plan.ties[k].tie for k in order] == list(range(1, TIES + 1))
     assert all(leg.pass_id is None for leg in plan.ties)
     by_number = {f"TIE_{leg.tie:03d}": leg.tie for leg in plan.ties}
     for ext in ("gpx", "kml", "geojson", "csv", "lnw"):
@@ -752,19 +756,17 @@ def test_the_saved_plan_geojson_names_its_legs_as_the_line_files(congaree_tied, 
     assert [(leg.pass_id, leg.tie) for leg in again.legs] == [(leg.pass_id, leg.tie) for leg in plan.legs]
 
 
-MULTIBEAM = ("--sensor", "multibeam", "--swath-angle", "120", "--depth-raster",
-             "../shared/rivers/congaree_long_depth_synthetic.tif", "--min-depth", "1.5")
+MULTIBEAM = ("--sensor", "multibeam", "--swath-angle", "120", "--min-depth", "1.5")
 
 
 def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
     """A multibeam plan is thinned to at most a tenth of its narrowest swath (0.47 m on the Congaree); `export`
     of the saved plan thinned at the option's 1 m before (fewer waypoints in fewer parts than plan -o's).
     Now it takes the plan's own: the same waypoints, every plan vertex within 0.47 m."""
-    from conftest import cases, shared_file
-
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     reach = [shared_file(c["file"]), "--upstream", "{},{}".format(*c["upstream"]), "--downstream",
-             "{},{}".format(*c["downstream"]), "--start", "{},{}".format(*c["start"]), *MULTIBEAM, "--quiet"]
+             "{},{}".format(*c["downstream"]), "--start", "{},{}".format(*c["start"]), *MULTIBEAM, "--depth-raster",
+             shared_file(c["depth_raster_synthetic"]), "--quiet"]
     saved, planned, exported = (str(tmp_path / name) for name in ("plan.geojson", "plan.waypoints", "export.waypoints"))
     assert cli.main(["plan", *reach, "-o", saved]) == 0
     assert cli.main(["plan", *reach, "-o", planned, "--no-fence"]) == 0
@@ -780,7 +782,7 @@ def test_export_thins_a_saved_plan_with_its_own_deviation(tmp_path, capsys):
         np.testing.assert_allclose(a.waypoints_lonlat, b.waypoints_lonlat, rtol=0, atol=1.01e-7)
     route = np.vstack([m.waypoints_lonlat for m in missions[1]])
     assert len(route) - (len(planned_parts) - 1) == len(route_from_plan(plan, plan.design.max_deviation)) > 1400  # parts share their ends
-    line = shapely.LineString(to_metres(route))
+    line = shapely.LineString(to_metres(route, plan.epsg))
     vertices = np.vstack([leg.coords for leg in plan.legs])
     assert shapely.distance(shapely.points(vertices), line).max() <= plan.design.max_deviation
     # an explicit --max-deviation still wins
