@@ -19,13 +19,13 @@ from functools import lru_cache
 import numpy as np
 import shapely
 
-from conftest import cases, channel_of, shared_file
+from conftest import MASK_REACH, cases, channel_of, shared_file
 from rivercover_core.model.sensors import survey_spacing
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.sensors import SensorOptions, read_depth_raster
 from rivercover_core.objectives.swath import depth_swath
 
-DEPTH_FILE = "congaree_long_depth_synthetic.tif"
+DEPTH_FILE = cases()[MASK_REACH]["depth_raster_synthetic"]  # the stand-in's without ../shared
 ANGLE, OVERLAP, MIN_DEPTH = 120.0, 10.0, 1.5
 SPEED, PING_HZ, BEAMS = 1.5, 5.0, 96
 DEPTH_SIGMA = 0.05  # m, sounding noise
@@ -57,16 +57,16 @@ class MultibeamRun:
 
 
 def depth_raster():
-    return read_depth_raster(shared_file(DEPTH_FILE), channel_of("congaree_long"))
+    return read_depth_raster(shared_file(DEPTH_FILE), channel_of(MASK_REACH))
 
 
 @lru_cache(maxsize=None)
 def special_plan():
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     choice = survey_spacing(channel, None, SensorOptions(sensor="multibeam", swath_angle=ANGLE, overlap=OVERLAP,
                                                          depth_raster=shared_file(DEPTH_FILE), min_depth=MIN_DEPTH,
                                                          standard="special"))
-    return make_plan(channel, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
+    return make_plan(channel, "lcover", choice, start_lonlat=cases()[MASK_REACH]["start"])
 
 
 def _pass_times(plan, speed: float) -> list[tuple[float, float]]:
@@ -147,7 +147,7 @@ def fly(plan, channel, raster, dropouts=DROPOUTS, drift=DRIFT, seed: int = 3) ->
 
 @lru_cache(maxsize=None)
 def congaree_run() -> MultibeamRun:
-    return fly(special_plan(), channel_of("congaree_long"), depth_raster())
+    return fly(special_plan(), channel_of(MASK_REACH), depth_raster())
 
 
 def write_xyz(soundings: np.ndarray, path: str) -> str:

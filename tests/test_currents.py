@@ -12,7 +12,6 @@ from rivercover_core.errors import RiverCoverError
 from rivercover_core.objectives.simulate import simulate
 from rivercover_core.model.vehicle import Vehicle
 from channels import arc_channel, straight_channel, write_uv_raster
-from conftest import NEEDS_RIVERS
 
 # a straight reach flowing grid-east, 2.4 degrees east of UTM 17N's central meridian (-81):
 # the grid north there is turned about 1.5 degrees from true north
@@ -112,9 +111,8 @@ def test_geometric_velocity_runs_along_the_centreline_tangent():
     assert (np.einsum("ij,ij->i", v, t) > 0).all()
 
 
-@NEEDS_RIVERS
-def test_congaree_geometric_current_has_the_mean_speed_asked_for(congaree):
-    ch, _ = congaree
+def test_congaree_geometric_current_has_the_mean_speed_asked_for(mask_reach):
+    ch, _ = mask_reach
     current = GeometricCurrent(ch)  # the field-trial defaults
     rng = np.random.default_rng(0)
     x0, y0, x1, y1 = ch.water.bounds

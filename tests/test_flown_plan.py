@@ -86,10 +86,10 @@ def test_report_of_the_mission_that_flew(flown, mission, capsys):
 
 
 def test_simulate_a_mission_file_as_the_saved_plan(capsys):
-    from conftest import cases, plan_of, shared_file
+    from conftest import MASK_REACH, cases, plan_of, shared_file
 
-    c = cases()["congaree_long"]
-    plan = plan_of("congaree_long", "mcover")
+    c = cases()[MASK_REACH]
+    plan = plan_of(MASK_REACH, "mcover")
     import tempfile
 
     with tempfile.TemporaryDirectory() as folder:

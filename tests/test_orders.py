@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import shapely
 
-from conftest import cases, channel_of, shared_file
+from conftest import MASK_REACH, cases, channel_of, shared_file
 from rivercover_core.cli import main
 from rivercover_core.model.sensors import survey_spacing
 from rivercover_core.coverage.planners import make_plan
@@ -15,7 +15,7 @@ ANGLE, DEPTH = 120.0, 4.0
 
 
 def congaree_plan(tmp_path, *extra):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     ll = lambda p: f"{p[0]},{p[1]}"  # noqa: E731
     out = tmp_path / "plan.geojson"
     code = main(["plan", shared_file(c["file"]), f"--upstream={ll(c['upstream'])}",
@@ -58,10 +58,10 @@ def test_the_2020_table():
 def order_plan(order: str):
     """An L-cover plan of the Congaree from a 120-degree multibeam at 4 m and the order's rule (as `plan`
     makes it: survey_spacing, then the planner)."""
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     choice = survey_spacing(channel, None, SensorOptions(sensor="multibeam", swath_angle=ANGLE, depth=DEPTH,
                                                          standard=order))
-    return make_plan(channel, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"]), choice
+    return make_plan(channel, "lcover", choice, start_lonlat=cases()[MASK_REACH]["start"]), choice
 
 
 @pytest.mark.parametrize("order", ["special", "1a"])
@@ -70,7 +70,7 @@ def test_full_coverage_orders_see_every_point_once(order):
     swath = float(swath_width(DEPTH, ANGLE))
     assert plan.spacing == pytest.approx(swath * 0.9, abs=0.01)  # 100%: the swath less the 10% overlap
     assert "100% coverage" in choice.rule
-    seen = times_seen(plan, interior_points(channel_of("congaree_long"), swath), swath / 2)
+    seen = times_seen(plan, interior_points(channel_of(MASK_REACH), swath), swath / 2)
     assert (seen >= 1).mean() >= 0.99
     assert (seen >= 2).mean() < 0.5  # overlaps only
 
@@ -80,13 +80,13 @@ def test_exclusive_sees_every_point_twice():
     swath = float(swath_width(DEPTH, ANGLE))
     assert plan.spacing == pytest.approx(swath * 0.9 / 2, abs=0.01)
     assert "200% coverage" in choice.rule
-    seen = times_seen(plan, interior_points(channel_of("congaree_long"), swath), swath / 2)
+    seen = times_seen(plan, interior_points(channel_of(MASK_REACH), swath), swath / 2)
     assert (seen >= 2).mean() >= 0.99
 
 
 def test_exclusive_halves_the_depth_adaptive_lanes_too():
-    channel = channel_of("congaree_long")
-    raster = shared_file("congaree_long_depth_synthetic.tif")
+    channel = channel_of(MASK_REACH)
+    raster = shared_file(cases()[MASK_REACH]["depth_raster_synthetic"])
     common = dict(sensor="multibeam", swath_angle=ANGLE, depth_raster=raster, min_depth=1.5)
     special = survey_spacing(channel, None, SensorOptions(standard="special", **common))
     exclusive = survey_spacing(channel, None, SensorOptions(standard="exclusive", **common))
@@ -96,14 +96,14 @@ def test_exclusive_halves_the_depth_adaptive_lanes_too():
 
 @pytest.mark.parametrize("order, spacing", [("1b", 25.0), ("2", 200.0), ("iho-1b", 25.0), ("iho-2", 200.0)])
 def test_single_beam_orders_keep_the_documented_spacing(order, spacing):
-    choice = survey_spacing(channel_of("congaree_long"), None,
+    choice = survey_spacing(channel_of(MASK_REACH), None,
                             SensorOptions(sensor="singlebeam", standard=order, depth=3.0))
     assert choice.spacing == spacing
     assert ("2020" in choice.rule) == (not order.startswith("iho"))
 
 
 def test_multibeam_for_1b_is_the_100_percent_spacing():
-    choice = survey_spacing(channel_of("congaree_long"), None,
+    choice = survey_spacing(channel_of(MASK_REACH), None,
                             SensorOptions(sensor="multibeam", swath_angle=ANGLE, standard="1b", depth=DEPTH))
     assert choice.spacing == pytest.approx(float(swath_width(DEPTH, ANGLE)) * 0.9, abs=0.01)
 

@@ -10,7 +10,7 @@ import pytest
 import rasterio
 import shapely
 
-from conftest import cases, channel_of, shared_file
+from conftest import MASK_REACH, cases, channel_of, shared_file
 from mission_checks import check_missions
 from rivercover_core.cli import main
 from rivercover_core.coverage.infill import read_holidays
@@ -38,7 +38,7 @@ class ArrayStream:
 
 
 def reach_args():
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     ll = lambda p: f"{p[0]},{p[1]}"  # noqa: E731
     return ["--water", shared_file(c["file"]), f"--upstream={ll(c['upstream'])}", f"--downstream={ll(c['downstream'])}"]
 
@@ -167,14 +167,14 @@ def test_infill_closes_the_holidays(qa_files, run, tmp_path):
 
     buffer = io.StringIO()
     with contextlib.redirect_stdout(buffer):
-        code = main(["infill", out["holidays"], *reach_args(), "--start", ",".join(map(str, cases()["congaree_long"]["start"])),
+        code = main(["infill", out["holidays"], *reach_args(), "--start", ",".join(map(str, cases()[MASK_REACH]["start"])),
                      "--swath-angle", "120", "--depth-raster", shared_file(sm.DEPTH_FILE), "--min-depth",
                      str(sm.MIN_DEPTH), *FENCE, "-o", str(mission), "-q"])
     assert code == 0
     summary = json.loads(buffer.getvalue())
     assert summary["on_land_m"] == 0.0 and summary["holidays_planned"] > 100
     assert all("too shallow" in s["why"] or "too small" in s["why"] for s in summary["skipped"])
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     rows = check_missions(summary["files"], channel.river.water, channel.river.epsg)
     assert rows and all(r["rally"] >= 1 for r in rows)
     # fly the mission as written (its waypoints) with the survey's swath model

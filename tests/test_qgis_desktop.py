@@ -19,7 +19,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, cases, shared_file  # noqa: E402
 from qgis_install import install, plugin_profile, run_desktop  # noqa: E402
 
 DESKTOP_TIMEOUT = 150
@@ -109,7 +109,7 @@ def test_qgis_desktop_loads_the_plugin_and_opens_the_plan_dialog(tmp_path, artif
     if os.path.exists(png):
         os.remove(png)
     env = installed.env_with(QT_QPA_PLATFORM="xcb", RC_OUT=str(out_json), RC_PNG=png,
-                             RC_WATER=shared_file(cases()["congaree_long"]["file"]))
+                             RC_WATER=shared_file(cases()[MASK_REACH]["file"]))
     result = run_desktop(profiles, script, env, out_json, tmp_path, DESKTOP_TIMEOUT, screen="1600x1000")
     assert result["loaded"] and "rivercover" in result["active_plugins"]  # classFactory + initGui ran
     assert result["actions"] == ["Plan a coverage survey…"]

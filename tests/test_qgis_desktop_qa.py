@@ -12,7 +12,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, cases, shared_file  # noqa: E402
 from qgis_install import install, plugin_profile, run_desktop  # noqa: E402
 import simulated_multibeam as sm  # noqa: E402
 
@@ -82,7 +82,7 @@ STARTUP = textwrap.dedent('''
 def test_qgis_desktop_runs_qa_and_infill_and_loads_their_layers(tmp_path, artifacts):
     run = sm.congaree_run()
     laz = sm.write_laz(run.soundings[::4], str(tmp_path / "survey.laz"), run.plan.epsg)
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     point = lambda p: f"{p[0]},{p[1]} [EPSG:4326]"  # noqa: E731
     reach = {"WATER": shared_file(c["file"]), "UPSTREAM": point(c["upstream"]), "DOWNSTREAM": point(c["downstream"]),
              "DEPTH_RASTER": shared_file(sm.DEPTH_FILE), "MIN_DEPTH": sm.MIN_DEPTH}

@@ -11,7 +11,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, cases, shared_file  # noqa: E402
 import simulated_multibeam as sm  # noqa: E402
 
 EPSG = 32617
@@ -29,7 +29,7 @@ def survey_laz(tmp_path_factory):
 
 
 def qa_params(laz, folder) -> dict:
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     return {"SOUNDINGS": [laz], "WATER": shared_file(c["file"]), "UPSTREAM": point(c["upstream"]),
             "DOWNSTREAM": point(c["downstream"]), "STANDARD": "1a", "DEPTH_RASTER": shared_file(sm.DEPTH_FILE),
             "MIN_DEPTH": sm.MIN_DEPTH, "OUTPUT": os.path.join(folder, "qa.tif"),
@@ -37,7 +37,7 @@ def qa_params(laz, folder) -> dict:
 
 
 def infill_params(holidays, folder) -> dict:
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     return {"HOLIDAYS": holidays, "WATER": shared_file(c["file"]), "UPSTREAM": point(c["upstream"]),
             "DOWNSTREAM": point(c["downstream"]), "START": point(c["start"]), "SWATH_ANGLE": 120.0,
             "DEPTH_RASTER": shared_file(sm.DEPTH_FILE), "MIN_DEPTH": sm.MIN_DEPTH, "FENCE_VERTICES": 80,
@@ -51,7 +51,7 @@ def cli_summary(laz, folder) -> dict:
 
     from rivercover_core.cli import main
 
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     buffer = io.StringIO()
     with contextlib.redirect_stdout(buffer):
         assert main(["qa", laz, "--water", shared_file(c["file"]), f"--upstream={c['upstream'][0]},{c['upstream'][1]}",
@@ -92,7 +92,7 @@ def test_qa_and_infill_in_process_with_their_layers(plugin, survey_laz, tmp_path
     from mission_checks import check_missions
     from conftest import channel_of
 
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     assert check_missions(files, channel.river.water, channel.river.epsg)
     legs = layer_of(out["INFILL"], context)
     assert sum(1 for r in rows(legs) if r["kind"] == "survey") >= out["HOLIDAYS_PLANNED"]

@@ -11,7 +11,7 @@ pytestmark = pytest.mark.qgis
 
 pytest.importorskip("qgis.core", reason="QGIS Python bindings are not importable; install python3-qgis (make qgis)")
 
-from conftest import cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, cases, shared_file  # noqa: E402
 from qgis_inprocess import layer_of, plan_params, rows, run  # noqa: E402
 from tiles import embed_mask  # noqa: E402
 
@@ -23,7 +23,7 @@ def test_plan_on_a_tile_reads_a_window_through_qgis(plugin, tmp_path):
     from rivercover_core.geo.river import load_river
     from rivercover_core.geo.window import ReachPoints
 
-    c = dict(cases()["congaree_long"])
+    c = dict(cases()[MASK_REACH])
     tile = str(tmp_path / "tile.tif")
     embed_mask(shared_file(c["file"]), tile, 8000)
     around = ReachPoints(ends=(tuple(c["upstream"]), tuple(c["downstream"])), others=(tuple(c["start"]),))
@@ -42,7 +42,7 @@ def test_plan_on_a_tile_reads_a_window_through_qgis(plugin, tmp_path):
 def test_watermask_water_min_on_an_occurrence_raster(plugin, tmp_path):
     from rivercover_core.geo.river import load_river
 
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    with rasterio.open(shared_file(cases()[MASK_REACH]["file"])) as ds:
         mask, profile = ds.read(1) == 1, ds.profile
     occurrence = np.where(mask, 80, 20).astype(np.uint8)
     occurrence[:30] = 255
@@ -58,14 +58,14 @@ def test_waterimage_traces_a_synthetic_scene(plugin, tmp_path):
     from rivercover_core.geo.river import load_river
     from scenes import scene_from_mask, write_scene
 
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    with rasterio.open(shared_file(cases()[MASK_REACH]["file"])) as ds:
         mask, transform, crs = ds.read(1) == 1, ds.transform, ds.crs
     scene = write_scene(str(tmp_path / "scene.tif"), scene_from_mask(mask, seed=2, clouds=((40, 40, 10),)), transform,
                         crs)
     out_mask = str(tmp_path / "mask.tif")
     result = run("waterimage", {"IMAGE": scene, "INDEX": 0, "GREEN_BAND": 2, "OTHER_BAND": 4, "OUTPUT": "memory:",
                                 "MASK": out_mask})
-    truth = load_river(shared_file("congaree_long_mask.tif"))
+    truth = load_river(shared_file(cases()[MASK_REACH]["file"]))
     traced = load_river(out_mask)
     iou = shapely.intersection(traced.water, truth.water).area / shapely.union(traced.water, truth.water).area
     assert iou >= 0.97
@@ -77,7 +77,7 @@ def test_waterimage_traces_a_synthetic_scene(plugin, tmp_path):
 def test_exportmission_reads_only_the_plans_part_of_a_huge_water_raster(plugin, tmp_path):
     from rivercover_core.cli import main
 
-    c = dict(cases()["congaree_long"], path=shared_file("congaree_long_mask.tif"))
+    c = dict(cases()[MASK_REACH], path=shared_file(cases()[MASK_REACH]["file"]))
     huge = str(tmp_path / "huge.tif")
     embed_mask(c["path"], huge, 12_000)  # too large to read whole
     saved = run("plan", plan_params(c, tmp_path, METHOD="lcover", MISSION=str(tmp_path / "plan.geojson")))

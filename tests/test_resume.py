@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import shapely
 
-from conftest import ARTIFACTS, cases, channel_of, plan_of, run_cli, shared_file
+from conftest import ARTIFACTS, MASK_REACH, cases, channel_of, plan_of, run_cli, shared_file
 from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
 from rivercover_core.coverage.passes import PassGeometry
 from rivercover_core.objectives.swath import length_outside
@@ -21,7 +21,7 @@ from rivercover_core.survey.logs import read_log
 from rivercover_core.survey.report import report_track
 from rivercover_core.survey.resume import plan_rest
 
-CONGAREE = "congaree_long"
+CONGAREE = MASK_REACH  # the Congaree, or the stand-in without ../shared
 STOP_AT = 0.4  # share of the plan's time the run lasts
 
 

@@ -17,7 +17,7 @@ from rivercover_core.objectives.summary import summary
 from rivercover_core.model.vehicle import Vehicle
 from rivercover_core.options import MIN_TURN_RADIUS
 from channels import EPSG, X0, Y0, straight_channel, write_uv_raster
-from conftest import NEEDS_RIVERS, shared_file
+from conftest import shared_file
 
 def plan_of(legs, start, spacing=20.0, method="test") -> Plan:
     return Plan(method=method, legs=tuple(legs), epsg=EPSG, spacing=spacing, start=tuple(map(float, start)))
@@ -178,11 +178,10 @@ def test_summary_counts_metres_on_land():
 # ---------------------------------------------------------------- a real reach and the command
 
 
-@NEEDS_RIVERS
-def test_summary_of_the_congaree_l_cover(congaree):
+def test_summary_of_the_congaree_l_cover(mask_reach):
     from rivercover_core.coverage.planners import make_plan
 
-    ch, case = congaree
+    ch, case = mask_reach
     plan = make_plan(ch, "lcover", case["spacing_m"], start_lonlat=case["start"])
     current, vehicle = GeometricCurrent(ch), Vehicle(speed=1.5)
     out = summary(plan, ch, current, vehicle, legs=True)
@@ -198,11 +197,10 @@ def test_summary_of_the_congaree_l_cover(congaree):
     assert len(out["legs"]) == len(plan.legs)
 
 
-@NEEDS_RIVERS
-def test_simulate_command(congaree, tmp_path, monkeypatch, capsys):
+def test_simulate_command(mask_reach, tmp_path, monkeypatch, capsys):
     from rivercover_core.coverage.planners import make_plan
 
-    ch, case = congaree
+    ch, case = mask_reach
     plan = make_plan(ch, "lcover", case["spacing_m"], start_lonlat=case["start"])
     path = tmp_path / "plan.geojson"
     path.write_text(json.dumps(plan_to_geojson(plan)))

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import shapely
 
-from conftest import cases, channel_of, plan_of, run_cli, shared_file
+from conftest import LAND_IN_MASK, LANDING_ON_MASK, MASK_REACH, cases, channel_of, plan_of, run_cli, shared_file
 from rivercover_core.coverage import sorties as so
 from rivercover_core.coverage.passes import PassGeometry
 from rivercover_core.objectives.swath import length_outside
@@ -146,13 +146,13 @@ def test_pieces_are_at_most_the_piece_length_and_join_back_to_the_leg():
 
 
 def congaree_args(out, *extra):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     ll = lambda p: f"{p[0]},{p[1]}"  # noqa: E731
     return ["plan", shared_file(c["file"]), f"--upstream={ll(c['upstream'])}", f"--downstream={ll(c['downstream'])}",
             f"--start={ll(c['start'])}", "--spacing", str(c["spacing_m"]), "--method", "mcover", "-o", out, *extra]
 
 
-LANDING = (-80.65585, 33.76045)  # on the Congaree half way up the reach (15 m off the mask's water)
+LANDING = LANDING_ON_MASK  # half way up the reach (on the Congaree 15 m off the mask's water)
 
 
 def test_cli_writes_one_mission_per_sortie_with_its_fence_and_summarises_them(tmp_path):
@@ -168,7 +168,7 @@ def test_cli_writes_one_mission_per_sortie_with_its_fence_and_summarises_them(tm
     assert [s["files"] for s in sorties] == [[f"{t}.plan", f"{t}.fence", f"{t}.rally"] for t in stems]
     assert len({p for s in sorties for p in s["passes"]}) == summary["passes"]
     assert sorted(os.listdir(tmp_path)) == sorted(os.path.basename(p) for s in sorties for p in s["files"])
-    landings = [cases()["congaree_long"]["start"], list(LANDING)]
+    landings = [cases()[MASK_REACH]["start"], list(LANDING)]
     for sortie, stem in zip(sorties, stems):
         doc = json.load(open(f"{stem}.plan"))
         home = doc["mission"]["plannedHomePosition"]
@@ -185,9 +185,13 @@ def test_cli_writes_one_mission_per_sortie_with_its_fence_and_summarises_them(tm
         assert len(rally.geoms) >= 1 and fence.contains(rally)
 
 
+ON_LAND = {MASK_REACH: LAND_IN_MASK, "congaree_long": (-80.66, 33.76)}[MASK_REACH]
+
+
 @pytest.mark.parametrize("extra, message", [
     (["--endurance", "1"], "--endurance 1 min is shorter than the way to the nearest survey pass and back"),
-    (["--endurance", "120", "--landing=-80.6600,33.7600"], "the landing point -80.660000,33.760000 is on land"),
+    (["--endurance", "120", f"--landing={ON_LAND[0]:.4f},{ON_LAND[1]:.4f}"],
+     f"the landing point {ON_LAND[0]:.6f},{ON_LAND[1]:.6f} is on land"),
 ])
 def test_cli_bad_sortie_input_is_one_line_exit_2_nothing_written(tmp_path, extra, message):
     code, stdout, stderr = run_cli(*congaree_args(str(tmp_path / "m.waypoints"), *extra, "--quiet"))

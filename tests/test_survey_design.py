@@ -8,7 +8,7 @@ import pytest
 import rasterio
 import shapely
 
-from conftest import cases, channel_of, shared_file
+from conftest import MASK_REACH, cases, channel_of, shared_file
 from helpers import assert_valid_plan
 from rivercover_core.cli import main
 from rivercover_core.coverage.lines import MIN_LINE
@@ -23,12 +23,12 @@ from rivercover_core.mission.thin import plan_line_quality, route_from_plan
 from rivercover_core.model.sensors import SensorOptions, iho_spacing, lane_spacing, read_depth_raster, survey_spacing
 from rivercover_core.objectives.swath import depth_swath, swath_coverage, swath_of_track
 
-CONGAREE_DEPTH = "congaree_long_depth_synthetic.tif"
+CONGAREE_DEPTH = cases()[MASK_REACH]["depth_raster_synthetic"]  # the stand-in's without ../shared
 MULTIBEAM = dict(sensor="multibeam", swath_angle=120.0, overlap=10.0, min_depth=1.5)
 
 
 def congaree_args(*extra):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     ll = lambda p: f"{p[0]},{p[1]}"  # noqa: E731
     return ["plan", shared_file(c["file"]), f"--upstream={ll(c['upstream'])}", f"--downstream={ll(c['downstream'])}",
             f"--start={ll(c['start'])}", "-q", *extra]
@@ -54,14 +54,14 @@ def test_congaree_singlebeam_iho_1b_gives_25_m_and_names_the_rule(tmp_path, caps
 
 
 def test_multibeam_at_one_depth_is_a_constant_spacing():
-    choice = survey_spacing(channel_of("congaree_long"), None, SensorOptions(depth=4.0, **MULTIBEAM))
+    choice = survey_spacing(channel_of(MASK_REACH), None, SensorOptions(depth=4.0, **MULTIBEAM))
     assert choice.layout is None and choice.spacing == pytest.approx(12.47, abs=0.01)
     assert "flat bed" in choice.rule
 
 
 @lru_cache(maxsize=None)
 def congaree_adaptive():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     choice = survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH), **MULTIBEAM))
     return ch, choice, read_depth_raster(shared_file(CONGAREE_DEPTH), ch)
 
@@ -69,13 +69,13 @@ def congaree_adaptive():
 @pytest.mark.slow
 def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_length():
     ch, choice, raster = congaree_adaptive()
-    plan = make_plan(ch, "lcover", choice, start_lonlat=cases()["congaree_long"]["start"])
+    plan = make_plan(ch, "lcover", choice, start_lonlat=cases()[MASK_REACH]["start"])
     seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95  # measured 0.995
     # measured 1.27: every cluster holds a lane at every station of it (1.11 at the 96% rule)
     assert plan.length <= 1.30 * seen.ideal_length_m
     # the constant spacing at the 10th-percentile depth drives much further for the same water
-    constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()["congaree_long"]["start"])
+    constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()[MASK_REACH]["start"])
     assert constant.length > 1.5 * plan.length
     # lane counts follow the depth, not the width alone
     ks = [c.k for c in plan.details.clusters]
@@ -89,7 +89,7 @@ def test_joined_survey_lines_do_not_cross_shallow_water(method):
     """A lane cut by water shallower than --min-depth stays cut: its pieces are joined only over water
     deep enough to survey (before, 243-458 m of the Congaree's survey lines ran over it)."""
     ch, choice, _ = congaree_adaptive()
-    plan = make_plan(ch, method, choice, start_lonlat=cases()["congaree_long"]["start"])
+    plan = make_plan(ch, method, choice, start_lonlat=cases()[MASK_REACH]["start"])
     deep = choice.layout.deep_water.buffer(plan.design.max_deviation + 0.01)  # the waypoint thinning's leeway
     assert sum(shapely.difference(leg.line, deep).length for leg in plan.passes) == 0.0, method
 
@@ -178,7 +178,7 @@ def test_default_clearance_keeps_a_narrow_river_covered():
 
 
 def test_real_reaches_keep_the_5_m_default_clearance():
-    for name in ("congaree_long",):
+    for name in (MASK_REACH,):
         plan = make_plan(channel_of(name), "lcover", cases()[name]["spacing_m"])
         assert plan.design.clearance == 5.0
 
@@ -224,7 +224,7 @@ def test_bad_sensor_input_is_one_line_exit_2_nothing_written(case, tmp_path, cap
 
 
 def test_no_deep_water_is_an_error():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     with pytest.raises(RiverCoverError, match="--min-depth"):
         survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
                                                **{**MULTIBEAM, "min_depth": 50.0}))
@@ -248,7 +248,7 @@ def test_a_depth_raster_in_another_crs_gives_the_same_lanes(tmp_path):
 
 
 def test_singlebeam_reads_the_mean_depth_of_a_raster():
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     choice = survey_spacing(ch, None, SensorOptions(sensor="singlebeam", standard="iho-2",
                                                     depth_raster=shared_file(CONGAREE_DEPTH)))
     assert choice.spacing == 200.0 and choice.layout is None  # 4 x about 2.5 m is under 200 m
@@ -263,10 +263,10 @@ EVERY_METHOD = ("lcover", "mcover", "lmcover", "optimal", "zcover", "tcover")
 
 @lru_cache(maxsize=None)
 def congaree_multibeam_plan(min_depth: float, method: str):
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     choice = survey_spacing(ch, None, SensorOptions(depth_raster=shared_file(CONGAREE_DEPTH),
                                                     **{**MULTIBEAM, "min_depth": min_depth}))
-    return ch, choice, make_plan(ch, method, choice, start_lonlat=cases()["congaree_long"]["start"])
+    return ch, choice, make_plan(ch, method, choice, start_lonlat=cases()[MASK_REACH]["start"])
 
 
 def test_the_readme_multibeam_line_plans_at_the_default_min_depth(tmp_path, capsys):
@@ -310,8 +310,8 @@ def test_every_min_depth_plans_every_method_off_the_land_and_the_banks(min_depth
 def test_a_clearance_at_or_under_the_deviation_plans(clearance):
     """--spacing 28 --clearance 1 (or 0.5) raised "Clipping rectangle must be non-empty": the clearance
     check of joined lines got the clearance less the 1 m deviation, 0 m or less."""
-    ch = channel_of("congaree_long")
-    plan = make_plan(ch, "lcover", 28.0, clearance=clearance, start_lonlat=cases()["congaree_long"]["start"])
+    ch = channel_of(MASK_REACH)
+    plan = make_plan(ch, "lcover", 28.0, clearance=clearance, start_lonlat=cases()[MASK_REACH]["start"])
     assert plan.design.clearance == clearance and plan.design.max_deviation == 1.0
     assert_valid_plan(plan, ch)
 
@@ -332,8 +332,8 @@ def test_no_survey_line_under_10_m_in_any_sensor_mode(source, method):
     multibeam plan at --min-depth 1.5 had 1-5 lines of 4.7-9.3 m per method (a 6.3 m P014 in GPX, KML, LNW
     and GeoJSON), at --min-depth 1 7-12; none now, as with the constant spacings."""
     if source in SPACING_SOURCES:
-        ch = channel_of("congaree_long")
-        plan = make_plan(ch, method, SPACING_SOURCES[source](ch), start_lonlat=cases()["congaree_long"]["start"])
+        ch = channel_of(MASK_REACH)
+        plan = make_plan(ch, method, SPACING_SOURCES[source](ch), start_lonlat=cases()[MASK_REACH]["start"])
     else:
         ch, _, plan = congaree_multibeam_plan(float(source.rsplit(" ", 1)[1]), method)
     quality = plan_line_quality(plan)
@@ -368,7 +368,7 @@ def test_multibeam_coverage_is_the_swath_at_the_local_depth_and_deep_water_cover
     # the reference spacing's buffer, which `coverage` was, is no measure of this plan
     assert reach_coverage(plan.path, ch.water, plan.spacing) < summary["coverage"] - 0.2
     # simulate reads the swath model from the saved plan: the same numbers
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
                  "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
     simulated = json.loads(capsys.readouterr().out)
@@ -382,7 +382,7 @@ def test_a_constant_spacing_coverage_is_its_spacing_buffer_and_has_no_deep_water
                               "-o", str(out))) == 0
     summary = json.loads(capsys.readouterr().out)
     plan = read_plan(str(out))
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     assert summary["coverage"] == round(reach_coverage(plan.path, ch.water, plan.spacing), 4)
     assert "deep_water_coverage" not in summary
 
@@ -392,7 +392,7 @@ def test_a_moved_depth_raster_leaves_the_coverage_unmeasured_with_a_warning(tmp_
     doc = json.load(open(out))
     doc["rivercover"]["design"]["depth_raster"] = str(tmp_path / "gone.tif")
     json.dump(doc, open(out, "w"))
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     assert main(["simulate", str(out), "--water", shared_file(c["file"]), "--upstream", f"{c['upstream'][0]},{c['upstream'][1]}",
                  "--downstream", f"{c['downstream'][0]},{c['downstream'][1]}"]) == 0
     simulated = json.loads(capsys.readouterr().out)
@@ -408,7 +408,7 @@ def test_the_qgis_plan_coverage_is_the_cli_coverage(plugin, tmp_path, capsys):
     from qgis_inprocess import plan_params, run
 
     summary, _ = multibeam_summary(tmp_path, capsys)
-    c = {**cases()["congaree_long"], "path": shared_file(cases()["congaree_long"]["file"])}
+    c = {**cases()[MASK_REACH], "path": shared_file(cases()[MASK_REACH]["file"])}
     params = plan_params(c, tmp_path, METHOD="lcover", SPACING=None, SENSOR="multibeam", SWATH_ANGLE=120.0,
                          DEPTH_RASTER=shared_file(CONGAREE_DEPTH), MIN_DEPTH=1.5, MISSION=str(tmp_path / "q.waypoints"))
     result = run("plan", params)

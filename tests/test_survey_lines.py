@@ -5,7 +5,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import cases, channel_of, plan_of, run_cli, shared_file
+from conftest import MASK_REACH, cases, channel_of, plan_of, run_cli, shared_file
 from rivercover_core.coverage.lines import (MAX_TURN_DEG, drop_hops, heading_changes, smooth_line,
                                             smooth_many_in_frame, thin_line, tidy_many, turn_radii)
 from rivercover_core.objectives.swath import length_outside, reach_coverage
@@ -22,8 +22,8 @@ from rivercover_core.views.render import plot_plan
 
 
 def congaree(method, **options):
-    c = cases()["congaree_long"]
-    return make_plan(channel_of("congaree_long"), method, c["spacing_m"], start_lonlat=c["start"], **options)
+    c = cases()[MASK_REACH]
+    return make_plan(channel_of(MASK_REACH), method, c["spacing_m"], start_lonlat=c["start"], **options)
 
 
 # ---------------------------------------------------------------- tie lines
@@ -35,7 +35,7 @@ def tied():
 
 def check_congaree_ties(tied, method: str) -> float:
     """The must-show of the ties on the Congaree; returns the metres the ties add beyond their own length."""
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     ties = tied.ties
     s = np.sort([float(np.mean(ch.to_sn(np.asarray(t.coords))[0])) for t in ties])
     gaps = np.diff(s)
@@ -49,7 +49,7 @@ def check_congaree_ties(tied, method: str) -> float:
     assert (lengths >= 0.85 * widths).all()
     assert length_outside(tied.path, ch.river.water) == 0.0
     # the ties are flown: the simulator and the coverage count their metres
-    plain = plan_of("congaree_long", method)
+    plain = plan_of(MASK_REACH, method)
     extra = tied.length - plain.length - lengths.sum()
     print(f"{method}: {len(ties)} ties, {gaps.min():.1f}-{gaps.max():.1f} m apart, length / (width - 2 clearance) "
           f"{(lengths / widths).min():.3f}-{(lengths / widths).max():.3f}; path {plain.length / 1000:.2f} -> "
@@ -63,8 +63,8 @@ def test_congaree_ties_every_150_m_across_the_channel(tied, artifacts):
     # M-cover's passes run the whole reach in their directions: each tie is flown out and back from a
     # pass, or on the turns at the reach's ends (measured 0.98 x the ties' length beyond them)
     assert check_congaree_ties(tied, "mcover") < 1.05
-    plot_plan(tied, channel_of("congaree_long").river.water, os.path.join(artifacts, "plan_congaree_ties.png"),
-              reach=channel_of("congaree_long").water)
+    plot_plan(tied, channel_of(MASK_REACH).river.water, os.path.join(artifacts, "plan_congaree_ties.png"),
+              reach=channel_of(MASK_REACH).water)
 
 
 def test_congaree_lcover_flies_ties_on_its_transit_back():
@@ -92,7 +92,7 @@ def test_ties_wider_than_their_interval_are_flown_in_pairs():
 
 
 def test_tie_names_in_line_files(tmp_path):
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     out = tmp_path / "lines.lnw"
     code, stdout, err = run_cli("plan", shared_file(c["file"]), "--upstream", ",".join(map(str, c["upstream"])),
                                 "--downstream", ",".join(map(str, c["downstream"])), "--spacing", "28",
@@ -104,7 +104,7 @@ def test_tie_names_in_line_files(tmp_path):
     assert summary["tie_lines"] == len(ties) == int(np.ceil(summary["reach_length_m"] / 140.0))
     assert sorted(ties) == [f"TIE_{k:03d}" for k in range(1, len(ties) + 1)]
     # TIE_001 is the most upstream tie: its chainage (from the upstream end) is the smallest
-    channel = channel_of("congaree_long")
+    channel = channel_of(MASK_REACH)
     lines = {line.name: line.xy for line in parse_lnw(out.read_text())}
     chainages = [float(np.mean(channel.to_sn(lines[name])[0])) for name in sorted(ties)]
     assert np.all(np.diff(chainages) > 0)
@@ -155,7 +155,7 @@ def test_congaree_mcover_four_passes_as_in_the_paper():
           f"{[s.k for s in plan.details.segments]}")
     assert all(seg.k == 4 for seg in plan.details.segments)
     assert 15.5e3 <= plan.length <= 18e3
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     for seg in plan.details.segments:  # four lanes along the middle of every segment
         mid = 0.5 * (seg.s0 + seg.s1)
         lanes = {leg.pass_id for leg in plan.passes if leg.bend != "crossing"
@@ -198,7 +198,7 @@ def test_line_metrics_on_known_shapes():
 def test_lines_done_many_at_once_are_the_lines_done_one_at_a_time():
     """smooth_many_in_frame and tidy_many work on all their lines end to end (the optimal planner lays 16,000
     lane middles on the 517 km Jurua): no line may feel its neighbours, bit for bit."""
-    ch = channel_of("congaree_long")
+    ch = channel_of(MASK_REACH)
     rng = np.random.default_rng(7)
     lines = []
     for n in range(40):
@@ -224,7 +224,7 @@ def test_lines_done_many_at_once_are_the_lines_done_one_at_a_time():
 
 @pytest.mark.parametrize("method", ["lcover", "mcover", "lmcover", "optimal"])
 def test_congaree_lines_whole_and_smooth(method):
-    plan = plan_of("congaree_long", method)
+    plan = plan_of(MASK_REACH, method)
     q = plan_line_quality(plan)
     pieces = {}
     for leg in plan.passes:
@@ -312,19 +312,19 @@ def traced_congaree(tmp_path_factory):
     from rivercover_core.cli import main
 
     folder = tmp_path_factory.mktemp("traced")
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    with rasterio.open(shared_file(cases()[MASK_REACH]["file"])) as ds:
         bands = scene_from_mask(ds.read(1) == 1, seed=5, noise=0.03)
         scene = write_scene(str(folder / "scene.tif"), bands, ds.transform, ds.crs)
     traced = str(folder / "traced.tif")
     assert main(["watermask", scene, "--index", "ndwi", "--bands", "2,4", "-o", traced, "-q"]) == 0
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     return build_channel(load_river(traced), c["upstream"], c["downstream"])
 
 
 @pytest.mark.parametrize("method", ["lcover", "optimal"])
 def test_no_turn_over_30_degrees_on_a_satellite_traced_mask(traced_congaree, method):
     """Optimal's lines turned more than 30 degrees 14 times on it (L-cover 0)."""
-    plan = make_plan(traced_congaree, method, 28.0, start_lonlat=cases()["congaree_long"]["start"])
+    plan = make_plan(traced_congaree, method, 28.0, start_lonlat=cases()[MASK_REACH]["start"])
     q = plan_line_quality(plan)
     assert q.sharp_turns == 0 and q.short_lines == 0, q
     assert reach_coverage(plan.path, traced_congaree.water, 28.0) >= 0.98  # measured 0.988 (L-cover 0.988)

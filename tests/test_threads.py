@@ -11,7 +11,7 @@ from rivercover_core.coverage.planners import optimal as op
 from rivercover_core.coverage.planners.optimal import build as optimal_build
 from rivercover_core.model.currents import VELOCITY_CHUNK, GeometricCurrent
 from channels import sine_channel
-from conftest import NEEDS_RIVERS, cases, channel_of
+from conftest import MASK_REACH, cases, channel_of
 
 
 def test_nested_work_comes_back_whole_and_in_order(monkeypatch):
@@ -45,9 +45,8 @@ def test_the_current_and_the_projection_are_the_same_on_two_threads(monkeypatch)
         assert one.shape[0] == len(xy) and np.array_equal(one, two)
 
 
-@NEEDS_RIVERS
 def test_optimal_tables_and_plan_on_the_congaree_are_the_same_on_two_threads(monkeypatch):
-    case = cases()["congaree_long"]
+    case = cases()[MASK_REACH]
     made = {}
     build_tables = op.build_tables
 
@@ -67,7 +66,7 @@ def test_optimal_tables_and_plan_on_the_congaree_are_the_same_on_two_threads(mon
     plans = {}
     for count in ("1", "2"):
         monkeypatch.setenv(threads.THREADS_ENV, count)
-        plans[count] = make_plan(channel_of("congaree_long"), "optimal", case["spacing_m"], start_lonlat=case.get("start"))
+        plans[count] = make_plan(channel_of(MASK_REACH), "optimal", case["spacing_m"], start_lonlat=case.get("start"))
     assert {"turns_on_water", "passes_on_water", "middle_seconds"} <= set(on_workers)  # the threads did work
     one, two = made["1"][-1], made["2"][-1]
     assert len(made["1"]) == len(made["2"])
