@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import shapely
 
-from conftest import ARTIFACTS, MASK_REACH, cases, channel_of, plan_of, run_cli, shared_file
+from conftest import ARTIFACTS, MASK_REACH, STANDIN, cases, channel_of, plan_of, run_cli, shared_file
 from simulated_survey import FlatBed, simulate_run, stopped_after, write_tlog
 from rivercover_core.coverage.passes import PassGeometry
 from rivercover_core.objectives.swath import length_outside
@@ -22,7 +22,8 @@ from rivercover_core.survey.report import report_track
 from rivercover_core.survey.resume import plan_rest
 
 CONGAREE = MASK_REACH  # the Congaree, or the stand-in without ../shared
-STOP_AT = 0.4  # share of the plan's time the run lasts
+# share of the plan's time the run lasts: on the stand-in 0.4 stops 7 m short of a pass's end, 0.42 inside one
+STOP_AT = {"congaree_long": 0.4, STANDIN: 0.42}[MASK_REACH]
 
 
 def stopped_run(plan, share: float, speed: float = 1.5):
@@ -144,10 +145,11 @@ def test_resume_from_the_mission_that_flew_needs_no_option_again(tmp_path):
     landing point, the fence's margin): `resume PART.plan --log RUN -o REST` re-plans that part's unseen lines
     from where the log ends, ending at the landing point, within the margin, with no other option given."""
     c = cases()[CONGAREE]
-    landing = "-80.659634,33.77282"  # on the centreline 0.6 km from the upstream end
+    landing = {"congaree_long": "-80.659634,33.77282", STANDIN: "-70.670664,-7.945546"}[MASK_REACH]  # on the
+    # centreline 0.6 km from the upstream end
     code, stdout, stderr = run_cli(
         "plan", shared_file(c["file"]), "--upstream={},{}".format(*c["upstream"]),
-        "--downstream={},{}".format(*c["downstream"]), "--start={},{}".format(*c["start"]), "--spacing", "28",
+        "--downstream={},{}".format(*c["downstream"]), "--start={},{}".format(*c["start"]), "--spacing", str(c["spacing_m"]),
         "--method", "mcover", "--max-items", "400", "--landing", landing, "--fence-margin", "3",
         "-o", str(tmp_path / "m.plan"), "--quiet")
     assert code == 0, stderr
@@ -156,7 +158,7 @@ def test_resume_from_the_mission_that_flew_needs_no_option_again(tmp_path):
     from rivercover_core.mission.flown_plan import load_plan
 
     part = load_plan(parts[0])
-    assert part.origin.part == 1 and part.settings["landing"] == [[-80.659634, 33.77282]]
+    assert part.origin.part == 1 and part.settings["landing"] == [list(map(float, landing.split(",")))]
     log_path = str(tmp_path / "run.tlog")
     write_tlog(stopped_run(part, 0.5), log_path)
     out = tmp_path / "rest"
@@ -171,7 +173,7 @@ def test_resume_from_the_mission_that_flew_needs_no_option_again(tmp_path):
     assert summary["fences"][0]["vertices"] <= 84
     rest = load_plan(str(out / "rest.waypoints"))  # the rest's own design, beside it
     assert rest.settings["fence_margin"] == 3.0 and rest.settings["water"] == os.path.abspath(shared_file(c["file"]))
-    assert rest.settings["landing"] == [[-80.659634, 33.77282]]
+    assert rest.settings["landing"] == [list(map(float, landing.split(",")))]
 
 
 def test_resume_from_a_mission_of_another_planner_says_what_to_give(tmp_path, congaree_stopped):
