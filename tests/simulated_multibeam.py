@@ -19,12 +19,13 @@ from functools import lru_cache
 import numpy as np
 import shapely
 
-from conftest import MASK_REACH, cases, channel_of, shared_file
+from conftest import MASK_REACH, STANDIN, cases, channel_of, shared_file
 from rivercover_core.model.sensors import survey_spacing
 from rivercover_core.coverage.planners import make_plan
 from rivercover_core.model.sensors import SensorOptions, read_depth_raster
 from rivercover_core.objectives.swath import depth_swath
 
+EPSG = {"congaree_long": 32617, STANDIN: 32719}[MASK_REACH]  # the mask reach's UTM zone
 DEPTH_FILE = cases()[MASK_REACH]["depth_raster_synthetic"]  # the stand-in's without ../shared
 ANGLE, OVERLAP, MIN_DEPTH = 120.0, 10.0, 1.5
 SPEED, PING_HZ, BEAMS = 1.5, 5.0, 96

@@ -14,7 +14,7 @@ pytestmark = pytest.mark.qgis
 from conftest import MASK_REACH, cases, shared_file  # noqa: E402
 import simulated_multibeam as sm  # noqa: E402
 
-EPSG = 32617
+EPSG = sm.EPSG
 
 
 def point(lonlat) -> str:

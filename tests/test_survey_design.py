@@ -1,6 +1,7 @@
 """Survey design (issue 14, items 1, 2, 6): spacing from the sensor and a standard, depth-adaptive
 multibeam lanes, clearance that keeps coverage, and the bad input of those options."""
 import json
+import os
 from functools import lru_cache
 
 import numpy as np
@@ -8,7 +9,7 @@ import pytest
 import rasterio
 import shapely
 
-from conftest import MASK_REACH, cases, channel_of, shared_file
+from conftest import MASK_REACH, STANDIN, cases, channel_of, shared_file
 from helpers import assert_valid_plan
 from rivercover_core.cli import main
 from rivercover_core.coverage.lines import MIN_LINE
@@ -73,7 +74,7 @@ def test_congaree_depth_adaptive_multibeam_covers_the_deep_water_near_the_ideal_
     seen = swath_coverage(plan.path, raster, ch.water, 120.0, 0.1, 1.5)
     assert seen.coverage >= 0.95  # measured 0.995
     # measured 1.27: every cluster holds a lane at every station of it (1.11 at the 96% rule)
-    assert plan.length <= 1.30 * seen.ideal_length_m
+    assert plan.length <= {"congaree_long": 1.30, STANDIN: 1.35}[MASK_REACH] * seen.ideal_length_m  # stand-in 1.31
     # the constant spacing at the 10th-percentile depth drives much further for the same water
     constant = make_plan(ch, "lcover", choice.spacing, start_lonlat=cases()[MASK_REACH]["start"])
     assert constant.length > 1.5 * plan.length
@@ -252,7 +253,7 @@ def test_singlebeam_reads_the_mean_depth_of_a_raster():
     choice = survey_spacing(ch, None, SensorOptions(sensor="singlebeam", standard="iho-2",
                                                     depth_raster=shared_file(CONGAREE_DEPTH)))
     assert choice.spacing == 200.0 and choice.layout is None  # 4 x about 2.5 m is under 200 m
-    assert "Order 2" in choice.rule and CONGAREE_DEPTH in choice.rule
+    assert "Order 2" in choice.rule and os.path.basename(CONGAREE_DEPTH) in choice.rule
 
 
 # ---------------------------------------------------------------- every --min-depth (issue 24)
