@@ -8,7 +8,7 @@ import rasterio
 import shapely
 from rasterio.transform import from_origin
 
-from conftest import river_of, run_cli, shared_file
+from conftest import MASK_REACH, STANDIN, cases, needs_shared, river_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo.river import load_river, utm_epsg
 from rivercover_core.geo.vectors import polygons_of
@@ -58,21 +58,24 @@ def test_small_holes_are_filled_and_specks_dropped(tmp_path):
 
 
 def test_geographic_raster_goes_to_its_utm_zone():
-    river = river_of("congaree_long")
-    assert river.epsg == 32617
+    """The mask reach's EPSG:4326 raster (the Congaree, or the stand-in without ../shared) in its UTM zone."""
+    c = cases()[MASK_REACH]
+    river = river_of(MASK_REACH)
+    assert river.epsg == {"congaree_long": 32617, STANDIN: 32719}[MASK_REACH]
     lon, lat = river.to_lonlat(np.array(river.water.representative_point().coords[0]))
 
-    assert -80.7 < lon < -80.6 and 33.7 < lat < 33.8
-    back = river.from_lonlat(river.to_lonlat(np.array([[531500.0, 3736000.0]])))
-    assert np.allclose(back, [[531500.0, 3736000.0]], atol=1e-6)
-    # 28,923 water pixels of about 3.7 m x 4.6 m (0.000041 deg at 33.76 N)
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    assert abs(lon - c["upstream"][0]) < 0.05 and abs(lat - c["upstream"][1]) < 0.05
+    inside = np.array([river.water.representative_point().coords[0]])
+    assert np.allclose(river.from_lonlat(river.to_lonlat(inside)), inside, atol=1e-6)
+    # the Congaree: 28,923 water pixels of about 3.7 m x 4.6 m (0.000041 deg at 33.76 N)
+    with rasterio.open(shared_file(c["file"])) as ds:
         px_deg = abs(ds.transform.a * ds.transform.e)
         count = int((ds.read(1) == 1).sum())
-    px_m2 = px_deg * 111_320.0 ** 2 * np.cos(np.radians(33.76))
+    px_m2 = px_deg * 111_320.0 ** 2 * np.cos(np.radians(lat))
     assert river.water.area == pytest.approx(count * px_m2, rel=0.01)
 
 
+@needs_shared("the Colville delta's islands are the point")
 def test_colville_islands_are_holes():
     river = load_river(shared_file("colville_islands_mask.tif"))
     big = [r for p in polygons_of(river.water) for r in p.interiors if shapely.Polygon(r).area > 5 * 900.0]
@@ -178,6 +181,7 @@ def test_bad_water_inputs_one_message_exit_2_nothing_written(tmp_path, make, exp
     assert not out.exists() and not [f for f in os.listdir(tmp_path) if f.startswith(".rivercover-")]
 
 
+@needs_shared("the Colville delta's islands are the point")
 def test_watermask_command_writes_polygon_with_islands(tmp_path):
     out = tmp_path / "water.geojson"
     code, stdout, stderr = run_cli("watermask", shared_file("colville_islands_mask.tif"), "-o", str(out))
