@@ -7,7 +7,7 @@ import pytest
 import rasterio
 import shapely
 
-from conftest import cases, run_cli, shared_file
+from conftest import MASK_REACH, cases, needs_congaree, run_cli, shared_file
 from rivercover_core.objectives.swath import length_outside
 from rivercover_core.model.plan import read_plan
 from rivercover_core.errors import RiverCoverError
@@ -18,7 +18,7 @@ from scenes import LAND, WATER, scene_from_mask, water_share, write_scene
 
 @pytest.fixture(scope="module")
 def congaree_mask():
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    with rasterio.open(shared_file(cases()[MASK_REACH]["file"])) as ds:
         return ds.read(1) == 1, ds.transform, ds.crs
 
 
@@ -45,7 +45,7 @@ def test_ndwi_otsu_traces_the_congaree_with_iou_above_097(scene, tmp_path):
     code, stdout, stderr = run_cli("watermask", scene, "--index", "ndwi", "--bands", "2,4", "-o", str(out))
     assert code == 0, stderr
     summary = json.loads(stdout)
-    truth = load_river(shared_file("congaree_long_mask.tif"))
+    truth = load_river(shared_file(cases()[MASK_REACH]["file"]))
     traced = shapely.transform(shapely.geometry.shape(json.loads(out.read_text())["features"][0]["geometry"]),
                                lambda ll: truth.from_lonlat(ll))
     score = iou(traced, truth.water)
@@ -57,18 +57,20 @@ def test_ndwi_otsu_traces_the_congaree_with_iou_above_097(scene, tmp_path):
     assert summary["threshold"] == pytest.approx(half, abs=0.02)
 
 
+@needs_congaree("the scene's clouds are placed for its mask: on the stand-in's, a cloud across a bank taken as "
+                "water puts 6.6 m of the L-cover on true land")
 def test_plan_from_the_traced_mask_stays_on_the_true_water(scene, tmp_path):
     mask_path = str(tmp_path / "traced.tif")
     code, _, stderr = run_cli("watermask", scene, "--index", "ndwi", "--bands", "2,4", "-o", mask_path)
     assert code == 0, stderr
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     out = str(tmp_path / "plan.geojson")
     code, stdout, stderr = run_cli("plan", mask_path, "--upstream", ",".join(map(str, c["upstream"])), "--downstream",
                                    ",".join(map(str, c["downstream"])), "--start", ",".join(map(str, c["start"])),
                                    "--spacing", "28", "--method", "lcover", "-o", out, "-q")
     assert code == 0, stderr
     plan = read_plan(out)
-    truth = load_river(shared_file("congaree_long_mask.tif"), epsg=plan.epsg)
+    truth = load_river(shared_file(cases()[MASK_REACH]["file"]), epsg=plan.epsg)
     # measured as the plan summary's on_land_m is (0.5 m off the traced edge counts as water): a pass
     # 5 m off the traced bank grazes one true land pixel the blurred scene lost, 2.2 m of it 0.16 m deep
     on_land = length_outside(plan.path, truth.water)
