@@ -26,7 +26,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     pytest.skip(f"QGIS Python bindings are not importable ({exc})", allow_module_level=True)
 
 import combinations as space  # noqa: E402
-from conftest import NEEDS_RIVERS, SHARED_RIVERS, cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, SHARED_RIVERS, cases, shared_file  # noqa: E402
 from qgis_inprocess import plan_params, point, run  # noqa: E402
 
 # the algorithms built from an option table, and the table
@@ -62,7 +62,8 @@ def spin_of(widget):
 
 @pytest.fixture(scope="module")
 def congaree_layer(plugin):
-    layer = QgsRasterLayer(shared_file("congaree_long_mask.tif"), "congaree_long_mask")
+    path = shared_file(cases()[MASK_REACH]["file"])  # the Congaree, or the stand-in without ../shared
+    layer = QgsRasterLayer(path, os.path.splitext(os.path.basename(path))[0])
     QgsProject.instance().addMapLayer(layer)
     yield layer
     QgsProject.instance().removeMapLayer(layer.id())
@@ -117,7 +118,7 @@ def test_friction_and_every_default_run_as_the_table_says(plugin, congaree_layer
     to the last digit (FRICTION 0.006, CURRENT_SPEED 0.5, MIN_SEEN ...), the method by its code."""
     from qgis_plugin.algorithms.plan import plan_options
 
-    c = cases()["congaree_long"]
+    c = cases()[MASK_REACH]
     _, dialog = dialog_of("plan")
     panel = dialog.mainWidget()
     for name, lonlat in (("UPSTREAM", c["upstream"]), ("DOWNSTREAM", c["downstream"])):
@@ -186,7 +187,6 @@ def flags_to_parameters(params: dict, extra: list[str]) -> dict:
     return out
 
 
-@NEEDS_RIVERS
 @pytest.mark.parametrize("change", [c for c, _ in __import__("test_combinations").REFUSED],
                          ids=[m[:40] for _, m in __import__("test_combinations").REFUSED])
 def test_the_refused_combinations_through_qgis_name_no_flag(change, plugin, tmp_path):
@@ -196,7 +196,7 @@ def test_the_refused_combinations_through_qgis_name_no_flag(change, plugin, tmp_
 
     from test_combinations import PAIRWISE
 
-    reach = space.with_landing(space.real_reaches(SHARED_RIVERS)["congaree"])
+    reach = space.with_landing(space.real_reaches(SHARED_RIVERS, cases()[MASK_REACH])["congaree"])
     combo = {**PAIRWISE[0], "reach": "congaree", "method": "lcover", "spacing": "given", "ties": None, "passes": None,
              "sorties": None, "max_items": 655, "fence": True, "output": ".plan"}
     combo.update({k: v for k, v in change.items() if k in combo})
