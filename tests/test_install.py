@@ -19,7 +19,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import ROOT, cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, ROOT, cases, shared_file  # noqa: E402
 
 QGIS_PROCESS = "/usr/bin/qgis_process.bin"
 QGIS_PYTHON = "/usr/bin/python3"
@@ -71,7 +71,7 @@ def profile_of(home: str) -> str:
 
 @pytest.fixture(scope="module")
 def congaree():
-    c = dict(cases()["congaree_long"])
+    c = dict(cases()[MASK_REACH])
     c["path"] = shared_file(c["file"])
     return c
 

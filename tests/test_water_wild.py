@@ -9,7 +9,7 @@ import rasterio
 import shapely
 from rasterio.transform import from_origin
 
-from conftest import cases, plan_of, run_cli, shared_file
+from conftest import MASK_REACH, cases, plan_of, run_cli, shared_file
 from rivercover_core.errors import RiverCoverError
 from rivercover_core.geo import window as window_mod
 from rivercover_core.geo.river import load_river
@@ -17,7 +17,7 @@ from rivercover_core.geo.vectors import polygons_of
 from rivercover_core.geo.window import ReachPoints
 from tiles import embed_mask
 
-CONGAREE = "congaree_long"
+CONGAREE = MASK_REACH  # the Congaree, or the stand-in without ../shared
 
 
 def congaree_points(tolerance=500.0) -> ReachPoints:
@@ -43,21 +43,22 @@ def no_leftovers(folder) -> bool:
 @pytest.fixture(scope="module")
 def congaree_tile(tmp_path_factory):
     path = str(tmp_path_factory.mktemp("tile") / "congaree_8000.tif")
-    embed_mask(shared_file("congaree_long_mask.tif"), path, 8000)
+    embed_mask(shared_file(cases()[MASK_REACH]["file"]), path, 8000)
     return path
 
 
 def test_window_of_a_small_mask_is_the_whole_mask():
-    small = shared_file("congaree_long_mask.tif")
+    small = shared_file(cases()[MASK_REACH]["file"])
     whole, windowed = load_river(small), load_river(small, around=congaree_points())
     # the water holding the ends is closed inside the reach's box and tolerance: a window of the mask
-    assert windowed.window.pixels <= 615 * 491
+    with rasterio.open(small) as ds:
+        assert windowed.window.pixels <= ds.width * ds.height  # the Congaree's 615 x 491
     assert shapely.symmetric_difference(whole.water, windowed.water).area == 0.0
     assert windowed.water_rule == "non-zero values (nodata never)"
 
 
 def test_congaree_in_an_8000_pixel_tile_reads_a_window_round_the_reach(congaree_tile):
-    small = load_river(shared_file("congaree_long_mask.tif"))
+    small = load_river(shared_file(cases()[MASK_REACH]["file"]))
     river = load_river(congaree_tile, around=congaree_points())
     print(f"window {river.window} of 8000 x 8000")
     # the water is closed inside the mask's extent, so the window is that extent and the tolerance round it
@@ -74,13 +75,13 @@ def test_plan_from_the_tile_is_the_plan_from_the_small_mask(congaree_tile, tmp_p
     summary = json.loads(stdout)
     print(f"tile {summary['path_length_m']} m, small mask {small.length:.1f} m")
     assert summary["path_length_m"] == pytest.approx(small.length, rel=1e-3)
-    code, stdout_small, _ = run_cli(*plan_args(shared_file("congaree_long_mask.tif"), str(tmp_path / "small.geojson")))
+    code, stdout_small, _ = run_cli(*plan_args(shared_file(cases()[MASK_REACH]["file"]), str(tmp_path / "small.geojson")))
     assert json.loads(stdout_small)["coverage"] == summary["coverage"]
 
 
 def test_huge_raster_read_whole_fails_naming_its_size(tmp_path):
     path = str(tmp_path / "huge.tif")
-    embed_mask(shared_file("congaree_long_mask.tif"), path, 12_000)
+    embed_mask(shared_file(cases()[MASK_REACH]["file"]), path, 12_000)
     out = tmp_path / "water.geojson"
     code, _, stderr = run_cli("watermask", path, "-o", str(out))
     assert code == 2 and "12,000 x 12,000 pixels, too large to read whole" in stderr and "gdal_translate" in stderr
@@ -96,13 +97,13 @@ def test_huge_raster_read_whole_fails_naming_its_size(tmp_path):
 def congaree_huge_tile(tmp_path_factory):
     """The Congaree mask in a 12,000 x 12,000 tile: too large to read whole."""
     path = str(tmp_path_factory.mktemp("huge") / "congaree_12000.tif")
-    embed_mask(shared_file("congaree_long_mask.tif"), path, 12_000)
+    embed_mask(shared_file(cases()[MASK_REACH]["file"]), path, 12_000)
     return path
 
 
 def test_a_saved_plan_reads_only_its_own_part_of_a_huge_raster(congaree_huge_tile):
     plan = plan_of(CONGAREE, "mcover")
-    small = load_river(shared_file("congaree_long_mask.tif"), epsg=plan.epsg)
+    small = load_river(shared_file(cases()[MASK_REACH]["file"]), epsg=plan.epsg)
     river = load_river(congaree_huge_tile, epsg=plan.epsg, around=plan.reach_points())
     print(f"window {river.window} of 12000 x 12000")
     assert river.window.pixels < 3 * 615 * 491 and not river.warnings
@@ -110,10 +111,10 @@ def test_a_saved_plan_reads_only_its_own_part_of_a_huge_raster(congaree_huge_til
 
 
 def test_export_with_a_huge_water_raster_writes_the_fence_of_the_small_mask(congaree_huge_tile, tmp_path):
-    code, _, stderr = run_cli(*plan_args(shared_file("congaree_long_mask.tif"), str(tmp_path / "plan.geojson")))
+    code, _, stderr = run_cli(*plan_args(shared_file(cases()[MASK_REACH]["file"]), str(tmp_path / "plan.geojson")))
     assert code == 0, stderr
     fences = []
-    for name, water in (("small", shared_file("congaree_long_mask.tif")), ("huge", congaree_huge_tile)):
+    for name, water in (("small", shared_file(cases()[MASK_REACH]["file"])), ("huge", congaree_huge_tile)):
         out = tmp_path / name / "mission.waypoints"
         out.parent.mkdir()
         code, _, stderr = run_cli("export", str(tmp_path / "plan.geojson"), "-o", str(out), "--water", water, "-q")
@@ -180,7 +181,7 @@ def test_ends_outside_the_raster(tmp_path):
 
 
 def test_occurrence_raster_with_water_min_matches_the_binary_mask(tmp_path):
-    with rasterio.open(shared_file("congaree_long_mask.tif")) as ds:
+    with rasterio.open(shared_file(cases()[MASK_REACH]["file"])) as ds:
         mask, transform, crs = ds.read(1) == 1, ds.transform, ds.crs
     rng = np.random.default_rng(3)
     occurrence = np.where(mask, rng.integers(50, 101, mask.shape), rng.integers(0, 50, mask.shape)).astype(np.uint8)
@@ -337,7 +338,7 @@ def test_the_utm_message_says_how_to_declare_the_crs(tmp_path):
     assert "ogr2ogr -t_srs EPSG:4326" in stderr
 
 
-@pytest.mark.parametrize("reach", ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"])
+@pytest.mark.parametrize("reach", [MASK_REACH, "jurua_2017_30km", "tarauaca_2017_20km"])
 def test_reading_round_the_reach_leaves_the_real_reaches_water_as_it_was(reach):
     """The CLI now reads round the ends: the water (so every fingerprinted plan) is the same numbers."""
     c = cases()[reach]
