@@ -20,7 +20,7 @@ from rivercover_core.objectives.simulate import simulate
 from rivercover_core.objectives.summary import summary
 from rivercover_core.model.vehicle import Vehicle
 from channels import X0, Y0, sine_channel, straight_channel
-from conftest import SHARED_RIVERS as RIVERS
+from conftest import MASK_REACH, SHARED_RIVERS, STANDIN, cases, channel_of
 from helpers import assert_valid_plan
 
 VEHICLE = Vehicle(speed=1.5)
@@ -220,19 +220,12 @@ def test_planner_result_is_its_own_simulated_optimum_on_the_toy():
 
 # ---------------------------------------------------------------- the real reaches
 
-REACHES = ["congaree_long", "jurua_2017_30km", "tarauaca_2017_20km"]
+REACHES = [MASK_REACH, "jurua_2017_30km", "tarauaca_2017_20km"]  # the stand-in for the Congaree without ../shared
 
 
 @pytest.fixture(scope="module", params=REACHES)
 def reach(request):
-    path = os.path.join(RIVERS, "cases.json")
-    if not os.path.exists(path):
-        pytest.skip("the real rivers (../shared/rivers beside the checkout) are missing")
-    from rivercover_core.model.channel import build_channel
-    from rivercover_core.geo.river import load_river
-
-    case = json.load(open(path))[request.param]
-    ch = build_channel(load_river(os.path.join(RIVERS, case["file"])), case["upstream"], case["downstream"])
+    case, ch = cases()[request.param], channel_of(request.param)
     current = GeometricCurrent(ch)  # the Congaree defaults: 0.5 m/s, H 3 m, Cf 0.006, Gamma 2.5
     results = {}
     for method in ("tcover", "lcover", "mcover", "lmcover", "optimal"):
@@ -362,7 +355,7 @@ def test_upstream_deadheads_run_in_the_slack_water_near_the_banks():
 
 def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     name, ch, results = reach
-    case = json.load(open(os.path.join(RIVERS, "cases.json")))[name]
+    case = cases()[name]
     plan = results["optimal"][0]
     request = PlanRequest(channel=ch, spacing=case["spacing_m"], start=np.asarray(plan.start),
                           max_deviation=plan.design.max_deviation,
@@ -372,8 +365,9 @@ def test_the_beam_loses_almost_nothing_on_the_real_reaches(reach):
     whole = op.solve(problem.states, problem.tables, uncrossed=True, spread=every)
     assert not whole.narrowed and plan.details.search["narrowed"]  # the plan's search did leave states out
     # the same optimum on the Congaree and the Jurua 30 km, 174 s of 21.1 h more on the Tarauaca (0.23%): the
-    # beam's look-ahead, joins_below, does not know which joins would cross or leave lines a spacing apart
-    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * 1.003
+    # beam's look-ahead, joins_below, does not know which joins would cross or leave lines a spacing apart;
+    # 73 s of 4.8 h more on the stand-in (0.42%)
+    assert whole.cost - 1e-3 <= plan.details.optimum_s <= whole.cost * (1.005 if name == STANDIN else 1.003)
 
 
 # ---------------------------------------------------------------- currents faster than the vehicle
@@ -700,9 +694,9 @@ def test_a_ramp_meets_the_clipped_lane_under_the_free_turn_angle():
 
 
 @pytest.fixture(scope="module")
-def congaree_geometry(congaree):
+def congaree_geometry(mask_reach):
     """The Congaree's pieces and lane middles under a current strong enough to beat the vehicle in places."""
-    ch, case = congaree
+    ch, case = mask_reach
     current = GeometricCurrent(ch, mean_speed=1.6)
     request = PlanRequest(channel=ch, spacing=case["spacing_m"], start=np.asarray(ch.downstream),
                           options={"current": current, "vehicle": VEHICLE})
@@ -745,6 +739,10 @@ def test_join_polylines_laid_ahead_are_those_laid_one_by_one(congaree_geometry):
 @pytest.fixture(scope="module")
 def colville():
     from conftest import shared_file
+
+    if not os.path.exists(os.path.join(SHARED_RIVERS, "colville_islands_mask.tif")):
+        pytest.skip("the Colville delta's arms and islands are the point: only ../shared/rivers beside the checkout "
+                    "holds it")
     from rivercover_core.geo.river import load_river
     from rivercover_core.model.channel import build_channel
     from test_channel import COLVILLE_DOWN, COLVILLE_UP
