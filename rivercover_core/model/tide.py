@@ -311,6 +311,22 @@ def default_celerity(depth: float) -> float:
     return math.sqrt(GRAVITY * depth)
 
 
+def start_and_window(model, values) -> tuple[float | None, tuple[float, float] | None]:
+    """--start-time and --start-window of `values` as seconds, each within what times `model` (a tide or a
+    current field: its check_start); at most one of them."""
+    start_text, window_text = getattr(values, "start_time", None), getattr(values, "start_window", None)
+    if start_text and window_text:
+        raise RiverCoverError("give either --start-time or --start-window, not both")
+    window = parse_window(window_text) if window_text else None
+    if window:
+        model.check_start(window[0], "--start-window start")
+        model.check_start(window[1], "--start-window end")
+    start = parse_time(start_text, "--start-time") if start_text else None
+    if start is not None:
+        model.check_start(start)
+    return start, window
+
+
 def tidal_current(channel, river, values):
     """The TidalCurrent the options ask for (--tide or --tide-constituents, --tide-celerity, --tide-decay,
     --start-time or --start-window); the steady `river` itself without a tide."""
@@ -324,20 +340,12 @@ def tidal_current(channel, river, values):
         return river
     if tide and constituents:
         raise RiverCoverError("give either --tide (a series) or --tide-constituents, not both")
-    if start_text and window_text:
-        raise RiverCoverError("give either --start-time or --start-window, not both")
     stream = read_tide(tide) if tide else TideHarmonics(*parse_constituents(constituents))
     depth = getattr(values, "depth", None) or DEPTH
     celerity = getattr(values, "tide_celerity", None) or default_celerity(depth)
     model = TidalCurrent(channel=channel, river=river, stream=stream, celerity=float(celerity),
                          decay=float(getattr(values, "tide_decay", None) or 0.0), shape=tide_shape(channel, depth))
-    window = parse_window(window_text) if window_text else None
-    if window:
-        model.check_start(window[0], "--start-window start")
-        model.check_start(window[1], "--start-window end")
-    start = parse_time(start_text, "--start-time") if start_text else None
-    if start is not None:
-        model.check_start(start)
+    start, window = start_and_window(model, values)
     if start is None and window is None:
         if not math.isfinite(stream.first):
             raise RiverCoverError("--tide-constituents needs --start-time or --start-window (when the survey starts)")

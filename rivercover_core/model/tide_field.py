@@ -39,7 +39,7 @@ from ..errors import RiverCoverError
 from ..geo.river import RasterFrame
 from .currents import (CurrentModel, _band_layout, fill_nearest, north_in, share_on_data,
                        speed_direction_to_east_north)
-from .tide import hours, iso, parse_time, parse_window
+from .tide import hours, iso, parse_time, start_and_window
 
 NETCDF_EXTENSIONS = (".nc", ".nc4", ".cdf", ".netcdf")
 TIFF_EXTENSIONS = (".tif", ".tiff")
@@ -179,18 +179,14 @@ class CurrentField(SteadyField):
     start: float | None = None  # --start-time
     window: tuple[float, float] | None = None  # --start-window
     steps: tuple = field(default=())  # what each step was read from (file names), for describe()
+    first_time: float = field(init=False)  # the field's first and last step
+    last_time: float = field(init=False)
 
     def __post_init__(self):
+        object.__setattr__(self, "first_time", float(self.time[0]))
+        object.__setattr__(self, "last_time", float(self.time[-1]))
         if self.start is None and self.window is None:  # without --start-time: from the field's first time
-            object.__setattr__(self, "start", float(self.time[0]))
-
-    @property
-    def first_time(self) -> float:
-        return float(self.time[0])
-
-    @property
-    def last_time(self) -> float:
-        return float(self.time[-1])
+            object.__setattr__(self, "start", self.first_time)
 
     @cached_property
     def river(self) -> SteadyField:
@@ -565,17 +561,8 @@ def field_current(channel, values) -> CurrentField:
         raise RiverCoverError("give either --current-field (the model's current over time) or --tide, not both")
     if getattr(values, "current_raster", None) or getattr(values, "current_points", None):
         raise RiverCoverError("--current-field is the whole current; leave out --current-raster and --current-points")
-    start_text, window_text = getattr(values, "start_time", None), getattr(values, "start_window", None)
-    if start_text and window_text:
-        raise RiverCoverError("give either --start-time or --start-window, not both")
     model = read_current_field(values.current_field, channel)
-    window = parse_window(window_text) if window_text else None
-    if window:
-        model.check_start(window[0], "--start-window start")
-        model.check_start(window[1], "--start-window end")
-    start = parse_time(start_text, "--start-time") if start_text else None
-    if start is not None:
-        model.check_start(start)
+    start, window = start_and_window(model, values)
     object.__setattr__(model, "start", model.first_time if start is None and window is None else start)
     object.__setattr__(model, "window", window)
     return model
