@@ -12,14 +12,14 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CORE = "rivercover_core"
 
 # The allowed order, lowest first: a module may import its own stage and any stage before it. Why this order:
-# errors is what every stage raises; options, fileio, progress and threads are the base every stage uses
-# (the options declared once, atomic writes, progress callbacks, the worker pool); geo reads rasters and
-# vectors; model builds the channel, currents, vehicle and sensors on geo; objectives time and measure a
+# errors is what every stage raises; option_type, options, fileio, progress and threads are the base every
+# stage uses (what an option is and the options declared once, atomic writes, progress callbacks, the worker
+# pool); geo reads rasters and vectors; model builds the channel, currents, vehicle and sensors on geo; objectives time and measure a
 # plan (simulate, swath, holidays) with the model; coverage plans lines that objectives time; mission writes
 # and uploads those plans; views draws rivers and plans (geo only) and sits below survey because
 # survey.report draws its figures with views.render; pipeline runs them all; cli and the QGIS plugin are
 # the two faces over pipeline, the plugin above everything.
-LAYERS = ("errors", "options fileio progress threads " + CORE, "geo", "model", "objectives", "coverage", "mission",
+LAYERS = ("errors", "option_type options fileio progress threads " + CORE, "geo", "model", "objectives", "coverage", "mission",
           "views", "survey", "pipeline", "cli", "qgis_plugin")
 RANK = {stage: rank for rank, names in enumerate(LAYERS) for stage in names.split()}
 
