@@ -19,7 +19,7 @@ import pytest
 
 pytestmark = pytest.mark.qgis
 
-from conftest import MASK_REACH, ROOT, cases, shared_file  # noqa: E402
+from conftest import MASK_REACH, ROOT, cases, needs_shared, shared_file  # noqa: E402
 
 QGIS_PROCESS = "/usr/bin/qgis_process.bin"
 QGIS_PYTHON = "/usr/bin/python3"
@@ -67,6 +67,9 @@ def readme_qgis_blocks() -> tuple[list[str], str]:
 
 def profile_of(home: str) -> str:
     return os.path.join(home, ".local", "share", "QGIS", "QGIS3", "profiles", "default")
+
+
+README_LINES = needs_shared("the README's qgis_process and PyQGIS lines plan the Congaree mask by its name and ends")
 
 
 @pytest.fixture(scope="module")
@@ -126,6 +129,7 @@ def test_make_install_plugin_fills_the_profile_and_the_vendor_folder(user):
     assert "shapely==2.0.6" in user["install"].stdout
 
 
+@README_LINES
 def test_readme_qgis_process_lines_list_and_plan(user, congaree):
     runs = [ln for ln in user["lines"] if ln.startswith("qgis_process.bin")]
     assert [ln.split()[1] for ln in runs] == ["plugins", "list", "run"], runs
@@ -145,6 +149,7 @@ def test_readme_qgis_process_lines_list_and_plan(user, congaree):
     assert assert_mission_loads(mission, congaree) > results["WAYPOINT_COUNT"]
 
 
+@README_LINES
 def test_readme_pyqgis_script_runs_processing_in_qgis_python(user, congaree):
     script = os.path.join(user["work"], "plan_pyqgis.py")
     with open(script, "w", encoding="utf-8") as fh:
@@ -175,6 +180,7 @@ def plan_line(user) -> str:
     return next(ln for ln in user["lines"] if ln.startswith("qgis_process.bin run rivercover:plan"))
 
 
+@README_LINES
 def test_vendored_shapely_wins_over_a_clashing_one_on_the_path(user, congaree, shapely_2_2, tmp_path):
     env = dict(user["env"], PYTHONPATH=shapely_2_2)
     out = bash(plan_line(user).replace("mission.waypoints", str(tmp_path / "m.waypoints")), user["work"], env)
